@@ -1,0 +1,32 @@
+# fairsep: two commands set everything up on a fresh machine.
+#   make run   - the default separation scenario end to end
+#   make test  - the full test suite (ruff, mypy, pytest)
+SHELL := /bin/bash
+VENV := .venv
+ENV := source ros2_ws/install/setup.bash && export PATH="$(CURDIR)/$(VENV)/bin:$$PATH"
+
+.PHONY: setup run test lint typecheck pytest lock clean
+
+setup:
+	@bash tools/setup.sh
+
+run: setup
+	@$(ENV) && bash tools/run.sh
+
+test: setup lint typecheck pytest
+
+lint: setup
+	@$(VENV)/bin/ruff check .
+	@$(VENV)/bin/ruff format --check .
+
+typecheck: setup
+	@$(ENV) && $(VENV)/bin/mypy
+
+pytest: setup
+	@$(ENV) && $(VENV)/bin/python tools/run_pytest.py $(PYTEST_ARGS)
+
+lock:
+	@bash tools/lock.sh
+
+clean:
+	rm -rf ros2_ws/build ros2_ws/install ros2_ws/log ros2_ws/build.log

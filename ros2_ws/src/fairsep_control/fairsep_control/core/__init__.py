@@ -1,0 +1,1 @@
+"""ROS-free control core: plants, LMI synthesis, certificates, control law."""

@@ -1,0 +1,22 @@
+"""Build script of the fairsep_control ament_python package."""
+
+from setuptools import find_packages, setup
+
+package_name = "fairsep_control"
+
+setup(
+    name=package_name,
+    version="0.1.0",
+    packages=find_packages(exclude=["test"]),
+    data_files=[
+        ("share/ament_index/resource_index/packages", ["resource/" + package_name]),
+        ("share/" + package_name, ["package.xml"]),
+    ],
+    install_requires=["setuptools"],
+    zip_safe=True,
+    maintainer="fairsep developers",
+    maintainer_email="fairsep@example.com",
+    description="Controller side of fairsep: LMI synthesis of switching state-feedback gains (Theorems 1-4), independent certificates, switching controller node and bag analysis.",
+    license="Apache-2.0",
+    entry_points={"console_scripts": []},
+)

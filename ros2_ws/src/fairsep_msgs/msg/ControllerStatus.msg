@@ -1,0 +1,12 @@
+# Health and switching state of the controller, published once per answered state.
+
+std_msgs/Header header                  # stamp: time of the state last answered
+uint8 active_mode                       # ElevatorCommand.MODE_*
+string gain_set_id                      # GainSet.id of the certificate in use
+float64 lyapunov_value                  # V = x^T P x with x = [omega_z, alpha] in SI [-]
+bool saturated                          # elevator command was clipped at the limit
+uint64 late_steps                       # states that arrived later than the stale limit
+uint64 missed_steps                     # lockstep counter gaps (states never seen)
+uint64 rejected_states                  # NaN, out-of-range or stale states held by the watchdog
+uint64 switch_count                     # number of gain switches since start
+builtin_interfaces/Time last_switch_time  # sim time of the last switch (zero if none)

@@ -1,0 +1,28 @@
+# The certificate a run flies with: LMI state-feedback gains u = K_j x for every mode, the
+# common Lyapunov matrices and the independent verification results. Transient-local.
+# Matrices are row-major; x = [omega_z, alpha] unless state_order says otherwise.
+
+std_msgs/Header header
+string id                     # content hash of the gain set
+string[] mode_names           # mode j -> name, e.g. ["with_fairing", "without_fairing"]
+string[] state_order          # names of the state components, e.g. ["omega_z", "alpha"]
+uint32 n_states               # n
+uint32 n_inputs               # m
+float64[] gains               # K_j stacked mode-major, each m x n row-major [rad per state unit]
+float64[] p                   # common Lyapunov matrix P = W^-1, n x n row-major
+float64[] w                   # W, n x n row-major
+bool has_region               # a pole region C(d, r) was imposed
+float64 region_d              # d: disk C(d, r) has centre -d - r [1/s]
+float64 region_r              # r: radius of the disk [1/s]
+float64 decay_rate            # certified V decay rate 2d: V(t) <= V(0) exp(-decay_rate t) [1/s]
+float64 u_max                 # elevator limit guaranteed on the invariant ellipsoid [rad]; 0 = none
+string theorem                # "1", "2", "3", "4" or "4-corrected"
+string formulation            # which formulation, e.g. "paper eq. 27 as printed"
+string plant                  # plant preset name or file
+string solver                 # e.g. "CLARABEL"
+string solver_status          # solver's own status string
+float64 solve_time            # solver time [s]
+string status                 # "certified" or "uncertified"
+string[] check_names          # independent verification checks
+bool[] check_passed
+float64[] check_margins       # margin of each check (positive = satisfied) [-]

@@ -1,0 +1,1 @@
+"""ROS-free flight physics: plant, atmosphere, aerodynamics, separation sequence, integrator."""
