@@ -12,11 +12,12 @@ setup(
         ("share/ament_index/resource_index/packages", ["resource/" + package_name]),
         ("share/" + package_name, ["package.xml"]),
     ],
+    package_data={package_name: ["data/*.yaml", "data/*/*.yaml"]},
     install_requires=["setuptools"],
     zip_safe=True,
     maintainer="fairsep developers",
     maintainer_email="fairsep@example.com",
-    description="Controller side of fairsep: LMI synthesis of switching state-feedback gains (Theorems 1-4), independent certificates, switching controller node and bag analysis.",
+    description="fairsep controller: LMI synthesis, certificates, switching controller node.",
     license="Apache-2.0",
     entry_points={"console_scripts": []},
 )

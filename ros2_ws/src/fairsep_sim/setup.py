@@ -12,11 +12,12 @@ setup(
         ("share/ament_index/resource_index/packages", ["resource/" + package_name]),
         ("share/" + package_name, ["package.xml"]),
     ],
+    package_data={package_name: ["data/*.yaml", "data/*/*.yaml"]},
     install_requires=["setuptools"],
     zip_safe=True,
     maintainer="fairsep developers",
     maintainer_email="fairsep@example.com",
-    description="Simulator side of fairsep: switched linear plant, nonlinear longitudinal hypersonic model, fairing-separation sequence and disturbance, simulator/recorder/replay nodes.",
+    description="fairsep simulator: flight physics, separation sequence, simulator nodes.",
     license="Apache-2.0",
     entry_points={"console_scripts": []},
 )
