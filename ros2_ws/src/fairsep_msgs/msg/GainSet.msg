@@ -2,7 +2,7 @@
 # common Lyapunov matrices and the independent verification results. Transient-local.
 # Matrices are row-major; x = [omega_z, alpha] unless state_order says otherwise.
 
-std_msgs/Header header
+std_msgs/Header header        # stamp: sim time at which the controller adopted this gain set
 string id                     # content hash of the gain set
 string[] mode_names           # mode j -> name, e.g. ["with_fairing", "without_fairing"]
 string[] state_order          # names of the state components, e.g. ["omega_z", "alpha"]
@@ -24,5 +24,5 @@ string solver_status          # solver's own status string
 float64 solve_time            # solver time [s]
 string status                 # "certified" or "uncertified"
 string[] check_names          # independent verification checks
-bool[] check_passed
+bool[] check_passed           # whether each check passed
 float64[] check_margins       # margin of each check (positive = satisfied) [-]

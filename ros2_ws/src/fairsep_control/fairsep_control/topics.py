@@ -1,0 +1,66 @@
+"""Topic names and QoS profiles of the fairsep topic graph: one place for both sides.
+
+Every endpoint in fairsep (simulator, controller, recorder, replay, tests) takes its name and
+QoS from here, so publishers and subscribers always match.
+
+- State, disturbance, commands and status: reliable, keep-last. The lockstep loop relies on
+  reliable delivery; depth bounds memory when a peer stalls.
+- Latched facts (separation phase, gain set): reliable + transient-local, so a node that joins
+  late (a restarted controller, a recorder) still receives them.
+- /clock: best effort would be the ROS default for high-rate clocks, but the simulator is the only
+  time source and lockstep must not skip time, so it is reliable too.
+"""
+
+from __future__ import annotations
+
+from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+
+NAMESPACE = "/fairsep"
+STATE_TOPIC = f"{NAMESPACE}/state"
+AERO_DISTURBANCE_TOPIC = f"{NAMESPACE}/aero_disturbance"
+SEPARATION_TOPIC = f"{NAMESPACE}/separation"
+ELEVATOR_COMMAND_TOPIC = f"{NAMESPACE}/elevator_cmd"
+CONTROLLER_STATUS_TOPIC = f"{NAMESPACE}/controller_status"
+GAIN_SET_TOPIC = f"{NAMESPACE}/gain_set"
+CLOCK_TOPIC = "/clock"
+DIAGNOSTICS_TOPIC = "/diagnostics"
+
+#: Number of separation phases (ARMED .. LATERAL_PUSH_DONE); the latched history keeps them all.
+SEPARATION_PHASE_COUNT = 6
+
+STREAM_DEPTH = 10
+
+
+def stream_qos(depth: int = STREAM_DEPTH) -> QoSProfile:
+    """Reliable, volatile, keep-last QoS for per-step streams (state, commands, status)."""
+    return QoSProfile(
+        history=HistoryPolicy.KEEP_LAST,
+        depth=depth,
+        reliability=ReliabilityPolicy.RELIABLE,
+        durability=DurabilityPolicy.VOLATILE,
+    )
+
+
+def latched_qos(depth: int = 1) -> QoSProfile:
+    """Reliable, transient-local QoS: late joiners receive the last ``depth`` messages."""
+    return QoSProfile(
+        history=HistoryPolicy.KEEP_LAST,
+        depth=depth,
+        reliability=ReliabilityPolicy.RELIABLE,
+        durability=DurabilityPolicy.TRANSIENT_LOCAL,
+    )
+
+
+def separation_qos() -> QoSProfile:
+    """Latched QoS for /fairsep/separation, keeping every phase of the sequence."""
+    return latched_qos(SEPARATION_PHASE_COUNT)
+
+
+def clock_qos() -> QoSProfile:
+    """QoS of /clock: reliable keep-last 1 (the simulator is the only time source)."""
+    return QoSProfile(
+        history=HistoryPolicy.KEEP_LAST,
+        depth=1,
+        reliability=ReliabilityPolicy.RELIABLE,
+        durability=DurabilityPolicy.VOLATILE,
+    )

@@ -1,0 +1,60 @@
+"""Peer process for round-trip tests: echoes every fairsep message type back unchanged.
+
+Subscribes to ``/fairsep_test/<Type>/ping`` and republishes each message on
+``/fairsep_test/<Type>/pong``. Prints ``READY`` once its endpoints exist.
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+from typing import Any
+
+import rclpy
+from rclpy.executors import ExternalShutdownException
+from rclpy.node import Node
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[2]))
+
+from fairsep_control.topics import stream_qos
+from message_samples import ALL_MESSAGE_TYPES
+
+
+class EchoPeer(Node):
+    """Echo node: one ping subscription and one pong publisher per message type."""
+
+    def __init__(self) -> None:
+        super().__init__("fairsep_echo_peer")
+        self._keep: list[Any] = []
+        for message_type in ALL_MESSAGE_TYPES:
+            name = message_type.__name__
+            publisher = self.create_publisher(
+                message_type, f"/fairsep_test/{name}/pong", stream_qos()
+            )
+            self._keep.append(publisher)
+            self._keep.append(
+                self.create_subscription(
+                    message_type,
+                    f"/fairsep_test/{name}/ping",
+                    publisher.publish,
+                    stream_qos(),
+                )
+            )
+
+
+def main() -> None:
+    """Run the echo peer until terminated."""
+    rclpy.init()
+    node = EchoPeer()
+    print("READY", flush=True)
+    try:
+        rclpy.spin(node)
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    finally:
+        node.destroy_node()
+        rclpy.try_shutdown()
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,204 @@
+"""Launch-free ROS 2 test harness: isolation, discovery waits, bounded spinning, peer processes.
+
+Isolation: every pytest process gets its own ``ROS_DOMAIN_ID`` and LOCALHOST discovery (set by
+``tests/conftest.py`` before rclpy is imported); every test gets its own ``Context`` and executor
+(the ``ros`` fixture), shut down in teardown even when the test fails, so nothing leaks into the
+next test. Child processes inherit the environment, hence the domain.
+"""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+import time
+from collections.abc import Callable, Iterator, Sequence
+from contextlib import contextmanager
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import IO, Any
+
+import rclpy
+from rclpy.context import Context
+from rclpy.executors import SingleThreadedExecutor
+from rclpy.node import Node
+from rclpy.publisher import Publisher
+from rclpy.subscription import Subscription
+
+DEFAULT_TIMEOUT_S = 10.0
+REPO_ROOT = Path(__file__).resolve().parents[1]
+INSTALL_DIR = REPO_ROOT / "ros2_ws" / "install"
+
+
+def domain_id_for_process(pid: int | None = None) -> int:
+    """A ROS domain id for this test process: 1..200, derived from the pid.
+
+    Fast DDS supports domain ids 0..232; 0 (the default) is left to interactive use.
+    """
+    return 1 + (os.getpid() if pid is None else pid) % 200
+
+
+def isolate_environment(environ: Any = os.environ) -> None:
+    """Give this process (and its children) a private ROS domain on localhost only.
+
+    ``FAIRSEP_TEST_DOMAIN_ID`` overrides the pid-derived domain (a user's own ``ROS_DOMAIN_ID``
+    is deliberately not reused: tests must not talk to a live system).
+    """
+    environ["ROS_DOMAIN_ID"] = environ.get("FAIRSEP_TEST_DOMAIN_ID", str(domain_id_for_process()))
+    environ["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
+    environ.setdefault("RMW_IMPLEMENTATION", "rmw_fastrtps_cpp")
+    environ["PYTHONUNBUFFERED"] = "1"
+
+
+class HarnessTimeoutError(AssertionError):
+    """A bounded wait ran out; the message says what was awaited."""
+
+
+@dataclass
+class RosTestEnv:
+    """One test's private rclpy context, executor and nodes."""
+
+    context: Context
+    executor: SingleThreadedExecutor
+    nodes: list[Node] = field(default_factory=list)
+
+    def node(self, name: str) -> Node:
+        """Create a node in this test's context and add it to the executor."""
+        created = Node(name, context=self.context)
+        self.nodes.append(created)
+        self.executor.add_node(created)
+        return created
+
+    def spin_until(
+        self,
+        predicate: Callable[[], bool],
+        timeout_s: float = DEFAULT_TIMEOUT_S,
+        what: str = "condition",
+    ) -> None:
+        """Spin the executor until ``predicate()`` holds; raise at the deadline."""
+        deadline = time.monotonic() + timeout_s
+        while not predicate():
+            remaining = deadline - time.monotonic()
+            if remaining <= 0.0:
+                raise HarnessTimeoutError(f"timed out after {timeout_s:.1f} s waiting for {what}")
+            self.executor.spin_once(timeout_sec=min(0.05, remaining))
+
+    def spin_for(self, duration_s: float) -> None:
+        """Spin for a fixed wall-clock duration (for 'nothing else arrives' checks)."""
+        deadline = time.monotonic() + duration_s
+        while (remaining := deadline - time.monotonic()) > 0.0:
+            self.executor.spin_once(timeout_sec=min(0.05, remaining))
+
+    def wait_for_publisher_match(
+        self, publisher: Publisher[Any], count: int = 1, timeout_s: float = DEFAULT_TIMEOUT_S
+    ) -> None:
+        """Wait until ``publisher`` sees at least ``count`` subscriptions."""
+        self.spin_until(
+            lambda: publisher.get_subscription_count() >= count,
+            timeout_s,
+            f"{count} subscriber(s) on {publisher.topic_name}",
+        )
+
+    def wait_for_subscription_match(
+        self,
+        node: Node,
+        subscription: Subscription[Any],
+        count: int = 1,
+        timeout_s: float = DEFAULT_TIMEOUT_S,
+    ) -> None:
+        """Wait until ``node`` sees at least ``count`` publishers on the subscription's topic."""
+        topic = subscription.topic_name
+        self.spin_until(
+            lambda: node.count_publishers(topic) >= count,
+            timeout_s,
+            f"{count} publisher(s) on {topic}",
+        )
+
+    def close(self) -> None:
+        """Destroy nodes, executor and context; safe to call twice."""
+        for created in self.nodes:
+            self.executor.remove_node(created)
+            created.destroy_node()
+        self.nodes.clear()
+        self.executor.shutdown(timeout_sec=1.0)
+        if self.context.ok():
+            rclpy.shutdown(context=self.context)
+
+
+@contextmanager
+def ros_test_env() -> Iterator[RosTestEnv]:
+    """A fresh context + executor, torn down on exit whatever happened inside."""
+    context = Context()
+    rclpy.init(context=context, domain_id=int(os.environ["ROS_DOMAIN_ID"]))
+    env = RosTestEnv(context=context, executor=SingleThreadedExecutor(context=context))
+    try:
+        yield env
+    finally:
+        env.close()
+
+
+@dataclass
+class Peer:
+    """A child OS process taking part in a test (a node under test or a helper peer)."""
+
+    process: subprocess.Popen[str]
+    name: str
+
+    @property
+    def stdout(self) -> IO[str]:
+        """The child's stdout pipe."""
+        assert self.process.stdout is not None
+        return self.process.stdout
+
+    def wait_for_line(self, prefix: str, timeout_s: float = DEFAULT_TIMEOUT_S) -> str:
+        """Read the child's stdout until a line starting with ``prefix``; return that line."""
+        deadline = time.monotonic() + timeout_s
+        seen: list[str] = []
+        while time.monotonic() < deadline:
+            if self.process.poll() is not None and not self.stdout.readable():
+                break
+            line = self.stdout.readline()
+            if not line:
+                if self.process.poll() is not None:
+                    break
+                time.sleep(0.01)
+                continue
+            seen.append(line.rstrip())
+            if line.startswith(prefix):
+                return line.rstrip()
+        tail = "\n".join(seen[-20:])
+        raise HarnessTimeoutError(
+            f"{self.name}: no line starting with {prefix!r} within {timeout_s:.1f} s "
+            f"(exit code {self.process.poll()}); output so far:\n{tail}"
+        )
+
+    def stop(self, timeout_s: float = 5.0) -> int:
+        """Terminate (SIGTERM, then SIGKILL) and reap the child; return its exit code."""
+        if self.process.poll() is None:
+            self.process.terminate()
+            try:
+                self.process.wait(timeout=timeout_s)
+            except subprocess.TimeoutExpired:
+                self.process.kill()
+                self.process.wait(timeout=timeout_s)
+        if self.process.stdout is not None:
+            self.process.stdout.close()
+        return self.process.returncode
+
+
+@contextmanager
+def peer_process(argv: Sequence[str], name: str, *, python: bool = True) -> Iterator[Peer]:
+    """Start a child process (``python argv...`` by default) that is always reaped on exit."""
+    command = [sys.executable, *argv] if python else list(argv)
+    process = subprocess.Popen(
+        command,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.STDOUT,
+        text=True,
+        env=dict(os.environ),
+    )
+    peer = Peer(process=process, name=name)
+    try:
+        yield peer
+    finally:
+        peer.stop()
