@@ -6,7 +6,7 @@ set -euo pipefail
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
-venv="$root/.venv"
+venv="${FAIRSEP_VENV:-$root/.venv}"
 supported="3.11"
 
 die() {
@@ -70,7 +70,10 @@ if [ "$(cat "$venv/.fairsep-deps" 2>/dev/null)" != "$deps_hash" ]; then
   rm -f "$venv/.fairsep-deps" "$venv/.fairsep-fixups" "$venv/.fairsep-build"
   log="$venv/pip-install.log"
   if ! "$vpy" -m pip install --disable-pip-version-check -r requirements.in -c requirements.lock >"$log" 2>&1; then
-    if grep -qiE 'No matching distribution|Could not find a version|connection|resolve|timed out|Max retries' "$log"; then
+    # Tell an unreachable registry apart from a real install failure: can one small pinned
+    # wheel be downloaded at all?
+    probe="$(grep -m1 '^ros-wheels-bootstrapper==' requirements.lock || echo ros-wheels-bootstrapper)"
+    if ! "$vpy" -m pip download --disable-pip-version-check --no-deps -q -d "$venv/.registry-probe" "$probe" >>"$log" 2>&1; then
       die "pip could not reach the package registry or find a pinned package (log: $log). Check network access to PyPI / PIP_INDEX_URL, then rerun 'make setup'"
     fi
     tail -n 20 "$log" >&2
