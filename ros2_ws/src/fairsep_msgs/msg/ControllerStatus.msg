@@ -1,4 +1,5 @@
-# Health and switching state of the controller, published once per answered state.
+# Health and switching state of the controller, published once per answered state and once
+# per separation event received (the simulator's lockstep event handshake waits for the latter).
 
 std_msgs/Header header                  # stamp: time of the state last answered
 uint8 active_mode                       # ElevatorCommand.MODE_*
@@ -9,4 +10,5 @@ uint64 late_steps                       # states that arrived later than the sta
 uint64 missed_steps                     # lockstep counter gaps (states never seen)
 uint64 rejected_states                  # NaN, out-of-range or stale states held by the watchdog
 uint64 switch_count                     # number of gain switches since start
+uint8 separation_phase                  # last SeparationEvent.phase received (ARMED if none)
 builtin_interfaces/Time last_switch_time  # sim time of the last switch (zero if none)
