@@ -19,5 +19,9 @@ setup(
     maintainer_email="fairsep@example.com",
     description="fairsep simulator: flight physics, separation sequence, simulator nodes.",
     license="Apache-2.0",
-    entry_points={"console_scripts": []},
+    entry_points={
+        "console_scripts": [
+            "linearize = fairsep_sim.linearize_cli:main",
+        ]
+    },
 )
