@@ -1,5 +1,7 @@
 """Build script of the fairsep_sim ament_python package."""
 
+from glob import glob
+
 from setuptools import find_packages, setup
 
 package_name = "fairsep_sim"
@@ -11,6 +13,10 @@ setup(
     data_files=[
         ("share/ament_index/resource_index/packages", ["resource/" + package_name]),
         ("share/" + package_name, ["package.xml"]),
+        (
+            "share/" + package_name + "/scenarios",
+            sorted(glob(package_name + "/data/scenarios/*.yaml")),
+        ),
     ],
     package_data={package_name: ["data/*.yaml", "data/*/*.yaml"]},
     install_requires=["setuptools"],

@@ -1,0 +1,648 @@
+"""Lock-step simulation: plant + elevator actuator + separation sequence, fixed-step RK4.
+
+The simulator node calls :class:`Simulation` (``reset`` once, then ``step`` with the elevator
+command once per control period). Inside a step the command is held (zero-order hold), passes
+through the first-order actuator and the augmented state [plant state, delta_e] is integrated
+with ``substeps`` classical RK4 steps. Piecewise-constant inputs (configuration, F(t)) are sampled
+at each substep start; the continuous disturbance histories at every RK4 stage.
+
+Two models:
+    * ``linear``: x = [omega_z, alpha], x_dot = (A_j + D_j F E_j) x + B_j delta_e + w(t)
+      (paper eqs. 10-13, section 2.4), with the separation loads mapped into
+      w = [(q S L dC_mz + M_bolt) / J_z, -q S dC_L / (m V)] at the trim condition.
+      Speed, altitude, Mach and q are the trim condition's; theta stays at its trim value
+      (level flight, 0) and pitch = theta + alpha.
+    * ``nonlinear``: fairsep_sim.core.longitudinal (eq. 8-9 corrected) from trim, the increments
+      added to its coefficients and the bolt torque as an extra moment.
+
+Everything is deterministic: no wall clock, no unseeded randomness.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+import numpy.typing as npt
+
+from fairsep_sim.core.errors import FairsepSimError
+from fairsep_sim.core.integrator import rk4_step
+from fairsep_sim.core.linear_plant import LinearSwitchedPlant
+from fairsep_sim.core.scenario import Scenario
+from fairsep_sim.core.separation import (
+    CONFIGURATION_WITH_FAIRING,
+    SeparationPhase,
+    SeparationSequence,
+)
+from fairsep_sim.core.uncertainty import UncertaintyProfile
+from fairsep_sim.core.vehicle import VehicleData, load_vehicle
+
+__all__ = [
+    "DisturbanceData",
+    "OperatingPoint",
+    "RunResult",
+    "SeparationPhaseChange",
+    "Simulation",
+    "SimulationError",
+    "StepOutput",
+    "VehicleStateData",
+    "simulate_closed_loop",
+]
+
+FloatArray = npt.NDArray[np.float64]
+
+
+class SimulationError(FairsepSimError):
+    """A simulation was constructed with bad arguments or used wrongly."""
+
+
+@dataclass(frozen=True)
+class VehicleStateData:
+    """Vehicle state at one step (fields of fairsep_msgs/VehicleState, SI and radians)."""
+
+    omega_z_rad_s: float
+    alpha_rad: float
+    pitch_rad: float
+    flight_path_angle_rad: float
+    speed_m_s: float
+    altitude_m: float
+    downrange_m: float
+    mach: float
+    dynamic_pressure_pa: float
+    delta_e_rad: float
+    configuration: int
+
+
+@dataclass(frozen=True)
+class DisturbanceData:
+    """Separation disturbance acting at one step (fields of fairsep_msgs/AeroDisturbance)."""
+
+    delta_c_l: float
+    delta_c_d: float
+    delta_c_y: float
+    delta_c_mz: float
+    moment_z_nm: float
+    bolt_torque_nm: float
+    uncertainty_factor: tuple[float, ...]
+    uncertainty_shape: tuple[int, int]
+
+
+@dataclass(frozen=True)
+class SeparationPhaseChange:
+    """A separation phase began (fields of fairsep_msgs/SeparationEvent)."""
+
+    phase: int
+    t_s: float
+    time_since_bolt_s: float
+    relative_position_x_m: float
+    relative_position_y_m: float
+
+
+@dataclass(frozen=True)
+class StepOutput:
+    """What one reset/step returns: the state at step k, its disturbance, the phase changes."""
+
+    step: int
+    t_s: float
+    state: VehicleStateData
+    disturbance: DisturbanceData
+    events: tuple[SeparationPhaseChange, ...]
+
+
+@dataclass(frozen=True)
+class OperatingPoint:
+    """The trim point the run starts from; a controller feeds back x - x_trim.
+
+    For linear scenarios alpha and delta_e are perturbations already, so both are 0.
+    """
+
+    alpha_rad: float
+    delta_e_rad: float
+    flight_path_angle_rad: float
+    speed_m_s: float
+    altitude_m: float
+    mach: float
+    dynamic_pressure_pa: float
+
+
+@dataclass(frozen=True)
+class RunResult:
+    """A whole run as arrays over steps k = 0..n_steps (commands: k = 0..n_steps-1)."""
+
+    scenario: str
+    t_s: FloatArray
+    omega_z_rad_s: FloatArray
+    alpha_rad: FloatArray
+    pitch_rad: FloatArray
+    flight_path_angle_rad: FloatArray
+    speed_m_s: FloatArray
+    altitude_m: FloatArray
+    downrange_m: FloatArray
+    mach: FloatArray
+    dynamic_pressure_pa: FloatArray
+    delta_e_rad: FloatArray
+    delta_e_command_rad: FloatArray
+    configuration: npt.NDArray[np.int64]
+    phase: npt.NDArray[np.int64]
+    delta_c_l: FloatArray
+    delta_c_d: FloatArray
+    delta_c_y: FloatArray
+    delta_c_mz: FloatArray
+    moment_z_nm: FloatArray
+    bolt_torque_nm: FloatArray
+    events: tuple[SeparationPhaseChange, ...]
+    operating_point: OperatingPoint
+
+
+class _LinearBackend:
+    """Linear switched plant in plain floats (fast for n = 2)."""
+
+    def __init__(
+        self,
+        plant: LinearSwitchedPlant,
+        vehicle: VehicleData,
+        operating: OperatingPoint,
+        profile: UncertaintyProfile | None,
+    ) -> None:
+        if plant.n_states != 2 or plant.n_inputs != 1:
+            raise SimulationError("the simulator supports 2-state, 1-input linear plants")
+        self.plant = plant
+        self.profile = profile
+        self.operating = operating
+        names = vehicle.configuration_names
+        if len(names) < len(plant.modes):
+            raise SimulationError(
+                f"vehicle {vehicle.name!r} has {len(names)} configurations, plant "
+                f"{plant.name!r} {len(plant.modes)} modes"
+            )
+        q_s = operating.dynamic_pressure_pa
+        self.moment_scale: dict[int, float] = {}
+        self.lift_scale: dict[int, float] = {}
+        self.q_s_l: dict[int, float] = {}
+        for j in range(1, len(plant.modes) + 1):
+            config = vehicle.configuration(names[j - 1])
+            area, length = config.reference_area_m2, config.reference_length_m
+            self.q_s_l[j] = q_s * area * length
+            # omega_z_dot += (q S L dC_mz + M_bolt) / J_z ; alpha_dot += -q S dC_L / (m V)
+            self.moment_scale[j] = 1.0 / config.inertia_zz_kg_m2
+            self.lift_scale[j] = -q_s * area / (config.mass_kg * operating.speed_m_s)
+        self._matrix_cache: dict[tuple[int, bytes], tuple[float, ...]] = {}
+
+    def factor(self, t_s: float) -> FloatArray | None:
+        return None if self.profile is None else self.profile.factor(t_s)
+
+    def coefficients(self, mode_index: int, factor: FloatArray | None) -> tuple[float, ...]:
+        """A_j + D_j F E_j, B_j and the load scales of mode j, cached per (j, F).
+
+        Returns (a11, a12, a21, a22, b1, b2, 1/J_z, -q S/(m V), q S L).
+        """
+        key = (mode_index, b"" if factor is None else factor.tobytes())
+        cached = self._matrix_cache.get(key)
+        if cached is None:
+            mode = self.plant.mode(mode_index)
+            A = mode.state_matrix(factor)
+            cached = (
+                float(A[0, 0]),
+                float(A[0, 1]),
+                float(A[1, 0]),
+                float(A[1, 1]),
+                float(mode.B[0, 0]),
+                float(mode.B[1, 0]),
+                self.moment_scale[mode_index],
+                self.lift_scale[mode_index],
+                self.q_s_l[mode_index],
+            )
+            self._matrix_cache[key] = cached
+        return cached
+
+
+class Simulation:
+    """One run of a scenario, stepped by the caller (see docs/CONTRACTS.md, fairsep_sim.core)."""
+
+    def __init__(
+        self,
+        scenario: Scenario,
+        control_rate_hz: float = 1000.0,
+        substeps: int = 4,
+        separation_time_s: float | None = None,
+        duration_s: float | None = None,
+    ) -> None:
+        """Set up a run.
+
+        Args:
+            scenario: a validated scenario (``scenario.load_scenario``).
+            control_rate_hz: control (and output) rate; the command is held for 1/rate s.
+            substeps: RK4 steps per control period (>= 1).
+            separation_time_s: t0, bolt time; None = the scenario's (20 s in the shipped ones).
+            duration_s: run length; None = the scenario's (40 s in the shipped ones).
+
+        Raises:
+            SimulationError: for a non-positive rate, substeps < 1, or times out of range.
+        """
+        if not (math.isfinite(control_rate_hz) and control_rate_hz > 0.0):
+            raise SimulationError(f"control_rate_hz must be > 0, got {control_rate_hz}")
+        if isinstance(substeps, bool) or not isinstance(substeps, int) or substeps < 1:
+            raise SimulationError(f"substeps must be an integer >= 1, got {substeps!r}")
+        duration = scenario.duration_s if duration_s is None else float(duration_s)
+        t0 = scenario.separation_time_s if separation_time_s is None else float(separation_time_s)
+        if not (math.isfinite(duration) and duration > 0.0):
+            raise SimulationError(f"duration_s must be > 0, got {duration}")
+        if not (math.isfinite(t0) and t0 >= 0.0):
+            raise SimulationError(f"separation_time_s must be >= 0, got {t0}")
+        self.scenario = scenario
+        self.control_rate_hz = float(control_rate_hz)
+        self.control_period_s = 1.0 / self.control_rate_hz
+        self.substeps = substeps
+        self.substep_s = self.control_period_s / substeps
+        self.duration_s = duration
+        self.separation_time_s = t0
+        self.n_steps = math.floor(duration * self.control_rate_hz + 1e-9)
+        if self.n_steps < 1:
+            raise SimulationError(f"duration_s = {duration} is shorter than one control period")
+        self.sequence: SeparationSequence = scenario.sequence(t0)
+        self.actuator = scenario.actuator
+        try:
+            self.vehicle = load_vehicle(scenario.vehicle)
+        except FairsepSimError as error:
+            raise SimulationError(f"{scenario.source}: vehicle: {error}") from None
+        self._configuration_names = self.vehicle.configuration_names
+        self._linear: _LinearBackend | None = None
+        self._model: Any = None
+        self._x0: FloatArray
+        if scenario.model == "linear":
+            assert scenario.plant is not None
+            self.operating_point = self._level_flight_condition()
+            profile = scenario.uncertainty.build(
+                scenario.plant.uncertainty_shape, self.sequence, duration
+            )
+            self._linear = _LinearBackend(
+                scenario.plant, self.vehicle, self.operating_point, profile
+            )
+            self.uncertainty_shape = scenario.plant.uncertainty_shape
+            self._x0 = np.array(
+                (scenario.initial_omega_z_rad_s, scenario.initial_alpha_rad, 0.0),
+                dtype=np.float64,
+            )
+        else:
+            self._setup_nonlinear()
+            self.uncertainty_shape = (0, 0)
+        self._step = 0
+        self._z = self._x0.copy()
+        self._last_command = 0.0
+
+    # --- set-up -------------------------------------------------------------------------------
+    def _level_flight_condition(self) -> OperatingPoint:
+        condition = self.scenario.flight_condition
+        air = self.vehicle.atmosphere().properties(condition.altitude_m)
+        speed = condition.mach * air.speed_of_sound_m_s
+        return OperatingPoint(
+            alpha_rad=0.0,
+            delta_e_rad=0.0,
+            flight_path_angle_rad=0.0,
+            speed_m_s=speed,
+            altitude_m=condition.altitude_m,
+            mach=condition.mach,
+            dynamic_pressure_pa=0.5 * air.density_kg_m3 * speed * speed,
+        )
+
+    def _setup_nonlinear(self) -> None:
+        from fairsep_sim.core import trim as trim_module  # noqa: PLC0415 (part A's module)
+        from fairsep_sim.core.longitudinal import (  # noqa: PLC0415
+            IDX_OMEGA_Z,
+            IDX_PITCH,
+            LongitudinalModel,
+        )
+
+        model = LongitudinalModel(self.vehicle, self.vehicle.atmosphere())
+        condition = self.scenario.flight_condition
+        first = self._configuration_names[CONFIGURATION_WITH_FAIRING - 1]
+        try:
+            point = trim_module.trim(model, first, condition.mach, condition.altitude_m)
+        except FairsepSimError as error:
+            raise SimulationError(f"{self.scenario.source}: trim: {error}") from None
+        x = np.array(point.x, dtype=np.float64)
+        x[IDX_OMEGA_Z] += self.scenario.initial_omega_z_rad_s
+        x[IDX_PITCH] += self.scenario.initial_alpha_rad
+        self._model = model
+        trim_x = np.array(point.x, dtype=np.float64)
+        self.operating_point = OperatingPoint(
+            alpha_rad=float(point.alpha_rad),
+            delta_e_rad=float(point.delta_e_rad),
+            flight_path_angle_rad=float(trim_x[1]),
+            speed_m_s=float(trim_x[0]),
+            altitude_m=float(trim_x[4]),
+            mach=float(model.mach(trim_x)),
+            dynamic_pressure_pa=float(model.dynamic_pressure(trim_x)),
+        )
+        self._x0 = np.append(x, float(point.delta_e_rad))
+
+    # --- public API ---------------------------------------------------------------------------
+    @property
+    def step_index(self) -> int:
+        """Index k of the current state (0 after reset)."""
+        return self._step
+
+    @property
+    def t_s(self) -> float:
+        """Time of the current state, k * control_period_s."""
+        return self._step * self.control_period_s
+
+    @property
+    def done(self) -> bool:
+        """True when the state at t = duration has been produced (no further step allowed)."""
+        return self._step >= self.n_steps
+
+    @property
+    def phase(self) -> SeparationPhase:
+        """Separation phase in force at the current time."""
+        return self.sequence.phase_at(self.t_s)
+
+    def reset(self) -> StepOutput:
+        """Back to t = 0; returns the state at step 0 and the ARMED event."""
+        self._step = 0
+        self._z = self._x0.copy()
+        self._last_command = float(self._z[-1])
+        events = [self._event(SeparationPhase.ARMED, 0.0)]
+        events.extend(
+            self._event(phase, start)
+            for phase, start in self.sequence.phase_changes_between(-math.inf, 0.0)
+        )
+        return self._output(tuple(events))
+
+    def step(self, delta_e_command_rad: float) -> StepOutput:
+        """Hold the command for one period, integrate, return the state at step k + 1.
+
+        Raises:
+            SimulationError: after the run is done, or for a non-finite command.
+        """
+        if self.done:
+            raise SimulationError(f"run is done after {self.n_steps} steps; call reset()")
+        command = float(delta_e_command_rad)
+        if not math.isfinite(command):
+            raise SimulationError(f"delta_e_command_rad must be finite, got {command}")
+        t_k = self.t_s
+        self._last_command = command
+        if self._linear is not None:
+            self._z = self._advance_linear(self._z, t_k, command)
+        else:
+            self._z = self._advance_nonlinear(self._z, t_k, command)
+        self._step += 1
+        changes = self.sequence.phase_changes_between(t_k, self.t_s)
+        return self._output(tuple(self._event(phase, start) for phase, start in changes))
+
+    def run(self, controller: Callable[[StepOutput], float]) -> RunResult:
+        """Reset and run to the end, asking ``controller`` for each command.
+
+        Args:
+            controller: maps the current StepOutput to delta_e_command_rad.
+
+        Returns:
+            The whole run as numpy arrays.
+        """
+        outputs = [self.reset()]
+        commands: list[float] = []
+        while not self.done:
+            command = float(controller(outputs[-1]))
+            commands.append(command)
+            outputs.append(self.step(command))
+        return self._collect(outputs, commands)
+
+    # --- integration --------------------------------------------------------------------------
+    def _advance_linear(self, z: FloatArray, t_k: float, command: float) -> FloatArray:
+        backend = self._linear
+        assert backend is not None
+        sequence = self.sequence
+        disturbance = sequence.disturbance
+        bolt_s = sequence.bolt_time_s
+        window_end_s = bolt_s + (disturbance.end_offset_s if disturbance is not None else 0.0)
+        actuator = self.actuator
+        tau = actuator.time_constant_s
+        limit = actuator.position_limit_rad
+        rate_limit = actuator.rate_limit_rad_s
+        target = -limit if command < -limit else min(command, limit)
+        omega, alpha, delta = float(z[0]), float(z[1]), float(z[2])
+        h = self.substep_s
+        half = 0.5 * h
+        sixth = h / 6.0
+
+        def rates(
+            t: float, w: float, a: float, d: float, c: tuple[float, ...]
+        ) -> tuple[float, float, float]:
+            # c = (a11, a12, a21, a22, b1, b2, 1/J_z, -q S/(m V), q S L) of the active mode.
+            w1 = w2 = 0.0
+            if disturbance is not None and bolt_s < t < window_end_s:
+                tau_s = t - bolt_s
+                moment = c[8] * disturbance.c_mz.value(tau_s) + disturbance.bolt_torque_nm(tau_s)
+                w1 = c[6] * moment
+                w2 = c[7] * disturbance.c_l.value(tau_s)
+            rate = (target - d) / tau
+            rate = -rate_limit if rate < -rate_limit else min(rate, rate_limit)
+            return (c[0] * w + c[1] * a + c[4] * d + w1, c[2] * w + c[3] * a + c[5] * d + w2, rate)
+
+        for i in range(self.substeps):
+            t_a = t_k + i * h
+            j = sequence.configuration_at(t_a)
+            c = backend.coefficients(j, backend.factor(t_a))
+            k1 = rates(t_a, omega, alpha, delta, c)
+            k2 = rates(
+                t_a + half, omega + half * k1[0], alpha + half * k1[1], delta + half * k1[2], c
+            )
+            k3 = rates(
+                t_a + half, omega + half * k2[0], alpha + half * k2[1], delta + half * k2[2], c
+            )
+            k4 = rates(t_a + h, omega + h * k3[0], alpha + h * k3[1], delta + h * k3[2], c)
+            omega += sixth * (k1[0] + 2.0 * k2[0] + 2.0 * k3[0] + k4[0])
+            alpha += sixth * (k1[1] + 2.0 * k2[1] + 2.0 * k3[1] + k4[1])
+            delta += sixth * (k1[2] + 2.0 * k2[2] + 2.0 * k3[2] + k4[2])
+            delta = -limit if delta < -limit else min(delta, limit)
+        return np.array((omega, alpha, delta), dtype=np.float64)
+
+    def _advance_nonlinear(self, z: FloatArray, t_k: float, command: float) -> FloatArray:
+        from fairsep_sim.core.longitudinal import AeroIncrements  # noqa: PLC0415
+
+        model = self._model
+        sequence = self.sequence
+        actuator = self.actuator
+        h = self.substep_s
+        for i in range(self.substeps):
+            t_a = t_k + i * h
+            name = self._configuration_names[sequence.configuration_at(t_a) - 1]
+
+            def f(t: float, state: FloatArray, _name: str = name) -> FloatArray:
+                loads = sequence.increments(t)
+                increments = AeroIncrements(
+                    delta_c_l=loads.delta_c_l,
+                    delta_c_d=loads.delta_c_d,
+                    delta_c_mz=loads.delta_c_mz,
+                )
+                delta = float(state[6])
+                x_dot = model.derivatives(state[:6], delta, _name, increments, loads.bolt_torque_nm)
+                out: FloatArray = np.empty(7, dtype=np.float64)
+                out[:6] = x_dot
+                out[6] = actuator.rate(delta, command)
+                return out
+
+            z = rk4_step(f, t_a, z, h)
+            z[6] = actuator.clip_position(float(z[6]))
+        return z
+
+    # --- outputs ------------------------------------------------------------------------------
+    def _event(self, phase: SeparationPhase, t_s: float) -> SeparationPhaseChange:
+        since = t_s - self.sequence.bolt_time_s
+        x_m, y_m = self.sequence.timeline.relative_position_m(since) if since >= 0.0 else (0.0, 0.0)
+        return SeparationPhaseChange(
+            phase=int(phase),
+            t_s=t_s,
+            time_since_bolt_s=since,
+            relative_position_x_m=x_m,
+            relative_position_y_m=y_m,
+        )
+
+    def _output(self, events: tuple[SeparationPhaseChange, ...]) -> StepOutput:
+        t_s = self.t_s
+        configuration = self.sequence.configuration_at(t_s)
+        loads = self.sequence.increments(t_s)
+        z = self._z
+        config = self.vehicle.configuration(self._configuration_names[configuration - 1])
+        if self._linear is not None:
+            op = self.operating_point
+            alpha = float(z[1])
+            state = VehicleStateData(
+                omega_z_rad_s=float(z[0]),
+                alpha_rad=alpha,
+                pitch_rad=op.flight_path_angle_rad + alpha,
+                flight_path_angle_rad=op.flight_path_angle_rad,
+                speed_m_s=op.speed_m_s,
+                altitude_m=op.altitude_m,
+                downrange_m=op.speed_m_s * math.cos(op.flight_path_angle_rad) * t_s,
+                mach=op.mach,
+                dynamic_pressure_pa=op.dynamic_pressure_pa,
+                delta_e_rad=float(z[2]),
+                configuration=configuration,
+            )
+            factor = self._linear.factor(t_s)
+            flat = (
+                tuple(float(v) for v in factor.ravel())
+                if factor is not None
+                else (0.0,) * (self.uncertainty_shape[0] * self.uncertainty_shape[1])
+            )
+        else:
+            model = self._model
+            x = z[:6]
+            state = VehicleStateData(
+                omega_z_rad_s=float(x[3]),
+                alpha_rad=float(model.alpha(x)),
+                pitch_rad=float(x[2]),
+                flight_path_angle_rad=float(x[1]),
+                speed_m_s=float(x[0]),
+                altitude_m=float(x[4]),
+                downrange_m=float(x[5]),
+                mach=float(model.mach(x)),
+                dynamic_pressure_pa=float(model.dynamic_pressure(x)),
+                delta_e_rad=float(z[6]),
+                configuration=configuration,
+            )
+            flat = ()
+        moment = (
+            state.dynamic_pressure_pa
+            * config.reference_area_m2
+            * config.reference_length_m
+            * loads.delta_c_mz
+        )
+        disturbance = DisturbanceData(
+            delta_c_l=loads.delta_c_l,
+            delta_c_d=loads.delta_c_d,
+            delta_c_y=loads.delta_c_y,
+            delta_c_mz=loads.delta_c_mz,
+            moment_z_nm=moment,
+            bolt_torque_nm=loads.bolt_torque_nm,
+            uncertainty_factor=flat,
+            uncertainty_shape=self.uncertainty_shape,
+        )
+        return StepOutput(
+            step=self._step, t_s=t_s, state=state, disturbance=disturbance, events=events
+        )
+
+    def _collect(self, outputs: Sequence[StepOutput], commands: Sequence[float]) -> RunResult:
+        def column(name: str) -> FloatArray:
+            return np.array([getattr(o.state, name) for o in outputs], dtype=np.float64)
+
+        def load(name: str) -> FloatArray:
+            return np.array([getattr(o.disturbance, name) for o in outputs], dtype=np.float64)
+
+        t = np.array([o.t_s for o in outputs], dtype=np.float64)
+        phases = np.array([int(self.sequence.phase_at(ts)) for ts in t], dtype=np.int64)
+        return RunResult(
+            scenario=self.scenario.name,
+            t_s=t,
+            omega_z_rad_s=column("omega_z_rad_s"),
+            alpha_rad=column("alpha_rad"),
+            pitch_rad=column("pitch_rad"),
+            flight_path_angle_rad=column("flight_path_angle_rad"),
+            speed_m_s=column("speed_m_s"),
+            altitude_m=column("altitude_m"),
+            downrange_m=column("downrange_m"),
+            mach=column("mach"),
+            dynamic_pressure_pa=column("dynamic_pressure_pa"),
+            delta_e_rad=column("delta_e_rad"),
+            delta_e_command_rad=np.array(commands, dtype=np.float64),
+            configuration=np.array([o.state.configuration for o in outputs], dtype=np.int64),
+            phase=phases,
+            delta_c_l=load("delta_c_l"),
+            delta_c_d=load("delta_c_d"),
+            delta_c_y=load("delta_c_y"),
+            delta_c_mz=load("delta_c_mz"),
+            moment_z_nm=load("moment_z_nm"),
+            bolt_torque_nm=load("bolt_torque_nm"),
+            events=tuple(event for o in outputs for event in o.events),
+            operating_point=self.operating_point,
+        )
+
+
+def simulate_closed_loop(
+    scenario: Scenario,
+    gains: Mapping[int, FloatArray] | Sequence[FloatArray],
+    switch_phase: SeparationPhase = SeparationPhase.BOLT_FIRED,
+    **simulation_options: Any,
+) -> RunResult:
+    """Run a scenario under switching state feedback u = delta_e_trim + K_j (x - x_trim).
+
+    x = [omega_z, alpha] (perturbations from the operating point); the controller uses K_1 until
+    the separation reaches ``switch_phase`` and K_2 from then on (it learns the phase from the
+    events, as the controller node does). No ROS involved.
+
+    Args:
+        scenario: the scenario.
+        gains: K per mode, 1 x 2 (or length-2) arrays; a mapping keyed by 1-based mode index, or
+            a sequence (index 0 = mode 1).
+        switch_phase: phase at which the controller switches K_1 -> K_2.
+        **simulation_options: passed to :class:`Simulation` (control_rate_hz, substeps, ...).
+
+    Returns:
+        The run's arrays.
+    """
+    if isinstance(gains, Mapping):
+        k_rows = {int(j): np.asarray(k, dtype=np.float64).reshape(-1) for j, k in gains.items()}
+    else:
+        k_rows = {j + 1: np.asarray(k, dtype=np.float64).reshape(-1) for j, k in enumerate(gains)}
+    for j in (1, 2):
+        if j not in k_rows or k_rows[j].shape != (2,):
+            raise SimulationError(f"gains must give a 1 x 2 K for modes 1 and 2; got {gains!r}")
+    simulation = Simulation(scenario, **simulation_options)
+    op = simulation.operating_point
+    k1 = (float(k_rows[1][0]), float(k_rows[1][1]))
+    k2 = (float(k_rows[2][0]), float(k_rows[2][1]))
+    phase = [int(SeparationPhase.ARMED)]
+    threshold = int(switch_phase)
+
+    def controller(output: StepOutput) -> float:
+        for event in output.events:
+            phase[0] = max(phase[0], event.phase)
+        k = k2 if phase[0] >= threshold else k1
+        state = output.state
+        return op.delta_e_rad + k[0] * state.omega_z_rad_s + k[1] * (state.alpha_rad - op.alpha_rad)
+
+    return simulation.run(controller)
