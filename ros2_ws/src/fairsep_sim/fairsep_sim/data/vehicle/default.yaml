@@ -42,17 +42,17 @@ configurations:
     inertia_zz_kg_m2: 1172.0  # about the CG
     cg_x_m: 2.30              # aft of the nose
     aero:
-      c_d: {constant: 0.12, mach: -0.008, mach2: 0.0004, alpha: 0.05, alpha2: 2.0, delta2: 0.8}
+      c_d: {constant: 0.22, mach: -0.008, mach2: 0.0004, alpha: 0.05, alpha2: 2.0, delta2: 0.8}
       c_l: {alpha2: 0.5, mach_alpha: -0.08}
-      c_mz: {alpha2: 0.2, alpha_delta: 0.1, mach_alpha: 0.005, mach_delta: 0.01}
+      c_mz: {alpha2: 0.1, alpha_delta: 0.1, mach_alpha: 0.002, mach_delta: 0.005}
   without_fairing:            # subsystem 2
     mass_kg: 700.0
     inertia_zz_kg_m2: 942.0
     cg_x_m: 2.45              # fairing removal moves the CG 0.15 m aft
     aero:
-      c_d: {constant: 0.10, mach: -0.008, mach2: 0.0004, alpha: 0.05, alpha2: 2.0, delta2: 0.8}
+      c_d: {constant: 0.18, mach: -0.008, mach2: 0.0004, alpha: 0.05, alpha2: 2.0, delta2: 0.8}
       c_l: {alpha2: 0.5, mach_alpha: -0.08, mach_delta: -0.02}
-      c_mz: {alpha2: 0.2, alpha_delta: 0.1, mach_alpha: 0.005, mach_delta: 0.01}
+      c_mz: {alpha2: 0.1, alpha_delta: 0.1, mach_alpha: 0.002, mach_delta: 0.005}
 
 # The terms the calibration solves per configuration (from a1..a5 of the targets).
 calibration:
@@ -69,8 +69,8 @@ calibration:
 calibrated:
   with_fairing:
     c_l: {alpha: 9.478200873097236, delta: 0.0}
-    c_mz: {alpha: -0.5804690222477633, delta: -0.6334443185803623, omega_bar: -3.3129811234388398}
+    c_mz: {alpha: -0.5513723615859134, delta: -0.6054443185803624, omega_bar: -3.3129811234388398}
   without_fairing:
-    c_l: {alpha: 18.53647995359794, delta: 3.2664373262725905}
-    c_mz: {alpha: -0.20668283193842543, delta: -1.3964829078642897, omega_bar: -2.714390145779369}
+    c_l: {alpha: 18.5364915682034, delta: 3.2664373262725905}
+    c_mz: {alpha: -0.18397881721136616, delta: -1.368481746403744, omega_bar: -2.714390145779369}
 # END calibrated
