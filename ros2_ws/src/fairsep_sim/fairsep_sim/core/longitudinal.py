@@ -138,6 +138,15 @@ class LongitudinalModel:
                 f"choose one of {', '.join(self._compiled)}"
             ) from None
 
+    def configuration(self, name: str) -> ConfigurationData:
+        """The vehicle data of one configuration.
+
+        Raises:
+            ModelError: for an unknown configuration name.
+        """
+        self._config(name)
+        return self.vehicle.configuration(name)
+
     @staticmethod
     def _check_state(x: NDArray[np.float64]) -> tuple[float, float, float, float, float]:
         if x.shape != (len(LONGITUDINAL_STATE),):

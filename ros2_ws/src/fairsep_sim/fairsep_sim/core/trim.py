@@ -115,12 +115,12 @@ def trim(model: LongitudinalModel, configuration: str, mach: float, altitude_m: 
         ModelError: unknown configuration or a flight condition outside the envelope.
         TrimError: no trim with |alpha| and |delta_e| inside the envelope's limits.
     """
+    config = model.configuration(configuration)
     check_flight_condition(model, mach, altitude_m)
     try:
         air = model.atmosphere.properties(altitude_m)
     except FairsepSimError as error:
         raise ModelError(str(error)) from None
-    config = model.vehicle.configuration(configuration)
     speed_m_s = mach * air.speed_of_sound_m_s
     q_pa = 0.5 * air.density_kg_m3 * speed_m_s * speed_m_s
     # Scale the residuals to a moment coefficient and a load-factor error.
