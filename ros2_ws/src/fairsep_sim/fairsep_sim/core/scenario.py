@@ -239,7 +239,10 @@ class _Section:
     def string(
         self, key: str, choices: tuple[str, ...] | None = None, default: Any = _MISSING
     ) -> str:
-        value = self.raw(key, default)
+        if key not in self.data and default is not _MISSING:
+            self.used.add(key)
+            return str(default)
+        value = self.raw(key)
         if not isinstance(value, str) or not value:
             raise self.error(key, f"must be a non-empty string, got {value!r}")
         if choices is not None and value not in choices:

@@ -1,0 +1,57 @@
+"""Linear switched plant: presets read from fairsep_control's data, Delta A = D F E, F profiles."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from fairsep_sim.core.linear_plant import PlantError, batch_derivative, load_linear_plant
+from fairsep_sim.core.uncertainty import RandomPiecewiseConstantFactor, spectral_norm
+
+
+def test_paper_presets_are_read_as_printed() -> None:
+    plant = load_linear_plant("paper-3.2")
+    assert plant.state_order == ("omega_z", "alpha")
+    assert [m.name for m in plant.modes] == ["with_fairing", "without_fairing"]
+    np.testing.assert_array_equal(plant.mode(1).A, [[-0.3563, -23.7567], [1.0, -0.0955]])
+    np.testing.assert_array_equal(plant.mode(2).B, [[-74.0901], [-0.0355]])
+    assert plant.uncertainty_shape == (1, 1)
+    assert load_linear_plant("paper-3.1").mode(1).A[0, 1] == 23.7567
+    assert load_linear_plant("paper-3.1").uncertainty_shape == (0, 0)
+
+
+def test_uncertain_state_matrix_is_a_plus_d_f_e() -> None:
+    mode = load_linear_plant("paper-3.2").mode(1)
+    # Paper section 3.2 prints Delta A_1 = [[0, 2.5], [0, 0.01]] for F = I.
+    np.testing.assert_allclose(mode.state_matrix(np.eye(1)) - mode.A, [[0, 2.5], [0, 0.01]])
+
+
+def test_derivative_and_batch_agree() -> None:
+    plant = load_linear_plant("paper-3.2")
+    rng = np.random.default_rng(7)
+    x = rng.normal(size=(5, 2))
+    u = rng.normal(size=(5, 1))
+    f = rng.uniform(-1, 1, size=(5, 1, 1))
+    w = np.array([0.1, -0.2])
+    batch = batch_derivative(plant, 2, x, u, factor=f, disturbance=w)
+    for n in range(5):
+        single = plant.derivative(2, x[n], u[n], f[n], w)
+        np.testing.assert_allclose(batch[n], single, rtol=1e-14, atol=1e-14)
+
+
+def test_random_factor_is_bounded_seeded_and_piecewise_constant() -> None:
+    a = RandomPiecewiseConstantFactor.create((2, 3), seed=4, hold_time_s=0.5, duration_s=10.0)
+    b = RandomPiecewiseConstantFactor.create((2, 3), seed=4, hold_time_s=0.5, duration_s=10.0)
+    c = RandomPiecewiseConstantFactor.create((2, 3), seed=5, hold_time_s=0.5, duration_s=10.0)
+    np.testing.assert_array_equal(a.draws, b.draws)
+    assert not np.array_equal(a.draws, c.draws)
+    assert max(spectral_norm(d) for d in a.draws) <= 1.0 + 1e-12
+    np.testing.assert_array_equal(a.factor(0.5), a.factor(0.99))
+    assert not np.array_equal(a.factor(0.49), a.factor(0.5))
+
+
+def test_unknown_preset_and_bad_mode_index() -> None:
+    with pytest.raises(PlantError, match=r"unknown plant preset 'nope'.*paper-3\.1"):
+        load_linear_plant("nope")
+    with pytest.raises(PlantError, match="mode index 3"):
+        load_linear_plant("paper-3.1").mode(3)
