@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+from typing import Any
 
 import numpy as np
 import pytest
@@ -88,7 +89,11 @@ def test_closed_loop_helper_switches_gains_at_the_phase() -> None:
 def test_batched_linear_runs_equal_single_runs() -> None:
     scenario = load_scenario("paper-3.2-linear-uncertain")
     seeds = (11, 12, 13)
-    options = {"duration_s": 1.3, "control_rate_hz": 500.0, "separation_time_s": 1.0}
+    options: dict[str, Any] = {
+        "duration_s": 1.3,
+        "control_rate_hz": 500.0,
+        "separation_time_s": 1.0,
+    }
     batch = LinearBatchSimulation(
         scenario, FactorTable.random((1, 1), seeds, 0.05, 1.3), **options
     ).run(GAINS)
@@ -96,7 +101,7 @@ def test_batched_linear_runs_equal_single_runs() -> None:
         single_scenario = dataclasses.replace(
             scenario, uncertainty=UncertaintySpec(profile="random", seed=seed, hold_time_s=0.05)
         )
-        single = simulate_closed_loop(single_scenario, GAINS, **options)  # type: ignore[arg-type]
+        single = simulate_closed_loop(single_scenario, GAINS, **options)
         np.testing.assert_array_equal(batch.omega_z_rad_s[n], single.omega_z_rad_s)
         np.testing.assert_array_equal(batch.alpha_rad[n], single.alpha_rad)
         np.testing.assert_array_equal(batch.delta_e_rad[n], single.delta_e_rad)
