@@ -28,6 +28,8 @@ setup(
     entry_points={
         "console_scripts": [
             "linearize = fairsep_sim.linearize_cli:main",
+            "recorder = fairsep_sim.recorder_node:main",
+            "recover-bag = fairsep_sim.recover_bag:main",
         ]
     },
 )
