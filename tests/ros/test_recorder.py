@@ -1,0 +1,300 @@
+"""The recorder node over real DDS: what it records, the readers that open it, SIGKILL recovery."""
+
+from __future__ import annotations
+
+import array
+import dataclasses
+import os
+import re
+import signal
+import subprocess
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pytest
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from mcap.reader import make_reader
+from mcap.records import Message
+from mcap.stream_reader import StreamReader
+from mcap_ros2.decoder import DecoderFactory
+from rclpy.duration import Duration
+from rclpy.publisher import Publisher
+from rclpy.serialization import deserialize_message
+from rosbags.highlevel import AnyReader
+from rosbags.rosbag2 import Reader as Rosbag2Reader
+from rosbags.typesys import Stores, get_typestore
+from rosgraph_msgs.msg import Clock
+from std_msgs.msg import String
+
+from fairsep_control.topics import (
+    CLOCK_TOPIC,
+    DIAGNOSTICS_TOPIC,
+    GAIN_SET_TOPIC,
+    SEPARATION_TOPIC,
+    STATE_TOPIC,
+    clock_qos,
+    latched_qos,
+    separation_qos,
+    stream_qos,
+)
+from fairsep_msgs.msg import GainSet, SeparationEvent, VehicleState
+from fairsep_sim.core.bag_io import METADATA_FILE, find_mcap_file, read_metadata, recover_bag
+from message_samples import sample
+from ros_harness import Peer, RosTestEnv, peer_process
+
+LATE_TOPIC = "/fairsep/test_late_topic"
+#: Test publishers keep everything until acknowledged, so a slow recorder cannot be outrun.
+DEEP = 5000
+
+
+def recorder_argv(bag: Path, *parameters: str) -> list[str]:
+    argv = ["-m", "fairsep_sim.recorder_node", "--ros-args", "-p", f"output_dir:={bag}"]
+    for parameter in parameters:
+        argv += ["-p", parameter]
+    return argv
+
+
+@pytest.fixture(autouse=True)
+def plain_log_lines(monkeypatch: pytest.MonkeyPatch) -> None:
+    """The recorder's log lines without severity/time prefixes (peers inherit os.environ)."""
+    monkeypatch.setenv("RCUTILS_CONSOLE_OUTPUT_FORMAT", "{message}")
+
+
+def plain(value: Any) -> Any:
+    """A message from rclpy, rosbags or mcap-ros2-support as nested dicts/lists, for equality."""
+    if isinstance(value, bytes) and len(value) == 1:
+        return value[0]  # a ROS ``byte``: bytes in rclpy, int elsewhere
+    if isinstance(value, bool | int | float | str | bytes):
+        return value
+    if isinstance(value, np.ndarray):
+        return value.tolist()
+    if isinstance(value, list | tuple | array.array):
+        return [plain(item) for item in value]
+    if hasattr(value, "get_fields_and_field_types"):
+        return {name: plain(getattr(value, name)) for name in value.get_fields_and_field_types()}
+    if dataclasses.is_dataclass(value):
+        return {
+            f.name: plain(getattr(value, f.name))
+            for f in dataclasses.fields(value)
+            if f.name != "__msgtype__" and not f.name.isupper()  # rosbags lists constants
+        }
+    if hasattr(value, "__slots__"):
+        return {name: plain(getattr(value, name)) for name in value.__slots__}
+    raise TypeError(f"cannot compare {type(value)}")
+
+
+def finish(recorder: Peer, *, sig: int = signal.SIGTERM, timeout_s: float = 30.0) -> list[str]:
+    """Stop the recorder with ``sig``; return the rest of its output lines."""
+    recorder.process.send_signal(sig)
+    try:
+        rest, _ = recorder.process.communicate(timeout=timeout_s)
+    except subprocess.TimeoutExpired:
+        recorder.process.kill()
+        rest, _ = recorder.process.communicate()
+    return rest.splitlines()
+
+
+def counts_from(lines: Sequence[str]) -> dict[str, dict[str, int]]:
+    """``{topic or 'total': {received, written, lost, missed}}`` from the summary lines."""
+    found: dict[str, dict[str, int]] = {}
+    for line in lines:
+        match = re.match(r"^(\S+): (received=\d+ written=\d+ lost=\d+ missed=\d+)", line)
+        if match:
+            found[match[1]] = {k: int(v) for k, v in re.findall(r"(\w+)=(\d+)", match[2])}
+    return found
+
+
+def wait_acked(publishers: Sequence[Publisher[Any]]) -> None:
+    for publisher in publishers:
+        assert publisher.wait_for_all_acked(Duration(seconds=20)), publisher.topic_name
+
+
+def stream_payloads(path: Path, topic: str) -> list[bytes]:
+    """Payloads of ``topic`` readable from an MCAP file that may still be written or cut off."""
+    channels: dict[int, str] = {}
+    payloads: list[bytes] = []
+    try:
+        with path.open("rb") as stream:
+            for record in StreamReader(stream, validate_crcs=True).records:
+                if type(record).__name__ == "Channel":
+                    channels[record.id] = record.topic  # type: ignore[attr-defined]
+                elif isinstance(record, Message) and channels.get(record.channel_id) == topic:
+                    payloads.append(record.data)
+    except Exception:
+        pass  # the end of what has reached the file so far
+    return payloads
+
+
+def read_with_rosbags(bag: Path) -> dict[str, list[Any]]:
+    """Decode with rosbags; the fairsep types are registered from the bag's own schemas."""
+    store = get_typestore(Stores.ROS2_KILTED)
+    assert "fairsep_msgs/msg/VehicleState" not in store.types
+    decoded: dict[str, list[Any]] = {}
+    with AnyReader([bag], default_typestore=store) as reader:
+        for connection, _, raw in reader.messages():
+            message = reader.deserialize(raw, connection.msgtype)
+            decoded.setdefault(connection.topic, []).append(plain(message))
+    return decoded
+
+
+def read_with_mcap(bag: Path) -> dict[str, list[Any]]:
+    """Decode with mcap + mcap-ros2-support, purely from the schemas stored in the file."""
+    decoded: dict[str, list[Any]] = {}
+    with find_mcap_file(bag).open("rb") as stream:
+        reader = make_reader(stream, decoder_factories=[DecoderFactory()])
+        for _, channel, _, message in reader.iter_decoded_messages(log_time_order=False):
+            decoded.setdefault(channel.topic, []).append(plain(message))
+    return decoded
+
+
+def test_records_known_latched_and_discovered_topics(ros: RosTestEnv, tmp_path: Path) -> None:
+    node = ros.node("recorder_test_publisher")
+    # Latched history that exists before the recorder starts.
+    separation = node.create_publisher(SeparationEvent, SEPARATION_TOPIC, separation_qos())
+    phases = []
+    for phase in range(6):
+        event = sample(SeparationEvent, salt=phase)
+        event.phase = phase
+        phases.append(event)
+        separation.publish(event)
+    gain_set = node.create_publisher(GainSet, GAIN_SET_TOPIC, latched_qos())
+    gain_sets = [sample(GainSet, salt=k) for k in range(2)]
+    for message in gain_sets:
+        gain_set.publish(message)  # depth 1: only the second is latched
+    state = node.create_publisher(VehicleState, STATE_TOPIC, stream_qos(DEEP))
+    clock = node.create_publisher(Clock, CLOCK_TOPIC, clock_qos())
+    diagnostics = node.create_publisher(DiagnosticArray, DIAGNOSTICS_TOPIC, stream_qos(DEEP))
+
+    bag = tmp_path / "bag"
+    with peer_process(recorder_argv(bag), "recorder") as recorder:
+        recorder.wait_for_line("recording to", timeout_s=20.0)
+        for publisher in (state, clock, diagnostics, separation, gain_set):
+            ros.wait_for_publisher_match(publisher, timeout_s=20.0)
+        # A topic that appears only after the recorder started: found by polling the graph.
+        late = node.create_publisher(String, LATE_TOPIC, stream_qos(DEEP))
+        ros.wait_for_publisher_match(late, timeout_s=20.0)
+
+        states = [sample(VehicleState, salt=k) for k in range(400)]
+        for k, message in enumerate(states):
+            message.step = k
+            state.publish(message)
+            if k % 20 == 0:
+                clock.publish(Clock(clock=message.header.stamp))
+        lates = [String(data=f"late {k}") for k in range(5)]
+        for message in lates:
+            late.publish(message)
+        arrays = [
+            DiagnosticArray(
+                status=[
+                    DiagnosticStatus(
+                        level=DiagnosticStatus.WARN,
+                        name=f"fairsep {k}",
+                        values=[KeyValue(key="k", value=str(k))],
+                    )
+                ]
+            )
+            for k in range(3)
+        ]
+        for message in arrays:
+            diagnostics.publish(message)
+        wait_acked([state, clock, diagnostics, late])
+        lines = finish(recorder)
+        assert recorder.process.returncode == 0, "\n".join(lines)
+
+    counts = counts_from(lines)
+    expected = {
+        STATE_TOPIC: 400,
+        CLOCK_TOPIC: 20,
+        DIAGNOSTICS_TOPIC: 3,
+        SEPARATION_TOPIC: 6,
+        GAIN_SET_TOPIC: 1,
+        LATE_TOPIC: 5,
+    }
+    for topic, count in expected.items():
+        assert counts[topic] == {"received": count, "written": count, "lost": 0, "missed": 0}
+    assert counts["total"]["received"] == counts["total"]["written"] == sum(expected.values())
+    assert counts["total"]["lost"] == 0
+
+    sent = {
+        STATE_TOPIC: [plain(m) for m in states],
+        SEPARATION_TOPIC: [plain(m) for m in phases],
+        GAIN_SET_TOPIC: [plain(gain_sets[1])],
+        LATE_TOPIC: [plain(m) for m in lates],
+        DIAGNOSTICS_TOPIC: [plain(m) for m in arrays],
+    }
+    for reader in (read_with_rosbags, read_with_mcap):
+        decoded = reader(bag)
+        for topic, messages in sent.items():
+            assert decoded[topic] == messages, (reader.__name__, topic)
+        assert len(decoded[CLOCK_TOPIC]) == 20
+
+    info = read_metadata(bag)
+    assert info["version"] == 9 and info["storage_identifier"] == "mcap"
+    assert info["message_count"] == sum(expected.values())
+    by_topic = {t["topic_metadata"]["name"]: t for t in info["topics_with_message_count"]}
+    for topic, count in expected.items():
+        assert by_topic[topic]["message_count"] == count
+        assert by_topic[topic]["topic_metadata"]["type_description_hash"].startswith("RIHS01_")
+    assert by_topic[STATE_TOPIC]["topic_metadata"]["type"] == "fairsep_msgs/msg/VehicleState"
+    offered = by_topic[SEPARATION_TOPIC]["topic_metadata"]["offered_qos_profiles"]
+    assert [q["durability"] for q in offered] == ["transient_local"]  # the publisher's QoS
+    with Rosbag2Reader(bag) as rosbag2_reader:  # rosbags' own metadata.yaml parser
+        assert rosbag2_reader.message_count == sum(expected.values())
+
+
+def test_sigkilled_recorder_leaves_a_recoverable_bag(ros: RosTestEnv, tmp_path: Path) -> None:
+    node = ros.node("recorder_kill_publisher")
+    state = node.create_publisher(VehicleState, STATE_TOPIC, stream_qos(DEEP))
+    bag = tmp_path / "bag"
+    argv = recorder_argv(bag, "chunk_size_bytes:=8192", "flush_period_s:=0.2")
+    states = [sample(VehicleState, salt=k) for k in range(2000)]
+    for k, message in enumerate(states):
+        message.step = k
+    with peer_process(argv, "recorder") as recorder:
+        recorder.wait_for_line("recording to", timeout_s=20.0)
+        ros.wait_for_publisher_match(state, timeout_s=20.0)
+        for message in states[:1000]:
+            state.publish(message)
+        wait_acked([state])
+        mcap_path = bag / f"{bag.name}_0.mcap"
+        ros.spin_until(
+            lambda: len(stream_payloads(mcap_path, STATE_TOPIC)) >= 1000,
+            timeout_s=20.0,
+            what="the first 1000 states flushed to the recorder's file",
+        )
+        for message in states[1000:1500]:
+            state.publish(message)
+        ros.spin_until(
+            lambda: len(stream_payloads(mcap_path, STATE_TOPIC)) >= 1200,
+            timeout_s=20.0,
+            what="chunks of the second batch flushed",
+        )
+        for k, message in enumerate(states[1500:]):
+            state.publish(message)
+            if k == 250:
+                recorder.process.send_signal(signal.SIGKILL)  # mid-stream, nothing finished
+        assert recorder.process.wait(timeout=10) == -signal.SIGKILL
+
+    assert not (bag / METADATA_FILE).exists()
+    report = recover_bag(bag)
+    assert report.rewritten and not report.was_complete
+    recovered = [
+        deserialize_message(data, VehicleState) for data in stream_payloads(mcap_path, STATE_TOPIC)
+    ]
+    assert 1200 <= len(recovered) <= 2000
+    assert recovered == states[: len(recovered)]  # an exact prefix of what was published
+    assert report.message_counts == {STATE_TOPIC: len(recovered)}
+    assert read_with_rosbags(bag)[STATE_TOPIC] == [plain(m) for m in recovered]
+    assert read_with_mcap(bag)[STATE_TOPIC] == [plain(m) for m in recovered]
+    assert read_metadata(bag)["message_count"] == len(recovered)
+
+
+def test_refuses_an_existing_non_empty_output_dir(tmp_path: Path) -> None:
+    (tmp_path / "earlier_run.mcap").write_bytes(b"precious")
+    with peer_process(recorder_argv(tmp_path), "recorder") as recorder:
+        output, _ = recorder.process.communicate(timeout=30)
+    assert recorder.process.returncode == 2
+    assert "not empty" in output
+    assert os.listdir(tmp_path) == ["earlier_run.mcap"]
