@@ -134,14 +134,14 @@ class LinearBatchSimulation:
     def run(
         self,
         gains: Mapping[int, FloatArray] | Sequence[FloatArray],
-        switch_phase: SeparationPhase = SeparationPhase.BOLT_FIRED,
+        switch_phase: SeparationPhase | None = None,
         initial_state: FloatArray | None = None,
     ) -> BatchRunResult:
         """Fly all runs under u = K_j x.
 
         Args:
             gains: K per mode (1 x 2), mapping by 1-based index or sequence.
-            switch_phase: controller switch phase (as in simulate_closed_loop).
+            switch_phase: controller switch phase; None = the scenario's (as simulate_closed_loop).
             initial_state: (N, 2) initial [omega_z, alpha]; default the scenario's for all.
 
         Returns:
@@ -154,6 +154,7 @@ class LinearBatchSimulation:
                 j + 1: np.asarray(k, dtype=np.float64).reshape(-1) for j, k in enumerate(gains)
             }
         sim = self.reference
+        switch = sim.scenario.switch_phase if switch_phase is None else switch_phase
         sequence = sim.sequence
         disturbance = sequence.disturbance
         bolt_s = sequence.bolt_time_s
@@ -206,7 +207,7 @@ class LinearBatchSimulation:
 
         for k in range(steps):
             t_k = k * sim.control_period_s
-            mode = 2 if sequence.phase_at(t_k) >= switch_phase else 1
+            mode = 2 if sequence.phase_at(t_k) >= switch else 1
             gain = k_rows[mode]
             command = gain[0] * omega + gain[1] * alpha
             out_command[:, k] = command

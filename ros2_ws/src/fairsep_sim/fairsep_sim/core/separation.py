@@ -19,6 +19,7 @@ runs, which switch at t = 20 s).
 from __future__ import annotations
 
 import bisect
+import functools
 import math
 from dataclasses import dataclass
 from enum import IntEnum
@@ -201,9 +202,13 @@ class SeparationSequence:
 
     def phase_start_times_s(self) -> tuple[float, ...]:
         """Absolute start times of phases BOLT_FIRED..LATERAL_PUSH_DONE."""
+        return self._phase_start_times_s
+
+    @functools.cached_property
+    def _phase_start_times_s(self) -> tuple[float, ...]:
         return tuple(self.bolt_time_s + offset for offset in self.timeline.offsets_s())
 
-    @property
+    @functools.cached_property
     def switch_time_s(self) -> float:
         """Absolute time of the configuration change."""
         if self.switch_phase == SeparationPhase.ARMED:

@@ -114,7 +114,7 @@ class StepOutput:
 
 @dataclass(frozen=True)
 class OperatingPoint:
-    """The trim point the run starts from; a controller feeds back x - x_trim.
+    """A trim point; a controller feeds back x - x_trim and adds the trim elevator.
 
     For linear scenarios alpha and delta_e are perturbations already, so both are 0.
     """
@@ -275,6 +275,7 @@ class Simulation:
         if scenario.model == "linear":
             assert scenario.plant is not None
             self.operating_point = self._level_flight_condition()
+            self.operating_points = (self.operating_point,) * len(scenario.plant.modes)
             profile = scenario.uncertainty.build(
                 scenario.plant.uncertainty_shape, self.sequence, duration
             )
@@ -318,25 +319,33 @@ class Simulation:
 
         model = LongitudinalModel(self.vehicle, self.vehicle.atmosphere())
         condition = self.scenario.flight_condition
-        first = self._configuration_names[CONFIGURATION_WITH_FAIRING - 1]
-        try:
-            point = trim_module.trim(model, first, condition.mach, condition.altitude_m)
-        except FairsepSimError as error:
-            raise SimulationError(f"{self.scenario.source}: trim: {error}") from None
+        points = []
+        for name in self._configuration_names:
+            try:
+                points.append(trim_module.trim(model, name, condition.mach, condition.altitude_m))
+            except FairsepSimError as error:
+                raise SimulationError(f"{self.scenario.source}: trim {name}: {error}") from None
+        self._model = model
+        operating = []
+        for point in points:
+            trim_x = np.array(point.x, dtype=np.float64)
+            operating.append(
+                OperatingPoint(
+                    alpha_rad=float(point.alpha_rad),
+                    delta_e_rad=float(point.delta_e_rad),
+                    flight_path_angle_rad=float(trim_x[1]),
+                    speed_m_s=float(trim_x[0]),
+                    altitude_m=float(trim_x[4]),
+                    mach=float(model.mach(trim_x)),
+                    dynamic_pressure_pa=float(model.dynamic_pressure(trim_x)),
+                )
+            )
+        self.operating_points = tuple(operating)
+        self.operating_point = operating[CONFIGURATION_WITH_FAIRING - 1]
+        point = points[CONFIGURATION_WITH_FAIRING - 1]
         x = np.array(point.x, dtype=np.float64)
         x[IDX_OMEGA_Z] += self.scenario.initial_omega_z_rad_s
         x[IDX_PITCH] += self.scenario.initial_alpha_rad
-        self._model = model
-        trim_x = np.array(point.x, dtype=np.float64)
-        self.operating_point = OperatingPoint(
-            alpha_rad=float(point.alpha_rad),
-            delta_e_rad=float(point.delta_e_rad),
-            flight_path_angle_rad=float(trim_x[1]),
-            speed_m_s=float(trim_x[0]),
-            altitude_m=float(trim_x[4]),
-            mach=float(model.mach(trim_x)),
-            dynamic_pressure_pa=float(model.dynamic_pressure(trim_x)),
-        )
         self._x0 = np.append(x, float(point.delta_e_rad))
 
     # --- public API ---------------------------------------------------------------------------
@@ -461,10 +470,13 @@ class Simulation:
         return np.array((omega, alpha, delta), dtype=np.float64)
 
     def _advance_nonlinear(self, z: FloatArray, t_k: float, command: float) -> FloatArray:
-        from fairsep_sim.core.longitudinal import AeroIncrements  # noqa: PLC0415
+        from fairsep_sim.core.longitudinal import NO_INCREMENTS, AeroIncrements  # noqa: PLC0415
 
         model = self._model
         sequence = self.sequence
+        disturbance = sequence.disturbance
+        bolt_s = sequence.bolt_time_s
+        window_end_s = bolt_s + (disturbance.end_offset_s if disturbance is not None else 0.0)
         actuator = self.actuator
         h = self.substep_s
         for i in range(self.substeps):
@@ -472,16 +484,19 @@ class Simulation:
             name = self._configuration_names[sequence.configuration_at(t_a) - 1]
 
             def f(t: float, state: FloatArray, _name: str = name) -> FloatArray:
-                loads = sequence.increments(t)
-                increments = AeroIncrements(
-                    delta_c_l=loads.delta_c_l,
-                    delta_c_d=loads.delta_c_d,
-                    delta_c_mz=loads.delta_c_mz,
-                )
+                increments = NO_INCREMENTS
+                bolt_torque_nm = 0.0
+                if disturbance is not None and bolt_s < t < window_end_s:
+                    loads = disturbance.values(t - bolt_s)
+                    increments = AeroIncrements(
+                        delta_c_l=loads.delta_c_l,
+                        delta_c_d=loads.delta_c_d,
+                        delta_c_mz=loads.delta_c_mz,
+                    )
+                    bolt_torque_nm = loads.bolt_torque_nm
                 delta = float(state[6])
-                x_dot = model.derivatives(state[:6], delta, _name, increments, loads.bolt_torque_nm)
                 out: FloatArray = np.empty(7, dtype=np.float64)
-                out[:6] = x_dot
+                out[:6] = model.derivatives(state[:6], delta, _name, increments, bolt_torque_nm)
                 out[6] = actuator.rate(delta, command)
                 return out
 
@@ -605,12 +620,13 @@ class Simulation:
 def simulate_closed_loop(
     scenario: Scenario,
     gains: Mapping[int, FloatArray] | Sequence[FloatArray],
-    switch_phase: SeparationPhase = SeparationPhase.BOLT_FIRED,
+    switch_phase: SeparationPhase | None = None,
     **simulation_options: Any,
 ) -> RunResult:
-    """Run a scenario under switching state feedback u = delta_e_trim + K_j (x - x_trim).
+    """Run a scenario under switching state feedback u = u0_j + K_j (x - x0_j) (as the node flies).
 
-    x = [omega_z, alpha] (perturbations from the operating point); the controller uses K_1 until
+    x = [omega_z, alpha]; x0_j = [0, alpha_trim_j], u0_j = delta_e_trim_j are the operating points
+    of configuration j (all zero for linear scenarios); the controller uses K_1 (and trim 1) until
     the separation reaches ``switch_phase`` and K_2 from then on (it learns the phase from the
     events, as the controller node does). No ROS involved.
 
@@ -618,7 +634,8 @@ def simulate_closed_loop(
         scenario: the scenario.
         gains: K per mode, 1 x 2 (or length-2) arrays; a mapping keyed by 1-based mode index, or
             a sequence (index 0 = mode 1).
-        switch_phase: phase at which the controller switches K_1 -> K_2.
+        switch_phase: phase at which the controller switches K_1 -> K_2; None = the scenario's
+            configuration switch phase (the controller switches with the plant).
         **simulation_options: passed to :class:`Simulation` (control_rate_hz, substeps, ...).
 
     Returns:
@@ -632,17 +649,19 @@ def simulate_closed_loop(
         if j not in k_rows or k_rows[j].shape != (2,):
             raise SimulationError(f"gains must give a 1 x 2 K for modes 1 and 2; got {gains!r}")
     simulation = Simulation(scenario, **simulation_options)
-    op = simulation.operating_point
-    k1 = (float(k_rows[1][0]), float(k_rows[1][1]))
-    k2 = (float(k_rows[2][0]), float(k_rows[2][1]))
+    trims = {
+        j: (point.alpha_rad, point.delta_e_rad)
+        for j, point in enumerate(simulation.operating_points[:2], start=1)
+    }
+    law = {j: (float(k_rows[j][0]), float(k_rows[j][1]), trims[j][0], trims[j][1]) for j in (1, 2)}
     phase = [int(SeparationPhase.ARMED)]
-    threshold = int(switch_phase)
+    threshold = int(scenario.switch_phase if switch_phase is None else switch_phase)
 
     def controller(output: StepOutput) -> float:
         for event in output.events:
             phase[0] = max(phase[0], event.phase)
-        k = k2 if phase[0] >= threshold else k1
+        k_omega, k_alpha, alpha_trim, delta_trim = law[2 if phase[0] >= threshold else 1]
         state = output.state
-        return op.delta_e_rad + k[0] * state.omega_z_rad_s + k[1] * (state.alpha_rad - op.alpha_rad)
+        return delta_trim + k_omega * state.omega_z_rad_s + k_alpha * (state.alpha_rad - alpha_trim)
 
     return simulation.run(controller)
