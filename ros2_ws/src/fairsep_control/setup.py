@@ -19,5 +19,10 @@ setup(
     maintainer_email="fairsep@example.com",
     description="fairsep controller: LMI synthesis, certificates, switching controller node.",
     license="Apache-2.0",
-    entry_points={"console_scripts": []},
+    entry_points={
+        "console_scripts": [
+            "controller = fairsep_control.controller_node:main",
+            "synthesize = fairsep_control.synthesize_cli:main",
+        ]
+    },
 )

@@ -15,8 +15,9 @@ bool has_region               # a pole region C(d, r) was imposed
 float64 region_d              # d: disk C(d, r) has centre -d - r [1/s]
 float64 region_r              # r: radius of the disk [1/s]
 float64 decay_rate            # certified V decay rate 2d: V(t) <= V(0) exp(-decay_rate t) [1/s]
-float64[] x_trim              # operating point x0 [rad/s, rad]: the law is u = u0 + K_j (x - x0)
-float64[] u_trim              # operating point u0 (trim elevator) [rad]
+float64[] x_trim              # operating points x0_j [rad/s, rad], n per mode (or n for all)
+float64[] u_trim              # operating points u0_j (trim elevator) [rad], m per mode (or m)
+                              # the law flown: u = sat(u0_j + K_j (x - x0_j))
 float64 u_limit               # elevator saturation applied by the controller [rad]
 float64 u_max                 # elevator limit guaranteed on the invariant ellipsoid [rad]; 0 = none
 string theorem                # "1", "2", "3", "4" or "4-corrected"

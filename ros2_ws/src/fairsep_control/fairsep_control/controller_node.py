@@ -1,0 +1,249 @@
+"""The switching controller node: u = sat(u0 + K_j (x - x0)), j switched on /fairsep/separation.
+
+Gains come from, in order: ``gain_set.*`` parameters (a gains file written by ``synthesize``,
+passed with ``--ros-args --params-file gains.yaml``), the file named by the ``gains_file``
+parameter, or a synthesis at start-up of the ``design`` parameter (default: the project's default
+design). Whatever the source, the certificate is re-verified independently before the node
+starts; uncertified gains are refused (non-zero exit, the failed check named).
+
+Per VehicleState the node publishes an ElevatorCommand (same stamp, same step) and a
+ControllerStatus; on every separation event it publishes a ControllerStatus too (the simulator's
+lockstep handshake waits for it). The GainSet it flies is latched on /fairsep/gain_set. The
+watchdog turns a non-finite, out-of-range or stale state into a hold command plus a diagnostic.
+"""
+
+from __future__ import annotations
+
+import math
+import sys
+from typing import Any
+
+import numpy as np
+import rclpy
+from builtin_interfaces.msg import Time
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from rclpy.executors import ExternalShutdownException
+from rclpy.node import Node
+
+from fairsep_control.core.control_law import SwitchingStateFeedback
+from fairsep_control.core.design_source import (
+    DesignSourceError,
+    gain_set_fields,
+    resolve_design,
+)
+from fairsep_control.core.switching import SwitchingSupervisor, WatchdogLimits
+from fairsep_control.topics import (
+    CONTROLLER_STATUS_TOPIC,
+    DIAGNOSTICS_TOPIC,
+    ELEVATOR_COMMAND_TOPIC,
+    GAIN_SET_TOPIC,
+    SEPARATION_TOPIC,
+    STATE_TOPIC,
+    latched_qos,
+    separation_qos,
+    stream_qos,
+)
+from fairsep_msgs.msg import (
+    ControllerStatus,
+    ElevatorCommand,
+    GainSet,
+    SeparationEvent,
+    VehicleState,
+)
+
+DIAGNOSTIC_NAME = "fairsep/controller"
+
+
+def stamp_seconds(stamp: Time) -> float:
+    """Seconds of a builtin_interfaces/Time."""
+    return float(stamp.sec) + 1e-9 * float(stamp.nanosec)
+
+
+def time_msg(t_s: float) -> Time:
+    """A builtin_interfaces/Time for ``t_s`` seconds."""
+    total_ns = round(t_s * 1e9)
+    return Time(sec=total_ns // 1_000_000_000, nanosec=total_ns % 1_000_000_000)
+
+
+class ControllerNode(Node):
+    """See the module docstring."""
+
+    def __init__(self) -> None:
+        super().__init__(
+            "controller",
+            automatically_declare_parameters_from_overrides=True,
+        )
+        gains_file = str(self._param("gains_file", ""))
+        design_name = str(self._param("design", "default"))
+        self.trigger_phase = int(self._param("trigger_phase", SeparationEvent.BOLT_FIRED))
+        u_limit = float(self._param("u_limit_rad", math.radians(20.0)))
+        x_trim = [float(v) for v in self._param("x_trim", [0.0, 0.0])]
+        u_trim = [float(v) for v in self._param("u_trim_rad", [0.0])]
+        limits = WatchdogLimits(
+            max_abs_omega_z_rad_s=float(self._param("max_abs_omega_z_rad_s", 3.0)),
+            max_abs_alpha_rad=float(self._param("max_abs_alpha_rad", 0.6)),
+            stale_limit_s=float(self._param("stale_limit_s", 0.05)),
+        )
+        self.diagnostic_period_steps = int(self._param("diagnostic_period_steps", 1000))
+
+        overrides = {
+            name: parameter.value
+            for name, parameter in self._parameters.items()
+            if name.startswith("gain_set.")
+        }
+        self.design, self.design_source = resolve_design(overrides, gains_file, design_name)
+        self.law = SwitchingStateFeedback(self.design, None)  # saturation: the supervisor's
+        n_states = len(self.design.state_order)
+        if len(x_trim) % n_states:
+            raise ValueError(
+                f"parameter 'x_trim' must hold {n_states} values per mode, got {len(x_trim)}"
+            )
+        self.supervisor = SwitchingSupervisor(
+            law=self.law,
+            x_trim=np.asarray(x_trim, dtype=float).reshape(-1, n_states),
+            u_trim_rad=np.asarray(u_trim, dtype=float),
+            u_limit_rad=u_limit if u_limit > 0.0 else None,
+            trigger_phase=self.trigger_phase,
+            limits=limits,
+        )
+
+        self.command_pub = self.create_publisher(
+            ElevatorCommand, ELEVATOR_COMMAND_TOPIC, stream_qos()
+        )
+        self.status_pub = self.create_publisher(
+            ControllerStatus, CONTROLLER_STATUS_TOPIC, stream_qos()
+        )
+        self.gain_set_pub = self.create_publisher(GainSet, GAIN_SET_TOPIC, latched_qos())
+        self.diagnostics_pub = self.create_publisher(
+            DiagnosticArray, DIAGNOSTICS_TOPIC, stream_qos()
+        )
+        # Separation first: with both ready, the executor serves subscriptions in creation order.
+        self.create_subscription(
+            SeparationEvent, SEPARATION_TOPIC, self._on_separation, separation_qos()
+        )
+        self.create_subscription(VehicleState, STATE_TOPIC, self._on_state, stream_qos())
+
+        self.gain_set_msg = self._gain_set_message(x_trim, u_trim, u_limit)
+        self.gain_set_pub.publish(self.gain_set_msg)
+        self.states_answered = 0
+        self.last_stamp = Time()
+        self._last_reason = ""
+        self.get_logger().info(
+            f"flying gain set {self.design.id} ({self.design_source}; theorem"
+            f" {self.design.theorem}, {self.design.status}); trigger phase {self.trigger_phase}"
+        )
+
+    def _param(self, name: str, default: Any) -> Any:
+        if self.has_parameter(name):
+            return self.get_parameter(name).value
+        return self.declare_parameter(name, default).value
+
+    # --- callbacks ----------------------------------------------------------------------------
+    def _on_separation(self, event: SeparationEvent) -> None:
+        if self.supervisor.on_separation_phase(int(event.phase)):
+            self.get_logger().info(
+                f"separation phase {event.phase} at t = {stamp_seconds(event.header.stamp):.4f} s:"
+                f" switching to mode {self.supervisor.mode}"
+            )
+        self._publish_status(event.header.stamp, saturated=False, lyapunov=math.nan)
+
+    def _on_state(self, state: VehicleState) -> None:
+        stamp_s = stamp_seconds(state.header.stamp)
+        now_s = self.get_clock().now().nanoseconds * 1e-9
+        age_s = now_s - stamp_s if now_s > 0.0 else None
+        x = np.array([state.omega_z, state.alpha], dtype=float)
+        decision = self.supervisor.decide(x, int(state.step), stamp_s, age_s)
+
+        command = ElevatorCommand()
+        command.header = state.header
+        command.step = state.step
+        command.delta_e = decision.delta_e_rad
+        command.delta_e_unsaturated = decision.delta_e_unsaturated_rad
+        command.mode = decision.mode
+        command.hold = decision.hold
+        self.command_pub.publish(command)
+        self.last_stamp = state.header.stamp
+        self.states_answered += 1
+        self._publish_status(state.header.stamp, decision.saturated, decision.lyapunov_value)
+
+        if decision.hold and decision.reason != self._last_reason:
+            self.get_logger().warning(f"step {state.step}: {decision.reason}; holding command")
+        if decision.reason != self._last_reason or (
+            self.states_answered % self.diagnostic_period_steps == 0
+        ):
+            self._publish_diagnostics(decision.reason)
+        self._last_reason = decision.reason
+
+    # --- outputs ------------------------------------------------------------------------------
+    def _publish_status(self, stamp: Time, saturated: bool, lyapunov: float) -> None:
+        supervisor = self.supervisor
+        status = ControllerStatus()
+        status.header.stamp = stamp
+        status.active_mode = supervisor.mode
+        status.gain_set_id = self.design.id
+        status.lyapunov_value = lyapunov
+        status.saturated = saturated
+        status.late_steps = supervisor.late_steps
+        status.missed_steps = supervisor.missed_steps
+        status.rejected_states = supervisor.rejected_states
+        status.switch_count = supervisor.switch_count
+        status.last_switch_time = time_msg(supervisor.last_switch_time_s)
+        status.separation_phase = supervisor.separation_phase
+        self.status_pub.publish(status)
+
+    def _publish_diagnostics(self, reason: str) -> None:
+        supervisor = self.supervisor
+        status = DiagnosticStatus()
+        status.name = DIAGNOSTIC_NAME
+        status.hardware_id = "fairsep"
+        status.level = DiagnosticStatus.ERROR if reason else DiagnosticStatus.OK
+        status.message = f"holding: {reason}" if reason else "ok"
+        status.values = [
+            KeyValue(key="mode", value=str(supervisor.mode)),
+            KeyValue(key="gain_set_id", value=self.design.id),
+            KeyValue(key="rejected_states", value=str(supervisor.rejected_states)),
+            KeyValue(key="missed_steps", value=str(supervisor.missed_steps)),
+            KeyValue(key="late_steps", value=str(supervisor.late_steps)),
+        ]
+        array = DiagnosticArray()
+        array.header.stamp = self.last_stamp
+        array.status = [status]
+        self.diagnostics_pub.publish(array)
+
+    def _gain_set_message(
+        self, x_trim: list[float], u_trim: list[float], u_limit: float
+    ) -> GainSet:
+        msg = GainSet()
+        msg.header.stamp = self.get_clock().now().to_msg()
+        for name, value in gain_set_fields(self.design).items():
+            setattr(msg, name, value)
+        msg.x_trim = [float(v) for v in x_trim]
+        msg.u_trim = [float(v) for v in u_trim]
+        msg.u_limit = float(u_limit)
+        return msg
+
+
+def main(args: list[str] | None = None) -> None:
+    """Run the controller until shut down; exit 2 on refused gains or bad parameters."""
+    rclpy.init(args=args)
+    node: ControllerNode | None = None
+    code = 0
+    try:
+        node = ControllerNode()
+        rclpy.spin(node)
+    except (KeyboardInterrupt, ExternalShutdownException):
+        code = 0
+    except (DesignSourceError, ValueError) as error:
+        print(f"controller: {error}", file=sys.stderr)
+        code = 2
+    finally:
+        if node is not None:
+            node.destroy_node()
+        rclpy.try_shutdown()
+    sys.exit(code)
+
+
+__all__ = ["ControllerNode", "main"]
+
+if __name__ == "__main__":
+    main()

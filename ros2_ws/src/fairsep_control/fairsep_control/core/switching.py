@@ -1,0 +1,229 @@
+"""ROS-free switching supervisor: mode selection from separation phases, watchdog, trim offset.
+
+The controller node, the replay tool and the tests all use this one object, so the law that is
+flown is the law that is analysed. Per state it decides
+
+    u = sat(u0_j + K_j (x - x0_j)),   j = 1 before the trigger phase, 2 from it on,
+
+where (x0_j, u0_j) is mode j's operating point the linear design is flown about (zero for the
+linear scenarios, each configuration's trim point for the nonlinear one: gains and trim switch
+together, since the fairing's removal moves the trim) and sat clips to +/- u_limit. A state that is
+non-finite, out of range or stale is not fed to the law: the supervisor returns a *hold* (the last
+good command, or u0 if there was none) and says why.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Protocol
+
+import numpy as np
+from numpy.typing import NDArray
+
+#: SeparationEvent phases (fairsep_msgs/SeparationEvent), repeated here to stay ROS-free.
+ARMED = 0
+BOLT_FIRED = 1
+LATERAL_PUSH_DONE = 5
+MODE_WITH_FAIRING = 1
+MODE_WITHOUT_FAIRING = 2
+
+
+class ControlOutputLike(Protocol):
+    """What a feedback law returns for one state."""
+
+    @property
+    def u(self) -> NDArray[np.float64]: ...
+
+    @property
+    def u_unsaturated(self) -> NDArray[np.float64]: ...
+
+    @property
+    def saturated(self) -> bool: ...
+
+
+class FeedbackLaw(Protocol):
+    """u = sat(K_j x) and V = x^T P x (fairsep_control.core.control_law)."""
+
+    def command(self, x: NDArray[np.float64], mode_index: int) -> ControlOutputLike: ...
+
+    def lyapunov(self, x: NDArray[np.float64]) -> float: ...
+
+
+class SupervisorError(ValueError):
+    """Invalid supervisor configuration."""
+
+
+@dataclass(frozen=True)
+class WatchdogLimits:
+    """Validity limits for incoming states.
+
+    Attributes:
+        max_abs_omega_z_rad_s: states with a larger |omega_z| are rejected [rad/s].
+        max_abs_alpha_rad: states with a larger |alpha| are rejected [rad].
+        stale_limit_s: a state older than this against the current time is rejected [s].
+    """
+
+    max_abs_omega_z_rad_s: float = 3.0
+    max_abs_alpha_rad: float = 0.6
+    stale_limit_s: float = 0.05
+
+    def __post_init__(self) -> None:
+        for name in ("max_abs_omega_z_rad_s", "max_abs_alpha_rad", "stale_limit_s"):
+            value = getattr(self, name)
+            if not (math.isfinite(value) and value > 0.0):
+                raise SupervisorError(f"watchdog limit {name} must be finite and > 0, got {value}")
+
+
+@dataclass(frozen=True)
+class Decision:
+    """The supervisor's answer to one state."""
+
+    delta_e_rad: float
+    delta_e_unsaturated_rad: float
+    mode: int
+    saturated: bool
+    hold: bool
+    reason: str
+    lyapunov_value: float
+    switched: bool
+
+
+@dataclass
+class SwitchingSupervisor:
+    """Mode switching on the separation phase plus the watchdog (see module docstring).
+
+    Args:
+        law: the certified feedback law.
+        x_trim: operating points x0_j [rad/s, rad], one row per mode (a single row is used
+            for every mode).
+        u_trim_rad: operating points u0_j [rad], one per mode (a single value for all).
+        u_limit_rad: saturation of the absolute command [rad]; None for no limit.
+        trigger_phase: first separation phase that selects mode 2 (default BOLT_FIRED = t0).
+        limits: watchdog limits.
+    """
+
+    law: FeedbackLaw
+    x_trim: NDArray[np.float64]
+    u_trim_rad: NDArray[np.float64] | float = 0.0
+    u_limit_rad: float | None = None
+    trigger_phase: int = BOLT_FIRED
+    limits: WatchdogLimits = field(default_factory=WatchdogLimits)
+    mode: int = MODE_WITH_FAIRING
+    separation_phase: int = ARMED
+    switch_count: int = 0
+    last_switch_time_s: float = 0.0
+    rejected_states: int = 0
+    missed_steps: int = 0
+    late_steps: int = 0
+    _pending_switch: bool = False
+    _last_step: int | None = None
+    _last_good_u: float | None = None
+
+    def __post_init__(self) -> None:
+        if not ARMED < self.trigger_phase <= LATERAL_PUSH_DONE:
+            raise SupervisorError(
+                f"trigger_phase must be a separation phase 1..5 (BOLT_FIRED..LATERAL_PUSH_DONE),"
+                f" got {self.trigger_phase}"
+            )
+        self._x_trim = np.atleast_2d(np.asarray(self.x_trim, dtype=float))
+        self._u_trim = np.atleast_1d(np.asarray(self.u_trim_rad, dtype=float)).reshape(-1)
+        if not (np.all(np.isfinite(self._x_trim)) and np.all(np.isfinite(self._u_trim))):
+            raise SupervisorError("operating points (x_trim, u_trim) must be finite")
+        if len(self._x_trim) != len(self._u_trim) and 1 not in (
+            len(self._x_trim),
+            len(self._u_trim),
+        ):
+            raise SupervisorError(
+                f"{len(self._x_trim)} x_trim rows but {len(self._u_trim)} u_trim values"
+            )
+        if self.u_limit_rad is not None and not (
+            math.isfinite(self.u_limit_rad) and self.u_limit_rad > 0.0
+        ):
+            raise SupervisorError(f"u_limit_rad must be finite and > 0, got {self.u_limit_rad}")
+        if self.u_limit_rad is not None and np.any(np.abs(self._u_trim) >= self.u_limit_rad):
+            raise SupervisorError(
+                f"trim elevator {self._u_trim} rad is outside the limit"
+                f" +/- {self.u_limit_rad:.4g} rad"
+            )
+
+    def operating_point(self, mode: int) -> tuple[NDArray[np.float64], float]:
+        """(x0_j, u0_j) of the 1-based mode j."""
+        x0 = self._x_trim[min(mode, len(self._x_trim)) - 1]
+        u0 = float(self._u_trim[min(mode, len(self._u_trim)) - 1])
+        return x0, u0
+
+    def on_separation_phase(self, phase: int) -> bool:
+        """Record a separation phase; return True if it selects a new mode.
+
+        Phases may arrive more than once (latched history) and in any order; only the highest
+        phase seen counts. The switch takes effect at the next state answered.
+        """
+        self.separation_phase = max(self.separation_phase, phase)
+        wanted = MODE_WITHOUT_FAIRING if self.separation_phase >= self.trigger_phase else self.mode
+        if wanted != self.mode:
+            self.mode = wanted
+            self._pending_switch = True
+            return True
+        return False
+
+    def _check(self, x: NDArray[np.float64], age_s: float | None) -> str:
+        if not np.all(np.isfinite(x)):
+            return "non-finite state"
+        if abs(x[0]) > self.limits.max_abs_omega_z_rad_s:
+            return (
+                f"|omega_z| = {abs(x[0]):.3g} rad/s exceeds"
+                f" {self.limits.max_abs_omega_z_rad_s:.3g} rad/s"
+            )
+        if abs(x[1]) > self.limits.max_abs_alpha_rad:
+            return f"|alpha| = {abs(x[1]):.3g} rad exceeds {self.limits.max_abs_alpha_rad:.3g} rad"
+        if age_s is not None and age_s > self.limits.stale_limit_s:
+            return f"stale state: {age_s:.3g} s old (limit {self.limits.stale_limit_s:.3g} s)"
+        return ""
+
+    def decide(
+        self, x: NDArray[np.float64], step: int, stamp_s: float, age_s: float | None = None
+    ) -> Decision:
+        """Answer one state.
+
+        Args:
+            x: state [omega_z rad/s, alpha rad].
+            step: the state's lockstep counter (gaps are counted as missed steps).
+            stamp_s: the state's time stamp [s] (recorded as the switch time).
+            age_s: current time minus the stamp [s], or None if no clock is known.
+        """
+        x = np.asarray(x, dtype=float).reshape(-1)
+        if self._last_step is not None and step > self._last_step + 1:
+            self.missed_steps += step - self._last_step - 1
+        if self._last_step is None or step > self._last_step:
+            self._last_step = step
+        if age_s is not None and age_s > 0.5 * self.limits.stale_limit_s:
+            self.late_steps += 1
+        switched = False
+        if self._pending_switch:
+            self._pending_switch = False
+            self.switch_count += 1
+            self.last_switch_time_s = stamp_s
+            switched = True
+        reason = self._check(x, age_s)
+        x0, u0 = self.operating_point(self.mode)
+        if reason:
+            self.rejected_states += 1
+            held = u0 if self._last_good_u is None else self._last_good_u
+            return Decision(held, held, self.mode, False, True, reason, math.nan, switched)
+        dx = x - x0
+        u_unsat = float(self.law.command(dx, self.mode).u_unsaturated[0]) + u0
+        u = u_unsat
+        if self.u_limit_rad is not None:
+            u = min(max(u_unsat, -self.u_limit_rad), self.u_limit_rad)
+        self._last_good_u = u
+        return Decision(
+            u,
+            u_unsat,
+            self.mode,
+            u != u_unsat,
+            False,
+            "",
+            self.law.lyapunov(dx),
+            switched,
+        )

@@ -1,0 +1,320 @@
+"""`scenario`: fly one scenario end to end as separate ROS 2 processes and summarise the run.
+
+Starts the recorder, the controller and the simulator exactly as ``ros2 run`` would (executables
+found through the ament index, parameters passed with ``--ros-args``), shows a progress bar from
+the simulator's progress lines (sim time, real-time factor), stops everything cleanly (Ctrl-C
+included: the recorder always closes its bag) and writes::
+
+    runs/<UTC timestamp>-<scenario>/
+        bag/            rosbag2 directory, MCAP storage
+        logs/           each process's output
+        summary.json    peaks before/after the switch, switch time, steps, late/missed steps
+        summary.txt     the same, for people
+"""
+
+from __future__ import annotations
+
+import argparse
+import datetime as dt
+import json
+import math
+import os
+import re
+import signal
+import subprocess
+import sys
+from dataclasses import dataclass
+from pathlib import Path
+from typing import IO
+
+from ament_index_python.packages import PackageNotFoundError, get_package_prefix
+
+from fairsep_control.core.flight_log import FlightLogError, format_summary, read_flight, summarise
+from fairsep_sim.core.errors import FairsepSimError
+from fairsep_sim.core.longitudinal import LongitudinalModel
+from fairsep_sim.core.scenario import load_scenario
+from fairsep_sim.core.simulation import Simulation
+from fairsep_sim.core.trim import trim
+
+PROGRESS = re.compile(
+    r"t =\s*(?P<t>[0-9.]+) s\s+step (?P<step>\d+)/(?P<n>\d+)\s+real-time factor (?P<rtf>[0-9.]+)"
+)
+DONE = re.compile(r"done: .*real-time factor (?P<rtf>[0-9.]+)\)")
+
+
+class ScenarioRunError(RuntimeError):
+    """A process of the run failed or the run could not be set up."""
+
+
+def executable(package: str, name: str) -> Path:
+    """Locate ``lib/<package>/<name>`` through the ament index, as ``ros2 run`` does."""
+    try:
+        prefix = Path(get_package_prefix(package))
+    except PackageNotFoundError:
+        raise ScenarioRunError(
+            f"package {package!r} is not in the ament index (AMENT_PREFIX_PATH); source"
+            " ros2_ws/install/setup.bash or run 'make setup'"
+        ) from None
+    path = prefix / "lib" / package / name
+    if not os.access(path, os.X_OK):
+        raise ScenarioRunError(f"{path}: executable {name!r} of {package!r} not found")
+    return path
+
+
+def ros_args(node_params: dict[str, object]) -> list[str]:
+    """``--ros-args -p name:=value ...`` for the given parameters (YAML-typed values)."""
+    args = ["--ros-args"]
+    for name, value in node_params.items():
+        if isinstance(value, bool):
+            text = "true" if value else "false"
+        elif isinstance(value, list | tuple):
+            text = "[" + ",".join(repr(float(v)) for v in value) + "]"
+        elif isinstance(value, float):
+            text = repr(value)
+        else:
+            text = str(value)
+        args += ["-p", f"{name}:={text}"]
+    return args
+
+
+@dataclass
+class Child:
+    """A running node process and where its output goes."""
+
+    name: str
+    process: subprocess.Popen[str]
+    log: IO[str]
+
+
+def start(name: str, argv: list[str], log_dir: Path, pipe: bool = False) -> Child:
+    """Start a node process; its output goes to ``log_dir/<name>.log`` (and a pipe if asked)."""
+    log = (log_dir / f"{name}.log").open("w")
+    process = subprocess.Popen(
+        argv,
+        stdout=subprocess.PIPE if pipe else log,
+        stderr=subprocess.STDOUT,
+        text=True,
+        start_new_session=True,  # our Ctrl-C is forwarded deliberately, in order
+    )
+    return Child(name, process, log)
+
+
+def stop(child: Child, timeout_s: float = 20.0) -> int:
+    """SIGINT (clean shutdown), then SIGTERM, then SIGKILL; return the exit code."""
+    for sig, wait_s in ((signal.SIGINT, timeout_s), (signal.SIGTERM, 5.0), (signal.SIGKILL, 5.0)):
+        if child.process.poll() is not None:
+            break
+        child.process.send_signal(sig)
+        try:
+            child.process.wait(timeout=wait_s)
+        except subprocess.TimeoutExpired:
+            continue
+    child.log.close()
+    return child.process.wait()
+
+
+def progress_bar(fraction: float, width: int = 30) -> str:
+    """A text progress bar."""
+    filled = max(0, min(width, round(fraction * width)))
+    return "[" + "#" * filled + "-" * (width - filled) + "]"
+
+
+def follow_simulator(child: Child, interactive: bool) -> float:
+    """Echo the simulator's output to its log, draw progress; return the final real-time factor."""
+    assert child.process.stdout is not None
+    final_rtf = math.nan
+    for line in child.process.stdout:
+        child.log.write(line)
+        if match := PROGRESS.search(line):
+            fraction = int(match["step"]) / max(int(match["n"]), 1)
+            text = (
+                f"{progress_bar(fraction)} sim t = {float(match['t']):7.3f} s"
+                f"  real-time factor {float(match['rtf']):.2f}"
+            )
+            print("\r" + text if interactive else text, end="" if interactive else "\n", flush=True)
+        elif match := DONE.search(line):
+            final_rtf = float(match["rtf"])
+        elif "ERROR" in line or "error" in line:
+            print(("\n" if interactive else "") + line.rstrip(), file=sys.stderr)
+    if interactive:
+        print()
+    return final_rtf
+
+
+def operating_points(simulation: Simulation) -> tuple[list[float], list[float]]:
+    """Per-mode operating points (x0_j = [0, alpha_trim_j], u0_j = delta_e_trim_j).
+
+    Linear scenarios fly perturbations already (all zero). For the nonlinear model each
+    configuration is trimmed at the scenario's flight condition: the fairing's removal moves the
+    trim (alpha and elevator), so the controller switches trim together with its gains.
+    """
+    if simulation.scenario.model == "linear":
+        return [0.0, 0.0], [0.0]
+    model = LongitudinalModel(simulation.vehicle, simulation.vehicle.atmosphere())
+    condition = simulation.scenario.flight_condition
+    x_trim: list[float] = []
+    u_trim: list[float] = []
+    for name in simulation.vehicle.configuration_names:
+        point = trim(model, name, condition.mach, condition.altitude_m)
+        x_trim += [0.0, float(point.alpha_rad)]
+        u_trim.append(float(point.delta_e_rad))
+    return x_trim, u_trim
+
+
+def run_scenario(args: argparse.Namespace) -> int:
+    """Fly the scenario; return the process exit code."""
+    try:
+        scenario = load_scenario(args.scenario)
+        probe = Simulation(
+            scenario,
+            control_rate_hz=args.control_rate_hz,
+            substeps=args.substeps,
+            separation_time_s=args.separation_time_s,
+            duration_s=args.duration_s,
+        )
+    except FairsepSimError as error:
+        print(f"scenario: {error}", file=sys.stderr)
+        return 2
+    try:
+        x_trim, u_trim = operating_points(probe)
+    except FairsepSimError as error:
+        print(f"scenario: {error}", file=sys.stderr)
+        return 2
+    stamp = dt.datetime.now(dt.UTC).strftime("%Y%m%dT%H%M%SZ")
+    run_dir = Path(args.runs_dir) / f"{stamp}-{scenario.name}"
+    log_dir = run_dir / "logs"
+    log_dir.mkdir(parents=True, exist_ok=False)
+    bag_dir = run_dir / "bag"
+
+    simulator = executable("fairsep_sim", "simulator")
+    controller = executable("fairsep_control", "controller")
+    recorder = executable("fairsep_sim", "recorder")
+    controller_params: dict[str, object] = {
+        "use_sim_time": True,
+        "x_trim": x_trim,
+        "u_trim_rad": u_trim,
+        "design": args.design,
+    }
+    controller_argv = [str(controller)]
+    if args.gains:
+        controller_argv += ["--ros-args", "--params-file", str(Path(args.gains).resolve())]
+        controller_argv += ros_args(controller_params)[1:]
+    else:
+        controller_argv += ros_args(controller_params)
+    simulator_params: dict[str, object] = {
+        "scenario": args.scenario,
+        "mode": args.mode,
+        "control_rate_hz": float(args.control_rate_hz),
+        "substeps": int(args.substeps),
+        "duration_s": float(probe.duration_s),
+        "separation_time_s": float(probe.separation_time_s),
+        "min_state_subscribers": 1 if args.no_record else 2,
+        "progress_period_s": float(args.progress_period_s),
+    }
+    children: list[Child] = []
+    interrupted = False
+    code = 0
+    try:
+        if not args.no_record:
+            children.append(
+                start(
+                    "recorder",
+                    [str(recorder), *ros_args({"output_dir": str(bag_dir), "use_sim_time": True})],
+                    log_dir,
+                )
+            )
+        children.append(start("controller", controller_argv, log_dir))
+        sim = start("simulator", [str(simulator), *ros_args(simulator_params)], log_dir, pipe=True)
+        children.append(sim)
+        print(f"fairsep: flying {scenario.name} ({probe.n_steps} steps) -> {run_dir}", flush=True)
+        final_rtf = follow_simulator(sim, interactive=sys.stdout.isatty())
+        sim_code = sim.process.wait()
+        if sim_code != 0:
+            print(
+                f"scenario: simulator exited with code {sim_code} (log: {log_dir}/simulator.log)",
+                file=sys.stderr,
+            )
+            code = 1
+    except KeyboardInterrupt:
+        interrupted = True
+        print("\nscenario: interrupted; stopping nodes and closing the bag", file=sys.stderr)
+        code = 130
+    except ScenarioRunError as error:
+        print(f"scenario: {error}", file=sys.stderr)
+        code = 2
+    finally:
+        for child in reversed(children):  # simulator, controller, recorder last
+            exit_code = stop(child)
+            if (
+                exit_code not in (0, -signal.SIGINT)
+                and child.name != "simulator"
+                and not interrupted
+            ):
+                print(
+                    f"scenario: {child.name} exited with code {exit_code}"
+                    f" (log: {log_dir}/{child.name}.log)",
+                    file=sys.stderr,
+                )
+                code = code or 1
+    if args.no_record or not bag_dir.exists():
+        return code
+    try:
+        summary = summarise(read_flight(bag_dir))
+    except FlightLogError as error:
+        print(f"scenario: {error}", file=sys.stderr)
+        return code or 1
+    summary["scenario"] = scenario.name
+    summary["real_time_factor"] = final_rtf if not interrupted else math.nan
+    summary["partial"] = interrupted
+    (run_dir / "summary.json").write_text(json.dumps(summary, indent=2, allow_nan=True) + "\n")
+    text = format_summary(summary) + f"\nreal-time factor {summary['real_time_factor']:.2f}\n"
+    (run_dir / "summary.txt").write_text(text)
+    print(text, end="")
+    print(f"run: {run_dir}")
+    return code
+
+
+def parser() -> argparse.ArgumentParser:
+    """Command-line interface."""
+    cli = argparse.ArgumentParser(prog="scenario", description=__doc__.split("\n")[0])
+    cli.add_argument(
+        "--scenario", default="separation-nonlinear", help="scenario name or YAML file"
+    )
+    cli.add_argument(
+        "--gains", help="gains YAML written by 'synthesize' (default: synthesise --design)"
+    )
+    cli.add_argument(
+        "--design", default="default", help="design to synthesise when --gains is absent"
+    )
+    cli.add_argument("--mode", choices=("lockstep", "realtime"), default="lockstep")
+    cli.add_argument("--control-rate-hz", type=float, default=1000.0)
+    cli.add_argument("--substeps", type=int, default=4)
+    cli.add_argument("--duration-s", type=float, default=None, help="default: the scenario's")
+    cli.add_argument(
+        "--separation-time-s", type=float, default=None, help="default: the scenario's"
+    )
+    cli.add_argument("--runs-dir", default="runs")
+    cli.add_argument("--progress-period-s", type=float, default=1.0)
+    cli.add_argument("--no-record", action="store_true", help="do not start the recorder")
+    return cli
+
+
+def _raise_interrupt(signum: int, frame: object) -> None:
+    raise KeyboardInterrupt
+
+
+def main(argv: list[str] | None = None) -> None:
+    """Entry point of the ``scenario`` executable."""
+    args = parser().parse_args(argv)
+    if args.gains and not Path(args.gains).is_file():
+        print(f"scenario: --gains {args.gains}: no such file", file=sys.stderr)
+        sys.exit(2)
+    # Ctrl-C reaches only us (children run in their own sessions); we stop them in order.
+    signal.signal(signal.SIGTERM, _raise_interrupt)
+    sys.exit(run_scenario(args))
+
+
+__all__ = ["main", "run_scenario"]
+
+if __name__ == "__main__":
+    main()

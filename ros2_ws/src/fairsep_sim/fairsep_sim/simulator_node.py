@@ -1,0 +1,344 @@
+"""The simulator node: flies a scenario and publishes state, disturbance, separation and /clock.
+
+Modes:
+- ``lockstep`` (default): publish the state of step k, wait for the ElevatorCommand of step k,
+  then advance. Deterministic and as fast as DDS allows. A command that does not arrive within
+  ``command_timeout_s`` (wall time) is counted as missed; the previous command is held.
+  At a step where the separation phase changes, the event is published first and the simulator
+  waits (up to ``handshake_timeout_s``) for a ControllerStatus acknowledging that phase before it
+  publishes the state, so the controller switches at the same step in every run.
+- ``realtime``: paced by the wall clock at the control rate; whatever command is newest is used;
+  a step without a fresh command is counted as late.
+
+The node is the time source: it publishes /clock and never uses sim time itself.
+"""
+
+from __future__ import annotations
+
+import math
+import sys
+import time
+from enum import Enum
+from typing import Any
+
+import rclpy
+from builtin_interfaces.msg import Time
+from rclpy.executors import ExternalShutdownException
+from rclpy.node import Node
+from rosgraph_msgs.msg import Clock
+
+from fairsep_control.topics import (
+    AERO_DISTURBANCE_TOPIC,
+    CLOCK_TOPIC,
+    CONTROLLER_STATUS_TOPIC,
+    ELEVATOR_COMMAND_TOPIC,
+    SEPARATION_TOPIC,
+    STATE_TOPIC,
+    clock_qos,
+    separation_qos,
+    stream_qos,
+)
+from fairsep_msgs.msg import (
+    AeroDisturbance,
+    ControllerStatus,
+    ElevatorCommand,
+    SeparationEvent,
+    VehicleState,
+)
+from fairsep_sim.core.errors import FairsepSimError
+from fairsep_sim.core.scenario import load_scenario
+from fairsep_sim.core.simulation import Simulation, StepOutput
+
+MODES = ("lockstep", "realtime")
+
+
+class Phase(Enum):
+    """Where the simulator is in its run."""
+
+    WAITING_FOR_PEERS = "waiting for peers"
+    AWAITING_COMMAND = "awaiting command"
+    AWAITING_EVENT_ACK = "awaiting event acknowledgement"
+    DONE = "done"
+
+
+def time_msg(t_s: float) -> Time:
+    """A builtin_interfaces/Time for sim time ``t_s`` (rounded to the nanosecond)."""
+    total_ns = round(t_s * 1e9)
+    return Time(sec=total_ns // 1_000_000_000, nanosec=total_ns % 1_000_000_000)
+
+
+class SimulatorNode(Node):
+    """Publishes the simulated flight; see the module docstring for the modes."""
+
+    def __init__(self) -> None:
+        super().__init__("simulator")
+        self.scenario_name = str(self.declare_parameter("scenario", "separation-nonlinear").value)
+        self.mode = str(self.declare_parameter("mode", "lockstep").value)
+        control_rate_hz = float(self.declare_parameter("control_rate_hz", 1000.0).value)
+        substeps = int(self.declare_parameter("substeps", 4).value)
+        separation_time_s = float(self.declare_parameter("separation_time_s", 20.0).value)
+        duration_s = float(self.declare_parameter("duration_s", 40.0).value)
+        self.command_timeout_s = float(self.declare_parameter("command_timeout_s", 0.5).value)
+        self.discovery_timeout_s = float(self.declare_parameter("discovery_timeout_s", 30.0).value)
+        self.min_state_subscribers = int(self.declare_parameter("min_state_subscribers", 1).value)
+        self.event_handshake = bool(self.declare_parameter("event_handshake", True).value)
+        self.handshake_timeout_s = float(self.declare_parameter("handshake_timeout_s", 1.0).value)
+        self.progress_period_s = float(self.declare_parameter("progress_period_s", 2.0).value)
+        if self.mode not in MODES:
+            raise ValueError(f"parameter 'mode' must be one of {MODES}, got {self.mode!r}")
+        for name, value in (
+            ("control_rate_hz", control_rate_hz),
+            ("duration_s", duration_s),
+            ("command_timeout_s", self.command_timeout_s),
+        ):
+            if not (math.isfinite(value) and value > 0.0):
+                raise ValueError(f"parameter '{name}' must be finite and > 0, got {value}")
+        if substeps < 1:
+            raise ValueError(f"parameter 'substeps' must be >= 1, got {substeps}")
+        self.sim = Simulation(
+            load_scenario(self.scenario_name),
+            control_rate_hz=control_rate_hz,
+            substeps=substeps,
+            separation_time_s=separation_time_s,
+            duration_s=duration_s,
+        )
+
+        self.state_pub = self.create_publisher(VehicleState, STATE_TOPIC, stream_qos())
+        self.disturbance_pub = self.create_publisher(
+            AeroDisturbance, AERO_DISTURBANCE_TOPIC, stream_qos()
+        )
+        self.separation_pub = self.create_publisher(
+            SeparationEvent, SEPARATION_TOPIC, separation_qos()
+        )
+        self.clock_pub = self.create_publisher(Clock, CLOCK_TOPIC, clock_qos())
+        self.create_subscription(
+            ElevatorCommand, ELEVATOR_COMMAND_TOPIC, self._on_command, stream_qos()
+        )
+        self.create_subscription(
+            ControllerStatus, CONTROLLER_STATUS_TOPIC, self._on_status, stream_qos()
+        )
+
+        self.phase = Phase.WAITING_FOR_PEERS
+        self.current: StepOutput | None = None
+        self.pending: StepOutput | None = None
+        self.pending_phase = 0
+        self.acknowledged_phase = 0
+        self.last_command_rad = 0.0
+        self.fresh_command = False
+        self.missed_commands = 0
+        self.late_commands = 0
+        self.handshake_timeouts = 0
+        self.commands_received = 0
+        self.exit_code = 0
+        self._published_at = time.monotonic()
+        self._started_at = time.monotonic()
+        self._wall_start = 0.0
+        self._next_progress = 0.0
+        period = 1.0 / control_rate_hz if self.mode == "realtime" else 0.01
+        self.create_timer(period, self._on_timer)
+        self.get_logger().info(
+            f"scenario {self.scenario_name}: {self.sim.n_steps} steps at {control_rate_hz:g} Hz,"
+            f" {substeps} substeps, separation t0 = {separation_time_s:g} s, mode {self.mode}"
+        )
+
+    # --- peers and commands -------------------------------------------------------------------
+    def _peers_ready(self) -> bool:
+        return (
+            self.state_pub.get_subscription_count() >= self.min_state_subscribers
+            and self.count_publishers(ELEVATOR_COMMAND_TOPIC) >= 1
+        )
+
+    def _on_command(self, command: ElevatorCommand) -> None:
+        self.commands_received += 1
+        current = self.current
+        if current is None or command.step != current.step:
+            return  # an answer to an old step (after a timeout) or before the start
+        if not math.isfinite(command.delta_e):
+            self.get_logger().warning(f"non-finite command at step {command.step}; holding")
+        else:
+            self.last_command_rad = float(command.delta_e)
+        self.fresh_command = True
+        if self.mode == "lockstep" and self.phase is Phase.AWAITING_COMMAND:
+            self._advance()
+
+    def _on_status(self, status: ControllerStatus) -> None:
+        self.acknowledged_phase = max(self.acknowledged_phase, int(status.separation_phase))
+        if self.phase is Phase.AWAITING_EVENT_ACK and self.acknowledged_phase >= self.pending_phase:
+            self._release_pending()
+
+    def _on_timer(self) -> None:
+        now = time.monotonic()
+        if self.phase is Phase.WAITING_FOR_PEERS:
+            if self._peers_ready():
+                self._start()
+            elif now - self._started_at > self.discovery_timeout_s:
+                self.get_logger().error(
+                    f"no controller after {self.discovery_timeout_s:g} s: need a subscriber on"
+                    f" {STATE_TOPIC} (have {self.state_pub.get_subscription_count()},"
+                    f" need {self.min_state_subscribers}) and a publisher on"
+                    f" {ELEVATOR_COMMAND_TOPIC}"
+                )
+                self.exit_code = 3
+                self.phase = Phase.DONE
+            return
+        if self.phase is Phase.AWAITING_EVENT_ACK:
+            if now - self._published_at > self.handshake_timeout_s:
+                self.handshake_timeouts += 1
+                self.get_logger().warning(
+                    f"no controller acknowledgement of separation phase {self.pending_phase}"
+                    f" within {self.handshake_timeout_s:g} s; continuing"
+                )
+                self._release_pending()
+            return
+        if self.phase is not Phase.AWAITING_COMMAND:
+            return
+        if self.mode == "realtime":
+            if not self.fresh_command:
+                self.late_commands += 1
+            self._advance()
+        elif now - self._published_at > self.command_timeout_s:
+            self.missed_commands += 1
+            self.get_logger().warning(
+                f"no command for step {self.current.step if self.current else -1} within"
+                f" {self.command_timeout_s:g} s; holding {self.last_command_rad:.4g} rad"
+            )
+            self._advance()
+
+    # --- stepping -----------------------------------------------------------------------------
+    def _start(self) -> None:
+        self._wall_start = time.monotonic()
+        self._next_progress = self._wall_start + self.progress_period_s
+        self.get_logger().info("peers discovered; starting")
+        self._publish(self.sim.reset())
+
+    def _advance(self) -> None:
+        if self.sim.done:
+            self._finish()
+            return
+        self._publish(self.sim.step(self.last_command_rad))
+
+    def _publish(self, output: StepOutput) -> None:
+        self.fresh_command = False
+        for event in output.events:
+            self.separation_pub.publish(self._event_msg(event))
+        if output.events and self.event_handshake and self.mode == "lockstep":
+            self.pending = output
+            self.pending_phase = max(event.phase for event in output.events)
+            self.phase = Phase.AWAITING_EVENT_ACK
+            self._published_at = time.monotonic()
+            if self.acknowledged_phase >= self.pending_phase:
+                self._release_pending()
+            return
+        self._publish_stream(output)
+
+    def _release_pending(self) -> None:
+        output, self.pending = self.pending, None
+        if output is not None:
+            self._publish_stream(output)
+
+    def _publish_stream(self, output: StepOutput) -> None:
+        stamp = time_msg(output.t_s)
+        self.clock_pub.publish(Clock(clock=stamp))
+        self.disturbance_pub.publish(self._disturbance_msg(output, stamp))
+        self.current = output
+        self.phase = Phase.AWAITING_COMMAND
+        self._published_at = time.monotonic()
+        self.state_pub.publish(self._state_msg(output, stamp))
+        self._report_progress(output)
+
+    def _finish(self) -> None:
+        self.phase = Phase.DONE
+        elapsed = max(time.monotonic() - self._wall_start, 1e-9)
+        sim_time = self.current.t_s if self.current else 0.0
+        self.get_logger().info(
+            f"done: {self.sim.n_steps} steps, sim {sim_time:.3f} s in {elapsed:.2f} s wall"
+            f" (real-time factor {sim_time / elapsed:.2f}), missed commands"
+            f" {self.missed_commands}, late commands {self.late_commands}, handshake timeouts"
+            f" {self.handshake_timeouts}"
+        )
+
+    def _report_progress(self, output: StepOutput) -> None:
+        now = time.monotonic()
+        if now < self._next_progress:
+            return
+        self._next_progress = now + self.progress_period_s
+        elapsed = max(now - self._wall_start, 1e-9)
+        self.get_logger().info(
+            f"t = {output.t_s:7.3f} s  step {output.step}/{self.sim.n_steps}"
+            f"  real-time factor {output.t_s / elapsed:.2f}"
+        )
+
+    # --- messages -----------------------------------------------------------------------------
+    @staticmethod
+    def _state_msg(output: StepOutput, stamp: Time) -> VehicleState:
+        state = output.state
+        msg = VehicleState()
+        msg.header.stamp = stamp
+        msg.header.frame_id = "body"
+        msg.step = output.step
+        msg.omega_z = state.omega_z_rad_s
+        msg.alpha = state.alpha_rad
+        msg.pitch = state.pitch_rad
+        msg.flight_path_angle = state.flight_path_angle_rad
+        msg.speed = state.speed_m_s
+        msg.altitude = state.altitude_m
+        msg.downrange = state.downrange_m
+        msg.mach = state.mach
+        msg.dynamic_pressure = state.dynamic_pressure_pa
+        msg.delta_e = state.delta_e_rad
+        msg.configuration = state.configuration
+        return msg
+
+    @staticmethod
+    def _disturbance_msg(output: StepOutput, stamp: Time) -> AeroDisturbance:
+        disturbance = output.disturbance
+        msg = AeroDisturbance()
+        msg.header.stamp = stamp
+        msg.header.frame_id = "body"
+        msg.step = output.step
+        msg.delta_c_l = disturbance.delta_c_l
+        msg.delta_c_d = disturbance.delta_c_d
+        msg.delta_c_y = disturbance.delta_c_y
+        msg.delta_c_mz = disturbance.delta_c_mz
+        msg.moment_z = disturbance.moment_z_nm
+        msg.bolt_torque = disturbance.bolt_torque_nm
+        msg.uncertainty_factor = [float(v) for v in disturbance.uncertainty_factor]
+        msg.uncertainty_rows, msg.uncertainty_cols = disturbance.uncertainty_shape
+        return msg
+
+    @staticmethod
+    def _event_msg(event: Any) -> SeparationEvent:
+        msg = SeparationEvent()
+        msg.header.stamp = time_msg(event.t_s)
+        msg.header.frame_id = "body"
+        msg.phase = event.phase
+        msg.time_since_bolt = event.time_since_bolt_s
+        msg.relative_position_x = event.relative_position_x_m
+        msg.relative_position_y = event.relative_position_y_m
+        return msg
+
+
+def main(args: list[str] | None = None) -> None:
+    """Run the simulator until the scenario is flown; exit non-zero on bad input."""
+    rclpy.init(args=args)
+    node: SimulatorNode | None = None
+    code = 0
+    try:
+        node = SimulatorNode()
+        while rclpy.ok() and node.phase is not Phase.DONE:
+            rclpy.spin_once(node, timeout_sec=0.1)
+        code = node.exit_code
+    except (KeyboardInterrupt, ExternalShutdownException):
+        code = 130 if node is None or node.phase is not Phase.DONE else 0
+    except (ValueError, OSError, FairsepSimError) as error:  # bad parameters or scenario
+        print(f"simulator: {error}", file=sys.stderr)
+        code = 2
+    finally:
+        if node is not None:
+            node.destroy_node()
+        rclpy.try_shutdown()
+    sys.exit(code)
+
+
+if __name__ == "__main__":
+    main()
