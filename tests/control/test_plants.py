@@ -104,3 +104,10 @@ def test_pbh_test() -> None:
 def test_unknown_preset_lists_the_presets() -> None:
     with pytest.raises(PlantError, match=r"paper-3\.1, paper-3\.2"):
         load_plant("paper-9.9")
+
+
+def test_nominal_suffix_spec() -> None:
+    plant = load_plant("paper-3.2-nominal")
+    assert not plant.is_uncertain
+    assert plant.name == "paper-3.2-nominal"
+    np.testing.assert_array_equal(plant.modes[0].A, load_plant("paper-3.2").modes[0].A)

@@ -34,6 +34,7 @@ import yaml
 from fairsep_control.core.errors import PlantError
 
 __all__ = [
+    "NOMINAL_SUFFIX",
     "PRESETS",
     "Mode",
     "SwitchedPlant",
@@ -43,6 +44,9 @@ __all__ = [
 ]
 
 FloatArray = npt.NDArray[np.float64]
+
+#: ``<spec>-nominal`` loads ``<spec>`` without its uncertainty (see SwitchedPlant.nominal).
+NOMINAL_SUFFIX = "-nominal"
 
 #: Plant presets shipped as package data: name -> file in fairsep_control/data/plants.
 PRESETS: dict[str, str] = {"paper-3.1": "paper-3.1.yaml", "paper-3.2": "paper-3.2.yaml"}
@@ -249,7 +253,7 @@ def load_plant(spec: str) -> SwitchedPlant:
     """Load a preset (``paper-3.1``, ``paper-3.2``) or a plant YAML file.
 
     Args:
-        spec: preset name or path to a YAML file.
+        spec: preset name or path to a YAML file; a ``-nominal`` suffix drops D_j, E_j.
 
     Returns:
         The validated plant.
@@ -257,6 +261,8 @@ def load_plant(spec: str) -> SwitchedPlant:
     Raises:
         PlantError: unknown preset, unreadable file, malformed or non-stabilisable plant.
     """
+    if spec.endswith(NOMINAL_SUFFIX) and spec not in PRESETS and not Path(spec).is_file():
+        return load_plant(spec[: -len(NOMINAL_SUFFIX)]).nominal()
     if spec in PRESETS:
         resource = resources.files("fairsep_control").joinpath("data", "plants", PRESETS[spec])
         text = resource.read_text(encoding="utf-8")
