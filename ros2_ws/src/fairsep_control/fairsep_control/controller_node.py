@@ -68,10 +68,11 @@ def time_msg(t_s: float) -> Time:
 class ControllerNode(Node):
     """See the module docstring."""
 
-    def __init__(self) -> None:
+    def __init__(self, **node_options: Any) -> None:
         super().__init__(
             "controller",
             automatically_declare_parameters_from_overrides=True,
+            **node_options,
         )
         gains_file = str(self._param("gains_file", ""))
         design_name = str(self._param("design", "default"))
@@ -149,8 +150,13 @@ class ControllerNode(Node):
 
     def _on_state(self, state: VehicleState) -> None:
         stamp_s = stamp_seconds(state.header.stamp)
-        now_s = self.get_clock().now().nanoseconds * 1e-9
-        age_s = now_s - stamp_s if now_s > 0.0 else None
+        # Staleness is judged against sim time only: stamps are sim time, and without /clock
+        # (use_sim_time false or no clock yet) there is nothing to compare them with.
+        clock = self.get_clock()
+        age_s = None
+        if getattr(clock, "ros_time_is_active", False):
+            now_s = clock.now().nanoseconds * 1e-9
+            age_s = now_s - stamp_s if now_s > 0.0 else None
         x = np.array([state.omega_z, state.alpha], dtype=float)
         decision = self.supervisor.decide(x, int(state.step), stamp_s, age_s)
 

@@ -31,10 +31,8 @@ from ament_index_python.packages import PackageNotFoundError, get_package_prefix
 
 from fairsep_control.core.flight_log import FlightLogError, format_summary, read_flight, summarise
 from fairsep_sim.core.errors import FairsepSimError
-from fairsep_sim.core.longitudinal import LongitudinalModel
 from fairsep_sim.core.scenario import load_scenario
 from fairsep_sim.core.simulation import Simulation
-from fairsep_sim.core.trim import trim
 
 PROGRESS = re.compile(
     r"t =\s*(?P<t>[0-9.]+) s\s+step (?P<step>\d+)/(?P<n>\d+)\s+real-time factor (?P<rtf>[0-9.]+)"
@@ -142,20 +140,14 @@ def follow_simulator(child: Child, interactive: bool) -> float:
 
 
 def operating_points(simulation: Simulation) -> tuple[list[float], list[float]]:
-    """Per-mode operating points (x0_j = [0, alpha_trim_j], u0_j = delta_e_trim_j).
+    """Per-mode operating points as controller parameters: x0_j = [0, alpha_j], u0_j.
 
-    Linear scenarios fly perturbations already (all zero). For the nonlinear model each
-    configuration is trimmed at the scenario's flight condition: the fairing's removal moves the
-    trim (alpha and elevator), so the controller switches trim together with its gains.
+    The simulation trims every configuration (all zero for the linear scenarios); the fairing's
+    removal moves the trim, so the controller switches trim together with its gains.
     """
-    if simulation.scenario.model == "linear":
-        return [0.0, 0.0], [0.0]
-    model = LongitudinalModel(simulation.vehicle, simulation.vehicle.atmosphere())
-    condition = simulation.scenario.flight_condition
     x_trim: list[float] = []
     u_trim: list[float] = []
-    for name in simulation.vehicle.configuration_names:
-        point = trim(model, name, condition.mach, condition.altitude_m)
+    for point in simulation.operating_points:
         x_trim += [0.0, float(point.alpha_rad)]
         u_trim.append(float(point.delta_e_rad))
     return x_trim, u_trim
@@ -175,11 +167,7 @@ def run_scenario(args: argparse.Namespace) -> int:
     except FairsepSimError as error:
         print(f"scenario: {error}", file=sys.stderr)
         return 2
-    try:
-        x_trim, u_trim = operating_points(probe)
-    except FairsepSimError as error:
-        print(f"scenario: {error}", file=sys.stderr)
-        return 2
+    x_trim, u_trim = operating_points(probe)
     stamp = dt.datetime.now(dt.UTC).strftime("%Y%m%dT%H%M%SZ")
     run_dir = Path(args.runs_dir) / f"{stamp}-{scenario.name}"
     log_dir = run_dir / "logs"

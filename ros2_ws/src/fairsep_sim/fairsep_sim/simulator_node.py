@@ -70,8 +70,8 @@ def time_msg(t_s: float) -> Time:
 class SimulatorNode(Node):
     """Publishes the simulated flight; see the module docstring for the modes."""
 
-    def __init__(self) -> None:
-        super().__init__("simulator")
+    def __init__(self, **node_options: Any) -> None:
+        super().__init__("simulator", **node_options)
         self.scenario_name = str(self.declare_parameter("scenario", "separation-nonlinear").value)
         self.mode = str(self.declare_parameter("mode", "lockstep").value)
         control_rate_hz = float(self.declare_parameter("control_rate_hz", 1000.0).value)

@@ -1,0 +1,310 @@
+"""The closed loop on real DDS: in one process, across processes, late joiners, the watchdog."""
+
+from __future__ import annotations
+
+import math
+import subprocess
+import sys
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pytest
+import yaml
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
+from rclpy.parameter import Parameter
+
+from fairsep_control.controller_node import ControllerNode
+from fairsep_control.core.flight_log import read_flight
+from fairsep_control.core.gains_io import write_gains_yaml
+from fairsep_control.core.synthesis import default_design_request, synthesize_request
+from fairsep_control.topics import (
+    CONTROLLER_STATUS_TOPIC,
+    DIAGNOSTICS_TOPIC,
+    ELEVATOR_COMMAND_TOPIC,
+    GAIN_SET_TOPIC,
+    SEPARATION_TOPIC,
+    STATE_TOPIC,
+    latched_qos,
+    stream_qos,
+)
+from fairsep_msgs.msg import (
+    ControllerStatus,
+    ElevatorCommand,
+    GainSet,
+    SeparationEvent,
+    VehicleState,
+)
+from fairsep_sim.simulator_node import Phase, SimulatorNode
+from ros_harness import INSTALL_DIR, RosTestEnv, peer_process
+
+PEERS = Path(__file__).resolve().parent / "peers"
+SCENARIO = INSTALL_DIR / "fairsep_sim" / "lib" / "fairsep_sim" / "scenario"
+CONTROLLER = INSTALL_DIR / "fairsep_control" / "lib" / "fairsep_control" / "controller"
+SIMULATOR = INSTALL_DIR / "fairsep_sim" / "lib" / "fairsep_sim" / "simulator"
+LINEAR = "paper-3.2-linear-uncertain"
+
+
+@pytest.fixture(scope="module")
+def gains_file(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """The project's default design, synthesised once and written as a gains file."""
+    design = synthesize_request(default_design_request())
+    assert design.status == "certified", design.message
+    path = tmp_path_factory.mktemp("gains") / "default.yaml"
+    write_gains_yaml(design, path)
+    return path
+
+
+def expected_command(gain_set: GainSet, mode: int, omega_z: float, alpha: float) -> float:
+    """sat(u0_j + K_j (x - x0_j)) from nothing but the GainSet message."""
+    n, m = gain_set.n_states, gain_set.n_inputs
+    K = np.asarray(gain_set.gains).reshape(-1, m, n)[mode - 1]
+    x_trim = np.asarray(gain_set.x_trim).reshape(-1, n)
+    u_trim = np.asarray(gain_set.u_trim).reshape(-1, m)
+    x0 = x_trim[min(mode, len(x_trim)) - 1]
+    u0 = u_trim[min(mode, len(u_trim)) - 1]
+    u = float((u0 + K @ (np.array([omega_z, alpha]) - x0))[0])
+    return min(max(u, -gain_set.u_limit), gain_set.u_limit)
+
+
+def stamp_s(msg: Any) -> float:
+    return float(msg.header.stamp.sec) + 1e-9 * float(msg.header.stamp.nanosec)
+
+
+def test_loop_in_one_process_switches_at_separation(ros: RosTestEnv, gains_file: Path) -> None:
+    controller = ControllerNode(
+        context=ros.context,
+        parameter_overrides=[
+            Parameter("gains_file", value=str(gains_file)),
+            Parameter("use_sim_time", value=True),
+        ],
+    )
+    simulator = SimulatorNode(
+        context=ros.context,
+        parameter_overrides=[
+            Parameter("scenario", value=LINEAR),
+            Parameter("duration_s", value=0.6),
+            Parameter("separation_time_s", value=0.3),
+            Parameter("min_state_subscribers", value=2),
+        ],
+    )
+    for node in (controller, simulator):
+        ros.nodes.append(node)
+        ros.executor.add_node(node)
+    probe = ros.node("probe")
+    states: dict[int, VehicleState] = {}
+    commands: dict[int, ElevatorCommand] = {}
+    gain_sets: list[GainSet] = []
+    events: list[SeparationEvent] = []
+    probe.create_subscription(
+        VehicleState, STATE_TOPIC, lambda m: states.setdefault(m.step, m), stream_qos(1000)
+    )
+    probe.create_subscription(
+        ElevatorCommand,
+        ELEVATOR_COMMAND_TOPIC,
+        lambda m: commands.setdefault(m.step, m),
+        stream_qos(1000),
+    )
+    probe.create_subscription(GainSet, GAIN_SET_TOPIC, gain_sets.append, latched_qos())
+    probe.create_subscription(SeparationEvent, SEPARATION_TOPIC, events.append, latched_qos(6))
+    ros.spin_until(lambda: simulator.phase is Phase.DONE, timeout_s=120.0, what="the run to end")
+    ros.spin_until(lambda: len(commands) == len(states), timeout_s=10.0, what="the last command")
+
+    n_steps = simulator.sim.n_steps
+    assert sorted(states) == list(range(n_steps + 1))
+    assert simulator.missed_commands == 0 and simulator.handshake_timeouts == 0
+    assert gain_sets and gain_sets[-1].id == controller.design.id
+    bolt = [e for e in events if e.phase == SeparationEvent.BOLT_FIRED]
+    assert len(bolt) == 1
+    t0 = stamp_s(bolt[0])
+    assert t0 == pytest.approx(0.3)
+    for step, command in commands.items():
+        state = states[step]
+        assert command.header.stamp == state.header.stamp
+        expected_mode = 2 if stamp_s(state) >= t0 - 1e-9 else 1
+        assert command.mode == expected_mode, f"step {step} at {stamp_s(state):.4f} s"
+        expected = expected_command(gain_sets[-1], command.mode, state.omega_z, state.alpha)
+        assert command.delta_e == pytest.approx(expected, rel=1e-12, abs=1e-15)
+    assert controller.supervisor.switch_count == 1
+
+
+def run_scenario(runs: Path, *extra: str) -> Path:
+    result = subprocess.run(
+        [
+            str(SCENARIO),
+            "--scenario",
+            LINEAR,
+            "--duration-s",
+            "0.5",
+            "--separation-time-s",
+            "0.25",
+            "--runs-dir",
+            str(runs),
+            *extra,
+        ],
+        capture_output=True,
+        text=True,
+        timeout=300,
+        check=False,
+    )
+    assert result.returncode == 0, result.stdout[-3000:] + result.stderr[-3000:]
+    (run_dir,) = [
+        line.split(": ", 1)[1] for line in result.stdout.splitlines() if line.startswith("run: ")
+    ]
+    return Path(run_dir)
+
+
+def test_cross_process_runs_are_recorded_deterministic_and_certified(
+    tmp_path: Path, gains_file: Path
+) -> None:
+    first = run_scenario(tmp_path / "a", "--gains", str(gains_file))
+    second = run_scenario(tmp_path / "b", "--gains", str(gains_file))
+    logs = [read_flight(run / "bag") for run in (first, second)]
+    for log in logs:
+        assert log.state_step.tolist() == list(range(501))
+        assert log.command_step.tolist() == list(range(501))
+    # identical state sequences, bit for bit
+    for name in ("state_t_s", "omega_z_rad_s", "alpha_rad", "delta_e_rad", "command_delta_e_rad"):
+        assert np.array_equal(getattr(logs[0], name), getattr(logs[1], name)), name
+    log = logs[0]
+    gain_set = log.gain_sets[-1]
+    t0 = log.event_time_s(SeparationEvent.BOLT_FIRED)
+    assert t0 == pytest.approx(0.25)
+    assert log.switch_time_s == pytest.approx(t0)
+    for k in range(log.state_step.size):
+        mode = int(log.command_mode[k])
+        assert mode == (2 if log.state_t_s[k] >= t0 - 1e-9 else 1)
+        expected = expected_command(gain_set, mode, log.omega_z_rad_s[k], log.alpha_rad[k])
+        assert log.command_delta_e_rad[k] == pytest.approx(expected, rel=1e-12, abs=1e-15)
+    summary = yaml.safe_load((first / "summary.json").read_text())
+    assert summary["states"] == 501
+    assert summary["missed_steps"] == 0
+    assert summary["after_switch"]["peak_abs_omega_z_rad_s"] > 0.0
+
+
+def test_late_controller_takes_mode_from_latched_separation(
+    ros: RosTestEnv, gains_file: Path
+) -> None:
+    with peer_process([str(PEERS / "latched_publisher_peer.py")], "latched peer") as peer:
+        peer.wait_for_line("PUBLISHED", timeout_s=20.0)
+        controller = ControllerNode(
+            context=ros.context,
+            parameter_overrides=[Parameter("gains_file", value=str(gains_file))],
+        )
+        ros.nodes.append(controller)
+        ros.executor.add_node(controller)
+        probe = ros.node("probe")
+        statuses: list[ControllerStatus] = []
+        commands: list[ElevatorCommand] = []
+        probe.create_subscription(
+            ControllerStatus, CONTROLLER_STATUS_TOPIC, statuses.append, stream_qos(100)
+        )
+        probe.create_subscription(
+            ElevatorCommand, ELEVATOR_COMMAND_TOPIC, commands.append, stream_qos()
+        )
+        state_pub = probe.create_publisher(VehicleState, STATE_TOPIC, stream_qos())
+        ros.spin_until(
+            lambda: controller.supervisor.separation_phase == SeparationEvent.LATERAL_PUSH_DONE,
+            what="latched phases",
+        )
+        ros.wait_for_publisher_match(state_pub)
+        state = VehicleState(step=7, omega_z=0.01, alpha=0.0)
+        state_pub.publish(state)
+        ros.spin_until(lambda: bool(commands), what="a command")
+    assert commands[0].mode == ElevatorCommand.MODE_WITHOUT_FAIRING
+    assert commands[0].step == 7
+    assert statuses and statuses[-1].active_mode == ElevatorCommand.MODE_WITHOUT_FAIRING
+
+
+def test_nan_state_gives_hold_and_diagnostic(ros: RosTestEnv, gains_file: Path) -> None:
+    controller = ControllerNode(
+        context=ros.context,
+        parameter_overrides=[Parameter("gains_file", value=str(gains_file))],
+    )
+    ros.nodes.append(controller)
+    ros.executor.add_node(controller)
+    probe = ros.node("probe")
+    commands: list[ElevatorCommand] = []
+    diagnostics: list[DiagnosticArray] = []
+    probe.create_subscription(
+        ElevatorCommand, ELEVATOR_COMMAND_TOPIC, commands.append, stream_qos()
+    )
+    probe.create_subscription(DiagnosticArray, DIAGNOSTICS_TOPIC, diagnostics.append, stream_qos())
+    state_pub = probe.create_publisher(VehicleState, STATE_TOPIC, stream_qos())
+    ros.wait_for_publisher_match(state_pub)
+    ros.spin_until(
+        lambda: (
+            probe.count_subscribers(DIAGNOSTICS_TOPIC) >= 1
+            and probe.count_publishers(DIAGNOSTICS_TOPIC) >= 1
+        ),
+        what="diagnostics endpoints",
+    )
+    state_pub.publish(VehicleState(step=0, omega_z=0.02, alpha=0.01))
+    ros.spin_until(lambda: len(commands) == 1, what="first command")
+    good = commands[0]
+    assert not good.hold and good.delta_e != 0.0
+    state_pub.publish(VehicleState(step=1, omega_z=math.nan, alpha=0.01))
+    ros.spin_until(lambda: len(commands) == 2, what="hold command")
+    held = commands[1]
+    assert held.hold
+    assert held.delta_e == good.delta_e  # the last good command is held
+    ros.spin_until(
+        lambda: any(d.status[0].level == DiagnosticStatus.ERROR for d in diagnostics),
+        what="an ERROR diagnostic",
+    )
+    error = next(d for d in diagnostics if d.status[0].level == DiagnosticStatus.ERROR)
+    assert "non-finite" in error.status[0].message
+    assert controller.supervisor.rejected_states == 1
+    state_pub.publish(VehicleState(step=2, omega_z=0.02, alpha=0.01))
+    ros.spin_until(lambda: len(commands) == 3, what="recovery command")
+    assert not commands[2].hold
+    ros.spin_until(
+        lambda: diagnostics[-1].status[0].level == DiagnosticStatus.OK, what="diagnostic back to OK"
+    )
+
+
+def test_controller_refuses_tampered_gains(tmp_path: Path, gains_file: Path) -> None:
+    document = yaml.safe_load(gains_file.read_text())
+    gain_set = document["controller"]["ros__parameters"]["gain_set"]
+    first_mode = gain_set["mode_names"][0]
+    gain_set["K"][first_mode] = [-v for v in gain_set["K"][first_mode]]  # destabilising edit
+    tampered = tmp_path / "tampered.yaml"
+    tampered.write_text(yaml.safe_dump(document))
+    for argv in (
+        [str(CONTROLLER), "--ros-args", "-p", f"gains_file:={tampered}"],
+        [str(CONTROLLER), "--ros-args", "--params-file", str(tampered)],
+    ):
+        result = subprocess.run(argv, capture_output=True, text=True, timeout=60, check=False)
+        assert result.returncode == 2, result.stderr
+        assert "does not match the contents" in result.stderr
+
+
+def test_simulator_names_a_bad_scenario() -> None:
+    result = subprocess.run(
+        [str(SIMULATOR), "--ros-args", "-p", "scenario:=no-such-scenario"],
+        capture_output=True,
+        text=True,
+        timeout=60,
+        check=False,
+    )
+    assert result.returncode == 2
+    assert "no-such-scenario" in result.stderr
+
+
+def test_scenario_cli_refuses_missing_gains_file(tmp_path: Path) -> None:
+    result = subprocess.run(
+        [
+            sys.executable,
+            str(SCENARIO),
+            "--gains",
+            str(tmp_path / "missing.yaml"),
+            "--runs-dir",
+            str(tmp_path),
+        ],
+        capture_output=True,
+        text=True,
+        timeout=60,
+        check=False,
+    )
+    assert result.returncode == 2
+    assert "missing.yaml" in result.stderr
