@@ -64,7 +64,7 @@ def expected_command(gain_set: GainSet, mode: int, omega_z: float, alpha: float)
     x0 = x_trim[min(mode, len(x_trim)) - 1]
     u0 = u_trim[min(mode, len(u_trim)) - 1]
     u = float((u0 + K @ (np.array([omega_z, alpha]) - x0))[0])
-    return min(max(u, -gain_set.u_limit), gain_set.u_limit)
+    return float(min(max(u, -gain_set.u_limit), gain_set.u_limit))
 
 
 def stamp_s(msg: Any) -> float:
