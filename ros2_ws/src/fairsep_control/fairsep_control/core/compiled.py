@@ -12,7 +12,7 @@ parameter application and result unpacking (about 1 ms for these problems).
 from __future__ import annotations
 
 import time
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -134,6 +134,16 @@ class CompiledClarabel:
         self._tensor_c = tensor(c0, slopes_c)
         n_vars = a0.shape[1]
         self._quadratic = sp.csc_matrix((n_vars, n_vars))
+        self._offsets: list[tuple[int, int]] = []
+        offset = 1
+        for value in base:
+            self._offsets.append((offset, int(value.size)))
+            offset += int(value.size)
+        self._theta_buffer = np.ones(offset)
+        self._clarabel_settings = clarabel.DefaultSettings()
+        self._clarabel_settings.verbose = False
+        for key, setting in self._settings.items():
+            setattr(self._clarabel_settings, key, setting)
 
     def _grab(self) -> tuple[sp.csc_matrix, FloatArray, FloatArray]:
         data, _, _ = self._problem.get_problem_data(cp.CLARABEL, solver_opts={})
@@ -148,37 +158,40 @@ class CompiledClarabel:
             return np.zeros(0)
         return np.concatenate([np.asarray(v, dtype=np.float64).ravel(order="C") for v in values])
 
-    def solve(self) -> CompiledSolution:
-        """Solve at the parameters' current values.
+    def solve(self, values: Mapping[int, FloatArray] | None = None) -> CompiledSolution:
+        """Solve at new parameter values.
+
+        Args:
+            values: parameter id -> value; parameters not in it (or all, when None) use their
+                ``.value``. Passing values skips cvxpy's per-assignment validation.
 
         Returns:
             The status, Clarabel's solve time and (if present) the variable values.
         """
         start = time.perf_counter()
-        theta = np.concatenate(
-            [[1.0], self._theta([np.asarray(p.value, dtype=np.float64) for p in self._parameters])]
-        )
+        theta = self._theta_buffer
+        for parameter, (offset, size) in zip(self._parameters, self._offsets, strict=True):
+            value = values.get(parameter.id) if values is not None else None
+            if value is None:
+                value = np.asarray(parameter.value, dtype=np.float64)
+            theta[offset : offset + size] = np.ravel(value)
         matrix = sp.csc_matrix(
             (self._tensor_a @ theta, self._indices, self._indptr), shape=self._shape
         )
-        settings = clarabel.DefaultSettings()
-        settings.verbose = False
-        for key, value in self._settings.items():
-            setattr(settings, key, value)
         solver = clarabel.DefaultSolver(
             self._quadratic,
             self._tensor_c @ theta,
             matrix,
             self._tensor_b @ theta,
             self._cones,
-            settings,
+            self._clarabel_settings,
         )
         solution = solver.solve()
         status = CLARABEL_STATUS.get(str(solution.status), "solver_error")
-        values: dict[int, FloatArray] = {}
+        solution_values: dict[int, FloatArray] = {}
         if status in ("optimal", "optimal_inaccurate"):
             x = np.asarray(solution.x, dtype=np.float64)
             for variable_id, (column, size) in self._columns.items():
-                values[variable_id] = x[column : column + size]
+                solution_values[variable_id] = x[column : column + size]
         wall = time.perf_counter() - start
-        return CompiledSolution(status, float(solution.solve_time), wall, values)
+        return CompiledSolution(status, float(solution.solve_time), wall, solution_values)

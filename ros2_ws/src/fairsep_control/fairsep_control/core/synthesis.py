@@ -434,8 +434,10 @@ class SynthesisProblem:
             self._problem, dpp=True
         ):  # pragma: no cover - construction invariant
             raise SynthesisError("internal error: the synthesis problem is not DPP")
-        self.set_plant(plant)
         self._compiled: CompiledClarabel | None = None
+        self._values: dict[int, FloatArray] = {}
+        self._basis = _svec_basis(n)
+        self.set_plant(plant)
         self.compile_time_s = 0.0
         if solver == "CLARABEL":
             start = time.perf_counter()
@@ -443,11 +445,25 @@ class SynthesisProblem:
                 self._problem, self._problem.parameters(), _CLARABEL_OPTIONS
             )
             self.compile_time_s = time.perf_counter() - start
+        for parameter in self._problem.parameters():
+            self._values[parameter.id] = np.asarray(parameter.value, dtype=np.float64)
 
     @property
     def problem(self) -> cp.Problem:
-        """The underlying cvxpy problem (for inspection and cross-checks)."""
+        """The underlying cvxpy problem, its parameters set to the last values (cross-checks)."""
+        for parameter in self._problem.parameters():
+            value = self._values[parameter.id]
+            parameter.value = value if parameter.ndim else float(value)
         return self._problem
+
+    def _set(self, parameter: cp.Parameter, value: Any) -> None:
+        """Record a parameter value (cvxpy's validating setter only on the cvxpy path)."""
+        array = np.asarray(value, dtype=np.float64)
+        if not np.all(np.isfinite(array)):
+            raise SynthesisError(f"parameter {parameter.name()} must be finite")
+        self._values[parameter.id] = array
+        if self._compiled is None:
+            parameter.value = array if parameter.ndim else float(array)
 
     def set_plant(self, plant: SwitchedPlant) -> None:
         """Set the plant parameter values (same structure as at construction)."""
@@ -456,12 +472,12 @@ class SynthesisProblem:
                 "plant has a different structure (modes, n, m, D/E sizes) from the compiled problem"
             )
         for j, mode in enumerate(plant.modes):
-            self._A[j].value = mode.A
-            self._B[j].value = mode.B
+            self._set(self._A[j], mode.A)
+            self._set(self._B[j], mode.B)
             if self._DD:
                 assert mode.D is not None and mode.E is not None
-                self._DD[j].value = mode.D @ mode.D.T
-                self._E[j].value = mode.E
+                self._set(self._DD[j], mode.D @ mode.D.T)
+                self._set(self._E[j], mode.E)
 
     def solve(
         self,
@@ -489,9 +505,9 @@ class SynthesisProblem:
         if plant is not None:
             self.set_plant(plant)
         if disk is not None:
-            self._d.value = float(disk.d)
-            self._r.value = float(disk.r)
-        self._beta.value = float(beta)
+            self._set(self._d, disk.d)
+            self._set(self._r, disk.r)
+        self._set(self._beta, beta)
         scale = 1.0
         if self.n_x0:
             if x0_set is None or len(x0_set) != self.n_x0 or u_max is None:
@@ -499,12 +515,12 @@ class SynthesisProblem:
             points = [np.asarray(x0, dtype=np.float64).ravel() for x0 in x0_set]
             scale = max(float(x0 @ x0) for x0 in points)
             for parameter, x0 in zip(self._x0, points, strict=True):
-                parameter.value = x0 / math.sqrt(scale)
-            self._u2.value = float(u_max) ** 2 / scale
+                self._set(parameter, x0 / math.sqrt(scale))
+            self._set(self._u2, float(u_max) ** 2 / scale)
         if gain_bound is not None:
-            self._g2.value = float(gain_bound) ** 2
+            self._set(self._g2, float(gain_bound) ** 2)
         if self._compiled is not None:
-            result = self._compiled.solve()
+            result = self._compiled.solve(self._values)
             status, solve_time, wall = result.status, result.solve_time_s, result.wall_time_s
             w_value = result.values.get(self._w.id)
             z_values = [result.values.get(z.id) for z in self._z]
@@ -524,7 +540,7 @@ class SynthesisProblem:
         if w_value is None or any(z is None for z in z_values):
             return _Solved(status, solve_time, wall, None, [])
         n, m = self._B[0].shape
-        W = scale * np.reshape(_svec_basis(n) @ np.asarray(w_value), (n, n))
+        W = scale * np.reshape(self._basis @ np.asarray(w_value), (n, n))
         Z = [scale * np.reshape(np.asarray(z), (m, n)) for z in z_values]
         return _Solved(status, solve_time, wall, W, Z)
 
