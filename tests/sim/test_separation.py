@@ -3,12 +3,14 @@
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 import numpy as np
+import pytest
 
 from fairsep_sim.core.scenario import load_scenario
 from fairsep_sim.core.separation import SeparationPhase
-from fairsep_sim.core.simulation import Simulation
+from fairsep_sim.core.simulation import Simulation, simulate_closed_loop
 
 
 def _profile_samples() -> tuple[np.ndarray, dict[str, np.ndarray]]:
@@ -87,3 +89,21 @@ def test_linear_scenario_switches_at_t0() -> None:
     result = sim.run(lambda o: 0.0)
     switch = int(np.argmax(result.configuration == 2))
     assert math.isclose(result.t_s[switch], 20.0, abs_tol=1e-9)
+
+
+def test_calibrated_magnitudes_give_about_14_deg_s_with_the_default_design() -> None:
+    # The magnitudes in data/separation/paper-2.1.yaml are calibrated by
+    # tools/calibrate_disturbance.py against the default design; this fails when they go stale.
+    synthesis = pytest.importorskip("fairsep_control.core.synthesis")
+    design = synthesis.synthesize_request(synthesis.default_design_request())
+    assert design.status == "certified"
+    scenario = load_scenario("separation-nonlinear")
+    result = simulate_closed_loop(scenario, [design.gain(1), design.gain(2)], duration_s=21.0)
+    after = result.t_s >= scenario.separation_time_s
+    peak_deg_s = math.degrees(float(np.max(np.abs(result.omega_z_rad_s[after]))))
+    assert 12.6 <= peak_deg_s <= 15.4, "rerun tools/calibrate_disturbance.py --write"
+    source = (
+        Path(__file__).parents[2]
+        / "ros2_ws/src/fairsep_sim/fairsep_sim/data/separation/paper-2.1.yaml"
+    ).read_text()
+    assert "calibrated by tools/calibrate_disturbance.py on " in source
