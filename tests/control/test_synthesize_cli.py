@@ -235,12 +235,11 @@ def test_installed_console_script_runs(tmp_path: Path) -> None:
     if not INSTALLED.exists():
         pytest.skip(f"{INSTALLED} not built (run 'bash tools/setup.sh' / make setup)")
     out = tmp_path / "gains.yaml"
+    setup = REPO / "ros2_ws" / "install" / "setup.bash"
+    # As `ros2 run` would: inside the sourced workspace.
+    command = f'source "{setup}" && exec "{INSTALLED}" --design default --out "{out}" --json'
     result = subprocess.run(
-        [str(INSTALLED), "--design", "default", "--out", str(out), "--json"],
-        capture_output=True,
-        text=True,
-        timeout=120,
-        check=False,
+        ["bash", "-c", command], capture_output=True, text=True, timeout=120, check=False
     )
     assert result.returncode == 0, result.stderr
     assert json.loads(result.stdout)["status"] == "certified"
