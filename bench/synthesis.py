@@ -18,10 +18,13 @@ Run: ``PYTHONPATH=ros2_ws/src/fairsep_control .venv/bin/python bench/synthesis.p
 from __future__ import annotations
 
 import argparse
+import os
 import platform
 import statistics
 import time
 from dataclasses import replace
+from importlib import metadata
+from pathlib import Path
 from typing import Any, cast
 
 import numpy as np
@@ -90,14 +93,26 @@ def run_case(theorem: str, plant_name: str, disk: Disk | None, solves: int) -> d
     }
 
 
+def cpu_model() -> str:
+    """CPU model name from /proc/cpuinfo (Linux), else platform.processor()."""
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or platform.machine()
+
+
 def main() -> None:
     """Print the table and the RESULT line."""
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--solves", type=int, default=40, help="warm solves per theorem")
     args = parser.parse_args()
     print(
-        f"# {time.strftime('%Y-%m-%d %H:%M %Z')}, {platform.node()}, {platform.processor() or ''}"
-        f" {platform.machine()}, Python {platform.python_version()}, numpy {np.__version__}"
+        f"# {time.strftime('%Y-%m-%d %H:%M %Z')}, host {platform.node()}, {cpu_model()} "
+        f"x{os.cpu_count()}, Python {platform.python_version()}, numpy {np.__version__}, "
+        f"clarabel {metadata.version('clarabel')}, cvxpy {metadata.version('cvxpy')}"
     )
     print(
         f"{'theorem':<12} {'cold ms':>8} {'compile ms':>10} {'warm ms':>8} {'solver ms':>9} "
