@@ -14,6 +14,7 @@ from typing import Any
 
 import numpy as np
 import pytest
+from builtin_interfaces.msg import Time
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from mcap.reader import make_reader
 from mcap.records import Message
@@ -298,3 +299,32 @@ def test_refuses_an_existing_non_empty_output_dir(tmp_path: Path) -> None:
     assert recorder.process.returncode == 2
     assert "not empty" in output
     assert os.listdir(tmp_path) == ["earlier_run.mcap"]
+
+
+def test_sim_time_stamps_messages_with_the_latest_clock(ros: RosTestEnv, tmp_path: Path) -> None:
+    """With use_sim_time, log_time is the sim time of the last /clock received before."""
+    node = ros.node("recorder_sim_time_publisher")
+    clock = node.create_publisher(Clock, CLOCK_TOPIC, clock_qos())
+    state = node.create_publisher(VehicleState, STATE_TOPIC, stream_qos(DEEP))
+    bag = tmp_path / "bag"
+    with peer_process(recorder_argv(bag, "use_sim_time:=true"), "recorder") as recorder:
+        recorder.wait_for_line("recording to", timeout_s=20.0)
+        for publisher in (clock, state):
+            ros.wait_for_publisher_match(publisher, timeout_s=20.0)
+        for seconds in (5, 7):
+            clock.publish(Clock(clock=Time(sec=seconds, nanosec=250)))
+            wait_acked([clock])
+            for k in range(10):
+                state.publish(VehicleState(step=k))
+            wait_acked([state])
+        lines = finish(recorder)
+        assert recorder.process.returncode == 0, "\n".join(lines)
+    with find_mcap_file(bag).open("rb") as stream:
+        reader = make_reader(stream)
+        stamps = [
+            (channel.topic, message.log_time)
+            for _, channel, message in reader.iter_messages(log_time_order=False)
+        ]
+    first, second = 5_000_000_250, 7_000_000_250
+    assert [t for topic, t in stamps if topic == CLOCK_TOPIC] == [first, second]
+    assert [t for topic, t in stamps if topic == STATE_TOPIC] == [first] * 10 + [second] * 10

@@ -1,38 +1,49 @@
 """recorder: records every /fairsep/* topic, /clock and /diagnostics as raw CDR into a rosbag2 bag.
 
-Subscriptions are raw (``raw=True``: the CDR bytes, never deserialised). The known topics of
-:mod:`fairsep_control.topics` are subscribed at start-up with their own QoS (latched topics
-transient-local, so their history arrives), and the ROS graph is polled every
-``discovery_period_s`` for further topics matching ``topics_regex``, subscribed with a QoS
-adapted to their publishers. Messages go through :class:`~fairsep_sim.core.bag_io.
-BackgroundBagWriter` into an MCAP file that is chunked and flushed every ``flush_period_s``; a
-recorder killed with SIGKILL leaves a file that ``recover-bag`` makes readable again.
+Subscriptions are raw (the CDR bytes, never deserialised). The known topics of
+:mod:`fairsep_control.topics` are subscribed at start-up with their publishers' reliability and
+durability (latched topics transient-local with their depth, so their history arrives; streams
+KEEP_ALL, so a busy recorder makes the middleware wait instead of overwriting). The ROS graph is
+polled every ``discovery_period_s`` for further topics matching ``topics_regex``, subscribed
+with a QoS adapted to their publishers.
 
-Time stamps (rosbag2 conventions): ``log_time`` is the receive time on the recorder's clock
-(ROS time: sim time from /clock when ``use_sim_time`` is true, else the system clock; without
-sim time the middleware's reception time stamp is used, which is the same clock);
-``publish_time`` is the publisher's source time stamp (system clock).
+Per-message path: the subscriptions sit on a node no executor spins; the writer thread of
+:class:`~fairsep_sim.core.bag_io.BackgroundBagWriter` wakes every ``poll_period_s``, takes every
+pending message straight from each subscription (bytes + MessageInfo, one C call each) and
+writes it. One wake-up serves many messages, instead of one executor round per message. The
+MCAP file is chunked and flushed every ``flush_period_s``; a recorder killed with SIGKILL leaves
+a file that ``recover-bag`` makes readable again.
 
-Loss accounting: per topic, ``received`` messages handed over by the middleware, ``written``
-to the bag, ``lost = received - written``, and ``missed``: gaps in each publisher's
-publication sequence numbers (messages the middleware never delivered, e.g. because the
-recorder's queue overflowed).
+Time stamps (rosbag2 conventions): ``log_time`` is the receive time: the middleware's reception
+time stamp (system clock), or with ``use_sim_time`` the sim time of the latest /clock message
+the recorder received before the message (read from the recorded /clock itself, so it does not
+depend on when the writer thread woke up); ``publish_time`` is the publisher's source time stamp
+(system clock).
+
+Loss accounting: per topic, ``received`` (taken from the middleware), ``written`` (to the bag),
+``lost = received - written``, and ``missed``: samples the middleware reports as lost before
+receipt (``message_lost`` events, e.g. a publisher's KEEP_LAST history overwrote samples the
+recorder had not acknowledged yet).
 """
 
 from __future__ import annotations
 
+import bisect
 import importlib
 import re
 import signal
+import struct
 import sys
+import threading
 import time
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 import rclpy
-from rclpy.executors import Executor, ExternalShutdownException, SingleThreadedExecutor
+from rclpy.event_handler import SubscriptionEventCallbacks
+from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.signals import SignalHandlerOptions
@@ -66,8 +77,6 @@ KNOWN_TOPICS: dict[str, tuple[str, Callable[[], QoSProfile]]] = {
     topics.DIAGNOSTICS_TOPIC: ("diagnostic_msgs/msg/DiagnosticArray", topics.stream_qos),
 }
 
-DEFAULT_QUEUE_DEPTH = 1000
-
 
 def qos_record(profile: QoSProfile) -> QosRecord:
     """A rclpy QoS profile in rosbag2's metadata form."""
@@ -90,18 +99,35 @@ def _message_class(type_name: str) -> Any:
     return getattr(importlib.import_module(f"{package}.msg"), name)
 
 
-def _recorder_qos(profile: QoSProfile, queue_depth: int) -> QoSProfile:
-    """The publishers' QoS with a deeper history for volatile streams.
+#: How often the writer thread serves message_lost events [s].
+EVENT_CHECK_PERIOD_S = 0.2
 
-    Depth is not part of QoS matching; it is the recorder's receive buffer, deep so that a
-    briefly busy recorder does not drop. Transient-local topics keep their depth (it says how
-    much latched history they offer).
+
+def _never_called(_message: bytes) -> None:
+    """Callback of subscriptions no executor spins (their messages are taken directly)."""
+
+
+def _clock_ns(data: bytes) -> int:
+    """Sim time [ns] in a serialized rosgraph_msgs/Clock (CDR: 4-byte header, int32, uint32)."""
+    order = "<" if data[1] & 1 else ">"
+    seconds, nanoseconds = struct.unpack_from(f"{order}iI", data, 4)
+    return int(seconds) * 1_000_000_000 + int(nanoseconds)
+
+
+def _recorder_qos(profile: QoSProfile) -> QoSProfile:
+    """The publishers' QoS, with KEEP_ALL history for volatile streams.
+
+    History is not part of QoS matching; it is the recorder's receive buffer. KEEP_ALL (with
+    reliable delivery) means a briefly busy recorder makes the middleware wait instead of
+    overwriting unread samples, and samples a publisher drops before the recorder acknowledged
+    them are reported as ``message_lost`` (counted as ``missed``). Transient-local topics keep
+    their exact profile (its depth is the latched history they offer).
     """
     if profile.durability == DurabilityPolicy.TRANSIENT_LOCAL:
         return profile
     return QoSProfile(
-        history=HistoryPolicy.KEEP_LAST,
-        depth=max(int(profile.depth), queue_depth),
+        history=HistoryPolicy.KEEP_ALL,
+        depth=int(profile.depth),
         reliability=profile.reliability,
         durability=profile.durability,
     )
@@ -117,7 +143,7 @@ class _RecordedTopic:
     channel_id: int = -1
     received: int = 0
     missed: int = 0
-    last_sequence: dict[bytes, int] = field(default_factory=dict)
+    message_class: Any = None
     subscription: Subscription[Any] | None = None
 
 
@@ -143,22 +169,50 @@ class RecorderNode(Node):
         flush_period_s = float(self.declare_parameter("flush_period_s", 1.0).value)
         discovery_period_s = float(self.declare_parameter("discovery_period_s", 0.5).value)
         compression = str(self.declare_parameter("compression", "zstd").value)
-        self._queue_depth = int(self.declare_parameter("queue_depth", DEFAULT_QUEUE_DEPTH).value)
         self._use_sim_time = bool(self.get_parameter("use_sim_time").value)
+        poll_period_s = float(self.declare_parameter("poll_period_s", 0.01).value)
 
         bag_dir = Path(output_dir or time.strftime("fairsep_%Y_%m_%d-%H_%M_%S"))
+        self.bag_dir = bag_dir
+        writer = BagWriter(
+            bag_dir,
+            chunk_size_bytes=chunk_size_bytes,
+            compression=compression,
+            custom_data={"fairsep.recorder": "fairsep_sim recorder"},
+        )
+        self._recorded: dict[str, _RecordedTopic] = {}
+        #: What the writer thread polls; replaced (never mutated) when a topic is added.
+        self._polled: tuple[_RecordedTopic, ...] = ()
+        self._clock_marks: list[tuple[int, int]] = []  # (receive time, sim time) [ns]
+        self._sim_now_ns = 0
+        # Subscriptions live on a node no executor spins: the writer thread takes their
+        # messages directly, many per wake-up, instead of one executor callback per message.
+        self._subscriber_node = Node(
+            f"{self.get_name()}_subscriptions",
+            context=self.context,
+            start_parameter_services=False,
+            enable_rosout=False,
+        )
+        # Their message_lost event handlers live on a third node, checked by the writer thread
+        # without waiting: in a wait set that blocks, rmw_fastrtps wakes them on every message.
+        self._events_node = Node(
+            f"{self.get_name()}_events",
+            context=self.context,
+            start_parameter_services=False,
+            enable_rosout=False,
+        )
+        self._events_executor = SingleThreadedExecutor(context=self.context)
+        self._events_executor.add_node(self._events_node)
+        self._events_lock = threading.Lock()
+        self._events_checked = 0.0
         self._definitions = MessageDefinitionSource()
         self._bag = BackgroundBagWriter(
-            BagWriter(
-                bag_dir,
-                chunk_size_bytes=chunk_size_bytes,
-                compression=compression,
-                custom_data={"fairsep.recorder": "fairsep_sim recorder"},
-            ),
+            writer,
             flush_period_s=flush_period_s,
+            poll_period_s=poll_period_s,
+            poll=self._take_all,
+            autostart=False,
         )
-        self.bag_dir = bag_dir
-        self._recorded: dict[str, _RecordedTopic] = {}
         self._skipped: set[str] = set()
         self._finished = False
         self.get_logger().info(
@@ -167,8 +221,9 @@ class RecorderNode(Node):
         )
         for name, (type_name, qos_factory) in KNOWN_TOPICS.items():
             if self._wanted(name):
-                self._subscribe(name, type_name, _recorder_qos(qos_factory(), self._queue_depth))
+                self._subscribe(name, type_name, _recorder_qos(qos_factory()))
         self._discovery_timer = self.create_timer(discovery_period_s, self._discover)
+        self._bag.start()
 
     def _wanted(self, name: str) -> bool:
         return name in self._extra_topics or self._topics_regex.search(name) is not None
@@ -180,37 +235,95 @@ class RecorderNode(Node):
             self._skipped.add(name)
             self.get_logger().warning(f"not recording {name}: type {type_name} unusable ({error})")
             return
-        recorded = _RecordedTopic(name=name, type_name=type_name, qos=qos)
-        recorded.subscription = self.create_subscription(
-            message_class, name, self._callback_for(recorded), qos, raw=True
+        recorded = _RecordedTopic(
+            name=name, type_name=type_name, qos=qos, message_class=message_class
         )
+        subscription = self._subscriber_node.create_subscription(
+            message_class,
+            name,
+            _never_called,
+            qos,
+            raw=True,
+            event_callbacks=SubscriptionEventCallbacks(
+                message_lost=lambda lost: self._on_message_lost(recorded, lost)
+            ),
+        )
+        with self._events_lock:
+            for handler in subscription.event_handlers:
+                self._subscriber_node.remove_waitable(handler)
+                self._events_node.add_waitable(handler)
+        recorded.subscription = subscription
+        if name == topics.CLOCK_TOPIC:
+            self._polled = (recorded, *self._polled)  # /clock first: it dates the others
+        else:
+            self._polled = (*self._polled, recorded)
         self._recorded[name] = recorded
         self.get_logger().info(
             f"subscribed {name} [{type_name}] {qos.reliability.name.lower()} "
-            f"{qos.durability.name.lower()} depth {qos.depth}"
+            f"{qos.durability.name.lower()} {qos.history.name.lower()}"
+            + (f" depth {qos.depth}" if qos.history == HistoryPolicy.KEEP_LAST else "")
         )
 
-    def _callback_for(self, recorded: _RecordedTopic) -> Callable[[bytes, Any], None]:
+    def _take_all(self) -> int:
+        """Take every message the middleware holds for the recorder (writer thread).
+
+        ``log_time``: the middleware's receive time (system clock), or with ``use_sim_time`` the
+        sim time of the latest /clock message received before it. ``publish_time``: the
+        publisher's source time stamp (system clock).
+        """
+        taken = 0
         put = self._bag.put
-        clock = self.get_clock()
-        use_sim_time = self._use_sim_time
-        last_sequence = recorded.last_sequence
+        sim_time = self._use_sim_time
+        for recorded in self._polled:
+            subscription = recorded.subscription
+            if subscription is None:
+                continue
+            is_clock = sim_time and recorded.name == topics.CLOCK_TOPIC
+            with subscription.handle:
+                take = subscription.handle.take_message
+                message_class = recorded.message_class
+                while (result := take(message_class, True)) is not None:
+                    data, info = result
+                    received_ns = info["received_timestamp"]
+                    if recorded.channel_id < 0:
+                        self._register(recorded)
+                    recorded.received += 1
+                    if is_clock:
+                        self._sim_now_ns = _clock_ns(data)
+                        self._clock_marks.append((received_ns, self._sim_now_ns))
+                        log_time = self._sim_now_ns
+                    elif sim_time:
+                        log_time = self._sim_time_at(received_ns)
+                    else:
+                        log_time = received_ns
+                    put((recorded.channel_id, log_time, info["source_timestamp"], data))
+                    taken += 1
+        if len(self._clock_marks) > 1:
+            del self._clock_marks[:-1]  # the latest mark dates messages of the next round
+        if time.monotonic() - self._events_checked >= EVENT_CHECK_PERIOD_S:
+            self.check_events()
+        return taken
 
-        def on_message(data: bytes, info: Any) -> None:
-            recorded.received += 1
-            if recorded.channel_id < 0:
-                self._register(recorded)
-            log_time = clock.now().nanoseconds if use_sim_time else info["received_timestamp"]
-            put((recorded.channel_id, log_time, info["source_timestamp"], data))
-            sequence = info["publication_sequence_number"]
-            if sequence is not None:
-                publisher = info["publisher_gid"]["data"]
-                previous = last_sequence.get(publisher)
-                if previous is not None and sequence > previous + 1:
-                    recorded.missed += sequence - previous - 1
-                last_sequence[publisher] = sequence
+    def check_events(self) -> None:
+        """Serve pending message_lost events (never waits; called from the writer thread)."""
+        self._events_checked = time.monotonic()
+        with self._events_lock:
+            for _ in range(len(self._polled)):
+                self._events_executor.spin_once(timeout_sec=0.0)
 
-        return on_message
+    def _sim_time_at(self, received_ns: int) -> int:
+        """Sim time of the latest /clock message received before ``received_ns`` (0 if none)."""
+        marks = self._clock_marks
+        index = bisect.bisect_right(marks, (received_ns, 2**63)) - 1
+        return marks[index][1] if index >= 0 else (marks[0][1] if marks else 0)
+
+    def _on_message_lost(self, recorded: _RecordedTopic, lost: Any) -> None:
+        """The middleware reports samples this subscription will never receive."""
+        recorded.missed = int(lost.total_count)
+        self.get_logger().warning(
+            f"{recorded.name}: {lost.total_count_change} message(s) lost before receipt "
+            f"({lost.total_count} so far)"
+        )
 
     def _offered_qos(self, recorded: _RecordedTopic) -> tuple[QosRecord, ...]:
         """The publishers' QoS as the graph reports it, else the recorder's own."""
@@ -255,8 +368,8 @@ class RecorderNode(Node):
             reliable = all(p.reliability == ReliabilityPolicy.RELIABLE for p in profiles)
             latched = all(p.durability == DurabilityPolicy.TRANSIENT_LOCAL for p in profiles)
             qos = QoSProfile(
-                history=HistoryPolicy.KEEP_LAST,
-                depth=self._queue_depth,
+                history=HistoryPolicy.KEEP_ALL,
+                depth=max(1, *(int(p.depth) for p in profiles)),
                 reliability=ReliabilityPolicy.RELIABLE
                 if reliable
                 else ReliabilityPolicy.BEST_EFFORT,
@@ -266,25 +379,17 @@ class RecorderNode(Node):
             )
             self._subscribe(name, type_names[0], qos)
 
+    def _before_finish(self) -> None:
+        """Last look at loss events; store topics without messages (as rosbag2 does)."""
+        self.check_events()
+        for recorded in self._recorded.values():
+            if recorded.channel_id < 0:
+                self._register(recorded)
+
     @property
     def received_total(self) -> int:
         """Messages received so far over all topics."""
         return sum(r.received for r in self._recorded.values())
-
-    def take_pending(self, executor: Executor, timeout_s: float = 2.0) -> None:
-        """Before finishing: take what the middleware already holds, until nothing arrives.
-
-        Stops after 0.1 s without a new message or after ``timeout_s``.
-        """
-        self._discovery_timer.cancel()
-        deadline = time.monotonic() + timeout_s
-        quiet_since = time.monotonic()
-        before = self.received_total
-        while time.monotonic() < deadline and time.monotonic() - quiet_since < 0.1:
-            executor.spin_once(timeout_sec=0.02)
-            now_total = self.received_total
-            if now_total != before:
-                before, quiet_since = now_total, time.monotonic()
 
     @property
     def recorded_topics(self) -> list[str]:
@@ -300,20 +405,23 @@ class RecorderNode(Node):
             return True
         self._finished = True
         self._discovery_timer.cancel()
-        for recorded in self._recorded.values():
-            if recorded.subscription is not None:
-                self.destroy_subscription(recorded.subscription)
-                recorded.subscription = None
-        for recorded in self._recorded.values():
-            if recorded.channel_id < 0:
-                self._register(recorded)
         error: BagError | None = None
         try:
-            summary = self._bag.close()
+            summary = self._bag.close(before_finish=self._before_finish)
             written = summary.counts
         except BagError as failure:
             error = failure
             written = self._bag.writer.counts
+        for recorded in self._recorded.values():
+            if recorded.subscription is not None:
+                for handler in recorded.subscription.event_handlers:  # back to their node
+                    self._events_node.remove_waitable(handler)
+                    self._subscriber_node.add_waitable(handler)
+                self._subscriber_node.destroy_subscription(recorded.subscription)
+                recorded.subscription = None
+        self._subscriber_node.destroy_node()
+        self._events_executor.shutdown(timeout_sec=1.0)
+        self._events_node.destroy_node()
         logger = self.get_logger()
         total_received = total_written = total_missed = 0
         for name in sorted(self._recorded):
@@ -367,7 +475,6 @@ def main(args: Sequence[str] | None = None) -> int:
     try:
         while not stop_requested and rclpy.ok():
             executor.spin_once(timeout_sec=0.1)
-        node.take_pending(executor)
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
     finally:

@@ -17,7 +17,7 @@ import collections
 import os
 import threading
 import time
-from collections.abc import Iterator, Mapping, Sequence
+from collections.abc import Callable, Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
 from importlib.metadata import PackageNotFoundError, version
 from pathlib import Path
@@ -52,6 +52,8 @@ DEFAULT_CHUNK_SIZE_BYTES = 1024 * 1024
 ROS_DISTRO = "kilted"
 #: Bytes of an MCAP Message record besides its data (opcode, length, channel, seq, two times).
 _MESSAGE_RECORD_OVERHEAD = 1 + 8 + 2 + 4 + 8 + 8
+#: Messages written per lock hold by the background writer.
+_DRAIN_BATCH = 1000
 _COMPRESSION = {
     "zstd": CompressionType.ZSTD,
     "lz4": CompressionType.LZ4,
@@ -439,23 +441,34 @@ class BackgroundBagWriter:
     """A :class:`BagWriter` driven by its own thread, so producers only append to a queue.
 
     The producer's path per message is one ``deque.append`` of ``(channel_id, log_time_ns,
-    publish_time_ns, data)`` (:attr:`put`). The thread drains the queue, writes, and flushes
-    the chunk in progress every ``flush_period_s`` so at most that much is lost on SIGKILL.
+    publish_time_ns, data)`` (:attr:`put`). Alternatively (or as well) ``poll`` is called by the
+    thread every cycle to pull messages from their source and :attr:`put` them; it returns how
+    many it pulled. Each cycle the thread writes what is queued, then sleeps ``poll_period_s``
+    (unless a backlog is left), and flushes the chunk in progress every ``flush_period_s``, so
+    at most that much is lost on SIGKILL.
 
     Args:
         writer: the bag to write.
         flush_period_s: time between forced chunk flushes [s].
-        poll_period_s: how long the thread sleeps when the queue is empty [s].
+        poll_period_s: how long the thread sleeps between cycles [s].
+        poll: pulls pending messages into :attr:`put`; returns their number.
+        autostart: start the thread at once (else call :meth:`start`).
     """
 
     def __init__(
-        self, writer: BagWriter, flush_period_s: float = 1.0, poll_period_s: float = 0.005
+        self,
+        writer: BagWriter,
+        flush_period_s: float = 1.0,
+        poll_period_s: float = 0.01,
+        poll: Callable[[], int] | None = None,
+        autostart: bool = True,
     ) -> None:
         if flush_period_s <= 0.0:
             raise BagError(f"flush_period_s must be positive, got {flush_period_s}")
         self.writer = writer
         self.flush_period_s = flush_period_s
         self.poll_period_s = poll_period_s
+        self._poll = poll or (lambda: 0)
         self._queue: collections.deque[tuple[int, int, int, bytes]] = collections.deque()
         #: Hot path for producers: ``put((channel_id, log_time_ns, publish_time_ns, data))``.
         self.put = self._queue.append
@@ -463,6 +476,11 @@ class BackgroundBagWriter:
         self._stop = threading.Event()
         self._thread = threading.Thread(target=self._run, name="bag-writer", daemon=True)
         self.error: BaseException | None = None
+        if autostart:
+            self.start()
+
+    def start(self) -> None:
+        """Start the writer thread (done by the constructor unless ``autostart=False``)."""
         self._thread.start()
 
     def add_topic(self, spec: TopicSpec) -> int:
@@ -480,7 +498,7 @@ class BackgroundBagWriter:
         queue = self._queue
         write = self.writer.write
         with self._lock:
-            while queue and written < 10_000:
+            while queue and written < _DRAIN_BATCH:
                 channel_id, log_ns, publish_ns, data = queue.popleft()
                 write(channel_id, log_ns, data, publish_ns)
                 written += 1
@@ -490,31 +508,52 @@ class BackgroundBagWriter:
         last_flush = time.monotonic()
         try:
             while not self._stop.is_set():
-                written = self._drain()
+                self._poll()
+                backlog = self._drain() >= _DRAIN_BATCH
                 now = time.monotonic()
                 if now - last_flush >= self.flush_period_s:
                     with self._lock:
                         self.writer.flush()
                     last_flush = now
-                if not written:
+                if not backlog:  # sleep between rounds: few wake-ups, many messages each
                     self._stop.wait(self.poll_period_s)
         except BaseException as error:  # reported by close(); the recorder counts the loss
             self.error = error
 
-    def close(self) -> BagSummary:
-        """Stop the thread, write what is queued and finish the bag.
+    def close(
+        self,
+        settle_s: float = 0.1,
+        timeout_s: float = 2.0,
+        before_finish: Callable[[], None] | None = None,
+    ) -> BagSummary:
+        """Stop the thread, write what is queued (and what ``poll`` still brings) and finish.
+
+        After the thread stopped, ``poll`` is called until it has brought nothing for
+        ``settle_s`` (or ``timeout_s`` passed), so messages already on their way are kept.
+        ``before_finish`` runs last before the file is finished (e.g. to add empty topics).
 
         Raises:
             BagError: the writer thread failed (the bag is closed as far as possible).
         """
         self._stop.set()
-        self._thread.join()
+        if self._thread.is_alive():
+            self._thread.join()
         if self.error is None:
             try:
-                while self._drain():
-                    pass
+                deadline = time.monotonic() + timeout_s
+                quiet_since = time.monotonic()
+                while time.monotonic() < deadline:
+                    if self._poll():
+                        quiet_since = time.monotonic()
+                    while self._drain():
+                        pass
+                    if time.monotonic() - quiet_since >= settle_s:
+                        break
+                    time.sleep(self.poll_period_s)
             except Exception as error:
                 self.error = error
+        if before_finish is not None:
+            before_finish()
         summary = self.writer.close()
         if self.error is not None:
             raise BagError(f"writing {self.writer.mcap_path} failed: {self.error}") from self.error
