@@ -11,7 +11,7 @@ setup:
 	@bash tools/setup.sh
 
 run: setup
-	@$(ENV) && bash tools/run.sh
+	@bash tools/run.sh $(RUN_ARGS)
 
 test: setup lint typecheck pytest
 

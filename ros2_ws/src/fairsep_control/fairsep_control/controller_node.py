@@ -32,6 +32,7 @@ from fairsep_control.core.design_source import (
     resolve_design,
 )
 from fairsep_control.core.switching import SwitchingSupervisor, WatchdogLimits
+from fairsep_control.executors import make_executor
 from fairsep_control.topics import (
     CONTROLLER_STATUS_TOPIC,
     DIAGNOSTICS_TOPIC,
@@ -236,7 +237,9 @@ def main(args: list[str] | None = None) -> None:
     code = 0
     try:
         node = ControllerNode()
-        rclpy.spin(node)
+        executor = make_executor()
+        executor.add_node(node)
+        executor.spin()
     except (KeyboardInterrupt, ExternalShutdownException):
         code = 0
     except (DesignSourceError, ValueError) as error:

@@ -27,6 +27,7 @@ from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from rosgraph_msgs.msg import Clock
 
+from fairsep_control.executors import make_executor
 from fairsep_control.topics import (
     AERO_DISTURBANCE_TOPIC,
     CLOCK_TOPIC,
@@ -325,8 +326,10 @@ def main(args: list[str] | None = None) -> None:
     code = 0
     try:
         node = SimulatorNode()
+        executor = make_executor()
+        executor.add_node(node)
         while rclpy.ok() and node.phase is not Phase.DONE:
-            rclpy.spin_once(node, timeout_sec=0.1)
+            executor.spin_once(timeout_sec=0.1)
         code = node.exit_code
     except (KeyboardInterrupt, ExternalShutdownException):
         code = 130 if node is None or node.phase is not Phase.DONE else 0
