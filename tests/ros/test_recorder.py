@@ -287,8 +287,10 @@ def test_sigkilled_recorder_leaves_a_recoverable_bag(ros: RosTestEnv, tmp_path: 
     assert 1200 <= len(recovered) <= 2000
     assert recovered == states[: len(recovered)]  # an exact prefix of what was published
     assert report.message_counts == {STATE_TOPIC: len(recovered)}
-    assert read_with_rosbags(bag)[STATE_TOPIC] == [plain(m) for m in recovered]
-    assert read_with_mcap(bag)[STATE_TOPIC] == [plain(m) for m in recovered]
+    # Readers that order by log time may swap messages received in the same nanosecond.
+    expected = [plain(m) for m in recovered]
+    for reader in (read_with_rosbags, read_with_mcap):
+        assert sorted(reader(bag)[STATE_TOPIC], key=lambda m: m["step"]) == expected
     assert read_metadata(bag)["message_count"] == len(recovered)
 
 

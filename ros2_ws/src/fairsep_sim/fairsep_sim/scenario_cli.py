@@ -40,6 +40,10 @@ PROGRESS = re.compile(
 DONE = re.compile(r"done: .*real-time factor (?P<rtf>[0-9.]+)\)")
 
 
+#: The recorder's node that owns its subscriptions (fairsep_sim.recorder_node).
+RECORDER_SUBSCRIBER_NODE = "recorder_subscriptions"
+
+
 class ScenarioRunError(RuntimeError):
     """A process of the run failed or the run could not be set up."""
 
@@ -197,6 +201,8 @@ def run_scenario(args: argparse.Namespace) -> int:
         "duration_s": float(probe.duration_s),
         "separation_time_s": float(probe.separation_time_s),
         "min_state_subscribers": 1 if args.no_record else 2,
+        "wait_for_subscriber_node": "" if args.no_record else RECORDER_SUBSCRIBER_NODE,
+        "start_delay_s": 0.0 if args.no_record else 0.5,
         "progress_period_s": float(args.progress_period_s),
     }
     children: list[Child] = []

@@ -24,7 +24,7 @@ from typing import Any
 import rclpy
 from builtin_interfaces.msg import Time
 from rclpy.executors import ExternalShutdownException
-from rclpy.node import Node
+from rclpy.node import Node, NodeNameNonExistentError
 from rosgraph_msgs.msg import Clock
 
 from fairsep_control.executors import make_executor
@@ -32,7 +32,9 @@ from fairsep_control.topics import (
     AERO_DISTURBANCE_TOPIC,
     CLOCK_TOPIC,
     CONTROLLER_STATUS_TOPIC,
+    DIAGNOSTICS_TOPIC,
     ELEVATOR_COMMAND_TOPIC,
+    GAIN_SET_TOPIC,
     SEPARATION_TOPIC,
     STATE_TOPIC,
     clock_qos,
@@ -51,6 +53,19 @@ from fairsep_sim.core.scenario import load_scenario
 from fairsep_sim.core.simulation import Simulation, StepOutput
 
 MODES = ("lockstep", "realtime")
+#: Topics a recorder must subscribe to before the run starts (``wait_for_subscriber_node``).
+LOOP_TOPICS = frozenset(
+    {
+        STATE_TOPIC,
+        AERO_DISTURBANCE_TOPIC,
+        SEPARATION_TOPIC,
+        CLOCK_TOPIC,
+        ELEVATOR_COMMAND_TOPIC,
+        CONTROLLER_STATUS_TOPIC,
+        GAIN_SET_TOPIC,
+        DIAGNOSTICS_TOPIC,
+    }
+)
 
 
 class Phase(Enum):
@@ -82,6 +97,10 @@ class SimulatorNode(Node):
         self.command_timeout_s = float(self.declare_parameter("command_timeout_s", 0.5).value)
         self.discovery_timeout_s = float(self.declare_parameter("discovery_timeout_s", 30.0).value)
         self.min_state_subscribers = int(self.declare_parameter("min_state_subscribers", 1).value)
+        self.wait_for_subscriber_node = str(
+            self.declare_parameter("wait_for_subscriber_node", "").value
+        )
+        self.start_delay_s = float(self.declare_parameter("start_delay_s", 0.0).value)
         self.event_handshake = bool(self.declare_parameter("event_handshake", True).value)
         self.handshake_timeout_s = float(self.declare_parameter("handshake_timeout_s", 1.0).value)
         self.progress_period_s = float(self.declare_parameter("progress_period_s", 2.0).value)
@@ -120,6 +139,7 @@ class SimulatorNode(Node):
         )
 
         self.phase = Phase.WAITING_FOR_PEERS
+        self._ready_since: float | None = None
         self.current: StepOutput | None = None
         self.pending: StepOutput | None = None
         self.pending_phase = 0
@@ -144,10 +164,37 @@ class SimulatorNode(Node):
 
     # --- peers and commands -------------------------------------------------------------------
     def _peers_ready(self) -> bool:
-        return (
+        ready = (
             self.state_pub.get_subscription_count() >= self.min_state_subscribers
             and self.count_publishers(ELEVATOR_COMMAND_TOPIC) >= 1
         )
+        if ready and self.wait_for_subscriber_node:
+            ready = self._node_subscribes_everything(self.wait_for_subscriber_node)
+        if not ready:
+            self._ready_since = None
+            return False
+        now = time.monotonic()
+        if self._ready_since is None:
+            self._ready_since = now
+        # Graph discovery runs slightly ahead of endpoint matching in the other processes;
+        # the settle delay lets every publisher match, e.g., the recorder's subscriptions.
+        return now - self._ready_since >= self.start_delay_s
+
+    def _node_subscribes_everything(self, node_name: str) -> bool:
+        """True once ``node_name`` subscribes to every topic of the loop (e.g. the recorder)."""
+        namespace = "/"
+        if "/" in node_name.strip("/"):
+            namespace, node_name = node_name.rsplit("/", 1)
+        try:
+            topics = {
+                name
+                for name, _types in self.get_subscriber_names_and_types_by_node(
+                    node_name.strip("/"), namespace or "/"
+                )
+            }
+        except NodeNameNonExistentError:  # the node has not been discovered yet
+            return False
+        return topics >= LOOP_TOPICS
 
     def _on_command(self, command: ElevatorCommand) -> None:
         self.commands_received += 1
