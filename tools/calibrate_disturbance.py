@@ -6,7 +6,9 @@ the CFD increments. We keep the shapes of ``data/separation/<sequence>.yaml`` an
 sizes (our assumption) and find one common scale factor s such that the closed-loop peak
 |omega_z| after t0 in the default scenario (nonlinear model, trim at Mach 5.6 / 21 km) equals the
 target, flying the project's certified default design (fairsep_control ``default`` design request
--> ``synthesis.synthesize_request``), switching gains with the plant.
+-> ``synthesis.synthesize_request``), switching gains and trim at the controller node's default
+trigger phase (``fairsep_control.core.switching.DEFAULT_TRIGGER_PHASE``: BOLT_FIRED, t0), i.e.
+as ``make run`` flies it.
 
 Usage (from the repository root)::
 
@@ -33,12 +35,14 @@ import numpy as np
 import numpy.typing as npt
 import scipy.linalg
 
+from fairsep_control.core.switching import DEFAULT_TRIGGER_PHASE
 from fairsep_sim.core.linear_plant import load_linear_plant
 from fairsep_sim.core.scenario import Scenario, load_scenario
-from fairsep_sim.core.separation import DisturbanceProfile
+from fairsep_sim.core.separation import DisturbanceProfile, SeparationPhase
 from fairsep_sim.core.simulation import RunResult, Simulation, simulate_closed_loop
 
 FloatArray = npt.NDArray[np.float64]
+CONTROLLER_TRIGGER = SeparationPhase(DEFAULT_TRIGGER_PHASE)
 REPO = Path(__file__).resolve().parents[1]
 SEPARATION_DIR = REPO / "ros2_ws/src/fairsep_sim/fairsep_sim/data/separation"
 
@@ -83,7 +87,12 @@ def fly(
     """Closed-loop run up to t0 + window with all magnitudes scaled; peak |omega_z| after t0."""
     assert scenario.disturbance is not None
     scaled = dataclasses.replace(scenario, disturbance=scenario.disturbance.scaled(scale))
-    result = simulate_closed_loop(scaled, gains, duration_s=scenario.separation_time_s + window_s)
+    result = simulate_closed_loop(
+        scaled,
+        gains,
+        switch_phase=CONTROLLER_TRIGGER,
+        duration_s=scenario.separation_time_s + window_s,
+    )
     after = result.t_s >= scenario.separation_time_s
     return float(np.max(np.abs(result.omega_z_rad_s[after]))), result
 
@@ -177,7 +186,7 @@ def main() -> int:
     # Verify on the full run (the scenario's own duration) with the calibrated magnitudes.
     final = dataclasses.replace(scenario, disturbance=calibrated)
     t_run = time.perf_counter()
-    result = simulate_closed_loop(final, gains)
+    result = simulate_closed_loop(final, gains, switch_phase=CONTROLLER_TRIGGER)
     run_s = time.perf_counter() - t_run
     t0 = scenario.separation_time_s
     after = result.t_s >= t0
@@ -216,7 +225,7 @@ def main() -> int:
     )
     linear = load_scenario("paper-3.2-linear-uncertain")
     linear = dataclasses.replace(linear, disturbance=calibrated)
-    linear_result = simulate_closed_loop(linear, gains)
+    linear_result = simulate_closed_loop(linear, gains, switch_phase=CONTROLLER_TRIGGER)
     linear_after = linear_result.t_s >= linear.separation_time_s
     print(
         "same magnitudes on paper-3.2-linear-uncertain (F = I): pitch-rate peak "

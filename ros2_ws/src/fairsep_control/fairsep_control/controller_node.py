@@ -31,7 +31,11 @@ from fairsep_control.core.design_source import (
     gain_set_fields,
     resolve_design,
 )
-from fairsep_control.core.switching import SwitchingSupervisor, WatchdogLimits
+from fairsep_control.core.switching import (
+    DEFAULT_TRIGGER_PHASE,
+    SwitchingSupervisor,
+    WatchdogLimits,
+)
 from fairsep_control.executors import make_executor
 from fairsep_control.topics import (
     CONTROLLER_STATUS_TOPIC,
@@ -77,7 +81,7 @@ class ControllerNode(Node):
         )
         gains_file = str(self._param("gains_file", ""))
         design_name = str(self._param("design", "default"))
-        self.trigger_phase = int(self._param("trigger_phase", SeparationEvent.BOLT_FIRED))
+        self.trigger_phase = int(self._param("trigger_phase", DEFAULT_TRIGGER_PHASE))
         u_limit = float(self._param("u_limit_rad", math.radians(20.0)))
         x_trim = [float(v) for v in self._param("x_trim", [0.0, 0.0])]
         u_trim = [float(v) for v in self._param("u_trim_rad", [0.0])]

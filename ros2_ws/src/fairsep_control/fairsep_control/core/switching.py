@@ -25,6 +25,8 @@ from numpy.typing import NDArray
 ARMED = 0
 BOLT_FIRED = 1
 LATERAL_PUSH_DONE = 5
+#: The controller node's default trigger (issue: switch gains at t0, when the bolts fire).
+DEFAULT_TRIGGER_PHASE = BOLT_FIRED
 MODE_WITH_FAIRING = 1
 MODE_WITHOUT_FAIRING = 2
 
@@ -107,7 +109,7 @@ class SwitchingSupervisor:
     x_trim: NDArray[np.float64]
     u_trim_rad: NDArray[np.float64] | float = 0.0
     u_limit_rad: float | None = None
-    trigger_phase: int = BOLT_FIRED
+    trigger_phase: int = DEFAULT_TRIGGER_PHASE
     limits: WatchdogLimits = field(default_factory=WatchdogLimits)
     mode: int = MODE_WITH_FAIRING
     separation_phase: int = ARMED
