@@ -21,6 +21,7 @@ import time
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
+SCENARIO = HERE.parent / "ros2_ws" / "install" / "fairsep_sim" / "lib" / "fairsep_sim" / "scenario"
 
 
 def ceiling(round_trips: int) -> float:
@@ -50,7 +51,7 @@ def ceiling(round_trips: int) -> float:
 def loop_rate(duration_s: float, record: bool, scenario: str, runs_dir: Path) -> float:
     """Steps/s of the lockstep loop run through the ``scenario`` executable."""
     command = [
-        "scenario",
+        str(SCENARIO),
         "--scenario",
         scenario,
         "--duration-s",

@@ -6,10 +6,11 @@ parameter, or a synthesis at start-up of the ``design`` parameter (default: the 
 design). Whatever the source, the certificate is re-verified independently before the node
 starts; uncertified gains are refused (non-zero exit, the failed check named).
 
-Per VehicleState the node publishes an ElevatorCommand (same stamp, same step) and a
-ControllerStatus; on every separation event it publishes a ControllerStatus too (the simulator's
-lockstep handshake waits for it). The GainSet it flies is latched on /fairsep/gain_set. The
-watchdog turns a non-finite, out-of-range or stale state into a hold command plus a diagnostic.
+Per VehicleState the node publishes an ElevatorCommand (same stamp, same step); a
+ControllerStatus every ``status_period_steps`` states and at every switch, hold or saturated
+command, and on every separation event (the simulator's lockstep handshake waits for that one).
+The GainSet it flies is latched on /fairsep/gain_set. The watchdog turns a non-finite,
+out-of-range or stale state into a hold command plus a diagnostic.
 """
 
 from __future__ import annotations
@@ -91,6 +92,9 @@ class ControllerNode(Node):
             stale_limit_s=float(self._param("stale_limit_s", 0.05)),
         )
         self.diagnostic_period_steps = int(self._param("diagnostic_period_steps", 1000))
+        self.status_period_steps = int(self._param("status_period_steps", 10))
+        if self.status_period_steps < 1 or self.diagnostic_period_steps < 1:
+            raise ValueError("status_period_steps and diagnostic_period_steps must be >= 1")
 
         overrides = {
             name: parameter.value
@@ -175,7 +179,13 @@ class ControllerNode(Node):
         self.command_pub.publish(command)
         self.last_stamp = state.header.stamp
         self.states_answered += 1
-        self._publish_status(state.header.stamp, decision.saturated, decision.lyapunov_value)
+        if (
+            decision.switched
+            or decision.hold
+            or decision.saturated
+            or state.step % self.status_period_steps == 0
+        ):
+            self._publish_status(state.header.stamp, decision.saturated, decision.lyapunov_value)
 
         if decision.hold and decision.reason != self._last_reason:
             self.get_logger().warning(f"step {state.step}: {decision.reason}; holding command")

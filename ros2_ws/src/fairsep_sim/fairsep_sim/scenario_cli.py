@@ -71,10 +71,10 @@ def ros_args(node_params: dict[str, object]) -> list[str]:
             text = "true" if value else "false"
         elif isinstance(value, list | tuple):
             text = "[" + ",".join(repr(float(v)) for v in value) + "]"
-        elif isinstance(value, float):
+        elif isinstance(value, float | int):
             text = repr(value)
-        else:
-            text = str(value)
+        else:  # a YAML single-quoted string: empty strings and 'true'/'1' stay strings
+            text = "'" + str(value).replace("'", "''") + "'"
         args += ["-p", f"{name}:={text}"]
     return args
 

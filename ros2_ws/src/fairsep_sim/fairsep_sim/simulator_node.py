@@ -287,11 +287,13 @@ class SimulatorNode(Node):
     def _publish_stream(self, output: StepOutput) -> None:
         stamp = time_msg(output.t_s)
         self.clock_pub.publish(Clock(clock=stamp))
-        self.disturbance_pub.publish(self._disturbance_msg(output, stamp))
         self.current = output
         self.phase = Phase.AWAITING_COMMAND
         self._published_at = time.monotonic()
         self.state_pub.publish(self._state_msg(output, stamp))
+        # The disturbance is informational (nobody waits for it): publishing it after the state
+        # takes it off the lockstep loop's critical path (it overlaps the controller's work).
+        self.disturbance_pub.publish(self._disturbance_msg(output, stamp))
         self._report_progress(output)
 
     def _finish(self) -> None:
