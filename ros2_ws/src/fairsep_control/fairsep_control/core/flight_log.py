@@ -2,19 +2,29 @@
 
 ROS-free: the bag is read with rosbags' ``AnyReader``, which decodes the fairsep types from the
 message definitions stored in the bag itself, so no colcon build is needed to analyse a flight.
+The per-step streams (state, command, disturbance, status) are not deserialised message by
+message: their fields are read as numpy columns straight from the CDR bytes
+(:mod:`fairsep_control.core.cdr_columns`), laid out from the bag's own schemas. A bag without
+``metadata.yaml`` (an unfinished recording) or whose ``.mcap`` is truncated or corrupt is read
+with mcap's stream reader up to the first bad record and marked partial.
 """
 
 from __future__ import annotations
 
 import math
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
 import numpy as np
+from mcap.records import Channel, Footer, Message, Schema
+from mcap.stream_reader import StreamReader
 from numpy.typing import NDArray
-from rosbags.highlevel import AnyReader, AnyReaderError
+from rosbags.highlevel import AnyReader
+from rosbags.typesys import Stores, get_types_from_msg, get_typestore
 
+from fairsep_control.core.cdr_columns import FieldSpecError, check_fields, extract_columns
 from fairsep_control.core.errors import FairsepControlError
 
 STATE_TYPE = "fairsep_msgs/msg/VehicleState"
@@ -23,8 +33,73 @@ DISTURBANCE_TYPE = "fairsep_msgs/msg/AeroDisturbance"
 SEPARATION_TYPE = "fairsep_msgs/msg/SeparationEvent"
 STATUS_TYPE = "fairsep_msgs/msg/ControllerStatus"
 GAIN_SET_TYPE = "fairsep_msgs/msg/GainSet"
+NEEDED_TYPES = (
+    STATE_TYPE,
+    COMMAND_TYPE,
+    DISTURBANCE_TYPE,
+    SEPARATION_TYPE,
+    STATUS_TYPE,
+    GAIN_SET_TYPE,
+)
+METADATA_FILE = "metadata.yaml"
+
+_STAMP = {"header.stamp.sec": "int32", "header.stamp.nanosec": "uint32"}
+#: Fields read as columns, with the type the current fairsep_msgs definitions give them.
+STATE_FIELDS = {
+    **_STAMP,
+    "step": "uint64",
+    "omega_z": "float64",
+    "alpha": "float64",
+    "delta_e": "float64",
+    "configuration": "uint8",
+}
+COMMAND_FIELDS = {
+    **_STAMP,
+    "step": "uint64",
+    "delta_e": "float64",
+    "delta_e_unsaturated": "float64",
+    "mode": "uint8",
+    "hold": "bool",
+}
+DISTURBANCE_FIELDS = {
+    **_STAMP,
+    "step": "uint64",
+    "delta_c_l": "float64",
+    "delta_c_d": "float64",
+    "delta_c_y": "float64",
+    "delta_c_mz": "float64",
+    "moment_z": "float64",
+    "bolt_torque": "float64",
+    "uncertainty_factor": "float64[]",
+    "uncertainty_rows": "uint32",
+    "uncertainty_cols": "uint32",
+}
+STATUS_FIELDS = {
+    **_STAMP,
+    "active_mode": "uint8",
+    "lyapunov_value": "float64",
+    "saturated": "bool",
+    "late_steps": "uint64",
+    "missed_steps": "uint64",
+    "rejected_states": "uint64",
+    "switch_count": "uint64",
+    "separation_phase": "uint8",
+}
+#: Fields of the few latched messages that the analysis uses (deserialised one by one).
+SEPARATION_FIELDS = {**_STAMP, "phase": "uint8"}
+GAIN_SET_FIELDS = {
+    "n_states": "uint32",
+    "n_inputs": "uint32",
+    "gains": "float64[]",
+    "p": "float64[]",
+    "decay_rate": "float64",
+    "x_trim": "float64[]",
+    "u_trim": "float64[]",
+    "u_limit": "float64",
+}
 
 FloatArray = NDArray[np.float64]
+IntArray = NDArray[np.int64]
 
 
 class FlightLogError(FairsepControlError):
@@ -35,22 +110,39 @@ def _stamp(header: Any) -> float:
     return float(header.stamp.sec) + 1e-9 * float(header.stamp.nanosec)
 
 
+def _empty_float() -> FloatArray:
+    return np.zeros(0)
+
+
+def _empty_int() -> IntArray:
+    return np.zeros(0, dtype=np.int64)
+
+
+def _empty_bool() -> NDArray[np.bool_]:
+    return np.zeros(0, dtype=bool)
+
+
 @dataclass
 class FlightLog:
-    """A flight as arrays (SI units, radians), one row per message, in recorded order."""
+    """A flight as arrays (SI units, radians), one row per message, in recorded order.
+
+    ``partial_reason`` is empty for a bag that was closed cleanly; otherwise it says why the
+    bag is incomplete (no ``metadata.yaml``, truncated or corrupt ``.mcap``) and the arrays hold
+    what could be read up to that point.
+    """
 
     bag_dir: Path
     state_t_s: FloatArray
-    state_step: NDArray[np.int64]
+    state_step: IntArray
     omega_z_rad_s: FloatArray
     alpha_rad: FloatArray
     delta_e_rad: FloatArray
-    configuration: NDArray[np.int64]
+    configuration: IntArray
     command_t_s: FloatArray
-    command_step: NDArray[np.int64]
+    command_step: IntArray
     command_delta_e_rad: FloatArray
     command_unsaturated_rad: FloatArray
-    command_mode: NDArray[np.int64]
+    command_mode: IntArray
     command_hold: NDArray[np.bool_]
     disturbance_t_s: FloatArray
     delta_c_mz: FloatArray
@@ -60,16 +152,37 @@ class FlightLog:
     gain_sets: list[Any] = field(default_factory=list)
     last_status: Any = None
     message_counts: dict[str, int] = field(default_factory=dict)
+    disturbance_step: IntArray = field(default_factory=_empty_int)
+    delta_c_l: FloatArray = field(default_factory=_empty_float)
+    delta_c_d: FloatArray = field(default_factory=_empty_float)
+    delta_c_y: FloatArray = field(default_factory=_empty_float)
+    #: F(t) of Delta A = D F E per disturbance message, row-major (zero-padded) [-].
+    uncertainty_factor: FloatArray = field(default_factory=lambda: np.zeros((0, 0)))
+    uncertainty_rows: IntArray = field(default_factory=_empty_int)
+    uncertainty_cols: IntArray = field(default_factory=_empty_int)
+    status_t_s: FloatArray = field(default_factory=_empty_float)
+    status_mode: IntArray = field(default_factory=_empty_int)
+    status_lyapunov: FloatArray = field(default_factory=_empty_float)
+    status_saturated: NDArray[np.bool_] = field(default_factory=_empty_bool)
+    status_late_steps: IntArray = field(default_factory=_empty_int)
+    status_missed_steps: IntArray = field(default_factory=_empty_int)
+    status_rejected_states: IntArray = field(default_factory=_empty_int)
+    partial_reason: str = ""
+    #: Messages that had to be deserialised one by one (not laid out as columns).
+    slow_path_messages: int = 0
+
+    @property
+    def partial(self) -> bool:
+        """True when the bag is unfinished or damaged and only a prefix could be read."""
+        return bool(self.partial_reason)
 
     @property
     def switch_time_s(self) -> float:
         """Stamp of the first state answered in a mode other than the first one (nan if none)."""
+        if not self.command_mode.size:
+            return math.nan
         changed = np.nonzero(self.command_mode != self.command_mode[0])[0]
-        return (
-            float(self.command_t_s[changed[0]])
-            if self.command_mode.size and changed.size
-            else math.nan
-        )
+        return float(self.command_t_s[changed[0]]) if changed.size else math.nan
 
     def event_time_s(self, phase: int) -> float:
         """Stamp of the first separation event of ``phase`` (nan if none was recorded)."""
@@ -77,98 +190,249 @@ class FlightLog:
         return min(times) if times else math.nan
 
 
-def read_flight(bag_dir: Path | str) -> FlightLog:
-    """Read a fairsep bag directory.
+@dataclass
+class _RawBag:
+    """The needed messages of a bag, still serialized, plus how to decode them."""
 
-    Raises:
-        FlightLogError: the path is missing, is not a rosbag2 bag, or lacks the state topic.
-    """
-    path = Path(bag_dir)
+    fielddefs: Mapping[str, Any]
+    deserialize: Callable[[bytes, str], Any]
+    raws: dict[str, list[bytes]]
+    counts: dict[str, int]
+    types_present: set[str]
+    partial_reason: str = ""
+
+
+def _read_with_rosbags(path: Path) -> _RawBag:
+    raws: dict[str, list[bytes]] = {kind: [] for kind in NEEDED_TYPES}
+    with AnyReader([path]) as reader:
+        connections = [c for c in reader.connections if c.msgtype in raws]
+        counts: dict[str, int] = {}
+        for connection in reader.connections:
+            counts[connection.topic] = counts.get(connection.topic, 0) + connection.msgcount
+        append = {c.id: raws[c.msgtype].append for c in connections}
+        for connection, _log_time, raw in reader.messages(connections=connections):
+            append[connection.id](raw)
+        typestore = reader.typestore
+        return _RawBag(
+            fielddefs=typestore.fielddefs,
+            deserialize=typestore.deserialize_cdr,
+            raws=raws,
+            counts=counts,
+            types_present={c.msgtype for c in reader.connections},
+        )
+
+
+def _mcap_file(path: Path) -> Path:
+    candidates = sorted(path.glob("*.mcap"))
+    if len(candidates) != 1:
+        raise FlightLogError(
+            f"{path}: not a rosbag2 bag: expected one .mcap file, found"
+            f" {[c.name for c in candidates] or 'none'}"
+        )
+    return candidates[0]
+
+
+def _read_stream(path: Path, why: str) -> _RawBag:
+    """Read the .mcap record by record (no index or footer needed) up to the first bad record."""
+    mcap_path = _mcap_file(path)
+    typestore = get_typestore(Stores.EMPTY)
+    registered: set[str] = set()
+    channels: dict[int, tuple[str, str]] = {}
+    channels_schema: dict[int, str] = {}
+    raws: dict[str, list[bytes]] = {kind: [] for kind in NEEDED_TYPES}
+    counts: dict[str, int] = {}
+    complete = False
+    stopped = ""
+    records_read = 0
+    try:
+        with mcap_path.open("rb") as stream:
+            for record in StreamReader(stream, validate_crcs=True).records:
+                records_read += 1
+                if isinstance(record, Message):
+                    topic, kind = channels.get(record.channel_id, ("", ""))
+                    if not topic:
+                        stopped = f"message on unknown channel {record.channel_id}"
+                        break
+                    counts[topic] += 1
+                    if kind in raws:
+                        raws[kind].append(record.data)
+                elif isinstance(record, Schema):
+                    if record.name not in registered and record.encoding == "ros2msg":
+                        try:
+                            typestore.register(
+                                get_types_from_msg(record.data.decode("utf-8"), record.name)
+                            )
+                        except Exception as error:
+                            raise FlightLogError(
+                                f"{mcap_path}: cannot parse the stored definition of"
+                                f" {record.name}: {error}"
+                            ) from None
+                        registered.add(record.name)
+                    channels_schema[record.id] = record.name
+                elif isinstance(record, Channel):
+                    kind = channels_schema.get(record.schema_id, "")
+                    channels[record.id] = (record.topic, kind)
+                    counts.setdefault(record.topic, 0)
+                elif isinstance(record, Footer):
+                    complete = True
+    except FlightLogError:
+        raise
+    except Exception as error:  # truncation, CRC mismatch, undecodable chunk: stop here
+        stopped = f"{type(error).__name__}: {error}" if str(error) else type(error).__name__
+        if records_read == 0:
+            raise FlightLogError(f"{mcap_path}: not a readable MCAP file ({stopped})") from None
+    reasons = [why] if why else []
+    if not complete:
+        total = sum(counts.values())
+        reasons.append(
+            f"{mcap_path.name} ends early after {total} messages"
+            f" ({stopped or 'end of file before the footer'})"
+        )
+    return _RawBag(
+        fielddefs=typestore.fielddefs,
+        deserialize=typestore.deserialize_cdr,
+        raws=raws,
+        counts=counts,
+        types_present={kind for _, kind in channels.values()},
+        partial_reason="; ".join(reasons),
+    )
+
+
+def _read_raw(path: Path) -> _RawBag:
     if not path.exists():
         raise FlightLogError(f"{path}: no such bag directory")
-    columns: dict[str, list[Any]] = {}
-
-    def push(name: str, value: Any) -> None:
-        columns.setdefault(name, []).append(value)
-
-    log_events: list[tuple[int, float]] = []
-    gain_sets: list[Any] = []
-    last_status: Any = None
-    counts: dict[str, int] = {}
+    if path.is_file():
+        raise FlightLogError(f"{path}: not a bag directory (give the directory, not a file)")
+    if not (path / METADATA_FILE).is_file():
+        return _read_stream(path, f"no {METADATA_FILE} (the recording did not finish cleanly)")
     try:
-        with AnyReader([path]) as reader:
-            types = {c.msgtype for c in reader.connections}
-            if STATE_TYPE not in types:
-                raise FlightLogError(f"{path}: bag has no {STATE_TYPE} topic")
-            for connection, _timestamp, raw in reader.messages():
-                counts[connection.topic] = counts.get(connection.topic, 0) + 1
-                kind = connection.msgtype
-                if kind not in (
-                    STATE_TYPE,
-                    COMMAND_TYPE,
-                    DISTURBANCE_TYPE,
-                    SEPARATION_TYPE,
-                    STATUS_TYPE,
-                    GAIN_SET_TYPE,
-                ):
-                    continue
-                msg: Any = reader.deserialize(raw, kind)
-                if kind == STATE_TYPE:
-                    push("state_t_s", _stamp(msg.header))
-                    push("state_step", msg.step)
-                    push("omega_z_rad_s", msg.omega_z)
-                    push("alpha_rad", msg.alpha)
-                    push("delta_e_rad", msg.delta_e)
-                    push("configuration", msg.configuration)
-                elif kind == COMMAND_TYPE:
-                    push("command_t_s", _stamp(msg.header))
-                    push("command_step", msg.step)
-                    push("command_delta_e_rad", msg.delta_e)
-                    push("command_unsaturated_rad", msg.delta_e_unsaturated)
-                    push("command_mode", msg.mode)
-                    push("command_hold", msg.hold)
-                elif kind == DISTURBANCE_TYPE:
-                    push("disturbance_t_s", _stamp(msg.header))
-                    push("delta_c_mz", msg.delta_c_mz)
-                    push("moment_z_nm", msg.moment_z)
-                    push("bolt_torque_nm", msg.bolt_torque)
-                elif kind == SEPARATION_TYPE:
-                    log_events.append((int(msg.phase), _stamp(msg.header)))
-                elif kind == STATUS_TYPE:
-                    last_status = msg
-                else:
-                    gain_sets.append(msg)
-    except AnyReaderError as error:
-        raise FlightLogError(f"{path}: cannot read bag: {error}") from None
+        return _read_with_rosbags(path)
+    except FlightLogError:
+        raise
+    except Exception as error:  # damaged bag: read what the stream still gives
+        reason = f"{type(error).__name__}: {error}" if str(error) else type(error).__name__
+        return _read_stream(path, f"rosbags cannot read the bag ({reason.splitlines()[0]})")
 
-    def floats(name: str) -> FloatArray:
-        return np.asarray(columns.get(name, []), dtype=np.float64)
 
-    def ints(name: str) -> NDArray[np.int64]:
-        return np.asarray(columns.get(name, []), dtype=np.int64)
+def _getter(deserialize: Callable[[bytes, str], Any], kind: str) -> Callable[[bytes], Any]:
+    def slow(raw: bytes) -> dict[str, Any]:
+        message = deserialize(raw, kind)
+        values: dict[str, Any] = {}
+        for path in _FIELDS[kind]:
+            value = message
+            for part in path.split("."):
+                value = getattr(value, part)
+            values[path] = value
+        return values
+
+    return slow
+
+
+_FIELDS = {
+    STATE_TYPE: STATE_FIELDS,
+    COMMAND_TYPE: COMMAND_FIELDS,
+    DISTURBANCE_TYPE: DISTURBANCE_FIELDS,
+    STATUS_TYPE: STATUS_FIELDS,
+}
+
+
+def read_flight(bag_dir: Path | str) -> FlightLog:
+    """Read a fairsep bag directory (complete, or unfinished/damaged: then marked partial).
+
+    Raises:
+        FlightLogError: the path is missing, is not a rosbag2/MCAP bag, nothing is readable,
+            the state topic is absent or empty, or a needed type was recorded with a definition
+            lacking a field the analysis needs (an incompatible message version).
+    """
+    path = Path(bag_dir)
+    bag = _read_raw(path)
+    if STATE_TYPE not in bag.types_present:
+        raise FlightLogError(f"{path}: bag has no {STATE_TYPE} topic")
+    columns: dict[str, dict[str, NDArray[Any]]] = {}
+    slow_total = 0
+    try:
+        for kind, wanted in _FIELDS.items():
+            if kind not in bag.types_present:
+                columns[kind] = {
+                    name: np.zeros((0, 0) if t.endswith("[]") else 0) for name, t in wanted.items()
+                }
+                continue
+            columns[kind], slow = extract_columns(
+                bag.raws[kind], bag.fielddefs, kind, wanted, _getter(bag.deserialize, kind)
+            )
+            slow_total += slow
+        for kind, wanted in (
+            (SEPARATION_TYPE, SEPARATION_FIELDS),
+            (GAIN_SET_TYPE, GAIN_SET_FIELDS),
+        ):
+            if kind in bag.types_present:
+                check_fields(bag.fielddefs, kind, wanted)
+        events = []
+        for raw in bag.raws[SEPARATION_TYPE]:
+            message = bag.deserialize(raw, SEPARATION_TYPE)
+            events.append((int(message.phase), _stamp(message.header)))
+        gain_sets = [bag.deserialize(raw, GAIN_SET_TYPE) for raw in bag.raws[GAIN_SET_TYPE]]
+        status_raws = bag.raws[STATUS_TYPE]
+        last_status = bag.deserialize(status_raws[-1], STATUS_TYPE) if status_raws else None
+    except FieldSpecError as error:
+        raise FlightLogError(f"{path}: {error}") from None
+    except FlightLogError:
+        raise
+    except Exception as error:  # a message that does not decode with its own definition
+        raise FlightLogError(
+            f"{path}: a message does not match its stored definition ({type(error).__name__}:"
+            f" {error})"
+        ) from None
+    state = columns[STATE_TYPE]
+    if not state["step"].size:
+        reason = f" ({bag.partial_reason})" if bag.partial_reason else ""
+        raise FlightLogError(f"{path}: no {STATE_TYPE} message could be read{reason}")
+    command = columns[COMMAND_TYPE]
+    disturbance = columns[DISTURBANCE_TYPE]
+    status = columns[STATUS_TYPE]
+
+    def seconds(group: dict[str, NDArray[Any]]) -> FloatArray:
+        sec = group["header.stamp.sec"].astype(np.float64)
+        return sec + 1e-9 * group["header.stamp.nanosec"].astype(np.float64)
 
     return FlightLog(
         bag_dir=path,
-        state_t_s=floats("state_t_s"),
-        state_step=ints("state_step"),
-        omega_z_rad_s=floats("omega_z_rad_s"),
-        alpha_rad=floats("alpha_rad"),
-        delta_e_rad=floats("delta_e_rad"),
-        configuration=ints("configuration"),
-        command_t_s=floats("command_t_s"),
-        command_step=ints("command_step"),
-        command_delta_e_rad=floats("command_delta_e_rad"),
-        command_unsaturated_rad=floats("command_unsaturated_rad"),
-        command_mode=ints("command_mode"),
-        command_hold=np.asarray(columns.get("command_hold", []), dtype=bool),
-        disturbance_t_s=floats("disturbance_t_s"),
-        delta_c_mz=floats("delta_c_mz"),
-        moment_z_nm=floats("moment_z_nm"),
-        bolt_torque_nm=floats("bolt_torque_nm"),
-        separation_events=sorted(set(log_events), key=lambda e: (e[1], e[0])),
+        state_t_s=seconds(state),
+        state_step=state["step"],
+        omega_z_rad_s=state["omega_z"],
+        alpha_rad=state["alpha"],
+        delta_e_rad=state["delta_e"],
+        configuration=state["configuration"],
+        command_t_s=seconds(command),
+        command_step=command["step"],
+        command_delta_e_rad=command["delta_e"],
+        command_unsaturated_rad=command["delta_e_unsaturated"],
+        command_mode=command["mode"],
+        command_hold=command["hold"].astype(bool),
+        disturbance_t_s=seconds(disturbance),
+        delta_c_mz=disturbance["delta_c_mz"],
+        moment_z_nm=disturbance["moment_z"],
+        bolt_torque_nm=disturbance["bolt_torque"],
+        separation_events=sorted(set(events), key=lambda e: (e[1], e[0])),
         gain_sets=gain_sets,
         last_status=last_status,
-        message_counts=counts,
+        message_counts=bag.counts,
+        disturbance_step=disturbance["step"],
+        delta_c_l=disturbance["delta_c_l"],
+        delta_c_d=disturbance["delta_c_d"],
+        delta_c_y=disturbance["delta_c_y"],
+        uncertainty_factor=disturbance["uncertainty_factor"],
+        uncertainty_rows=disturbance["uncertainty_rows"],
+        uncertainty_cols=disturbance["uncertainty_cols"],
+        status_t_s=seconds(status),
+        status_mode=status["active_mode"],
+        status_lyapunov=status["lyapunov_value"],
+        status_saturated=status["saturated"].astype(bool),
+        status_late_steps=status["late_steps"],
+        status_missed_steps=status["missed_steps"],
+        status_rejected_states=status["rejected_states"],
+        partial_reason=bag.partial_reason,
+        slow_path_messages=slow_total,
     )
 
 

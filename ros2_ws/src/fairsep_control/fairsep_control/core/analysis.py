@@ -1,0 +1,550 @@
+"""Metrics of a recorded flight and the Lyapunov certificate checked along it (ROS-free).
+
+Input: a :class:`~fairsep_control.core.flight_log.FlightLog`. Output: an :class:`Analysis`, whose
+``metrics`` mapping is JSON-ready (SI units, unit suffixes in the keys) and whose ``series``
+hold the step-aligned arrays the figures draw.
+
+Phases (from the recorded SeparationEvents): ``pre`` = t < t0 (BOLT_FIRED), ``separation`` =
+t0 <= t <= t4 (LATERAL_PUSH_DONE), ``post`` = t > t4.
+
+Certificate. With the recorded GainSet (K_j, P, decay rate 2d, operating points x0_j), V(x) =
+(x - x0_j)^T P (x - x0_j) with j the mode of the command that answered the state. The design
+guarantees V(t) <= V(t_s) exp(-2d (t - t_s)) while the loop is the certified linear one, so the
+bound is checked on *disturbance-free stretches*: maximal runs of steps where the recorded
+separation loads (coefficient increments, moment, bolt torque) are zero, the command is neither
+saturated nor a hold, and the mode and plant configuration do not change; t_s is the first step
+of each stretch. The uncertainty F(t) of Delta A = D F E counts as a disturbance when it is
+outside ||F||_2 <= 1 or the gain set does not certify robust decay (passed ``robust_lyapunov*``
+checks); with such checks any ||F||_2 <= 1 is covered by the certificate
+(``uncertainty_as_disturbance`` makes every F != 0 a disturbance instead). A step violates the
+bound when V > bound (1 + rel_tol) + v_floor.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from fairsep_control.core.errors import FairsepControlError
+from fairsep_control.core.flight_log import FlightLog
+
+__all__ = [
+    "PHASE_NAMES",
+    "Analysis",
+    "AnalysisError",
+    "AnalysisOptions",
+    "analyze_flight",
+]
+
+#: SeparationEvent phases (fairsep_msgs/SeparationEvent), kept here to stay ROS-free.
+PHASE_NAMES = {
+    0: "ARMED",
+    1: "BOLT_FIRED",
+    2: "FORWARD_PUSH",
+    3: "CLEAR_OF_BODY",
+    4: "SAFE_DISTANCE",
+    5: "LATERAL_PUSH_DONE",
+}
+BOLT_FIRED = 1
+LATERAL_PUSH_DONE = 5
+
+FloatArray = NDArray[np.float64]
+BoolArray = NDArray[np.bool_]
+
+
+class AnalysisError(FairsepControlError):
+    """A flight that cannot be analysed (e.g. nothing to analyse in it)."""
+
+
+@dataclass(frozen=True)
+class AnalysisOptions:
+    """Tolerances of the analysis.
+
+    Attributes:
+        settling_band: settling band as a fraction of the peak deviation (0.02 = 2 %).
+        decay_rel_tol: relative slack of the decay bound (floating point) [-].
+        decay_v_floor: absolute slack of the decay bound; V below it is numerically
+            meaningless [-].
+        uncertainty_as_disturbance: treat every F(t) != 0 as a disturbance.
+        max_listed_violations: violation intervals listed in full (the count is always exact).
+    """
+
+    settling_band: float = 0.02
+    decay_rel_tol: float = 1e-9
+    decay_v_floor: float = 1e-20
+    uncertainty_as_disturbance: bool = False
+    max_listed_violations: int = 1000
+
+
+@dataclass
+class Analysis:
+    """The result: JSON-ready metrics plus step-aligned series for the figures."""
+
+    metrics: dict[str, Any]
+    series: dict[str, Any] = field(default_factory=dict)
+
+
+def _nan_to_none(value: float) -> float | None:
+    return None if not math.isfinite(value) else float(value)
+
+
+def _peak(values: FloatArray, mask: BoolArray) -> float | None:
+    selected = values[mask & np.isfinite(values)]
+    return float(np.max(np.abs(selected))) if selected.size else None
+
+
+def _align(
+    state_step: NDArray[np.int64], steps: NDArray[np.int64]
+) -> tuple[NDArray[np.int64], BoolArray]:
+    """For each state step: index into ``steps`` of the same step, and whether it exists."""
+    if not steps.size:
+        return np.zeros(state_step.size, dtype=np.int64), np.zeros(state_step.size, dtype=bool)
+    order = np.argsort(steps, kind="stable")
+    sorted_steps = steps[order]
+    position = np.clip(np.searchsorted(sorted_steps, state_step), 0, steps.size - 1)
+    found = sorted_steps[position] == state_step
+    return order[position], found
+
+
+def _pick(values: NDArray[Any], index: NDArray[np.int64], found: BoolArray, fill: Any) -> Any:
+    """values[index] where found, else fill (also when values is empty)."""
+    if not values.size or not found.any():
+        return np.full(index.size, fill)
+    return np.where(found, values[index], fill)
+
+
+def _ratio(v: FloatArray, bound: FloatArray, floor: float) -> FloatArray:
+    """V / bound where the bound is above the V floor (nan elsewhere: the ratio is meaningless)."""
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return np.where(bound > floor, v / bound, np.nan)
+
+
+def _max_or_none(values: FloatArray) -> float | None:
+    finite = values[np.isfinite(values)]
+    return float(np.max(finite)) if finite.size else None
+
+
+def _settling_time(
+    t: FloatArray, deviation: FloatArray, t_from: float, band: float
+) -> tuple[float | None, float | None]:
+    """(settling time after t_from, peak |deviation|) with the band relative to the peak.
+
+    None when nothing is recorded after t_from or the last sample is still outside the band.
+    """
+    after = t >= t_from
+    if not np.any(after):
+        return None, None
+    values = np.abs(deviation[after])
+    times = t[after]
+    finite = np.isfinite(values)
+    if not np.all(finite):
+        return None, None
+    peak = float(np.max(values))
+    if peak == 0.0:
+        return 0.0, 0.0
+    outside = np.nonzero(values > band * peak)[0]
+    if outside[-1] == values.size - 1:
+        return None, peak
+    return float(times[outside[-1] + 1] - t_from), peak
+
+
+def _gain_set_arrays(gain_set: Any) -> dict[str, Any]:
+    n = int(gain_set.n_states)
+    m = int(gain_set.n_inputs)
+    x_trim = np.asarray(gain_set.x_trim, dtype=float).reshape(-1, n) if n else np.zeros((1, 0))
+    u_trim = np.asarray(gain_set.u_trim, dtype=float).reshape(-1, m) if m else np.zeros((1, 0))
+    P = np.asarray(gain_set.p, dtype=float).reshape(n, n)
+    checks = list(getattr(gain_set, "check_names", []))
+    passed = list(getattr(gain_set, "check_passed", []))
+    robust = [name for name in checks if name.startswith("robust_lyapunov")]
+    robust_ok = bool(robust) and all(
+        ok for name, ok in zip(checks, passed, strict=False) if name.startswith("robust_lyapunov")
+    )
+    return {
+        "n": n,
+        "m": m,
+        "P": P,
+        "x_trim": x_trim if x_trim.size else np.zeros((1, n)),
+        "u_trim": u_trim if u_trim.size else np.zeros((1, m)),
+        "decay_rate": float(gain_set.decay_rate),
+        "u_limit": float(gain_set.u_limit),
+        "robust_decay": robust_ok,
+    }
+
+
+def _counter_increments(
+    status_t: FloatArray, counter: NDArray[np.int64], mask_of: dict[str, tuple[float, float]]
+) -> dict[str, int]:
+    """Increments of a cumulative ControllerStatus counter inside each phase window."""
+    if not counter.size:
+        return dict.fromkeys(mask_of, 0)
+    running = np.maximum.accumulate(counter.astype(np.int64))
+    increments = np.diff(running, prepend=0)
+    result = {}
+    for name, (start, end) in mask_of.items():
+        inside = (status_t >= start) & (status_t <= end)
+        result[name] = int(np.sum(increments[inside]))
+    return result
+
+
+def analyze_flight(log: FlightLog, options: AnalysisOptions | None = None) -> Analysis:
+    """Compute the metrics of a flight and check the decay bound (see the module docstring).
+
+    Raises:
+        AnalysisError: the log holds no state.
+    """
+    options = options or AnalysisOptions()
+    if not log.state_step.size:
+        raise AnalysisError(f"{log.bag_dir}: no states to analyse")
+    # --- align everything on the state steps ---------------------------------------------------
+    steps_unique, first_index = np.unique(log.state_step, return_index=True)
+    duplicate_states = int(log.state_step.size - steps_unique.size)
+    state_index = first_index  # sorted by step
+    t = log.state_t_s[state_index]
+    step = log.state_step[state_index]
+    omega = log.omega_z_rad_s[state_index]
+    alpha = log.alpha_rad[state_index]
+    delta_e = log.delta_e_rad[state_index]
+    configuration = log.configuration[state_index]
+    n_steps = int(step.size)
+    dt = float(np.median(np.diff(t))) if n_steps > 1 else math.nan
+
+    command_at, has_command = _align(step, log.command_step)
+    mode = _pick(log.command_mode, command_at, has_command, 0).astype(np.int64)
+    command = _pick(log.command_delta_e_rad, command_at, has_command, np.nan)
+    unsaturated = _pick(log.command_unsaturated_rad, command_at, has_command, np.nan)
+    hold = _pick(log.command_hold, command_at, has_command, False).astype(bool)
+    command_t = _pick(log.command_t_s, command_at, has_command, np.nan)
+    stamp_mismatch = int(np.count_nonzero(has_command & (np.abs(command_t - t) > 1e-9)))
+
+    disturbance_at, has_disturbance = _align(step, log.disturbance_step)
+
+    def dist(values: FloatArray) -> FloatArray:
+        picked: FloatArray = _pick(values, disturbance_at, has_disturbance, np.nan)
+        return picked
+
+    delta_c_l = dist(log.delta_c_l)
+    delta_c_d = dist(log.delta_c_d)
+    delta_c_y = dist(log.delta_c_y)
+    delta_c_mz = dist(log.delta_c_mz)
+    moment_z = dist(log.moment_z_nm)
+    bolt = dist(log.bolt_torque_nm)
+    factor = log.uncertainty_factor
+    if factor.size and log.uncertainty_rows.size:
+        rows = int(np.max(log.uncertainty_rows))
+        cols = int(np.max(log.uncertainty_cols))
+        if rows * cols == factor.shape[1] and rows * cols:
+            f_norm_all = np.linalg.norm(factor.reshape(-1, rows, cols), ord=2, axis=(1, 2))
+        else:
+            f_norm_all = np.max(np.abs(factor), axis=1) if factor.shape[1] else np.zeros(0)
+    else:
+        f_norm_all = np.zeros(log.disturbance_step.size)
+    f_norm = (
+        _pick(f_norm_all, disturbance_at, has_disturbance, np.nan)
+        if f_norm_all.size
+        else np.where(has_disturbance, 0.0, np.nan)
+    )
+
+    # --- the certificate -------------------------------------------------------------------
+    gain_set = log.gain_sets[-1] if log.gain_sets else None
+    gains = _gain_set_arrays(gain_set) if gain_set is not None else None
+    u_limit = gains["u_limit"] if gains and gains["u_limit"] > 0 else math.inf
+    saturated = has_command & (np.abs(unsaturated) > u_limit)
+    saturated |= has_command & (command != unsaturated) & ~hold
+
+    # --- phases ------------------------------------------------------------------------------
+    t0 = log.event_time_s(BOLT_FIRED)
+    t4 = log.event_time_s(LATERAL_PUSH_DONE)
+    t_end = float(t[-1])
+    inf = math.inf
+    windows = {
+        "pre": (-inf, t0 if math.isfinite(t0) else inf),
+        "separation": (t0 if math.isfinite(t0) else inf, t4 if math.isfinite(t4) else inf),
+        "post": (t4 if math.isfinite(t4) else inf, inf),
+    }
+    masks = {
+        "pre": t < windows["pre"][1],
+        "separation": (t >= windows["separation"][0]) & (t <= windows["separation"][1]),
+        "post": t > windows["post"][0],
+    }
+    first_mode = int(mode[has_command][0]) if has_command.any() else 0
+    switched = has_command & (mode != first_mode)
+    switch_time = float(t[np.argmax(switched)]) if switched.any() else math.nan
+    switch_step = int(step[np.argmax(switched)]) if switched.any() else None
+    config_changed = configuration != configuration[0]
+    config_time = float(t[np.argmax(config_changed)]) if config_changed.any() else math.nan
+
+    final_mode = int(mode[has_command][-1]) if has_command.any() else 1
+    alpha_ref = (
+        float(gains["x_trim"][min(final_mode, len(gains["x_trim"])) - 1][1]) if gains else 0.0
+    )
+    first_alpha_ref = float(gains["x_trim"][0][1]) if gains else 0.0
+
+    status_windows = {
+        "pre": (-inf, windows["pre"][1] - 1e-12),
+        "separation": windows["separation"],
+        "post": (windows["post"][0] + 1e-12, inf),
+    }
+    late = _counter_increments(log.status_t_s, log.status_late_steps, status_windows)
+    missed = _counter_increments(log.status_t_s, log.status_missed_steps, status_windows)
+    rejected = _counter_increments(log.status_t_s, log.status_rejected_states, status_windows)
+    gap_after = np.diff(step, prepend=step[0]) - 1  # states missing before each recorded state
+    gap_after[0] = int(step[0])
+
+    phases: dict[str, Any] = {}
+    for name, mask in masks.items():
+        count = int(np.count_nonzero(mask))
+        entry: dict[str, Any] = {
+            "start_s": _nan_to_none(float(t[mask][0])) if count else None,
+            "end_s": _nan_to_none(float(t[mask][-1])) if count else None,
+            "steps": count,
+            "peak_abs_omega_z_rad_s": _peak(omega, mask),
+            "peak_abs_alpha_rad": _peak(alpha, mask),
+            "peak_abs_alpha_deviation_rad": _peak(
+                alpha - np.where(mode == final_mode, alpha_ref, first_alpha_ref), mask
+            ),
+            "peak_abs_delta_e_rad": _peak(delta_e, mask),
+            "peak_abs_delta_e_command_rad": _peak(command, mask),
+            "time_in_saturation_s": float(np.count_nonzero(saturated & mask) * dt)
+            if count and math.isfinite(dt)
+            else 0.0,
+            "saturated_steps": int(np.count_nonzero(saturated & mask)),
+            "hold_steps": int(np.count_nonzero(hold & mask)),
+            "states_without_command": int(np.count_nonzero(~has_command & mask)),
+            "states_missing_from_bag": int(np.sum(gap_after[mask])),
+            "late_steps": late[name],
+            "missed_steps": missed[name],
+            "rejected_states": rejected[name],
+            "disturbance": {
+                "peak_abs_delta_c_l": _peak(delta_c_l, mask),
+                "peak_abs_delta_c_d": _peak(delta_c_d, mask),
+                "peak_abs_delta_c_y": _peak(delta_c_y, mask),
+                "peak_abs_delta_c_mz": _peak(delta_c_mz, mask),
+                "peak_abs_moment_z_nm": _peak(moment_z, mask),
+                "peak_abs_bolt_torque_nm": _peak(bolt, mask),
+                "peak_uncertainty_norm": _peak(f_norm, mask),
+            },
+        }
+        phases[name] = entry
+    settle_omega, _ = _settling_time(t, omega, float(t[0]), options.settling_band)
+    phases["pre"]["settling_time_s"] = (
+        _settling_time(t[masks["pre"]], omega[masks["pre"]], float(t[0]), options.settling_band)[0]
+        if np.any(masks["pre"])
+        else None
+    )
+    if math.isfinite(switch_time):
+        settle_omega, peak_omega = _settling_time(t, omega, switch_time, options.settling_band)
+        settle_alpha, peak_alpha = _settling_time(
+            t, alpha - alpha_ref, switch_time, options.settling_band
+        )
+    else:
+        settle_omega = settle_alpha = peak_omega = peak_alpha = None
+    phases["post"]["settling_time_s"] = settle_omega
+    phases["post"]["settling_time_omega_z_s"] = settle_omega
+    phases["post"]["settling_time_alpha_s"] = settle_alpha
+    phases["post"]["settling_reference_alpha_rad"] = alpha_ref
+    phases["post"]["settling_band_fraction"] = options.settling_band
+
+    # --- V(x) and the decay bound ------------------------------------------------------------
+    certificate: dict[str, Any]
+    series_v = np.full(n_steps, np.nan)
+    series_bound = np.full(n_steps, np.nan)
+    violation_mask = np.zeros(n_steps, dtype=bool)
+    if gains is None or gain_set is None:
+        certificate = {"evaluated": False, "reason": "no GainSet recorded"}
+    else:
+        x_trim = gains["x_trim"]
+        mode_index = np.clip(np.where(has_command, mode, 1), 1, None)
+        x0 = x_trim[np.minimum(mode_index, len(x_trim)) - 1]
+        dx = np.stack([omega, alpha], axis=1) - x0
+        P = gains["P"]
+        series_v = np.einsum("ki,ij,kj->k", dx, P, dx)
+        loads_zero = (
+            (delta_c_l == 0)
+            & (delta_c_d == 0)
+            & (delta_c_y == 0)
+            & (delta_c_mz == 0)
+            & (moment_z == 0)
+            & (bolt == 0)
+        )
+        if options.uncertainty_as_disturbance or not gains["robust_decay"]:
+            f_ok = f_norm == 0
+        else:
+            f_ok = f_norm <= 1.0 + 1e-12
+        free = loads_zero & f_ok & has_command & ~saturated & ~hold & np.isfinite(series_v)
+        change = np.zeros(n_steps, dtype=bool)
+        change[1:] = (mode[1:] != mode[:-1]) | (configuration[1:] != configuration[:-1])
+        change[1:] |= np.diff(step) != 1  # a state missing from the bag breaks a stretch too
+        previous_free = np.concatenate([[False], free[:-1]])
+        start = free & (~previous_free | change)
+        start_index = np.maximum.accumulate(np.where(start, np.arange(n_steps), 0))
+        rate = gains["decay_rate"]
+        t_s = t[start_index]
+        v_s = series_v[start_index]
+        bound = np.where(free, v_s * np.exp(-rate * (t - t_s)), np.nan)
+        series_bound = bound
+        violation_mask = free & (
+            series_v > bound * (1.0 + options.decay_rel_tol) + options.decay_v_floor
+        )
+        stretches: list[dict[str, Any]] = []
+        starts = np.nonzero(start)[0]
+        stretch_of = np.cumsum(start) - 1
+        for number, first in enumerate(starts):
+            members = np.nonzero(free & (stretch_of == number))[0]
+            last = int(members[-1])
+            bad = violation_mask[members]
+            ratio = _ratio(series_v[members], bound[members], options.decay_v_floor)
+            stretches.append(
+                {
+                    "start_s": float(t[first]),
+                    "end_s": float(t[last]),
+                    "steps": int(members.size),
+                    "mode": int(mode[first]),
+                    "configuration": int(configuration[first]),
+                    "v_start": float(series_v[first]),
+                    "v_end": float(series_v[last]),
+                    "violating_steps": int(np.count_nonzero(bad)),
+                    "max_ratio_v_to_bound": _max_or_none(ratio),
+                }
+            )
+        violations: list[dict[str, Any]] = []
+        edges = np.diff(np.concatenate([[0], violation_mask.astype(np.int8), [0]]))
+        run_starts = np.nonzero(edges == 1)[0]
+        run_ends = np.nonzero(edges == -1)[0] - 1
+        # a violating run never spans two stretches: split runs at stretch starts
+        split_starts: list[int] = []
+        split_ends: list[int] = []
+        for run_start, run_end in zip(run_starts, run_ends, strict=True):
+            cuts = [int(s) for s in starts if run_start < s <= run_end]
+            lows = [int(run_start), *cuts]
+            for lo, hi in zip(lows, [*[c - 1 for c in cuts], int(run_end)], strict=True):
+                split_starts.append(lo)
+                split_ends.append(hi)
+        for a, b in zip(split_starts, split_ends, strict=True):
+            segment = slice(a, b + 1)
+            excess = series_v[segment] - bound[segment]
+            worst = a + int(np.argmax(excess))
+            violations.append(
+                {
+                    "stretch": int(stretch_of[a]),
+                    "start_s": float(t[a]),
+                    "end_s": float(t[b]),
+                    "steps": int(b - a + 1),
+                    "worst_time_s": float(t[worst]),
+                    "max_excess": float(excess[worst - a]),
+                    "max_ratio_v_to_bound": _max_or_none(
+                        _ratio(series_v[segment], bound[segment], options.decay_v_floor)
+                    ),
+                }
+            )
+        recorded = log.status_lyapunov
+        consistency = None
+        if recorded.size and log.status_t_s.size:
+            status_at = np.searchsorted(log.status_t_s, t, side="right") - 1
+            valid = (status_at >= 0) & np.isfinite(series_v)
+            valid &= np.isfinite(recorded[np.maximum(status_at, 0)])
+            valid &= np.abs(log.status_t_s[np.maximum(status_at, 0)] - t) < 1e-9
+            if np.any(valid):
+                ours = series_v[valid]
+                theirs = recorded[status_at[valid]]
+                consistency = float(
+                    np.max(np.abs(ours - theirs) / np.maximum(np.abs(theirs), 1e-300))
+                )
+        certificate = {
+            "evaluated": True,
+            "gain_set_id": str(gain_set.id),
+            "theorem": str(gain_set.theorem),
+            "decay_rate_1_s": rate,
+            "region_d_1_s": float(gain_set.region_d),
+            "region_r_1_s": float(gain_set.region_r),
+            "u_limit_rad": gains["u_limit"],
+            "robust_decay_certified": gains["robust_decay"],
+            "uncertainty_policy": "disturbance"
+            if options.uncertainty_as_disturbance or not gains["robust_decay"]
+            else "covered by the certificate (||F||_2 <= 1)",
+            "rel_tol": options.decay_rel_tol,
+            "v_floor": options.decay_v_floor,
+            "v_max": float(np.nanmax(series_v)) if np.isfinite(series_v).any() else None,
+            "max_rel_diff_vs_controller_lyapunov": consistency,
+            "checked_steps": int(np.count_nonzero(free)),
+            "stretches": stretches,
+            "violating_steps": int(np.count_nonzero(violation_mask)),
+            "violation_count": len(violations),
+            "violations": violations[: options.max_listed_violations],
+            "violations_listed": min(len(violations), options.max_listed_violations),
+            "max_ratio_v_to_bound": max(
+                (v["max_ratio_v_to_bound"] or 0.0 for v in violations), default=None
+            ),
+            "max_excess": max((float(v["max_excess"]) for v in violations), default=None),
+            "bound_holds": not violations,
+        }
+
+    status = log.last_status
+    events = {PHASE_NAMES.get(phase, str(phase)): time_s for phase, time_s in log.separation_events}
+    metrics: dict[str, Any] = {
+        "bag": str(log.bag_dir),
+        "partial": log.partial,
+        "partial_reason": log.partial_reason,
+        "states": n_steps,
+        "duplicate_states": duplicate_states,
+        "first_step": int(step[0]),
+        "last_step": int(step[-1]),
+        "start_s": float(t[0]),
+        "end_s": t_end,
+        "duration_s": float(t_end - t[0]),
+        "control_period_s": _nan_to_none(dt),
+        "message_counts": dict(log.message_counts),
+        "separation": {
+            "event_times_s": events,
+            "bolt_fired_time_s": _nan_to_none(t0),
+            "lateral_push_done_time_s": _nan_to_none(t4),
+            "switch_time_s": _nan_to_none(switch_time),
+            "switch_step": switch_step,
+            "switch_delay_after_bolt_fired_s": _nan_to_none(switch_time - t0),
+            "switch_delay_after_bolt_fired_steps": _nan_to_none(
+                round((switch_time - t0) / dt) if math.isfinite(dt) else math.nan
+            ),
+            "configuration_change_time_s": _nan_to_none(config_time),
+            "switch_minus_configuration_change_s": _nan_to_none(switch_time - config_time),
+            "peak_abs_omega_z_after_switch_rad_s": peak_omega,
+            "peak_abs_alpha_deviation_after_switch_rad": peak_alpha,
+        },
+        "lockstep": {
+            "late_steps": int(status.late_steps) if status is not None else None,
+            "missed_steps": int(status.missed_steps) if status is not None else None,
+            "rejected_states": int(status.rejected_states) if status is not None else None,
+            "states_without_command": int(np.count_nonzero(~has_command)),
+            "states_missing_from_bag": int(np.sum(gap_after)),
+            "command_stamp_mismatches": stamp_mismatch,
+            "hold_steps": int(np.count_nonzero(hold)),
+        },
+        "phases": phases,
+        "certificate": certificate,
+    }
+    series = {
+        "t_s": t,
+        "step": step,
+        "omega_z_rad_s": omega,
+        "alpha_rad": alpha,
+        "delta_e_rad": delta_e,
+        "command_rad": command,
+        "mode": mode,
+        "configuration": configuration,
+        "saturated": saturated,
+        "delta_c_l": delta_c_l,
+        "delta_c_d": delta_c_d,
+        "delta_c_y": delta_c_y,
+        "delta_c_mz": delta_c_mz,
+        "lyapunov": series_v,
+        "bound": series_bound,
+        "violation": violation_mask,
+        "events": list(log.separation_events),
+        "switch_time_s": switch_time,
+        "u_limit_rad": u_limit,
+        "alpha_reference_rad": alpha_ref,
+    }
+    return Analysis(metrics=metrics, series=series)

@@ -1,0 +1,215 @@
+"""Paper-style figures of a flight (Zhong, Fan, Wu 2022, Figs 5 and 8-11), matplotlib Agg.
+
+Degrees in the figures; the analysis itself is SI. Separation phases are shaded. Long series
+are reduced to a min/max envelope per pixel column before plotting, which keeps every peak and
+makes rendering cost independent of the run length.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import matplotlib.pyplot as plt
+import numpy as np
+from numpy.typing import NDArray
+
+__all__ = ["write_figures"]
+
+DPI = 100
+#: Points kept per series: two per pixel column of the widest axes.
+ENVELOPE_POINTS = 2000
+_PHASE_COLOURS = ("#fde0c5", "#facba6", "#f8b58b", "#f59e72", "#f2855d")
+_RUN_STYLES = ({"color": "C0"}, {"color": "C3", "linestyle": "--"})
+
+
+def _envelope(t: NDArray[np.float64], y: NDArray[np.float64]) -> tuple[Any, Any]:
+    """Min/max per bucket, in time order, so peaks survive decimation."""
+    n = t.size
+    if n <= ENVELOPE_POINTS:
+        return t, y
+    buckets = ENVELOPE_POINTS // 2
+    size = n // buckets
+    usable = size * buckets
+    tt = t[:usable].reshape(buckets, size)
+    yy = y[:usable].reshape(buckets, size)
+    finite = np.where(np.isfinite(yy), yy, np.nan)
+    with np.errstate(invalid="ignore"):
+        low = np.nanargmin(np.where(np.isnan(finite), np.inf, finite), axis=1)
+        high = np.nanargmax(np.where(np.isnan(finite), -np.inf, finite), axis=1)
+    rows = np.arange(buckets)
+    first = np.minimum(low, high)
+    second = np.maximum(low, high)
+    t_out = np.stack([tt[rows, first], tt[rows, second]], axis=1).reshape(-1)
+    y_out = np.stack([yy[rows, first], yy[rows, second]], axis=1).reshape(-1)
+    return np.concatenate([t_out, t[usable:]]), np.concatenate([y_out, y[usable:]])
+
+
+def _shade(ax: Any, events: Sequence[tuple[int, float]], t_end: float, origin: float = 0.0) -> None:
+    times = sorted({phase: t for phase, t in events if phase >= 1}.items())
+    for index, (_phase, start) in enumerate(times):
+        end = times[index + 1][1] if index + 1 < len(times) else None
+        if end is None:
+            ax.axvline(start - origin, color="0.5", linewidth=0.8, linestyle=":")
+            continue
+        ax.axvspan(start - origin, end - origin, color=_PHASE_COLOURS[index % 5], alpha=0.6, lw=0)
+    if times:
+        ax.axvline(times[0][1] - origin, color="0.3", linewidth=0.8)
+
+
+def _t0(series: dict[str, Any]) -> float:
+    times = [t for phase, t in series["events"] if phase == 1]
+    return min(times) if times else float(series["t_s"][0])
+
+
+def _plot(ax: Any, series: dict[str, Any], key: str, scale: float, trace: tuple[str, Any], *,
+          origin: float = 0.0, window: tuple[float, float] | None = None,
+          t_scale: float = 1.0) -> None:  # fmt: skip
+    """Plot one series; ``window`` is in the plotted time units ((t - origin) * t_scale)."""
+    t = (series["t_s"] - origin) * t_scale
+    y = series[key] * scale
+    if window is not None:
+        keep = (t >= window[0]) & (t <= window[1])
+        t, y = t[keep], y[keep]
+    tt, yy = _envelope(t, y)
+    label, style = trace
+    ax.plot(tt, yy, linewidth=1.0, label=label, **style)
+
+
+def _finish(fig: Any, path: Path) -> str:
+    fig.tight_layout()
+    fig.savefig(path, dpi=DPI)
+    plt.close(fig)
+    return path.name
+
+
+def write_figures(
+    out_dir: Path, runs: Sequence[dict[str, Any]], labels: Sequence[str]
+) -> list[str]:
+    """Write the PNG figures for one run (or two overlaid); return their file names."""
+    names: list[str] = []
+    base = runs[0]
+    t0 = _t0(base)
+    t_end = float(base["t_s"][-1])
+    deg = math.degrees(1.0)
+
+    # Fig. 5: coefficient increments during the separation, and alpha with interference
+    fig, axes = plt.subplots(3, 2, figsize=(10, 9))
+    window_ms = (-20.0, 320.0)
+    for ax, key, title in zip(
+        axes.flat,
+        ("delta_c_l", "delta_c_y", "delta_c_d", "delta_c_mz"),
+        ("(a) lift coefficient increment", "(b) lateral force coefficient increment",
+         "(c) drag coefficient increment", "(d) pitching moment coefficient increment"),
+        strict=False,
+    ):  # fmt: skip
+        for series, label, style in zip(runs, labels, _RUN_STYLES, strict=False):
+            _plot(
+                ax,
+                series,
+                key,
+                1.0,
+                (label, style),
+                origin=_t0(series),
+                window=window_ms,
+                t_scale=1e3,
+            )
+        _shade(ax, [(p, (t - t0) * 1e3) for p, t in base["events"]], t_end)
+        ax.set_title(title)
+        ax.set_xlabel("time since t0 [ms]")
+        ax.set_xlim(*window_ms)
+        ax.grid(alpha=0.3)
+    alpha_ax = axes.flat[4]
+    for series, label, style in zip(runs, labels, _RUN_STYLES, strict=False):
+        _plot(
+            alpha_ax,
+            series,
+            "alpha_rad",
+            deg,
+            (label, style),
+            origin=_t0(series),
+            window=(-0.2, 2.0),
+        )
+    _shade(alpha_ax, [(p, t - t0) for p, t in base["events"]], t_end)
+    alpha_ax.set_title("(e) angle of attack with interference")
+    alpha_ax.set_xlabel("time since t0 [s]")
+    alpha_ax.set_ylabel("alpha [deg]")
+    alpha_ax.grid(alpha=0.3)
+    axes.flat[5].axis("off")
+    if len(runs) > 1:
+        axes.flat[0].legend()
+    names.append(_finish(fig, out_dir / "fig5_disturbance.png"))
+
+    # Figs 8-10: state responses over the whole run
+    fig, axes = plt.subplots(2, 1, figsize=(10, 7), sharex=True)
+    for ax, key, ylabel, title in (
+        (axes[0], "omega_z_rad_s", "omega_z [deg/s]", "(a) pitch rate"),
+        (axes[1], "alpha_rad", "alpha [deg]", "(b) angle of attack"),
+    ):
+        for series, label, style in zip(runs, labels, _RUN_STYLES, strict=False):
+            _plot(ax, series, key, deg, (label, style))
+        _shade(ax, base["events"], t_end)
+        ax.set_ylabel(ylabel)
+        ax.set_title(title)
+        ax.grid(alpha=0.3)
+    axes[1].set_xlabel("t [s]")
+    axes[0].legend(loc="upper right")
+    names.append(_finish(fig, out_dir / "fig8_response.png"))
+
+    # Fig. 11: the separation enlarged
+    fig, ax = plt.subplots(figsize=(10, 4.5))
+    for series, label, style in zip(runs, labels, _RUN_STYLES, strict=False):
+        _plot(ax, series, "omega_z_rad_s", deg, (label, style), window=(t0 - 0.2, t0 + 2.0))
+    _shade(ax, base["events"], t_end)
+    ax.set_xlim(t0 - 0.2, t0 + 2.0)
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("omega_z [deg/s]")
+    ax.set_title("pitch rate through the fairing separation (enlarged)")
+    ax.grid(alpha=0.3)
+    ax.legend(loc="upper right")
+    names.append(_finish(fig, out_dir / "fig11_separation.png"))
+
+    # elevator
+    fig, ax = plt.subplots(figsize=(10, 4.5))
+    for series, label, style in zip(runs, labels, _RUN_STYLES, strict=False):
+        _plot(ax, series, "delta_e_rad", deg, (f"{label}: actuator", style))
+        _plot(ax, series, "command_rad", deg, (f"{label}: command", {**style, "alpha": 0.5}))
+    limit = base["u_limit_rad"]
+    if math.isfinite(limit):
+        for sign in (-1, 1):
+            ax.axhline(sign * limit * deg, color="k", linewidth=0.8, linestyle="--")
+    _shade(ax, base["events"], t_end)
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("delta_e [deg]")
+    ax.set_title("elevator deflection (dashed: saturation)")
+    ax.grid(alpha=0.3)
+    ax.legend(loc="upper right", fontsize="small")
+    names.append(_finish(fig, out_dir / "elevator.png"))
+
+    # V(x), log scale, with the decay bound on the checked stretches
+    fig, ax = plt.subplots(figsize=(10, 4.5))
+    for series, label, style in zip(runs, labels, _RUN_STYLES, strict=False):
+        v = np.where(series["lyapunov"] > 0, series["lyapunov"], np.nan)
+        _plot(ax, {**series, "v": v}, "v", 1.0, (f"{label}: V(x)", style))
+        bound = np.where(series["bound"] > 0, series["bound"], np.nan)
+        _plot(ax, {**series, "b": bound}, "b", 1.0, (f"{label}: decay bound",
+              {"color": style["color"], "linestyle": ":", "alpha": 0.8}))  # fmt: skip
+        bad = series["violation"]
+        if np.any(bad):
+            ax.plot(series["t_s"][bad], v[bad], ".", color="red", markersize=2,
+                    label=f"{label}: violation")  # fmt: skip
+    _shade(ax, base["events"], t_end)
+    ax.set_yscale("log")
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("V(x) = (x - x0)^T P (x - x0)")
+    ax.set_title("Lyapunov function along the flight")
+    ax.grid(alpha=0.3, which="both")
+    ax.legend(loc="upper right", fontsize="small")
+    names.append(_finish(fig, out_dir / "lyapunov.png"))
+    return names

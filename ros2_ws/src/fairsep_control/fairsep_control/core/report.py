@@ -1,0 +1,251 @@
+"""The analysis report: ``metrics.json`` (SI) and ``report.md`` (degrees for people), ROS-free."""
+
+from __future__ import annotations
+
+import json
+import math
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+__all__ = ["render_markdown", "write_metrics"]
+
+PHASES = ("pre", "separation", "post")
+
+
+def _json_ready(value: Any) -> Any:
+    if isinstance(value, dict):
+        return {str(k): _json_ready(v) for k, v in value.items()}
+    if isinstance(value, list | tuple):
+        return [_json_ready(v) for v in value]
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    return value
+
+
+def write_metrics(path: Path, metrics: dict[str, Any] | list[dict[str, Any]]) -> Path:
+    """Write metrics as strict JSON (non-finite numbers become null)."""
+    path.write_text(json.dumps(_json_ready(metrics), indent=2, allow_nan=False) + "\n")
+    return path
+
+
+def _deg(value: float | None, digits: int = 3) -> str:
+    return "–" if value is None else f"{math.degrees(value):.{digits}f}"
+
+
+def _num(value: Any, digits: int = 4) -> str:
+    if value is None:
+        return "–"
+    if isinstance(value, bool):
+        return "yes" if value else "no"
+    if isinstance(value, int):
+        return str(value)
+    if isinstance(value, float):
+        return f"{value:.{digits}g}"
+    return str(value)
+
+
+def _table(header: Sequence[str], rows: Sequence[Sequence[str]]) -> list[str]:
+    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    lines += ["| " + " | ".join(row) + " |" for row in rows]
+    return lines
+
+
+def _phase_rows(metrics: dict[str, Any]) -> list[list[str]]:
+    phases = metrics["phases"]
+
+    def row(label: str, key: str, fmt: Any, source: str | None = None) -> list[str]:
+        cells = [label]
+        for name in PHASES:
+            entry = phases[name] if source is None else phases[name][source]
+            cells.append(fmt(entry.get(key)))
+        return cells
+
+    return [
+        row("steps", "steps", _num),
+        row("start [s]", "start_s", _num),
+        row("end [s]", "end_s", _num),
+        row("peak abs omega_z [deg/s]", "peak_abs_omega_z_rad_s", _deg),
+        row("peak abs alpha [deg]", "peak_abs_alpha_rad", _deg),
+        row("peak abs alpha - alpha_trim [deg]", "peak_abs_alpha_deviation_rad", _deg),
+        row("peak abs delta_e (actuator) [deg]", "peak_abs_delta_e_rad", _deg),
+        row("peak abs delta_e (command) [deg]", "peak_abs_delta_e_command_rad", _deg),
+        row("time in saturation [s]", "time_in_saturation_s", _num),
+        row("hold commands", "hold_steps", _num),
+        row("late steps", "late_steps", _num),
+        row("missed steps", "missed_steps", _num),
+        row("states without command", "states_without_command", _num),
+        row("states missing from the bag", "states_missing_from_bag", _num),
+        row("peak abs delta C_L", "peak_abs_delta_c_l", _num, "disturbance"),
+        row("peak abs delta C_D", "peak_abs_delta_c_d", _num, "disturbance"),
+        row("peak abs delta C_Y", "peak_abs_delta_c_y", _num, "disturbance"),
+        row("peak abs delta C_mz", "peak_abs_delta_c_mz", _num, "disturbance"),
+        row("peak abs bolt torque [N m]", "peak_abs_bolt_torque_nm", _num, "disturbance"),
+        row("peak norm F", "peak_uncertainty_norm", _num, "disturbance"),
+    ]
+
+
+def _run_section(metrics: dict[str, Any], label: str, figures: Sequence[str]) -> list[str]:
+    lines = [f"## {label}", "", f"Bag: `{metrics['bag']}`", ""]
+    if metrics["partial"]:
+        lines += [
+            f"> **PARTIAL BAG** — {metrics['partial_reason']}. Everything readable up to that"
+            " point is analysed below.",
+            "",
+        ]
+    lines += [
+        f"{metrics['states']} states, steps {metrics['first_step']}..{metrics['last_step']},"
+        f" t = {metrics['start_s']:.4f} .. {metrics['end_s']:.4f} s, control period"
+        f" {_num(metrics['control_period_s'])} s.",
+        "",
+        "### Per phase",
+        "",
+        "pre = before t0 (BOLT_FIRED), separation = t0 .. t4 (LATERAL_PUSH_DONE), post = after t4.",
+        "",
+    ]
+    lines += _table(["", *PHASES], _phase_rows(metrics))
+    sep = metrics["separation"]
+    post = metrics["phases"]["post"]
+    lines += [
+        "",
+        "### Separation and switch",
+        "",
+        *_table(
+            ["event", "t [s]"],
+            [[name, f"{t:.4f}"] for name, t in sep["event_times_s"].items()],
+        ),
+        "",
+        f"- gains switched at {_num(sep['switch_time_s'])} s (step {_num(sep['switch_step'])}):"
+        f" {_num(sep['switch_delay_after_bolt_fired_s'])} s"
+        f" ({_num(sep['switch_delay_after_bolt_fired_steps'])} steps) after BOLT_FIRED",
+        f"- plant configuration changed at {_num(sep['configuration_change_time_s'])} s"
+        f" (switch minus configuration change: {_num(sep['switch_minus_configuration_change_s'])}"
+        " s)",
+        f"- after the switch: peak abs omega_z {_deg(sep['peak_abs_omega_z_after_switch_rad_s'])}"
+        f" deg/s; 2 % settling time of omega_z {_num(post['settling_time_omega_z_s'])} s, of"
+        f" alpha (about {_deg(post['settling_reference_alpha_rad'])} deg)"
+        f" {_num(post['settling_time_alpha_s'])} s (– = not settled by the end of the record)",
+    ]
+    lock = metrics["lockstep"]
+    lines += [
+        "",
+        "### Lockstep",
+        "",
+        f"Controller counters (last ControllerStatus): late {_num(lock['late_steps'])}, missed"
+        f" {_num(lock['missed_steps'])}, rejected {_num(lock['rejected_states'])}. From the bag:"
+        f" {lock['states_without_command']} states without a command,"
+        f" {lock['states_missing_from_bag']} states missing, {lock['command_stamp_mismatches']}"
+        f" command stamps differing from their state, {lock['hold_steps']} hold commands.",
+    ]
+    lines += ["", "### Certificate along the flight", ""]
+    cert = metrics["certificate"]
+    if not cert["evaluated"]:
+        lines.append(f"Not evaluated: {cert['reason']}.")
+    else:
+        verdict = (
+            "**holds**"
+            if cert["bound_holds"]
+            else f"**violated** in {cert['violation_count']} interval(s),"
+            f" {cert['violating_steps']} steps"
+        )
+        lines += [
+            f"Gain set `{cert['gain_set_id']}` (theorem {cert['theorem']}, C(d ="
+            f" {cert['region_d_1_s']:g}, r = {cert['region_r_1_s']:g})), decay rate 2d ="
+            f" {cert['decay_rate_1_s']:g} 1/s. V(x) = (x - x0_j)^T P (x - x0_j) with the mode of"
+            " each command; it agrees with the controller's own ControllerStatus.lyapunov_value"
+            f" to {_num(cert['max_rel_diff_vs_controller_lyapunov'], 2)} (relative).",
+            "",
+            "Bound V(t) <= V(t_s) exp(-2d (t - t_s)) on disturbance-free stretches (loads zero,"
+            " no saturation, no hold, no mode/configuration change;"
+            f" F: {cert['uncertainty_policy']})"
+            f" with slack: relative {cert['rel_tol']:g} plus V floor {cert['v_floor']:g}."
+            f" Checked {cert['checked_steps']} steps: {verdict}.",
+            "",
+        ]
+        lines += _table(
+            ["stretch", "t_s [s]", "end [s]", "steps", "mode", "config", "V(t_s)", "V(end)",
+             "violating steps", "max V/bound"],
+            [
+                [str(i), f"{s['start_s']:.4f}", f"{s['end_s']:.4f}", str(s["steps"]),
+                 str(s["mode"]), str(s["configuration"]), _num(s["v_start"]),
+                 _num(s["v_end"]), str(s["violating_steps"]),
+                 _num(s["max_ratio_v_to_bound"], 6)]
+                for i, s in enumerate(cert["stretches"])
+            ],
+        )  # fmt: skip
+        if cert["violations"]:
+            lines += ["", "Violations (contiguous intervals; V/bound is – where the bound is below"
+                      " the V floor):", ""]  # fmt: skip
+            shown = cert["violations"][:50]
+            lines += _table(
+                ["stretch", "from [s]", "to [s]", "steps", "worst at [s]", "max V - bound",
+                 "max V/bound"],
+                [
+                    [str(v["stretch"]), f"{v['start_s']:.4f}", f"{v['end_s']:.4f}",
+                     str(v["steps"]), f"{v['worst_time_s']:.4f}", _num(v["max_excess"]),
+                     _num(v["max_ratio_v_to_bound"], 6)]
+                    for v in shown
+                ],
+            )  # fmt: skip
+            if cert["violation_count"] > len(shown):
+                lines.append(
+                    f"\n… and {cert['violation_count'] - len(shown)} more (all in metrics.json)."
+                )
+    if figures:
+        lines += ["", "### Figures", ""]
+        lines += [f"![{Path(name).stem}]({name})" for name in figures]
+    return [*lines, ""]
+
+
+def _comparison(first: dict[str, Any], second: dict[str, Any]) -> list[str]:
+    rows = []
+    for name in PHASES:
+        for key, label in (
+            ("peak_abs_omega_z_rad_s", "peak abs omega_z [deg/s]"),
+            ("peak_abs_alpha_rad", "peak abs alpha [deg]"),
+            ("peak_abs_delta_e_rad", "peak abs delta_e [deg]"),
+        ):
+            a = first["phases"][name][key]
+            b = second["phases"][name][key]
+            rows.append([f"{name}: {label}", _deg(a), _deg(b)])
+        rows.append(
+            [
+                f"{name}: time in saturation [s]",
+                _num(first["phases"][name]["time_in_saturation_s"]),
+                _num(second["phases"][name]["time_in_saturation_s"]),
+            ]
+        )
+    for key, label in (
+        ("settling_time_omega_z_s", "post: omega_z settling [s]"),
+        ("settling_time_alpha_s", "post: alpha settling [s]"),
+    ):
+        rows.append(
+            [label, _num(first["phases"]["post"][key]), _num(second["phases"]["post"][key])]
+        )
+    cert_a, cert_b = first["certificate"], second["certificate"]
+    rows.append(
+        [
+            "decay bound",
+            "holds" if cert_a.get("bound_holds") else f"{cert_a.get('violation_count')} violations",
+            "holds" if cert_b.get("bound_holds") else f"{cert_b.get('violation_count')} violations",
+        ]
+    )
+    rows.append(["gain set", str(cert_a.get("gain_set_id")), str(cert_b.get("gain_set_id"))])
+    return ["## Side by side", "", *_table(["", "run", "other"], rows), ""]
+
+
+def render_markdown(
+    metrics: Sequence[dict[str, Any]], labels: Sequence[str], figures: Sequence[str]
+) -> str:
+    """The report text for one run, or two side by side (``--compare``)."""
+    title = "# Flight analysis" + (
+        f": {labels[0]}" if len(labels) == 1 else f": {' vs '.join(labels)}"
+    )
+    lines = [title, ""]
+    if any(m["partial"] for m in metrics):
+        lines += ["**This report is based on a partial bag** (see below).", ""]
+    if len(metrics) == 2:
+        lines += _comparison(metrics[0], metrics[1])
+    for index, (entry, label) in enumerate(zip(metrics, labels, strict=True)):
+        lines += _run_section(entry, label, figures if index == 0 else ())
+    return "\n".join(lines)
