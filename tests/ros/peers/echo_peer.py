@@ -1,7 +1,8 @@
 """Peer process for round-trip tests: echoes every fairsep message type back unchanged.
 
 Subscribes to ``/fairsep_test/<Type>/ping`` and republishes each message on
-``/fairsep_test/<Type>/pong``. Prints ``READY`` once its endpoints exist.
+``/fairsep_test/<Type>/pong``. Prints ``READY`` once its pong publishers have matched the
+tester's subscriptions.
 """
 
 from __future__ import annotations
@@ -26,12 +27,14 @@ class EchoPeer(Node):
     def __init__(self) -> None:
         super().__init__("fairsep_echo_peer")
         self._keep: list[Any] = []
+        self.pong_publishers: list[Any] = []
         for message_type in ALL_MESSAGE_TYPES:
             name = message_type.__name__
             publisher = self.create_publisher(
                 message_type, f"/fairsep_test/{name}/pong", stream_qos()
             )
             self._keep.append(publisher)
+            self.pong_publishers.append(publisher)
             self._keep.append(
                 self.create_subscription(
                     message_type,
@@ -46,6 +49,10 @@ def main() -> None:
     """Run the echo peer until terminated."""
     rclpy.init()
     node = EchoPeer()
+    # READY only once every pong publisher has matched the tester's subscription (writer-side
+    # matching, not just graph discovery): an echo sent earlier would be lost.
+    while not all(p.get_subscription_count() >= 1 for p in node.pong_publishers):
+        rclpy.spin_once(node, timeout_sec=0.05)
     print("READY", flush=True)
     try:
         rclpy.spin(node)

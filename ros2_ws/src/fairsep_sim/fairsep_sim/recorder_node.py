@@ -42,6 +42,7 @@ from pathlib import Path
 from typing import Any
 
 import rclpy
+from rclpy.clock import Clock, ClockType
 from rclpy.event_handler import SubscriptionEventCallbacks
 from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.node import Node
@@ -222,7 +223,12 @@ class RecorderNode(Node):
         for name, (type_name, qos_factory) in KNOWN_TOPICS.items():
             if self._wanted(name):
                 self._subscribe(name, type_name, _recorder_qos(qos_factory()))
-        self._discovery_timer = self.create_timer(discovery_period_s, self._discover)
+        # Wall-clock (steady) timers: with use_sim_time a ROS-time timer would not fire before
+        # /clock runs, and the run starts only once the recorder has matched the publishers.
+        steady = Clock(clock_type=ClockType.STEADY_TIME)
+        self._discovery_timer = self.create_timer(discovery_period_s, self._discover, clock=steady)
+        self._matched: set[str] = set()
+        self._matching_timer = self.create_timer(0.05, self._report_matches, clock=steady)
         self._bag.start()
 
     def _wanted(self, name: str) -> bool:
@@ -351,6 +357,20 @@ class RecorderNode(Node):
                 offered_qos_profiles=self._offered_qos(recorded),
             )
         )
+
+    def _report_matches(self) -> None:
+        """Log ``matched <topic>`` once a topic's subscription has matched a publisher.
+
+        The ``scenario`` tool waits for these lines before it starts the simulator, so no
+        message of the run is published before the recorder can receive it.
+        """
+        for name, recorded in list(self._recorded.items()):
+            if name in self._matched or recorded.subscription is None:
+                continue
+            count = recorded.subscription.get_publisher_count()
+            if count > 0:
+                self._matched.add(name)
+                self.get_logger().info(f"matched {name} ({count} publisher(s))")
 
     def _discover(self) -> None:
         """Subscribe to matching topics that appeared since the last poll."""

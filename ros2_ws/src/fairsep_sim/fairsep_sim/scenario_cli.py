@@ -23,6 +23,8 @@ import re
 import signal
 import subprocess
 import sys
+import threading
+import time
 from dataclasses import dataclass
 from pathlib import Path
 from typing import IO
@@ -30,6 +32,12 @@ from typing import IO
 from ament_index_python.packages import PackageNotFoundError, get_package_prefix
 
 from fairsep_control.core.flight_log import FlightLogError, format_summary, read_flight, summarise
+from fairsep_control.topics import (
+    CONTROLLER_STATUS_TOPIC,
+    DIAGNOSTICS_TOPIC,
+    ELEVATOR_COMMAND_TOPIC,
+    GAIN_SET_TOPIC,
+)
 from fairsep_sim.core.errors import FairsepSimError
 from fairsep_sim.core.scenario import load_scenario
 from fairsep_sim.core.simulation import Simulation
@@ -40,6 +48,13 @@ PROGRESS = re.compile(
 DONE = re.compile(r"done: .*real-time factor (?P<rtf>[0-9.]+)\)")
 
 
+#: Topics the controller publishes: the recorder must match them before the run starts.
+CONTROLLER_TOPICS = {
+    ELEVATOR_COMMAND_TOPIC,
+    CONTROLLER_STATUS_TOPIC,
+    GAIN_SET_TOPIC,
+    DIAGNOSTICS_TOPIC,
+}
 #: The recorder's node that owns its subscriptions (fairsep_sim.recorder_node).
 RECORDER_SUBSCRIBER_NODE = "recorder_subscriptions"
 
@@ -86,6 +101,44 @@ class Child:
     name: str
     process: subprocess.Popen[str]
     log: IO[str]
+    reader: threading.Thread | None = None  # copies a piped child's output to its log
+
+
+class LineWatcher:
+    """Copies a child's output to its log in a thread and remembers the ``matched`` topics."""
+
+    MATCHED = re.compile(r"matched (?P<topic>/\S+) \(")
+
+    def __init__(self, child: Child) -> None:
+        self.child = child
+        self.matched: set[str] = set()
+        self._changed = threading.Condition()
+        self._thread = threading.Thread(target=self._run, name=f"{child.name}-output", daemon=True)
+        child.reader = self._thread
+        self._thread.start()
+
+    def _run(self) -> None:
+        assert self.child.process.stdout is not None
+        for line in self.child.process.stdout:
+            self.child.log.write(line)
+            self.child.log.flush()
+            if match := self.MATCHED.search(line):
+                with self._changed:
+                    self.matched.add(match["topic"])
+                    self._changed.notify_all()
+        with self._changed:
+            self._changed.notify_all()
+
+    def wait_for_matches(self, topics: set[str], timeout_s: float) -> set[str]:
+        """Wait until every topic is matched (or timeout / exit); return those still missing."""
+        deadline = time.monotonic() + timeout_s
+        with self._changed:
+            while not topics <= self.matched:
+                remaining = deadline - time.monotonic()
+                if remaining <= 0.0 or self.child.process.poll() is not None:
+                    break
+                self._changed.wait(min(remaining, 0.1))
+            return topics - self.matched
 
 
 def start(name: str, argv: list[str], log_dir: Path, pipe: bool = False) -> Child:
@@ -111,8 +164,11 @@ def stop(child: Child, timeout_s: float = 20.0) -> int:
             child.process.wait(timeout=wait_s)
         except subprocess.TimeoutExpired:
             continue
+    code = child.process.wait()
+    if child.reader is not None:
+        child.reader.join(5.0)
     child.log.close()
-    return child.process.wait()
+    return code
 
 
 def progress_bar(fraction: float, width: int = 30) -> str:
@@ -206,18 +262,29 @@ def run_scenario(args: argparse.Namespace) -> int:
         "progress_period_s": float(args.progress_period_s),
     }
     children: list[Child] = []
+    watcher: LineWatcher | None = None
     interrupted = False
     code = 0
     try:
         if not args.no_record:
-            children.append(
-                start(
-                    "recorder",
-                    [str(recorder), *ros_args({"output_dir": str(bag_dir), "use_sim_time": True})],
-                    log_dir,
-                )
+            recorder_child = start(
+                "recorder",
+                [str(recorder), *ros_args({"output_dir": str(bag_dir), "use_sim_time": True})],
+                log_dir,
+                pipe=True,
             )
+            children.append(recorder_child)
+            watcher = LineWatcher(recorder_child)
         children.append(start("controller", controller_argv, log_dir))
+        if watcher is not None:
+            # The recorder must have matched the controller's publishers before step 0: DDS
+            # discovery between two processes that start together can take a few seconds.
+            missing = watcher.wait_for_matches(CONTROLLER_TOPICS, args.discovery_timeout_s)
+            if missing:
+                raise ScenarioRunError(
+                    f"the recorder did not match {sorted(missing)} within"
+                    f" {args.discovery_timeout_s:g} s (logs: {log_dir})"
+                )
         sim = start("simulator", [str(simulator), *ros_args(simulator_params)], log_dir, pipe=True)
         children.append(sim)
         print(f"fairsep: flying {scenario.name} ({probe.n_steps} steps) -> {run_dir}", flush=True)
@@ -290,6 +357,12 @@ def parser() -> argparse.ArgumentParser:
     cli.add_argument("--runs-dir", default="runs")
     cli.add_argument("--progress-period-s", type=float, default=1.0)
     cli.add_argument("--no-record", action="store_true", help="do not start the recorder")
+    cli.add_argument(
+        "--discovery-timeout-s",
+        type=float,
+        default=30.0,
+        help="wall time allowed for the nodes to discover each other",
+    )
     return cli
 
 

@@ -169,7 +169,14 @@ class SimulatorNode(Node):
             and self.count_publishers(ELEVATOR_COMMAND_TOPIC) >= 1
         )
         if ready and self.wait_for_subscriber_node:
-            ready = self._node_subscribes_everything(self.wait_for_subscriber_node)
+            # The recorder (or another listener) must subscribe to every loop topic, and our own
+            # publishers must have matched its subscriptions (writer side: what delivery needs).
+            ready = (
+                self._node_subscribes_everything(self.wait_for_subscriber_node)
+                and self.disturbance_pub.get_subscription_count() >= 1
+                and self.clock_pub.get_subscription_count() >= 1
+                and self.separation_pub.get_subscription_count() >= 2
+            )
         if not ready:
             self._ready_since = None
             return False
