@@ -170,6 +170,8 @@ class FlightLog:
     partial_reason: str = ""
     #: Messages that had to be deserialised one by one (not laid out as columns).
     slow_path_messages: int = 0
+    #: Serialized messages per type, in recorded order (only with ``keep_raw=True``).
+    raw_messages: dict[str, list[bytes]] = field(default_factory=dict)
 
     @property
     def partial(self) -> bool:
@@ -336,8 +338,12 @@ _FIELDS = {
 }
 
 
-def read_flight(bag_dir: Path | str) -> FlightLog:
+def read_flight(bag_dir: Path | str, keep_raw: bool = False) -> FlightLog:
     """Read a fairsep bag directory (complete, or unfinished/damaged: then marked partial).
+
+    Args:
+        bag_dir: the rosbag2 directory.
+        keep_raw: also keep the serialized messages (``raw_messages``; e.g. for replay).
 
     Raises:
         FlightLogError: the path is missing, is not a rosbag2/MCAP bag, nothing is readable,
@@ -433,6 +439,7 @@ def read_flight(bag_dir: Path | str) -> FlightLog:
         status_rejected_states=status["rejected_states"],
         partial_reason=bag.partial_reason,
         slow_path_messages=slow_total,
+        raw_messages=bag.raws if keep_raw else {},
     )
 
 
