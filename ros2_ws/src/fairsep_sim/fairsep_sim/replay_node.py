@@ -219,8 +219,10 @@ class ReplayNode(Node):
         """The per-step comparison of new and recorded commands."""
         log = self.log
         steps, first = np.unique(log.command_step, return_index=True)
+        replayed = np.isin(steps, self.steps)  # a command whose state is not in the bag
+        steps, first = steps[replayed], first[replayed]  # cannot be asked for again
         t_of = dict(zip(self.steps.tolist(), self.state_t_s.tolist(), strict=True))
-        t_s = np.array([t_of.get(int(k), math.nan) for k in steps])
+        t_s = np.array([t_of[int(k)] for k in steps])
         result = diff_commands(
             steps,
             t_s,
@@ -229,6 +231,8 @@ class ReplayNode(Node):
             self.answers,
             tolerance_rad=tolerance_rad,
         )
+        result["states_replayed"] = int(self.steps.size)
+        result["recorded_commands_without_recorded_state"] = int(np.count_nonzero(~replayed))
         result["bag"] = str(log.bag_dir)
         result["pace"] = self.pace
         result["recorded_gain_set_id"] = log.gain_sets[-1].id if log.gain_sets else None

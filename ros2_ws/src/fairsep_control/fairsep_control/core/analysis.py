@@ -505,9 +505,9 @@ def analyze_flight(log: FlightLog, options: AnalysisOptions | None = None) -> An
             "switch_time_s": _nan_to_none(switch_time),
             "switch_step": switch_step,
             "switch_delay_after_bolt_fired_s": _nan_to_none(switch_time - t0),
-            "switch_delay_after_bolt_fired_steps": _nan_to_none(
-                round((switch_time - t0) / dt) if math.isfinite(dt) else math.nan
-            ),
+            "switch_delay_after_bolt_fired_steps": round((switch_time - t0) / dt)
+            if math.isfinite((switch_time - t0) / dt)
+            else None,
             "configuration_change_time_s": _nan_to_none(config_time),
             "switch_minus_configuration_change_s": _nan_to_none(switch_time - config_time),
             "peak_abs_omega_z_after_switch_rad_s": peak_omega,
@@ -519,6 +519,9 @@ def analyze_flight(log: FlightLog, options: AnalysisOptions | None = None) -> An
             "rejected_states": int(status.rejected_states) if status is not None else None,
             "states_without_command": int(np.count_nonzero(~has_command)),
             "states_missing_from_bag": int(np.sum(gap_after)),
+            "commands_without_recorded_state": int(
+                np.count_nonzero(~np.isin(np.unique(log.command_step), step))
+            ),
             "command_stamp_mismatches": stamp_mismatch,
             "hold_steps": int(np.count_nonzero(hold)),
         },

@@ -134,7 +134,9 @@ def _run_section(metrics: dict[str, Any], label: str, figures: Sequence[str]) ->
         f"Controller counters (last ControllerStatus): late {_num(lock['late_steps'])}, missed"
         f" {_num(lock['missed_steps'])}, rejected {_num(lock['rejected_states'])}. From the bag:"
         f" {lock['states_without_command']} states without a command,"
-        f" {lock['states_missing_from_bag']} states missing, {lock['command_stamp_mismatches']}"
+        f" {lock['states_missing_from_bag']} states missing,"
+        f" {lock['commands_without_recorded_state']} commands whose state is not in the bag,"
+        f" {lock['command_stamp_mismatches']}"
         f" command stamps differing from their state, {lock['hold_steps']} hold commands.",
     ]
     lines += ["", "### Certificate along the flight", ""]

@@ -1,0 +1,100 @@
+"""Real flights for the analysis tests: short runs of the installed ``scenario``, made once."""
+
+from __future__ import annotations
+
+import shutil
+import subprocess
+from collections.abc import Callable, Iterable
+from pathlib import Path
+
+import pytest
+from mcap.reader import make_reader
+
+from fairsep_sim.core.bag_io import BagWriter, TopicSpec
+from ros_harness import INSTALL_DIR
+
+SCENARIO = INSTALL_DIR / "fairsep_sim" / "lib" / "fairsep_sim" / "scenario"
+ANALYZE = INSTALL_DIR / "fairsep_control" / "lib" / "fairsep_control" / "analyze"
+LINEAR = "paper-3.2-linear-uncertain"
+NONLINEAR = "separation-nonlinear"
+
+
+def fly(runs: Path, scenario: str, duration_s: float, separation_s: float) -> Path:
+    """Fly ``scenario`` with the installed stack; return the run directory."""
+    result = subprocess.run(
+        [
+            str(SCENARIO),
+            "--scenario",
+            scenario,
+            "--duration-s",
+            str(duration_s),
+            "--separation-time-s",
+            str(separation_s),
+            "--runs-dir",
+            str(runs),
+        ],
+        capture_output=True,
+        text=True,
+        timeout=300,
+        check=False,
+    )
+    assert result.returncode == 0, result.stdout[-3000:] + result.stderr[-3000:]
+    (run_dir,) = [
+        line.split(": ", 1)[1] for line in result.stdout.splitlines() if line.startswith("run: ")
+    ]
+    return Path(run_dir)
+
+
+@pytest.fixture(scope="session")
+def linear_run(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """A real 2 s flight of the linear uncertain scenario, separation at 0.5 s."""
+    return fly(tmp_path_factory.mktemp("linear"), LINEAR, 2.0, 0.5)
+
+
+@pytest.fixture(scope="session")
+def nonlinear_run(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """A real 2 s flight of the nonlinear default scenario, separation at 0.5 s."""
+    return fly(tmp_path_factory.mktemp("nonlinear"), NONLINEAR, 2.0, 0.5)
+
+
+def copy_run(run: Path, target: Path) -> Path:
+    """A copy of a run directory (bag and summary) to damage."""
+    shutil.copytree(run, target)
+    shutil.rmtree(target / "report", ignore_errors=True)
+    return target
+
+
+def rewrite_bag(
+    source_bag: Path,
+    target_bag: Path,
+    drop_topics: Iterable[str] = (),
+    edit_definition: Callable[[str, str], str] | None = None,
+) -> Path:
+    """Copy a bag message by message with fairsep's BagWriter, dropping topics or editing schemas.
+
+    ``edit_definition(type_name, definition) -> definition`` rewrites stored definitions (to
+    make a bag look like it came from another message version).
+    """
+    dropped = set(drop_topics)
+    (mcap_path,) = sorted(source_bag.glob("*.mcap"))
+    writer = BagWriter(target_bag)
+    channels: dict[int, int] = {}
+    with mcap_path.open("rb") as stream:
+        for schema, channel, message in make_reader(stream).iter_messages(log_time_order=False):
+            if channel.topic in dropped or schema is None:
+                continue
+            if channel.id not in channels:
+                definition = schema.data.decode("utf-8")
+                if edit_definition is not None:
+                    definition = edit_definition(schema.name, definition)
+                channels[channel.id] = writer.add_topic(
+                    TopicSpec(
+                        name=channel.topic,
+                        type=schema.name,
+                        message_definition=definition,
+                        type_description_hash=channel.metadata.get("topic_type_hash", ""),
+                    )
+                )
+            writer.write(channels[channel.id], message.log_time, message.data, message.publish_time)
+    writer.close()
+    return target_bag
