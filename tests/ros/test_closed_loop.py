@@ -308,3 +308,16 @@ def test_scenario_cli_refuses_missing_gains_file(tmp_path: Path) -> None:
     )
     assert result.returncode == 2
     assert "missing.yaml" in result.stderr
+
+
+def test_simulator_refuses_to_share_its_domain_with_another_simulation(ros: RosTestEnv) -> None:
+    intruder = ros.node("other_simulator")
+    intruder.create_publisher(VehicleState, STATE_TOPIC, stream_qos())
+    simulator = SimulatorNode(
+        context=ros.context, parameter_overrides=[Parameter("scenario", value=LINEAR)]
+    )
+    ros.nodes.append(simulator)
+    ros.executor.add_node(simulator)
+    ros.spin_until(lambda: simulator.phase is Phase.DONE, what="the simulator to refuse")
+    assert simulator.exit_code == 3
+    assert simulator.current is None  # it never published a state

@@ -358,6 +358,12 @@ def parser() -> argparse.ArgumentParser:
     cli.add_argument("--progress-period-s", type=float, default=1.0)
     cli.add_argument("--no-record", action="store_true", help="do not start the recorder")
     cli.add_argument(
+        "--domain-id",
+        type=int,
+        default=None,
+        help="ROS_DOMAIN_ID for the run's nodes (default: the environment's, else 0)",
+    )
+    cli.add_argument(
         "--discovery-timeout-s",
         type=float,
         default=30.0,
@@ -373,6 +379,11 @@ def _raise_interrupt(signum: int, frame: object) -> None:
 def main(argv: list[str] | None = None) -> None:
     """Entry point of the ``scenario`` executable."""
     args = parser().parse_args(argv)
+    if args.domain_id is not None:
+        if not 0 <= args.domain_id <= 232:
+            print(f"scenario: --domain-id {args.domain_id}: must be 0..232", file=sys.stderr)
+            sys.exit(2)
+        os.environ["ROS_DOMAIN_ID"] = str(args.domain_id)  # inherited by the node processes
     if args.gains and not Path(args.gains).is_file():
         print(f"scenario: --gains {args.gains}: no such file", file=sys.stderr)
         sys.exit(2)

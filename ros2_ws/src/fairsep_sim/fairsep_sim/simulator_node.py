@@ -224,7 +224,16 @@ class SimulatorNode(Node):
     def _on_timer(self) -> None:
         now = time.monotonic()
         if self.phase is Phase.WAITING_FOR_PEERS:
-            if self._peers_ready():
+            others = self.count_publishers(STATE_TOPIC) - 1
+            if others > 0:
+                self.get_logger().error(
+                    f"{others} other publisher(s) of {STATE_TOPIC} in ROS domain"
+                    f" {self.context.get_domain_id()}: another simulation is running there;"
+                    " two would fly one controller. Use another ROS_DOMAIN_ID."
+                )
+                self.exit_code = 3
+                self.phase = Phase.DONE
+            elif self._peers_ready():
                 self._start()
             elif now - self._started_at > self.discovery_timeout_s:
                 self.get_logger().error(
