@@ -1,0 +1,26 @@
+"""Every design shipped as package data synthesises to a certified gain set."""
+
+from __future__ import annotations
+
+from importlib import resources
+
+import pytest
+
+from fairsep_control.core.synthesis import load_design_request, synthesize_request
+
+DESIGNS = sorted(
+    entry.name.removesuffix(".yaml")
+    for entry in resources.files("fairsep_control").joinpath("data", "designs").iterdir()
+    if entry.name.endswith(".yaml")
+)
+
+
+def test_designs_are_shipped() -> None:
+    assert {"default", "paper-3.1"} <= set(DESIGNS)
+
+
+@pytest.mark.parametrize("name", DESIGNS)
+def test_shipped_design_is_certified(name: str) -> None:
+    design = synthesize_request(load_design_request(name))
+    assert design.status == "certified", design.message
+    assert all(check.passed for check in design.checks)
