@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import signal
 import subprocess
 import sys
 from pathlib import Path
@@ -321,3 +322,53 @@ def test_simulator_refuses_to_share_its_domain_with_another_simulation(ros: RosT
     ros.spin_until(lambda: simulator.phase is Phase.DONE, what="the simulator to refuse")
     assert simulator.exit_code == 3
     assert simulator.current is None  # it never published a state
+
+
+def test_realtime_mode_flies_the_whole_run(tmp_path: Path, gains_file: Path) -> None:
+    run = run_scenario(tmp_path, "--gains", str(gains_file), "--mode", "realtime")
+    log = read_flight(run / "bag")
+    assert log.state_step.tolist() == list(range(501))
+    assert log.command_step.size > 0
+    # paced by the wall clock: every recorded command answers a state the simulator published
+    assert set(log.command_step.tolist()) <= set(log.state_step.tolist())
+
+
+def test_ctrl_c_stops_every_node_and_closes_the_bag(tmp_path: Path, gains_file: Path) -> None:
+    process = subprocess.Popen(
+        [
+            str(SCENARIO),
+            "--scenario",
+            LINEAR,
+            "--duration-s",
+            "60",
+            "--runs-dir",
+            str(tmp_path),
+            "--gains",
+            str(gains_file),
+            "--progress-period-s",
+            "0.2",
+        ],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    try:
+        assert process.stdout is not None
+        for line in process.stdout:
+            if "sim t =" in line:
+                break  # flying
+        process.send_signal(signal.SIGINT)
+        _, stderr = process.communicate(timeout=60)
+    finally:
+        if process.poll() is None:
+            process.kill()
+    assert process.returncode == 130, stderr
+    (run,) = tmp_path.iterdir()
+    assert (run / "bag" / "metadata.yaml").is_file()  # the recorder finished its bag
+    summary = yaml.safe_load((run / "summary.json").read_text())
+    assert summary["partial"] is True
+    assert 0 < summary["states"] < 60001
+    log = read_flight(run / "bag")
+    assert log.state_step.tolist() == list(range(log.state_step.size))
+    for name in ("simulator", "controller", "recorder"):
+        assert (run / "logs" / f"{name}.log").is_file()
