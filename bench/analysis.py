@@ -33,12 +33,12 @@ READ_ONLY = """
 import sys
 from pathlib import Path
 from rosbags.highlevel import AnyReader
-count = 0
+counts = {}
 with AnyReader([Path(sys.argv[1])]) as reader:
     for connection, _, raw in reader.messages():
         reader.deserialize(raw, connection.msgtype)
-        count += 1
-print(count)
+        counts[connection.topic] = counts.get(connection.topic, 0) + 1
+print(sum(counts.values()), " ".join(f"{t}={n}" for t, n in sorted(counts.items())))
 """
 
 
@@ -107,9 +107,10 @@ def main() -> None:
         f" x{os.cpu_count()}, Python {platform.python_version()}"
     )
     print(
-        f"bag: {args.scenario if args.run is None else run}, {messages.strip()} messages,"
+        f"bag: {args.scenario if args.run is None else run}, {messages.split()[0]} messages,"
         f" {size_mb:.1f} MB; median of {args.repeat}, wall time per fresh process"
     )
+    print(f"# topics: {' '.join(messages.split()[1:])}")
     print(f"rosbags read + deserialise all  {read:7.2f} s")
     print(f"analyze (with figures)          {full:7.2f} s   ratio {full / read:.2f}")
     print(f"analyze --no-figures            {bare:7.2f} s   ratio {bare / read:.2f}")

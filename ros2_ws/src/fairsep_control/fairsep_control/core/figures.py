@@ -2,7 +2,8 @@
 
 Degrees in the figures; the analysis itself is SI. Separation phases are shaded. Long series
 are reduced to a min/max envelope per pixel column before plotting, which keeps every peak and
-makes rendering cost independent of the run length.
+makes rendering cost independent of the run length. Figures are laid out with fixed margins
+(no ``tight_layout``, which draws each figure once more) and drawn without pyplot.
 """
 
 from __future__ import annotations
@@ -16,15 +17,16 @@ import matplotlib
 
 matplotlib.use("Agg")
 
-import matplotlib.pyplot as plt
 import numpy as np
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.figure import Figure
 from numpy.typing import NDArray
 
 __all__ = ["write_figures"]
 
 DPI = 100
 #: Points kept per series: two per pixel column of the widest axes.
-ENVELOPE_POINTS = 2000
+ENVELOPE_POINTS = 1600
 _PHASE_COLOURS = ("#fde0c5", "#facba6", "#f8b58b", "#f59e72", "#f2855d")
 _RUN_STYLES = ({"color": "C0"}, {"color": "C3", "linestyle": "--"})
 
@@ -82,10 +84,15 @@ def _plot(ax: Any, series: dict[str, Any], key: str, scale: float, trace: tuple[
     ax.plot(tt, yy, linewidth=1.0, label=label, **style)
 
 
+def _figure(width: float, height: float, **margins: float) -> Any:
+    fig = Figure(figsize=(width, height))
+    FigureCanvasAgg(fig)
+    fig.subplots_adjust(**{"left": 0.08, "right": 0.98, "bottom": 0.1, "top": 0.92, **margins})
+    return fig
+
+
 def _finish(fig: Any, path: Path) -> str:
-    fig.tight_layout()
     fig.savefig(path, dpi=DPI)
-    plt.close(fig)
     return path.name
 
 
@@ -100,7 +107,8 @@ def write_figures(
     deg = math.degrees(1.0)
 
     # Fig. 5: coefficient increments during the separation, and alpha with interference
-    fig, axes = plt.subplots(3, 2, figsize=(10, 9))
+    fig = _figure(10, 9, bottom=0.06, top=0.96, hspace=0.45, wspace=0.2)
+    axes = fig.subplots(3, 2)
     window_ms = (-20.0, 320.0)
     for ax, key, title in zip(
         axes.flat,
@@ -147,7 +155,8 @@ def write_figures(
     names.append(_finish(fig, out_dir / "fig5_disturbance.png"))
 
     # Figs 8-10: state responses over the whole run
-    fig, axes = plt.subplots(2, 1, figsize=(10, 7), sharex=True)
+    fig = _figure(10, 7, bottom=0.08, top=0.95, hspace=0.2)
+    axes = fig.subplots(2, 1, sharex=True)
     for ax, key, ylabel, title in (
         (axes[0], "omega_z_rad_s", "omega_z [deg/s]", "(a) pitch rate"),
         (axes[1], "alpha_rad", "alpha [deg]", "(b) angle of attack"),
@@ -163,7 +172,8 @@ def write_figures(
     names.append(_finish(fig, out_dir / "fig8_response.png"))
 
     # Fig. 11: the separation enlarged
-    fig, ax = plt.subplots(figsize=(10, 4.5))
+    fig = _figure(10, 4.5, left=0.1)
+    ax = fig.subplots()
     for series, label, style in zip(runs, labels, _RUN_STYLES, strict=False):
         _plot(ax, series, "omega_z_rad_s", deg, (label, style), window=(t0 - 0.2, t0 + 2.0))
     _shade(ax, base["events"], t_end)
@@ -176,7 +186,8 @@ def write_figures(
     names.append(_finish(fig, out_dir / "fig11_separation.png"))
 
     # elevator
-    fig, ax = plt.subplots(figsize=(10, 4.5))
+    fig = _figure(10, 4.5, left=0.1)
+    ax = fig.subplots()
     for series, label, style in zip(runs, labels, _RUN_STYLES, strict=False):
         _plot(ax, series, "delta_e_rad", deg, (f"{label}: actuator", style))
         _plot(ax, series, "command_rad", deg, (f"{label}: command", {**style, "alpha": 0.5}))
@@ -193,7 +204,8 @@ def write_figures(
     names.append(_finish(fig, out_dir / "elevator.png"))
 
     # V(x), log scale, with the decay bound on the checked stretches
-    fig, ax = plt.subplots(figsize=(10, 4.5))
+    fig = _figure(10, 4.5, left=0.1)
+    ax = fig.subplots()
     for series, label, style in zip(runs, labels, _RUN_STYLES, strict=False):
         v = np.where(series["lyapunov"] > 0, series["lyapunov"], np.nan)
         _plot(ax, {**series, "v": v}, "v", 1.0, (f"{label}: V(x)", style))
