@@ -16,6 +16,7 @@ out-of-range or stale state into a hold command plus a diagnostic.
 from __future__ import annotations
 
 import math
+import signal
 import sys
 from typing import Any
 
@@ -23,8 +24,10 @@ import numpy as np
 import rclpy
 from builtin_interfaces.msg import Time
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from rclpy.duration import Duration
 from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
+from rclpy.signals import SignalHandlerOptions
 
 from fairsep_control.core.control_law import SwitchingStateFeedback
 from fairsep_control.core.design_source import (
@@ -47,6 +50,7 @@ from fairsep_control.topics import (
     STATE_TOPIC,
     latched_qos,
     separation_qos,
+    stream_publisher_qos,
     stream_qos,
 )
 from fairsep_msgs.msg import (
@@ -118,14 +122,14 @@ class ControllerNode(Node):
         )
 
         self.command_pub = self.create_publisher(
-            ElevatorCommand, ELEVATOR_COMMAND_TOPIC, stream_qos()
+            ElevatorCommand, ELEVATOR_COMMAND_TOPIC, stream_publisher_qos()
         )
         self.status_pub = self.create_publisher(
-            ControllerStatus, CONTROLLER_STATUS_TOPIC, stream_qos()
+            ControllerStatus, CONTROLLER_STATUS_TOPIC, stream_publisher_qos()
         )
         self.gain_set_pub = self.create_publisher(GainSet, GAIN_SET_TOPIC, latched_qos())
         self.diagnostics_pub = self.create_publisher(
-            DiagnosticArray, DIAGNOSTICS_TOPIC, stream_qos()
+            DiagnosticArray, DIAGNOSTICS_TOPIC, stream_publisher_qos()
         )
         # Separation first: with both ready, the executor serves subscriptions in creation order.
         self.create_subscription(
@@ -245,15 +249,25 @@ class ControllerNode(Node):
 
 
 def main(args: list[str] | None = None) -> None:
-    """Run the controller until shut down; exit 2 on refused gains or bad parameters."""
-    rclpy.init(args=args)
+    """Run the controller until SIGINT/SIGTERM; exit 2 on refused gains or bad parameters.
+
+    rclpy's own signal handlers are not installed: they would invalidate the context at once,
+    and the last commands could not be acknowledged by the recorder before the process exits.
+    """
+    rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
+    stop_requested: list[int] = []
+    for signum in (signal.SIGINT, signal.SIGTERM):
+        signal.signal(signum, lambda received, _frame: stop_requested.append(received))
     node: ControllerNode | None = None
     code = 0
     try:
         node = ControllerNode()
         executor = make_executor()
         executor.add_node(node)
-        executor.spin()
+        while not stop_requested and rclpy.ok():
+            executor.spin_once(timeout_sec=0.1)
+        for publisher in (node.command_pub, node.status_pub, node.diagnostics_pub):
+            publisher.wait_for_all_acked(Duration(seconds=2.0))
     except (KeyboardInterrupt, ExternalShutdownException):
         code = 0
     except (DesignSourceError, ValueError) as error:

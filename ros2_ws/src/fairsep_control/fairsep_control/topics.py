@@ -29,6 +29,12 @@ DIAGNOSTICS_TOPIC = "/diagnostics"
 SEPARATION_PHASE_COUNT = 6
 
 STREAM_DEPTH = 10
+#: History depth of stream *publishers*. Depth is not part of QoS matching, so a publisher can
+#: keep more than its subscribers: a reliable KEEP_LAST writer drops a sample from its history
+#: (for every reader) once `depth` newer ones are written, so a reader that lags by more than
+#: that, e.g. the recorder between two of its 10 ms polls at several thousand steps/s, silently
+#: loses samples. 1000 samples = 1 s at the default control rate.
+PUBLISHER_DEPTH = 1000
 
 
 def stream_qos(depth: int = STREAM_DEPTH) -> QoSProfile:
@@ -39,6 +45,11 @@ def stream_qos(depth: int = STREAM_DEPTH) -> QoSProfile:
         reliability=ReliabilityPolicy.RELIABLE,
         durability=DurabilityPolicy.VOLATILE,
     )
+
+
+def stream_publisher_qos() -> QoSProfile:
+    """:func:`stream_qos` for publishers: the same policies, history PUBLISHER_DEPTH."""
+    return stream_qos(PUBLISHER_DEPTH)
 
 
 def latched_qos(depth: int = 1) -> QoSProfile:
@@ -57,10 +68,11 @@ def separation_qos() -> QoSProfile:
 
 
 def clock_qos() -> QoSProfile:
-    """QoS of /clock: reliable keep-last 1 (the simulator is the only time source)."""
+    """QoS of the /clock publisher: reliable, keep-last PUBLISHER_DEPTH (the recorder keeps
+    every tick; rclpy's own time source subscribes best-effort, depth 1, and matches)."""
     return QoSProfile(
         history=HistoryPolicy.KEEP_LAST,
-        depth=1,
+        depth=PUBLISHER_DEPTH,
         reliability=ReliabilityPolicy.RELIABLE,
         durability=DurabilityPolicy.VOLATILE,
     )

@@ -23,6 +23,7 @@ from typing import Any
 
 import rclpy
 from builtin_interfaces.msg import Time
+from rclpy.duration import Duration
 from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node, NodeNameNonExistentError
 from rosgraph_msgs.msg import Clock
@@ -39,6 +40,7 @@ from fairsep_control.topics import (
     STATE_TOPIC,
     clock_qos,
     separation_qos,
+    stream_publisher_qos,
     stream_qos,
 )
 from fairsep_msgs.msg import (
@@ -123,9 +125,9 @@ class SimulatorNode(Node):
             duration_s=duration_s,
         )
 
-        self.state_pub = self.create_publisher(VehicleState, STATE_TOPIC, stream_qos())
+        self.state_pub = self.create_publisher(VehicleState, STATE_TOPIC, stream_publisher_qos())
         self.disturbance_pub = self.create_publisher(
-            AeroDisturbance, AERO_DISTURBANCE_TOPIC, stream_qos()
+            AeroDisturbance, AERO_DISTURBANCE_TOPIC, stream_publisher_qos()
         )
         self.separation_pub = self.create_publisher(
             SeparationEvent, SEPARATION_TOPIC, separation_qos()
@@ -312,6 +314,23 @@ class SimulatorNode(Node):
         self.disturbance_pub.publish(self._disturbance_msg(output, stamp))
         self._report_progress(output)
 
+    def wait_for_delivery(self, timeout_s: float = 5.0) -> bool:
+        """Wait until every reader (controller, recorder) acknowledged every sample published.
+
+        Called before the process exits: a reliable sample still being (re)sent when the writer
+        disappears is lost for a slow reader (the last states of a run, for the recorder).
+        """
+        deadline = Duration(seconds=timeout_s)
+        return all(
+            publisher.wait_for_all_acked(deadline)
+            for publisher in (
+                self.state_pub,
+                self.disturbance_pub,
+                self.clock_pub,
+                self.separation_pub,
+            )
+        )
+
     def _finish(self) -> None:
         self.phase = Phase.DONE
         elapsed = max(time.monotonic() - self._wall_start, 1e-9)
@@ -396,6 +415,8 @@ def main(args: list[str] | None = None) -> None:
         while rclpy.ok() and node.phase is not Phase.DONE:
             executor.spin_once(timeout_sec=0.1)
         code = node.exit_code
+        if not node.wait_for_delivery():
+            node.get_logger().warning("some readers did not acknowledge the last samples")
     except (KeyboardInterrupt, ExternalShutdownException):
         code = 130 if node is None or node.phase is not Phase.DONE else 0
     except (ValueError, OSError, FairsepSimError) as error:  # bad parameters or scenario
