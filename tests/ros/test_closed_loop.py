@@ -372,3 +372,33 @@ def test_ctrl_c_stops_every_node_and_closes_the_bag(tmp_path: Path, gains_file: 
     assert log.state_step.tolist() == list(range(log.state_step.size))
     for name in ("simulator", "controller", "recorder"):
         assert (run / "logs" / f"{name}.log").is_file()
+
+
+def test_a_longer_recorded_run_has_every_step(tmp_path: Path, gains_file: Path) -> None:
+    """Every state and command of a 4 s run is in the bag (a lagging recorder once lost some)."""
+    result = subprocess.run(
+        [
+            str(SCENARIO),
+            "--scenario",
+            LINEAR,
+            "--duration-s",
+            "4",
+            "--separation-time-s",
+            "2",
+            "--runs-dir",
+            str(tmp_path),
+            "--gains",
+            str(gains_file),
+        ],
+        capture_output=True,
+        text=True,
+        timeout=300,
+        check=False,
+    )
+    assert result.returncode == 0, result.stderr[-3000:]
+    (run,) = tmp_path.iterdir()
+    log = read_flight(run / "bag")
+    assert log.state_step.tolist() == list(range(4001))
+    assert log.command_step.tolist() == list(range(4001))
+    recorder_log = (run / "logs" / "recorder.log").read_text()
+    assert "lost=0 missed=0 bag=" in recorder_log
