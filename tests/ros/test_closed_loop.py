@@ -402,3 +402,16 @@ def test_a_longer_recorded_run_has_every_step(tmp_path: Path, gains_file: Path) 
     assert log.command_step.tolist() == list(range(4001))
     recorder_log = (run / "logs" / "recorder.log").read_text()
     assert "lost=0 missed=0 bag=" in recorder_log
+
+
+def test_scenario_refuses_gains_made_for_another_plant(tmp_path: Path) -> None:
+    result = subprocess.run(
+        [str(SCENARIO), "--scenario", "paper-3.1-linear", "--runs-dir", str(tmp_path)],
+        capture_output=True,
+        text=True,
+        timeout=120,
+        check=False,
+    )
+    assert result.returncode == 2
+    assert "made for paper-3.2" in result.stderr and "--design paper-3.1" in result.stderr
+    assert not any(tmp_path.iterdir())  # nothing was started

@@ -18,6 +18,7 @@ from __future__ import annotations
 import math
 import signal
 import sys
+import time
 from typing import Any
 
 import numpy as np
@@ -266,8 +267,12 @@ def main(args: list[str] | None = None) -> None:
         executor.add_node(node)
         while not stop_requested and rclpy.ok():
             executor.spin_once(timeout_sec=0.1)
+        # Let the recorder acknowledge the last commands. Bounded and short: the simulator has
+        # usually exited already, and a vanished reader would hold the wait until its lease ends.
+        deadline = time.monotonic() + 0.5
         for publisher in (node.command_pub, node.status_pub, node.diagnostics_pub):
-            publisher.wait_for_all_acked(Duration(seconds=2.0))
+            remaining = max(deadline - time.monotonic(), 0.0)
+            publisher.wait_for_all_acked(Duration(nanoseconds=int(remaining * 1e9)))
     except (KeyboardInterrupt, ExternalShutdownException):
         code = 0
     except (DesignSourceError, ValueError) as error:

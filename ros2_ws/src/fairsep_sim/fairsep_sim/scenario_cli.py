@@ -31,7 +31,10 @@ from typing import IO
 
 from ament_index_python.packages import PackageNotFoundError, get_package_prefix
 
+from fairsep_control.core.errors import FairsepControlError
 from fairsep_control.core.flight_log import FlightLogError, format_summary, read_flight, summarise
+from fairsep_control.core.gains_io import load_gains_yaml
+from fairsep_control.core.synthesis import load_design_request
 from fairsep_control.topics import (
     CONTROLLER_STATUS_TOPIC,
     DIAGNOSTICS_TOPIC,
@@ -213,6 +216,39 @@ def operating_points(simulation: Simulation) -> tuple[list[float], list[float]]:
     return x_trim, u_trim
 
 
+def _base_plant(name: str) -> str:
+    """Preset name of a plant spec: 'paper-3.2-nominal' -> 'paper-3.2', 'x/p.yaml' -> 'p'."""
+    base = Path(name).name
+    for suffix in (".yaml", ".yml"):
+        base = base.removesuffix(suffix)
+    return base.removesuffix("-nominal")
+
+
+def design_plant_mismatch(args: argparse.Namespace, scenario_plant: str | None) -> str:
+    """Why the gains do not belong to a linear scenario's plant ("" if they do, or not linear).
+
+    The nonlinear scenario is calibrated to paper-3.2, so any design made for paper-3.2 fits it;
+    a linear scenario flies exactly one preset, and gains designed for another (e.g. the default
+    paper-3.2 design on the statically unstable paper-3.1 airframe) would diverge.
+    """
+    if scenario_plant is None:
+        return ""
+    try:
+        if args.gains:
+            design_plant, source = load_gains_yaml(args.gains).plant, f"gains {args.gains}"
+        else:
+            design_plant = load_design_request(args.design).plant
+            source = f"design {args.design!r}"
+    except FairsepControlError as error:
+        return str(error)
+    if _base_plant(design_plant) == _base_plant(scenario_plant):
+        return ""
+    return (
+        f"the scenario flies plant {scenario_plant} but {source} was made for {design_plant};"
+        " choose a design for that plant (e.g. --design paper-3.1 for paper-3.1-linear)"
+    )
+
+
 def run_scenario(args: argparse.Namespace) -> int:
     """Fly the scenario; return the process exit code."""
     try:
@@ -228,6 +264,9 @@ def run_scenario(args: argparse.Namespace) -> int:
         print(f"scenario: {error}", file=sys.stderr)
         return 2
     x_trim, u_trim = operating_points(probe)
+    if mismatch := design_plant_mismatch(args, scenario.plant.name if scenario.plant else None):
+        print(f"scenario: {mismatch}", file=sys.stderr)
+        return 2
     stamp = dt.datetime.now(dt.UTC).strftime("%Y%m%dT%H%M%SZ")
     run_dir = Path(args.runs_dir) / f"{stamp}-{scenario.name}"
     log_dir = run_dir / "logs"

@@ -314,22 +314,21 @@ class SimulatorNode(Node):
         self.disturbance_pub.publish(self._disturbance_msg(output, stamp))
         self._report_progress(output)
 
-    def wait_for_delivery(self, timeout_s: float = 5.0) -> bool:
-        """Wait until every reader (controller, recorder) acknowledged every sample published.
+    def wait_for_delivery(self, timeout_s: float = 1.0) -> bool:
+        """Wait (bounded) until every reader acknowledged every sample published.
 
         Called before the process exits: a reliable sample still being (re)sent when the writer
         disappears is lost for a slow reader (the last states of a run, for the recorder).
+        Bounded because Fast DDS readers acknowledge on the writer's next heartbeat (seconds
+        apart); the samples themselves are already delivered by then in the normal case.
         """
-        deadline = Duration(seconds=timeout_s)
-        return all(
-            publisher.wait_for_all_acked(deadline)
-            for publisher in (
-                self.state_pub,
-                self.disturbance_pub,
-                self.clock_pub,
-                self.separation_pub,
-            )
-        )
+        deadline = time.monotonic() + timeout_s
+        acked = True
+        publishers = (self.state_pub, self.disturbance_pub, self.clock_pub, self.separation_pub)
+        for publisher in publishers:
+            remaining_ns = int(max(deadline - time.monotonic(), 0.0) * 1e9)
+            acked = publisher.wait_for_all_acked(Duration(nanoseconds=remaining_ns)) and acked
+        return acked
 
     def _finish(self) -> None:
         self.phase = Phase.DONE
@@ -415,8 +414,7 @@ def main(args: list[str] | None = None) -> None:
         while rclpy.ok() and node.phase is not Phase.DONE:
             executor.spin_once(timeout_sec=0.1)
         code = node.exit_code
-        if not node.wait_for_delivery():
-            node.get_logger().warning("some readers did not acknowledge the last samples")
+        node.wait_for_delivery()
     except (KeyboardInterrupt, ExternalShutdownException):
         code = 130 if node is None or node.phase is not Phase.DONE else 0
     except (ValueError, OSError, FairsepSimError) as error:  # bad parameters or scenario
