@@ -19,6 +19,7 @@ from fairsep_control.controller_node import ControllerNode
 from fairsep_control.core.flight_log import read_flight
 from fairsep_control.core.gains_io import write_gains_yaml
 from fairsep_control.core.synthesis import default_design_request, synthesize_request
+from fairsep_control.stamps import stamp_seconds
 from fairsep_control.topics import (
     CONTROLLER_STATUS_TOPIC,
     DIAGNOSTICS_TOPIC,
@@ -69,7 +70,7 @@ def expected_command(gain_set: GainSet, mode: int, omega_z: float, alpha: float)
 
 
 def stamp_s(msg: Any) -> float:
-    return float(msg.header.stamp.sec) + 1e-9 * float(msg.header.stamp.nanosec)
+    return stamp_seconds(msg.header.stamp)
 
 
 def test_loop_in_one_process_switches_at_separation(ros: RosTestEnv, gains_file: Path) -> None:

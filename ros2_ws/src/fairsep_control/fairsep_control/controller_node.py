@@ -42,6 +42,7 @@ from fairsep_control.core.switching import (
     WatchdogLimits,
 )
 from fairsep_control.executors import make_executor
+from fairsep_control.stamps import stamp_seconds, time_msg
 from fairsep_control.topics import (
     CONTROLLER_STATUS_TOPIC,
     DIAGNOSTICS_TOPIC,
@@ -63,17 +64,6 @@ from fairsep_msgs.msg import (
 )
 
 DIAGNOSTIC_NAME = "fairsep/controller"
-
-
-def stamp_seconds(stamp: Time) -> float:
-    """Seconds of a builtin_interfaces/Time."""
-    return float(stamp.sec) + 1e-9 * float(stamp.nanosec)
-
-
-def time_msg(t_s: float) -> Time:
-    """A builtin_interfaces/Time for ``t_s`` seconds."""
-    total_ns = round(t_s * 1e9)
-    return Time(sec=total_ns // 1_000_000_000, nanosec=total_ns % 1_000_000_000)
 
 
 class ControllerNode(Node):

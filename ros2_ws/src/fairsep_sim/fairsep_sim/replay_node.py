@@ -46,6 +46,7 @@ from fairsep_control.analyze_cli import resolve_run
 from fairsep_control.core.errors import FairsepControlError
 from fairsep_control.core.flight_log import SEPARATION_TYPE, STATE_TYPE, FlightLog, read_flight
 from fairsep_control.executors import make_executor
+from fairsep_control.stamps import time_msg
 from fairsep_control.topics import (
     CLOCK_TOPIC,
     CONTROLLER_STATUS_TOPIC,
@@ -66,7 +67,6 @@ from fairsep_msgs.msg import (
     VehicleState,
 )
 from fairsep_sim.core.command_diff import NewCommand, diff_commands, format_diff
-from fairsep_sim.simulator_node import time_msg
 
 PACES = ("fast", "recorded")
 EXIT_NO_ANSWER = 3

@@ -29,6 +29,7 @@ from rclpy.node import Node, NodeNameNonExistentError
 from rosgraph_msgs.msg import Clock
 
 from fairsep_control.executors import make_executor
+from fairsep_control.stamps import time_msg
 from fairsep_control.topics import (
     AERO_DISTURBANCE_TOPIC,
     CLOCK_TOPIC,
@@ -77,12 +78,6 @@ class Phase(Enum):
     AWAITING_COMMAND = "awaiting command"
     AWAITING_EVENT_ACK = "awaiting event acknowledgement"
     DONE = "done"
-
-
-def time_msg(t_s: float) -> Time:
-    """A builtin_interfaces/Time for sim time ``t_s`` (rounded to the nanosecond)."""
-    total_ns = round(t_s * 1e9)
-    return Time(sec=total_ns // 1_000_000_000, nanosec=total_ns % 1_000_000_000)
 
 
 class SimulatorNode(Node):
