@@ -130,16 +130,17 @@ def test_loop_in_one_process_switches_at_separation(ros: RosTestEnv, gains_file:
     assert controller.supervisor.switch_count == 1
 
 
-def run_scenario(runs: Path, *extra: str) -> Path:
+def run_scenario(runs: Path, *extra: str, duration_s: float = 0.5) -> Path:
+    """Fly LINEAR through the installed ``scenario`` executable; return the run directory."""
     result = subprocess.run(
         [
             str(SCENARIO),
             "--scenario",
             LINEAR,
             "--duration-s",
-            "0.5",
+            str(duration_s),
             "--separation-time-s",
-            "0.25",
+            str(duration_s / 2),
             "--runs-dir",
             str(runs),
             *extra,
@@ -377,27 +378,7 @@ def test_ctrl_c_stops_every_node_and_closes_the_bag(tmp_path: Path, gains_file: 
 
 def test_a_longer_recorded_run_has_every_step(tmp_path: Path, gains_file: Path) -> None:
     """Every state and command of a 4 s run is in the bag (a lagging recorder once lost some)."""
-    result = subprocess.run(
-        [
-            str(SCENARIO),
-            "--scenario",
-            LINEAR,
-            "--duration-s",
-            "4",
-            "--separation-time-s",
-            "2",
-            "--runs-dir",
-            str(tmp_path),
-            "--gains",
-            str(gains_file),
-        ],
-        capture_output=True,
-        text=True,
-        timeout=300,
-        check=False,
-    )
-    assert result.returncode == 0, result.stderr[-3000:]
-    (run,) = tmp_path.iterdir()
+    run = run_scenario(tmp_path, "--gains", str(gains_file), duration_s=4.0)
     log = read_flight(run / "bag")
     assert log.state_step.tolist() == list(range(4001))
     assert log.command_step.tolist() == list(range(4001))
