@@ -16,7 +16,7 @@ from collections.abc import Callable, Iterator, Sequence
 from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import IO, Any
+from typing import IO, Any, TypeVar
 
 import rclpy
 from rclpy.context import Context
@@ -28,6 +28,37 @@ from rclpy.subscription import Subscription
 DEFAULT_TIMEOUT_S = 10.0
 REPO_ROOT = Path(__file__).resolve().parents[1]
 INSTALL_DIR = REPO_ROOT / "ros2_ws" / "install"
+SCENARIO = INSTALL_DIR / "fairsep_sim" / "lib" / "fairsep_sim" / "scenario"
+NodeT = TypeVar("NodeT", bound=Node)
+
+
+def fly_scenario(
+    runs: Path, scenario: str, duration_s: float, separation_s: float, *extra: str
+) -> Path:
+    """Fly ``scenario`` with the installed ``scenario`` executable; return the run directory."""
+    result = subprocess.run(
+        [
+            str(SCENARIO),
+            "--scenario",
+            scenario,
+            "--duration-s",
+            str(duration_s),
+            "--separation-time-s",
+            str(separation_s),
+            "--runs-dir",
+            str(runs),
+            *extra,
+        ],
+        capture_output=True,
+        text=True,
+        timeout=300,
+        check=False,
+    )
+    assert result.returncode == 0, result.stdout[-3000:] + result.stderr[-3000:]
+    (run_dir,) = [
+        line.split(": ", 1)[1] for line in result.stdout.splitlines() if line.startswith("run: ")
+    ]
+    return Path(run_dir)
 
 
 def domain_id_for_process(pid: int | None = None) -> int:
@@ -64,10 +95,13 @@ class RosTestEnv:
 
     def node(self, name: str) -> Node:
         """Create a node in this test's context and add it to the executor."""
-        created = Node(name, context=self.context)
-        self.nodes.append(created)
-        self.executor.add_node(created)
-        return created
+        return self.adopt(Node(name, context=self.context))
+
+    def adopt(self, node: NodeT) -> NodeT:
+        """Spin a node made elsewhere (in this context) with this test's executor; torn down."""
+        self.nodes.append(node)
+        self.executor.add_node(node)
+        return node
 
     def spin_until(
         self,

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import shutil
-import subprocess
 from collections.abc import Callable, Iterable
 from pathlib import Path
 
@@ -11,9 +10,8 @@ import pytest
 from mcap.reader import make_reader
 
 from fairsep_sim.core.bag_io import BagWriter, TopicSpec
-from ros_harness import INSTALL_DIR
+from ros_harness import INSTALL_DIR, fly_scenario
 
-SCENARIO = INSTALL_DIR / "fairsep_sim" / "lib" / "fairsep_sim" / "scenario"
 ANALYZE = INSTALL_DIR / "fairsep_control" / "lib" / "fairsep_control" / "analyze"
 LINEAR = "paper-3.2-linear-uncertain"
 NONLINEAR = "separation-nonlinear"
@@ -21,28 +19,7 @@ NONLINEAR = "separation-nonlinear"
 
 def fly(runs: Path, scenario: str, duration_s: float, separation_s: float) -> Path:
     """Fly ``scenario`` with the installed stack; return the run directory."""
-    result = subprocess.run(
-        [
-            str(SCENARIO),
-            "--scenario",
-            scenario,
-            "--duration-s",
-            str(duration_s),
-            "--separation-time-s",
-            str(separation_s),
-            "--runs-dir",
-            str(runs),
-        ],
-        capture_output=True,
-        text=True,
-        timeout=300,
-        check=False,
-    )
-    assert result.returncode == 0, result.stdout[-3000:] + result.stderr[-3000:]
-    (run_dir,) = [
-        line.split(": ", 1)[1] for line in result.stdout.splitlines() if line.startswith("run: ")
-    ]
-    return Path(run_dir)
+    return fly_scenario(runs, scenario, duration_s, separation_s)
 
 
 @pytest.fixture(scope="session")

@@ -38,10 +38,9 @@ from fairsep_msgs.msg import (
     VehicleState,
 )
 from fairsep_sim.simulator_node import Phase, SimulatorNode
-from ros_harness import INSTALL_DIR, RosTestEnv, peer_process
+from ros_harness import INSTALL_DIR, SCENARIO, RosTestEnv, fly_scenario, peer_process
 
 PEERS = Path(__file__).resolve().parent / "peers"
-SCENARIO = INSTALL_DIR / "fairsep_sim" / "lib" / "fairsep_sim" / "scenario"
 CONTROLLER = INSTALL_DIR / "fairsep_control" / "lib" / "fairsep_control" / "controller"
 SIMULATOR = INSTALL_DIR / "fairsep_sim" / "lib" / "fairsep_sim" / "simulator"
 LINEAR = "paper-3.2-linear-uncertain"
@@ -91,8 +90,7 @@ def test_loop_in_one_process_switches_at_separation(ros: RosTestEnv, gains_file:
         ],
     )
     for node in (controller, simulator):
-        ros.nodes.append(node)
-        ros.executor.add_node(node)
+        ros.adopt(node)
     probe = ros.node("probe")
     states: dict[int, VehicleState] = {}
     commands: dict[int, ElevatorCommand] = {}
@@ -132,29 +130,7 @@ def test_loop_in_one_process_switches_at_separation(ros: RosTestEnv, gains_file:
 
 def run_scenario(runs: Path, *extra: str, duration_s: float = 0.5) -> Path:
     """Fly LINEAR through the installed ``scenario`` executable; return the run directory."""
-    result = subprocess.run(
-        [
-            str(SCENARIO),
-            "--scenario",
-            LINEAR,
-            "--duration-s",
-            str(duration_s),
-            "--separation-time-s",
-            str(duration_s / 2),
-            "--runs-dir",
-            str(runs),
-            *extra,
-        ],
-        capture_output=True,
-        text=True,
-        timeout=300,
-        check=False,
-    )
-    assert result.returncode == 0, result.stdout[-3000:] + result.stderr[-3000:]
-    (run_dir,) = [
-        line.split(": ", 1)[1] for line in result.stdout.splitlines() if line.startswith("run: ")
-    ]
-    return Path(run_dir)
+    return fly_scenario(runs, LINEAR, duration_s, duration_s / 2, *extra)
 
 
 def test_cross_process_runs_are_recorded_deterministic_and_certified(
@@ -194,8 +170,7 @@ def test_late_controller_takes_mode_from_latched_separation(
             context=ros.context,
             parameter_overrides=[Parameter("gains_file", value=str(gains_file))],
         )
-        ros.nodes.append(controller)
-        ros.executor.add_node(controller)
+        ros.adopt(controller)
         probe = ros.node("probe")
         statuses: list[ControllerStatus] = []
         commands: list[ElevatorCommand] = []
@@ -224,8 +199,7 @@ def test_nan_state_gives_hold_and_diagnostic(ros: RosTestEnv, gains_file: Path) 
         context=ros.context,
         parameter_overrides=[Parameter("gains_file", value=str(gains_file))],
     )
-    ros.nodes.append(controller)
-    ros.executor.add_node(controller)
+    ros.adopt(controller)
     probe = ros.node("probe")
     commands: list[ElevatorCommand] = []
     diagnostics: list[DiagnosticArray] = []
@@ -319,8 +293,7 @@ def test_simulator_refuses_to_share_its_domain_with_another_simulation(ros: RosT
     simulator = SimulatorNode(
         context=ros.context, parameter_overrides=[Parameter("scenario", value=LINEAR)]
     )
-    ros.nodes.append(simulator)
-    ros.executor.add_node(simulator)
+    ros.adopt(simulator)
     ros.spin_until(lambda: simulator.phase is Phase.DONE, what="the simulator to refuse")
     assert simulator.exit_code == 3
     assert simulator.current is None  # it never published a state
