@@ -26,8 +26,8 @@ from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
 INSTALL = HERE.parent / "ros2_ws" / "install"
-SCENARIO = INSTALL / "fairsep_sim" / "lib" / "fairsep_sim" / "scenario"
-ANALYZE = INSTALL / "fairsep_control" / "lib" / "fairsep_control" / "analyze"
+SCENARIO = INSTALL / "fairsep_bringup" / "lib" / "fairsep_bringup" / "scenario"
+ANALYZE = INSTALL / "fairsep_analysis" / "lib" / "fairsep_analysis" / "analyze"
 
 READ_ONLY = """
 import sys

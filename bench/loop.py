@@ -21,7 +21,9 @@ import time
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
-SCENARIO = HERE.parent / "ros2_ws" / "install" / "fairsep_sim" / "lib" / "fairsep_sim" / "scenario"
+SCENARIO = (
+    HERE.parent / "ros2_ws" / "install" / "fairsep_bringup" / "lib" / "fairsep_bringup" / "scenario"
+)
 
 
 def ceiling(round_trips: int) -> float:

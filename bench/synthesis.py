@@ -29,8 +29,9 @@ from typing import Any, cast
 
 import numpy as np
 
-from fairsep_control.core.plants import SwitchedPlant, load_plant
-from fairsep_control.core.synthesis import Disk, SynthesisProblem
+from fairsep_common.design import Disk
+from fairsep_common.plant import SwitchedPlant, load_plant
+from fairsep_control.core.synthesis import SynthesisProblem
 
 CASES: list[tuple[str, str, Disk | None]] = [
     ("1", "paper-3.1", None),

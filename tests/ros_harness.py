@@ -28,7 +28,7 @@ from rclpy.subscription import Subscription
 DEFAULT_TIMEOUT_S = 10.0
 REPO_ROOT = Path(__file__).resolve().parents[1]
 INSTALL_DIR = REPO_ROOT / "ros2_ws" / "install"
-SCENARIO = INSTALL_DIR / "fairsep_sim" / "lib" / "fairsep_sim" / "scenario"
+SCENARIO = INSTALL_DIR / "fairsep_bringup" / "lib" / "fairsep_bringup" / "scenario"
 NodeT = TypeVar("NodeT", bound=Node)
 
 

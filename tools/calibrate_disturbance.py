@@ -7,7 +7,7 @@ sizes (our assumption) and find one common scale factor s such that the closed-l
 |omega_z| after t0 in the default scenario (nonlinear model, trim at Mach 5.6 / 21 km) equals the
 target, flying the project's certified default design (fairsep_control ``default`` design request
 -> ``synthesis.synthesize_request``), switching gains and trim at the controller node's default
-trigger phase (``fairsep_control.core.switching.DEFAULT_TRIGGER_PHASE``: BOLT_FIRED, t0), i.e.
+trigger phase (``fairsep_common.supervisor.DEFAULT_TRIGGER_PHASE``: BOLT_FIRED, t0), i.e.
 as ``make run`` flies it.
 
 Usage (from the repository root)::
@@ -35,10 +35,10 @@ import numpy as np
 import numpy.typing as npt
 import scipy.linalg
 
-from fairsep_control.core.switching import DEFAULT_TRIGGER_PHASE
+from fairsep_common.phases import DEFAULT_TRIGGER_PHASE, SeparationPhase
 from fairsep_sim.core.linear_plant import load_linear_plant
 from fairsep_sim.core.scenario import Scenario, load_scenario
-from fairsep_sim.core.separation import DisturbanceProfile, SeparationPhase
+from fairsep_sim.core.separation import DisturbanceProfile
 from fairsep_sim.core.simulation import RunResult, Simulation, simulate_closed_loop
 
 FloatArray = npt.NDArray[np.float64]

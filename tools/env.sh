@@ -4,5 +4,9 @@ _fairsep_root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 set +u
 # shellcheck disable=SC1091
 source "$_fairsep_root/ros2_ws/install/setup.bash"
-export PATH="$_fairsep_root/.venv/bin:$_fairsep_root/ros2_ws/install/fairsep_sim/lib/fairsep_sim:$_fairsep_root/ros2_ws/install/fairsep_control/lib/fairsep_control:$PATH"
+export PATH="$_fairsep_root/.venv/bin:$PATH"
+for _fairsep_pkg in fairsep_sim fairsep_control fairsep_analysis fairsep_bringup; do
+  PATH="$_fairsep_root/ros2_ws/install/$_fairsep_pkg/lib/$_fairsep_pkg:$PATH"
+done
+unset _fairsep_pkg
 unset _fairsep_root

@@ -9,10 +9,10 @@ from pathlib import Path
 import pytest
 from mcap.reader import make_reader
 
-from fairsep_sim.core.bag_io import BagWriter, TopicSpec
+from fairsep_common.bag.bag_io import BagWriter, TopicSpec
 from ros_harness import INSTALL_DIR, fly_scenario
 
-ANALYZE = INSTALL_DIR / "fairsep_control" / "lib" / "fairsep_control" / "analyze"
+ANALYZE = INSTALL_DIR / "fairsep_analysis" / "lib" / "fairsep_analysis" / "analyze"
 LINEAR = "paper-3.2-linear-uncertain"
 NONLINEAR = "separation-nonlinear"
 

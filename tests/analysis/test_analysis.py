@@ -13,8 +13,8 @@ import numpy as np
 import pytest
 from rosbags.highlevel import AnyReader
 
-from fairsep_control.core.analysis import AnalysisOptions, analyze_flight
-from fairsep_control.core.flight_log import read_flight, summarise
+from fairsep_analysis.analysis import AnalysisOptions, analyze_flight
+from fairsep_common.bag.flight_log import read_flight, summarise
 
 from .conftest import ANALYZE
 

@@ -7,7 +7,7 @@ from collections.abc import Callable
 import numpy as np
 import pytest
 
-from fairsep_control.core.plants import SwitchedPlant, plant_from_mapping
+from fairsep_common.plant import SwitchedPlant, plant_from_mapping
 
 RandomPlant = Callable[..., SwitchedPlant]
 

@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from fairsep_common.plant import load_plant, plant_from_mapping
 from fairsep_control.core.certificates import (
     certify,
     lyapunov_margin,
@@ -12,7 +13,6 @@ from fairsep_control.core.certificates import (
     robust_lyapunov_margin,
     uncertainty_samples,
 )
-from fairsep_control.core.plants import load_plant, plant_from_mapping
 
 
 def test_zero_gain_on_the_unstable_airframe_fails_with_the_right_margin() -> None:

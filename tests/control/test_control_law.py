@@ -5,10 +5,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from fairsep_control.core.certificates import Check
-from fairsep_control.core.control_law import SwitchingStateFeedback
-from fairsep_control.core.errors import FairsepControlError
-from fairsep_control.core.synthesis import Design, SolverInfo
+from fairsep_common.design import Check, Design, SolverInfo
+from fairsep_common.errors import FairsepError
+from fairsep_common.feedback import SwitchingStateFeedback
 
 
 def _design() -> Design:
@@ -52,12 +51,12 @@ def test_saturation_keeps_the_unsaturated_value() -> None:
 
 @pytest.mark.parametrize("mode_index", [0, 3])
 def test_bad_mode_index(mode_index: int) -> None:
-    with pytest.raises(FairsepControlError, match="mode index"):
+    with pytest.raises(FairsepError, match="mode index"):
         SwitchingStateFeedback(_design(), None).command([0.0, 0.0], mode_index)
 
 
 def test_bad_state_and_limit() -> None:
-    with pytest.raises(FairsepControlError, match="2 entries"):
+    with pytest.raises(FairsepError, match="2 entries"):
         SwitchingStateFeedback(_design(), None).command([0.0, 0.0, 0.0], 1)
-    with pytest.raises(FairsepControlError, match="positive"):
+    with pytest.raises(FairsepError, match="positive"):
         SwitchingStateFeedback(_design(), 0.0)

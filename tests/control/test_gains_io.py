@@ -10,9 +10,10 @@ import numpy as np
 import pytest
 import yaml
 
-from fairsep_control.core.errors import GainFileError
-from fairsep_control.core.gains_io import load_gains_yaml, write_gains_yaml
-from fairsep_control.core.synthesis import Design, Disk, synthesize
+from fairsep_common.design import Design, Disk
+from fairsep_common.errors import GainFileError
+from fairsep_common.gains_file import load_gains_yaml, write_gains_yaml
+from fairsep_control.core.synthesis import synthesize
 
 
 @pytest.fixture(scope="module")

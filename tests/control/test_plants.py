@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 import yaml
 
-from fairsep_control.core.errors import PlantError
-from fairsep_control.core.plants import is_stabilisable, load_plant
+from fairsep_common.errors import PlantError
+from fairsep_common.plant import is_stabilisable, load_plant
 
 
 def test_presets_are_the_printed_matrices() -> None:

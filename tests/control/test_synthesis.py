@@ -10,11 +10,11 @@ import numpy as np
 import pytest
 from scipy.linalg import expm
 
+from fairsep_common.design import Design, Disk
+from fairsep_common.errors import DesignError
+from fairsep_common.plant import SwitchedPlant, load_plant
 from fairsep_control.core.errors import SynthesisError
-from fairsep_control.core.plants import SwitchedPlant, load_plant
 from fairsep_control.core.synthesis import (
-    Design,
-    Disk,
     Synthesizer,
     default_design_request,
     synthesize,
@@ -277,7 +277,7 @@ def test_impossible_requests_raise(kwargs: dict[str, object], message: str) -> N
 
 
 def test_disk_validation() -> None:
-    with pytest.raises(SynthesisError, match="r > 0"):
+    with pytest.raises(DesignError, match="r > 0"):
         Disk(1.0, 0.0)
-    with pytest.raises(SynthesisError, match="finite"):
+    with pytest.raises(DesignError, match="finite"):
         Disk(float("nan"), 1.0)

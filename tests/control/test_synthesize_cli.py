@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 import yaml
 
-from fairsep_control.core.gains_io import load_gains_yaml
+from fairsep_common.gains_file import load_gains_yaml
 from fairsep_control.synthesize_cli import main
 
 REPO = Path(__file__).resolve().parents[2]

@@ -15,12 +15,10 @@ import yaml
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from rclpy.parameter import Parameter
 
-from fairsep_control.controller_node import ControllerNode
-from fairsep_control.core.flight_log import read_flight
-from fairsep_control.core.gains_io import write_gains_yaml
-from fairsep_control.core.synthesis import default_design_request, synthesize_request
-from fairsep_control.stamps import stamp_seconds
-from fairsep_control.topics import (
+from fairsep_common.bag.flight_log import read_flight
+from fairsep_common.gains_file import write_gains_yaml
+from fairsep_common.ros.stamps import stamp_seconds
+from fairsep_common.ros.topics import (
     CONTROLLER_STATUS_TOPIC,
     DIAGNOSTICS_TOPIC,
     ELEVATOR_COMMAND_TOPIC,
@@ -30,6 +28,8 @@ from fairsep_control.topics import (
     latched_qos,
     stream_qos,
 )
+from fairsep_control.controller_node import ControllerNode
+from fairsep_control.core.synthesis import default_design_request, synthesize_request
 from fairsep_msgs.msg import (
     ControllerStatus,
     ElevatorCommand,

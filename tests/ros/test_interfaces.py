@@ -8,7 +8,7 @@ from typing import Any
 
 import pytest
 
-from fairsep_control.topics import SEPARATION_TOPIC, separation_qos, stream_qos
+from fairsep_common.ros.topics import SEPARATION_TOPIC, separation_qos, stream_qos
 from fairsep_msgs.msg import SeparationEvent
 from message_samples import ALL_MESSAGE_TYPES, sample
 from ros_harness import REPO_ROOT, RosTestEnv, peer_process

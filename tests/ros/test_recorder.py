@@ -29,7 +29,8 @@ from rosbags.typesys import Stores, get_typestore
 from rosgraph_msgs.msg import Clock
 from std_msgs.msg import String
 
-from fairsep_control.topics import (
+from fairsep_common.bag.bag_io import METADATA_FILE, find_mcap_file, read_metadata, recover_bag
+from fairsep_common.ros.topics import (
     CLOCK_TOPIC,
     DIAGNOSTICS_TOPIC,
     GAIN_SET_TOPIC,
@@ -41,7 +42,6 @@ from fairsep_control.topics import (
     stream_qos,
 )
 from fairsep_msgs.msg import GainSet, SeparationEvent, VehicleState
-from fairsep_sim.core.bag_io import METADATA_FILE, find_mcap_file, read_metadata, recover_bag
 from message_samples import sample
 from ros_harness import Peer, RosTestEnv, peer_process
 
@@ -51,7 +51,7 @@ DEEP = 5000
 
 
 def recorder_argv(bag: Path, *parameters: str) -> list[str]:
-    argv = ["-m", "fairsep_sim.recorder_node", "--ros-args", "-p", f"output_dir:={bag}"]
+    argv = ["-m", "fairsep_bringup.recorder_node", "--ros-args", "-p", f"output_dir:={bag}"]
     for parameter in parameters:
         argv += ["-p", parameter]
     return argv

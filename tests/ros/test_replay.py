@@ -11,8 +11,8 @@ import pytest
 
 from ros_harness import INSTALL_DIR
 
-SCENARIO = INSTALL_DIR / "fairsep_sim" / "lib" / "fairsep_sim" / "scenario"
-REPLAY = INSTALL_DIR / "fairsep_sim" / "lib" / "fairsep_sim" / "replay"
+SCENARIO = INSTALL_DIR / "fairsep_bringup" / "lib" / "fairsep_bringup" / "scenario"
+REPLAY = INSTALL_DIR / "fairsep_bringup" / "lib" / "fairsep_bringup" / "replay"
 SYNTHESIZE = INSTALL_DIR / "fairsep_control" / "lib" / "fairsep_control" / "synthesize"
 
 

@@ -1,4 +1,4 @@
-"""fairsep_sim.core.bag_io and message_definitions without ROS: writing, reading, recovery."""
+"""fairsep_common.bag.bag_io and message_definitions without ROS: writing, reading, recovery."""
 
 from __future__ import annotations
 
@@ -18,7 +18,8 @@ from rosbags.interfaces import ConnectionExtRosbag2
 from rosbags.rosbag2 import Reader as Rosbag2Reader
 from rosbags.typesys import Stores, get_types_from_msg, get_typestore
 
-from fairsep_sim.core.bag_io import (
+from fairsep_bringup.recover_bag import main as recover_main
+from fairsep_common.bag.bag_io import (
     METADATA_FILE,
     BackgroundBagWriter,
     BagError,
@@ -28,12 +29,11 @@ from fairsep_sim.core.bag_io import (
     read_metadata,
     recover_bag,
 )
-from fairsep_sim.core.message_definitions import (
+from fairsep_common.bag.message_definitions import (
     SEPARATOR,
     MessageDefinitionError,
     MessageDefinitionSource,
 )
-from fairsep_sim.recover_bag import main as recover_main
 
 REPO = Path(__file__).resolve().parents[2]
 FAIRSEP_MSG_INSTALLED = REPO / "ros2_ws" / "install" / "fairsep_msgs" / "share" / "fairsep_msgs"

@@ -7,9 +7,9 @@ import math
 
 import numpy as np
 
+from fairsep_common.phases import SeparationPhase
 from fairsep_sim.core.integrator import rk4_integrate
 from fairsep_sim.core.scenario import load_scenario
-from fairsep_sim.core.separation import SeparationPhase
 from fairsep_sim.core.simulation import Simulation
 
 

@@ -20,9 +20,9 @@ CONFIGS = ("with_fairing", "without_fairing")
 
 
 def paper_targets() -> dict[str, tuple[np.ndarray, np.ndarray]]:
-    """Section-3.2 matrices from the single source of truth (fairsep_control package data)."""
+    """Section-3.2 matrices from the single source of truth (fairsep_common package data)."""
     text = (
-        resources.files("fairsep_control")
+        resources.files("fairsep_common")
         .joinpath("data", "plants", "paper-3.2.yaml")
         .read_text(encoding="utf-8")
     )

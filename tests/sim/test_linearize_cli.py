@@ -44,7 +44,7 @@ def run(*args: str) -> subprocess.CompletedProcess[str]:
 
 def targets() -> dict[str, Any]:
     text = (
-        resources.files("fairsep_control")
+        resources.files("fairsep_common")
         .joinpath("data", "plants", "paper-3.2.yaml")
         .read_text(encoding="utf-8")
     )

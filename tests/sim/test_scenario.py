@@ -8,8 +8,8 @@ from pathlib import Path
 import pytest
 import yaml
 
+from fairsep_common.phases import SeparationPhase
 from fairsep_sim.core.scenario import SCENARIO_NAMES, ScenarioError, list_scenarios, load_scenario
-from fairsep_sim.core.separation import SeparationPhase
 
 
 def test_shipped_scenarios_load() -> None:

@@ -8,8 +8,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from fairsep_common.phases import SeparationPhase
 from fairsep_sim.core.scenario import load_scenario
-from fairsep_sim.core.separation import SeparationPhase
 from fairsep_sim.core.simulation import Simulation, simulate_closed_loop
 
 
@@ -98,7 +98,7 @@ def test_calibrated_magnitudes_give_about_14_deg_s_with_the_default_design() -> 
     design = synthesis.synthesize_request(synthesis.default_design_request())
     assert design.status == "certified"
     scenario = load_scenario("separation-nonlinear")
-    switching = pytest.importorskip("fairsep_control.core.switching")
+    switching = pytest.importorskip("fairsep_common.supervisor")
     result = simulate_closed_loop(
         scenario,
         [design.gain(1), design.gain(2)],

@@ -9,9 +9,9 @@ from typing import Any
 import numpy as np
 import pytest
 
+from fairsep_common.phases import SeparationPhase
 from fairsep_sim.core.linear_batch import FactorTable, LinearBatchSimulation
 from fairsep_sim.core.scenario import UncertaintySpec, load_scenario
-from fairsep_sim.core.separation import SeparationPhase
 from fairsep_sim.core.simulation import Simulation, SimulationError, simulate_closed_loop
 
 GAINS = (np.array([[0.2, -1.5]]), np.array([[0.08, -0.4]]))

@@ -3,7 +3,7 @@
 <package format="3">
   <name>fairsep_control</name>
   <version>0.1.0</version>
-  <description>Controller side of fairsep: LMI synthesis of switching state-feedback gains (Theorems 1-4), independent certificates, switching controller node and bag analysis.</description>
+  <description>Controller side of fairsep: LMI synthesis of switching state-feedback gains (Theorems 1-4), independent certificates and the switching controller node.</description>
   <maintainer email="fairsep@example.com">fairsep developers</maintainer>
   <license>Apache-2.0</license>
 
@@ -13,6 +13,10 @@
   <exec_depend>rosgraph_msgs</exec_depend>
   <exec_depend>diagnostic_msgs</exec_depend>
   <exec_depend>fairsep_msgs</exec_depend>
+  <exec_depend>fairsep_common</exec_depend>
+  <exec_depend>python3-scipy</exec_depend>
+  <exec_depend>python3-cvxpy</exec_depend>
+  <exec_depend>python3-clarabel</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
 

@@ -21,7 +21,6 @@ setup(
     license="Apache-2.0",
     entry_points={
         "console_scripts": [
-            "analyze = fairsep_control.analyze_cli:main",
             "controller = fairsep_control.controller_node:main",
             "synthesize = fairsep_control.synthesize_cli:main",
         ]

@@ -3,7 +3,7 @@
 <package format="3">
   <name>fairsep_sim</name>
   <version>0.1.0</version>
-  <description>Simulator side of fairsep: switched linear plant, nonlinear longitudinal hypersonic model, fairing-separation sequence and disturbance, simulator/recorder/replay nodes.</description>
+  <description>Simulator side of fairsep: switched linear plant, nonlinear longitudinal hypersonic model, fairing-separation sequence and disturbance, the simulator node and the linearize tool.</description>
   <maintainer email="fairsep@example.com">fairsep developers</maintainer>
   <license>Apache-2.0</license>
 
@@ -13,6 +13,8 @@
   <exec_depend>rosgraph_msgs</exec_depend>
   <exec_depend>diagnostic_msgs</exec_depend>
   <exec_depend>fairsep_msgs</exec_depend>
+  <exec_depend>fairsep_common</exec_depend>
+  <exec_depend>python3-scipy</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
 

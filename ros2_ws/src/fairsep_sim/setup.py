@@ -28,10 +28,6 @@ setup(
     entry_points={
         "console_scripts": [
             "linearize = fairsep_sim.linearize_cli:main",
-            "recorder = fairsep_sim.recorder_node:main",
-            "recover-bag = fairsep_sim.recover_bag:main",
-            "replay = fairsep_sim.replay_node:main",
-            "scenario = fairsep_sim.scenario_cli:main",
             "simulator = fairsep_sim.simulator_node:main",
         ]
     },

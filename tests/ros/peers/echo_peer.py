@@ -17,7 +17,7 @@ from rclpy.node import Node
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[2]))
 
-from fairsep_control.topics import stream_qos
+from fairsep_common.ros.topics import stream_qos
 from message_samples import ALL_MESSAGE_TYPES
 
 

@@ -9,7 +9,7 @@ import rclpy
 from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 
-from fairsep_control.topics import SEPARATION_TOPIC, separation_qos
+from fairsep_common.ros.topics import SEPARATION_TOPIC, separation_qos
 from fairsep_msgs.msg import SeparationEvent
 
 PHASES = (

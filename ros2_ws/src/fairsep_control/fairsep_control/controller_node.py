@@ -30,20 +30,11 @@ from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from rclpy.signals import SignalHandlerOptions
 
-from fairsep_control.core.control_law import SwitchingStateFeedback
-from fairsep_control.core.design_source import (
-    DesignSourceError,
-    gain_set_fields,
-    resolve_design,
-)
-from fairsep_control.core.switching import (
-    DEFAULT_TRIGGER_PHASE,
-    SwitchingSupervisor,
-    WatchdogLimits,
-)
-from fairsep_control.executors import make_executor
-from fairsep_control.stamps import stamp_seconds, time_msg
-from fairsep_control.topics import (
+from fairsep_common.feedback import SwitchingStateFeedback
+from fairsep_common.phases import DEFAULT_TRIGGER_PHASE
+from fairsep_common.ros.executors import make_executor
+from fairsep_common.ros.stamps import stamp_seconds, time_msg
+from fairsep_common.ros.topics import (
     CONTROLLER_STATUS_TOPIC,
     DIAGNOSTICS_TOPIC,
     ELEVATOR_COMMAND_TOPIC,
@@ -54,6 +45,12 @@ from fairsep_control.topics import (
     separation_qos,
     stream_publisher_qos,
     stream_qos,
+)
+from fairsep_common.supervisor import SwitchingSupervisor, WatchdogLimits
+from fairsep_control.core.design_source import (
+    DesignSourceError,
+    gain_set_fields,
+    resolve_design,
 )
 from fairsep_msgs.msg import (
     ControllerStatus,

@@ -23,16 +23,16 @@ from typing import Any, NoReturn
 
 import numpy as np
 
+from fairsep_common.design import Design, Disk
+from fairsep_common.errors import FairsepError
+from fairsep_common.gains_file import write_gains_yaml
+from fairsep_common.plant import load_plant
 from fairsep_control.core.errors import FairsepControlError
-from fairsep_control.core.gains_io import write_gains_yaml
-from fairsep_control.core.plants import load_plant
 from fairsep_control.core.synthesis import (
     OBJECTIVES,
     SOLVERS,
     THEOREMS,
-    Design,
     DesignRequest,
-    Disk,
     Synthesizer,
     load_design_request,
 )
@@ -260,7 +260,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         design = synthesizer.design(request.disk)
         if design.status == "certified" and args.out:
             write_gains_yaml(design, args.out)
-    except FairsepControlError as error:
+    except FairsepError as error:
         print(f"{PROGRAM}: error: {error}", file=sys.stderr)
         return EXIT_REFUSED
     if args.json:

@@ -19,7 +19,7 @@ import math
 import sys
 from typing import Any, NoReturn
 
-from fairsep_sim.core.errors import FairsepSimError
+from fairsep_common.errors import FairsepError
 from fairsep_sim.core.linearize import FROZEN_STATES, INPUT_ORDER, Linearization, linearize
 from fairsep_sim.core.longitudinal import LongitudinalModel
 from fairsep_sim.core.vehicle import ATMOSPHERE_MODELS, load_vehicle
@@ -108,7 +108,7 @@ def main(argv: list[str] | None = None) -> int:
     """Entry point of ``ros2 run fairsep_sim linearize``; returns the exit status."""
     try:
         vehicle = load_vehicle()
-    except FairsepSimError as error:
+    except FairsepError as error:
         print(f"{_PROG}: error: {error}", file=sys.stderr)
         return EXIT_BAD_INPUT
     args = _parser(
@@ -133,7 +133,7 @@ def main(argv: list[str] | None = None) -> int:
         atmosphere_name = args.atmosphere or vehicle.atmosphere_model
         model = LongitudinalModel(vehicle, vehicle.atmosphere(atmosphere_name))
         result = linearize(model, args.config, args.mach, args.altitude_m)
-    except FairsepSimError as error:
+    except FairsepError as error:
         print(f"{_PROG}: error: {error}", file=sys.stderr)
         return EXIT_BAD_INPUT
     report = _report(result, atmosphere_name)

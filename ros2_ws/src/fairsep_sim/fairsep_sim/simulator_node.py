@@ -28,9 +28,10 @@ from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node, NodeNameNonExistentError
 from rosgraph_msgs.msg import Clock
 
-from fairsep_control.executors import make_executor
-from fairsep_control.stamps import time_msg
-from fairsep_control.topics import (
+from fairsep_common.errors import FairsepError
+from fairsep_common.ros.executors import make_executor
+from fairsep_common.ros.stamps import time_msg
+from fairsep_common.ros.topics import (
     AERO_DISTURBANCE_TOPIC,
     CLOCK_TOPIC,
     CONTROLLER_STATUS_TOPIC,
@@ -51,7 +52,6 @@ from fairsep_msgs.msg import (
     SeparationEvent,
     VehicleState,
 )
-from fairsep_sim.core.errors import FairsepSimError
 from fairsep_sim.core.scenario import load_scenario
 from fairsep_sim.core.simulation import Simulation, StepOutput
 
@@ -412,7 +412,7 @@ def main(args: list[str] | None = None) -> None:
         node.wait_for_delivery()
     except (KeyboardInterrupt, ExternalShutdownException):
         code = 130 if node is None or node.phase is not Phase.DONE else 0
-    except (ValueError, OSError, FairsepSimError) as error:  # bad parameters or scenario
+    except (ValueError, OSError, FairsepError) as error:  # bad parameters or scenario
         print(f"simulator: {error}", file=sys.stderr)
         code = 2
     finally:

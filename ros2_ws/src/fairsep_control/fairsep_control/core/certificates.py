@@ -35,14 +35,14 @@ from __future__ import annotations
 
 import itertools
 from collections.abc import Iterable, Mapping
-from dataclasses import dataclass
 
 import numpy as np
 import numpy.typing as npt
 from scipy.linalg import eigvalsh
 from scipy.optimize import minimize_scalar
 
-from fairsep_control.core.plants import Mode, SwitchedPlant
+from fairsep_common.design import Check
+from fairsep_common.plant import Mode, SwitchedPlant
 
 __all__ = [
     "Check",
@@ -59,15 +59,6 @@ _SCALAR_GRID_POINTS = 41
 _MAX_SIGN_PATTERNS = 256
 _RANDOM_ISOMETRIES = 200
 _SAMPLE_SEED = 20220132
-
-
-@dataclass(frozen=True)
-class Check:
-    """One independent verification result (positive margin = satisfied)."""
-
-    name: str
-    passed: bool
-    margin: float
 
 
 def _symmetric(matrix: FloatArray) -> FloatArray:

@@ -16,11 +16,13 @@ from typing import Any
 import numpy as np
 import yaml
 
+from fairsep_common.design import Design
+from fairsep_common.errors import FairsepError
+from fairsep_common.gains_file import NODE_NAME, load_gains_yaml
+from fairsep_common.plant import load_plant
 from fairsep_control.core.certificates import certify
 from fairsep_control.core.errors import FairsepControlError
-from fairsep_control.core.gains_io import NODE_NAME, load_gains_yaml
-from fairsep_control.core.plants import load_plant
-from fairsep_control.core.synthesis import Design, load_design_request, synthesize_request
+from fairsep_control.core.synthesis import load_design_request, synthesize_request
 
 __all__ = ["DesignSourceError", "gain_set_fields", "recheck", "resolve_design"]
 
@@ -110,7 +112,7 @@ def resolve_design(
         return recheck(design), source
     except DesignSourceError:
         raise
-    except FairsepControlError as error:
+    except FairsepError as error:
         raise DesignSourceError(str(error)) from None
 
 

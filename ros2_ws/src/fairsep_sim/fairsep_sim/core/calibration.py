@@ -15,7 +15,7 @@ C_L^{Ma alpha} M). The trim itself depends on the solved terms, so the solve is 
 iteration: trim, back out the five base terms from the five target derivatives, repeat until the
 terms stop changing (a few iterations; the higher-order terms are small). The targets are read
 from the plant preset named in the vehicle file (``paper-3.2``: package data of
-fairsep_control), never typed here.
+fairsep_common), never typed here.
 
 Run ``python -m fairsep_sim.core.calibration --write`` to regenerate the ``calibrated:`` block of
 ``data/vehicle/default.yaml``; ``--check`` exits 1 if the stored block is stale.
@@ -83,25 +83,25 @@ class PlantTarget:
 
 
 def _plant_text(preset: str) -> str:
-    """YAML text of a fairsep_control plant preset (package data; repo path as a fallback)."""
+    """YAML text of a fairsep_common plant preset (package data; repo path as a fallback)."""
     name = f"{preset}.yaml"
     try:
-        resource = resources.files("fairsep_control").joinpath("data", "plants", name)
+        resource = resources.files("fairsep_common").joinpath("data", "plants", name)
         if resource.is_file():
             return resource.read_text(encoding="utf-8")
     except ModuleNotFoundError:
         pass
     fallback = (
         Path(__file__).resolve().parents[3]
-        / "fairsep_control"
-        / "fairsep_control"
+        / "fairsep_common"
+        / "fairsep_common"
         / "data"
         / "plants"
         / name
     )
     if fallback.is_file():
         return fallback.read_text(encoding="utf-8")
-    raise CalibrationError(f"plant preset {preset!r} not found (fairsep_control package data)")
+    raise CalibrationError(f"plant preset {preset!r} not found (fairsep_common package data)")
 
 
 def load_targets(preset: str) -> dict[str, PlantTarget]:
@@ -249,7 +249,7 @@ def render_calibrated_block(vehicle: VehicleData, calibrated: Calibrated) -> str
         f"{vehicle.trim_altitude_m:g} m,",
         f"# {vehicle.atmosphere_model} atmosphere) reproduces the A_j, B_j of plant preset "
         f"'{vehicle.calibration_targets}'",
-        "# (fairsep_control/data/plants); method: fairsep_sim/core/calibration.py and",
+        "# (fairsep_common/data/plants); method: fairsep_sim/core/calibration.py and",
         "# docs/physics.md.",
         "calibrated:",
     ]

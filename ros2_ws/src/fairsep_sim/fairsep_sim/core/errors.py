@@ -7,10 +7,12 @@ traceback.
 
 from __future__ import annotations
 
+from fairsep_common.errors import FairsepError
+
 __all__ = ["AtmosphereError", "FairsepSimError", "ModelError", "TrimError", "VehicleError"]
 
 
-class FairsepSimError(Exception):
+class FairsepSimError(FairsepError):
     """Base class of every error raised by fairsep_sim on bad input or an infeasible request."""
 
 

@@ -18,8 +18,8 @@ from typing import Any
 import numpy as np
 import numpy.typing as npt
 
+from fairsep_common.phases import SeparationPhase
 from fairsep_sim.core.scenario import Scenario
-from fairsep_sim.core.separation import SeparationPhase
 from fairsep_sim.core.simulation import Simulation, SimulationError
 from fairsep_sim.core.uncertainty import RandomPiecewiseConstantFactor
 

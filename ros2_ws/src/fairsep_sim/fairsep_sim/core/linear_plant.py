@@ -8,8 +8,8 @@ with x = [omega_z (rad/s), alpha (rad)], u = delta_e (rad), F(t) a p x q matrix 
 ||F||_2 <= 1 and w(t) an additive disturbance already expressed as a state-derivative increment
 (see ``fairsep_sim.core.simulation`` for how the separation loads map into w).
 
-The matrices are read from the presets of the fairsep_control package (one source of truth,
-``fairsep_control/data/plants/<name>.yaml``) with importlib.resources; no fairsep_control code is
+The matrices are read from the presets of the fairsep_common package (one source of truth,
+``fairsep_common/data/plants/<name>.yaml``) with importlib.resources; no fairsep_common code is
 imported.
 """
 
@@ -37,7 +37,7 @@ __all__ = [
 
 FloatArray = npt.NDArray[np.float64]
 
-PLANT_PRESET_PACKAGE = "fairsep_control"
+PLANT_PRESET_PACKAGE = "fairsep_common"
 """Package whose ``data/plants/*.yaml`` holds the plant presets (``paper-3.1``, ``paper-3.2``)."""
 
 EXPECTED_STATE_ORDER = ("omega_z", "alpha")

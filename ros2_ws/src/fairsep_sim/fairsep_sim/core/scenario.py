@@ -25,13 +25,13 @@ import numpy as np
 import numpy.typing as npt
 import yaml
 
+from fairsep_common.phases import SeparationPhase
 from fairsep_sim.core.actuator import ElevatorActuator
 from fairsep_sim.core.errors import FairsepSimError
 from fairsep_sim.core.linear_plant import LinearSwitchedPlant, PlantError, load_linear_plant
 from fairsep_sim.core.separation import (
     DisturbanceProfile,
     IncrementHistory,
-    SeparationPhase,
     SeparationSequence,
     SeparationTimeline,
 )

@@ -22,34 +22,23 @@ import bisect
 import functools
 import math
 from dataclasses import dataclass
-from enum import IntEnum
+
+from fairsep_common.phases import (
+    CONFIGURATION_WITH_FAIRING,
+    CONFIGURATION_WITHOUT_FAIRING,
+    SeparationPhase,
+)
 
 __all__ = [
-    "CONFIGURATION_WITHOUT_FAIRING",
-    "CONFIGURATION_WITH_FAIRING",
     "AeroIncrementValues",
     "DisturbanceProfile",
     "IncrementHistory",
-    "SeparationPhase",
     "SeparationSequence",
     "SeparationTimeline",
 ]
 
-CONFIGURATION_WITH_FAIRING = 1
-CONFIGURATION_WITHOUT_FAIRING = 2
 TIME_TOLERANCE_S = 1e-9
 """Events scheduled within this of a substep boundary happen at that boundary."""
-
-
-class SeparationPhase(IntEnum):
-    """Phases as in fairsep_msgs/SeparationEvent.msg."""
-
-    ARMED = 0
-    BOLT_FIRED = 1
-    FORWARD_PUSH = 2
-    CLEAR_OF_BODY = 3
-    SAFE_DISTANCE = 4
-    LATERAL_PUSH_DONE = 5
 
 
 @dataclass(frozen=True)

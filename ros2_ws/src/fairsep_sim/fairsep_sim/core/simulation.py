@@ -28,15 +28,12 @@ from typing import Any
 import numpy as np
 import numpy.typing as npt
 
+from fairsep_common.phases import CONFIGURATION_WITH_FAIRING, SeparationPhase
 from fairsep_sim.core.errors import FairsepSimError
 from fairsep_sim.core.integrator import rk4_step
 from fairsep_sim.core.linear_plant import LinearSwitchedPlant
 from fairsep_sim.core.scenario import Scenario
-from fairsep_sim.core.separation import (
-    CONFIGURATION_WITH_FAIRING,
-    SeparationPhase,
-    SeparationSequence,
-)
+from fairsep_sim.core.separation import SeparationSequence
 from fairsep_sim.core.uncertainty import UncertaintyProfile
 from fairsep_sim.core.vehicle import VehicleData, load_vehicle
 

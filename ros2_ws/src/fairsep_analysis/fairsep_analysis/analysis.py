@@ -1,6 +1,6 @@
 """Metrics of a recorded flight and the Lyapunov certificate checked along it (ROS-free).
 
-Input: a :class:`~fairsep_control.core.flight_log.FlightLog`. Output: an :class:`Analysis`, whose
+Input: a :class:`~fairsep_common.bag.flight_log.FlightLog`. Output: an :class:`Analysis`, whose
 ``metrics`` mapping is JSON-ready (SI units, unit suffixes in the keys) and whose ``series``
 hold the step-aligned arrays the figures draw.
 
@@ -29,8 +29,9 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from fairsep_control.core.errors import FairsepControlError
-from fairsep_control.core.flight_log import FlightLog
+from fairsep_common.bag.flight_log import FlightLog
+from fairsep_common.errors import FairsepError
+from fairsep_common.phases import PHASE_NAMES, SeparationPhase
 
 __all__ = [
     "PHASE_NAMES",
@@ -40,23 +41,14 @@ __all__ = [
     "analyze_flight",
 ]
 
-#: SeparationEvent phases (fairsep_msgs/SeparationEvent), kept here to stay ROS-free.
-PHASE_NAMES = {
-    0: "ARMED",
-    1: "BOLT_FIRED",
-    2: "FORWARD_PUSH",
-    3: "CLEAR_OF_BODY",
-    4: "SAFE_DISTANCE",
-    5: "LATERAL_PUSH_DONE",
-}
-BOLT_FIRED = 1
-LATERAL_PUSH_DONE = 5
+BOLT_FIRED = SeparationPhase.BOLT_FIRED
+LATERAL_PUSH_DONE = SeparationPhase.LATERAL_PUSH_DONE
 
 FloatArray = NDArray[np.float64]
 BoolArray = NDArray[np.bool_]
 
 
-class AnalysisError(FairsepControlError):
+class AnalysisError(FairsepError):
     """A flight that cannot be analysed (e.g. nothing to analyse in it)."""
 
 

@@ -1,14 +1,14 @@
 """recorder: records every /fairsep/* topic, /clock and /diagnostics as raw CDR into a rosbag2 bag.
 
 Subscriptions are raw (the CDR bytes, never deserialised). The known topics of
-:mod:`fairsep_control.topics` are subscribed at start-up with their publishers' reliability and
+:mod:`fairsep_common.ros.topics` are subscribed at start-up with their publishers' reliability and
 durability (latched topics transient-local with their depth, so their history arrives; streams
 KEEP_ALL, so a busy recorder makes the middleware wait instead of overwriting). The ROS graph is
 polled every ``discovery_period_s`` for further topics matching ``topics_regex``, subscribed
 with a QoS adapted to their publishers.
 
 Per-message path: the subscriptions sit on a node no executor spins; the writer thread of
-:class:`~fairsep_sim.core.bag_io.BackgroundBagWriter` wakes every ``poll_period_s``, takes every
+:class:`~fairsep_common.bag.bag_io.BackgroundBagWriter` wakes every ``poll_period_s``, takes every
 pending message straight from each subscription (bytes + MessageInfo, one C call each) and
 writes it. One wake-up serves many messages, instead of one executor round per message. The
 MCAP file is chunked and flushed every ``flush_period_s``; a recorder killed with SIGKILL leaves
@@ -51,19 +51,19 @@ from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPo
 from rclpy.signals import SignalHandlerOptions
 from rclpy.subscription import Subscription
 
-from fairsep_control import topics
-from fairsep_sim.core.bag_io import (
+from fairsep_common.bag.bag_io import (
     BackgroundBagWriter,
     BagError,
     BagWriter,
     QosRecord,
     TopicSpec,
 )
-from fairsep_sim.core.message_definitions import (
+from fairsep_common.bag.message_definitions import (
     MessageDefinitionError,
     MessageDefinitionSource,
     normalize_type_name,
 )
+from fairsep_common.ros import topics
 
 __all__ = ["KNOWN_TOPICS", "RecorderNode", "main", "qos_record"]
 

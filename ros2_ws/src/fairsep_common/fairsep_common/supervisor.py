@@ -21,14 +21,15 @@ from typing import Protocol
 import numpy as np
 from numpy.typing import NDArray
 
-#: SeparationEvent phases (fairsep_msgs/SeparationEvent), repeated here to stay ROS-free.
-ARMED = 0
-BOLT_FIRED = 1
-LATERAL_PUSH_DONE = 5
-#: The controller node's default trigger (issue: switch gains at t0, when the bolts fire).
-DEFAULT_TRIGGER_PHASE = BOLT_FIRED
-MODE_WITH_FAIRING = 1
-MODE_WITHOUT_FAIRING = 2
+from fairsep_common.phases import (
+    DEFAULT_TRIGGER_PHASE,
+    MODE_WITH_FAIRING,
+    MODE_WITHOUT_FAIRING,
+    SeparationPhase,
+)
+
+ARMED = SeparationPhase.ARMED
+LATERAL_PUSH_DONE = SeparationPhase.LATERAL_PUSH_DONE
 
 
 class ControlOutputLike(Protocol):
@@ -45,7 +46,7 @@ class ControlOutputLike(Protocol):
 
 
 class FeedbackLaw(Protocol):
-    """u = sat(K_j x) and V = x^T P x (fairsep_control.core.control_law)."""
+    """u = sat(K_j x) and V = x^T P x (fairsep_common.feedback)."""
 
     def command(self, x: NDArray[np.float64], mode_index: int) -> ControlOutputLike: ...
 

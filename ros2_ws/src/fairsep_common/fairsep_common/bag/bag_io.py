@@ -67,9 +67,9 @@ class BagError(Exception):
 
 def _library() -> str:
     try:
-        return f"fairsep_sim bag_io; mcap-{version('mcap')}"
+        return f"fairsep_common bag_io; mcap-{version('mcap')}"
     except PackageNotFoundError:  # pragma: no cover - mcap is a dependency
-        return "fairsep_sim bag_io"
+        return "fairsep_common bag_io"
 
 
 def _split_ns(nanoseconds: int) -> dict[str, int]:

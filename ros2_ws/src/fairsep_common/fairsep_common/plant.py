@@ -1,7 +1,7 @@
 """Switched linear plants x_dot = (A_j + D_j F_j E_j) x + B_j u, j = 1..N (paper eqs. 13, 23).
 
 A plant is a named list of modes. The paper's two plants (sections 3.1 and 3.2) are package data
-(``fairsep_control/data/plants/paper-3.{1,2}.yaml``) read with :mod:`importlib.resources`; user
+(``fairsep_common/data/plants/paper-3.{1,2}.yaml``) read with :mod:`importlib.resources`; user
 plants are YAML files of the same form::
 
     name: my-plant                      # optional, defaults to the file stem
@@ -31,7 +31,7 @@ import numpy as np
 import numpy.typing as npt
 import yaml
 
-from fairsep_control.core.errors import PlantError
+from fairsep_common.errors import PlantError
 
 __all__ = [
     "NOMINAL_SUFFIX",
@@ -48,7 +48,7 @@ FloatArray = npt.NDArray[np.float64]
 #: ``<spec>-nominal`` loads ``<spec>`` without its uncertainty (see SwitchedPlant.nominal).
 NOMINAL_SUFFIX = "-nominal"
 
-#: Plant presets shipped as package data: name -> file in fairsep_control/data/plants.
+#: Plant presets shipped as package data: name -> file in fairsep_common/data/plants.
 PRESETS: dict[str, str] = {"paper-3.1": "paper-3.1.yaml", "paper-3.2": "paper-3.2.yaml"}
 
 # Mode and state names become ROS parameter names (gain_set.K.<mode>): keep them identifiers.
@@ -264,7 +264,7 @@ def load_plant(spec: str) -> SwitchedPlant:
     if spec.endswith(NOMINAL_SUFFIX) and spec not in PRESETS and not Path(spec).is_file():
         return load_plant(spec[: -len(NOMINAL_SUFFIX)]).nominal()
     if spec in PRESETS:
-        resource = resources.files("fairsep_control").joinpath("data", "plants", PRESETS[spec])
+        resource = resources.files("fairsep_common").joinpath("data", "plants", PRESETS[spec])
         text = resource.read_text(encoding="utf-8")
         return plant_from_mapping(yaml.safe_load(text), spec, f"preset {spec}")
     path = Path(spec)

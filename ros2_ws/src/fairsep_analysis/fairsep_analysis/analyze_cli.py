@@ -14,10 +14,10 @@ import sys
 import time
 from pathlib import Path
 
-from fairsep_control.core.analysis import Analysis, AnalysisOptions, analyze_flight
-from fairsep_control.core.errors import FairsepControlError
-from fairsep_control.core.flight_log import METADATA_FILE, read_flight
-from fairsep_control.core.report import render_markdown, write_metrics
+from fairsep_analysis.analysis import Analysis, AnalysisOptions, analyze_flight
+from fairsep_analysis.report import render_markdown, write_metrics
+from fairsep_common.bag.flight_log import METADATA_FILE, read_flight
+from fairsep_common.errors import FairsepError
 
 EXIT_OK = 0
 EXIT_ERROR = 2
@@ -44,7 +44,7 @@ def analyse_paths(
     """Analyse a run (and optionally a second one) and write the report; return both.
 
     Raises:
-        FairsepControlError: a bag cannot be read or analysed (the message names it).
+        FairsepError: a bag cannot be read or analysed (the message names it).
     """
     bag, default_out, label = resolve_run(run)
     runs = [(bag, label)]
@@ -56,12 +56,12 @@ def analyse_paths(
     try:
         target.mkdir(parents=True, exist_ok=True)
     except OSError as error:
-        raise FairsepControlError(f"cannot create the report directory {target}: {error}") from None
+        raise FairsepError(f"cannot create the report directory {target}: {error}") from None
     labels = [name for _, name in runs]
     names: list[str] = []
     if figures:
         # matplotlib costs ~0.6 s to import: only when drawing
-        from fairsep_control.core.figures import write_figures  # noqa: PLC0415
+        from fairsep_analysis.figures import write_figures  # noqa: PLC0415
 
         names = write_figures(target, [a.series for a in analyses], labels)
     metrics = [a.metrics for a in analyses]
@@ -99,7 +99,7 @@ def main(argv: list[str] | None = None) -> None:
         analyses, target = analyse_paths(
             args.run, args.compare, args.out, not args.no_figures, options
         )
-    except FairsepControlError as error:
+    except FairsepError as error:
         print(f"analyze: {error}", file=sys.stderr)
         sys.exit(EXIT_ERROR)
     except KeyboardInterrupt:

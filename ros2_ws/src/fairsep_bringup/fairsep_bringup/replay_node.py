@@ -42,12 +42,13 @@ from rclpy.serialization import deserialize_message
 from rclpy.utilities import remove_ros_args
 from rosgraph_msgs.msg import Clock
 
-from fairsep_control.analyze_cli import resolve_run
-from fairsep_control.core.errors import FairsepControlError
-from fairsep_control.core.flight_log import SEPARATION_TYPE, STATE_TYPE, FlightLog, read_flight
-from fairsep_control.executors import make_executor
-from fairsep_control.stamps import time_msg
-from fairsep_control.topics import (
+from fairsep_analysis.analyze_cli import resolve_run
+from fairsep_analysis.command_diff import NewCommand, diff_commands, format_diff
+from fairsep_common.bag.flight_log import SEPARATION_TYPE, STATE_TYPE, FlightLog, read_flight
+from fairsep_common.errors import FairsepError
+from fairsep_common.ros.executors import make_executor
+from fairsep_common.ros.stamps import time_msg
+from fairsep_common.ros.topics import (
     CLOCK_TOPIC,
     CONTROLLER_STATUS_TOPIC,
     ELEVATOR_COMMAND_TOPIC,
@@ -66,7 +67,6 @@ from fairsep_msgs.msg import (
     SeparationEvent,
     VehicleState,
 )
-from fairsep_sim.core.command_diff import NewCommand, diff_commands, format_diff
 
 PACES = ("fast", "recorded")
 EXIT_NO_ANSWER = 3
@@ -102,7 +102,7 @@ class ReplayNode(Node):
         bag_dir, _, _ = resolve_run(Path(self.bag_path))
         try:
             self.log: FlightLog = read_flight(bag_dir, keep_raw=True)
-        except FairsepControlError as error:
+        except FairsepError as error:
             raise ReplayError(str(error)) from None
         if self.log.partial:
             self.get_logger().warning(f"partial bag: {self.log.partial_reason}")
@@ -244,7 +244,7 @@ class ReplayNode(Node):
 
 def start_controller(log: FlightLog, gains: str) -> subprocess.Popen[str]:
     """Start the installed controller with the recorded operating points and ``gains``."""
-    from fairsep_sim.scenario_cli import executable, ros_args  # noqa: PLC0415 - ament index
+    from fairsep_bringup.scenario_cli import executable, ros_args  # noqa: PLC0415 - ament index
 
     gain_set = log.gain_sets[-1] if log.gain_sets else None
     params: dict[str, object] = {"use_sim_time": True}
@@ -349,7 +349,7 @@ def main(argv: list[str] | None = None) -> None:
                 print(f"diff report: {out / 'diff.json'}")
     except (KeyboardInterrupt, ExternalShutdownException):
         code = 130
-    except (ReplayError, FairsepControlError, ValueError, OSError) as error:
+    except (ReplayError, FairsepError, ValueError, OSError) as error:
         print(f"replay: {error}", file=sys.stderr)
         code = 2
     finally:

@@ -31,17 +31,16 @@ from typing import IO
 
 from ament_index_python.packages import PackageNotFoundError, get_package_prefix
 
-from fairsep_control.core.errors import FairsepControlError
-from fairsep_control.core.flight_log import FlightLogError, format_summary, read_flight, summarise
-from fairsep_control.core.gains_io import load_gains_yaml
-from fairsep_control.core.synthesis import load_design_request
-from fairsep_control.topics import (
+from fairsep_common.bag.flight_log import FlightLogError, format_summary, read_flight, summarise
+from fairsep_common.errors import FairsepError
+from fairsep_common.gains_file import load_gains_yaml
+from fairsep_common.ros.topics import (
     CONTROLLER_STATUS_TOPIC,
     DIAGNOSTICS_TOPIC,
     ELEVATOR_COMMAND_TOPIC,
     GAIN_SET_TOPIC,
 )
-from fairsep_sim.core.errors import FairsepSimError
+from fairsep_control.core.synthesis import load_design_request
 from fairsep_sim.core.scenario import load_scenario
 from fairsep_sim.core.simulation import Simulation
 
@@ -58,7 +57,7 @@ CONTROLLER_TOPICS = {
     GAIN_SET_TOPIC,
     DIAGNOSTICS_TOPIC,
 }
-#: The recorder's node that owns its subscriptions (fairsep_sim.recorder_node).
+#: The recorder's node that owns its subscriptions (fairsep_bringup.recorder_node).
 RECORDER_SUBSCRIBER_NODE = "recorder_subscriptions"
 
 
@@ -239,7 +238,7 @@ def design_plant_mismatch(args: argparse.Namespace, scenario_plant: str | None) 
         else:
             design_plant = load_design_request(args.design).plant
             source = f"design {args.design!r}"
-    except FairsepControlError as error:
+    except FairsepError as error:
         return str(error)
     if _base_plant(design_plant) == _base_plant(scenario_plant):
         return ""
@@ -260,7 +259,7 @@ def run_scenario(args: argparse.Namespace) -> int:
             separation_time_s=args.separation_time_s,
             duration_s=args.duration_s,
         )
-    except FairsepSimError as error:
+    except FairsepError as error:
         print(f"scenario: {error}", file=sys.stderr)
         return 2
     x_trim, u_trim = operating_points(probe)
@@ -275,7 +274,7 @@ def run_scenario(args: argparse.Namespace) -> int:
 
     simulator = executable("fairsep_sim", "simulator")
     controller = executable("fairsep_control", "controller")
-    recorder = executable("fairsep_sim", "recorder")
+    recorder = executable("fairsep_bringup", "recorder")
     controller_params: dict[str, object] = {
         "use_sim_time": True,
         "x_trim": x_trim,

@@ -11,8 +11,8 @@ from dataclasses import dataclass
 import numpy as np
 import numpy.typing as npt
 
-from fairsep_control.core.errors import FairsepControlError
-from fairsep_control.core.synthesis import Design
+from fairsep_common.design import Design
+from fairsep_common.errors import FairsepError
 
 __all__ = ["ControlOutput", "SwitchingStateFeedback"]
 
@@ -52,14 +52,14 @@ class SwitchingStateFeedback:
         u_limit_rad: symmetric saturation limit |u| <= u_limit [rad], or None for none.
 
     Raises:
-        FairsepControlError: the design has no gains/P, or the limit is not positive.
+        FairsepError: the design has no gains/P, or the limit is not positive.
     """
 
     def __init__(self, design: Design, u_limit_rad: float | None) -> None:
         if design.P is None or not design.gains:
-            raise FairsepControlError(f"design {design.id or '(unnamed)'} has no gains to fly")
+            raise FairsepError(f"design {design.id or '(unnamed)'} has no gains to fly")
         if u_limit_rad is not None and not (np.isfinite(u_limit_rad) and u_limit_rad > 0.0):
-            raise FairsepControlError(f"u_limit_rad must be positive, got {u_limit_rad}")
+            raise FairsepError(f"u_limit_rad must be positive, got {u_limit_rad}")
         self._gains = tuple(
             np.array(design.gains[name], dtype=np.float64) for name in design.mode_names
         )
@@ -77,7 +77,7 @@ class SwitchingStateFeedback:
     def _state(self, x: npt.ArrayLike) -> FloatArray:
         state = np.asarray(x, dtype=np.float64).ravel()
         if state.shape != (self._n,):
-            raise FairsepControlError(f"state must have {self._n} entries, got {state.shape}")
+            raise FairsepError(f"state must have {self._n} entries, got {state.shape}")
         return state
 
     def command(self, x: npt.ArrayLike, mode_index: int) -> ControlOutput:
@@ -91,10 +91,10 @@ class SwitchingStateFeedback:
             The saturated and unsaturated commands.
 
         Raises:
-            FairsepControlError: unknown mode index or wrong state size.
+            FairsepError: unknown mode index or wrong state size.
         """
         if not 1 <= mode_index <= len(self._gains):
-            raise FairsepControlError(f"mode index {mode_index} outside 1..{len(self._gains)}")
+            raise FairsepError(f"mode index {mode_index} outside 1..{len(self._gains)}")
         raw = self._gains[mode_index - 1] @ self._state(x)
         if self.u_limit_rad is None:
             return ControlOutput(raw, raw.copy(), False)

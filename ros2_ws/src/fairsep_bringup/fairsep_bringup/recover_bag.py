@@ -1,4 +1,4 @@
-"""recover-bag: make a killed recorder's bag readable (see fairsep_sim.core.bag_io.recover_bag).
+"""recover-bag: make a killed recorder's bag readable (see fairsep_common.bag.bag_io.recover_bag).
 
 Usage: ``recover-bag BAG_DIR [--output NEW_BAG_DIR]``. In place by default (the damaged file is
 kept as ``<file>.damaged``); with ``--output`` a new bag is written and BAG_DIR left untouched.
@@ -11,7 +11,7 @@ import argparse
 import sys
 from collections.abc import Sequence
 
-from fairsep_sim.core.bag_io import BagError, recover_bag
+from fairsep_common.bag.bag_io import BagError, recover_bag
 
 __all__ = ["main"]
 

@@ -23,7 +23,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from fairsep_control.core.errors import FairsepControlError
+from fairsep_common.errors import FairsepError
 
 __all__ = [
     "FieldSpecError",
@@ -58,7 +58,7 @@ _BASE, _NAME, _ARRAY, _SEQUENCE = 1, 2, 3, 4
 FieldDefs = Mapping[str, Any]
 
 
-class FieldSpecError(FairsepControlError):
+class FieldSpecError(FairsepError):
     """A message definition lacks a wanted field or gives it another type (incompatible version)."""
 
 

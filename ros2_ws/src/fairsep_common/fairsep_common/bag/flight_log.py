@@ -4,7 +4,7 @@ ROS-free: the bag is read with rosbags' ``AnyReader``, which decodes the fairsep
 message definitions stored in the bag itself, so no colcon build is needed to analyse a flight.
 The per-step streams (state, command, disturbance, status) are not deserialised message by
 message: their fields are read as numpy columns straight from the CDR bytes
-(:mod:`fairsep_control.core.cdr_columns`), laid out from the bag's own schemas. A bag without
+(:mod:`fairsep_common.bag.cdr_columns`), laid out from the bag's own schemas. A bag without
 ``metadata.yaml`` (an unfinished recording) or whose ``.mcap`` is truncated or corrupt is read
 with mcap's stream reader up to the first bad record and marked partial.
 """
@@ -24,8 +24,8 @@ from numpy.typing import NDArray
 from rosbags.highlevel import AnyReader
 from rosbags.typesys import Stores, get_types_from_msg, get_typestore
 
-from fairsep_control.core.cdr_columns import FieldSpecError, check_fields, extract_columns
-from fairsep_control.core.errors import FairsepControlError
+from fairsep_common.bag.cdr_columns import FieldSpecError, check_fields, extract_columns
+from fairsep_common.errors import FairsepError
 
 STATE_TYPE = "fairsep_msgs/msg/VehicleState"
 COMMAND_TYPE = "fairsep_msgs/msg/ElevatorCommand"
@@ -102,7 +102,7 @@ FloatArray = NDArray[np.float64]
 IntArray = NDArray[np.int64]
 
 
-class FlightLogError(FairsepControlError):
+class FlightLogError(FairsepError):
     """A bag that cannot be read as a fairsep flight (missing, damaged, wrong topics)."""
 
 

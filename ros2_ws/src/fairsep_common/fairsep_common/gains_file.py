@@ -27,9 +27,8 @@ import numpy as np
 import numpy.typing as npt
 import yaml
 
-from fairsep_control.core.certificates import Check
-from fairsep_control.core.errors import GainFileError, SynthesisError
-from fairsep_control.core.synthesis import Design, Disk, SolverInfo, design_id
+from fairsep_common.design import Check, Design, Disk, SolverInfo, design_id
+from fairsep_common.errors import DesignError, GainFileError
 
 __all__ = ["NODE_NAME", "design_to_parameters", "load_gains_yaml", "write_gains_yaml"]
 
@@ -193,7 +192,7 @@ def load_gains_yaml(path: str | os.PathLike[str]) -> Design:
         )
     except GainFileError:
         raise
-    except SynthesisError as error:
+    except DesignError as error:
         raise GainFileError(f"{where}: {error}") from error
     except (TypeError, ValueError) as error:
         raise GainFileError(f"{where}: malformed gain set ({error})") from error

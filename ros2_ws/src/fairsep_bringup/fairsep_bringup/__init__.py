@@ -1,0 +1,1 @@
+"""fairsep_bringup: orchestration (scenario runs, recorder, bag recovery, replay)."""

@@ -1,0 +1,28 @@
+<?xml version="1.0"?>
+<?xml-model href="http://download.ros.org/schema/package_format3.xsd" schematypens="http://www.w3.org/2001/XMLSchema"?>
+<package format="3">
+  <name>fairsep_bringup</name>
+  <version>0.1.0</version>
+  <description>Orchestration of fairsep: the scenario runner (recorder, controller and simulator as separate processes), the recorder node, bag recovery and the replay node.</description>
+  <maintainer email="fairsep@example.com">fairsep developers</maintainer>
+  <license>Apache-2.0</license>
+
+  <exec_depend>rclpy</exec_depend>
+  <exec_depend>rosgraph_msgs</exec_depend>
+  <exec_depend>diagnostic_msgs</exec_depend>
+  <exec_depend>builtin_interfaces</exec_depend>
+  <exec_depend>ament_index_python</exec_depend>
+  <exec_depend>fairsep_msgs</exec_depend>
+  <exec_depend>fairsep_common</exec_depend>
+  <exec_depend>fairsep_sim</exec_depend>
+  <exec_depend>fairsep_control</exec_depend>
+  <exec_depend>fairsep_analysis</exec_depend>
+  <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>python3-yaml</exec_depend>
+  <exec_depend>python3-rosbags</exec_depend>
+  <test_depend>python3-pytest</test_depend>
+
+  <export>
+    <build_type>ament_python</build_type>
+  </export>
+</package>

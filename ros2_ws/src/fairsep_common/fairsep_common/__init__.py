@@ -1,0 +1,1 @@
+"""fairsep_common: shared building blocks (phases, plant, design, law, bag module, ROS helpers)."""

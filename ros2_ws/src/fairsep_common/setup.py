@@ -1,0 +1,23 @@
+"""Build script of the fairsep_common ament_python package."""
+
+from setuptools import find_packages, setup
+
+package_name = "fairsep_common"
+
+setup(
+    name=package_name,
+    version="0.1.0",
+    packages=find_packages(exclude=["test"]),
+    data_files=[
+        ("share/ament_index/resource_index/packages", ["resource/" + package_name]),
+        ("share/" + package_name, ["package.xml"]),
+    ],
+    package_data={package_name: ["data/*.yaml", "data/*/*.yaml"]},
+    install_requires=["setuptools"],
+    zip_safe=True,
+    maintainer="fairsep developers",
+    maintainer_email="fairsep@example.com",
+    description="fairsep shared building blocks: phases, plant, design, law, bags, ROS helpers.",
+    license="Apache-2.0",
+    entry_points={"console_scripts": []},
+)
