@@ -14,6 +14,7 @@ setup(
     ],
     package_data={package_name: ["data/*.yaml", "data/*/*.yaml"]},
     install_requires=["setuptools"],
+    extras_require={"test": ["pytest"]},
     zip_safe=True,
     maintainer="fairsep developers",
     maintainer_email="fairsep@example.com",
