@@ -42,6 +42,7 @@ from pathlib import Path
 from typing import Any
 
 import rclpy
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from rclpy.clock import Clock
 from rclpy.clock_type import ClockType
 from rclpy.event_handler import SubscriptionEventCallbacks
@@ -50,6 +51,7 @@ from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.signals import SignalHandlerOptions
 from rclpy.subscription import Subscription
+from std_msgs.msg import Header
 
 from fairsep_common.bag.bag_io import (
     BackgroundBagWriter,
@@ -229,11 +231,27 @@ class RecorderNode(Node):
         steady = Clock(clock_type=ClockType.STEADY_TIME)
         self._discovery_timer = self.create_timer(discovery_period_s, self._discover, clock=steady)
         self._matched: set[str] = set()
+        self._status_pub = self.create_publisher(
+            DiagnosticArray, topics.RECORDER_STATUS_TOPIC, topics.run_status_qos()
+        )
+        self._publish_status()
         self._matching_timer = self.create_timer(0.05, self._report_matches, clock=steady)
         self._bag.start()
 
     def _wanted(self, name: str) -> bool:
+        if topics.is_run_status_topic(name):
+            return False  # run orchestration chatter, not flight data
         return name in self._extra_topics or self._topics_regex.search(name) is not None
+
+    def _publish_status(self) -> None:
+        """Latch the recorder's status: the topics whose subscription matched a publisher."""
+        status = DiagnosticStatus(
+            level=DiagnosticStatus.OK,
+            name="recorder",
+            message=f"recording to {self.bag_dir}; {len(self._matched)} topic(s) matched",
+            values=[KeyValue(key="matched", value=",".join(sorted(self._matched)))],
+        )
+        self._status_pub.publish(DiagnosticArray(header=Header(), status=[status]))
 
     def _subscribe(self, name: str, type_name: str, qos: QoSProfile) -> None:
         try:
@@ -360,11 +378,12 @@ class RecorderNode(Node):
         )
 
     def _report_matches(self) -> None:
-        """Log ``matched <topic>`` once a topic's subscription has matched a publisher.
+        """Log ``matched <topic>`` and republish the status once a topic has matched a publisher.
 
-        The ``scenario`` tool waits for these lines before it starts the simulator, so no
-        message of the run is published before the recorder can receive it.
+        The ``scenario`` tool waits for the status (RECORDER_STATUS_TOPIC) before it starts the
+        simulator, so no message of the run is published before the recorder can receive it.
         """
+        before = len(self._matched)
         for name, recorded in list(self._recorded.items()):
             if name in self._matched or recorded.subscription is None:
                 continue
@@ -372,6 +391,8 @@ class RecorderNode(Node):
             if count > 0:
                 self._matched.add(name)
                 self.get_logger().info(f"matched {name} ({count} publisher(s))")
+        if len(self._matched) != before:
+            self._publish_status()
 
     def _discover(self) -> None:
         """Subscribe to matching topics that appeared since the last poll."""

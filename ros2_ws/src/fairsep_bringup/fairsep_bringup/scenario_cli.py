@@ -1,8 +1,9 @@
 """`scenario`: fly one scenario end to end as separate ROS 2 processes and summarise the run.
 
 Starts the recorder, the controller and the simulator exactly as ``ros2 run`` would (executables
-found through the ament index, parameters passed with ``--ros-args``), shows a progress bar from
-the simulator's progress lines (sim time, real-time factor), stops everything cleanly (Ctrl-C
+found through the ament index, parameters passed with ``--ros-args``), talks to them only through
+ROS (the recorder's and the simulator's latched run status topics, exit codes), shows a progress
+bar from the simulator's status (sim time, real-time factor), stops everything cleanly (Ctrl-C
 included: the recorder always closes its bag) and writes::
 
     runs/<UTC timestamp>-<scenario>/
@@ -19,7 +20,6 @@ import datetime as dt
 import json
 import math
 import os
-import re
 import signal
 import subprocess
 import sys
@@ -29,7 +29,14 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import IO
 
+import rclpy
 from ament_index_python.packages import PackageNotFoundError, get_package_prefix
+from diagnostic_msgs.msg import DiagnosticArray
+from rclpy._rclpy_pybind11 import RCLError
+from rclpy.context import Context
+from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
+from rclpy.node import Node
+from rclpy.signals import SignalHandlerOptions
 
 from fairsep_common.bag.flight_log import FlightLogError, format_summary, read_flight, summarise
 from fairsep_common.errors import FairsepError
@@ -39,16 +46,13 @@ from fairsep_common.ros.topics import (
     DIAGNOSTICS_TOPIC,
     ELEVATOR_COMMAND_TOPIC,
     GAIN_SET_TOPIC,
+    RECORDER_STATUS_TOPIC,
+    SIMULATOR_STATUS_TOPIC,
+    run_status_qos,
 )
 from fairsep_control.core.synthesis import load_design_request
 from fairsep_sim.core.scenario import load_scenario
 from fairsep_sim.core.simulation import Simulation
-
-PROGRESS = re.compile(
-    r"t =\s*(?P<t>[0-9.]+) s\s+step (?P<step>\d+)/(?P<n>\d+)\s+real-time factor (?P<rtf>[0-9.]+)"
-)
-DONE = re.compile(r"done: .*real-time factor (?P<rtf>[0-9.]+)\)")
-
 
 #: Topics the controller publishes: the recorder must match them before the run starts.
 CONTROLLER_TOPICS = {
@@ -101,59 +105,98 @@ class Child:
     """A running node process and where its output goes."""
 
     name: str
-    process: subprocess.Popen[str]
-    log: IO[str]
-    reader: threading.Thread | None = None  # copies a piped child's output to its log
+    process: subprocess.Popen[bytes]
+    log: IO[bytes]
+    log_path: Path
 
 
-class LineWatcher:
-    """Copies a child's output to its log in a thread and remembers the ``matched`` topics."""
+class RunMonitor:
+    """Follows the run over ROS: the recorder's and the simulator's latched status topics.
 
-    MATCHED = re.compile(r"matched (?P<topic>/\S+) \(")
+    A node of its own (own Context, spun in a daemon thread) subscribes to
+    ``RECORDER_STATUS_TOPIC`` (which topics the recorder has matched) and
+    ``SIMULATOR_STATUS_TOPIC`` (step, sim time, real-time factor, done).
+    """
 
-    def __init__(self, child: Child) -> None:
-        self.child = child
-        self.matched: set[str] = set()
+    def __init__(self) -> None:
+        self._context = Context()
+        rclpy.init(context=self._context, signal_handler_options=SignalHandlerOptions.NO)
+        self._node = Node("_scenario_monitor", context=self._context, enable_rosout=False)
         self._changed = threading.Condition()
-        self._thread = threading.Thread(target=self._run, name=f"{child.name}-output", daemon=True)
-        child.reader = self._thread
+        self.matched: set[str] = set()
+        self.simulator: dict[str, str] = {}
+        self._node.create_subscription(
+            DiagnosticArray, RECORDER_STATUS_TOPIC, self._on_recorder, run_status_qos()
+        )
+        self._node.create_subscription(
+            DiagnosticArray, SIMULATOR_STATUS_TOPIC, self._on_simulator, run_status_qos()
+        )
+        self._executor = SingleThreadedExecutor(context=self._context)
+        self._executor.add_node(self._node)
+        self._thread = threading.Thread(target=self._spin, name="scenario-monitor", daemon=True)
         self._thread.start()
 
-    def _run(self) -> None:
-        assert self.child.process.stdout is not None
-        for line in self.child.process.stdout:
-            self.child.log.write(line)
-            self.child.log.flush()
-            if match := self.MATCHED.search(line):
-                with self._changed:
-                    self.matched.add(match["topic"])
-                    self._changed.notify_all()
+    def _spin(self) -> None:
+        try:
+            while self._context.ok():
+                self._executor.spin_once(timeout_sec=0.1)
+        except (ExternalShutdownException, RCLError):
+            pass
+
+    @staticmethod
+    def _values(message: DiagnosticArray) -> dict[str, str]:
+        return {kv.key: kv.value for status in message.status for kv in status.values}
+
+    def _on_recorder(self, message: DiagnosticArray) -> None:
+        matched = self._values(message).get("matched", "")
         with self._changed:
+            self.matched = {topic for topic in matched.split(",") if topic}
             self._changed.notify_all()
 
-    def wait_for_matches(self, topics: set[str], timeout_s: float) -> set[str]:
-        """Wait until every topic is matched (or timeout / exit); return those still missing."""
+    def _on_simulator(self, message: DiagnosticArray) -> None:
+        with self._changed:
+            self.simulator = self._values(message)
+            self._changed.notify_all()
+
+    def wait_for_matches(self, topics: set[str], timeout_s: float, child: Child) -> set[str]:
+        """Wait until the recorder reports every topic matched (or timeout / its exit)."""
         deadline = time.monotonic() + timeout_s
         with self._changed:
             while not topics <= self.matched:
                 remaining = deadline - time.monotonic()
-                if remaining <= 0.0 or self.child.process.poll() is not None:
+                if remaining <= 0.0 or child.process.poll() is not None:
                     break
                 self._changed.wait(min(remaining, 0.1))
             return topics - self.matched
 
+    def wait_for_status(self, timeout_s: float, after: dict[str, str] | None) -> dict[str, str]:
+        """The simulator's newest status, waiting up to ``timeout_s`` for one newer than after."""
+        deadline = time.monotonic() + timeout_s
+        with self._changed:
+            while self.simulator == (after or {}) and time.monotonic() < deadline:
+                self._changed.wait(max(0.0, min(deadline - time.monotonic(), 0.1)))
+            return dict(self.simulator)
 
-def start(name: str, argv: list[str], log_dir: Path, pipe: bool = False) -> Child:
-    """Start a node process; its output goes to ``log_dir/<name>.log`` (and a pipe if asked)."""
-    log = (log_dir / f"{name}.log").open("w")
+    def close(self) -> None:
+        """Stop spinning and shut the monitor's context down."""
+        if self._context.ok():
+            self._context.try_shutdown()
+        self._thread.join(2.0)
+        self._executor.shutdown()
+        self._node.destroy_node()
+
+
+def start(name: str, argv: list[str], log_dir: Path) -> Child:
+    """Start a node process; its output goes to ``log_dir/<name>.log``."""
+    log_path = log_dir / f"{name}.log"
+    log = log_path.open("wb")
     process = subprocess.Popen(
         argv,
-        stdout=subprocess.PIPE if pipe else log,
+        stdout=log,
         stderr=subprocess.STDOUT,
-        text=True,
         start_new_session=True,  # our Ctrl-C is forwarded deliberately, in order
     )
-    return Child(name, process, log)
+    return Child(name, process, log, log_path)
 
 
 def stop(child: Child, timeout_s: float = 20.0) -> int:
@@ -167,8 +210,6 @@ def stop(child: Child, timeout_s: float = 20.0) -> int:
         except subprocess.TimeoutExpired:
             continue
     code = child.process.wait()
-    if child.reader is not None:
-        child.reader.join(5.0)
     child.log.close()
     return code
 
@@ -179,26 +220,34 @@ def progress_bar(fraction: float, width: int = 30) -> str:
     return "[" + "#" * filled + "-" * (width - filled) + "]"
 
 
-def follow_simulator(child: Child, interactive: bool) -> float:
-    """Echo the simulator's output to its log, draw progress; return the final real-time factor."""
-    assert child.process.stdout is not None
-    final_rtf = math.nan
-    for line in child.process.stdout:
-        child.log.write(line)
-        if match := PROGRESS.search(line):
-            fraction = int(match["step"]) / max(int(match["n"]), 1)
+def follow_simulator(child: Child, monitor: RunMonitor, interactive: bool) -> float:
+    """Draw progress from the simulator's status until it exits; return its final real-time factor.
+
+    Returns NaN when the simulator ended without reporting ``done``.
+    """
+    status: dict[str, str] = {}
+    while True:
+        exited = child.process.poll() is not None
+        newer = monitor.wait_for_status(2.0 if exited else 0.5, status)
+        if newer != status and newer:
+            status = newer
+            fraction = int(status["step"]) / max(int(status["n_steps"]), 1)
             text = (
-                f"{progress_bar(fraction)} sim t = {float(match['t']):7.3f} s"
-                f"  real-time factor {float(match['rtf']):.2f}"
+                f"{progress_bar(fraction)} sim t = {float(status['sim_time_s']):7.3f} s"
+                f"  real-time factor {float(status['real_time_factor']):.2f}"
             )
             print("\r" + text if interactive else text, end="" if interactive else "\n", flush=True)
-        elif match := DONE.search(line):
-            final_rtf = float(match["rtf"])
-        elif "ERROR" in line or "error" in line:
-            print(("\n" if interactive else "") + line.rstrip(), file=sys.stderr)
+        if exited and (status.get("done") == "true" or newer == status):
+            break
     if interactive:
         print()
-    return final_rtf
+    return float(status["real_time_factor"]) if status.get("done") == "true" else math.nan
+
+
+def log_tail(child: Child, lines: int = 5) -> str:
+    """The last lines of a child's log (to show a person why it failed)."""
+    text = child.log_path.read_text(encoding="utf-8", errors="replace").splitlines()
+    return "\n".join(f"  {line}" for line in text[-lines:])
 
 
 def operating_points(simulation: Simulation) -> tuple[list[float], list[float]]:
@@ -300,37 +349,39 @@ def run_scenario(args: argparse.Namespace) -> int:
         "progress_period_s": float(args.progress_period_s),
     }
     children: list[Child] = []
-    watcher: LineWatcher | None = None
     interrupted = False
     code = 0
+    final_rtf = math.nan
+    monitor = RunMonitor()
     try:
         if not args.no_record:
             recorder_child = start(
                 "recorder",
                 [str(recorder), *ros_args({"output_dir": str(bag_dir), "use_sim_time": True})],
                 log_dir,
-                pipe=True,
             )
             children.append(recorder_child)
-            watcher = LineWatcher(recorder_child)
         children.append(start("controller", controller_argv, log_dir))
-        if watcher is not None:
+        if not args.no_record:
             # The recorder must have matched the controller's publishers before step 0: DDS
             # discovery between two processes that start together can take a few seconds.
-            missing = watcher.wait_for_matches(CONTROLLER_TOPICS, args.discovery_timeout_s)
+            missing = monitor.wait_for_matches(
+                CONTROLLER_TOPICS, args.discovery_timeout_s, recorder_child
+            )
             if missing:
                 raise ScenarioRunError(
                     f"the recorder did not match {sorted(missing)} within"
                     f" {args.discovery_timeout_s:g} s (logs: {log_dir})"
                 )
-        sim = start("simulator", [str(simulator), *ros_args(simulator_params)], log_dir, pipe=True)
+        sim = start("simulator", [str(simulator), *ros_args(simulator_params)], log_dir)
         children.append(sim)
         print(f"fairsep: flying {scenario.name} ({probe.n_steps} steps) -> {run_dir}", flush=True)
-        final_rtf = follow_simulator(sim, interactive=sys.stdout.isatty())
+        final_rtf = follow_simulator(sim, monitor, interactive=sys.stdout.isatty())
         sim_code = sim.process.wait()
         if sim_code != 0:
             print(
-                f"scenario: simulator exited with code {sim_code} (log: {log_dir}/simulator.log)",
+                f"scenario: simulator exited with code {sim_code} (log: {log_dir}/simulator.log)"
+                f"\n{log_tail(sim)}",
                 file=sys.stderr,
             )
             code = 1
@@ -355,6 +406,7 @@ def run_scenario(args: argparse.Namespace) -> int:
                     file=sys.stderr,
                 )
                 code = code or 1
+        monitor.close()
     if args.no_record or not bag_dir.exists():
         return code
     try:

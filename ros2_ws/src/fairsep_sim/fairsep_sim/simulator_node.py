@@ -23,6 +23,7 @@ from typing import Any
 
 import rclpy
 from builtin_interfaces.msg import Time
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from rclpy.duration import Duration
 from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node, NodeNameNonExistentError
@@ -39,8 +40,10 @@ from fairsep_common.ros.topics import (
     ELEVATOR_COMMAND_TOPIC,
     GAIN_SET_TOPIC,
     SEPARATION_TOPIC,
+    SIMULATOR_STATUS_TOPIC,
     STATE_TOPIC,
     clock_qos,
+    run_status_qos,
     separation_qos,
     stream_publisher_qos,
     stream_qos,
@@ -128,6 +131,9 @@ class SimulatorNode(Node):
             SeparationEvent, SEPARATION_TOPIC, separation_qos()
         )
         self.clock_pub = self.create_publisher(Clock, CLOCK_TOPIC, clock_qos())
+        self.status_pub = self.create_publisher(
+            DiagnosticArray, SIMULATOR_STATUS_TOPIC, run_status_qos()
+        )
         self.create_subscription(
             ElevatorCommand, ELEVATOR_COMMAND_TOPIC, self._on_command, stream_qos()
         )
@@ -319,7 +325,13 @@ class SimulatorNode(Node):
         """
         deadline = time.monotonic() + timeout_s
         acked = True
-        publishers = (self.state_pub, self.disturbance_pub, self.clock_pub, self.separation_pub)
+        publishers = (
+            self.state_pub,
+            self.disturbance_pub,
+            self.clock_pub,
+            self.separation_pub,
+            self.status_pub,
+        )
         for publisher in publishers:
             remaining_ns = int(max(deadline - time.monotonic(), 0.0) * 1e9)
             acked = publisher.wait_for_all_acked(Duration(nanoseconds=remaining_ns)) and acked
@@ -335,6 +347,7 @@ class SimulatorNode(Node):
             f" {self.missed_commands}, late commands {self.late_commands}, handshake timeouts"
             f" {self.handshake_timeouts}"
         )
+        self._publish_status(self.sim.n_steps, sim_time, sim_time / elapsed, done=True)
 
     def _report_progress(self, output: StepOutput) -> None:
         now = time.monotonic()
@@ -346,6 +359,24 @@ class SimulatorNode(Node):
             f"t = {output.t_s:7.3f} s  step {output.step}/{self.sim.n_steps}"
             f"  real-time factor {output.t_s / elapsed:.2f}"
         )
+        self._publish_status(output.step, output.t_s, output.t_s / elapsed, done=False)
+
+    def _publish_status(self, step: int, sim_time_s: float, rtf: float, done: bool) -> None:
+        """Latch the run's progress on SIMULATOR_STATUS_TOPIC (what ``scenario`` draws)."""
+        values = {
+            "step": str(step),
+            "n_steps": str(self.sim.n_steps),
+            "sim_time_s": repr(float(sim_time_s)),
+            "real_time_factor": repr(float(rtf)),
+            "done": "true" if done else "false",
+        }
+        status = DiagnosticStatus(
+            level=DiagnosticStatus.OK,
+            name="simulator",
+            message="done" if done else self.phase.value,
+            values=[KeyValue(key=key, value=value) for key, value in values.items()],
+        )
+        self.status_pub.publish(DiagnosticArray(status=[status]))
 
     # --- messages -----------------------------------------------------------------------------
     @staticmethod

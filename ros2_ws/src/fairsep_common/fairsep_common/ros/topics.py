@@ -24,6 +24,11 @@ CONTROLLER_STATUS_TOPIC = f"{NAMESPACE}/controller_status"
 GAIN_SET_TOPIC = f"{NAMESPACE}/gain_set"
 CLOCK_TOPIC = "/clock"
 DIAGNOSTICS_TOPIC = "/diagnostics"
+#: Run orchestration status (diagnostic_msgs/DiagnosticArray, latched): what the ``scenario``
+#: runner waits for and draws progress from. Not flight data: the recorder does not record it.
+RUN_STATUS_NAMESPACE = f"{NAMESPACE}/run"
+RECORDER_STATUS_TOPIC = f"{RUN_STATUS_NAMESPACE}/recorder_status"
+SIMULATOR_STATUS_TOPIC = f"{RUN_STATUS_NAMESPACE}/simulator_status"
 
 #: Number of separation phases (ARMED .. LATERAL_PUSH_DONE); the latched history keeps them all.
 SEPARATION_PHASE_COUNT = 6
@@ -60,6 +65,16 @@ def latched_qos(depth: int = 1) -> QoSProfile:
         reliability=ReliabilityPolicy.RELIABLE,
         durability=DurabilityPolicy.TRANSIENT_LOCAL,
     )
+
+
+def run_status_qos() -> QoSProfile:
+    """Latched QoS of the run status topics: a late subscriber gets the newest status."""
+    return latched_qos(1)
+
+
+def is_run_status_topic(name: str) -> bool:
+    """True for the run orchestration status topics (never recorded)."""
+    return name.startswith(RUN_STATUS_NAMESPACE + "/")
 
 
 def separation_qos() -> QoSProfile:
