@@ -5,7 +5,7 @@ SHELL := /bin/bash
 VENV := .venv
 ENV := source ros2_ws/install/setup.bash && export PATH="$(CURDIR)/$(VENV)/bin:$$PATH"
 
-.PHONY: setup run test lint typecheck pytest lock clean
+.PHONY: setup run test lint typecheck pytest colcon-test lock clean
 
 setup:
 	@bash tools/setup.sh
@@ -24,6 +24,9 @@ typecheck: setup
 
 pytest: setup
 	@$(ENV) && $(VENV)/bin/python tools/run_pytest.py $(PYTEST_ARGS)
+
+colcon-test: setup
+	@$(ENV) && cd ros2_ws && colcon --log-base log test --event-handlers console_cohesion- summary+ && colcon test-result --verbose
 
 lock:
 	@bash tools/lock.sh
