@@ -9,7 +9,8 @@ from pathlib import Path
 import pytest
 from mcap.reader import make_reader
 
-from fairsep_common.bag.bag_io import BagWriter, TopicSpec
+from fairsep_common.bag.metadata import TopicSpec
+from fairsep_common.bag.writer import BagWriter
 from ros_harness import INSTALL_DIR, fly_scenario
 
 ANALYZE = INSTALL_DIR / "fairsep_analysis" / "lib" / "fairsep_analysis" / "analyze"

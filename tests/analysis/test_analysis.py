@@ -14,7 +14,7 @@ import pytest
 from rosbags.highlevel import AnyReader
 
 from fairsep_analysis.analysis import AnalysisOptions, analyze_flight
-from fairsep_common.bag.flight_log import read_flight, summarise
+from fairsep_common.bag.reader import read_flight, summarise
 
 from .conftest import ANALYZE
 

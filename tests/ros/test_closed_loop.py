@@ -15,7 +15,7 @@ import yaml
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from rclpy.parameter import Parameter
 
-from fairsep_common.bag.flight_log import read_flight
+from fairsep_common.bag.reader import read_flight
 from fairsep_common.gains_file import write_gains_yaml
 from fairsep_common.ros.stamps import stamp_seconds
 from fairsep_common.ros.topics import (

@@ -29,7 +29,8 @@ from rosbags.typesys import Stores, get_typestore
 from rosgraph_msgs.msg import Clock
 from std_msgs.msg import String
 
-from fairsep_common.bag.bag_io import METADATA_FILE, find_mcap_file, read_metadata, recover_bag
+from fairsep_common.bag.metadata import METADATA_FILE, find_mcap_file, read_metadata
+from fairsep_common.bag.recovery import recover_bag
 from fairsep_common.ros.topics import (
     CLOCK_TOPIC,
     DIAGNOSTICS_TOPIC,

@@ -1,4 +1,4 @@
-"""fairsep_common.bag.bag_io and message_definitions without ROS: writing, reading, recovery."""
+"""fairsep_common.bag without ROS: definitions, metadata, writing, salvaging and recovery."""
 
 from __future__ import annotations
 
@@ -19,21 +19,22 @@ from rosbags.rosbag2 import Reader as Rosbag2Reader
 from rosbags.typesys import Stores, get_types_from_msg, get_typestore
 
 from fairsep_bringup.recover_bag import main as recover_main
-from fairsep_common.bag.bag_io import (
-    METADATA_FILE,
-    BackgroundBagWriter,
-    BagError,
-    BagWriter,
-    QosRecord,
-    TopicSpec,
-    read_metadata,
-    recover_bag,
-)
-from fairsep_common.bag.message_definitions import (
+from fairsep_common.bag.definitions import (
     SEPARATOR,
     MessageDefinitionError,
     MessageDefinitionSource,
 )
+from fairsep_common.bag.metadata import (
+    METADATA_FILE,
+    BagError,
+    TopicSpec,
+    dump_qos,
+    load_qos,
+    qos_profile,
+    read_metadata,
+)
+from fairsep_common.bag.recovery import SalvageStream, recover_bag
+from fairsep_common.bag.writer import BackgroundBagWriter, BagWriter
 
 REPO = Path(__file__).resolve().parents[2]
 FAIRSEP_MSG_INSTALLED = REPO / "ros2_ws" / "install" / "fairsep_msgs" / "share" / "fairsep_msgs"
@@ -97,7 +98,7 @@ def spec(definitions: MessageDefinitionSource, topic: str, type_name: str) -> To
         type=type_name,
         message_definition=definitions.definition(type_name),
         type_description_hash=definitions.type_hash(type_name),
-        offered_qos_profiles=(QosRecord(depth=10),),
+        offered_qos_profiles=(qos_profile(depth=10),),
     )
 
 
@@ -141,6 +142,21 @@ def test_definition_concatenates_dependencies_once(definitions: MessageDefinitio
     assert "MSG: diagnostic_msgs/DiagnosticStatus" in diagnostics
     assert "MSG: diagnostic_msgs/KeyValue" in diagnostics  # same-package type without prefix
     assert definitions.type_hash("rosgraph_msgs/msg/Clock").startswith("RIHS01_")
+
+
+def test_qos_text_round_trips() -> None:
+    profiles = (
+        qos_profile(depth=1, durability="TRANSIENT_LOCAL", deadline_ns=1_500_000_000),
+        qos_profile(history="keep_all", reliability="best_effort"),
+    )
+    text = dump_qos(profiles)
+    assert load_qos(text) == profiles
+    first = yaml.safe_load(text)[0]
+    assert first["durability"] == "transient_local"
+    assert first["deadline"] == {"sec": 1, "nsec": 500_000_000}
+    assert load_qos("") == ()
+    with pytest.raises(BagError, match="offered_qos_profiles"):
+        load_qos("- {depth: 3}")
 
 
 def test_unknown_type_is_a_clear_error(definitions: MessageDefinitionSource) -> None:
@@ -278,6 +294,30 @@ def test_truncated_file_recovers_to_a_prefix(
         recovered_counts.append(len(got))
     assert 0 < recovered_counts[0] < recovered_counts[1] < recovered_counts[2] < 500
     writer.close()
+
+
+def test_salvage_stream_reads_a_prefix_and_says_why_it_stopped(
+    tmp_path: Path, definitions: MessageDefinitionSource, typestore: Any
+) -> None:
+    writer, payloads = write_states(tmp_path / "bag", definitions, typestore, 300)
+    writer.flush()
+    cut = tmp_path / "cut.mcap"
+    cut.write_bytes(writer.mcap_path.read_bytes()[: writer.mcap_path.stat().st_size // 2])
+    salvage = SalvageStream(cut)
+    got = [r.data for r in salvage if isinstance(r, Message)]
+    assert 0 < len(got) < 300 and got == payloads[: len(got)]
+    assert not salvage.complete and salvage.end_reason
+    assert [c.topic for c in salvage.channels.values()] == ["/fairsep/state"]
+    writer.close()
+    whole = SalvageStream(writer.mcap_path)
+    assert sum(isinstance(r, Message) for r in whole) == 300
+    assert whole.complete and whole.end_reason == ""
+    garbage = tmp_path / "garbage.mcap"
+    garbage.write_bytes(b"not an mcap file")
+    unreadable = SalvageStream(garbage)
+    assert list(unreadable) == []
+    with pytest.raises(BagError, match="not a readable MCAP file"):
+        unreadable.check_readable()
 
 
 def test_complete_file_without_metadata_recovers_everything(

@@ -1,6 +1,6 @@
 """Metrics of a recorded flight and the Lyapunov certificate checked along it (ROS-free).
 
-Input: a :class:`~fairsep_common.bag.flight_log.FlightLog`. Output: an :class:`Analysis`, whose
+Input: a :class:`~fairsep_common.bag.reader.FlightLog`. Output: an :class:`Analysis`, whose
 ``metrics`` mapping is JSON-ready (SI units, unit suffixes in the keys) and whose ``series``
 hold the step-aligned arrays the figures draw.
 
@@ -29,7 +29,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from fairsep_common.bag.flight_log import FlightLog
+from fairsep_common.bag.reader import FlightLog
 from fairsep_common.errors import FairsepError
 from fairsep_common.phases import PHASE_NAMES, SeparationPhase
 

@@ -16,7 +16,8 @@ from pathlib import Path
 
 from fairsep_analysis.analysis import Analysis, AnalysisOptions, analyze_flight
 from fairsep_analysis.report import render_markdown, write_metrics
-from fairsep_common.bag.flight_log import METADATA_FILE, read_flight
+from fairsep_common.bag.metadata import METADATA_FILE
+from fairsep_common.bag.reader import read_flight
 from fairsep_common.errors import FairsepError
 
 EXIT_OK = 0

@@ -8,7 +8,7 @@ polled every ``discovery_period_s`` for further topics matching ``topics_regex``
 with a QoS adapted to their publishers.
 
 Per-message path: the subscriptions sit on a node no executor spins; the writer thread of
-:class:`~fairsep_common.bag.bag_io.BackgroundBagWriter` wakes every ``poll_period_s``, takes every
+:class:`~fairsep_common.bag.writer.BackgroundBagWriter` wakes every ``poll_period_s``, takes every
 pending message straight from each subscription (bytes + MessageInfo, one C call each) and
 writes it. One wake-up serves many messages, instead of one executor round per message. The
 MCAP file is chunked and flushed every ``flush_period_s``; a recorder killed with SIGKILL leaves
@@ -53,18 +53,13 @@ from rclpy.signals import SignalHandlerOptions
 from rclpy.subscription import Subscription
 from std_msgs.msg import Header
 
-from fairsep_common.bag.bag_io import (
-    BackgroundBagWriter,
-    BagError,
-    BagWriter,
-    QosRecord,
-    TopicSpec,
-)
-from fairsep_common.bag.message_definitions import (
+from fairsep_common.bag.definitions import (
     MessageDefinitionError,
     MessageDefinitionSource,
     normalize_type_name,
 )
+from fairsep_common.bag.metadata import BagError, Qos, TopicSpec, qos_profile
+from fairsep_common.bag.writer import BackgroundBagWriter, BagWriter
 from fairsep_common.ros import topics
 
 __all__ = ["KNOWN_TOPICS", "RecorderNode", "main", "qos_record"]
@@ -82,16 +77,16 @@ KNOWN_TOPICS: dict[str, tuple[str, Callable[[], QoSProfile]]] = {
 }
 
 
-def qos_record(profile: QoSProfile) -> QosRecord:
-    """A rclpy QoS profile in rosbag2's metadata form."""
-    return QosRecord(
-        history=profile.history.name.lower(),
+def qos_record(profile: QoSProfile) -> Qos:
+    """A rclpy QoS profile as the rosbags QoS record a bag's metadata stores."""
+    return qos_profile(
+        history=profile.history.name,
         depth=int(profile.depth),
-        reliability=profile.reliability.name.lower(),
-        durability=profile.durability.name.lower(),
+        reliability=profile.reliability.name,
+        durability=profile.durability.name,
         deadline_ns=int(profile.deadline.nanoseconds),
         lifespan_ns=int(profile.lifespan.nanoseconds),
-        liveliness=profile.liveliness.name.lower(),
+        liveliness=profile.liveliness.name,
         liveliness_lease_duration_ns=int(profile.liveliness_lease_duration.nanoseconds),
         avoid_ros_namespace_conventions=bool(profile.avoid_ros_namespace_conventions),
     )
@@ -350,7 +345,7 @@ class RecorderNode(Node):
             f"({lost.total_count} so far)"
         )
 
-    def _offered_qos(self, recorded: _RecordedTopic) -> tuple[QosRecord, ...]:
+    def _offered_qos(self, recorded: _RecordedTopic) -> tuple[Qos, ...]:
         """The publishers' QoS as the graph reports it, else the recorder's own."""
         try:
             infos = self.get_publishers_info_by_topic(recorded.name)

@@ -1,4 +1,4 @@
-"""recover-bag: make a killed recorder's bag readable (see fairsep_common.bag.bag_io.recover_bag).
+"""recover-bag: make a killed recorder's bag readable (see fairsep_common.bag.recovery.recover_bag).
 
 Usage: ``recover-bag BAG_DIR [--output NEW_BAG_DIR]``. In place by default (the damaged file is
 kept as ``<file>.damaged``); with ``--output`` a new bag is written and BAG_DIR left untouched.
@@ -11,7 +11,8 @@ import argparse
 import sys
 from collections.abc import Sequence
 
-from fairsep_common.bag.bag_io import BagError, recover_bag
+from fairsep_common.bag.metadata import BagError
+from fairsep_common.bag.recovery import recover_bag
 
 __all__ = ["main"]
 

@@ -44,7 +44,7 @@ from rosgraph_msgs.msg import Clock
 
 from fairsep_analysis.analyze_cli import resolve_run
 from fairsep_analysis.command_diff import NewCommand, diff_commands, format_diff
-from fairsep_common.bag.flight_log import SEPARATION_TYPE, STATE_TYPE, FlightLog, read_flight
+from fairsep_common.bag.reader import SEPARATION_TYPE, STATE_TYPE, FlightLog, read_flight
 from fairsep_common.errors import FairsepError
 from fairsep_common.ros.executors import make_executor
 from fairsep_common.ros.stamps import time_msg

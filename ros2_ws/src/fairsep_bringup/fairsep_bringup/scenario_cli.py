@@ -38,7 +38,7 @@ from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.signals import SignalHandlerOptions
 
-from fairsep_common.bag.flight_log import FlightLogError, format_summary, read_flight, summarise
+from fairsep_common.bag.reader import FlightLogError, format_summary, read_flight, summarise
 from fairsep_common.errors import FairsepError
 from fairsep_common.gains_file import load_gains_yaml
 from fairsep_common.ros.topics import (

@@ -4,9 +4,10 @@ ROS-free: the bag is read with rosbags' ``AnyReader``, which decodes the fairsep
 message definitions stored in the bag itself, so no colcon build is needed to analyse a flight.
 The per-step streams (state, command, disturbance, status) are not deserialised message by
 message: their fields are read as numpy columns straight from the CDR bytes
-(:mod:`fairsep_common.bag.cdr_columns`), laid out from the bag's own schemas. A bag without
-``metadata.yaml`` (an unfinished recording) or whose ``.mcap`` is truncated or corrupt is read
-with mcap's stream reader up to the first bad record and marked partial.
+(:mod:`fairsep_common.bag.columns`), laid out from the bag's own schemas; the few latched
+messages are deserialised by the same typestore. A bag without ``metadata.yaml`` (an unfinished
+recording) or whose ``.mcap`` is truncated or corrupt is read through
+:class:`~fairsep_common.bag.recovery.SalvageStream` up to the first bad record and marked partial.
 """
 
 from __future__ import annotations
@@ -18,14 +19,14 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-from mcap.records import Channel, Footer, Message, Schema
-from mcap.stream_reader import StreamReader
+from mcap.records import Channel, Message, Schema
 from numpy.typing import NDArray
 from rosbags.highlevel import AnyReader
 from rosbags.typesys import Stores, get_types_from_msg, get_typestore
 
-from fairsep_common.bag.cdr_columns import FieldSpecError, check_fields, extract_columns
-from fairsep_common.errors import FairsepError
+from fairsep_common.bag.columns import FieldSpecError, check_fields, extract_columns
+from fairsep_common.bag.metadata import METADATA_FILE, BagError, find_mcap_file
+from fairsep_common.bag.recovery import SalvageStream
 
 STATE_TYPE = "fairsep_msgs/msg/VehicleState"
 COMMAND_TYPE = "fairsep_msgs/msg/ElevatorCommand"
@@ -41,8 +42,6 @@ NEEDED_TYPES = (
     STATUS_TYPE,
     GAIN_SET_TYPE,
 )
-METADATA_FILE = "metadata.yaml"
-
 _STAMP = {"header.stamp.sec": "int32", "header.stamp.nanosec": "uint32"}
 #: Fields read as columns, with the type the current fairsep_msgs definitions give them.
 STATE_FIELDS = {
@@ -102,7 +101,7 @@ FloatArray = NDArray[np.float64]
 IntArray = NDArray[np.int64]
 
 
-class FlightLogError(FairsepError):
+class FlightLogError(BagError):
     """A bag that cannot be read as a fairsep flight (missing, damaged, wrong topics)."""
 
 
@@ -224,78 +223,48 @@ def _read_with_rosbags(path: Path) -> _RawBag:
         )
 
 
-def _mcap_file(path: Path) -> Path:
-    candidates = sorted(path.glob("*.mcap"))
-    if len(candidates) != 1:
-        raise FlightLogError(
-            f"{path}: not a rosbag2 bag: expected one .mcap file, found"
-            f" {[c.name for c in candidates] or 'none'}"
-        )
-    return candidates[0]
-
-
 def _read_stream(path: Path, why: str) -> _RawBag:
     """Read the .mcap record by record (no index or footer needed) up to the first bad record."""
-    mcap_path = _mcap_file(path)
+    try:
+        mcap_path = find_mcap_file(path)
+    except BagError as error:
+        raise FlightLogError(str(error)) from None
     typestore = get_typestore(Stores.EMPTY)
     registered: set[str] = set()
-    channels: dict[int, tuple[str, str]] = {}
-    channels_schema: dict[int, str] = {}
+    kinds: dict[int, tuple[str, str]] = {}  # channel id -> (topic, type)
     raws: dict[str, list[bytes]] = {kind: [] for kind in NEEDED_TYPES}
     counts: dict[str, int] = {}
-    complete = False
-    stopped = ""
-    records_read = 0
-    try:
-        with mcap_path.open("rb") as stream:
-            for record in StreamReader(stream, validate_crcs=True).records:
-                records_read += 1
-                if isinstance(record, Message):
-                    topic, kind = channels.get(record.channel_id, ("", ""))
-                    if not topic:
-                        stopped = f"message on unknown channel {record.channel_id}"
-                        break
-                    counts[topic] += 1
-                    if kind in raws:
-                        raws[kind].append(record.data)
-                elif isinstance(record, Schema):
-                    if record.name not in registered and record.encoding == "ros2msg":
-                        try:
-                            typestore.register(
-                                get_types_from_msg(record.data.decode("utf-8"), record.name)
-                            )
-                        except Exception as error:
-                            raise FlightLogError(
-                                f"{mcap_path}: cannot parse the stored definition of"
-                                f" {record.name}: {error}"
-                            ) from None
-                        registered.add(record.name)
-                    channels_schema[record.id] = record.name
-                elif isinstance(record, Channel):
-                    kind = channels_schema.get(record.schema_id, "")
-                    channels[record.id] = (record.topic, kind)
-                    counts.setdefault(record.topic, 0)
-                elif isinstance(record, Footer):
-                    complete = True
-    except FlightLogError:
-        raise
-    except Exception as error:  # truncation, CRC mismatch, undecodable chunk: stop here
-        stopped = f"{type(error).__name__}: {error}" if str(error) else type(error).__name__
-        if records_read == 0:
-            raise FlightLogError(f"{mcap_path}: not a readable MCAP file ({stopped})") from None
+    salvage = SalvageStream(mcap_path)
+    for record in salvage:
+        if isinstance(record, Message):
+            topic, kind = kinds[record.channel_id]
+            counts[topic] += 1
+            if kind in raws:
+                raws[kind].append(record.data)
+        elif isinstance(record, Schema):
+            if record.name not in registered and record.encoding == "ros2msg":
+                try:
+                    typestore.register(get_types_from_msg(record.data.decode("utf-8"), record.name))
+                except Exception as error:
+                    raise FlightLogError(
+                        f"{mcap_path}: cannot parse the stored definition of {record.name}: {error}"
+                    ) from None
+                registered.add(record.name)
+        elif isinstance(record, Channel):
+            schema = salvage.schemas.get(record.schema_id)
+            kinds[record.id] = (record.topic, schema.name if schema is not None else "")
+            counts.setdefault(record.topic, 0)
+    salvage.check_readable(FlightLogError)
     reasons = [why] if why else []
-    if not complete:
+    if not salvage.complete:
         total = sum(counts.values())
-        reasons.append(
-            f"{mcap_path.name} ends early after {total} messages"
-            f" ({stopped or 'end of file before the footer'})"
-        )
+        reasons.append(f"{mcap_path.name} ends early after {total} messages ({salvage.end_reason})")
     return _RawBag(
         fielddefs=typestore.fielddefs,
         deserialize=typestore.deserialize_cdr,
         raws=raws,
         counts=counts,
-        types_present={kind for _, kind in channels.values()},
+        types_present={kind for _, kind in kinds.values()},
         partial_reason="; ".join(reasons),
     )
 

@@ -1,0 +1,221 @@
+"""Salvaging an unfinished or damaged MCAP file, and making a killed recording readable again.
+
+:class:`SalvageStream` is the one loop that reads an ``.mcap`` file without its index or footer,
+record by record in file order, up to the first truncated, corrupt or inconsistent record. Both
+:func:`recover_bag` (which rewrites what it salvaged as a new bag) and the flight reader
+(:mod:`fairsep_common.bag.reader`, for a bag rosbags cannot open) read through it. Own loop over
+mcap's ``StreamReader``: mcap's ``make_reader`` and rosbags' ``AnyReader`` raise at a truncated or
+corrupt record and lose the iteration; this keeps every record before it.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Iterator, Mapping
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from mcap.records import Channel, Footer, Message, Schema
+from mcap.stream_reader import StreamReader
+
+from fairsep_common.bag.metadata import (
+    METADATA_FILE,
+    BagError,
+    TopicSpec,
+    find_mcap_file,
+    load_qos,
+    read_metadata,
+)
+from fairsep_common.bag.writer import BagWriter
+
+__all__ = ["RecoveryReport", "SalvageStream", "recover_bag"]
+
+#: Why a salvage stopped when the file simply ends before its footer.
+END_BEFORE_FOOTER = "end of file before the footer"
+
+
+def _describe(error: BaseException) -> str:
+    return f"{type(error).__name__}: {error}" if str(error) else type(error).__name__
+
+
+@dataclass
+class SalvageStream:
+    """The schemas, channels and messages of an MCAP file in file order, up to the first bad one.
+
+    Iterating reads the file once from the start in streaming mode (no index or footer needed)
+    and yields every :class:`Schema`, :class:`Channel` and :class:`Message` record; it ends
+    quietly at the footer, at the end of the file, or at the first incomplete, corrupt
+    (CRC mismatch, undecodable chunk) record or message on an unknown channel, and says why.
+
+    Attributes:
+        path: the ``.mcap`` file.
+        schemas: schema records met so far, by id.
+        channels: channel records met so far, by id.
+        complete: the footer was reached.
+        stopped_reason: why reading ended early (``""`` if it did not).
+        records_read: records of any kind read so far (the file's header included).
+    """
+
+    path: Path
+    schemas: dict[int, Schema] = field(default_factory=dict)
+    channels: dict[int, Channel] = field(default_factory=dict)
+    complete: bool = False
+    stopped_reason: str = ""
+    records_read: int = 0
+
+    def __iter__(self) -> Iterator[Schema | Channel | Message]:
+        try:
+            with self.path.open("rb") as stream:
+                for record in StreamReader(stream, validate_crcs=True).records:
+                    self.records_read += 1
+                    if isinstance(record, Message):
+                        if record.channel_id not in self.channels:
+                            self.stopped_reason = f"message on unknown channel {record.channel_id}"
+                            return
+                        yield record
+                    elif isinstance(record, Schema):
+                        self.schemas[record.id] = record
+                        yield record
+                    elif isinstance(record, Channel):
+                        self.channels[record.id] = record
+                        yield record
+                    elif isinstance(record, Footer):
+                        self.complete = True
+        except Exception as error:  # truncation, CRC mismatch, undecodable chunk: stop here
+            self.stop(error)
+
+    def stop(self, error: BaseException) -> None:
+        """End the salvage here because of ``error`` (e.g. a record the consumer cannot take)."""
+        self.stopped_reason = _describe(error)
+
+    @property
+    def end_reason(self) -> str:
+        """Why the salvage ended before the footer (``""`` once the footer was read)."""
+        return "" if self.complete else (self.stopped_reason or END_BEFORE_FOOTER)
+
+    def check_readable(self, error_type: type[BagError] = BagError) -> None:
+        """Raise ``error_type`` when not even the file's first record could be read."""
+        if not self.records_read and self.stopped_reason:
+            raise error_type(f"{self.path}: not a readable MCAP file ({self.stopped_reason})")
+
+
+@dataclass(frozen=True)
+class RecoveryReport:
+    """Outcome of :func:`recover_bag`.
+
+    Attributes:
+        bag_dir: the bag that now holds the recovered recording.
+        source: the file read (after recovery in place: the kept damaged copy).
+        was_complete: the source had its footer (nothing was truncated).
+        rewritten: a new ``.mcap`` + ``metadata.yaml`` were written.
+        message_counts: messages recovered per topic.
+        stopped_reason: why reading stopped before the footer (``""`` if it did not).
+    """
+
+    bag_dir: Path
+    source: Path
+    was_complete: bool
+    rewritten: bool
+    message_counts: Mapping[str, int]
+    stopped_reason: str = ""
+
+    @property
+    def message_count(self) -> int:
+        """Messages recovered over all topics."""
+        return sum(self.message_counts.values())
+
+
+def recover_bag(bag_dir: Path | str, output_dir: Path | str | None = None) -> RecoveryReport:
+    """Make a killed or unfinished recording readable again.
+
+    Reads the bag's ``.mcap`` through :class:`SalvageStream` and keeps every record up to the
+    first incomplete or corrupt one: every complete chunk the writer flushed survives. A bag
+    that already has its footer and ``metadata.yaml`` is left alone.
+
+    Args:
+        bag_dir: the bag directory to recover.
+        output_dir: write the recovered bag here (a new directory), leaving ``bag_dir``
+            untouched. By default the bag is recovered in place: the damaged file is kept as
+            ``<file>.damaged`` next to the rewritten ``.mcap`` and the new ``metadata.yaml``.
+
+    Raises:
+        BagError: no ``.mcap`` file, or not even the file's header is readable.
+    """
+    bag_dir = Path(bag_dir)
+    source = find_mcap_file(bag_dir)
+    has_metadata = (bag_dir / METADATA_FILE).is_file()
+    if output_dir is None and has_metadata and _has_footer(source):
+        counts = {
+            t["topic_metadata"]["name"]: int(t["message_count"])
+            for t in read_metadata(bag_dir).get("topics_with_message_count") or []
+        }
+        return RecoveryReport(bag_dir, source, True, False, counts)
+
+    if output_dir is None:
+        damaged = source.with_name(source.name + ".damaged")
+        if damaged.exists():
+            raise BagError(f"{damaged} exists: an earlier recovery was interrupted; move it away")
+        source.rename(damaged)
+        (bag_dir / METADATA_FILE).unlink(missing_ok=True)
+        target_dir, read_from = bag_dir, damaged
+        writer = BagWriter(target_dir, allow_existing=True, custom_data=_recovery_note(source))
+    else:
+        target_dir, read_from = Path(output_dir), source
+        writer = BagWriter(target_dir, custom_data=_recovery_note(source))
+
+    salvage = SalvageStream(read_from)
+    channel_map: dict[int, int] = {}
+    try:
+        for record in salvage:
+            if isinstance(record, Channel):
+                channel_map[record.id] = writer.add_topic(_spec_of(record, salvage.schemas))
+            elif isinstance(record, Message):
+                new_id = channel_map[record.channel_id]
+                writer.write(new_id, record.log_time, record.data, record.publish_time)
+    except Exception as error:  # a record the new bag cannot take ends the salvage too
+        salvage.stop(error)
+    try:
+        salvage.check_readable()
+    except BagError:
+        writer.close()
+        raise
+    summary = writer.close()
+    return RecoveryReport(
+        bag_dir=target_dir,
+        source=read_from,
+        was_complete=salvage.complete,
+        rewritten=True,
+        message_counts=summary.counts,
+        stopped_reason=salvage.end_reason,
+    )
+
+
+def _recovery_note(source: Path) -> dict[str, str]:
+    return {"fairsep.recovered_from": source.name}
+
+
+def _has_footer(path: Path) -> bool:
+    magic = b"\x89MCAP0\r\n"
+    try:
+        with path.open("rb") as stream:
+            stream.seek(0, os.SEEK_END)
+            if stream.tell() < 2 * len(magic):
+                return False
+            stream.seek(-len(magic), os.SEEK_END)
+            return stream.read() == magic
+    except OSError:
+        return False
+
+
+def _spec_of(channel: Channel, schemas: Mapping[int, Schema]) -> TopicSpec:
+    schema = schemas.get(channel.schema_id)
+    if schema is None:
+        raise BagError(f"channel {channel.topic} refers to unknown schema {channel.schema_id}")
+    return TopicSpec(
+        name=channel.topic,
+        type=schema.name,
+        message_definition=schema.data.decode("utf-8"),
+        type_description_hash=channel.metadata.get("topic_type_hash", ""),
+        offered_qos_profiles=load_qos(channel.metadata.get("offered_qos_profiles", "")),
+        serialization_format=channel.message_encoding,
+    )

@@ -1,0 +1,362 @@
+"""Writing a rosbag2 bag with MCAP storage from raw CDR messages, crash-safe chunk by chunk.
+
+The MCAP file uses the ``ros2`` profile: schemas are ``ros2msg`` concatenated definitions (see
+:mod:`fairsep_common.bag.definitions`), channels carry ``cdr`` messages and the
+``offered_qos_profiles`` / ``topic_type_hash`` metadata rosbag2 writes; ``metadata.yaml`` comes
+from :mod:`fairsep_common.bag.metadata`.
+
+Own writer on mcap's: rosbags' rosbag2 Writer fixes chunks at 1 MiB, cannot flush a partial
+chunk on demand and stores publish_time = log_time, so it can neither bound what SIGKILL loses
+nor keep the publisher's stamp.
+
+Crash safety: messages go into chunks of about ``chunk_size_bytes``; every finished chunk (and
+the chunk in progress at each :meth:`BagWriter.flush`) is handed to the OS at once, so a writer
+killed with SIGKILL leaves a file whose complete chunks
+:func:`~fairsep_common.bag.recovery.recover_bag` reads back. ``metadata.yaml`` is written only by
+:meth:`BagWriter.close`; its absence marks an unfinished bag.
+"""
+
+from __future__ import annotations
+
+import collections
+import os
+import threading
+import time
+from collections.abc import Callable, Mapping
+from importlib.metadata import PackageNotFoundError, version
+from pathlib import Path
+from typing import IO
+
+import yaml
+from mcap.writer import CompressionType, Writer
+
+from fairsep_common.bag.metadata import (
+    ROS_DISTRO,
+    BagError,
+    BagSummary,
+    TopicSpec,
+    TopicSummary,
+    dump_qos,
+    metadata_dict,
+    write_metadata,
+)
+
+__all__ = ["DEFAULT_CHUNK_SIZE_BYTES", "BackgroundBagWriter", "BagWriter"]
+
+DEFAULT_CHUNK_SIZE_BYTES = 1024 * 1024
+#: Bytes of an MCAP Message record besides its data (opcode, length, channel, seq, two times).
+_MESSAGE_RECORD_OVERHEAD = 1 + 8 + 2 + 4 + 8 + 8
+#: Messages written per lock hold by the background writer.
+_DRAIN_BATCH = 1000
+_COMPRESSION = {
+    "zstd": CompressionType.ZSTD,
+    "lz4": CompressionType.LZ4,
+    "none": CompressionType.NONE,
+}
+
+
+def _library() -> str:
+    try:
+        return f"fairsep_common.bag; mcap-{version('mcap')}"
+    except PackageNotFoundError:  # pragma: no cover - mcap is a dependency
+        return "fairsep_common.bag"
+
+
+def _prepare_new_bag_dir(bag_dir: Path) -> None:
+    if bag_dir.exists():
+        if not bag_dir.is_dir():
+            raise BagError(f"{bag_dir} exists and is not a directory; choose another output_dir")
+        if any(bag_dir.iterdir()):
+            raise BagError(
+                f"{bag_dir} already exists and is not empty; refusing to overwrite a recording "
+                "(choose another output_dir or remove it)"
+            )
+    try:
+        bag_dir.mkdir(parents=True, exist_ok=True)
+    except OSError as error:
+        raise BagError(f"cannot create bag directory {bag_dir}: {error}") from error
+
+
+class BagWriter:
+    """Writes one rosbag2 bag (MCAP storage) from raw CDR messages; not thread-safe.
+
+    Args:
+        bag_dir: directory to create; must not exist or be empty.
+        chunk_size_bytes: a chunk is finished, compressed and handed to the OS once its
+            uncompressed size reaches this.
+        compression: ``zstd``, ``lz4`` or ``none`` (per chunk).
+        custom_data: string pairs stored in ``metadata.yaml``'s ``custom_data``.
+        allow_existing: write into an existing directory (recovery in place; the ``.mcap``
+            file itself must still be new).
+
+    Raises:
+        BagError: the directory exists and is not empty, or the file cannot be created.
+    """
+
+    def __init__(
+        self,
+        bag_dir: Path | str,
+        *,
+        chunk_size_bytes: int = DEFAULT_CHUNK_SIZE_BYTES,
+        compression: str = "zstd",
+        custom_data: Mapping[str, str] | None = None,
+        allow_existing: bool = False,
+    ) -> None:
+        if chunk_size_bytes <= 0:
+            raise BagError(f"chunk_size_bytes must be positive, got {chunk_size_bytes}")
+        if compression not in _COMPRESSION:
+            raise BagError(
+                f"compression must be one of {sorted(_COMPRESSION)}, got {compression!r}"
+            )
+        self.bag_dir = Path(bag_dir)
+        if not allow_existing:
+            _prepare_new_bag_dir(self.bag_dir)
+        self.mcap_file = f"{self.bag_dir.resolve().name}_0.mcap"
+        self.mcap_path = self.bag_dir / self.mcap_file
+        try:
+            self._file: IO[bytes] = self.mcap_path.open("xb")
+        except OSError as error:
+            raise BagError(f"cannot create {self.mcap_path}: {error}") from error
+        self.chunk_size_bytes = chunk_size_bytes
+        self.custom_data = dict(custom_data or {})
+        # Chunks are closed here (not by mcap's size check) so each one is flushed to the OS.
+        self._writer = Writer(self._file, chunk_size=2**62, compression=_COMPRESSION[compression])
+        self._writer.start(profile="ros2", library=_library())
+        self._writer.flush()  # type: ignore[no-untyped-call]
+        self._schemas: dict[str, int] = {}
+        self._topics: dict[str, tuple[int, TopicSpec]] = {}
+        self._specs: dict[int, TopicSpec] = {}
+        self._counts: dict[int, int] = {}
+        self._pending_bytes = 0
+        self._start_ns = 2**63 - 1
+        self._end_ns = 0
+        #: Chunks holding messages handed to the OS so far.
+        self.chunks_flushed = 0
+        self.closed = False
+
+    def add_topic(self, spec: TopicSpec) -> int:
+        """Register a topic (schema once per type); return its channel id for :meth:`write`.
+
+        Raises:
+            BagError: the topic is already registered with another type.
+        """
+        known = self._topics.get(spec.name)
+        if known is not None:
+            if known[1].type != spec.type:
+                raise BagError(
+                    f"topic {spec.name} already recorded as {known[1].type}, not {spec.type}"
+                )
+            return known[0]
+        schema_id = self._schemas.get(spec.type)
+        if schema_id is None:
+            schema_id = self._writer.register_schema(
+                name=spec.type, encoding="ros2msg", data=spec.message_definition.encode("utf-8")
+            )
+            self._schemas[spec.type] = schema_id
+        channel_id: int = self._writer.register_channel(
+            topic=spec.name,
+            message_encoding=spec.serialization_format,
+            schema_id=schema_id,
+            metadata={
+                "offered_qos_profiles": dump_qos(spec.offered_qos_profiles),
+                "topic_type_hash": spec.type_description_hash,
+            },
+        )
+        self._topics[spec.name] = (channel_id, spec)
+        self._specs[channel_id] = spec
+        self._counts[channel_id] = 0
+        return channel_id
+
+    def write(
+        self, channel_id: int, log_time_ns: int, data: bytes, publish_time_ns: int = 0
+    ) -> None:
+        """Append one serialized message; finish and flush the chunk once it is full.
+
+        Args:
+            channel_id: from :meth:`add_topic`.
+            log_time_ns: receive time (the bag's time axis) [ns].
+            data: the CDR bytes as received.
+            publish_time_ns: the publisher's send time, 0 if unknown [ns].
+        """
+        count = self._counts[channel_id]
+        self._writer.add_message(
+            channel_id=channel_id,
+            log_time=log_time_ns,
+            data=data,
+            publish_time=publish_time_ns,
+            sequence=count & 0xFFFFFFFF,
+        )
+        self._counts[channel_id] = count + 1
+        self._start_ns = min(self._start_ns, log_time_ns)
+        self._end_ns = max(self._end_ns, log_time_ns)
+        self._pending_bytes += len(data) + _MESSAGE_RECORD_OVERHEAD
+        if self._pending_bytes >= self.chunk_size_bytes:
+            self.flush()
+
+    def flush(self) -> None:
+        """Finish the chunk in progress (if it holds messages) and hand the file to the OS."""
+        if self._pending_bytes:
+            self.chunks_flushed += 1
+        self._writer.flush()  # type: ignore[no-untyped-call]
+        self._pending_bytes = 0
+
+    @property
+    def counts(self) -> dict[str, int]:
+        """Messages written so far per topic name."""
+        return {self._specs[c].name: n for c, n in self._counts.items()}
+
+    def summary(self) -> BagSummary:
+        """What the bag holds so far."""
+        return BagSummary(
+            bag_dir=self.bag_dir,
+            mcap_file=self.mcap_file,
+            topics=tuple(TopicSummary(self._specs[c], n) for c, n in self._counts.items()),
+            start_time_ns=self._start_ns if any(self._counts.values()) else 0,
+            end_time_ns=self._end_ns,
+            custom_data=self.custom_data,
+        )
+
+    def close(self) -> BagSummary:
+        """Write the last chunk, the MCAP summary and footer, then ``metadata.yaml``."""
+        if self.closed:
+            return self.summary()
+        self.flush()
+        summary = self.summary()
+        info = metadata_dict(summary)
+        self._writer.add_metadata(
+            "rosbag2",
+            {
+                "serialized_metadata": yaml.safe_dump(info, sort_keys=False, width=1000),
+                "ROS_DISTRO": ROS_DISTRO,
+            },
+        )
+        self._writer.finish()  # type: ignore[no-untyped-call]
+        self._file.flush()
+        os.fsync(self._file.fileno())
+        self._file.close()
+        self.closed = True
+        write_metadata(summary)
+        return summary
+
+
+class BackgroundBagWriter:
+    """A :class:`BagWriter` driven by its own thread, so producers only append to a queue.
+
+    The producer's path per message is one ``deque.append`` of ``(channel_id, log_time_ns,
+    publish_time_ns, data)`` (:attr:`put`). Alternatively (or as well) ``poll`` is called by the
+    thread every cycle to pull messages from their source and :attr:`put` them; it returns how
+    many it pulled. Each cycle the thread writes what is queued, then sleeps ``poll_period_s``
+    (unless a backlog is left), and flushes the chunk in progress every ``flush_period_s``, so
+    at most that much is lost on SIGKILL.
+
+    Args:
+        writer: the bag to write.
+        flush_period_s: time between forced chunk flushes [s].
+        poll_period_s: how long the thread sleeps between cycles [s].
+        poll: pulls pending messages into :attr:`put`; returns their number.
+        autostart: start the thread at once (else call :meth:`start`).
+    """
+
+    def __init__(
+        self,
+        writer: BagWriter,
+        flush_period_s: float = 1.0,
+        poll_period_s: float = 0.01,
+        poll: Callable[[], int] | None = None,
+        autostart: bool = True,
+    ) -> None:
+        if flush_period_s <= 0.0:
+            raise BagError(f"flush_period_s must be positive, got {flush_period_s}")
+        self.writer = writer
+        self.flush_period_s = flush_period_s
+        self.poll_period_s = poll_period_s
+        self._poll = poll or (lambda: 0)
+        self._queue: collections.deque[tuple[int, int, int, bytes]] = collections.deque()
+        #: Hot path for producers: ``put((channel_id, log_time_ns, publish_time_ns, data))``.
+        self.put = self._queue.append
+        self._lock = threading.Lock()
+        self._stop = threading.Event()
+        self._thread = threading.Thread(target=self._run, name="bag-writer", daemon=True)
+        self.error: BaseException | None = None
+        if autostart:
+            self.start()
+
+    def start(self) -> None:
+        """Start the writer thread (done by the constructor unless ``autostart=False``)."""
+        self._thread.start()
+
+    def add_topic(self, spec: TopicSpec) -> int:
+        """Register a topic (thread-safe); see :meth:`BagWriter.add_topic`."""
+        with self._lock:
+            return self.writer.add_topic(spec)
+
+    @property
+    def queued(self) -> int:
+        """Messages waiting to be written."""
+        return len(self._queue)
+
+    def _drain(self) -> int:
+        written = 0
+        queue = self._queue
+        write = self.writer.write
+        with self._lock:
+            while queue and written < _DRAIN_BATCH:
+                channel_id, log_ns, publish_ns, data = queue.popleft()
+                write(channel_id, log_ns, data, publish_ns)
+                written += 1
+        return written
+
+    def _run(self) -> None:
+        last_flush = time.monotonic()
+        try:
+            while not self._stop.is_set():
+                self._poll()
+                backlog = self._drain() >= _DRAIN_BATCH
+                now = time.monotonic()
+                if now - last_flush >= self.flush_period_s:
+                    with self._lock:
+                        self.writer.flush()
+                    last_flush = now
+                if not backlog:  # sleep between rounds: few wake-ups, many messages each
+                    self._stop.wait(self.poll_period_s)
+        except BaseException as error:  # reported by close(); the recorder counts the loss
+            self.error = error
+
+    def close(
+        self,
+        settle_s: float = 0.1,
+        timeout_s: float = 2.0,
+        before_finish: Callable[[], None] | None = None,
+    ) -> BagSummary:
+        """Stop the thread, write what is queued (and what ``poll`` still brings) and finish.
+
+        After the thread stopped, ``poll`` is called until it has brought nothing for
+        ``settle_s`` (or ``timeout_s`` passed), so messages already on their way are kept.
+        ``before_finish`` runs last before the file is finished (e.g. to add empty topics).
+
+        Raises:
+            BagError: the writer thread failed (the bag is closed as far as possible).
+        """
+        self._stop.set()
+        if self._thread.is_alive():
+            self._thread.join()
+        if self.error is None:
+            try:
+                deadline = time.monotonic() + timeout_s
+                quiet_since = time.monotonic()
+                while time.monotonic() < deadline:
+                    if self._poll():
+                        quiet_since = time.monotonic()
+                    while self._drain():
+                        pass
+                    if time.monotonic() - quiet_since >= settle_s:
+                        break
+                    time.sleep(self.poll_period_s)
+            except Exception as error:
+                self.error = error
+        if before_finish is not None:
+            before_finish()
+        summary = self.writer.close()
+        if self.error is not None:
+            raise BagError(f"writing {self.writer.mcap_path} failed: {self.error}") from self.error
+        return summary
