@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import shutil
 import sys
 from pathlib import Path
@@ -142,6 +143,32 @@ def test_definition_concatenates_dependencies_once(definitions: MessageDefinitio
     assert "MSG: diagnostic_msgs/DiagnosticStatus" in diagnostics
     assert "MSG: diagnostic_msgs/KeyValue" in diagnostics  # same-package type without prefix
     assert definitions.type_hash("rosgraph_msgs/msg/Clock").startswith("RIHS01_")
+
+
+def installed_hash(share: Path, type_name: str) -> str:
+    """The RIHS01 hash rosidl wrote into the installed ``.json`` type description."""
+    name = type_name.rsplit("/", 1)[1]
+    hashes = json.loads((share / "msg" / f"{name}.json").read_text())["type_hashes"]
+    return next(str(h["hash_string"]) for h in hashes if h["type_name"] == type_name)
+
+
+def test_type_hashes_are_the_installed_ones(definitions: MessageDefinitionSource) -> None:
+    """rosbags' hash_rihs01 gives what rosidl installed (what ROS 2 tools compare against)."""
+    shares = {"fairsep_msgs": FAIRSEP_MSG_INSTALLED}
+    names = [
+        "rosgraph_msgs/msg/Clock",
+        "diagnostic_msgs/msg/DiagnosticArray",
+        "std_msgs/msg/String",
+    ]
+    if FAIRSEP_MSG_INSTALLED.is_dir():
+        names += [
+            f"fairsep_msgs/msg/{p.stem}" for p in sorted(FAIRSEP_MSG_INSTALLED.glob("msg/*.json"))
+        ]
+    assert names
+    for type_name in names:
+        package = type_name.split("/")[0]
+        share = shares.get(package) or Path(sys.prefix) / "share" / package
+        assert definitions.type_hash(type_name) == installed_hash(share, type_name), type_name
 
 
 def test_qos_text_round_trips() -> None:

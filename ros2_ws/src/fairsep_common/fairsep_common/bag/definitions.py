@@ -1,21 +1,29 @@
-"""ROS 2 message definitions in the form rosbag2 stores them in MCAP schemas (ROS-free).
+"""ROS 2 message definitions and RIHS01 type hashes as rosbag2 stores them (ROS-free).
 
 rosbag2 (and mcap-ros2-support, rosbags, Foxglove) expect a ``ros2msg`` schema to be the main
 type's ``.msg`` text followed by every type it depends on, each introduced by a line of 80 ``=``
-and ``MSG: pkg/Type``. This module builds that text from the ``.msg`` files installed in the
-``share/<pkg>/msg/`` directories of the ament prefixes (``AMENT_PREFIX_PATH``, then the Python
-prefix, where the ROS 2 wheels put their share directories), and reads the RIHS01 type hash from
-the ``.json`` type description next to each ``.msg``.
+and ``MSG: pkg/Type``. The ``.msg`` files come from the ``share/<pkg>/msg/`` directories of the
+ament prefixes (``AMENT_PREFIX_PATH``, then the Python prefix, where the ROS 2 wheels put their
+share directories). Each type is parsed into a rosbags typestore (``get_types_from_msg`` +
+``register``); the typestore gives the dependencies (in the order of its own msgdef generation)
+and the RIHS01 hash (``hash_rihs01``, equal to the hash rosidl installs in the ``.json`` type
+description). The schema text itself is the installed ``.msg`` files': rosbags' generated
+definition drops comments (the fields' units), rosbag2 keeps them.
 """
 
 from __future__ import annotations
 
-import json
 import os
-import re
 import sys
 from collections.abc import Callable, Sequence
 from pathlib import Path
+from typing import Any, cast
+
+from rosbags.interfaces import Nodetype
+from rosbags.typesys import Stores, get_types_from_msg, get_typestore
+from rosbags.typesys.store import Typestore
+
+from fairsep_common.bag.metadata import BagError
 
 __all__ = [
     "SEPARATOR",
@@ -28,30 +36,8 @@ __all__ = [
 #: Line between concatenated definitions (rosbag2's local message definition source).
 SEPARATOR = "=" * 80
 
-PRIMITIVE_TYPES = frozenset(
-    {
-        "bool",
-        "byte",
-        "char",
-        "float32",
-        "float64",
-        "int8",
-        "uint8",
-        "int16",
-        "uint16",
-        "int32",
-        "uint32",
-        "int64",
-        "uint64",
-        "string",
-        "wstring",
-    }
-)
 
-_FIELD_TYPE = re.compile(r"^\s*([A-Za-z][A-Za-z0-9_/]*)")
-
-
-class MessageDefinitionError(Exception):
+class MessageDefinitionError(BagError):
     """A message type whose ``.msg`` file cannot be found or parsed."""
 
 
@@ -78,27 +64,11 @@ def default_prefixes() -> list[Path]:
     return prefixes
 
 
-def _dependencies(package: str, text: str) -> list[tuple[str, str]]:
-    """Non-primitive field types of a ``.msg`` text as ``(pkg, Type)``, in order of appearance."""
-    found: list[tuple[str, str]] = []
-    for raw_line in text.splitlines():
-        line = raw_line.split("#", 1)[0].strip()
-        if not line:
-            continue
-        match = _FIELD_TYPE.match(line)
-        if match is None:
-            continue
-        base = match.group(1)
-        if base in PRIMITIVE_TYPES:
-            continue  # constants ("uint8 ARMED=0") are always of primitive types
-        dependency = normalize_type_name(base) if "/" in base else (package, base)
-        if dependency not in found:
-            found.append(dependency)
-    return found
-
-
 class MessageDefinitionSource:
-    """Finds ``.msg`` texts and type hashes of installed message packages.
+    """Definitions and type hashes of installed message packages, through a rosbags typestore.
+
+    The typestore starts empty and holds exactly the installed ``.msg`` files' types, so the
+    definitions and hashes are those of what the installed packages publish.
 
     Args:
         share_dir_of: maps a package name to its share directory (or ``None`` when unknown);
@@ -109,6 +79,7 @@ class MessageDefinitionSource:
         self._share_dir_of = share_dir_of or self._search_prefixes
         self._prefixes: Sequence[Path] = default_prefixes()
         self._msg_cache: dict[tuple[str, str], str] = {}
+        self.typestore: Typestore = get_typestore(Stores.EMPTY)
 
     def _search_prefixes(self, package: str) -> Path | None:
         for prefix in self._prefixes:
@@ -117,14 +88,14 @@ class MessageDefinitionSource:
                 return candidate
         return None
 
-    def _file(self, package: str, name: str, suffix: str) -> Path:
+    def _file(self, package: str, name: str) -> Path:
         share = self._share_dir_of(package)
         if share is None:
             raise MessageDefinitionError(
                 f"package {package!r} not found (searched AMENT_PREFIX_PATH and {sys.prefix}); "
                 "source the workspace's install/setup.bash"
             )
-        path = Path(share) / "msg" / f"{name}{suffix}"
+        path = Path(share) / "msg" / f"{name}.msg"
         if not path.is_file():
             raise MessageDefinitionError(f"{package}/msg/{name}: {path} does not exist")
         return path
@@ -133,42 +104,46 @@ class MessageDefinitionSource:
         """The ``.msg`` file text of one type (comments kept, as rosbag2 stores it)."""
         key = normalize_type_name(type_name)
         if key not in self._msg_cache:
-            self._msg_cache[key] = self._file(*key, ".msg").read_text(encoding="utf-8")
+            self._msg_cache[key] = self._file(*key).read_text(encoding="utf-8")
         return self._msg_cache[key]
+
+    def _register(self, type_name: str) -> str:
+        """Parse a type and (recursively) the types it uses into the typestore; its full name."""
+        package, name = normalize_type_name(type_name)
+        full_name = f"{package}/msg/{name}"
+        if full_name in self.typestore.fielddefs:
+            return full_name
+        try:
+            types = get_types_from_msg(self.msg_text(full_name), full_name)
+            self.typestore.register(types)
+        except MessageDefinitionError:
+            raise
+        except Exception as error:  # rosbags' parser or a clash with a registered type
+            raise MessageDefinitionError(f"{full_name}: cannot parse its .msg ({error})") from None
+        for _, node in self.typestore.fielddefs[full_name][1]:
+            kind, detail = cast("tuple[int, Any]", node)
+            if kind in (Nodetype.ARRAY, Nodetype.SEQUENCE):
+                kind, detail = detail[0]  # (element node, length)
+            if kind == Nodetype.NAME:
+                self._register(str(detail))
+        return full_name
 
     def definition(self, type_name: str) -> str:
         """The concatenated ``ros2msg`` definition: main type, then each dependency once.
 
-        Dependencies are listed depth-first in order of first use, each as
-        ``SEPARATOR\\nMSG: pkg/Type\\n<text>``.
+        Dependencies are listed depth-first in order of first use (as the typestore's
+        ``generate_msgdef`` lists them), each as ``SEPARATOR\\nMSG: pkg/Type\\n<text>``.
         """
-        main = normalize_type_name(type_name)
-        parts = [self.msg_text(type_name).rstrip("\n")]
-        seen = {main}
-        pending = list(reversed(_dependencies(main[0], self.msg_text(type_name))))
-        while pending:
-            package, name = pending.pop()
-            if (package, name) in seen:
-                continue
-            seen.add((package, name))
-            text = self.msg_text(f"{package}/{name}")
-            parts.append(f"{SEPARATOR}\nMSG: {package}/{name}\n{text.rstrip(chr(10))}")
-            pending.extend(reversed(_dependencies(package, text)))
+        full_name = self._register(type_name)
+        dependencies: dict[str, tuple[str, str]] = {}
+        self.typestore.gendefhash(full_name, dependencies, ros_version=2)
+        parts = [self.msg_text(full_name).rstrip("\n")]
+        for dependency in dependencies:
+            package, name = normalize_type_name(dependency)
+            text = self.msg_text(dependency).rstrip("\n")
+            parts.append(f"{SEPARATOR}\nMSG: {package}/{name}\n{text}")
         return "\n".join(parts) + "\n"
 
     def type_hash(self, type_name: str) -> str:
-        """The RIHS01 type description hash of a type, or ``""`` when no ``.json`` is installed."""
-        package, name = normalize_type_name(type_name)
-        try:
-            path = self._file(package, name, ".json")
-        except MessageDefinitionError:
-            return ""
-        full_name = f"{package}/msg/{name}"
-        try:
-            hashes = json.loads(path.read_text(encoding="utf-8"))["type_hashes"]
-        except (ValueError, KeyError) as error:
-            raise MessageDefinitionError(f"{path}: no type_hashes ({error})") from error
-        for entry in hashes:
-            if entry.get("type_name") == full_name:
-                return str(entry["hash_string"])
-        return ""
+        """The RIHS01 type description hash of a type (rosbags' ``hash_rihs01``)."""
+        return self.typestore.hash_rihs01(self._register(type_name))
