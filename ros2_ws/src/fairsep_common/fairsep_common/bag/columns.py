@@ -12,6 +12,9 @@ otherwise unsupported messages fall back to the caller's per-message deserialise
 Only plain CDR (XCDR1, ROS 2's encoding) is handled: primitives aligned to their size relative to
 the payload start (after the 4-byte encapsulation header), strings and sequences as a uint32
 count aligned to 4.
+
+Own decoder beside rosbags' ``deserialize_cdr`` because it is the measured-fast path: numpy columns
+over a whole flight instead of one Python object per message (see ``bench/analysis.py``).
 """
 
 from __future__ import annotations
@@ -22,8 +25,9 @@ from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
+from rosbags.interfaces import Nodetype
 
-from fairsep_common.errors import FairsepError
+from fairsep_common.bag.metadata import BagError
 
 __all__ = [
     "FieldSpecError",
@@ -37,6 +41,7 @@ __all__ = [
 CDR_LE = b"\x00\x01"
 _HEADER_BYTES = 4
 
+#: Size and little-endian numpy dtype of each CDR primitive (rosbags has no numpy dtype table).
 _PRIMITIVES: dict[str, tuple[int, str]] = {
     "bool": (1, "u1"),
     "byte": (1, "u1"),
@@ -53,12 +58,10 @@ _PRIMITIVES: dict[str, tuple[int, str]] = {
     "uint64": (8, "<u8"),
     "float64": (8, "<f8"),
 }
-_BASE, _NAME, _ARRAY, _SEQUENCE = 1, 2, 3, 4
-
 FieldDefs = Mapping[str, Any]
 
 
-class FieldSpecError(FairsepError):
+class FieldSpecError(BagError):
     """A message definition lacks a wanted field or gives it another type (incompatible version)."""
 
 
@@ -90,12 +93,12 @@ def _fields_of(fielddefs: FieldDefs, msgtype: str) -> list[tuple[str, tuple[int,
 
 def _type_name(node: tuple[int, Any]) -> str:
     kind, detail = node
-    if kind == _BASE:
+    if kind == Nodetype.BASE:
         return str(detail[0])
-    if kind == _NAME:
+    if kind == Nodetype.NAME:
         return str(detail)
     inner = _type_name(detail[0])
-    return f"{inner}[{detail[1]}]" if kind == _ARRAY else f"{inner}[]"
+    return f"{inner}[{detail[1]}]" if kind == Nodetype.ARRAY else f"{inner}[]"
 
 
 def check_fields(fielddefs: FieldDefs, msgtype: str, wanted: Mapping[str, str]) -> None:
@@ -120,7 +123,7 @@ def check_fields(fielddefs: FieldDefs, msgtype: str, wanted: Mapping[str, str]) 
                     " message version)"
                 )
             node = entries[part]
-            if node[0] == _NAME:
+            if node[0] == Nodetype.NAME:
                 current = str(node[1])
         assert node is not None
         found = _type_name(node)
@@ -177,14 +180,14 @@ class _Walker:
 
     def node(self, node: tuple[int, Any], path: str) -> None:
         kind, detail = node
-        if kind == _BASE:
+        if kind == Nodetype.BASE:
             self._primitive(str(detail[0]), path, -1)
-        elif kind == _NAME:
+        elif kind == Nodetype.NAME:
             self.walk(str(detail), path + ".")
         else:
             inner, length = detail
-            count = int(length) if kind == _ARRAY else self._count()
-            if inner[0] == _BASE:
+            count = int(length) if kind == Nodetype.ARRAY else self._count()
+            if inner[0] == Nodetype.BASE:
                 if count == 0:
                     if path in self.wanted:
                         self.fields[path] = (_HEADER_BYTES + self.pos, "<f8", 0)
