@@ -38,7 +38,6 @@ import rclpy
 from rclpy.executors import Executor, ExternalShutdownException
 from rclpy.node import Node
 from rclpy.parameter import Parameter
-from rclpy.serialization import deserialize_message
 from rclpy.utilities import remove_ros_args
 from rosgraph_msgs.msg import Clock
 
@@ -111,11 +110,13 @@ class ReplayNode(Node):
         raw_states = self.log.raw_messages[STATE_TYPE]
         self.state_raws = [raw_states[int(i)] for i in first]
         self.state_t_s = self.log.state_t_s[first]
-        stamped = []
-        for raw in self.log.raw_messages[SEPARATION_TYPE]:
-            event = deserialize_message(raw, SeparationEvent)
-            stamp = event.header.stamp
-            stamped.append((stamp.sec + 1e-9 * stamp.nanosec, int(event.phase), raw))
+        # Phases and stamps as the flight reader decoded them, beside the bytes republished.
+        stamped = [
+            (t_s, phase, raw)
+            for (phase, t_s), raw in zip(
+                self.log.separation_messages, self.log.raw_messages[SEPARATION_TYPE], strict=True
+            )
+        ]
         stamped.sort(key=lambda e: (e[0], e[1]))
         self.events: list[tuple[float, int, bytes]] = []
         seen: set[int] = set()

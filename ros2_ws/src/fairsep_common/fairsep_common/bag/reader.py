@@ -171,6 +171,9 @@ class FlightLog:
     slow_path_messages: int = 0
     #: Serialized messages per type, in recorded order (only with ``keep_raw=True``).
     raw_messages: dict[str, list[bytes]] = field(default_factory=dict)
+    #: (phase, stamp [s]) of every recorded SeparationEvent in recorded order, latched repeats
+    #: included: entry k decodes ``raw_messages[SEPARATION_TYPE][k]``.
+    separation_messages: list[tuple[int, float]] = field(default_factory=list)
 
     @property
     def partial(self) -> bool:
@@ -409,6 +412,7 @@ def read_flight(bag_dir: Path | str, keep_raw: bool = False) -> FlightLog:
         partial_reason=bag.partial_reason,
         slow_path_messages=slow_total,
         raw_messages=bag.raws if keep_raw else {},
+        separation_messages=events,
     )
 
 
