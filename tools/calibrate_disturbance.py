@@ -6,14 +6,15 @@ the CFD increments. We keep the shapes of ``data/separation/<sequence>.yaml`` an
 sizes (our assumption) and find one common scale factor s such that the closed-loop peak
 |omega_z| after t0 in the default scenario (nonlinear model, trim at Mach 5.6 / 21 km) equals the
 target, flying the project's certified default design (fairsep_control ``default`` design request
--> ``synthesis.synthesize_request``), switching gains and trim at the controller node's default
-trigger phase (``fairsep_common.supervisor.DEFAULT_TRIGGER_PHASE``: BOLT_FIRED, t0), i.e.
-as ``make run`` flies it.
+-> ``synthesis.synthesize_request``) under the controller node's own law: a
+``fairsep_common.supervisor.SwitchingSupervisor`` built as the node builds it (per-configuration
+trim, saturation at the node's default limit) switching gains and trim at the node's default
+trigger phase (``fairsep_common.phases.DEFAULT_TRIGGER_PHASE``: BOLT_FIRED, t0), i.e. as
+``make run`` flies it (``fairsep_sim.core.simulation.simulate_closed_loop``).
 
 Usage (from the repository root)::
 
-    PYTHONPATH=ros2_ws/src/fairsep_sim:ros2_ws/src/fairsep_control \\
-        .venv/bin/python tools/calibrate_disturbance.py [--write]
+    source tools/env.sh && .venv/bin/python tools/calibrate_disturbance.py [--write]
 
 ``--write`` rewrites the ``peak:`` / ``peak_nm:`` values of the separation file in the source
 tree and stamps the calibration comment with this script's name and the date. ``--gains lqr``
@@ -35,20 +36,22 @@ import numpy as np
 import numpy.typing as npt
 import scipy.linalg
 
-from fairsep_common.phases import DEFAULT_TRIGGER_PHASE, SeparationPhase
-from fairsep_sim.core.linear_plant import load_linear_plant
+from fairsep_common.design import Design
+from fairsep_common.phases import DEFAULT_TRIGGER_PHASE
+from fairsep_common.plant import load_plant
 from fairsep_sim.core.scenario import Scenario, load_scenario
 from fairsep_sim.core.separation import DisturbanceProfile
 from fairsep_sim.core.simulation import RunResult, Simulation, simulate_closed_loop
 
 FloatArray = npt.NDArray[np.float64]
-CONTROLLER_TRIGGER = SeparationPhase(DEFAULT_TRIGGER_PHASE)
+Law = Design | list[FloatArray]
+CONTROLLER_TRIGGER = DEFAULT_TRIGGER_PHASE
 REPO = Path(__file__).resolve().parents[1]
 SEPARATION_DIR = REPO / "ros2_ws/src/fairsep_sim/fairsep_sim/data/separation"
 
 
-def project_gains(design_name: str) -> tuple[list[FloatArray], str]:
-    """K_1, K_2 of the named certified design of fairsep_control, and a description."""
+def project_design(design_name: str) -> tuple[Design, str]:
+    """The named certified design of fairsep_control, and a description."""
     from fairsep_control.core.synthesis import (  # noqa: PLC0415
         load_design_request,
         synthesize_request,
@@ -60,18 +63,17 @@ def project_gains(design_name: str) -> tuple[list[FloatArray], str]:
         raise SystemExit(
             f"calibrate_disturbance: design {design_name!r} is {design.status}: {design.message}"
         )
-    gains = [np.asarray(design.gain(j), dtype=np.float64) for j in (1, 2)]
     region = f"C(d={design.region.d}, r={design.region.r})" if design.region else "no region"
     text = (
         f"design {design_name!r} (theorem {design.theorem}, {region}, plant {design.plant}, "
         f"id {design.id[:12]}, certified)"
     )
-    return gains, text
+    return design, text
 
 
 def lqr_gains() -> tuple[list[FloatArray], str]:
     """Development-only LQR per mode of paper-3.2 (u = K x)."""
-    plant = load_linear_plant("paper-3.2")
+    plant = load_plant("paper-3.2")
     q = np.diag([1.0 / math.radians(5.0) ** 2, 1.0 / math.radians(1.0) ** 2])
     r = np.array([[1.0 / math.radians(5.0) ** 2]])
     gains = []
@@ -81,15 +83,13 @@ def lqr_gains() -> tuple[list[FloatArray], str]:
     return gains, "DEVELOPMENT LQR on paper-3.2 (not the project's design)"
 
 
-def fly(
-    scenario: Scenario, gains: list[FloatArray], scale: float, window_s: float
-) -> tuple[float, RunResult]:
+def fly(scenario: Scenario, law: Law, scale: float, window_s: float) -> tuple[float, RunResult]:
     """Closed-loop run up to t0 + window with all magnitudes scaled; peak |omega_z| after t0."""
     assert scenario.disturbance is not None
     scaled = dataclasses.replace(scenario, disturbance=scenario.disturbance.scaled(scale))
     result = simulate_closed_loop(
         scaled,
-        gains,
+        law,
         switch_phase=CONTROLLER_TRIGGER,
         duration_s=scenario.separation_time_s + window_s,
     )
@@ -98,19 +98,19 @@ def fly(
 
 
 def find_scale(
-    scenario: Scenario, gains: list[FloatArray], target_rad_s: float, window_s: float
+    scenario: Scenario, law: Law, target_rad_s: float, window_s: float
 ) -> tuple[float, int]:
     """Secant iteration on s for peak(s) = target (peak is close to linear in s)."""
     s0, p0 = 0.0, 0.0
     s1 = 1.0
-    p1, _ = fly(scenario, gains, s1, window_s)
+    p1, _ = fly(scenario, law, s1, window_s)
     evaluations = 1
     for _ in range(12):
         if abs(p1 - target_rad_s) <= 1e-4 * target_rad_s:
             break
         s2 = s1 + (target_rad_s - p1) * (s1 - s0) / (p1 - p0)
         s0, p0, s1 = s1, p1, s2
-        p1, _ = fly(scenario, gains, s1, window_s)
+        p1, _ = fly(scenario, law, s1, window_s)
         evaluations += 1
         print(f"  scale {s1:.6g}: peak {math.degrees(p1):.4f} deg/s")
     return s1, evaluations
@@ -167,7 +167,13 @@ def main() -> int:
     if scenario.disturbance is None:
         print(f"calibrate_disturbance: {args.scenario} has no disturbance", file=sys.stderr)
         return 1
-    gains, gains_text = project_gains(args.design) if args.gains == "design" else lqr_gains()
+    law: Law
+    if args.gains == "design":
+        law, gains_text = project_design(args.design)
+        gains = [law.gain(j) for j in range(1, len(law.mode_names) + 1)]
+    else:
+        gains, gains_text = lqr_gains()
+        law = gains
     target = math.radians(args.target_deg_s)
     print(f"scenario {scenario.name} ({scenario.source}), t0 = {scenario.separation_time_s} s")
     print(f"gains: {gains_text}")
@@ -179,14 +185,14 @@ def main() -> int:
         f"dC_Y {base.c_y.peak:g}, dC_mz {base.c_mz.peak:g}, bolt {base.bolt_torque_peak_nm:g} N m"
     )
     started = time.perf_counter()
-    scale, evaluations = find_scale(scenario, gains, target, args.window_s)
+    scale, evaluations = find_scale(scenario, law, target, args.window_s)
     calibrated = base.scaled(scale)
     print(f"scale factor on the file's magnitudes: {scale:.6g} ({evaluations} runs)")
 
     # Verify on the full run (the scenario's own duration) with the calibrated magnitudes.
     final = dataclasses.replace(scenario, disturbance=calibrated)
     t_run = time.perf_counter()
-    result = simulate_closed_loop(final, gains, switch_phase=CONTROLLER_TRIGGER)
+    result = simulate_closed_loop(final, law, switch_phase=CONTROLLER_TRIGGER)
     run_s = time.perf_counter() - t_run
     t0 = scenario.separation_time_s
     after = result.t_s >= t0
@@ -218,14 +224,14 @@ def main() -> int:
         f"delta_e in [{delta_after.min():.3f}, {delta_after.max():.3f}] deg; "
         f"|omega_z| < 0.5 deg/s from t0 + {settle_time_s(result, t0, math.radians(0.5)):.3f} s"
     )
-    quiet_peak, _ = fly(scenario, gains, 0.0, args.window_s)
+    quiet_peak, _ = fly(scenario, law, 0.0, args.window_s)
     print(
         "configuration change alone (all magnitudes 0): pitch-rate peak "
         f"{math.degrees(quiet_peak):.3f} deg/s"
     )
     linear = load_scenario("paper-3.2-linear-uncertain")
     linear = dataclasses.replace(linear, disturbance=calibrated)
-    linear_result = simulate_closed_loop(linear, gains, switch_phase=CONTROLLER_TRIGGER)
+    linear_result = simulate_closed_loop(linear, law, switch_phase=CONTROLLER_TRIGGER)
     linear_after = linear_result.t_s >= linear.separation_time_s
     print(
         "same magnitudes on paper-3.2-linear-uncertain (F = I): pitch-rate peak "

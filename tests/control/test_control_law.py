@@ -1,6 +1,8 @@
-"""Switching state feedback u = sat(K_j x) and V = x^T P x."""
+"""Switching state feedback u = sat(K_j x), V = x^T P x, and its vectorised forms."""
 
 from __future__ import annotations
+
+import math
 
 import numpy as np
 import pytest
@@ -8,6 +10,7 @@ import pytest
 from fairsep_common.design import Check, Design, SolverInfo
 from fairsep_common.errors import FairsepError
 from fairsep_common.feedback import SwitchingStateFeedback
+from fairsep_common.supervisor import SwitchingSupervisor
 
 
 def _design() -> Design:
@@ -60,3 +63,70 @@ def test_bad_state_and_limit() -> None:
         SwitchingStateFeedback(_design(), None).command([0.0, 0.0, 0.0], 1)
     with pytest.raises(FairsepError, match="positive"):
         SwitchingStateFeedback(_design(), 0.0)
+
+
+def test_from_gains_flies_bare_gains_without_a_lyapunov_function() -> None:
+    law = SwitchingStateFeedback.from_gains([[[2.0, -1.0]], [0.5, 0.0]], 0.349)
+    assert law.n_modes == 2 and law.mode_names == ("mode1", "mode2")
+    assert law.command([0.1, 0.2], 1).delta_e_rad == pytest.approx(0.0)
+    assert law.command([1.0, 0.0], 1).saturated
+    assert math.isnan(law.lyapunov([1.0, 2.0]))
+    with pytest.raises(FairsepError, match="same shape"):
+        SwitchingStateFeedback.from_gains([[[2.0, -1.0]], [[0.5]]])
+    with pytest.raises(FairsepError, match="finite"):
+        SwitchingStateFeedback.from_gains([[[math.nan, 1.0]]])
+
+
+def test_vectorised_commands_equal_single_commands_to_the_bit() -> None:
+    rng = np.random.default_rng(3)
+    law = SwitchingStateFeedback(_design(), None)
+    states = rng.normal(size=(2000, 2)) * rng.uniform(1e-6, 1.0, size=(2000, 1))
+    for mode in (1, 2):
+        batch = law.unsaturated_commands(states, mode)
+        assert batch.shape == (2000, 1)
+        single = np.array([law.command(x, mode).u_unsaturated for x in states])
+        np.testing.assert_array_equal(batch, single)
+    with pytest.raises(FairsepError, match="N x 2"):
+        law.unsaturated_commands(states[:, :1], 1)
+
+
+def test_decide_batch_is_decide_per_row() -> None:
+    rng = np.random.default_rng(5)
+    states = rng.normal(size=(400, 2)) * [0.2, 0.05]
+    states[7] = [4.0, 0.0]  # out of the watchdog's range
+    states[8] = [0.0, math.nan]  # non-finite
+    states[9] = [1.0, 0.0]  # saturates
+    states[10] = [0.0, 0.7]  # out of range at first, then back in (its hold is u0_j, then u)
+    rows = [states[n] for n in range(len(states))]
+
+    def supervisor() -> SwitchingSupervisor:
+        return SwitchingSupervisor(
+            law=SwitchingStateFeedback(_design(), None),
+            x_trim=np.array([[0.0, 0.06], [0.0, 0.03]]),
+            u_trim_rad=np.array([-0.05, -0.004]),
+            u_limit_rad=0.1,
+        )
+
+    singles = [supervisor() for _ in rows]
+    batch = supervisor()
+    last: np.ndarray | None = None
+    for step, phase in enumerate((0, 1, 2)):
+        for one in [*singles, batch]:
+            one.on_separation_phase(phase)
+        decided = [one.decide(x, step, 0.1 * step) for one, x in zip(singles, rows, strict=True)]
+        together = batch.decide_batch(states, step, 0.1 * step, last)
+        np.testing.assert_array_equal(together.delta_e_rad, [d.delta_e_rad for d in decided])
+        np.testing.assert_array_equal(
+            together.delta_e_unsaturated_rad, [d.delta_e_unsaturated_rad for d in decided]
+        )
+        np.testing.assert_array_equal(together.saturated, [d.saturated for d in decided])
+        np.testing.assert_array_equal(together.hold, [d.hold for d in decided])
+        assert together.mode == decided[0].mode == (1 if phase == 0 else 2)
+        assert together.switched == decided[0].switched == (phase == 1)
+        last = together.last_good_u_rad
+        states = states + 0.01  # the runs move on; the held rows keep their last good command
+        states[10] = [0.0, 0.0] if step == 0 else [4.0, 0.0]
+        rows = [states[n] for n in range(len(states))]
+    assert np.any(together.saturated) and np.any(together.hold)
+    assert batch.rejected_states == sum(one.rejected_states for one in singles)
+    assert batch.switch_count == 1

@@ -1,33 +1,39 @@
-"""Linear switched plant: presets read from fairsep_control's data, Delta A = D F E, F profiles."""
+"""Linear switched plant as the simulator flies it: fairsep_common's presets, Delta A = D F E."""
 
 from __future__ import annotations
 
 import numpy as np
 import pytest
 
-from fairsep_sim.core.linear_plant import PlantError, batch_derivative, load_linear_plant
+from fairsep_common.errors import PlantError
+from fairsep_common.plant import load_plant
+from fairsep_sim.core.linear_dynamics import batch_derivative, derivative
 from fairsep_sim.core.uncertainty import RandomPiecewiseConstantFactor, spectral_norm
 
 
 def test_paper_presets_are_read_as_printed() -> None:
-    plant = load_linear_plant("paper-3.2")
+    plant = load_plant("paper-3.2")
     assert plant.state_order == ("omega_z", "alpha")
     assert [m.name for m in plant.modes] == ["with_fairing", "without_fairing"]
     np.testing.assert_array_equal(plant.mode(1).A, [[-0.3563, -23.7567], [1.0, -0.0955]])
     np.testing.assert_array_equal(plant.mode(2).B, [[-74.0901], [-0.0355]])
     assert plant.uncertainty_shape == (1, 1)
-    assert load_linear_plant("paper-3.1").mode(1).A[0, 1] == 23.7567
-    assert load_linear_plant("paper-3.1").uncertainty_shape == (0, 0)
+    assert load_plant("paper-3.1").mode(1).A[0, 1] == 23.7567
+    assert load_plant("paper-3.1").uncertainty_shape == (0, 0)
+    assert load_plant("paper-3.2-nominal").uncertainty_shape == (0, 0)
 
 
 def test_uncertain_state_matrix_is_a_plus_d_f_e() -> None:
-    mode = load_linear_plant("paper-3.2").mode(1)
+    mode = load_plant("paper-3.2").mode(1)
     # Paper section 3.2 prints Delta A_1 = [[0, 2.5], [0, 0.01]] for F = I.
     np.testing.assert_allclose(mode.state_matrix(np.eye(1)) - mode.A, [[0, 2.5], [0, 0.01]])
+    nominal = mode.state_matrix(None)
+    np.testing.assert_array_equal(nominal, mode.A)
+    assert nominal is not mode.A
 
 
 def test_derivative_and_batch_agree() -> None:
-    plant = load_linear_plant("paper-3.2")
+    plant = load_plant("paper-3.2")
     rng = np.random.default_rng(7)
     x = rng.normal(size=(5, 2))
     u = rng.normal(size=(5, 1))
@@ -35,7 +41,7 @@ def test_derivative_and_batch_agree() -> None:
     w = np.array([0.1, -0.2])
     batch = batch_derivative(plant, 2, x, u, factor=f, disturbance=w)
     for n in range(5):
-        single = plant.derivative(2, x[n], u[n], f[n], w)
+        single = derivative(plant, 2, x[n], u[n], factor=f[n], disturbance=w)
         np.testing.assert_allclose(batch[n], single, rtol=1e-14, atol=1e-14)
 
 
@@ -51,7 +57,9 @@ def test_random_factor_is_bounded_seeded_and_piecewise_constant() -> None:
 
 
 def test_unknown_preset_and_bad_mode_index() -> None:
-    with pytest.raises(PlantError, match=r"unknown plant preset 'nope'.*paper-3\.1"):
-        load_linear_plant("nope")
+    with pytest.raises(
+        PlantError, match=r"plant 'nope' is neither a preset \(paper-3\.1, paper-3\.2"
+    ):
+        load_plant("nope")
     with pytest.raises(PlantError, match="mode index 3"):
-        load_linear_plant("paper-3.1").mode(3)
+        load_plant("paper-3.1").mode(3)

@@ -3,14 +3,12 @@
 from __future__ import annotations
 
 import math
-from importlib import resources
-from typing import Any
 
 import numpy as np
 import pytest
-import yaml
 from scipy.linalg import expm
 
+from fairsep_common.plant import load_plant
 from fairsep_sim.core import linearize as linearize_module
 from fairsep_sim.core.longitudinal import IDX_FLIGHT_PATH, IDX_OMEGA_Z, IDX_PITCH, LongitudinalModel
 from fairsep_sim.core.trim import trim
@@ -20,15 +18,10 @@ CONFIGS = ("with_fairing", "without_fairing")
 
 
 def paper_targets() -> dict[str, tuple[np.ndarray, np.ndarray]]:
-    """Section-3.2 matrices from the single source of truth (fairsep_common package data)."""
-    text = (
-        resources.files("fairsep_common")
-        .joinpath("data", "plants", "paper-3.2.yaml")
-        .read_text(encoding="utf-8")
-    )
-    data: dict[str, Any] = yaml.safe_load(text)
-    assert data["state_order"] == ["omega_z", "alpha"]
-    return {m["name"]: (np.array(m["A"]), np.array(m["B"])) for m in data["modes"]}
+    """Section-3.2 matrices from the single source of truth (fairsep_common's plant preset)."""
+    plant = load_plant("paper-3.2")
+    assert plant.state_order == ("omega_z", "alpha")
+    return {m.name: (m.A, m.B) for m in plant.modes}
 
 
 def relative_errors(got: np.ndarray, target: np.ndarray) -> np.ndarray:

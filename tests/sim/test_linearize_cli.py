@@ -6,16 +6,15 @@ import json
 import os
 import subprocess
 import sys
-from importlib import resources
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 import pytest
-import yaml
 
 import fairsep_control
 import fairsep_sim
+from fairsep_common.plant import load_plant
 
 REPO = Path(__file__).resolve().parents[2]
 INSTALLED = REPO / "ros2_ws" / "install" / "fairsep_sim" / "lib" / "fairsep_sim" / "linearize"
@@ -43,12 +42,7 @@ def run(*args: str) -> subprocess.CompletedProcess[str]:
 
 
 def targets() -> dict[str, Any]:
-    text = (
-        resources.files("fairsep_common")
-        .joinpath("data", "plants", "paper-3.2.yaml")
-        .read_text(encoding="utf-8")
-    )
-    return {m["name"]: m for m in yaml.safe_load(text)["modes"]}
+    return {m.name: {"A": m.A.tolist(), "B": m.B.tolist()} for m in load_plant("paper-3.2").modes}
 
 
 @pytest.mark.parametrize("name", ["with_fairing", "without_fairing"])

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 from pathlib import Path
+from typing import Any
 
 import pytest
 import yaml
@@ -100,3 +101,68 @@ def test_bad_shared_separation_file_is_named(tmp_path: Path) -> None:
 def test_unknown_scenario_name_lists_known_ones() -> None:
     with pytest.raises(ScenarioError, match=r"unknown scenarios 'nope'.*paper-3\.1-linear"):
         load_scenario("nope")
+
+
+def _plant_file(tmp_path: Path, **changes: object) -> Path:
+    """paper-3.2 as a user plant file, with top-level keys or mode 2's D/E replaced."""
+    plant: dict[str, Any] = {
+        "name": "user-plant",
+        "state_order": ["omega_z", "alpha"],
+        "modes": [
+            {
+                "name": "with_fairing",
+                "A": [[-0.3563, -23.7567], [1.0, -0.0955]],
+                "B": [[-25.4341], [0.0]],
+                "D": [[2.5], [0.01]],
+                "E": [[0.0, 1.0]],
+            },
+            {
+                "name": "without_fairing",
+                "A": [[-0.3632, -9.2644], [1.0, -0.2039]],
+                "B": [[-74.0901], [-0.0355]],
+                "D": [[2.0], [0.009]],
+                "E": [[0.0, 1.0]],
+            },
+        ],
+    }
+    mode_2 = changes.pop("mode_2", {})
+    assert isinstance(mode_2, dict)
+    plant["modes"][1].update(mode_2)
+    plant.update(changes)
+    path = tmp_path / "plant.yaml"
+    path.write_text(yaml.safe_dump(plant))
+    return path
+
+
+def test_linear_scenario_flies_the_common_plant_loader(tmp_path: Path) -> None:
+    user = _write_variant(tmp_path, lambda d: d.update(plant=str(_plant_file(tmp_path))))
+    plant = load_scenario(str(user)).plant
+    assert plant is not None and plant.name == "user-plant" and plant.uncertainty_shape == (1, 1)
+    nominal = _write_variant(
+        tmp_path, lambda d: (d.update(plant="paper-3.2-nominal"), d.pop("uncertainty"))
+    )
+    plant = load_scenario(str(nominal)).plant
+    assert plant is not None and plant.name == "paper-3.2-nominal"
+    assert plant.uncertainty_shape == (0, 0)
+
+
+@pytest.mark.parametrize(
+    ("changes", "problem"),
+    [
+        ({"state_order": ["alpha", "omega_z"]}, r"state_order must be \['omega_z', 'alpha'\]"),
+        ({"state_order": None}, r"state_order must be \['omega_z', 'alpha'\], got \['x1', 'x2'\]"),
+        (
+            {"mode_2": {"D": [[2.5, 0.0], [0.01, 0.0]], "E": [[0.0, 1.0], [1.0, 0.0]]}},
+            "modes disagree on the uncertainty shape",
+        ),
+        ({"mode_2": {"B": [[0.0], [0.0]], "A": [[1.0, 0.0], [0.0, 1.0]]}}, "cannot be stabilised"),
+    ],
+)
+def test_simulator_plant_requirements(
+    tmp_path: Path, changes: dict[str, object], problem: str
+) -> None:
+    plant = _plant_file(tmp_path, **changes)
+    path = _write_variant(tmp_path, lambda d: d.update(plant=str(plant)))
+    with pytest.raises(ScenarioError, match=problem) as info:
+        load_scenario(str(path))
+    assert "key 'plant'" in str(info.value)

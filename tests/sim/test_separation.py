@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from fairsep_common.phases import SeparationPhase
+from fairsep_common.phases import DEFAULT_TRIGGER_PHASE, SeparationPhase
 from fairsep_sim.core.scenario import load_scenario
 from fairsep_sim.core.simulation import Simulation, simulate_closed_loop
 
@@ -98,13 +98,8 @@ def test_calibrated_magnitudes_give_about_14_deg_s_with_the_default_design() -> 
     design = synthesis.synthesize_request(synthesis.default_design_request())
     assert design.status == "certified"
     scenario = load_scenario("separation-nonlinear")
-    switching = pytest.importorskip("fairsep_common.supervisor")
-    result = simulate_closed_loop(
-        scenario,
-        [design.gain(1), design.gain(2)],
-        switch_phase=SeparationPhase(switching.DEFAULT_TRIGGER_PHASE),  # as the node flies it
-        duration_s=21.0,
-    )
+    # The controller node's supervisor: trim, saturation, trigger phase DEFAULT_TRIGGER_PHASE.
+    result = simulate_closed_loop(scenario, design, DEFAULT_TRIGGER_PHASE, duration_s=21.0)
     after = result.t_s >= scenario.separation_time_s
     peak_deg_s = math.degrees(float(np.max(np.abs(result.omega_z_rad_s[after]))))
     assert 12.6 <= peak_deg_s <= 15.4, "rerun tools/calibrate_disturbance.py --write"

@@ -9,12 +9,36 @@ from typing import Any
 import numpy as np
 import pytest
 
-from fairsep_common.phases import SeparationPhase
+from fairsep_common.design import Check, Design, SolverInfo
+from fairsep_common.feedback import SwitchingStateFeedback
+from fairsep_common.phases import DEFAULT_TRIGGER_PHASE, SeparationPhase
+from fairsep_common.supervisor import SwitchingSupervisor
 from fairsep_sim.core.linear_batch import FactorTable, LinearBatchSimulation
 from fairsep_sim.core.scenario import UncertaintySpec, load_scenario
 from fairsep_sim.core.simulation import Simulation, SimulationError, simulate_closed_loop
 
 GAINS = (np.array([[0.2, -1.5]]), np.array([[0.08, -0.4]]))
+
+
+def _design(gains: tuple[tuple[float, float], ...] = ((0.2, -1.5), (0.08, -0.4))) -> Design:
+    names = ("with_fairing", "without_fairing")
+    return Design(
+        status="certified",
+        mode_names=names,
+        gains={name: np.array([k]) for name, k in zip(names, gains, strict=True)},
+        P=np.eye(2),
+        W=np.eye(2),
+        region=None,
+        decay_rate=0.0,
+        u_max=None,
+        theorem="1",
+        formulation="test",
+        plant="paper-3.2",
+        state_order=("omega_z", "alpha"),
+        solver=SolverInfo("test", "optimal", 0.0),
+        checks=(Check("test", True, 1.0),),
+        id="test",
+    )
 
 
 def test_step_api_and_linear_state_fill() -> None:
@@ -76,14 +100,85 @@ def test_bad_arguments(kwargs: dict[str, float], message: str) -> None:
 
 
 def test_closed_loop_helper_switches_gains_at_the_phase() -> None:
+    # Gains that stabilise paper-3.1 (GAINS do not: that run diverges out of the watchdog's range
+    # and the supervisor holds, as the node would).
+    gains = (np.array([[0.5, 1.9]]), np.array([[0.33, 0.4]]))
     scenario = load_scenario("paper-3.1-linear")
-    result = simulate_closed_loop(scenario, GAINS, duration_s=20.5)
+    result = simulate_closed_loop(scenario, gains, duration_s=20.5)
     k = int(np.argmax(result.t_s >= 20.0))
     state = (result.omega_z_rad_s[k], result.alpha_rad[k])
-    expected = GAINS[1][0, 0] * state[0] + GAINS[1][0, 1] * state[1]
+    expected = gains[1][0, 0] * state[0] + gains[1][0, 1] * state[1]
     assert result.delta_e_command_rad[k] == expected
-    before = GAINS[0][0, 0] * result.omega_z_rad_s[k - 1] + GAINS[0][0, 1] * result.alpha_rad[k - 1]
+    before = gains[0][0, 0] * result.omega_z_rad_s[k - 1] + gains[0][0, 1] * result.alpha_rad[k - 1]
     assert result.delta_e_command_rad[k - 1] == before
+    assert before != 0.0 and expected != 0.0
+
+
+def _node_supervisor(
+    design: Design, sim: Simulation, trigger: int = DEFAULT_TRIGGER_PHASE
+) -> SwitchingSupervisor:
+    """The supervisor exactly as the controller node builds it (node defaults, scenario trim)."""
+    x_trim, u_trim = [], []
+    for point in sim.operating_points:  # as scenario_cli.operating_points passes them
+        x_trim += [0.0, float(point.alpha_rad)]
+        u_trim.append(float(point.delta_e_rad))
+    return SwitchingSupervisor(
+        law=SwitchingStateFeedback(design, None),
+        x_trim=np.asarray(x_trim, dtype=float).reshape(-1, 2),
+        u_trim_rad=np.asarray(u_trim, dtype=float),
+        u_limit_rad=math.radians(20.0),
+        trigger_phase=trigger,
+    )
+
+
+def test_closed_loop_flies_the_node_supervisor_with_trim_and_saturation() -> None:
+    design = _design(((-4.0, 30.0), (-1.0, 12.0)))  # saturates after the separation
+    scenario = load_scenario("separation-nonlinear")
+    options: dict[str, Any] = {"separation_time_s": 0.2, "duration_s": 0.6}
+    result = simulate_closed_loop(scenario, design, **options)
+    # The node's law, fed step by step as the node is fed, gives the same commands to the bit.
+    sim = Simulation(scenario, **options)
+    supervisor = _node_supervisor(design, sim)
+    decisions = []
+
+    def node(output: Any) -> float:
+        for event in output.events:
+            supervisor.on_separation_phase(event.phase)
+        x = np.array([output.state.omega_z_rad_s, output.state.alpha_rad], dtype=float)
+        decisions.append(supervisor.decide(x, output.step, output.t_s))
+        return decisions[-1].delta_e_rad
+
+    flown = sim.run(node)
+    np.testing.assert_array_equal(result.delta_e_command_rad, flown.delta_e_command_rad)
+    np.testing.assert_array_equal(result.omega_z_rad_s, flown.omega_z_rad_s)
+    # Trim flown about, switched with the gains at BOLT_FIRED (t0), and saturation applied.
+    k0 = int(np.argmax(result.t_s >= 0.2))
+    assert [d.mode for d in decisions[k0 - 1 : k0 + 1]] == [1, 2]
+    assert result.delta_e_command_rad[0] == sim.operating_points[0].delta_e_rad
+    assert any(d.saturated for d in decisions)
+    assert np.max(np.abs(result.delta_e_command_rad)) == math.radians(20.0)
+    # The same from a supervisor given directly, and the switch phase is the trigger phase.
+    given = simulate_closed_loop(
+        scenario, _node_supervisor(design, Simulation(scenario, **options)), **options
+    )
+    np.testing.assert_array_equal(given.delta_e_command_rad, result.delta_e_command_rad)
+    late = simulate_closed_loop(scenario, design, SeparationPhase.CLEAR_OF_BODY, **options)
+    k3 = int(np.argmax(result.t_s >= 0.32))
+    np.testing.assert_array_equal(late.delta_e_command_rad[:k0], result.delta_e_command_rad[:k0])
+    assert late.delta_e_command_rad[k3 - 1] != result.delta_e_command_rad[k3 - 1]
+
+
+def test_closed_loop_rejects_bad_laws() -> None:
+    scenario = load_scenario("paper-3.1-linear")
+    with pytest.raises(SimulationError, match="same shape"):
+        simulate_closed_loop(scenario, [np.ones((1, 2)), np.ones((1, 3))], duration_s=0.01)
+    with pytest.raises(SimulationError, match=r"keyed 1\.\.N"):
+        simulate_closed_loop(scenario, {1: GAINS[0], 3: GAINS[1]}, duration_s=0.01)
+    sim = Simulation(scenario, duration_s=0.01)
+    with pytest.raises(SimulationError, match="trigger phase"):
+        simulate_closed_loop(
+            scenario, _node_supervisor(_design(), sim), SeparationPhase.BOLT_FIRED, duration_s=0.01
+        )
 
 
 def test_batched_linear_runs_equal_single_runs() -> None:
@@ -108,6 +203,33 @@ def test_batched_linear_runs_equal_single_runs() -> None:
         np.testing.assert_array_equal(batch.delta_e_command_rad[n], single.delta_e_command_rad)
     # The seeds matter (the test would pass vacuously otherwise).
     assert not np.array_equal(batch.omega_z_rad_s[0], batch.omega_z_rad_s[1])
+
+
+def test_batched_runs_saturate_and_hold_as_single_runs() -> None:
+    # Gains strong enough to saturate; run 3 starts out of the watchdog's range (held at u0 = 0
+    # until it is back in range).
+    scenario = load_scenario("paper-3.2-linear-uncertain")  # F = I
+    options: dict[str, Any] = {
+        "duration_s": 1.2,
+        "control_rate_hz": 500.0,
+        "separation_time_s": 1.0,
+    }
+    design = _design(((-4.0, 30.0), (-1.0, 12.0)))
+    initial = np.array([[0.05, 0.01], [-0.2, 0.1], [3.5, 0.0]])
+    identity = FactorTable.constant(np.ones((3, 1, 1)))
+    batch = LinearBatchSimulation(scenario, identity, **options).run(design, initial_state=initial)
+    for n in range(3):
+        start = dataclasses.replace(
+            scenario,
+            initial_omega_z_rad_s=float(initial[n, 0]),
+            initial_alpha_rad=float(initial[n, 1]),
+        )
+        single = simulate_closed_loop(start, design, **options)
+        np.testing.assert_array_equal(batch.omega_z_rad_s[n], single.omega_z_rad_s)
+        np.testing.assert_array_equal(batch.delta_e_command_rad[n], single.delta_e_command_rad)
+    assert np.max(np.abs(batch.delta_e_command_rad[:2])) == math.radians(20.0)
+    held = batch.delta_e_command_rad[2] == 0.0
+    assert held[0] and not held[-1]
 
 
 def test_nonlinear_scenario_starts_in_trim_and_separates() -> None:

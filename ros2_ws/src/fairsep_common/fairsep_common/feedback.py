@@ -1,11 +1,14 @@
 """The switching state-feedback law u = K_j x with elevator saturation (paper eq. 15).
 
-The same object runs in the controller node, in the batch simulator and in replay. It holds no
-state: the active mode j is an input, so the caller decides when to switch (at separation).
+The same object runs, under :class:`fairsep_common.supervisor.SwitchingSupervisor`, in the
+controller node (and so in replay), in the ROS-free closed-loop simulation and in the batch
+simulator. It holds no state: the active mode j is an input, so the caller decides when to switch
+(at separation).
 """
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -58,16 +61,51 @@ class SwitchingStateFeedback:
     def __init__(self, design: Design, u_limit_rad: float | None) -> None:
         if design.P is None or not design.gains:
             raise FairsepError(f"design {design.id or '(unnamed)'} has no gains to fly")
-        if u_limit_rad is not None and not (np.isfinite(u_limit_rad) and u_limit_rad > 0.0):
-            raise FairsepError(f"u_limit_rad must be positive, got {u_limit_rad}")
-        self._gains = tuple(
-            np.array(design.gains[name], dtype=np.float64) for name in design.mode_names
-        )
-        self._P = np.array(design.P, dtype=np.float64)
-        self._n = self._P.shape[0]
-        self.u_limit_rad = u_limit_rad
+        gains = tuple(np.array(design.gains[name], dtype=np.float64) for name in design.mode_names)
+        self._setup(gains, np.array(design.P, dtype=np.float64), u_limit_rad)
         self.mode_names = design.mode_names
         self.design_id = design.id
+
+    @classmethod
+    def from_gains(
+        cls, gains: Sequence[npt.ArrayLike], u_limit_rad: float | None = None
+    ) -> SwitchingStateFeedback:
+        """The law of bare gains K_1..K_N (no design, no P: :meth:`lyapunov` returns nan).
+
+        For development gains (e.g. an LQR) flown by the ROS-free simulations; the modes are
+        named ``mode1`` .. ``modeN``.
+
+        Args:
+            gains: K_j (m x n, or a length-n row for one input) in mode order.
+            u_limit_rad: symmetric saturation limit [rad], or None for none.
+
+        Raises:
+            FairsepError: no gains, gains of different or empty shapes, non-finite entries, or a
+                non-positive limit.
+        """
+        rows = tuple(np.atleast_2d(np.array(k, dtype=np.float64)) for k in gains)
+        if not rows or rows[0].ndim != 2 or rows[0].size == 0:
+            raise FairsepError("from_gains needs at least one non-empty gain K_j")
+        if any(k.shape != rows[0].shape for k in rows):
+            shapes = [k.shape for k in rows]
+            raise FairsepError(f"every gain K_j must have the same shape, got {shapes}")
+        if not all(np.all(np.isfinite(k)) for k in rows):
+            raise FairsepError("gains K_j must be finite")
+        law = cls.__new__(cls)
+        law._setup(rows, None, u_limit_rad)
+        law.mode_names = tuple(f"mode{j}" for j in range(1, len(rows) + 1))
+        law.design_id = ""
+        return law
+
+    def _setup(
+        self, gains: tuple[FloatArray, ...], P: FloatArray | None, u_limit_rad: float | None
+    ) -> None:
+        if u_limit_rad is not None and not (np.isfinite(u_limit_rad) and u_limit_rad > 0.0):
+            raise FairsepError(f"u_limit_rad must be positive, got {u_limit_rad}")
+        self._gains = gains
+        self._P = P
+        self._n = int(gains[0].shape[1]) if P is None else int(P.shape[0])
+        self.u_limit_rad = u_limit_rad
 
     @property
     def n_modes(self) -> int:
@@ -101,7 +139,37 @@ class SwitchingStateFeedback:
         clipped = np.clip(raw, -self.u_limit_rad, self.u_limit_rad)
         return ControlOutput(clipped, raw, bool(np.any(clipped != raw)))
 
+    def unsaturated_commands(self, x: npt.ArrayLike, mode_index: int) -> FloatArray:
+        """u = K_j x for N states at once (the rows of x), before saturation (vectorised command).
+
+        Each row's K_j x is evaluated as the sum K_j1 x_1 + K_j2 x_2 + ... in that order, the
+        sum :meth:`command` evaluates for one state and one input (numpy's dot of a gain row and
+        a state); tests check the two agree to the last bit.
+
+        Args:
+            x: states (N, n), each in the plant's state order [rad/s, rad].
+            mode_index: 1-based mode j.
+
+        Returns:
+            The commands (N, m) [rad].
+
+        Raises:
+            FairsepError: unknown mode index or wrong state size.
+        """
+        if not 1 <= mode_index <= len(self._gains):
+            raise FairsepError(f"mode index {mode_index} outside 1..{len(self._gains)}")
+        states = np.asarray(x, dtype=np.float64)
+        if states.ndim != 2 or states.shape[1] != self._n:
+            raise FairsepError(f"states must be N x {self._n}, got shape {states.shape}")
+        gain = self._gains[mode_index - 1]
+        raw: FloatArray = states[:, :1] * gain[:, 0]
+        for i in range(1, self._n):
+            raw = raw + states[:, i : i + 1] * gain[:, i]
+        return raw
+
     def lyapunov(self, x: npt.ArrayLike) -> float:
-        """V = x^T P x of the common Lyapunov function [-]."""
+        """V = x^T P x of the common Lyapunov function [-] (nan for a law without P)."""
         state = self._state(x)
+        if self._P is None:
+            return float("nan")
         return float(state @ self._P @ state)

@@ -78,6 +78,26 @@ class Mode:
         """True when the mode carries a norm-bounded uncertainty D_j F_j E_j."""
         return self.D is not None and self.E is not None
 
+    @property
+    def uncertainty_shape(self) -> tuple[int, int]:
+        """Shape (p, q) of F in Delta A_j = D_j F E_j; (0, 0) for a nominal mode."""
+        if self.D is None or self.E is None:
+            return (0, 0)
+        return (int(self.D.shape[1]), int(self.E.shape[0]))
+
+    def state_matrix(self, factor: FloatArray | None) -> FloatArray:
+        """A_j + D_j F E_j for the uncertainty factor F (paper eq. 13); A_j for None or empty F.
+
+        Args:
+            factor: F, p x q with ||F||_2 <= 1, or None.
+
+        Returns:
+            A new n x n array (a copy of A_j when nominal).
+        """
+        if factor is None or factor.size == 0 or self.D is None or self.E is None:
+            return self.A.copy()
+        return self.A + self.D @ factor @ self.E
+
 
 @dataclass(frozen=True)
 class SwitchedPlant:
@@ -108,6 +128,33 @@ class SwitchedPlant:
     def is_uncertain(self) -> bool:
         """True when every mode carries an uncertainty D_j F_j E_j."""
         return all(mode.is_uncertain for mode in self.modes)
+
+    @property
+    def uncertainty_shape(self) -> tuple[int, int]:
+        """Shape (p, q) of the F every mode shares; (0, 0) for a nominal plant.
+
+        Raises:
+            PlantError: when the modes' F shapes differ (valid for synthesis, where each mode has
+                its own F_j, but one common F(t) cannot drive such a plant in simulation).
+        """
+        shapes = {mode.uncertainty_shape for mode in self.modes} - {(0, 0)}
+        if len(shapes) > 1:
+            raise PlantError(
+                f"plant {self.name!r}: modes disagree on the uncertainty shape: {sorted(shapes)}"
+            )
+        return shapes.pop() if shapes else (0, 0)
+
+    def mode(self, mode_index: int) -> Mode:
+        """Mode by 1-based index j (1 = with fairing, 2 = without for the paper plants).
+
+        Raises:
+            PlantError: when the index is out of range.
+        """
+        if not 1 <= mode_index <= len(self.modes):
+            raise PlantError(
+                f"plant {self.name!r}: mode index {mode_index} out of range 1..{len(self.modes)}"
+            )
+        return self.modes[mode_index - 1]
 
     def nominal(self) -> SwitchedPlant:
         """The same plant without its uncertainty (D_j, E_j dropped), named ``<name>-nominal``."""

@@ -1,7 +1,9 @@
 """ROS-free switching supervisor: mode selection from separation phases, watchdog, trim offset.
 
-The controller node, the replay tool and the tests all use this one object, so the law that is
-flown is the law that is analysed. Per state it decides
+The controller node (and so the replay), the ROS-free closed-loop and batch simulations
+(``fairsep_sim.core.simulation.simulate_closed_loop``, ``fairsep_sim.core.linear_batch``), the
+disturbance calibration and the tests all use this one object, so the law that is flown is the
+law that is analysed. Per state it decides
 
     u = sat(u0_j + K_j (x - x0_j)),   j = 1 before the trigger phase, 2 from it on,
 
@@ -10,6 +12,10 @@ linear scenarios, each configuration's trim point for the nonlinear one: gains a
 together, since the fairing's removal moves the trim) and sat clips to +/- u_limit. A state that is
 non-finite, out of range or stale is not fed to the law: the supervisor returns a *hold* (the last
 good command, or u0 if there was none) and says why.
+
+:meth:`SwitchingSupervisor.decide_batch` is the same decision for N runs that share one separation
+history (the batch simulator): the same mode, operating points, saturation and watchdog range
+checks, vectorised over the runs.
 """
 
 from __future__ import annotations
@@ -31,6 +37,10 @@ from fairsep_common.phases import (
 ARMED = SeparationPhase.ARMED
 LATERAL_PUSH_DONE = SeparationPhase.LATERAL_PUSH_DONE
 
+#: The controller node's default saturation of the absolute elevator command (its parameter
+#: ``u_limit_rad``) [rad]; the ROS-free simulations fly the same.
+DEFAULT_U_LIMIT_RAD = math.radians(20.0)
+
 
 class ControlOutputLike(Protocol):
     """What a feedback law returns for one state."""
@@ -49,6 +59,10 @@ class FeedbackLaw(Protocol):
     """u = sat(K_j x) and V = x^T P x (fairsep_common.feedback)."""
 
     def command(self, x: NDArray[np.float64], mode_index: int) -> ControlOutputLike: ...
+
+    def unsaturated_commands(
+        self, x: NDArray[np.float64], mode_index: int
+    ) -> NDArray[np.float64]: ...
 
     def lyapunov(self, x: NDArray[np.float64]) -> float: ...
 
@@ -90,6 +104,20 @@ class Decision:
     reason: str
     lyapunov_value: float
     switched: bool
+
+
+@dataclass(frozen=True, eq=False)
+class BatchDecision:
+    """The supervisor's answer to the states of N runs (arrays have one entry per run)."""
+
+    delta_e_rad: NDArray[np.float64]
+    delta_e_unsaturated_rad: NDArray[np.float64]
+    mode: int
+    saturated: NDArray[np.bool_]
+    hold: NDArray[np.bool_]
+    switched: bool
+    last_good_u_rad: NDArray[np.float64]
+    """Each run's last command from an accepted state (nan: none yet); pass it to the next step."""
 
 
 @dataclass
@@ -184,6 +212,21 @@ class SwitchingSupervisor:
             return f"stale state: {age_s:.3g} s old (limit {self.limits.stale_limit_s:.3g} s)"
         return ""
 
+    def _count_step(self, step: int, stamp_s: float, age_s: float | None) -> bool:
+        """Bookkeeping of one answered step (missed, late, pending switch); True if it switched."""
+        if self._last_step is not None and step > self._last_step + 1:
+            self.missed_steps += step - self._last_step - 1
+        if self._last_step is None or step > self._last_step:
+            self._last_step = step
+        if age_s is not None and age_s > 0.5 * self.limits.stale_limit_s:
+            self.late_steps += 1
+        if self._pending_switch:
+            self._pending_switch = False
+            self.switch_count += 1
+            self.last_switch_time_s = stamp_s
+            return True
+        return False
+
     def decide(
         self, x: NDArray[np.float64], step: int, stamp_s: float, age_s: float | None = None
     ) -> Decision:
@@ -196,18 +239,7 @@ class SwitchingSupervisor:
             age_s: current time minus the stamp [s], or None if no clock is known.
         """
         x = np.asarray(x, dtype=float).reshape(-1)
-        if self._last_step is not None and step > self._last_step + 1:
-            self.missed_steps += step - self._last_step - 1
-        if self._last_step is None or step > self._last_step:
-            self._last_step = step
-        if age_s is not None and age_s > 0.5 * self.limits.stale_limit_s:
-            self.late_steps += 1
-        switched = False
-        if self._pending_switch:
-            self._pending_switch = False
-            self.switch_count += 1
-            self.last_switch_time_s = stamp_s
-            switched = True
+        switched = self._count_step(step, stamp_s, age_s)
         reason = self._check(x, age_s)
         x0, u0 = self.operating_point(self.mode)
         if reason:
@@ -229,4 +261,60 @@ class SwitchingSupervisor:
             "",
             self.law.lyapunov(dx),
             switched,
+        )
+
+    def decide_batch(
+        self,
+        x: NDArray[np.float64],
+        step: int,
+        stamp_s: float,
+        last_good_u_rad: NDArray[np.float64] | None = None,
+    ) -> BatchDecision:
+        """Answer the states of N runs that share this supervisor's separation history.
+
+        :meth:`decide` for every row at once: the same mode, u = sat(u0_j + K_j (x - x0_j)) by
+        the law's vectorised form (equal to the per-state value to the last bit), the same range
+        checks (a batch has no clock, so no staleness), and a rejected row holds its run's last
+        good command (u0_j if it has none). Step bookkeeping counts the step once;
+        ``rejected_states`` counts rows.
+
+        Args:
+            x: states (N, n) [omega_z rad/s, alpha rad].
+            step: the states' common lockstep counter.
+            stamp_s: their common time stamp [s].
+            last_good_u_rad: the previous answer's ``last_good_u_rad`` (N,) [rad]; None before the
+                first step.
+
+        Returns:
+            The per-run commands and flags.
+        """
+        states = np.asarray(x, dtype=float)
+        switched = self._count_step(step, stamp_s, None)
+        x0, u0 = self.operating_point(self.mode)
+        limits = self.limits
+        with np.errstate(invalid="ignore", over="ignore"):
+            good = (
+                np.all(np.isfinite(states), axis=1)
+                & (np.abs(states[:, 0]) <= limits.max_abs_omega_z_rad_s)
+                & (np.abs(states[:, 1]) <= limits.max_abs_alpha_rad)
+            )
+            u_unsat = self.law.unsaturated_commands(states - x0, self.mode)[:, 0] + u0
+        u = u_unsat
+        if self.u_limit_rad is not None:
+            u = np.clip(u_unsat, -self.u_limit_rad, self.u_limit_rad)
+        last = (
+            np.full(len(states), math.nan)
+            if last_good_u_rad is None
+            else np.asarray(last_good_u_rad, dtype=float)
+        )
+        held = np.where(np.isnan(last), u0, last)
+        self.rejected_states += int(np.count_nonzero(~good))
+        return BatchDecision(
+            delta_e_rad=np.where(good, u, held),
+            delta_e_unsaturated_rad=np.where(good, u_unsat, held),
+            mode=self.mode,
+            saturated=good & (u != u_unsat),
+            hold=~good,
+            switched=switched,
+            last_good_u_rad=np.where(good, u, last),
         )

@@ -46,7 +46,7 @@ from fairsep_common.ros.topics import (
     stream_publisher_qos,
     stream_qos,
 )
-from fairsep_common.supervisor import SwitchingSupervisor, WatchdogLimits
+from fairsep_common.supervisor import DEFAULT_U_LIMIT_RAD, SwitchingSupervisor, WatchdogLimits
 from fairsep_control.core.design_source import (
     DesignSourceError,
     gain_set_fields,
@@ -75,7 +75,7 @@ class ControllerNode(Node):
         gains_file = str(self._param("gains_file", ""))
         design_name = str(self._param("design", "default"))
         self.trigger_phase = int(self._param("trigger_phase", DEFAULT_TRIGGER_PHASE))
-        u_limit = float(self._param("u_limit_rad", math.radians(20.0)))
+        u_limit = float(self._param("u_limit_rad", DEFAULT_U_LIMIT_RAD))
         x_trim = [float(v) for v in self._param("x_trim", [0.0, 0.0])]
         u_trim = [float(v) for v in self._param("u_trim_rad", [0.0])]
         limits = WatchdogLimits(

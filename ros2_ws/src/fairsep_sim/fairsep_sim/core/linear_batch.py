@@ -1,26 +1,35 @@
 """The linear switched plant flown for N runs at once in numpy (Monte Carlo over F(t)).
 
 Same model, actuator, separation loads, time grid and RK4 substeps as
-:class:`fairsep_sim.core.simulation.Simulation` on a linear scenario, under switching state
-feedback u = K_j x (the rule of :func:`fairsep_sim.core.simulation.simulate_closed_loop`: K_1
-until the separation reaches ``switch_phase``, K_2 from the first step at or after it). The runs
-differ only in their uncertainty factor F(t), given as a per-run table on a common hold grid.
-Agreement with single runs is tested to round-off (tests/sim/test_simulation.py).
+:class:`fairsep_sim.core.simulation.Simulation` on a linear scenario, under the controller
+node's law as :func:`fairsep_sim.core.simulation.simulate_closed_loop` flies it: one
+:class:`fairsep_common.supervisor.SwitchingSupervisor` fed each step's separation events, then
+deciding every run's command with :meth:`~fairsep_common.supervisor.SwitchingSupervisor.
+decide_batch` (u = sat(u0_j + K_j (x - x0_j)) per run, hold on a rejected state). The runs differ
+only in their uncertainty factor F(t), given as a per-run table on a common hold grid (and,
+optionally, their initial state). Agreement with single runs is tested to the last bit
+(tests/sim/test_simulation.py).
 """
 
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping, Sequence
+from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 import numpy.typing as npt
 
-from fairsep_common.phases import SeparationPhase
+from fairsep_common.design import Design
+from fairsep_common.supervisor import DEFAULT_U_LIMIT_RAD, SwitchingSupervisor
 from fairsep_sim.core.scenario import Scenario
-from fairsep_sim.core.simulation import Simulation, SimulationError
+from fairsep_sim.core.simulation import (
+    GainsLike,
+    Simulation,
+    SimulationError,
+    closed_loop_supervisor,
+)
 from fairsep_sim.core.uncertainty import RandomPiecewiseConstantFactor
 
 __all__ = ["BatchRunResult", "FactorTable", "LinearBatchSimulation"]
@@ -133,28 +142,26 @@ class LinearBatchSimulation:
 
     def run(
         self,
-        gains: Mapping[int, FloatArray] | Sequence[FloatArray],
-        switch_phase: SeparationPhase | None = None,
+        law: SwitchingSupervisor | Design | GainsLike,
+        switch_phase: int | None = None,
         initial_state: FloatArray | None = None,
+        *,
+        u_limit_rad: float | None = DEFAULT_U_LIMIT_RAD,
     ) -> BatchRunResult:
-        """Fly all runs under u = K_j x.
+        """Fly all runs under the supervisor's law (as ``simulate_closed_loop`` flies one run).
 
         Args:
-            gains: K per mode (1 x 2), mapping by 1-based index or sequence.
-            switch_phase: controller switch phase; None = the scenario's (as simulate_closed_loop).
+            law: a fresh supervisor, a design, or bare gains K_j (1 x 2) per mode
+                (:func:`fairsep_sim.core.simulation.closed_loop_supervisor`).
+            switch_phase: the supervisor's trigger phase; None = the node's default (BOLT_FIRED).
             initial_state: (N, 2) initial [omega_z, alpha]; default the scenario's for all.
+            u_limit_rad: saturation of the absolute command [rad], None for none.
 
         Returns:
             The batch's arrays.
         """
-        if isinstance(gains, Mapping):
-            k_rows = {int(j): np.asarray(k, dtype=np.float64).reshape(-1) for j, k in gains.items()}
-        else:
-            k_rows = {
-                j + 1: np.asarray(k, dtype=np.float64).reshape(-1) for j, k in enumerate(gains)
-            }
         sim = self.reference
-        switch = sim.scenario.switch_phase if switch_phase is None else switch_phase
+        supervisor = closed_loop_supervisor(sim, law, switch_phase, u_limit_rad)
         sequence = sim.sequence
         disturbance = sequence.disturbance
         bolt_s = sequence.bolt_time_s
@@ -205,11 +212,14 @@ class LinearBatchSimulation:
                 rate,
             )
 
+        last_good: FloatArray | None = None
         for k in range(steps):
             t_k = k * sim.control_period_s
-            mode = 2 if sequence.phase_at(t_k) >= switch else 1
-            gain = k_rows[mode]
-            command = gain[0] * omega + gain[1] * alpha
+            for phase, _ in sim.phase_changes_at_step(k):
+                supervisor.on_separation_phase(phase)
+            decision = supervisor.decide_batch(np.column_stack((omega, alpha)), k, t_k, last_good)
+            last_good = decision.last_good_u_rad
+            command = decision.delta_e_rad
             out_command[:, k] = command
             target = np.clip(command, -limit, limit)
             for i in range(sim.substeps):

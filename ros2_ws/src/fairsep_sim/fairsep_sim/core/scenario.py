@@ -25,10 +25,11 @@ import numpy as np
 import numpy.typing as npt
 import yaml
 
+from fairsep_common.errors import PlantError
 from fairsep_common.phases import SeparationPhase
+from fairsep_common.plant import SwitchedPlant, load_plant
 from fairsep_sim.core.actuator import ElevatorActuator
 from fairsep_sim.core.errors import FairsepSimError
-from fairsep_sim.core.linear_plant import LinearSwitchedPlant, PlantError, load_linear_plant
 from fairsep_sim.core.separation import (
     DisturbanceProfile,
     IncrementHistory,
@@ -58,6 +59,8 @@ FloatArray = npt.NDArray[np.float64]
 PACKAGE = "fairsep_sim"
 DEFAULT_SCENARIO = "separation-nonlinear"
 SCENARIO_NAMES = ("paper-3.1-linear", "paper-3.2-linear-uncertain", "separation-nonlinear")
+#: State order the simulator's linear model flies (and reports as VehicleState omega_z, alpha).
+SIMULATOR_STATE_ORDER = ("omega_z", "alpha")
 PHASE_NAMES = {phase.name.lower(): phase for phase in SeparationPhase}
 UNCERTAINTY_PROFILES = ("none", "constant", "vertex", "random", "scripted")
 _MISSING: Any = object()
@@ -151,7 +154,7 @@ class Scenario:
     description: str
     source: str
     model: Literal["linear", "nonlinear"]
-    plant: LinearSwitchedPlant | None
+    plant: SwitchedPlant | None
     vehicle: str
     flight_condition: FlightCondition
     initial_omega_z_rad_s: float
@@ -440,9 +443,7 @@ def _load_separation(
     return timeline, disturbance, label
 
 
-def _load_uncertainty(
-    section: _Section | None, plant: LinearSwitchedPlant | None
-) -> UncertaintySpec:
+def _load_uncertainty(section: _Section | None, plant: SwitchedPlant | None) -> UncertaintySpec:
     if section is None:
         return UncertaintySpec(profile="none")
     profile = section.string("profile", UNCERTAINTY_PROFILES)
@@ -484,6 +485,29 @@ def _load_uncertainty(
     return spec
 
 
+def _load_simulator_plant(top: _Section) -> SwitchedPlant:
+    """The scenario's ``plant`` (fairsep_common.plant rules) plus what the simulator needs.
+
+    The simulator flies x = [omega_z, alpha], u = delta_e, two modes (with/without fairing) and
+    one F(t) for both modes, so it also requires that state order, those sizes and one F shape.
+    """
+    plant_spec = top.string("plant")
+    try:
+        plant = load_plant(plant_spec)
+        _ = plant.uncertainty_shape  # one F(t) drives every mode: PlantError if shapes differ
+    except PlantError as exc:
+        raise top.error("plant", str(exc)) from exc
+    if plant.state_order != SIMULATOR_STATE_ORDER:
+        raise top.error(
+            "plant",
+            f"plant {plant.name!r}: state_order must be {list(SIMULATOR_STATE_ORDER)},"
+            f" got {list(plant.state_order)}",
+        )
+    if len(plant.modes) != 2 or plant.n_inputs != 1:
+        raise top.error("plant", "must have two modes (with/without fairing) and one input")
+    return plant
+
+
 def load_scenario(spec: str = DEFAULT_SCENARIO) -> Scenario:
     """Load and validate a scenario by name (see :data:`SCENARIO_NAMES`) or YAML path.
 
@@ -495,15 +519,9 @@ def load_scenario(spec: str = DEFAULT_SCENARIO) -> Scenario:
     name = top.string("name")
     description = top.string("description", default="")
     model = top.string("model", ("linear", "nonlinear"))
-    plant: LinearSwitchedPlant | None = None
+    plant: SwitchedPlant | None = None
     if model == "linear":
-        plant_spec = top.string("plant")
-        try:
-            plant = load_linear_plant(plant_spec)
-        except PlantError as exc:
-            raise top.error("plant", str(exc)) from exc
-        if len(plant.modes) != 2 or plant.n_inputs != 1:
-            raise top.error("plant", "must have two modes (with/without fairing) and one input")
+        plant = _load_simulator_plant(top)
     vehicle = top.string("vehicle")
 
     condition_section = top.section("flight_condition")

@@ -15,6 +15,10 @@ Two models:
     * ``nonlinear``: fairsep_sim.core.longitudinal (eq. 8-9 corrected) from trim, the increments
       added to its coefficients and the bolt torque as an extra moment.
 
+:func:`simulate_closed_loop` flies a run ROS-free under the controller node's own law, a
+:class:`fairsep_common.supervisor.SwitchingSupervisor` (gains and trim switched on the separation
+phases, saturation, watchdog), fed what the node is fed.
+
 Everything is deterministic: no wall clock, no unseeded randomness.
 """
 
@@ -28,10 +32,18 @@ from typing import Any
 import numpy as np
 import numpy.typing as npt
 
-from fairsep_common.phases import CONFIGURATION_WITH_FAIRING, SeparationPhase
+from fairsep_common.design import Design
+from fairsep_common.errors import FairsepError
+from fairsep_common.feedback import SwitchingStateFeedback
+from fairsep_common.phases import (
+    CONFIGURATION_WITH_FAIRING,
+    DEFAULT_TRIGGER_PHASE,
+    SeparationPhase,
+)
+from fairsep_common.plant import SwitchedPlant
+from fairsep_common.supervisor import DEFAULT_U_LIMIT_RAD, SwitchingSupervisor
 from fairsep_sim.core.errors import FairsepSimError
 from fairsep_sim.core.integrator import rk4_step
-from fairsep_sim.core.linear_plant import LinearSwitchedPlant
 from fairsep_sim.core.scenario import Scenario
 from fairsep_sim.core.separation import SeparationSequence
 from fairsep_sim.core.uncertainty import UncertaintyProfile
@@ -46,6 +58,7 @@ __all__ = [
     "SimulationError",
     "StepOutput",
     "VehicleStateData",
+    "closed_loop_supervisor",
     "simulate_closed_loop",
 ]
 
@@ -159,7 +172,7 @@ class _LinearBackend:
 
     def __init__(
         self,
-        plant: LinearSwitchedPlant,
+        plant: SwitchedPlant,
         vehicle: VehicleData,
         operating: OperatingPoint,
         profile: UncertaintyProfile | None,
@@ -366,17 +379,38 @@ class Simulation:
         """Separation phase in force at the current time."""
         return self.sequence.phase_at(self.t_s)
 
+    def phase_changes_at_step(self, step: int) -> tuple[tuple[SeparationPhase, float], ...]:
+        """(phase, start time) of the phase events reported with the state of step k.
+
+        Step 0 reports ARMED (at t = 0) and any phase starting at or before t = 0; step k > 0 the
+        phases starting in ((k - 1) T, k T], T the control period.
+        """
+        if step == 0:
+            armed = ((SeparationPhase.ARMED, 0.0),)
+            return armed + self.sequence.phase_changes_between(-math.inf, 0.0)
+        return self.sequence.phase_changes_between(
+            (step - 1) * self.control_period_s, step * self.control_period_s
+        )
+
+    def controller_operating_points(self) -> tuple[FloatArray, FloatArray]:
+        """Per-mode operating points for the controller: rows x0_j = [0, alpha_j], and u0_j.
+
+        What the scenario runner passes to the controller node as ``x_trim`` / ``u_trim_rad``:
+        every configuration's trim (all zero for the linear scenarios).
+        """
+        x_trim = np.array(
+            [(0.0, float(point.alpha_rad)) for point in self.operating_points], dtype=np.float64
+        )
+        u_trim = np.array([float(p.delta_e_rad) for p in self.operating_points], dtype=np.float64)
+        return x_trim, u_trim
+
     def reset(self) -> StepOutput:
         """Back to t = 0; returns the state at step 0 and the ARMED event."""
         self._step = 0
         self._z = self._x0.copy()
         self._last_command = float(self._z[-1])
-        events = [self._event(SeparationPhase.ARMED, 0.0)]
-        events.extend(
-            self._event(phase, start)
-            for phase, start in self.sequence.phase_changes_between(-math.inf, 0.0)
-        )
-        return self._output(tuple(events))
+        changes = self.phase_changes_at_step(0)
+        return self._output(tuple(self._event(phase, start) for phase, start in changes))
 
     def step(self, delta_e_command_rad: float) -> StepOutput:
         """Hold the command for one period, integrate, return the state at step k + 1.
@@ -396,7 +430,7 @@ class Simulation:
         else:
             self._z = self._advance_nonlinear(self._z, t_k, command)
         self._step += 1
-        changes = self.sequence.phase_changes_between(t_k, self.t_s)
+        changes = self.phase_changes_at_step(self._step)
         return self._output(tuple(self._event(phase, start) for phase, start in changes))
 
     def run(self, controller: Callable[[StepOutput], float]) -> RunResult:
@@ -614,51 +648,98 @@ class Simulation:
         )
 
 
+GainsLike = Mapping[int, npt.ArrayLike] | Sequence[npt.ArrayLike]
+"""K_j per mode: a mapping keyed by the 1-based mode index, or a sequence (index 0 = mode 1)."""
+
+
+def closed_loop_supervisor(
+    simulation: Simulation,
+    law: SwitchingSupervisor | Design | GainsLike,
+    trigger_phase: int | None = None,
+    u_limit_rad: float | None = DEFAULT_U_LIMIT_RAD,
+) -> SwitchingSupervisor:
+    """The supervisor the controller node would fly on this simulation.
+
+    A Design (or bare gains) becomes ``SwitchingSupervisor(SwitchingStateFeedback(design, None),
+    ...)`` as in the controller node: the simulation's per-mode operating points
+    (:meth:`Simulation.controller_operating_points`, as the scenario runner passes them),
+    saturation at ``u_limit_rad``, the trigger phase and the default watchdog limits.
+
+    Args:
+        simulation: the run to be flown (its operating points).
+        law: a fresh supervisor (used as given), a certified design, or bare gains K_j (1 x 2).
+        trigger_phase: first phase that selects mode 2; None = the node's default
+            (DEFAULT_TRIGGER_PHASE, BOLT_FIRED = t0). Not allowed with a supervisor.
+        u_limit_rad: saturation of the absolute command [rad] (the node's default), None for
+            none. Ignored for a given supervisor.
+
+    Returns:
+        The supervisor.
+
+    Raises:
+        SimulationError: bad gains or limits, or a trigger phase given with a supervisor.
+    """
+    if isinstance(law, SwitchingSupervisor):
+        if trigger_phase is not None:
+            raise SimulationError("give the trigger phase to the supervisor, not here")
+        return law
+    if isinstance(law, Mapping) and sorted(law) != list(range(1, len(law) + 1)):
+        raise SimulationError(f"gains must be keyed 1..N by mode, got {sorted(law)}")
+    try:
+        if isinstance(law, Design):
+            feedback = SwitchingStateFeedback(law, None)  # saturation: the supervisor's
+        elif isinstance(law, Mapping):
+            feedback = SwitchingStateFeedback.from_gains([law[j] for j in sorted(law)])
+        else:
+            feedback = SwitchingStateFeedback.from_gains(law)
+        x_trim, u_trim = simulation.controller_operating_points()
+        return SwitchingSupervisor(
+            law=feedback,
+            x_trim=x_trim,
+            u_trim_rad=u_trim,
+            u_limit_rad=u_limit_rad,
+            trigger_phase=DEFAULT_TRIGGER_PHASE if trigger_phase is None else int(trigger_phase),
+        )
+    except (FairsepError, ValueError) as error:  # SupervisorError is a ValueError
+        raise SimulationError(f"closed loop: {error}") from None
+
+
 def simulate_closed_loop(
     scenario: Scenario,
-    gains: Mapping[int, FloatArray] | Sequence[FloatArray],
-    switch_phase: SeparationPhase | None = None,
+    law: SwitchingSupervisor | Design | GainsLike,
+    switch_phase: int | None = None,
+    *,
+    u_limit_rad: float | None = DEFAULT_U_LIMIT_RAD,
     **simulation_options: Any,
 ) -> RunResult:
-    """Run a scenario under switching state feedback u = u0_j + K_j (x - x0_j) (as the node flies).
+    """Run a scenario ROS-free under the controller node's law (see :func:`closed_loop_supervisor`).
 
-    x = [omega_z, alpha]; x0_j = [0, alpha_trim_j], u0_j = delta_e_trim_j are the operating points
-    of configuration j (all zero for linear scenarios); the controller uses K_1 (and trim 1) until
-    the separation reaches ``switch_phase`` and K_2 from then on (it learns the phase from the
-    events, as the controller node does). No ROS involved.
+    Per step, as the controller node is fed: the step's separation events go to
+    ``supervisor.on_separation_phase`` first, then the state x = [omega_z, alpha] to
+    ``supervisor.decide`` (step counter, time stamp, no clock), whose delta_e is the command:
+    u = sat(u0_j + K_j (x - x0_j)), j = 1 before the trigger phase and 2 from it on.
 
     Args:
         scenario: the scenario.
-        gains: K per mode, 1 x 2 (or length-2) arrays; a mapping keyed by 1-based mode index, or
-            a sequence (index 0 = mode 1).
-        switch_phase: phase at which the controller switches K_1 -> K_2; None = the scenario's
-            configuration switch phase (the controller switches with the plant).
+        law: a fresh supervisor, a design, or bare gains K_j (1 x 2) per mode.
+        switch_phase: the supervisor's trigger phase; None = the node's default (BOLT_FIRED).
+        u_limit_rad: saturation of the absolute command [rad], None for none.
         **simulation_options: passed to :class:`Simulation` (control_rate_hz, substeps, ...).
 
     Returns:
         The run's arrays.
+
+    Raises:
+        SimulationError: bad arguments (see :class:`Simulation`, :func:`closed_loop_supervisor`).
     """
-    if isinstance(gains, Mapping):
-        k_rows = {int(j): np.asarray(k, dtype=np.float64).reshape(-1) for j, k in gains.items()}
-    else:
-        k_rows = {j + 1: np.asarray(k, dtype=np.float64).reshape(-1) for j, k in enumerate(gains)}
-    for j in (1, 2):
-        if j not in k_rows or k_rows[j].shape != (2,):
-            raise SimulationError(f"gains must give a 1 x 2 K for modes 1 and 2; got {gains!r}")
     simulation = Simulation(scenario, **simulation_options)
-    trims = {
-        j: (point.alpha_rad, point.delta_e_rad)
-        for j, point in enumerate(simulation.operating_points[:2], start=1)
-    }
-    law = {j: (float(k_rows[j][0]), float(k_rows[j][1]), trims[j][0], trims[j][1]) for j in (1, 2)}
-    phase = [int(SeparationPhase.ARMED)]
-    threshold = int(scenario.switch_phase if switch_phase is None else switch_phase)
+    supervisor = closed_loop_supervisor(simulation, law, switch_phase, u_limit_rad)
 
     def controller(output: StepOutput) -> float:
         for event in output.events:
-            phase[0] = max(phase[0], event.phase)
-        k_omega, k_alpha, alpha_trim, delta_trim = law[2 if phase[0] >= threshold else 1]
+            supervisor.on_separation_phase(event.phase)
         state = output.state
-        return delta_trim + k_omega * state.omega_z_rad_s + k_alpha * (state.alpha_rad - alpha_trim)
+        x = np.array([state.omega_z_rad_s, state.alpha_rad], dtype=float)
+        return supervisor.decide(x, output.step, output.t_s).delta_e_rad
 
     return simulation.run(controller)
