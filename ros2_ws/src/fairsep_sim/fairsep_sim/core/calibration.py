@@ -14,46 +14,44 @@ delta_e*, M): the solved base term plus the assumed higher-order terms' contribu
 C_L^{Ma alpha} M). The trim itself depends on the solved terms, so the solve is a fixed-point
 iteration: trim, back out the five base terms from the five target derivatives, repeat until the
 terms stop changing (a few iterations; the higher-order terms are small). The targets are read
-from the plant preset named in the vehicle file (``paper-3.2``: package data of
-fairsep_common), never typed here.
+from the plant preset named in the vehicle file (``paper-3.2``, loaded with
+:func:`fairsep_common.plant.load_plant`), never typed here.
 
-Run ``python -m fairsep_sim.core.calibration --write`` to regenerate the ``calibrated:`` block of
-``data/vehicle/default.yaml``; ``--check`` exits 1 if the stored block is stale.
+The development tool ``tools/calibrate_vehicle.py --write`` (repository root) regenerates the
+``calibrated:`` block of ``data/vehicle/default.yaml`` with :func:`calibrate` and
+:func:`render_calibrated_block`; ``--check`` exits 1 if the stored block is stale.
 """
 
 from __future__ import annotations
 
-import argparse
 import math
-import sys
 from collections.abc import Mapping
 from dataclasses import dataclass
-from importlib import resources
-from pathlib import Path
 
 import numpy as np
-import yaml
 from numpy.typing import NDArray
 
-from fairsep_sim.core.errors import FairsepSimError, VehicleError
+from fairsep_common.errors import PlantError
+from fairsep_common.plant import load_plant
+from fairsep_sim.core.errors import FairsepSimError
 from fairsep_sim.core.longitudinal import LongitudinalModel
 from fairsep_sim.core.trim import trim
-from fairsep_sim.core.vehicle import VehicleData, load_vehicle
+from fairsep_sim.core.vehicle import VehicleData
 
 __all__ = [
     "CalibrationError",
     "PlantTarget",
     "calibrate",
     "load_targets",
-    "main",
     "render_calibrated_block",
+    "replace_calibrated_block",
+    "stale_terms",
 ]
 
 _BEGIN = "# BEGIN calibrated"
 _END = "# END calibrated"
 _MAX_ITERATIONS = 100
 _RELATIVE_TOLERANCE = 1.0e-14
-_SOURCE_VEHICLE_FILE = Path(__file__).resolve().parents[1] / "data" / "vehicle" / "default.yaml"
 
 Calibrated = dict[str, dict[str, dict[str, float]]]
 
@@ -82,50 +80,30 @@ class PlantTarget:
         )
 
 
-def _plant_text(preset: str) -> str:
-    """YAML text of a fairsep_common plant preset (package data; repo path as a fallback)."""
-    name = f"{preset}.yaml"
-    try:
-        resource = resources.files("fairsep_common").joinpath("data", "plants", name)
-        if resource.is_file():
-            return resource.read_text(encoding="utf-8")
-    except ModuleNotFoundError:
-        pass
-    fallback = (
-        Path(__file__).resolve().parents[3]
-        / "fairsep_common"
-        / "fairsep_common"
-        / "data"
-        / "plants"
-        / name
-    )
-    if fallback.is_file():
-        return fallback.read_text(encoding="utf-8")
-    raise CalibrationError(f"plant preset {preset!r} not found (fairsep_common package data)")
-
-
 def load_targets(preset: str) -> dict[str, PlantTarget]:
     """Target A_j, B_j per mode name from a plant preset (e.g. ``paper-3.2``).
 
     Raises:
-        CalibrationError: if the preset is missing, not [omega_z, alpha], or not of the
+        CalibrationError: if the plant cannot be loaded, is not [omega_z, alpha], or not of the
             short-period shape (A(2,1) = 1, one input).
     """
-    data = yaml.safe_load(_plant_text(preset))
-    if list(data.get("state_order", [])) != ["omega_z", "alpha"]:
+    try:
+        plant = load_plant(preset)
+    except PlantError as error:
+        raise CalibrationError(f"calibration targets: {error}") from None
+    if list(plant.state_order) != ["omega_z", "alpha"]:
         raise CalibrationError(f"{preset}: state_order must be [omega_z, alpha]")
     targets: dict[str, PlantTarget] = {}
-    for mode in data["modes"]:
-        A = np.array(mode["A"], dtype=np.float64)
-        B = np.array(mode["B"], dtype=np.float64)
+    for mode in plant.modes:
+        A, B = mode.A, mode.B
         if A.shape != (2, 2) or B.shape != (2, 1):
-            raise CalibrationError(f"{preset}.{mode['name']}: A must be 2 x 2 and B 2 x 1")
+            raise CalibrationError(f"{preset}.{mode.name}: A must be 2 x 2 and B 2 x 1")
         if A[1, 0] != 1.0:
             raise CalibrationError(
-                f"{preset}.{mode['name']}: A(2,1) = {A[1, 0]} but the model gives "
+                f"{preset}.{mode.name}: A(2,1) = {A[1, 0]} but the model gives "
                 "dalpha/dt = omega_z - theta_dot, i.e. A(2,1) = 1"
             )
-        targets[str(mode["name"])] = PlantTarget(name=str(mode["name"]), A=A, B=B)
+        targets[mode.name] = PlantTarget(name=mode.name, A=A, B=B)
     return targets
 
 
@@ -244,7 +222,7 @@ def _seed(
 def render_calibrated_block(vehicle: VehicleData, calibrated: Calibrated) -> str:
     """The generated YAML block (between the BEGIN/END markers, both included)."""
     lines = [
-        f"{_BEGIN}: generated by `python -m fairsep_sim.core.calibration --write`; do not edit.",
+        f"{_BEGIN}: generated by `tools/calibrate_vehicle.py --write`; do not edit.",
         f"# Solved so that the short-period linearisation at trim (Mach {vehicle.trim_mach:g}, "
         f"{vehicle.trim_altitude_m:g} m,",
         f"# {vehicle.atmosphere_model} atmosphere) reproduces the A_j, B_j of plant preset "
@@ -262,11 +240,16 @@ def render_calibrated_block(vehicle: VehicleData, calibrated: Calibrated) -> str
     return "\n".join(lines) + "\n"
 
 
-def _replace_block(text: str, block: str, path: Path) -> str:
+def replace_calibrated_block(text: str, block: str, where: str) -> str:
+    """``text`` (a vehicle YAML) with its BEGIN/END calibrated block replaced by ``block``.
+
+    Raises:
+        CalibrationError: when the text has no such block (``where`` names the file).
+    """
     start = text.find(_BEGIN)
     end = text.find(_END)
     if start < 0 or end < start:
-        raise VehicleError(f"{path}: no '{_BEGIN}' ... '{_END}' block to replace")
+        raise CalibrationError(f"{where}: no '{_BEGIN}' ... '{_END}' block to replace")
     end = text.index("\n", end) + 1 if "\n" in text[end:] else len(text)
     return text[:start] + block + text[end:]
 
@@ -293,45 +276,3 @@ def stale_terms(vehicle: VehicleData, calibrated: Calibrated, rtol: float = 1.0e
                 if old is None or not math.isclose(old, value, rel_tol=rtol, abs_tol=1.0e-300):
                     stale.append(f"{name}.{coefficient}.{term}")
     return stale
-
-
-def main(argv: list[str] | None = None) -> int:
-    """CLI: print, ``--check`` or ``--write`` the calibrated block of the default vehicle."""
-    parser = argparse.ArgumentParser(
-        prog="python -m fairsep_sim.core.calibration", description=__doc__.splitlines()[0]
-    )
-    group = parser.add_mutually_exclusive_group()
-    group.add_argument("--write", action="store_true", help="rewrite the block in the YAML file")
-    group.add_argument("--check", action="store_true", help="exit 1 if the stored block is stale")
-    parser.add_argument(
-        "--vehicle-file",
-        type=Path,
-        default=_SOURCE_VEHICLE_FILE,
-        help="vehicle YAML in the source tree (default: %(default)s)",
-    )
-    args = parser.parse_args(argv)
-    path: Path = args.vehicle_file
-    try:
-        vehicle = load_vehicle(str(path))
-        _, calibrated, iterations = calibrate(vehicle)
-    except FairsepSimError as error:
-        print(f"calibration: error: {error}", file=sys.stderr)
-        return 2
-    block = render_calibrated_block(vehicle, calibrated)
-    if args.check:
-        stale = stale_terms(vehicle, calibrated)
-        if stale:
-            print(f"calibration: stale terms in {path}: {', '.join(stale)}", file=sys.stderr)
-            return 1
-        print(f"calibration: {path} is up to date ({iterations} iterations)")
-        return 0
-    if args.write:
-        path.write_text(_replace_block(path.read_text(encoding="utf-8"), block, path), "utf-8")
-        print(f"calibration: wrote {path} ({iterations} iterations)")
-        return 0
-    sys.stdout.write(block)
-    return 0
-
-
-if __name__ == "__main__":
-    sys.exit(main())

@@ -397,7 +397,7 @@ def _parse(data: Mapping[str, Any], where: str) -> VehicleData:
     if calibrated is None:
         raise VehicleError(
             "missing the generated 'calibrated:' block; run "
-            "'python -m fairsep_sim.core.calibration --write'"
+            "'tools/calibrate_vehicle.py --write' (development tool)"
         )
     calibrated = _mapping(calibrated, "calibrated")
 
