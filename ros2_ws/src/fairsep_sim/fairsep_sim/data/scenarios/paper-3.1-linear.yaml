@@ -4,7 +4,7 @@ name: paper-3.1-linear
 description: "paper 3.1: linear switched plant, x0 = [1 deg/s, 0], switch at 20 s, no disturbance"
 model: linear
 vehicle: default                   # reference geometry, mass, inertia, atmosphere (loads, q)
-plant: paper-3.1                   # fairsep_control/data/plants/paper-3.1.yaml
+plant: paper-3.1                   # fairsep_common/data/plants/paper-3.1.yaml
 flight_condition:                  # fills speed, Mach, q in the state output (trim condition)
   mach: 5.6
   altitude_m: 21000.0
