@@ -1,0 +1,119 @@
+"""Design requests: what a synthesis is asked for, and the designs shipped as package data.
+
+Solver-free (no cvxpy): the scenario runner and the controller node read design requests (e.g.
+the plant a design is made for) without loading the solver. A request is synthesised by
+:func:`fairsep_control.core.synthesizer.synthesize_request`.
+
+Design YAML (``fairsep_control/data/designs/<name>.yaml`` or any file)::
+
+    name: default
+    plant: paper-3.2            # preset or plant YAML
+    theorem: 4-corrected        # 1, 2, 3, 4, 4-corrected
+    disk: {d: 0.5, r: 2.0}      # pole region C(d, r) [1/s] (region theorems)
+    objective: min-gain         # feasibility, min-gain, max-decay
+    u_max_rad: 0.30             # elevator limit [rad] guaranteed from every x0 of x0_set
+    x0_set: [[omega_z, alpha], ...]
+    solver: CLARABEL            # or SCS
+    max_gain_norm: 5.0          # ||K_j|| bound (max-decay without u_max)
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from importlib import resources
+from pathlib import Path
+
+import yaml
+
+from fairsep_common.design import Disk
+from fairsep_control.core.errors import SynthesisError
+
+__all__ = ["DesignRequest", "default_design_request", "load_design_request"]
+
+
+@dataclass(frozen=True)
+class DesignRequest:
+    """Everything a synthesis needs, as read from a design YAML or the CLI.
+
+    Attributes:
+        plant: preset name or plant YAML path.
+        theorem: one of :data:`fairsep_control.core.lmis.THEOREMS`.
+        disk: pole region or None.
+        objective: one of :data:`fairsep_control.core.lmis.OBJECTIVES`.
+        u_max: elevator limit [rad] or None.
+        x0_set: initial states [SI: rad/s, rad] the limit is guaranteed from.
+        solver: ``CLARABEL`` or ``SCS``.
+        max_gain_norm: bound on ||K_j|| for max-decay without u_max, or None.
+        name: name of the design (``default`` for the flight stack's).
+    """
+
+    plant: str
+    theorem: str
+    disk: Disk | None = None
+    objective: str = "feasibility"
+    u_max: float | None = None
+    x0_set: tuple[tuple[float, ...], ...] = field(default_factory=tuple)
+    solver: str = "CLARABEL"
+    max_gain_norm: float | None = None
+    name: str = ""
+
+
+def load_design_request(spec: str) -> DesignRequest:
+    """Load a named design (``default``: package data ``data/designs/default.yaml``) or a file.
+
+    Raises:
+        SynthesisError: unknown name, unreadable file or malformed keys.
+    """
+    path = Path(spec)
+    if path.is_file():
+        text, origin = path.read_text(encoding="utf-8"), str(path)
+    else:
+        resource = resources.files("fairsep_control").joinpath("data", "designs", f"{spec}.yaml")
+        if not resource.is_file():
+            raise SynthesisError(f"design {spec!r} is neither a named design nor a readable file")
+        text, origin = resource.read_text(encoding="utf-8"), f"design {spec}"
+    try:
+        data = yaml.safe_load(text)
+    except yaml.YAMLError as error:
+        raise SynthesisError(f"{origin}: cannot parse YAML: {error}") from error
+    if not isinstance(data, dict):
+        raise SynthesisError(f"{origin}: expected a mapping")
+    allowed = {
+        "name",
+        "plant",
+        "theorem",
+        "disk",
+        "objective",
+        "u_max_rad",
+        "x0_set",
+        "solver",
+        "max_gain_norm",
+        "description",
+    }
+    unknown = set(data) - allowed
+    if unknown:
+        raise SynthesisError(f"{origin}: unknown keys {sorted(unknown)}")
+    try:
+        disk_data = data.get("disk")
+        disk = None if disk_data is None else Disk(float(disk_data["d"]), float(disk_data["r"]))
+        x0_set = tuple(tuple(float(v) for v in x0) for x0 in data.get("x0_set") or [])
+        u_max = data.get("u_max_rad")
+        gain = data.get("max_gain_norm")
+        return DesignRequest(
+            plant=str(data["plant"]),
+            theorem=str(data["theorem"]),
+            disk=disk,
+            objective=str(data.get("objective", "feasibility")),
+            u_max=None if u_max is None else float(u_max),
+            x0_set=x0_set,
+            solver=str(data.get("solver", "CLARABEL")).upper(),
+            max_gain_norm=None if gain is None else float(gain),
+            name=str(data.get("name", spec)),
+        )
+    except (KeyError, TypeError, ValueError) as error:
+        raise SynthesisError(f"{origin}: malformed design ({error!r})") from error
+
+
+def default_design_request() -> DesignRequest:
+    """The flight stack's default design (package data ``data/designs/default.yaml``)."""
+    return load_design_request("default")
