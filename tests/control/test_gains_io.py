@@ -1,4 +1,5 @@
-"""Gains YAML: ROS 2 parameter-file layout and exact round trip."""
+"""The one Design serialisation: gains YAML (ROS 2 parameter-file layout), ``gain_set.*``
+parameters and GainSet message fields; exact round trips, files written before load the same."""
 
 from __future__ import annotations
 
@@ -10,10 +11,28 @@ import numpy as np
 import pytest
 import yaml
 
-from fairsep_common.design import Design, Disk
-from fairsep_common.errors import GainFileError
-from fairsep_common.gains_file import load_gains_yaml, write_gains_yaml
+from fairsep_common.design import (
+    GAIN_SET_MESSAGE_FIELDS,
+    Check,
+    Design,
+    Disk,
+    design_from_dict,
+    design_id,
+    design_to_dict,
+    gain_set_message_fields,
+)
+from fairsep_common.errors import DesignError, GainFileError
+from fairsep_common.gains_file import (
+    design_from_parameters,
+    design_to_parameters,
+    load_gains_yaml,
+    write_gains_yaml,
+)
 from fairsep_control.core.synthesis import synthesize
+
+#: Written by the code before the serialisation was unified (paper-3.1, theorem 2, C(1, 2)).
+GAINS_WRITTEN_BEFORE = Path(__file__).parent / "data" / "gains_paper-3.1_theorem-2.yaml"
+GAIN_SET_MSG = Path(__file__).resolve().parents[2] / "ros2_ws/src/fairsep_msgs/msg/GainSet.msg"
 
 
 @pytest.fixture(scope="module")
@@ -52,10 +71,8 @@ def test_file_is_a_ros2_parameter_file(tmp_path: Path, design: Design) -> None:
             assert len({type(item) for item in value}) == 1, "ROS arrays are homogeneous"
 
 
-def test_round_trip_is_exact(tmp_path: Path, design: Design) -> None:
-    path = tmp_path / "gains.yaml"
-    write_gains_yaml(design, path)
-    loaded = load_gains_yaml(path)
+def assert_same_design(loaded: Design, design: Design) -> None:
+    """Every serialised field equal, bit for bit."""
     assert loaded.id == design.id
     assert loaded.mode_names == design.mode_names
     for name in design.mode_names:
@@ -75,6 +92,106 @@ def test_round_trip_is_exact(tmp_path: Path, design: Design) -> None:
         design.plant,
     )
     assert loaded.state_order == design.state_order
+
+
+def test_round_trip_is_exact(tmp_path: Path, design: Design) -> None:
+    path = tmp_path / "gains.yaml"
+    write_gains_yaml(design, path)
+    assert_same_design(load_gains_yaml(path), design)
+
+
+def test_file_written_before_loads_the_same(tmp_path: Path) -> None:
+    design = load_gains_yaml(GAINS_WRITTEN_BEFORE)
+    assert design.id == "a376e195f49fe161"
+    assert design_id(design.gains, design.P, design.region, design.theorem) == design.id
+    rewritten = tmp_path / "gains.yaml"
+    write_gains_yaml(design, rewritten)
+    assert rewritten.read_bytes() == GAINS_WRITTEN_BEFORE.read_bytes()
+
+
+def _leaves(mapping: dict[str, Any], prefix: str) -> dict[str, Any]:
+    flat: dict[str, Any] = {}
+    for key, value in mapping.items():
+        if isinstance(value, dict):
+            flat.update(_leaves(value, f"{prefix}{key}."))
+        else:
+            flat[prefix + key] = value
+    return flat
+
+
+def test_parameters_are_the_file_as_ros_reads_it(tmp_path: Path, design: Design) -> None:
+    path = tmp_path / "gains.yaml"
+    write_gains_yaml(design, path)
+    gain_set = yaml.safe_load(path.read_text())["controller"]["ros__parameters"]["gain_set"]
+    assert gain_set == design_to_dict(design)
+    assert design_to_parameters(design) == _leaves(gain_set, "gain_set.")
+
+
+def test_parameters_round_trip_is_exact(design: Design) -> None:
+    parameters: dict[str, Any] = {
+        name: tuple(value) if isinstance(value, list) else value  # rclpy may hand tuples
+        for name, value in design_to_parameters(design).items()
+    }
+    parameters["use_sim_time"] = True  # not a gain_set parameter: ignored
+    assert_same_design(design_from_parameters(parameters), design)
+
+
+def test_edited_parameters_are_refused(design: Design) -> None:
+    parameters = design_to_parameters(design)
+    parameters["gain_set.K.with_fairing"][0] *= 10.0
+    with pytest.raises(GainFileError, match="does not match the contents"):
+        design_from_parameters(parameters)
+    del parameters["gain_set.P"]
+    with pytest.raises(GainFileError, match="missing key 'P'"):
+        design_from_parameters(parameters)
+
+
+def test_mapping_of_an_uncertified_or_failed_design_is_refused(design: Design) -> None:
+    with pytest.raises(DesignError, match="only certified"):
+        design_to_dict(replace(design, status="uncertified"))
+    mapping = design_to_dict(design)
+    with pytest.raises(DesignError, match="not certified"):
+        design_from_dict({**mapping, "status": "uncertified"})
+    failed = replace(design, checks=(*design.checks[:-1], Check("x", False, -1.0)))
+    with pytest.raises(DesignError, match="failed checks"):
+        design_from_dict(design_to_dict(replace(failed, status="certified")))
+
+
+def _message_fields() -> list[str]:
+    names = []
+    for line in GAIN_SET_MSG.read_text().splitlines():
+        words = line.split("#", 1)[0].split()
+        if len(words) == 2:
+            names.append(words[1])
+    return names
+
+
+def test_gain_set_message_fields_are_the_mapping_renamed(design: Design) -> None:
+    operating_point = {"header", "x_trim", "u_trim", "u_limit"}
+    assert set(GAIN_SET_MESSAGE_FIELDS) == set(_message_fields()) - operating_point
+    fields = gain_set_message_fields(design)
+    assert list(fields) == list(GAIN_SET_MESSAGE_FIELDS)
+    assert design.P is not None and design.W is not None
+    stacked = np.concatenate([design.gains[name].ravel() for name in design.mode_names])
+    assert fields["gains"] == stacked.tolist()
+    assert fields["p"] == design.P.ravel().tolist()
+    assert fields["w"] == design.W.ravel().tolist()
+    assert (fields["n_states"], fields["n_inputs"]) == (2, 1)
+    assert (fields["has_region"], fields["region_d"], fields["region_r"]) == (True, 0.5, 2.0)
+    assert fields["u_max"] == design.u_max
+    assert (fields["solver"], fields["solver_status"], fields["solve_time"]) == (
+        design.solver.name,
+        design.solver.status,
+        design.solver.solve_time_s,
+    )
+    assert fields["check_names"] == [check.name for check in design.checks]
+    assert fields["check_passed"] == [check.passed for check in design.checks]
+    assert fields["check_margins"] == [check.margin for check in design.checks]
+    assert (fields["id"], fields["status"], fields["theorem"]) == (
+        design.id,
+        design.status,
+        design.theorem,
+    )
 
 
 def test_design_without_region_or_limit(tmp_path: Path) -> None:

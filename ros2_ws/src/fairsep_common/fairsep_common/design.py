@@ -1,7 +1,15 @@
-"""The design data model: a switched state-feedback design and its certificate results.
+"""The design data model: a switched state-feedback design, its certificate results, and its
+one serialisation.
 
 ROS-free and solver-free: the controller node, the gains file and the analysis use these types
 without importing cvxpy (synthesis lives in fairsep_control.core.synthesis).
+
+Serialisation. :func:`design_to_dict` / :func:`design_from_dict` map a certified design to and
+from one plain mapping (numbers, strings, lists and nested mappings only). Everything else
+derives from it: the gains file is that mapping under ``controller.ros__parameters.gain_set``
+(:mod:`fairsep_common.gains_file`), the controller's ROS parameters are its leaves as
+``gain_set.<key>[.<key>]``, and the fairsep_msgs/GainSet fields are its leaves renamed by the one
+table :data:`GAIN_SET_MESSAGE_FIELDS`.
 """
 
 from __future__ import annotations
@@ -9,14 +17,26 @@ from __future__ import annotations
 import hashlib
 import json
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 import numpy.typing as npt
 
 from fairsep_common.errors import DesignError
 
-__all__ = ["Check", "Design", "Disk", "SolverInfo", "design_id"]
+__all__ = [
+    "GAIN_SET_MESSAGE_FIELDS",
+    "Check",
+    "Design",
+    "Disk",
+    "SolverInfo",
+    "design_from_dict",
+    "design_id",
+    "design_to_dict",
+    "gain_set_message_fields",
+]
 
 FloatArray = npt.NDArray[np.float64]
 
@@ -125,3 +145,204 @@ def design_id(
     }
     digest = hashlib.sha256(json.dumps(content, sort_keys=True).encode("utf-8")).hexdigest()
     return digest[:16]
+
+
+def _floats(matrix: FloatArray) -> list[float]:
+    return [float(value) for value in np.asarray(matrix, dtype=np.float64).ravel(order="C")]
+
+
+def design_to_dict(design: Design) -> dict[str, Any]:
+    """The plain mapping of a certified design (layout: docs/CONTRACTS.md, ``gain_set``).
+
+    Matrices are row-major lists of floats, ``K`` maps each mode name to its K_j (m x n). No list
+    is empty (ROS parameters cannot type an empty list), which is why only certified designs (they
+    always have checks) have one.
+
+    Raises:
+        DesignError: when the design is not certified (it must never be written or flown).
+    """
+    if design.status != "certified" or design.P is None or design.W is None:
+        raise DesignError(
+            f"refusing to write a {design.status} design: only certified designs are written"
+        )
+    region = design.region
+    return {
+        "id": design.id,
+        "status": design.status,
+        "theorem": design.theorem,
+        "formulation": design.formulation,
+        "plant": design.plant,
+        "state_order": list(design.state_order),
+        "mode_names": list(design.mode_names),
+        "n_states": int(design.P.shape[0]),
+        "n_inputs": int(next(iter(design.gains.values())).shape[0]),
+        "K": {name: _floats(design.gains[name]) for name in design.mode_names},
+        "P": _floats(design.P),
+        "W": _floats(design.W),
+        "region": {
+            "has_region": region is not None,
+            "d": 0.0 if region is None else float(region.d),
+            "r": 0.0 if region is None else float(region.r),
+        },
+        "decay_rate": float(design.decay_rate),
+        "u_max": 0.0 if design.u_max is None else float(design.u_max),
+        "solver": {
+            "name": design.solver.name,
+            "status": design.solver.status,
+            "solve_time_s": float(design.solver.solve_time_s),
+        },
+        "checks": {
+            "names": [check.name for check in design.checks],
+            "passed": [bool(check.passed) for check in design.checks],
+            "margins": [float(check.margin) for check in design.checks],
+        },
+    }
+
+
+def _get(mapping: Any, key: str, where: str) -> Any:
+    if not isinstance(mapping, Mapping) or key not in mapping:
+        raise DesignError(f"{where}: missing key {key!r}")
+    return mapping[key]
+
+
+def _matrix(values: Any, rows: int, cols: int, where: str) -> FloatArray:
+    try:
+        array = np.array(values, dtype=np.float64)
+    except (TypeError, ValueError) as error:
+        raise DesignError(f"{where} is not a list of numbers") from error
+    if array.shape != (rows * cols,) or not np.all(np.isfinite(array)):
+        raise DesignError(f"{where} must hold {rows * cols} finite numbers (row-major)")
+    return array.reshape(rows, cols)
+
+
+def _region(region_map: Any, where: str) -> Disk | None:
+    if not bool(_get(region_map, "has_region", where)):
+        return None
+    d, r = float(_get(region_map, "d", where)), float(_get(region_map, "r", where))
+    try:
+        return Disk(d, r)
+    except DesignError as error:
+        raise DesignError(f"{where}: {error}") from error
+
+
+def _parse(mapping: Mapping[str, Any], where: str) -> Design:
+    """The design of a mapping written by :func:`design_to_dict` (no content checks)."""
+    n = int(_get(mapping, "n_states", where))
+    m = int(_get(mapping, "n_inputs", where))
+    mode_names = tuple(str(name) for name in _get(mapping, "mode_names", where))
+    K_map = _get(mapping, "K", where)
+    gains = {
+        name: _matrix(_get(K_map, name, f"{where} K"), m, n, f"{where} K.{name}")
+        for name in mode_names
+    }
+    P = _matrix(_get(mapping, "P", where), n, n, f"{where} P")
+    W = _matrix(_get(mapping, "W", where), n, n, f"{where} W")
+    region = _region(_get(mapping, "region", where), where)
+    u_max = float(_get(mapping, "u_max", where))
+    solver_map = _get(mapping, "solver", where)
+    checks_map = _get(mapping, "checks", where)
+    names = list(_get(checks_map, "names", where))
+    passed = list(_get(checks_map, "passed", where))
+    margins = list(_get(checks_map, "margins", where))
+    if not len(names) == len(passed) == len(margins):
+        raise DesignError(f"{where}: checks names/passed/margins differ in length")
+    return Design(
+        status=str(_get(mapping, "status", where)),
+        mode_names=mode_names,
+        gains=gains,
+        P=P,
+        W=W,
+        region=region,
+        decay_rate=float(_get(mapping, "decay_rate", where)),
+        u_max=None if u_max == 0.0 else u_max,
+        theorem=str(_get(mapping, "theorem", where)),
+        formulation=str(_get(mapping, "formulation", where)),
+        plant=str(_get(mapping, "plant", where)),
+        state_order=tuple(str(s) for s in _get(mapping, "state_order", where)),
+        solver=SolverInfo(
+            str(_get(solver_map, "name", where)),
+            str(_get(solver_map, "status", where)),
+            float(_get(solver_map, "solve_time_s", where)),
+        ),
+        checks=tuple(
+            Check(str(name), bool(ok), float(margin))
+            for name, ok, margin in zip(names, passed, margins, strict=True)
+        ),
+        id=str(_get(mapping, "id", where)),
+        message="loaded from " + where,
+    )
+
+
+def design_from_dict(mapping: Mapping[str, Any], where: str = "gain set") -> Design:
+    """The certified design of a mapping written by :func:`design_to_dict`, checked.
+
+    Args:
+        mapping: the plain mapping (e.g. a gains file's ``gain_set``).
+        where: what the mapping came from, for the error messages.
+
+    Raises:
+        DesignError: malformed, not certified, records failed checks, or its id does not match
+            its contents (it was edited after synthesis).
+    """
+    try:
+        design = _parse(mapping, where)
+    except (TypeError, ValueError) as error:
+        raise DesignError(f"{where}: malformed gain set ({error})") from error
+    if design.status != "certified":
+        raise DesignError(f"{where}: gain set status is {design.status!r}, not certified")
+    if not all(check.passed for check in design.checks):
+        raise DesignError(f"{where}: gain set records failed checks")
+    expected = design_id(design.gains, design.P, design.region, design.theorem)
+    if expected != design.id:
+        raise DesignError(
+            f"{where}: id {design.id} does not match the contents (hash {expected}); "
+            "the file was edited after synthesis"
+        )
+    return design
+
+
+#: fairsep_msgs/GainSet field -> key path in :func:`design_to_dict`'s mapping. The message's
+#: ``gains`` holds the ``K`` mapping stacked mode-major (in ``mode_names`` order).
+GAIN_SET_MESSAGE_FIELDS: dict[str, tuple[str, ...]] = {
+    "id": ("id",),
+    "mode_names": ("mode_names",),
+    "state_order": ("state_order",),
+    "n_states": ("n_states",),
+    "n_inputs": ("n_inputs",),
+    "gains": ("K",),
+    "p": ("P",),
+    "w": ("W",),
+    "has_region": ("region", "has_region"),
+    "region_d": ("region", "d"),
+    "region_r": ("region", "r"),
+    "decay_rate": ("decay_rate",),
+    "u_max": ("u_max",),
+    "theorem": ("theorem",),
+    "formulation": ("formulation",),
+    "plant": ("plant",),
+    "solver": ("solver", "name"),
+    "solver_status": ("solver", "status"),
+    "solve_time": ("solver", "solve_time_s"),
+    "status": ("status",),
+    "check_names": ("checks", "names"),
+    "check_passed": ("checks", "passed"),
+    "check_margins": ("checks", "margins"),
+}
+
+
+def gain_set_message_fields(design: Design) -> dict[str, Any]:
+    """The fairsep_msgs/GainSet fields (all but header and operating point) of a certified design.
+
+    Raises:
+        DesignError: the design is not certified.
+    """
+    mapping = design_to_dict(design)
+    fields: dict[str, Any] = {}
+    for field_name, path in GAIN_SET_MESSAGE_FIELDS.items():
+        value: Any = mapping
+        for key in path:
+            value = value[key]
+        if isinstance(value, dict):  # K: mode name -> K_j, stacked mode-major
+            value = [v for name in mapping["mode_names"] for v in value[name]]
+        fields[field_name] = value
+    return fields

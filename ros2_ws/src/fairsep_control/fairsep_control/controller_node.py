@@ -30,7 +30,9 @@ from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from rclpy.signals import SignalHandlerOptions
 
+from fairsep_common.design import gain_set_message_fields
 from fairsep_common.feedback import SwitchingStateFeedback
+from fairsep_common.gains_file import PARAMETER_PREFIX
 from fairsep_common.phases import DEFAULT_TRIGGER_PHASE
 from fairsep_common.ros.executors import make_executor
 from fairsep_common.ros.stamps import stamp_seconds, time_msg
@@ -47,11 +49,7 @@ from fairsep_common.ros.topics import (
     stream_qos,
 )
 from fairsep_common.supervisor import SwitchingSupervisor, WatchdogLimits
-from fairsep_control.core.design_source import (
-    DesignSourceError,
-    gain_set_fields,
-    resolve_design,
-)
+from fairsep_control.core.design_source import DesignSourceError, resolve_design
 from fairsep_msgs.msg import (
     ControllerStatus,
     ElevatorCommand,
@@ -91,7 +89,7 @@ class ControllerNode(Node):
         overrides = {
             name: parameter.value
             for name, parameter in self._parameters.items()
-            if name.startswith("gain_set.")
+            if name.startswith(PARAMETER_PREFIX)
         }
         self.design, self.design_source = resolve_design(overrides, gains_file, design_name)
         self.law = SwitchingStateFeedback(self.design, None)  # saturation: the supervisor's
@@ -228,7 +226,7 @@ class ControllerNode(Node):
     ) -> GainSet:
         msg = GainSet()
         msg.header.stamp = self.get_clock().now().to_msg()
-        for name, value in gain_set_fields(self.design).items():
+        for name, value in gain_set_message_fields(self.design).items():
             setattr(msg, name, value)
         msg.x_trim = [float(v) for v in x_trim]
         msg.u_trim = [float(v) for v in u_trim]

@@ -1,62 +1,30 @@
 """Where the controller's gains come from, and the independent re-check before flight.
 
-ROS-free. The controller node hands over its ``gain_set.*`` parameters (from a gains file passed
-with ``--params-file``), a ``gains_file`` path and a design name; :func:`resolve_design` returns
-the first source that is given, re-verified with :func:`fairsep_control.core.certificates.certify`
+ROS-free and solver-free (cvxpy is imported only when a design has to be synthesised). The
+controller node hands over its ``gain_set.*`` parameters (from a gains file passed with
+``--params-file``), a ``gains_file`` path and a design name; :func:`resolve_design` returns the
+first source that is given, re-verified with :func:`fairsep_control.core.certificates.certify`
 against the plant it names. Nothing uncertified leaves this module.
 """
 
 from __future__ import annotations
 
-import os
-import tempfile
 from collections.abc import Mapping
 from typing import Any
 
-import numpy as np
-import yaml
-
 from fairsep_common.design import Design
 from fairsep_common.errors import FairsepError
-from fairsep_common.gains_file import NODE_NAME, load_gains_yaml
+from fairsep_common.gains_file import PARAMETER_PREFIX, design_from_parameters, load_gains_yaml
 from fairsep_common.plant import load_plant
 from fairsep_control.core.certificates import certify
 from fairsep_control.core.errors import FairsepControlError
-from fairsep_control.core.synthesis import load_design_request, synthesize_request
+from fairsep_control.core.requests import load_design_request
 
-__all__ = ["DesignSourceError", "gain_set_fields", "recheck", "resolve_design"]
-
-PARAMETER_PREFIX = "gain_set."
+__all__ = ["DesignSourceError", "recheck", "resolve_design", "synthesise_named_design"]
 
 
 class DesignSourceError(FairsepControlError):
     """No usable, certified design could be obtained; the message names the source and check."""
-
-
-def nest_parameters(flat: Mapping[str, Any]) -> dict[str, Any]:
-    """``{"gain_set.K.with_fairing": [...]}`` -> ``{"K": {"with_fairing": [...]}}``."""
-    nested: dict[str, Any] = {}
-    for name, value in flat.items():
-        if not name.startswith(PARAMETER_PREFIX):
-            continue
-        parts = name[len(PARAMETER_PREFIX) :].split(".")
-        node = nested
-        for part in parts[:-1]:
-            node = node.setdefault(part, {})
-        node[parts[-1]] = list(value) if isinstance(value, list | tuple) else value
-    return nested
-
-
-def _design_from_parameters(flat: Mapping[str, Any]) -> Design:
-    """Parse ``gain_set.*`` parameters with the gains-file parser (one validation path)."""
-    document = {NODE_NAME: {"ros__parameters": {"gain_set": nest_parameters(flat)}}}
-    descriptor, path = tempfile.mkstemp(prefix="fairsep-gains-", suffix=".yaml")
-    try:
-        with os.fdopen(descriptor, "w", encoding="utf-8") as handle:
-            yaml.safe_dump(document, handle)
-        return load_gains_yaml(path)
-    finally:
-        os.unlink(path)
 
 
 def recheck(design: Design) -> Design:
@@ -84,6 +52,23 @@ def recheck(design: Design) -> Design:
     return design
 
 
+def synthesise_named_design(design_name: str) -> Design:
+    """Synthesise a named design (or design YAML) at start-up; the only path that loads cvxpy.
+
+    Raises:
+        DesignSourceError: the design is not certified.
+        FairsepError: the request is malformed or cannot be posed.
+    """
+    request = load_design_request(design_name)
+    # Lazy: only a controller started without gains needs the solver.
+    from fairsep_control.core.synthesizer import synthesize_request  # noqa: PLC0415
+
+    design = synthesize_request(request)
+    if design.status != "certified":
+        raise DesignSourceError(f"design {design_name!r} is {design.status}: {design.message}")
+    return design
+
+
 def resolve_design(
     parameters: Mapping[str, Any], gains_file: str, design_name: str
 ) -> tuple[Design, str]:
@@ -99,53 +84,14 @@ def resolve_design(
     """
     try:
         if any(name.startswith(PARAMETER_PREFIX) for name in parameters):
-            design, source = _design_from_parameters(parameters), "gain_set parameters"
+            design, source = design_from_parameters(parameters), "gain_set parameters"
         elif gains_file:
             design, source = load_gains_yaml(gains_file), f"gains file {gains_file}"
         else:
-            design = synthesize_request(load_design_request(design_name))
+            design = synthesise_named_design(design_name)
             source = f"synthesised design {design_name!r}"
-            if design.status != "certified":
-                raise DesignSourceError(
-                    f"design {design_name!r} is {design.status}: {design.message}"
-                )
         return recheck(design), source
     except DesignSourceError:
         raise
     except FairsepError as error:
         raise DesignSourceError(str(error)) from None
-
-
-def _flat(matrix: Any) -> list[float]:
-    return [float(v) for v in np.asarray(matrix, dtype=np.float64).ravel(order="C")]
-
-
-def gain_set_fields(design: Design) -> dict[str, Any]:
-    """The fairsep_msgs/GainSet fields (except header and operating point) of a design."""
-    assert design.P is not None and design.W is not None
-    gains = [design.gains[name] for name in design.mode_names]
-    return {
-        "id": design.id,
-        "mode_names": list(design.mode_names),
-        "state_order": list(design.state_order),
-        "n_states": int(design.P.shape[0]),
-        "n_inputs": int(gains[0].shape[0]),
-        "gains": [v for K in gains for v in _flat(K)],
-        "p": _flat(design.P),
-        "w": _flat(design.W),
-        "has_region": design.region is not None,
-        "region_d": 0.0 if design.region is None else float(design.region.d),
-        "region_r": 0.0 if design.region is None else float(design.region.r),
-        "decay_rate": float(design.decay_rate),
-        "u_max": 0.0 if design.u_max is None else float(design.u_max),
-        "theorem": design.theorem,
-        "formulation": design.formulation,
-        "plant": design.plant,
-        "solver": design.solver.name,
-        "solver_status": design.solver.status,
-        "solve_time": float(design.solver.solve_time_s),
-        "status": design.status,
-        "check_names": [check.name for check in design.checks],
-        "check_passed": [bool(check.passed) for check in design.checks],
-        "check_margins": [float(check.margin) for check in design.checks],
-    }
