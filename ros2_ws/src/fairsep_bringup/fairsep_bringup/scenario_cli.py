@@ -40,7 +40,7 @@ from fairsep_common.ros.topics import (
     ELEVATOR_COMMAND_TOPIC,
     GAIN_SET_TOPIC,
 )
-from fairsep_control.core.synthesis import load_design_request
+from fairsep_control.core.requests import load_design_request
 from fairsep_sim.core.scenario import load_scenario
 from fairsep_sim.core.simulation import Simulation
 
