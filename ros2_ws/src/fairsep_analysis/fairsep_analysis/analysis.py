@@ -183,37 +183,144 @@ def _counter_increments(
     return result
 
 
-def analyze_flight(log: FlightLog, options: AnalysisOptions | None = None) -> Analysis:
-    """Compute the metrics of a flight and check the decay bound (see the module docstring).
+@dataclass(frozen=True)
+class _States:
+    """The recorded states, each step once (the first record of a step), sorted by step."""
 
-    Raises:
-        AnalysisError: the log holds no state.
-    """
-    options = options or AnalysisOptions()
-    if not log.state_step.size:
-        raise AnalysisError(f"{log.bag_dir}: no states to analyse")
-    # --- align everything on the state steps ---------------------------------------------------
+    t: FloatArray
+    step: NDArray[np.int64]
+    omega: FloatArray
+    alpha: FloatArray
+    delta_e: FloatArray
+    configuration: NDArray[np.int64]
+    n_steps: int
+    dt: float
+    duplicate_states: int
+
+
+@dataclass(frozen=True)
+class _Commands:
+    """The ElevatorCommand answering each state (fill values where none was recorded)."""
+
+    has_command: BoolArray
+    mode: NDArray[np.int64]
+    command: FloatArray
+    unsaturated: FloatArray
+    hold: BoolArray
+    stamp_mismatch: int
+
+
+@dataclass(frozen=True)
+class _Disturbances:
+    """The separation loads and the uncertainty norm ||F||_2 at each state (nan if unrecorded)."""
+
+    delta_c_l: FloatArray
+    delta_c_d: FloatArray
+    delta_c_y: FloatArray
+    delta_c_mz: FloatArray
+    moment_z: FloatArray
+    bolt: FloatArray
+    f_norm: FloatArray
+
+    def loads_zero(self) -> BoolArray:
+        """Where every separation load (coefficient increments, moment, bolt torque) is zero."""
+        zero: BoolArray = (
+            (self.delta_c_l == 0)
+            & (self.delta_c_d == 0)
+            & (self.delta_c_y == 0)
+            & (self.delta_c_mz == 0)
+            & (self.moment_z == 0)
+            & (self.bolt == 0)
+        )
+        return zero
+
+
+@dataclass(frozen=True)
+class _Switch:
+    """Separation times (t0, t4), phase windows and masks, the gain switch and the references."""
+
+    t0: float
+    t4: float
+    windows: dict[str, tuple[float, float]]
+    masks: dict[str, BoolArray]
+    switch_time: float
+    switch_step: int | None
+    config_time: float
+    final_mode: int
+    alpha_ref: float
+    first_alpha_ref: float
+
+
+@dataclass(frozen=True)
+class _Lyapunov:
+    """V(x) along the flight, its decay bound on disturbance-free stretches, the violations."""
+
+    certificate: dict[str, Any]
+    v: FloatArray
+    bound: FloatArray
+    violation: BoolArray
+
+    @classmethod
+    def not_evaluated(cls, n_steps: int) -> _Lyapunov:
+        """No GainSet recorded: nothing to check (nan series)."""
+        return cls(
+            {"evaluated": False, "reason": "no GainSet recorded"},
+            np.full(n_steps, np.nan),
+            np.full(n_steps, np.nan),
+            np.zeros(n_steps, dtype=bool),
+        )
+
+
+def _align_states(log: FlightLog) -> _States:
+    """Step 1: one state per step (first record), sorted; the median control period."""
     steps_unique, first_index = np.unique(log.state_step, return_index=True)
-    duplicate_states = int(log.state_step.size - steps_unique.size)
     state_index = first_index  # sorted by step
     t = log.state_t_s[state_index]
     step = log.state_step[state_index]
-    omega = log.omega_z_rad_s[state_index]
-    alpha = log.alpha_rad[state_index]
-    delta_e = log.delta_e_rad[state_index]
-    configuration = log.configuration[state_index]
     n_steps = int(step.size)
-    dt = float(np.median(np.diff(t))) if n_steps > 1 else math.nan
+    return _States(
+        t=t,
+        step=step,
+        omega=log.omega_z_rad_s[state_index],
+        alpha=log.alpha_rad[state_index],
+        delta_e=log.delta_e_rad[state_index],
+        configuration=log.configuration[state_index],
+        n_steps=n_steps,
+        dt=float(np.median(np.diff(t))) if n_steps > 1 else math.nan,
+        duplicate_states=int(log.state_step.size - steps_unique.size),
+    )
 
-    command_at, has_command = _align(step, log.command_step)
-    mode = _pick(log.command_mode, command_at, has_command, 0).astype(np.int64)
-    command = _pick(log.command_delta_e_rad, command_at, has_command, np.nan)
-    unsaturated = _pick(log.command_unsaturated_rad, command_at, has_command, np.nan)
-    hold = _pick(log.command_hold, command_at, has_command, False).astype(bool)
+
+def _align_commands(log: FlightLog, states: _States) -> _Commands:
+    """Step 2: the command of each state's step; stamps that differ from the state's."""
+    command_at, has_command = _align(states.step, log.command_step)
     command_t = _pick(log.command_t_s, command_at, has_command, np.nan)
-    stamp_mismatch = int(np.count_nonzero(has_command & (np.abs(command_t - t) > 1e-9)))
+    return _Commands(
+        has_command=has_command,
+        mode=_pick(log.command_mode, command_at, has_command, 0).astype(np.int64),
+        command=_pick(log.command_delta_e_rad, command_at, has_command, np.nan),
+        unsaturated=_pick(log.command_unsaturated_rad, command_at, has_command, np.nan),
+        hold=_pick(log.command_hold, command_at, has_command, False).astype(bool),
+        stamp_mismatch=int(np.count_nonzero(has_command & (np.abs(command_t - states.t) > 1e-9))),
+    )
 
-    disturbance_at, has_disturbance = _align(step, log.disturbance_step)
+
+def _uncertainty_norms(log: FlightLog) -> FloatArray:
+    """||F||_2 of each recorded Disturbance (max |F_ik| when the recorded shape is unusable)."""
+    factor = log.uncertainty_factor
+    if factor.size and log.uncertainty_rows.size:
+        rows = int(np.max(log.uncertainty_rows))
+        cols = int(np.max(log.uncertainty_cols))
+        if rows * cols == factor.shape[1] and rows * cols:
+            norms: FloatArray = np.linalg.norm(factor.reshape(-1, rows, cols), ord=2, axis=(1, 2))
+            return norms
+        return np.max(np.abs(factor), axis=1) if factor.shape[1] else np.zeros(0)
+    return np.zeros(log.disturbance_step.size)
+
+
+def _align_disturbances(log: FlightLog, states: _States) -> _Disturbances:
+    """Step 3: the Disturbance of each state's step (nan where none was recorded)."""
+    disturbance_at, has_disturbance = _align(states.step, log.disturbance_step)
 
     def dist(values: FloatArray) -> FloatArray:
         picked: FloatArray = _pick(values, disturbance_at, has_disturbance, np.nan)
@@ -225,33 +332,31 @@ def analyze_flight(log: FlightLog, options: AnalysisOptions | None = None) -> An
     delta_c_mz = dist(log.delta_c_mz)
     moment_z = dist(log.moment_z_nm)
     bolt = dist(log.bolt_torque_nm)
-    factor = log.uncertainty_factor
-    if factor.size and log.uncertainty_rows.size:
-        rows = int(np.max(log.uncertainty_rows))
-        cols = int(np.max(log.uncertainty_cols))
-        if rows * cols == factor.shape[1] and rows * cols:
-            f_norm_all = np.linalg.norm(factor.reshape(-1, rows, cols), ord=2, axis=(1, 2))
-        else:
-            f_norm_all = np.max(np.abs(factor), axis=1) if factor.shape[1] else np.zeros(0)
-    else:
-        f_norm_all = np.zeros(log.disturbance_step.size)
+    f_norm_all = _uncertainty_norms(log)
     f_norm = (
         _pick(f_norm_all, disturbance_at, has_disturbance, np.nan)
         if f_norm_all.size
         else np.where(has_disturbance, 0.0, np.nan)
     )
+    return _Disturbances(delta_c_l, delta_c_d, delta_c_y, delta_c_mz, moment_z, bolt, f_norm)
 
-    # --- the certificate -------------------------------------------------------------------
-    gain_set = log.gain_sets[-1] if log.gain_sets else None
-    gains = _gain_set_arrays(gain_set) if gain_set is not None else None
-    u_limit = gains["u_limit"] if gains and gains["u_limit"] > 0 else math.inf
-    saturated = has_command & (np.abs(unsaturated) > u_limit)
-    saturated |= has_command & (command != unsaturated) & ~hold
 
-    # --- phases ------------------------------------------------------------------------------
+def _saturated(commands: _Commands, u_limit: float) -> BoolArray:
+    """Step 4: commands beyond the elevator limit, or clipped (and not a hold)."""
+    has_command = commands.has_command
+    saturated: BoolArray = has_command & (np.abs(commands.unsaturated) > u_limit)
+    saturated |= has_command & (commands.command != commands.unsaturated) & ~commands.hold
+    return saturated
+
+
+def _separation_and_switch(
+    log: FlightLog, states: _States, commands: _Commands, gains: dict[str, Any] | None
+) -> _Switch:
+    """Step 5: t0, t4, the phase windows and masks, the gain switch and the alpha references."""
+    t = states.t
+    mode, has_command = commands.mode, commands.has_command
     t0 = log.event_time_s(BOLT_FIRED)
     t4 = log.event_time_s(LATERAL_PUSH_DONE)
-    t_end = float(t[-1])
     inf = math.inf
     windows = {
         "pre": (-inf, t0 if math.isfinite(t0) else inf),
@@ -265,41 +370,74 @@ def analyze_flight(log: FlightLog, options: AnalysisOptions | None = None) -> An
     }
     first_mode = int(mode[has_command][0]) if has_command.any() else 0
     switched = has_command & (mode != first_mode)
-    switch_time = float(t[np.argmax(switched)]) if switched.any() else math.nan
-    switch_step = int(step[np.argmax(switched)]) if switched.any() else None
+    configuration = states.configuration
     config_changed = configuration != configuration[0]
-    config_time = float(t[np.argmax(config_changed)]) if config_changed.any() else math.nan
-
     final_mode = int(mode[has_command][-1]) if has_command.any() else 1
-    alpha_ref = (
-        float(gains["x_trim"][min(final_mode, len(gains["x_trim"])) - 1][1]) if gains else 0.0
+    return _Switch(
+        t0=t0,
+        t4=t4,
+        windows=windows,
+        masks=masks,
+        switch_time=float(t[np.argmax(switched)]) if switched.any() else math.nan,
+        switch_step=int(states.step[np.argmax(switched)]) if switched.any() else None,
+        config_time=float(t[np.argmax(config_changed)]) if config_changed.any() else math.nan,
+        final_mode=final_mode,
+        alpha_ref=(
+            float(gains["x_trim"][min(final_mode, len(gains["x_trim"])) - 1][1]) if gains else 0.0
+        ),
+        first_alpha_ref=float(gains["x_trim"][0][1]) if gains else 0.0,
     )
-    first_alpha_ref = float(gains["x_trim"][0][1]) if gains else 0.0
 
+
+def _phase_counters(log: FlightLog, switch: _Switch) -> dict[str, dict[str, int]]:
+    """Step 6: late/missed/rejected counter increments inside each phase window."""
+    inf = math.inf
+    windows = switch.windows
     status_windows = {
         "pre": (-inf, windows["pre"][1] - 1e-12),
         "separation": windows["separation"],
         "post": (windows["post"][0] + 1e-12, inf),
     }
-    late = _counter_increments(log.status_t_s, log.status_late_steps, status_windows)
-    missed = _counter_increments(log.status_t_s, log.status_missed_steps, status_windows)
-    rejected = _counter_increments(log.status_t_s, log.status_rejected_states, status_windows)
-    gap_after = np.diff(step, prepend=step[0]) - 1  # states missing before each recorded state
-    gap_after[0] = int(step[0])
+    return {
+        "late": _counter_increments(log.status_t_s, log.status_late_steps, status_windows),
+        "missed": _counter_increments(log.status_t_s, log.status_missed_steps, status_windows),
+        "rejected": _counter_increments(log.status_t_s, log.status_rejected_states, status_windows),
+    }
 
+
+def _missing_before(step: NDArray[np.int64]) -> NDArray[np.int64]:
+    """States missing from the bag before each recorded state."""
+    gap_after: NDArray[np.int64] = np.diff(step, prepend=step[0]) - 1
+    gap_after[0] = int(step[0])
+    return gap_after
+
+
+def _phase_metrics(  # noqa: PLR0917 - the aligned streams of one flight
+    states: _States,
+    commands: _Commands,
+    disturbances: _Disturbances,
+    saturated: BoolArray,
+    switch: _Switch,
+    counters: dict[str, dict[str, int]],
+    gap_after: NDArray[np.int64],
+) -> dict[str, Any]:
+    """Step 7: per phase, peaks, saturation, holds, gaps, lockstep counters, loads."""
+    t, dt = states.t, states.dt
+    command, hold, has_command = commands.command, commands.hold, commands.has_command
+    alpha_deviation = states.alpha - np.where(
+        commands.mode == switch.final_mode, switch.alpha_ref, switch.first_alpha_ref
+    )
     phases: dict[str, Any] = {}
-    for name, mask in masks.items():
+    for name, mask in switch.masks.items():
         count = int(np.count_nonzero(mask))
-        entry: dict[str, Any] = {
+        phases[name] = {
             "start_s": _nan_to_none(float(t[mask][0])) if count else None,
             "end_s": _nan_to_none(float(t[mask][-1])) if count else None,
             "steps": count,
-            "peak_abs_omega_z_rad_s": _peak(omega, mask),
-            "peak_abs_alpha_rad": _peak(alpha, mask),
-            "peak_abs_alpha_deviation_rad": _peak(
-                alpha - np.where(mode == final_mode, alpha_ref, first_alpha_ref), mask
-            ),
-            "peak_abs_delta_e_rad": _peak(delta_e, mask),
+            "peak_abs_omega_z_rad_s": _peak(states.omega, mask),
+            "peak_abs_alpha_rad": _peak(states.alpha, mask),
+            "peak_abs_alpha_deviation_rad": _peak(alpha_deviation, mask),
+            "peak_abs_delta_e_rad": _peak(states.delta_e, mask),
             "peak_abs_delta_e_command_rad": _peak(command, mask),
             "time_in_saturation_s": float(np.count_nonzero(saturated & mask) * dt)
             if count and math.isfinite(dt)
@@ -308,181 +446,241 @@ def analyze_flight(log: FlightLog, options: AnalysisOptions | None = None) -> An
             "hold_steps": int(np.count_nonzero(hold & mask)),
             "states_without_command": int(np.count_nonzero(~has_command & mask)),
             "states_missing_from_bag": int(np.sum(gap_after[mask])),
-            "late_steps": late[name],
-            "missed_steps": missed[name],
-            "rejected_states": rejected[name],
+            "late_steps": counters["late"][name],
+            "missed_steps": counters["missed"][name],
+            "rejected_states": counters["rejected"][name],
             "disturbance": {
-                "peak_abs_delta_c_l": _peak(delta_c_l, mask),
-                "peak_abs_delta_c_d": _peak(delta_c_d, mask),
-                "peak_abs_delta_c_y": _peak(delta_c_y, mask),
-                "peak_abs_delta_c_mz": _peak(delta_c_mz, mask),
-                "peak_abs_moment_z_nm": _peak(moment_z, mask),
-                "peak_abs_bolt_torque_nm": _peak(bolt, mask),
-                "peak_uncertainty_norm": _peak(f_norm, mask),
+                "peak_abs_delta_c_l": _peak(disturbances.delta_c_l, mask),
+                "peak_abs_delta_c_d": _peak(disturbances.delta_c_d, mask),
+                "peak_abs_delta_c_y": _peak(disturbances.delta_c_y, mask),
+                "peak_abs_delta_c_mz": _peak(disturbances.delta_c_mz, mask),
+                "peak_abs_moment_z_nm": _peak(disturbances.moment_z, mask),
+                "peak_abs_bolt_torque_nm": _peak(disturbances.bolt, mask),
+                "peak_uncertainty_norm": _peak(disturbances.f_norm, mask),
             },
         }
-        phases[name] = entry
-    settle_omega, _ = _settling_time(t, omega, float(t[0]), options.settling_band)
+    return phases
+
+
+def _settling(
+    states: _States, switch: _Switch, phases: dict[str, Any], band: float
+) -> tuple[float | None, float | None]:
+    """Step 8: settling times (pre phase; after the switch) into ``phases``; the peaks after it."""
+    t, omega, pre = states.t, states.omega, switch.masks["pre"]
     phases["pre"]["settling_time_s"] = (
-        _settling_time(t[masks["pre"]], omega[masks["pre"]], float(t[0]), options.settling_band)[0]
-        if np.any(masks["pre"])
-        else None
+        _settling_time(t[pre], omega[pre], float(t[0]), band)[0] if np.any(pre) else None
     )
-    if math.isfinite(switch_time):
-        settle_omega, peak_omega = _settling_time(t, omega, switch_time, options.settling_band)
+    if math.isfinite(switch.switch_time):
+        settle_omega, peak_omega = _settling_time(t, omega, switch.switch_time, band)
         settle_alpha, peak_alpha = _settling_time(
-            t, alpha - alpha_ref, switch_time, options.settling_band
+            t, states.alpha - switch.alpha_ref, switch.switch_time, band
         )
     else:
         settle_omega = settle_alpha = peak_omega = peak_alpha = None
-    phases["post"]["settling_time_s"] = settle_omega
-    phases["post"]["settling_time_omega_z_s"] = settle_omega
-    phases["post"]["settling_time_alpha_s"] = settle_alpha
-    phases["post"]["settling_reference_alpha_rad"] = alpha_ref
-    phases["post"]["settling_band_fraction"] = options.settling_band
+    post = phases["post"]
+    post["settling_time_s"] = settle_omega
+    post["settling_time_omega_z_s"] = settle_omega
+    post["settling_time_alpha_s"] = settle_alpha
+    post["settling_reference_alpha_rad"] = switch.alpha_ref
+    post["settling_band_fraction"] = band
+    return peak_omega, peak_alpha
 
-    # --- V(x) and the decay bound ------------------------------------------------------------
-    certificate: dict[str, Any]
-    series_v = np.full(n_steps, np.nan)
-    series_bound = np.full(n_steps, np.nan)
-    violation_mask = np.zeros(n_steps, dtype=bool)
-    if gains is None or gain_set is None:
-        certificate = {"evaluated": False, "reason": "no GainSet recorded"}
+
+def _stretch_summaries(  # noqa: PLR0917 - the decay-bound arrays of one flight
+    states: _States,
+    mode: NDArray[np.int64],
+    free: BoolArray,
+    start: BoolArray,
+    v: FloatArray,
+    bound: FloatArray,
+    violation: BoolArray,
+    v_floor: float,
+) -> list[dict[str, Any]]:
+    """One entry per disturbance-free stretch: extent, mode, V at its ends, violations."""
+    t, configuration = states.t, states.configuration
+    stretches: list[dict[str, Any]] = []
+    stretch_of = np.cumsum(start) - 1
+    for number, first in enumerate(np.nonzero(start)[0]):
+        members = np.nonzero(free & (stretch_of == number))[0]
+        last = int(members[-1])
+        bad = violation[members]
+        ratio = _ratio(v[members], bound[members], v_floor)
+        stretches.append(
+            {
+                "start_s": float(t[first]),
+                "end_s": float(t[last]),
+                "steps": int(members.size),
+                "mode": int(mode[first]),
+                "configuration": int(configuration[first]),
+                "v_start": float(v[first]),
+                "v_end": float(v[last]),
+                "violating_steps": int(np.count_nonzero(bad)),
+                "max_ratio_v_to_bound": _max_or_none(ratio),
+            }
+        )
+    return stretches
+
+
+def _violation_intervals(
+    t: FloatArray,
+    start: BoolArray,
+    v: FloatArray,
+    bound: FloatArray,
+    violation: BoolArray,
+    *,
+    v_floor: float,
+) -> list[dict[str, Any]]:
+    """Maximal runs of violating steps (split at stretch starts) with their worst excess."""
+    starts = np.nonzero(start)[0]
+    stretch_of = np.cumsum(start) - 1
+    edges = np.diff(np.concatenate([[0], violation.astype(np.int8), [0]]))
+    run_starts = np.nonzero(edges == 1)[0]
+    run_ends = np.nonzero(edges == -1)[0] - 1
+    # a violating run never spans two stretches: split runs at stretch starts
+    split_starts: list[int] = []
+    split_ends: list[int] = []
+    for run_start, run_end in zip(run_starts, run_ends, strict=True):
+        cuts = [int(s) for s in starts if run_start < s <= run_end]
+        lows = [int(run_start), *cuts]
+        for lo, hi in zip(lows, [*[c - 1 for c in cuts], int(run_end)], strict=True):
+            split_starts.append(lo)
+            split_ends.append(hi)
+    violations: list[dict[str, Any]] = []
+    for a, b in zip(split_starts, split_ends, strict=True):
+        segment = slice(a, b + 1)
+        excess = v[segment] - bound[segment]
+        worst = a + int(np.argmax(excess))
+        violations.append(
+            {
+                "stretch": int(stretch_of[a]),
+                "start_s": float(t[a]),
+                "end_s": float(t[b]),
+                "steps": int(b - a + 1),
+                "worst_time_s": float(t[worst]),
+                "max_excess": float(excess[worst - a]),
+                "max_ratio_v_to_bound": _max_or_none(_ratio(v[segment], bound[segment], v_floor)),
+            }
+        )
+    return violations
+
+
+def _controller_consistency(log: FlightLog, t: FloatArray, v: FloatArray) -> float | None:
+    """Largest relative difference of V from the controller's recorded Lyapunov values."""
+    recorded = log.status_lyapunov
+    if not (recorded.size and log.status_t_s.size):
+        return None
+    status_at = np.searchsorted(log.status_t_s, t, side="right") - 1
+    valid = (status_at >= 0) & np.isfinite(v)
+    valid &= np.isfinite(recorded[np.maximum(status_at, 0)])
+    valid &= np.abs(log.status_t_s[np.maximum(status_at, 0)] - t) < 1e-9
+    if not np.any(valid):
+        return None
+    ours = v[valid]
+    theirs = recorded[status_at[valid]]
+    return float(np.max(np.abs(ours - theirs) / np.maximum(np.abs(theirs), 1e-300)))
+
+
+def _decay_bound_check(  # noqa: PLR0917 - the aligned streams of one flight
+    log: FlightLog,
+    states: _States,
+    commands: _Commands,
+    disturbances: _Disturbances,
+    saturated: BoolArray,
+    gain_set: Any,
+    gains: dict[str, Any],
+    options: AnalysisOptions,
+) -> _Lyapunov:
+    """Step 9: V(x) and the bound V(t_s) exp(-2d (t - t_s)) on disturbance-free stretches."""
+    t, step, n_steps = states.t, states.step, states.n_steps
+    mode, has_command = commands.mode, commands.has_command
+    configuration = states.configuration
+    x_trim = gains["x_trim"]
+    mode_index = np.clip(np.where(has_command, mode, 1), 1, None)
+    x0 = x_trim[np.minimum(mode_index, len(x_trim)) - 1]
+    dx = np.stack([states.omega, states.alpha], axis=1) - x0
+    P = gains["P"]
+    series_v = np.einsum("ki,ij,kj->k", dx, P, dx)
+    loads_zero = disturbances.loads_zero()
+    f_norm = disturbances.f_norm
+    if options.uncertainty_as_disturbance or not gains["robust_decay"]:
+        f_ok = f_norm == 0
     else:
-        x_trim = gains["x_trim"]
-        mode_index = np.clip(np.where(has_command, mode, 1), 1, None)
-        x0 = x_trim[np.minimum(mode_index, len(x_trim)) - 1]
-        dx = np.stack([omega, alpha], axis=1) - x0
-        P = gains["P"]
-        series_v = np.einsum("ki,ij,kj->k", dx, P, dx)
-        loads_zero = (
-            (delta_c_l == 0)
-            & (delta_c_d == 0)
-            & (delta_c_y == 0)
-            & (delta_c_mz == 0)
-            & (moment_z == 0)
-            & (bolt == 0)
-        )
-        if options.uncertainty_as_disturbance or not gains["robust_decay"]:
-            f_ok = f_norm == 0
-        else:
-            f_ok = f_norm <= 1.0 + 1e-12
-        free = loads_zero & f_ok & has_command & ~saturated & ~hold & np.isfinite(series_v)
-        change = np.zeros(n_steps, dtype=bool)
-        change[1:] = (mode[1:] != mode[:-1]) | (configuration[1:] != configuration[:-1])
-        change[1:] |= np.diff(step) != 1  # a state missing from the bag breaks a stretch too
-        previous_free = np.concatenate([[False], free[:-1]])
-        start = free & (~previous_free | change)
-        start_index = np.maximum.accumulate(np.where(start, np.arange(n_steps), 0))
-        rate = gains["decay_rate"]
-        t_s = t[start_index]
-        v_s = series_v[start_index]
-        bound = np.where(free, v_s * np.exp(-rate * (t - t_s)), np.nan)
-        series_bound = bound
-        violation_mask = free & (
-            series_v > bound * (1.0 + options.decay_rel_tol) + options.decay_v_floor
-        )
-        stretches: list[dict[str, Any]] = []
-        starts = np.nonzero(start)[0]
-        stretch_of = np.cumsum(start) - 1
-        for number, first in enumerate(starts):
-            members = np.nonzero(free & (stretch_of == number))[0]
-            last = int(members[-1])
-            bad = violation_mask[members]
-            ratio = _ratio(series_v[members], bound[members], options.decay_v_floor)
-            stretches.append(
-                {
-                    "start_s": float(t[first]),
-                    "end_s": float(t[last]),
-                    "steps": int(members.size),
-                    "mode": int(mode[first]),
-                    "configuration": int(configuration[first]),
-                    "v_start": float(series_v[first]),
-                    "v_end": float(series_v[last]),
-                    "violating_steps": int(np.count_nonzero(bad)),
-                    "max_ratio_v_to_bound": _max_or_none(ratio),
-                }
-            )
-        violations: list[dict[str, Any]] = []
-        edges = np.diff(np.concatenate([[0], violation_mask.astype(np.int8), [0]]))
-        run_starts = np.nonzero(edges == 1)[0]
-        run_ends = np.nonzero(edges == -1)[0] - 1
-        # a violating run never spans two stretches: split runs at stretch starts
-        split_starts: list[int] = []
-        split_ends: list[int] = []
-        for run_start, run_end in zip(run_starts, run_ends, strict=True):
-            cuts = [int(s) for s in starts if run_start < s <= run_end]
-            lows = [int(run_start), *cuts]
-            for lo, hi in zip(lows, [*[c - 1 for c in cuts], int(run_end)], strict=True):
-                split_starts.append(lo)
-                split_ends.append(hi)
-        for a, b in zip(split_starts, split_ends, strict=True):
-            segment = slice(a, b + 1)
-            excess = series_v[segment] - bound[segment]
-            worst = a + int(np.argmax(excess))
-            violations.append(
-                {
-                    "stretch": int(stretch_of[a]),
-                    "start_s": float(t[a]),
-                    "end_s": float(t[b]),
-                    "steps": int(b - a + 1),
-                    "worst_time_s": float(t[worst]),
-                    "max_excess": float(excess[worst - a]),
-                    "max_ratio_v_to_bound": _max_or_none(
-                        _ratio(series_v[segment], bound[segment], options.decay_v_floor)
-                    ),
-                }
-            )
-        recorded = log.status_lyapunov
-        consistency = None
-        if recorded.size and log.status_t_s.size:
-            status_at = np.searchsorted(log.status_t_s, t, side="right") - 1
-            valid = (status_at >= 0) & np.isfinite(series_v)
-            valid &= np.isfinite(recorded[np.maximum(status_at, 0)])
-            valid &= np.abs(log.status_t_s[np.maximum(status_at, 0)] - t) < 1e-9
-            if np.any(valid):
-                ours = series_v[valid]
-                theirs = recorded[status_at[valid]]
-                consistency = float(
-                    np.max(np.abs(ours - theirs) / np.maximum(np.abs(theirs), 1e-300))
-                )
-        certificate = {
-            "evaluated": True,
-            "gain_set_id": str(gain_set.id),
-            "theorem": str(gain_set.theorem),
-            "decay_rate_1_s": rate,
-            "region_d_1_s": float(gain_set.region_d),
-            "region_r_1_s": float(gain_set.region_r),
-            "u_limit_rad": gains["u_limit"],
-            "robust_decay_certified": gains["robust_decay"],
-            "uncertainty_policy": "disturbance"
-            if options.uncertainty_as_disturbance or not gains["robust_decay"]
-            else "covered by the certificate (||F||_2 <= 1)",
-            "rel_tol": options.decay_rel_tol,
-            "v_floor": options.decay_v_floor,
-            "v_max": float(np.nanmax(series_v)) if np.isfinite(series_v).any() else None,
-            "max_rel_diff_vs_controller_lyapunov": consistency,
-            "checked_steps": int(np.count_nonzero(free)),
-            "stretches": stretches,
-            "violating_steps": int(np.count_nonzero(violation_mask)),
-            "violation_count": len(violations),
-            "violations": violations[: options.max_listed_violations],
-            "violations_listed": min(len(violations), options.max_listed_violations),
-            "max_ratio_v_to_bound": max(
-                (v["max_ratio_v_to_bound"] or 0.0 for v in violations), default=None
-            ),
-            "max_excess": max((float(v["max_excess"]) for v in violations), default=None),
-            "bound_holds": not violations,
-        }
+        f_ok = f_norm <= 1.0 + 1e-12
+    free = loads_zero & f_ok & has_command & ~saturated & ~commands.hold & np.isfinite(series_v)
+    change = np.zeros(n_steps, dtype=bool)
+    change[1:] = (mode[1:] != mode[:-1]) | (configuration[1:] != configuration[:-1])
+    change[1:] |= np.diff(step) != 1  # a state missing from the bag breaks a stretch too
+    previous_free = np.concatenate([[False], free[:-1]])
+    start = free & (~previous_free | change)
+    start_index = np.maximum.accumulate(np.where(start, np.arange(n_steps), 0))
+    rate = gains["decay_rate"]
+    t_s = t[start_index]
+    v_s = series_v[start_index]
+    bound = np.where(free, v_s * np.exp(-rate * (t - t_s)), np.nan)
+    violation_mask = free & (
+        series_v > bound * (1.0 + options.decay_rel_tol) + options.decay_v_floor
+    )
+    v_floor = options.decay_v_floor
+    stretches = _stretch_summaries(
+        states, mode, free, start, series_v, bound, violation_mask, v_floor
+    )
+    violations = _violation_intervals(t, start, series_v, bound, violation_mask, v_floor=v_floor)
+    consistency = _controller_consistency(log, t, series_v)
+    certificate = {
+        "evaluated": True,
+        "gain_set_id": str(gain_set.id),
+        "theorem": str(gain_set.theorem),
+        "decay_rate_1_s": rate,
+        "region_d_1_s": float(gain_set.region_d),
+        "region_r_1_s": float(gain_set.region_r),
+        "u_limit_rad": gains["u_limit"],
+        "robust_decay_certified": gains["robust_decay"],
+        "uncertainty_policy": "disturbance"
+        if options.uncertainty_as_disturbance or not gains["robust_decay"]
+        else "covered by the certificate (||F||_2 <= 1)",
+        "rel_tol": options.decay_rel_tol,
+        "v_floor": options.decay_v_floor,
+        "v_max": float(np.nanmax(series_v)) if np.isfinite(series_v).any() else None,
+        "max_rel_diff_vs_controller_lyapunov": consistency,
+        "checked_steps": int(np.count_nonzero(free)),
+        "stretches": stretches,
+        "violating_steps": int(np.count_nonzero(violation_mask)),
+        "violation_count": len(violations),
+        "violations": violations[: options.max_listed_violations],
+        "violations_listed": min(len(violations), options.max_listed_violations),
+        "max_ratio_v_to_bound": max(
+            (v["max_ratio_v_to_bound"] or 0.0 for v in violations), default=None
+        ),
+        "max_excess": max((float(v["max_excess"]) for v in violations), default=None),
+        "bound_holds": not violations,
+    }
+    return _Lyapunov(certificate, series_v, bound, violation_mask)
 
+
+def _flight_summary(  # noqa: PLR0917 - the results of every step
+    log: FlightLog,
+    states: _States,
+    commands: _Commands,
+    switch: _Switch,
+    peaks_after_switch: tuple[float | None, float | None],
+    gap_after: NDArray[np.int64],
+    phases: dict[str, Any],
+    certificate: dict[str, Any],
+) -> dict[str, Any]:
+    """Step 10: the JSON-ready metrics: run, separation and switch timing, lockstep, phases."""
+    t, step, dt = states.t, states.step, states.dt
+    t0, switch_time, config_time = switch.t0, switch.switch_time, switch.config_time
+    has_command = commands.has_command
+    t_end = float(t[-1])
     status = log.last_status
     events = {PHASE_NAMES.get(phase, str(phase)): time_s for phase, time_s in log.separation_events}
-    metrics: dict[str, Any] = {
+    peak_omega, peak_alpha = peaks_after_switch
+    return {
         "bag": str(log.bag_dir),
         "partial": log.partial,
         "partial_reason": log.partial_reason,
-        "states": n_steps,
-        "duplicate_states": duplicate_states,
+        "states": states.n_steps,
+        "duplicate_states": states.duplicate_states,
         "first_step": int(step[0]),
         "last_step": int(step[-1]),
         "start_s": float(t[0]),
@@ -493,9 +691,9 @@ def analyze_flight(log: FlightLog, options: AnalysisOptions | None = None) -> An
         "separation": {
             "event_times_s": events,
             "bolt_fired_time_s": _nan_to_none(t0),
-            "lateral_push_done_time_s": _nan_to_none(t4),
+            "lateral_push_done_time_s": _nan_to_none(switch.t4),
             "switch_time_s": _nan_to_none(switch_time),
-            "switch_step": switch_step,
+            "switch_step": switch.switch_step,
             "switch_delay_after_bolt_fired_s": _nan_to_none(switch_time - t0),
             "switch_delay_after_bolt_fired_steps": round((switch_time - t0) / dt)
             if math.isfinite((switch_time - t0) / dt)
@@ -514,32 +712,75 @@ def analyze_flight(log: FlightLog, options: AnalysisOptions | None = None) -> An
             "commands_without_recorded_state": int(
                 np.count_nonzero(~np.isin(np.unique(log.command_step), step))
             ),
-            "command_stamp_mismatches": stamp_mismatch,
-            "hold_steps": int(np.count_nonzero(hold)),
+            "command_stamp_mismatches": commands.stamp_mismatch,
+            "hold_steps": int(np.count_nonzero(commands.hold)),
         },
         "phases": phases,
         "certificate": certificate,
     }
+
+
+def analyze_flight(log: FlightLog, options: AnalysisOptions | None = None) -> Analysis:
+    """Compute the metrics of a flight and check the decay bound (see the module docstring).
+
+    Steps: align the streams on the state steps (states, commands, disturbances); saturation;
+    separation times, phase windows and the gain switch; lockstep counters per phase; per-phase
+    metrics and settling times; V(x) and the decay-bound check; the summary.
+
+    Raises:
+        AnalysisError: the log holds no state.
+    """
+    options = options or AnalysisOptions()
+    if not log.state_step.size:
+        raise AnalysisError(f"{log.bag_dir}: no states to analyse")
+    states = _align_states(log)
+    commands = _align_commands(log, states)
+    disturbances = _align_disturbances(log, states)
+    gain_set = log.gain_sets[-1] if log.gain_sets else None
+    gains = _gain_set_arrays(gain_set) if gain_set is not None else None
+    u_limit = gains["u_limit"] if gains and gains["u_limit"] > 0 else math.inf
+    saturated = _saturated(commands, u_limit)
+    switch = _separation_and_switch(log, states, commands, gains)
+    counters = _phase_counters(log, switch)
+    gap_after = _missing_before(states.step)
+    phases = _phase_metrics(states, commands, disturbances, saturated, switch, counters, gap_after)
+    peaks_after_switch = _settling(states, switch, phases, options.settling_band)
+    if gains is None or gain_set is None:
+        lyapunov = _Lyapunov.not_evaluated(states.n_steps)
+    else:
+        lyapunov = _decay_bound_check(
+            log, states, commands, disturbances, saturated, gain_set, gains, options
+        )
+    metrics = _flight_summary(
+        log,
+        states,
+        commands,
+        switch,
+        peaks_after_switch,
+        gap_after,
+        phases,
+        lyapunov.certificate,
+    )
     series = {
-        "t_s": t,
-        "step": step,
-        "omega_z_rad_s": omega,
-        "alpha_rad": alpha,
-        "delta_e_rad": delta_e,
-        "command_rad": command,
-        "mode": mode,
-        "configuration": configuration,
+        "t_s": states.t,
+        "step": states.step,
+        "omega_z_rad_s": states.omega,
+        "alpha_rad": states.alpha,
+        "delta_e_rad": states.delta_e,
+        "command_rad": commands.command,
+        "mode": commands.mode,
+        "configuration": states.configuration,
         "saturated": saturated,
-        "delta_c_l": delta_c_l,
-        "delta_c_d": delta_c_d,
-        "delta_c_y": delta_c_y,
-        "delta_c_mz": delta_c_mz,
-        "lyapunov": series_v,
-        "bound": series_bound,
-        "violation": violation_mask,
+        "delta_c_l": disturbances.delta_c_l,
+        "delta_c_d": disturbances.delta_c_d,
+        "delta_c_y": disturbances.delta_c_y,
+        "delta_c_mz": disturbances.delta_c_mz,
+        "lyapunov": lyapunov.v,
+        "bound": lyapunov.bound,
+        "violation": lyapunov.violation,
         "events": list(log.separation_events),
-        "switch_time_s": switch_time,
+        "switch_time_s": switch.switch_time,
         "u_limit_rad": u_limit,
-        "alpha_reference_rad": alpha_ref,
+        "alpha_reference_rad": switch.alpha_ref,
     }
     return Analysis(metrics=metrics, series=series)
