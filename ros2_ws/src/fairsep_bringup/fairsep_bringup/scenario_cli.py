@@ -50,7 +50,7 @@ from fairsep_common.ros.topics import (
     SIMULATOR_STATUS_TOPIC,
     run_status_qos,
 )
-from fairsep_control.core.synthesis import load_design_request
+from fairsep_control.core.requests import load_design_request
 from fairsep_sim.core.scenario import load_scenario
 from fairsep_sim.core.simulation import Simulation
 
