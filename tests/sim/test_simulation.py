@@ -119,7 +119,7 @@ def _node_supervisor(
 ) -> SwitchingSupervisor:
     """The supervisor exactly as the controller node builds it (node defaults, scenario trim)."""
     x_trim, u_trim = [], []
-    for point in sim.operating_points:  # as scenario_cli.operating_points passes them
+    for point in sim.operating_points:  # as Simulation.controller_operating_points gives them
         x_trim += [0.0, float(point.alpha_rad)]
         u_trim.append(float(point.delta_e_rad))
     return SwitchingSupervisor(

@@ -250,20 +250,6 @@ def log_tail(child: Child, lines: int = 5) -> str:
     return "\n".join(f"  {line}" for line in text[-lines:])
 
 
-def operating_points(simulation: Simulation) -> tuple[list[float], list[float]]:
-    """Per-mode operating points as controller parameters: x0_j = [0, alpha_j], u0_j.
-
-    The simulation trims every configuration (all zero for the linear scenarios); the fairing's
-    removal moves the trim, so the controller switches trim together with its gains.
-    """
-    x_trim: list[float] = []
-    u_trim: list[float] = []
-    for point in simulation.operating_points:
-        x_trim += [0.0, float(point.alpha_rad)]
-        u_trim.append(float(point.delta_e_rad))
-    return x_trim, u_trim
-
-
 def _base_plant(name: str) -> str:
     """Preset name of a plant spec: 'paper-3.2-nominal' -> 'paper-3.2', 'x/p.yaml' -> 'p'."""
     base = Path(name).name
@@ -311,7 +297,9 @@ def run_scenario(args: argparse.Namespace) -> int:
     except FairsepError as error:
         print(f"scenario: {error}", file=sys.stderr)
         return 2
-    x_trim, u_trim = operating_points(probe)
+    x_trim_rows, u_trim_rad = probe.controller_operating_points()
+    x_trim = [float(v) for v in x_trim_rows.ravel()]
+    u_trim = [float(v) for v in u_trim_rad]
     if mismatch := design_plant_mismatch(args, scenario.plant.name if scenario.plant else None):
         print(f"scenario: {mismatch}", file=sys.stderr)
         return 2
