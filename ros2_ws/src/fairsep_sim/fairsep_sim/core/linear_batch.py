@@ -8,7 +8,7 @@ deciding every run's command with :meth:`~fairsep_common.supervisor.SwitchingSup
 decide_batch` (u = sat(u0_j + K_j (x - x0_j)) per run, hold on a rejected state). The runs differ
 only in their uncertainty factor F(t), given as a per-run table on a common hold grid (and,
 optionally, their initial state). Agreement with single runs is tested to the last bit
-(tests/sim/test_simulation.py).
+(fairsep_sim/test/test_simulation.py).
 """
 
 from __future__ import annotations

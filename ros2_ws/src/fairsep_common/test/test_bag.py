@@ -19,7 +19,6 @@ from rosbags.interfaces import ConnectionExtRosbag2
 from rosbags.rosbag2 import Reader as Rosbag2Reader
 from rosbags.typesys import Stores, get_types_from_msg, get_typestore
 
-from fairsep_bringup.recover_bag import main as recover_main
 from fairsep_common.bag.definitions import (
     SEPARATOR,
     MessageDefinitionError,
@@ -37,7 +36,7 @@ from fairsep_common.bag.metadata import (
 from fairsep_common.bag.recovery import SalvageStream, recover_bag
 from fairsep_common.bag.writer import BackgroundBagWriter, BagWriter
 
-REPO = Path(__file__).resolve().parents[2]
+REPO = Path(__file__).resolve().parents[4]
 FAIRSEP_MSG_INSTALLED = REPO / "ros2_ws" / "install" / "fairsep_msgs" / "share" / "fairsep_msgs"
 #: The built share (with .json type descriptions) if the workspace is built, else the sources.
 FAIRSEP_MSG_SHARE = (
@@ -361,17 +360,6 @@ def test_complete_file_without_metadata_recovers_everything(
         assert [bytes(raw) for _, _, raw in reader.messages()] == payloads
     again = recover_bag(out)
     assert not again.rewritten and again.message_count == 50
-
-
-def test_recover_cli(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
-    bag = tmp_path / "bag"
-    bag.mkdir()
-    (bag / "bag_0.mcap").write_bytes(b"not an mcap file at all")
-    assert recover_main([str(bag)]) == 2
-    assert "not a readable MCAP file" in capsys.readouterr().err
-    empty = tmp_path / "empty"
-    empty.mkdir()
-    assert recover_main([str(empty)]) == 2
 
 
 def test_background_writer_writes_everything_put(

@@ -32,7 +32,7 @@ from fairsep_control.core.synthesis import synthesize
 
 #: Written by the code before the serialisation was unified (paper-3.1, theorem 2, C(1, 2)).
 GAINS_WRITTEN_BEFORE = Path(__file__).parent / "data" / "gains_paper-3.1_theorem-2.yaml"
-GAIN_SET_MSG = Path(__file__).resolve().parents[2] / "ros2_ws/src/fairsep_msgs/msg/GainSet.msg"
+GAIN_SET_MSG = Path(__file__).resolve().parents[4] / "ros2_ws/src/fairsep_msgs/msg/GainSet.msg"
 
 
 @pytest.fixture(scope="module")

@@ -104,7 +104,7 @@ def test_calibrated_magnitudes_give_about_14_deg_s_with_the_default_design() -> 
     peak_deg_s = math.degrees(float(np.max(np.abs(result.omega_z_rad_s[after]))))
     assert 12.6 <= peak_deg_s <= 15.4, "rerun tools/calibrate_disturbance.py --write"
     source = (
-        Path(__file__).parents[2]
+        Path(__file__).parents[4]
         / "ros2_ws/src/fairsep_sim/fairsep_sim/data/separation/paper-2.1.yaml"
     ).read_text()
     assert "calibrated by tools/calibrate_disturbance.py on " in source

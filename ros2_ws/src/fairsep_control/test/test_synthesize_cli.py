@@ -15,7 +15,7 @@ import yaml
 from fairsep_common.gains_file import load_gains_yaml
 from fairsep_control.synthesize_cli import main
 
-REPO = Path(__file__).resolve().parents[2]
+REPO = Path(__file__).resolve().parents[4]
 SOURCE = REPO / "ros2_ws" / "src" / "fairsep_control"
 INSTALLED = (
     REPO / "ros2_ws" / "install" / "fairsep_control" / "lib" / "fairsep_control" / "synthesize"

@@ -12,19 +12,17 @@ from typing import Any
 import numpy as np
 import pytest
 
-import fairsep_control
+import fairsep_common
 import fairsep_sim
 from fairsep_common.plant import load_plant
 
-REPO = Path(__file__).resolve().parents[2]
+REPO = Path(__file__).resolve().parents[4]
 INSTALLED = REPO / "ros2_ws" / "install" / "fairsep_sim" / "lib" / "fairsep_sim" / "linearize"
 
 
 def _env() -> dict[str, str]:
     """The test process's own packages on PYTHONPATH, whatever the caller set."""
-    paths = [
-        str(Path(str(p.__file__)).resolve().parents[1]) for p in (fairsep_sim, fairsep_control)
-    ]
+    paths = [str(Path(str(p.__file__)).resolve().parents[1]) for p in (fairsep_sim, fairsep_common)]
     env = dict(os.environ)
     env["PYTHONPATH"] = os.pathsep.join([*paths, env.get("PYTHONPATH", "")])
     return env

@@ -31,7 +31,7 @@ def test_shipped_scenarios_load() -> None:
 def _write_variant(tmp_path: Path, edit: object) -> Path:
     data = yaml.safe_load(
         (
-            Path(__file__).parents[2]
+            Path(__file__).parents[4]
             / "ros2_ws/src/fairsep_sim/fairsep_sim/data/scenarios"
             / "paper-3.2-linear-uncertain.yaml"
         ).read_text()
