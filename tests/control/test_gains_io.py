@@ -40,8 +40,8 @@ def test_file_is_a_ros2_parameter_file(tmp_path: Path, design: Design) -> None:
     path = tmp_path / "gains.yaml"
     write_gains_yaml(design, path)
     document = yaml.safe_load(path.read_text())
-    assert list(document) == ["controller"]
-    gain_set = document["controller"]["ros__parameters"]["gain_set"]
+    assert list(document) == ["/**"]  # any node name (-r __node:=...) reads it
+    gain_set = document["/**"]["ros__parameters"]["gain_set"]
     assert gain_set["status"] == "certified"
     assert gain_set["mode_names"] == ["with_fairing", "without_fairing"]
     assert set(gain_set["K"]) == {"with_fairing", "without_fairing"}
@@ -81,7 +81,7 @@ def test_design_without_region_or_limit(tmp_path: Path) -> None:
     design = synthesize("paper-3.1", "1")
     path = tmp_path / "gains.yaml"
     write_gains_yaml(design, path)
-    gain_set = yaml.safe_load(path.read_text())["controller"]["ros__parameters"]["gain_set"]
+    gain_set = yaml.safe_load(path.read_text())["/**"]["ros__parameters"]["gain_set"]
     assert gain_set["region"] == {"has_region": False, "d": 0.0, "r": 0.0}
     assert gain_set["u_max"] == 0.0
     loaded = load_gains_yaml(path)
@@ -103,7 +103,7 @@ def test_edited_file_is_refused(tmp_path: Path, design: Design) -> None:
     path = tmp_path / "gains.yaml"
     write_gains_yaml(design, path)
     document = yaml.safe_load(path.read_text())
-    document["controller"]["ros__parameters"]["gain_set"]["K"]["with_fairing"][0] *= 10.0
+    document["/**"]["ros__parameters"]["gain_set"]["K"]["with_fairing"][0] *= 10.0
     path.write_text(yaml.safe_dump(document))
     with pytest.raises(GainFileError, match="edited"):
         load_gains_yaml(path)

@@ -242,7 +242,7 @@ def test_nan_state_gives_hold_and_diagnostic(ros: RosTestEnv, gains_file: Path) 
 
 def test_controller_refuses_tampered_gains(tmp_path: Path, gains_file: Path) -> None:
     document = yaml.safe_load(gains_file.read_text())
-    gain_set = document["controller"]["ros__parameters"]["gain_set"]
+    gain_set = document["/**"]["ros__parameters"]["gain_set"]
     first_mode = gain_set["mode_names"][0]
     gain_set["K"][first_mode] = [-v for v in gain_set["K"][first_mode]]  # destabilising edit
     tampered = tmp_path / "tampered.yaml"

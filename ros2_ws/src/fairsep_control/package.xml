@@ -12,6 +12,7 @@
   <exec_depend>builtin_interfaces</exec_depend>
   <exec_depend>rosgraph_msgs</exec_depend>
   <exec_depend>diagnostic_msgs</exec_depend>
+  <exec_depend>rcl_interfaces</exec_depend>
   <exec_depend>fairsep_msgs</exec_depend>
   <exec_depend>fairsep_common</exec_depend>
   <exec_depend>python3-scipy</exec_depend>

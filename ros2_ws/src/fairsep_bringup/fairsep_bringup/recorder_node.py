@@ -61,8 +61,9 @@ from fairsep_common.bag.definitions import (
 from fairsep_common.bag.metadata import BagError, Qos, TopicSpec, qos_profile
 from fairsep_common.bag.writer import BackgroundBagWriter, BagWriter
 from fairsep_common.ros import topics
+from fairsep_common.ros.parameters import declare, descriptor, refuse_unknown_parameters
 
-__all__ = ["KNOWN_TOPICS", "RecorderNode", "main", "qos_record"]
+__all__ = ["KNOWN_TOPICS", "RecorderNode", "main", "qos_record", "subscriber_node_name"]
 
 #: Topics of the fairsep graph, their types and the QoS their publishers offer.
 KNOWN_TOPICS: dict[str, tuple[str, Callable[[], QoSProfile]]] = {
@@ -96,6 +97,21 @@ def _message_class(type_name: str) -> Any:
     """The Python class of a ROS message type name (``pkg/msg/Type``)."""
     package, name = normalize_type_name(type_name)
     return getattr(importlib.import_module(f"{package}.msg"), name)
+
+
+OUTPUT_DIR = descriptor("bag directory to create ('' = fairsep_<date>-<time>)")
+TOPICS_REGEX = descriptor("record every topic whose name matches this regular expression")
+EXTRA_TOPICS = descriptor("further topics to record by exact name")
+CHUNK_SIZE = descriptor("MCAP chunk size [bytes]", integer_range=(1, 2**31 - 1))
+FLUSH_PERIOD = descriptor("wall time between flushes of the bag file [s]")
+DISCOVERY_PERIOD = descriptor("wall time between polls of the ROS graph for new topics [s]")
+COMPRESSION = descriptor("MCAP chunk compression", constraints="zstd, lz4 or none")
+POLL_PERIOD = descriptor("wall time between the writer thread's takes [s]")
+
+
+def subscriber_node_name(recorder_name: str) -> str:
+    """The hidden node holding the recorder's subscriptions (the simulator waits for it)."""
+    return f"_{recorder_name}_subscriptions"
 
 
 #: How often the writer thread serves message_lost events [s].
@@ -159,21 +175,23 @@ class RecorderNode(Node):
 
     def __init__(self, **kwargs: Any) -> None:
         super().__init__("recorder", **kwargs)
-        output_dir = str(self.declare_parameter("output_dir", "").value)
+        output_dir = str(declare(self, "output_dir", "", OUTPUT_DIR))
         self._topics_regex = re.compile(
-            str(self.declare_parameter("topics_regex", "^/fairsep/.*").value)
+            str(declare(self, "topics_regex", "^/fairsep/.*", TOPICS_REGEX))
         )
         self._extra_topics = frozenset(
-            self.declare_parameter("extra_topics", [topics.CLOCK_TOPIC, topics.DIAGNOSTICS_TOPIC])
-            .get_parameter_value()
-            .string_array_value
+            str(name)
+            for name in declare(
+                self, "extra_topics", [topics.CLOCK_TOPIC, topics.DIAGNOSTICS_TOPIC], EXTRA_TOPICS
+            )
         )
-        chunk_size_bytes = int(self.declare_parameter("chunk_size_bytes", 1024 * 1024).value)
-        flush_period_s = float(self.declare_parameter("flush_period_s", 1.0).value)
-        discovery_period_s = float(self.declare_parameter("discovery_period_s", 0.5).value)
-        compression = str(self.declare_parameter("compression", "zstd").value)
+        chunk_size_bytes = int(declare(self, "chunk_size_bytes", 1024 * 1024, CHUNK_SIZE))
+        flush_period_s = float(declare(self, "flush_period_s", 1.0, FLUSH_PERIOD))
+        discovery_period_s = float(declare(self, "discovery_period_s", 0.5, DISCOVERY_PERIOD))
+        compression = str(declare(self, "compression", "zstd", COMPRESSION))
+        poll_period_s = float(declare(self, "poll_period_s", 0.01, POLL_PERIOD))
+        refuse_unknown_parameters(self)
         self._use_sim_time = bool(self.get_parameter("use_sim_time").value)
-        poll_period_s = float(self.declare_parameter("poll_period_s", 0.01).value)
 
         bag_dir = Path(output_dir or time.strftime("fairsep_%Y_%m_%d-%H_%M_%S"))
         self.bag_dir = bag_dir
@@ -190,8 +208,10 @@ class RecorderNode(Node):
         self._sim_now_ns = 0
         # Subscriptions live on a node no executor spins: the writer thread takes their
         # messages directly, many per wake-up, instead of one executor callback per message.
+        # Helper nodes are hidden (a leading "_"): `ros2 node list` and `ros2 param list` skip
+        # them, since they have no parameter services to answer with.
         self._subscriber_node = Node(
-            f"{self.get_name()}_subscriptions",
+            subscriber_node_name(self.get_name()),
             context=self.context,
             start_parameter_services=False,
             enable_rosout=False,
@@ -199,7 +219,7 @@ class RecorderNode(Node):
         # Their message_lost event handlers live on a third node, checked by the writer thread
         # without waiting: in a wait set that blocks, rmw_fastrtps wakes them on every message.
         self._events_node = Node(
-            f"{self.get_name()}_events",
+            f"_{self.get_name()}_events",
             context=self.context,
             start_parameter_services=False,
             enable_rosout=False,

@@ -45,7 +45,9 @@ from fairsep_analysis.analyze_cli import resolve_run
 from fairsep_analysis.command_diff import NewCommand, diff_commands, format_diff
 from fairsep_common.bag.reader import SEPARATION_TYPE, STATE_TYPE, FlightLog, read_flight
 from fairsep_common.errors import FairsepError
+from fairsep_common.exit_codes import EXIT_INTERRUPTED, EXIT_INVALID_INPUT, EXIT_REFUSED
 from fairsep_common.ros.executors import make_executor
+from fairsep_common.ros.parameters import declare, descriptor, refuse_unknown_parameters
 from fairsep_common.ros.stamps import time_msg
 from fairsep_common.ros.topics import (
     CLOCK_TOPIC,
@@ -68,7 +70,18 @@ from fairsep_msgs.msg import (
 )
 
 PACES = ("fast", "recorded")
-EXIT_NO_ANSWER = 3
+EXIT_NO_ANSWER = EXIT_REFUSED
+
+BAG = descriptor("run directory (with bag/) or bag directory to replay")
+PACE = descriptor(
+    "fast: as fast as the controller answers; recorded: at the recorded sim-time pace",
+    constraints="fast or recorded",
+)
+RATE = descriptor("recorded pace: times real time", constraints="> 0")
+ANSWER_TIMEOUT = descriptor("fast pace: wall time to wait for each step's command [s]")
+HANDSHAKE_TIMEOUT = descriptor("fast pace: wall time to wait for a phase acknowledgement [s]")
+DISCOVERY_TIMEOUT = descriptor("wall time to wait for a controller before giving up [s]")
+SETTLE = descriptor("settle time after the controller is discovered [s]")
 
 
 class ReplayError(RuntimeError):
@@ -80,13 +93,18 @@ class ReplayNode(Node):
 
     def __init__(self, **node_options: Any) -> None:
         super().__init__("replay", **node_options)
-        self.bag_path = str(self.declare_parameter("bag", "").value)
-        self.pace = str(self.declare_parameter("pace", "fast").value)
-        self.rate = float(self.declare_parameter("rate", 1.0).value)
-        self.answer_timeout_s = float(self.declare_parameter("answer_timeout_s", 1.0).value)
-        self.handshake_timeout_s = float(self.declare_parameter("handshake_timeout_s", 1.0).value)
-        self.discovery_timeout_s = float(self.declare_parameter("discovery_timeout_s", 30.0).value)
-        self.settle_s = float(self.declare_parameter("settle_s", 0.5).value)
+        self.bag_path = str(declare(self, "bag", "", BAG))
+        self.pace = str(declare(self, "pace", "fast", PACE))
+        self.rate = float(declare(self, "rate", 1.0, RATE))
+        self.answer_timeout_s = float(declare(self, "answer_timeout_s", 1.0, ANSWER_TIMEOUT))
+        self.handshake_timeout_s = float(
+            declare(self, "handshake_timeout_s", 1.0, HANDSHAKE_TIMEOUT)
+        )
+        self.discovery_timeout_s = float(
+            declare(self, "discovery_timeout_s", 30.0, DISCOVERY_TIMEOUT)
+        )
+        self.settle_s = float(declare(self, "settle_s", 0.5, SETTLE))
+        refuse_unknown_parameters(self)
         if self.pace not in PACES:
             raise ReplayError(f"parameter 'pace' must be one of {PACES}, got {self.pace!r}")
         for name, value in (
@@ -349,10 +367,10 @@ def main(argv: list[str] | None = None) -> None:
                 print(f"diff: {text}")
                 print(f"diff report: {out / 'diff.json'}")
     except (KeyboardInterrupt, ExternalShutdownException):
-        code = 130
+        code = EXIT_INTERRUPTED
     except (ReplayError, FairsepError, ValueError, OSError) as error:
         print(f"replay: {error}", file=sys.stderr)
-        code = 2
+        code = EXIT_INVALID_INPUT
     finally:
         if controller is not None:
             stop_process(controller)

@@ -38,6 +38,7 @@ from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.signals import SignalHandlerOptions
 
+from fairsep_bringup.recorder_node import subscriber_node_name
 from fairsep_common.bag.reader import FlightLogError, format_summary, read_flight, summarise
 from fairsep_common.errors import FairsepError
 from fairsep_common.gains_file import load_gains_yaml
@@ -61,8 +62,8 @@ CONTROLLER_TOPICS = {
     GAIN_SET_TOPIC,
     DIAGNOSTICS_TOPIC,
 }
-#: The recorder's node that owns its subscriptions (fairsep_bringup.recorder_node).
-RECORDER_SUBSCRIBER_NODE = "recorder_subscriptions"
+#: The recorder's (hidden) node that owns its subscriptions.
+RECORDER_SUBSCRIBER_NODE = subscriber_node_name("recorder")
 
 
 class ScenarioRunError(RuntimeError):

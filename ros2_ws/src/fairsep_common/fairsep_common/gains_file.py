@@ -2,7 +2,7 @@
 
 Layout (docs/CONTRACTS.md)::
 
-    controller:
+    /**:                     # any node name: works with `-r __node:=ctrl2` too
       ros__parameters:
         gain_set:
           id: ...            # content hash, re-checked on load
@@ -34,8 +34,10 @@ __all__ = ["NODE_NAME", "design_to_parameters", "load_gains_yaml", "write_gains_
 
 FloatArray = npt.NDArray[np.float64]
 
-#: Node name under which the parameters are filed.
-NODE_NAME = "controller"
+#: Node name under which the parameters are filed: the wildcard, so the file is read by the
+#: controller whatever it is named (``-r __node:=...``). Files keyed by a node name (e.g. the
+#: former ``controller:``) still load.
+NODE_NAME = "/**"
 
 
 def _floats(matrix: FloatArray) -> list[float]:
@@ -86,13 +88,20 @@ def design_to_parameters(design: Design) -> dict[str, Any]:
     }
 
 
-def write_gains_yaml(design: Design, path: str | os.PathLike[str]) -> None:
+def write_gains_yaml(
+    design: Design, path: str | os.PathLike[str], node_name: str = NODE_NAME
+) -> None:
     """Write a certified design as a ROS 2 parameter file (atomically: temp file + rename).
+
+    Args:
+        design: a certified design.
+        path: the file to write.
+        node_name: the node the parameters are filed under (default ``/**``: any node).
 
     Raises:
         GainFileError: the design is not certified, or the file cannot be written.
     """
-    document = {NODE_NAME: {"ros__parameters": {"gain_set": design_to_parameters(design)}}}
+    document = {node_name: {"ros__parameters": {"gain_set": design_to_parameters(design)}}}
     target = Path(path)
     header = (
         f"# fairsep gain set {design.id}: theorem {design.theorem}, plant {design.plant}.\n"
@@ -125,6 +134,20 @@ def _matrix(values: Any, rows: int, cols: int, where: str) -> FloatArray:
     return array.reshape(rows, cols)
 
 
+def _node_key(document: Any) -> str:
+    """The node entry holding the gain set: ``/**`` if present, else the only entry that has one."""
+    if not isinstance(document, dict) or NODE_NAME in document:
+        return NODE_NAME
+    holders = [
+        str(key)
+        for key, value in document.items()
+        if isinstance(value, dict)
+        and isinstance(value.get("ros__parameters"), dict)
+        and "gain_set" in value["ros__parameters"]
+    ]
+    return holders[0] if len(holders) == 1 else NODE_NAME
+
+
 def load_gains_yaml(path: str | os.PathLike[str]) -> Design:
     """Load a gains file written by :func:`write_gains_yaml` back into a :class:`Design`.
 
@@ -138,7 +161,7 @@ def load_gains_yaml(path: str | os.PathLike[str]) -> Design:
     except (OSError, yaml.YAMLError) as error:
         raise GainFileError(f"cannot read gains file {source}: {error}") from error
     where = str(source)
-    node = _get(document, NODE_NAME, where)
+    node = _get(document, _node_key(document), where)
     gain_set = _get(_get(node, "ros__parameters", where), "gain_set", where)
     try:
         n = int(_get(gain_set, "n_states", where))

@@ -168,15 +168,32 @@ class SwitchingSupervisor:
             raise SupervisorError(
                 f"{len(self._x_trim)} x_trim rows but {len(self._u_trim)} u_trim values"
             )
-        if self.u_limit_rad is not None and not (
-            math.isfinite(self.u_limit_rad) and self.u_limit_rad > 0.0
-        ):
-            raise SupervisorError(f"u_limit_rad must be finite and > 0, got {self.u_limit_rad}")
-        if self.u_limit_rad is not None and np.any(np.abs(self._u_trim) >= self.u_limit_rad):
+        self.check_u_limit(self.u_limit_rad)
+
+    def check_u_limit(self, u_limit_rad: float | None) -> None:
+        """Raise SupervisorError unless ``u_limit_rad`` is a usable saturation for this trim.
+
+        Args:
+            u_limit_rad: saturation of the absolute command [rad], or None for no limit.
+        """
+        if u_limit_rad is not None and not (math.isfinite(u_limit_rad) and u_limit_rad > 0.0):
+            raise SupervisorError(f"u_limit_rad must be finite and > 0, got {u_limit_rad}")
+        if u_limit_rad is not None and np.any(np.abs(self._u_trim) >= u_limit_rad):
             raise SupervisorError(
-                f"trim elevator {self._u_trim} rad is outside the limit"
-                f" +/- {self.u_limit_rad:.4g} rad"
+                f"trim elevator {self._u_trim} rad is outside the limit +/- {u_limit_rad:.4g} rad"
             )
+
+    def retune(self, u_limit_rad: float | None, limits: WatchdogLimits) -> None:
+        """Change the saturation and the watchdog limits in flight (validated as at construction).
+
+        Takes effect at the next state answered; the mode, counters and held command are kept.
+
+        Raises:
+            SupervisorError: the new limit is not finite and positive, or inside the trim.
+        """
+        self.check_u_limit(u_limit_rad)
+        self.u_limit_rad = u_limit_rad
+        self.limits = limits
 
     def operating_point(self, mode: int) -> tuple[NDArray[np.float64], float]:
         """(x0_j, u0_j) of the 1-based mode j."""

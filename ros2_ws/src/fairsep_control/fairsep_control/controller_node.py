@@ -25,14 +25,27 @@ import numpy as np
 import rclpy
 from builtin_interfaces.msg import Time
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from rcl_interfaces.msg import SetParametersResult
 from rclpy.duration import Duration
 from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
+from rclpy.parameter import Parameter
 from rclpy.signals import SignalHandlerOptions
 
+from fairsep_common.design import Design
 from fairsep_common.feedback import SwitchingStateFeedback
+from fairsep_common.gains_file import design_to_parameters
 from fairsep_common.phases import DEFAULT_TRIGGER_PHASE
 from fairsep_common.ros.executors import make_executor
+from fairsep_common.ros.parameters import (
+    ParameterError,
+    declare,
+    declare_overrides,
+    descriptor,
+    flatten,
+    refuse_unknown_parameters,
+    unknown_parameter_message,
+)
 from fairsep_common.ros.stamps import stamp_seconds, time_msg
 from fairsep_common.ros.topics import (
     CONTROLLER_STATUS_TOPIC,
@@ -46,8 +59,14 @@ from fairsep_common.ros.topics import (
     stream_publisher_qos,
     stream_qos,
 )
-from fairsep_common.supervisor import DEFAULT_U_LIMIT_RAD, SwitchingSupervisor, WatchdogLimits
+from fairsep_common.supervisor import (
+    DEFAULT_U_LIMIT_RAD,
+    SupervisorError,
+    SwitchingSupervisor,
+    WatchdogLimits,
+)
 from fairsep_control.core.design_source import (
+    PARAMETER_PREFIX,
     DesignSourceError,
     gain_set_fields,
     resolve_design,
@@ -61,39 +80,108 @@ from fairsep_msgs.msg import (
 )
 
 DIAGNOSTIC_NAME = "fairsep/controller"
+#: Watchdog parameters (fields of WatchdogLimits), changeable in flight.
+WATCHDOG_PARAMETERS = ("max_abs_omega_z_rad_s", "max_abs_alpha_rad", "stale_limit_s")
+
+GAINS_FILE = descriptor(
+    "path of a gains YAML written by 'synthesize' (used when no gain_set.* parameters are"
+    " given); '' = none"
+)
+DESIGN = descriptor(
+    "named design (e.g. 'default') or design YAML, synthesised and certified at start-up when"
+    " neither gain_set.* parameters nor gains_file are given"
+)
+TRIGGER_PHASE = descriptor(
+    "first separation phase that selects mode 2 (1 = BOLT_FIRED = t0 .. 5 = LATERAL_PUSH_DONE)",
+    integer_range=(1, 5),
+)
+U_LIMIT = descriptor(
+    "elevator saturation of the absolute command, |delta_e| <= u_limit_rad [rad]; 0 = none."
+    " Applied in flight from the next state on and republished on /fairsep/gain_set",
+    read_only=False,
+    floating_range=(0.0, 0.5 * math.pi),
+    constraints="must exceed |u_trim_rad|",
+)
+X_TRIM = descriptor(
+    "operating points x0_j = [omega_z rad/s, alpha rad] the law is flown about, n values per"
+    " mode (or n for all modes)"
+)
+U_TRIM = descriptor("trim elevator u0_j [rad], one per mode (or one for all modes)")
+MAX_OMEGA = descriptor(
+    "watchdog: a state with |omega_z| above this is held, not fed to the law [rad/s]",
+    read_only=False,
+    constraints="finite, > 0",
+)
+MAX_ALPHA = descriptor(
+    "watchdog: a state with |alpha| above this is held, not fed to the law [rad]",
+    read_only=False,
+    floating_range=(0.0, 0.5 * math.pi),
+    constraints="> 0",
+)
+STALE = descriptor(
+    "watchdog: a state older than this against sim time is held, not fed to the law [s]",
+    read_only=False,
+    constraints="finite, > 0",
+)
+STATUS_PERIOD = descriptor(
+    "publish a ControllerStatus every this many states (and at every switch, hold, saturated"
+    " command and separation event) [states]",
+    read_only=False,
+    integer_range=(1, 2**31 - 1),
+)
+DIAGNOSTIC_PERIOD = descriptor(
+    "publish /diagnostics every this many states (and at every change of the watchdog verdict)"
+    " [states]",
+    read_only=False,
+    integer_range=(1, 2**31 - 1),
+)
+GAIN_SET = descriptor(
+    "the certified gain set (a gains file from 'synthesize', passed with --params-file);"
+    " re-certified at start-up"
+)
+
+
+def _refuse_unknown_gain_set_names(design: Design, overrides: dict[str, Any]) -> None:
+    """Raise ParameterError for a ``gain_set.*`` name the gains file layout does not have."""
+    known = {PARAMETER_PREFIX + name for name in flatten(design_to_parameters(design))}
+    unknown = set(overrides) - known
+    if unknown:
+        raise ParameterError(f"controller: {unknown_parameter_message(unknown, known)}")
 
 
 class ControllerNode(Node):
     """See the module docstring."""
 
     def __init__(self, **node_options: Any) -> None:
-        super().__init__(
-            "controller",
-            automatically_declare_parameters_from_overrides=True,
-            **node_options,
+        super().__init__("controller", **node_options)
+        gains_file = str(declare(self, "gains_file", "", GAINS_FILE))
+        design_name = str(declare(self, "design", "default", DESIGN))
+        self.trigger_phase = int(
+            declare(self, "trigger_phase", DEFAULT_TRIGGER_PHASE, TRIGGER_PHASE)
         )
-        gains_file = str(self._param("gains_file", ""))
-        design_name = str(self._param("design", "default"))
-        self.trigger_phase = int(self._param("trigger_phase", DEFAULT_TRIGGER_PHASE))
-        u_limit = float(self._param("u_limit_rad", DEFAULT_U_LIMIT_RAD))
-        x_trim = [float(v) for v in self._param("x_trim", [0.0, 0.0])]
-        u_trim = [float(v) for v in self._param("u_trim_rad", [0.0])]
+        u_limit = float(declare(self, "u_limit_rad", DEFAULT_U_LIMIT_RAD, U_LIMIT))
+        x_trim = [float(v) for v in declare(self, "x_trim", [0.0, 0.0], X_TRIM)]
+        u_trim = [float(v) for v in declare(self, "u_trim_rad", [0.0], U_TRIM)]
+        defaults = WatchdogLimits()
         limits = WatchdogLimits(
-            max_abs_omega_z_rad_s=float(self._param("max_abs_omega_z_rad_s", 3.0)),
-            max_abs_alpha_rad=float(self._param("max_abs_alpha_rad", 0.6)),
-            stale_limit_s=float(self._param("stale_limit_s", 0.05)),
+            max_abs_omega_z_rad_s=float(
+                declare(self, "max_abs_omega_z_rad_s", defaults.max_abs_omega_z_rad_s, MAX_OMEGA)
+            ),
+            max_abs_alpha_rad=float(
+                declare(self, "max_abs_alpha_rad", defaults.max_abs_alpha_rad, MAX_ALPHA)
+            ),
+            stale_limit_s=float(declare(self, "stale_limit_s", defaults.stale_limit_s, STALE)),
         )
-        self.diagnostic_period_steps = int(self._param("diagnostic_period_steps", 1000))
-        self.status_period_steps = int(self._param("status_period_steps", 10))
-        if self.status_period_steps < 1 or self.diagnostic_period_steps < 1:
-            raise ValueError("status_period_steps and diagnostic_period_steps must be >= 1")
+        self.diagnostic_period_steps = int(
+            declare(self, "diagnostic_period_steps", 1000, DIAGNOSTIC_PERIOD)
+        )
+        self.status_period_steps = int(declare(self, "status_period_steps", 10, STATUS_PERIOD))
+        overrides = declare_overrides(self, PARAMETER_PREFIX, GAIN_SET)
+        refuse_unknown_parameters(self, allowed_prefixes=(PARAMETER_PREFIX,))
 
-        overrides = {
-            name: parameter.value
-            for name, parameter in self._parameters.items()
-            if name.startswith("gain_set.")
-        }
         self.design, self.design_source = resolve_design(overrides, gains_file, design_name)
+        if overrides:
+            _refuse_unknown_gain_set_names(self.design, overrides)
         self.law = SwitchingStateFeedback(self.design, None)  # saturation: the supervisor's
         n_states = len(self.design.state_order)
         if len(x_trim) % n_states:
@@ -130,15 +218,60 @@ class ControllerNode(Node):
         self.states_answered = 0
         self.last_stamp = Time()
         self._last_reason = ""
+        self._limits_changed = False
+        # Validation before a `ros2 param set` is accepted, the change applied after it: no
+        # work is added to the per-state path (the law reads the supervisor's attributes).
+        self.add_on_set_parameters_callback(self._validate_parameters)
+        self.add_post_set_parameters_callback(self._apply_parameters)
         self.get_logger().info(
             f"flying gain set {self.design.id} ({self.design_source}; theorem"
             f" {self.design.theorem}, {self.design.status}); trigger phase {self.trigger_phase}"
         )
 
-    def _param(self, name: str, default: Any) -> Any:
-        if self.has_parameter(name):
-            return self.get_parameter(name).value
-        return self.declare_parameter(name, default).value
+    # --- parameters changed in flight -----------------------------------------------------------
+    def _tuning(self, parameters: list[Parameter[Any]]) -> tuple[float, WatchdogLimits]:
+        """The (u_limit_rad, watchdog limits) the node would fly after ``parameters``.
+
+        Raises:
+            SupervisorError: a limit is not finite and positive, or the saturation cuts the trim.
+        """
+        new = {parameter.name: parameter.value for parameter in parameters}
+        limits = self.supervisor.limits
+        u_limit = float(new.get("u_limit_rad", self.gain_set_msg.u_limit))
+        limits = WatchdogLimits(
+            max_abs_omega_z_rad_s=float(
+                new.get("max_abs_omega_z_rad_s", limits.max_abs_omega_z_rad_s)
+            ),
+            max_abs_alpha_rad=float(new.get("max_abs_alpha_rad", limits.max_abs_alpha_rad)),
+            stale_limit_s=float(new.get("stale_limit_s", limits.stale_limit_s)),
+        )
+        self.supervisor.check_u_limit(u_limit if u_limit > 0.0 else None)
+        return u_limit, limits
+
+    def _validate_parameters(self, parameters: list[Parameter[Any]]) -> SetParametersResult:
+        """Accept a ``ros2 param set`` only if the law can fly the new values (before setting)."""
+        try:
+            self._tuning(parameters)
+        except SupervisorError as error:
+            return SetParametersResult(successful=False, reason=str(error))
+        return SetParametersResult(successful=True)
+
+    def _apply_parameters(self, parameters: list[Parameter[Any]]) -> None:
+        """Fly the parameters just set; republish the GainSet / diagnostics; log the change."""
+        names = {parameter.name for parameter in parameters}
+        u_limit, limits = self._tuning(parameters)
+        self.supervisor.retune(u_limit if u_limit > 0.0 else None, limits)
+        self.status_period_steps = int(self.get_parameter("status_period_steps").value)
+        self.diagnostic_period_steps = int(self.get_parameter("diagnostic_period_steps").value)
+        changed = ", ".join(f"{p.name} = {p.value}" for p in parameters)
+        self.get_logger().info(f"parameters changed in flight: {changed}")
+        if "u_limit_rad" in names:
+            self.gain_set_msg.u_limit = u_limit
+            self.gain_set_msg.header.stamp = self.get_clock().now().to_msg()
+            self.gain_set_pub.publish(self.gain_set_msg)
+        if names & set(WATCHDOG_PARAMETERS):
+            self._limits_changed = True
+            self._publish_diagnostics(self._last_reason)
 
     # --- callbacks ----------------------------------------------------------------------------
     def _on_separation(self, event: SeparationEvent) -> None:
@@ -218,6 +351,12 @@ class ControllerNode(Node):
             KeyValue(key="missed_steps", value=str(supervisor.missed_steps)),
             KeyValue(key="late_steps", value=str(supervisor.late_steps)),
         ]
+        if self._limits_changed:
+            limits = supervisor.limits
+            status.values += [
+                KeyValue(key=name, value=repr(float(getattr(limits, name))))
+                for name in WATCHDOG_PARAMETERS
+            ]
         array = DiagnosticArray()
         array.header.stamp = self.last_stamp
         array.status = [status]

@@ -25,7 +25,7 @@ import numpy as np
 
 from fairsep_common.design import Design, Disk
 from fairsep_common.errors import FairsepError
-from fairsep_common.gains_file import write_gains_yaml
+from fairsep_common.gains_file import NODE_NAME, write_gains_yaml
 from fairsep_common.plant import load_plant
 from fairsep_control.core.errors import FairsepControlError
 from fairsep_control.core.synthesis import (
@@ -102,6 +102,13 @@ def _parser() -> argparse.ArgumentParser:
         "--out",
         metavar="FILE",
         help="write the certified gains as a ROS 2 parameter file for the controller node",
+    )
+    parser.add_argument(
+        "--node-name",
+        default=NODE_NAME,
+        metavar="NAME",
+        help="node the --out file is filed under (default '/**': any node name, e.g. a"
+        " controller renamed with -r __node:=...)",
     )
     parser.add_argument("--json", action="store_true", help="print one JSON object")
     parser.add_argument(
@@ -259,7 +266,7 @@ def main(argv: Sequence[str] | None = None) -> int:
             return _sweep(synthesizer, request, args.sweep_radius, args.json)
         design = synthesizer.design(request.disk)
         if design.status == "certified" and args.out:
-            write_gains_yaml(design, args.out)
+            write_gains_yaml(design, args.out, args.node_name)
     except FairsepError as error:
         print(f"{PROGRAM}: error: {error}", file=sys.stderr)
         return EXIT_REFUSED

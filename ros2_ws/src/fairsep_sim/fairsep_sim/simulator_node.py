@@ -30,7 +30,15 @@ from rclpy.node import Node, NodeNameNonExistentError
 from rosgraph_msgs.msg import Clock
 
 from fairsep_common.errors import FairsepError
+from fairsep_common.exit_codes import (
+    EXIT_INCOMPLETE,
+    EXIT_INTERRUPTED,
+    EXIT_INVALID_INPUT,
+    EXIT_OK,
+    EXIT_REFUSED,
+)
 from fairsep_common.ros.executors import make_executor
+from fairsep_common.ros.parameters import declare, descriptor, refuse_unknown_parameters
 from fairsep_common.ros.stamps import time_msg
 from fairsep_common.ros.topics import (
     AERO_DISTURBANCE_TOPIC,
@@ -74,6 +82,43 @@ LOOP_TOPICS = frozenset(
 )
 
 
+SCENARIO = descriptor("scenario name (e.g. separation-nonlinear) or scenario YAML file")
+MODE = descriptor(
+    "lockstep: wait for the command of every step; realtime: paced by the wall clock",
+    constraints="lockstep or realtime",
+)
+CONTROL_RATE = descriptor("control (and state publication) rate [Hz]", constraints="> 0")
+SUBSTEPS = descriptor("RK4 integration substeps per control period", integer_range=(1, 10_000))
+SEPARATION_TIME = descriptor("separation start t0 (bolt fired), sim time [s]")
+DURATION = descriptor("flight duration, sim time [s]", constraints="> 0")
+COMMAND_TIMEOUT = descriptor(
+    "lockstep: wall time to wait for a step's command before holding the last one and"
+    " counting it missed [s]",
+    constraints="> 0",
+)
+DEPARTURE_TIMEOUT = descriptor(
+    "wall time without any command after which the controller counts as departed and the run"
+    " ends (exit 4); the run also ends at once when no node publishes commands any more [s]",
+    constraints="> 0",
+)
+DISCOVERY_TIMEOUT = descriptor("wall time to wait for the controller before giving up [s]")
+MIN_STATE_SUBSCRIBERS = descriptor(
+    "subscribers of the state topic needed before the run starts (2 with a recorder)",
+    integer_range=(0, 1000),
+)
+WAIT_FOR_SUBSCRIBER_NODE = descriptor(
+    "node that must subscribe to every loop topic before the run starts (the recorder's"
+    " subscriber node); '' = none"
+)
+START_DELAY = descriptor("settle time after the peers are discovered [s]")
+EVENT_HANDSHAKE = descriptor(
+    "lockstep: at a separation phase wait for the controller's acknowledgement before the"
+    " state of that step"
+)
+HANDSHAKE_TIMEOUT = descriptor("wall time to wait for the separation handshake [s]")
+PROGRESS_PERIOD = descriptor("wall time between progress log lines and run status [s]")
+
+
 class Phase(Enum):
     """Where the simulator is in its run."""
 
@@ -88,28 +133,39 @@ class SimulatorNode(Node):
 
     def __init__(self, **node_options: Any) -> None:
         super().__init__("simulator", **node_options)
-        self.scenario_name = str(self.declare_parameter("scenario", "separation-nonlinear").value)
-        self.mode = str(self.declare_parameter("mode", "lockstep").value)
-        control_rate_hz = float(self.declare_parameter("control_rate_hz", 1000.0).value)
-        substeps = int(self.declare_parameter("substeps", 4).value)
-        separation_time_s = float(self.declare_parameter("separation_time_s", 20.0).value)
-        duration_s = float(self.declare_parameter("duration_s", 40.0).value)
-        self.command_timeout_s = float(self.declare_parameter("command_timeout_s", 0.5).value)
-        self.discovery_timeout_s = float(self.declare_parameter("discovery_timeout_s", 30.0).value)
-        self.min_state_subscribers = int(self.declare_parameter("min_state_subscribers", 1).value)
-        self.wait_for_subscriber_node = str(
-            self.declare_parameter("wait_for_subscriber_node", "").value
+        self.scenario_name = str(declare(self, "scenario", "separation-nonlinear", SCENARIO))
+        self.mode = str(declare(self, "mode", "lockstep", MODE))
+        control_rate_hz = float(declare(self, "control_rate_hz", 1000.0, CONTROL_RATE))
+        substeps = int(declare(self, "substeps", 4, SUBSTEPS))
+        separation_time_s = float(declare(self, "separation_time_s", 20.0, SEPARATION_TIME))
+        duration_s = float(declare(self, "duration_s", 40.0, DURATION))
+        self.command_timeout_s = float(declare(self, "command_timeout_s", 0.5, COMMAND_TIMEOUT))
+        self.departure_timeout_s = float(
+            declare(self, "departure_timeout_s", 5.0, DEPARTURE_TIMEOUT)
         )
-        self.start_delay_s = float(self.declare_parameter("start_delay_s", 0.0).value)
-        self.event_handshake = bool(self.declare_parameter("event_handshake", True).value)
-        self.handshake_timeout_s = float(self.declare_parameter("handshake_timeout_s", 1.0).value)
-        self.progress_period_s = float(self.declare_parameter("progress_period_s", 2.0).value)
+        self.discovery_timeout_s = float(
+            declare(self, "discovery_timeout_s", 30.0, DISCOVERY_TIMEOUT)
+        )
+        self.min_state_subscribers = int(
+            declare(self, "min_state_subscribers", 1, MIN_STATE_SUBSCRIBERS)
+        )
+        self.wait_for_subscriber_node = str(
+            declare(self, "wait_for_subscriber_node", "", WAIT_FOR_SUBSCRIBER_NODE)
+        )
+        self.start_delay_s = float(declare(self, "start_delay_s", 0.0, START_DELAY))
+        self.event_handshake = bool(declare(self, "event_handshake", True, EVENT_HANDSHAKE))
+        self.handshake_timeout_s = float(
+            declare(self, "handshake_timeout_s", 1.0, HANDSHAKE_TIMEOUT)
+        )
+        self.progress_period_s = float(declare(self, "progress_period_s", 2.0, PROGRESS_PERIOD))
+        refuse_unknown_parameters(self)
         if self.mode not in MODES:
             raise ValueError(f"parameter 'mode' must be one of {MODES}, got {self.mode!r}")
         for name, value in (
             ("control_rate_hz", control_rate_hz),
             ("duration_s", duration_s),
             ("command_timeout_s", self.command_timeout_s),
+            ("departure_timeout_s", self.departure_timeout_s),
         ):
             if not (math.isfinite(value) and value > 0.0):
                 raise ValueError(f"parameter '{name}' must be finite and > 0, got {value}")
@@ -153,7 +209,10 @@ class SimulatorNode(Node):
         self.late_commands = 0
         self.handshake_timeouts = 0
         self.commands_received = 0
-        self.exit_code = 0
+        self.exit_code = EXIT_OK
+        #: Wall time the current stretch of missed commands began (None: commands flow).
+        self._missing_since: float | None = None
+        self._missed_in_episode = 0
         self._published_at = time.monotonic()
         self._started_at = time.monotonic()
         self._wall_start = 0.0
@@ -211,6 +270,8 @@ class SimulatorNode(Node):
         current = self.current
         if current is None or command.step != current.step:
             return  # an answer to an old step (after a timeout) or before the start
+        if self._missing_since is not None:
+            self._commands_resumed(command.step)
         if not math.isfinite(command.delta_e):
             self.get_logger().warning(f"non-finite command at step {command.step}; holding")
         else:
@@ -234,7 +295,7 @@ class SimulatorNode(Node):
                     f" {self.context.get_domain_id()}: another simulation is running there;"
                     " two would fly one controller. Use another ROS_DOMAIN_ID."
                 )
-                self.exit_code = 3
+                self.exit_code = EXIT_REFUSED
                 self.phase = Phase.DONE
             elif self._peers_ready():
                 self._start()
@@ -245,7 +306,7 @@ class SimulatorNode(Node):
                     f" need {self.min_state_subscribers}) and a publisher on"
                     f" {ELEVATOR_COMMAND_TOPIC}"
                 )
-                self.exit_code = 3
+                self.exit_code = EXIT_REFUSED
                 self.phase = Phase.DONE
             return
         if self.phase is Phase.AWAITING_EVENT_ACK:
@@ -262,14 +323,56 @@ class SimulatorNode(Node):
         if self.mode == "realtime":
             if not self.fresh_command:
                 self.late_commands += 1
+                if self._controller_departed(now):
+                    return
             self._advance()
         elif now - self._published_at > self.command_timeout_s:
+            if self._controller_departed(now):
+                return
             self.missed_commands += 1
-            self.get_logger().warning(
-                f"no command for step {self.current.step if self.current else -1} within"
-                f" {self.command_timeout_s:g} s; holding {self.last_command_rad:.4g} rad"
-            )
+            self._missed_in_episode += 1
+            if self._missed_in_episode == 1:  # one warning per episode, not per step
+                self.get_logger().warning(
+                    f"no command for step {self.current.step if self.current else -1} within"
+                    f" {self.command_timeout_s:g} s; holding {self.last_command_rad:.4g} rad"
+                    f" (the run ends if none arrives for {self.departure_timeout_s:g} s)"
+                )
             self._advance()
+
+    def _controller_departed(self, now: float) -> bool:
+        """End the run if the controller has left: no command publisher, or none for too long.
+
+        Called only when a command is overdue (never on the per-step path). Returns True when
+        the run was ended (phase DONE, exit code EXIT_INCOMPLETE).
+        """
+        if self._missing_since is None:
+            self._missing_since = self._published_at
+        silent_s = now - self._missing_since
+        if self.count_publishers(ELEVATOR_COMMAND_TOPIC) == 0:
+            reason = f"no node publishes {ELEVATOR_COMMAND_TOPIC} any more"
+        elif silent_s > self.departure_timeout_s:
+            reason = f"no command for {silent_s:.1f} s (departure_timeout_s)"
+        else:
+            return False
+        step = self.current.step if self.current else -1
+        self.get_logger().error(
+            f"the controller has departed at step {step}/{self.sim.n_steps}: {reason};"
+            f" ending the run (exit code {EXIT_INCOMPLETE})"
+        )
+        self.exit_code = EXIT_INCOMPLETE
+        self.phase = Phase.DONE
+        sim_time = self.current.t_s if self.current else 0.0
+        self._publish_status(step, sim_time, math.nan, done=False)
+        return True
+
+    def _commands_resumed(self, step: int) -> None:
+        """Close an episode of missed commands (logged once, with its length)."""
+        if self._missed_in_episode:
+            self.get_logger().info(
+                f"commands resumed at step {step} after {self._missed_in_episode} missed"
+            )
+        self._missing_since = None
+        self._missed_in_episode = 0
 
     # --- stepping -----------------------------------------------------------------------------
     def _start(self) -> None:
@@ -429,7 +532,11 @@ class SimulatorNode(Node):
 
 
 def main(args: list[str] | None = None) -> None:
-    """Run the simulator until the scenario is flown; exit non-zero on bad input."""
+    """Run the simulator until the scenario is flown; exit codes as in docs/ros.md.
+
+    0 flown; 2 bad parameter or scenario; 3 no controller discovered, or another simulation in
+    the ROS domain; 4 the controller departed during the run; 130 interrupted before the end.
+    """
     rclpy.init(args=args)
     node: SimulatorNode | None = None
     code = 0
@@ -442,10 +549,10 @@ def main(args: list[str] | None = None) -> None:
         code = node.exit_code
         node.wait_for_delivery()
     except (KeyboardInterrupt, ExternalShutdownException):
-        code = 130 if node is None or node.phase is not Phase.DONE else 0
+        code = EXIT_INTERRUPTED if node is None or node.phase is not Phase.DONE else node.exit_code
     except (ValueError, OSError, FairsepError) as error:  # bad parameters or scenario
         print(f"simulator: {error}", file=sys.stderr)
-        code = 2
+        code = EXIT_INVALID_INPUT
     finally:
         if node is not None:
             node.destroy_node()
