@@ -1,4 +1,7 @@
-"""Damaged copies of real bags: a clear one-line error (exit 2), or a partial analysis (exit 3)."""
+"""Damaged copies of real bags: a clear one-line error (exit 2), or an incomplete flight (exit 4).
+
+Incomplete: a partial bag, a flight cut short, or states without commands (docs/ros.md).
+"""
 
 from __future__ import annotations
 
@@ -9,10 +12,12 @@ from pathlib import Path
 import pytest
 from mcap.reader import make_reader
 
+from fairsep_common.exit_codes import EXIT_INCOMPLETE, EXIT_INVALID_INPUT
+
 from .conftest import ANALYZE, copy_run, rewrite_bag
 
-EXIT_ERROR = 2
-EXIT_PARTIAL = 3
+EXIT_ERROR = EXIT_INVALID_INPUT
+EXIT_PARTIAL = EXIT_INCOMPLETE
 
 
 def analyze(path: Path) -> subprocess.CompletedProcess[str]:
@@ -144,3 +149,37 @@ def test_changed_field_type_is_incompatible(linear_run: Path, tmp_path: Path, fi
 
     bag = rewrite_bag(linear_run / "bag", tmp_path / "bag", edit_definition=retyped)
     assert_clear_error(analyze(bag), "VehicleState", field, "incompatible message version")
+
+
+def test_states_without_commands_make_the_flight_incomplete(
+    linear_run: Path, tmp_path: Path
+) -> None:
+    run = tmp_path / "run"
+    run.mkdir()
+    rewrite_bag(linear_run / "bag", run / "bag", drop_topics=["/fairsep/elevator_cmd"])
+    result = subprocess.run(
+        [str(ANALYZE), str(run), "--no-figures"],
+        capture_output=True,
+        text=True,
+        timeout=120,
+        check=False,
+    )
+    assert result.returncode == EXIT_INCOMPLETE, result.stdout + result.stderr
+    states = json.loads((linear_run / "summary.json").read_text())["states"]
+    assert f"{states} state(s) without a command" in result.stderr
+    (summary_line,) = [line for line in result.stdout.splitlines() if " states" in line]
+    assert "INCOMPLETE" in summary_line and "without a command" in summary_line
+
+
+def test_flight_cut_short_against_its_plan_is_incomplete(linear_run: Path, tmp_path: Path) -> None:
+    """The run's summary.json planned more steps than the bag holds (a simulator cut short)."""
+    run = copy_run(linear_run, tmp_path / "run")
+    summary = json.loads((run / "summary.json").read_text())
+    assert summary["completed"] is True
+    planned = summary["planned_steps"]
+    summary["planned_steps"] = planned * 2
+    (run / "summary.json").write_text(json.dumps(summary))
+    result = analyze(run)
+    assert result.returncode == EXIT_INCOMPLETE, result.stderr
+    assert f"cut short: last state step {planned} of {planned * 2}" in result.stderr
+    assert analyze(linear_run).returncode == 0  # the complete original

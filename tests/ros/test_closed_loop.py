@@ -16,6 +16,7 @@ from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from rclpy.parameter import Parameter
 
 from fairsep_common.bag.reader import read_flight
+from fairsep_common.exit_codes import EXIT_INCOMPLETE
 from fairsep_common.gains_file import write_gains_yaml
 from fairsep_common.ros.stamps import stamp_seconds
 from fairsep_common.ros.topics import (
@@ -43,6 +44,7 @@ from ros_harness import INSTALL_DIR, SCENARIO, RosTestEnv, fly_scenario, peer_pr
 PEERS = Path(__file__).resolve().parent / "peers"
 CONTROLLER = INSTALL_DIR / "fairsep_control" / "lib" / "fairsep_control" / "controller"
 SIMULATOR = INSTALL_DIR / "fairsep_sim" / "lib" / "fairsep_sim" / "simulator"
+ANALYZE = INSTALL_DIR / "fairsep_analysis" / "lib" / "fairsep_analysis" / "analyze"
 LINEAR = "paper-3.2-linear-uncertain"
 
 
@@ -347,6 +349,18 @@ def test_ctrl_c_stops_every_node_and_closes_the_bag(tmp_path: Path, gains_file: 
     assert log.state_step.tolist() == list(range(log.state_step.size))
     for name in ("simulator", "controller", "recorder"):
         assert (run / "logs" / f"{name}.log").is_file()
+    assert summary["completed"] is False and summary["planned_steps"] == 60000
+    # analyze says the flight was cut short, in its summary line and with a non-zero exit
+    analyzed = subprocess.run(
+        [str(ANALYZE), str(run), "--no-figures"],
+        capture_output=True,
+        text=True,
+        timeout=120,
+        check=False,
+    )
+    assert analyzed.returncode == EXIT_INCOMPLETE, analyzed.stdout + analyzed.stderr
+    (line,) = [text for text in analyzed.stdout.splitlines() if " states (INCOMPLETE" in text]
+    assert "cut short: last state step" in line and "of 60000" in line
 
 
 def test_a_longer_recorded_run_has_every_step(tmp_path: Path, gains_file: Path) -> None:

@@ -2,14 +2,17 @@
 
 ``analyze RUN`` where RUN is a run directory (``runs/<stamp>-<scenario>/``, holding ``bag/``) or
 a bag directory. Writes ``RUN/report/{report.md, metrics.json, *.png}`` (``--out`` elsewhere).
-Exit status: 0 = analysed; 3 = analysed, but the bag is partial (unfinished or damaged; the
-report says so and the reason is printed); 2 = cannot be analysed (one line on stderr naming
-the problem, nothing written).
+Exit status (the table in docs/ros.md): 0 = analysed, the flight complete; 4 = analysed, but the
+flight is incomplete: the bag is partial (unfinished or damaged), the flight was cut short (the
+run's ``summary.json`` says the simulator did not fly every planned step), or states lack
+commands; the report says so and one line on stderr names why; 2 = cannot be analysed (one line
+on stderr naming the problem, nothing written).
 """
 
 from __future__ import annotations
 
 import argparse
+import json
 import sys
 import time
 from pathlib import Path
@@ -19,10 +22,17 @@ from fairsep_analysis.report import render_markdown, write_metrics
 from fairsep_common.bag.metadata import METADATA_FILE
 from fairsep_common.bag.reader import read_flight
 from fairsep_common.errors import FairsepError
+from fairsep_common.exit_codes import (
+    EXIT_INCOMPLETE,
+    EXIT_INTERRUPTED,
+    EXIT_INVALID_INPUT,
+    EXIT_OK,
+)
 
-EXIT_OK = 0
-EXIT_ERROR = 2
-EXIT_PARTIAL = 3
+EXIT_ERROR = EXIT_INVALID_INPUT
+EXIT_PARTIAL = EXIT_INCOMPLETE
+#: What ``scenario`` writes beside the bag (planned steps, whether the simulator finished).
+RUN_SUMMARY = "summary.json"
 
 
 def resolve_run(path: Path) -> tuple[Path, Path, str]:
@@ -33,6 +43,38 @@ def resolve_run(path: Path) -> tuple[Path, Path, str]:
     if is_bag and path.name == "bag":
         return path, path.parent / "report", path.parent.name
     return path, path / "report", path.name
+
+
+def run_summary(bag_dir: Path) -> dict[str, object]:
+    """The ``scenario`` summary beside a bag ({} if there is none or it is unreadable)."""
+    try:
+        summary = json.loads((bag_dir.parent / RUN_SUMMARY).read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return {}
+    return summary if isinstance(summary, dict) else {}
+
+
+def incomplete_reasons(metrics: dict[str, object], summary: dict[str, object]) -> list[str]:
+    """Why a flight is incomplete ([] if it is not): partial bag, cut short, states uncommanded.
+
+    Args:
+        metrics: the analysis metrics of the flight.
+        summary: the run's ``summary.json`` (may be empty: then only the bag is judged).
+    """
+    reasons = []
+    if metrics["partial"]:
+        reasons.append(f"partial bag: {metrics['partial_reason']}")
+    planned = summary.get("planned_steps")
+    last_step = metrics["last_step"]
+    if isinstance(planned, int) and isinstance(last_step, int) and last_step < planned:
+        reasons.append(f"cut short: last state step {last_step} of {planned}")
+    elif summary.get("completed") is False:
+        reasons.append("cut short: the simulator did not finish the run")
+    lockstep = metrics["lockstep"]
+    missing = lockstep.get("states_without_command", 0) if isinstance(lockstep, dict) else 0
+    if missing:
+        reasons.append(f"{missing} state(s) without a command")
+    return reasons
 
 
 def analyse_paths(
@@ -104,12 +146,17 @@ def main(argv: list[str] | None = None) -> None:
         print(f"analyze: {error}", file=sys.stderr)
         sys.exit(EXIT_ERROR)
     except KeyboardInterrupt:
-        sys.exit(130)
-    partial = [a.metrics for a in analyses if a.metrics["partial"]]
-    for metrics in partial:
-        print(
-            f"analyze: partial bag {metrics['bag']}: {metrics['partial_reason']}", file=sys.stderr
-        )
+        sys.exit(EXIT_INTERRUPTED)
+    incomplete: dict[str, list[str]] = {}
+    for analysis in analyses:
+        metrics = analysis.metrics
+        reasons = incomplete_reasons(metrics, run_summary(Path(metrics["bag"])))
+        if reasons:
+            incomplete[metrics["bag"]] = reasons
+            print(
+                f"analyze: incomplete flight {metrics['bag']}: {'; '.join(reasons)}",
+                file=sys.stderr,
+            )
     if not args.quiet:
         for analysis in analyses:
             metrics = analysis.metrics
@@ -126,13 +173,15 @@ def main(argv: list[str] | None = None) -> None:
             )
             peak_text = "–" if peak is None else f"{peak * 57.29577951308232:.3f} deg/s"
             settle = post["settling_time_s"]
+            reasons = incomplete.get(metrics["bag"], [])
             print(
-                f"{metrics['bag']}: {metrics['states']} states; peak |omega_z| after switch"
-                f" {peak_text}; omega_z settling"
+                f"{metrics['bag']}: {metrics['states']} states"
+                + (f" (INCOMPLETE: {'; '.join(reasons)})" if reasons else "")
+                + f"; peak |omega_z| after switch {peak_text}; omega_z settling"
                 f" {'not settled' if settle is None else f'{settle:.3f} s'}; decay bound {verdict}"
             )
         print(f"report: {target / 'report.md'} ({time.perf_counter() - started:.2f} s)")
-    sys.exit(EXIT_PARTIAL if partial else EXIT_OK)
+    sys.exit(EXIT_INCOMPLETE if incomplete else EXIT_OK)
 
 
 __all__ = ["analyse_paths", "main", "resolve_run"]

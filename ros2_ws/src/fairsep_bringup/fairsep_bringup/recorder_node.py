@@ -60,6 +60,7 @@ from fairsep_common.bag.definitions import (
 )
 from fairsep_common.bag.metadata import BagError, Qos, TopicSpec, qos_profile
 from fairsep_common.bag.writer import BackgroundBagWriter, BagWriter
+from fairsep_common.exit_codes import EXIT_FAILED, EXIT_INVALID_INPUT, EXIT_OK
 from fairsep_common.ros import topics
 from fairsep_common.ros.parameters import declare, descriptor, refuse_unknown_parameters
 
@@ -530,7 +531,7 @@ def main(args: Sequence[str] | None = None) -> int:
     except (BagError, ValueError) as error:
         print(f"recorder: {error}", file=sys.stderr)
         rclpy.try_shutdown()
-        return 2
+        return EXIT_INVALID_INPUT
     executor = SingleThreadedExecutor()
     executor.add_node(node)
     try:
@@ -545,7 +546,7 @@ def main(args: Sequence[str] | None = None) -> int:
         rclpy.try_shutdown()
         for signum, handler in previous.items():
             signal.signal(signum, handler)
-    return 0 if ok else 1
+    return EXIT_OK if ok else EXIT_FAILED  # stopped by SIGINT/SIGTERM is its normal end
 
 
 if __name__ == "__main__":

@@ -41,6 +41,13 @@ from rclpy.signals import SignalHandlerOptions
 from fairsep_bringup.recorder_node import subscriber_node_name
 from fairsep_common.bag.reader import FlightLogError, format_summary, read_flight, summarise
 from fairsep_common.errors import FairsepError
+from fairsep_common.exit_codes import (
+    EXIT_FAILED,
+    EXIT_INCOMPLETE,
+    EXIT_INTERRUPTED,
+    EXIT_INVALID_INPUT,
+    EXIT_REFUSED,
+)
 from fairsep_common.gains_file import load_gains_yaml
 from fairsep_common.ros.topics import (
     CONTROLLER_STATUS_TOPIC,
@@ -311,11 +318,11 @@ def run_scenario(args: argparse.Namespace) -> int:
         )
     except FairsepError as error:
         print(f"scenario: {error}", file=sys.stderr)
-        return 2
+        return EXIT_INVALID_INPUT
     x_trim, u_trim = operating_points(probe)
     if mismatch := design_plant_mismatch(args, scenario.plant.name if scenario.plant else None):
         print(f"scenario: {mismatch}", file=sys.stderr)
-        return 2
+        return EXIT_INVALID_INPUT
     stamp = dt.datetime.now(dt.UTC).strftime("%Y%m%dT%H%M%SZ")
     run_dir = Path(args.runs_dir) / f"{stamp}-{scenario.name}"
     log_dir = run_dir / "logs"
@@ -352,6 +359,7 @@ def run_scenario(args: argparse.Namespace) -> int:
     children: list[Child] = []
     interrupted = False
     code = 0
+    sim_code: int | None = None
     final_rtf = math.nan
     monitor = RunMonitor()
     try:
@@ -385,14 +393,15 @@ def run_scenario(args: argparse.Namespace) -> int:
                 f"\n{log_tail(sim)}",
                 file=sys.stderr,
             )
-            code = 1
+            # Refused (3) and incomplete (4) mean the same for the run; anything else: failed.
+            code = sim_code if sim_code in (EXIT_REFUSED, EXIT_INCOMPLETE) else EXIT_FAILED
     except KeyboardInterrupt:
         interrupted = True
         print("\nscenario: interrupted; stopping nodes and closing the bag", file=sys.stderr)
-        code = 130
+        code = EXIT_INTERRUPTED
     except ScenarioRunError as error:
         print(f"scenario: {error}", file=sys.stderr)
-        code = 2
+        code = EXIT_INVALID_INPUT
     finally:
         for child in reversed(children):  # simulator, controller, recorder last
             exit_code = stop(child)
@@ -406,7 +415,7 @@ def run_scenario(args: argparse.Namespace) -> int:
                     f" (log: {log_dir}/{child.name}.log)",
                     file=sys.stderr,
                 )
-                code = code or 1
+                code = code or EXIT_FAILED
         monitor.close()
     if args.no_record or not bag_dir.exists():
         return code
@@ -414,10 +423,13 @@ def run_scenario(args: argparse.Namespace) -> int:
         summary = summarise(read_flight(bag_dir))
     except FlightLogError as error:
         print(f"scenario: {error}", file=sys.stderr)
-        return code or 1
+        return code or EXIT_FAILED
     summary["scenario"] = scenario.name
     summary["real_time_factor"] = final_rtf if not interrupted else math.nan
     summary["partial"] = interrupted
+    # What `analyze` judges a cut-short flight by: the steps planned and whether all were flown.
+    summary["planned_steps"] = int(probe.n_steps)
+    summary["completed"] = not interrupted and sim_code == 0 and math.isfinite(final_rtf)
     (run_dir / "summary.json").write_text(json.dumps(summary, indent=2, allow_nan=True) + "\n")
     text = format_summary(summary) + f"\nreal-time factor {summary['real_time_factor']:.2f}\n"
     (run_dir / "summary.txt").write_text(text)
@@ -473,11 +485,11 @@ def main(argv: list[str] | None = None) -> None:
     if args.domain_id is not None:
         if not 0 <= args.domain_id <= 232:
             print(f"scenario: --domain-id {args.domain_id}: must be 0..232", file=sys.stderr)
-            sys.exit(2)
+            sys.exit(EXIT_INVALID_INPUT)
         os.environ["ROS_DOMAIN_ID"] = str(args.domain_id)  # inherited by the node processes
     if args.gains and not Path(args.gains).is_file():
         print(f"scenario: --gains {args.gains}: no such file", file=sys.stderr)
-        sys.exit(2)
+        sys.exit(EXIT_INVALID_INPUT)
     # Ctrl-C reaches only us (children run in their own sessions); we stop them in order.
     signal.signal(signal.SIGTERM, _raise_interrupt)
     sys.exit(run_scenario(args))

@@ -33,6 +33,7 @@ from rclpy.parameter import Parameter
 from rclpy.signals import SignalHandlerOptions
 
 from fairsep_common.design import Design
+from fairsep_common.exit_codes import EXIT_INVALID_INPUT, EXIT_OK
 from fairsep_common.feedback import SwitchingStateFeedback
 from fairsep_common.gains_file import design_to_parameters
 from fairsep_common.phases import DEFAULT_TRIGGER_PHASE
@@ -376,7 +377,7 @@ class ControllerNode(Node):
 
 
 def main(args: list[str] | None = None) -> None:
-    """Run the controller until SIGINT/SIGTERM; exit 2 on refused gains or bad parameters.
+    """Run the controller until SIGINT/SIGTERM (exit 0); exit 2 on refused gains or parameters.
 
     rclpy's own signal handlers are not installed: they would invalidate the context at once,
     and the last commands could not be acknowledged by the recorder before the process exits.
@@ -386,7 +387,7 @@ def main(args: list[str] | None = None) -> None:
     for signum in (signal.SIGINT, signal.SIGTERM):
         signal.signal(signum, lambda received, _frame: stop_requested.append(received))
     node: ControllerNode | None = None
-    code = 0
+    code = EXIT_OK
     try:
         node = ControllerNode()
         executor = make_executor()
@@ -400,10 +401,10 @@ def main(args: list[str] | None = None) -> None:
             remaining = max(deadline - time.monotonic(), 0.0)
             publisher.wait_for_all_acked(Duration(nanoseconds=int(remaining * 1e9)))
     except (KeyboardInterrupt, ExternalShutdownException):
-        code = 0
+        code = EXIT_OK  # serving until stopped is the controller's work: stopped = done
     except (DesignSourceError, ValueError) as error:
         print(f"controller: {error}", file=sys.stderr)
-        code = 2
+        code = EXIT_INVALID_INPUT
     finally:
         if node is not None:
             node.destroy_node()
