@@ -26,14 +26,16 @@ from fairsep_common.ros.parameters import ParameterError
 from fairsep_common.ros.topics import (
     ELEVATOR_COMMAND_TOPIC,
     GAIN_SET_TOPIC,
+    SEPARATION_PHASE_TOPIC,
+    SEPARATION_TOPIC,
     STATE_TOPIC,
     latched_qos,
     stream_qos,
 )
 from fairsep_control.controller_node import ControllerNode
 from fairsep_control.core.synthesis import default_design_request, synthesize_request
-from fairsep_msgs.msg import ElevatorCommand, GainSet, VehicleState
-from fairsep_sim.simulator_node import SimulatorNode
+from fairsep_msgs.msg import ElevatorCommand, GainSet, SeparationEvent, VehicleState
+from fairsep_sim.simulator_node import Phase, SimulatorNode
 from ros_harness import INSTALL_DIR, RosTestEnv
 
 CONTROLLER = INSTALL_DIR / "fairsep_control" / "lib" / "fairsep_control" / "controller"
@@ -293,3 +295,31 @@ def test_every_visible_node_answers_list_parameters_within_1_s(
         )
         assert response.result.names, name
         assert time.monotonic() - started < 1.0, name
+
+
+def test_current_separation_phase_is_readable_at_once(
+    ros: RosTestEnv, controller: ControllerNode
+) -> None:
+    """An echo-like late subscriber (latched, depth 10) sees the current phase first and alone."""
+    simulator = ros.adopt(
+        SimulatorNode(
+            context=ros.context,
+            parameter_overrides=[
+                Parameter("scenario", value=LINEAR),
+                Parameter("duration_s", value=0.6),
+                Parameter("separation_time_s", value=0.2),
+            ],
+        )
+    )
+    ros.spin_until(lambda: simulator.phase is Phase.DONE, 60.0, "the flight")
+    late = ros.node("late_echo")
+    current: list[SeparationEvent] = []
+    history: list[SeparationEvent] = []
+    late.create_subscription(
+        SeparationEvent, SEPARATION_PHASE_TOPIC, current.append, latched_qos(10)
+    )
+    late.create_subscription(SeparationEvent, SEPARATION_TOPIC, history.append, latched_qos(10))
+    ros.spin_until(lambda: bool(current) and len(history) == 6, what="the latched phases")
+    ros.spin_for(0.2)
+    assert [event.phase for event in current] == [SeparationEvent.LATERAL_PUSH_DONE]
+    assert history[0].phase == SeparationEvent.ARMED  # why the history topic is not enough

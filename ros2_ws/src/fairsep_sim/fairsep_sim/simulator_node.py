@@ -47,10 +47,12 @@ from fairsep_common.ros.topics import (
     DIAGNOSTICS_TOPIC,
     ELEVATOR_COMMAND_TOPIC,
     GAIN_SET_TOPIC,
+    SEPARATION_PHASE_TOPIC,
     SEPARATION_TOPIC,
     SIMULATOR_STATUS_TOPIC,
     STATE_TOPIC,
     clock_qos,
+    latched_qos,
     run_status_qos,
     separation_qos,
     stream_publisher_qos,
@@ -187,6 +189,9 @@ class SimulatorNode(Node):
             SeparationEvent, SEPARATION_TOPIC, separation_qos()
         )
         self.clock_pub = self.create_publisher(Clock, CLOCK_TOPIC, clock_qos())
+        self.separation_phase_pub = self.create_publisher(
+            SeparationEvent, SEPARATION_PHASE_TOPIC, latched_qos()
+        )
         self.status_pub = self.create_publisher(
             DiagnosticArray, SIMULATOR_STATUS_TOPIC, run_status_qos()
         )
@@ -390,7 +395,9 @@ class SimulatorNode(Node):
     def _publish(self, output: StepOutput) -> None:
         self.fresh_command = False
         for event in output.events:
-            self.separation_pub.publish(self._event_msg(event))
+            message = self._event_msg(event)
+            self.separation_pub.publish(message)
+            self.separation_phase_pub.publish(message)  # the latest phase, latched alone
         if output.events and self.event_handshake and self.mode == "lockstep":
             self.pending = output
             self.pending_phase = max(event.phase for event in output.events)
@@ -433,6 +440,7 @@ class SimulatorNode(Node):
             self.disturbance_pub,
             self.clock_pub,
             self.separation_pub,
+            self.separation_phase_pub,
             self.status_pub,
         )
         for publisher in publishers:

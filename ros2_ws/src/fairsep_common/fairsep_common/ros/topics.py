@@ -29,6 +29,10 @@ DIAGNOSTICS_TOPIC = "/diagnostics"
 RUN_STATUS_NAMESPACE = f"{NAMESPACE}/run"
 RECORDER_STATUS_TOPIC = f"{RUN_STATUS_NAMESPACE}/recorder_status"
 SIMULATOR_STATUS_TOPIC = f"{RUN_STATUS_NAMESPACE}/simulator_status"
+#: The current separation phase (fairsep_msgs/SeparationEvent, latched, depth 1): what
+#: ``ros2 topic echo --once`` shows at once. The full history stays on SEPARATION_TOPIC, whose
+#: depth-6 latched history an echo with default QoS prints oldest first (ARMED).
+SEPARATION_PHASE_TOPIC = f"{RUN_STATUS_NAMESPACE}/separation_phase"
 
 #: Number of separation phases (ARMED .. LATERAL_PUSH_DONE); the latched history keeps them all.
 SEPARATION_PHASE_COUNT = 6
