@@ -49,8 +49,16 @@ THIRD_PARTY = {
     "builtin_interfaces": "builtin_interfaces",
     "rosgraph_msgs": "rosgraph_msgs",
     "diagnostic_msgs": "diagnostic_msgs",
+    "rcl_interfaces": "rcl_interfaces",
 }
-ROS_MODULES = {"rclpy", "std_msgs", "builtin_interfaces", "rosgraph_msgs", "diagnostic_msgs"}
+ROS_MODULES = {
+    "rclpy",
+    "std_msgs",
+    "builtin_interfaces",
+    "rosgraph_msgs",
+    "diagnostic_msgs",
+    "rcl_interfaces",
+}
 
 
 @dataclass(frozen=True)
