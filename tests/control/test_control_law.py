@@ -10,7 +10,7 @@ import pytest
 from fairsep_common.design import Check, Design, SolverInfo
 from fairsep_common.errors import FairsepError
 from fairsep_common.feedback import SwitchingStateFeedback
-from fairsep_common.supervisor import SwitchingSupervisor
+from fairsep_common.supervisor import SupervisorError, SwitchingSupervisor, WatchdogLimits
 
 
 def _design() -> Design:
@@ -130,3 +130,24 @@ def test_decide_batch_is_decide_per_row() -> None:
     assert np.any(together.saturated) and np.any(together.hold)
     assert batch.rejected_states == sum(one.rejected_states for one in singles)
     assert batch.switch_count == 1
+
+
+def test_retune_changes_saturation_and_watchdog_from_the_next_state() -> None:
+    supervisor = SwitchingSupervisor(
+        law=SwitchingStateFeedback(_design(), None),
+        x_trim=np.array([[0.0, 0.06], [0.0, 0.03]]),
+        u_trim_rad=np.array([-0.05, -0.004]),
+        u_limit_rad=0.1,
+    )
+    x = np.array([1.0, 0.06])
+    assert abs(supervisor.decide(x, 0, 0.0).delta_e_rad) == pytest.approx(0.1)
+    supervisor.retune(0.08, WatchdogLimits(max_abs_omega_z_rad_s=0.5))
+    held = supervisor.decide(x, 1, 0.001)  # |omega_z| 1.0 > 0.5 now
+    assert held.hold and "exceeds 0.5 rad/s" in held.reason
+    small = supervisor.decide(np.array([0.4, 0.06]), 2, 0.002)
+    assert not small.hold and abs(small.delta_e_rad) <= 0.08
+    with pytest.raises(SupervisorError, match="outside the limit"):
+        supervisor.retune(0.04, WatchdogLimits())  # inside |u_trim| = 0.05
+    with pytest.raises(SupervisorError, match="finite and > 0"):
+        supervisor.check_u_limit(math.inf)
+    assert supervisor.u_limit_rad == 0.08  # a refused retune changes nothing

@@ -115,3 +115,14 @@ def test_malformed_files_raise_gain_file_error(tmp_path: Path, text: str) -> Non
     path.write_text(text)
     with pytest.raises(GainFileError):
         load_gains_yaml(path)
+
+
+@pytest.mark.parametrize("node_name", ["controller", "ctrl2", "/fleet/controller"])
+def test_file_filed_under_one_node_name_loads_back(
+    tmp_path: Path, design: Design, node_name: str
+) -> None:
+    """`synthesize --node-name` (and files written before `/**`) still load."""
+    path = tmp_path / "gains.yaml"
+    write_gains_yaml(design, path, node_name)
+    assert list(yaml.safe_load(path.read_text())) == [node_name]
+    assert load_gains_yaml(path).id == design.id

@@ -244,3 +244,14 @@ def test_installed_console_script_runs(tmp_path: Path) -> None:
     assert result.returncode == 0, result.stderr
     assert json.loads(result.stdout)["status"] == "certified"
     assert load_gains_yaml(out).status == "certified"
+
+
+def test_gains_file_is_keyed_for_any_node_or_the_one_named(tmp_path: Path) -> None:
+    any_node, named = tmp_path / "any.yaml", tmp_path / "named.yaml"
+    assert run_cli("--design", "default", "--out", str(any_node)).returncode == 0
+    assert (
+        run_cli("--design", "default", "--out", str(named), "--node-name", "ctrl2").returncode == 0
+    )
+    assert list(yaml.safe_load(any_node.read_text())) == ["/**"]
+    assert list(yaml.safe_load(named.read_text())) == ["ctrl2"]
+    assert load_gains_yaml(named).id == load_gains_yaml(any_node).id

@@ -11,6 +11,11 @@ ControllerStatus every ``status_period_steps`` states and at every switch, hold 
 command, and on every separation event (the simulator's lockstep handshake waits for that one).
 The GainSet it flies is latched on /fairsep/gain_set. The watchdog turns a non-finite,
 out-of-range or stale state into a hold command plus a diagnostic.
+
+Parameters (docs/ros.md) are declared with descriptors; an unknown override is refused at
+start-up. ``u_limit_rad``, the watchdog limits and the status/diagnostic periods can be set in
+flight (validated first, applied from the next state, GainSet republished); the rest are
+read-only.
 """
 
 from __future__ import annotations
