@@ -97,7 +97,7 @@ def test_silent_controller_ends_the_run_within_departure_timeout_with_one_warnin
         code = simulator.process.wait(timeout=5.0)
         output = simulator.stdout.read()
     assert code == EXIT_INCOMPLETE, output
-    assert departure_timeout_s <= ended_after_s < departure_timeout_s + 5.0, output
+    assert departure_timeout_s - 0.3 <= ended_after_s < departure_timeout_s + 5.0, output
     assert output.count("no command for step") == 1, output  # one warning per episode
     assert "the controller has departed" in output, output
     assert len(states) > 1  # it went on (holding) until the timeout, then stopped

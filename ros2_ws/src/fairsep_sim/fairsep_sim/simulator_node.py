@@ -215,8 +215,10 @@ class SimulatorNode(Node):
         self.handshake_timeouts = 0
         self.commands_received = 0
         self.exit_code = EXIT_OK
-        #: Wall time the current stretch of missed commands began (None: commands flow).
-        self._missing_since: float | None = None
+        #: Wall time since which no command at all has arrived (judged when one is overdue).
+        self._silent_since: float | None = None
+        self._received_at_check = 0
+        #: Commands missed in the current stretch (warned about once, at its start).
         self._missed_in_episode = 0
         self._published_at = time.monotonic()
         self._started_at = time.monotonic()
@@ -275,7 +277,7 @@ class SimulatorNode(Node):
         current = self.current
         if current is None or command.step != current.step:
             return  # an answer to an old step (after a timeout) or before the start
-        if self._missing_since is not None:
+        if self._missed_in_episode:
             self._commands_resumed(command.step)
         if not math.isfinite(command.delta_e):
             self.get_logger().warning(f"non-finite command at step {command.step}; holding")
@@ -328,7 +330,12 @@ class SimulatorNode(Node):
         if self.mode == "realtime":
             if not self.fresh_command:
                 self.late_commands += 1
-                if self._controller_departed(now):
+                # A lagging realtime controller still answers (older steps): look at the graph
+                # only when nothing at all arrived since the last look.
+                if self.commands_received != self._received_at_check:
+                    self._received_at_check = self.commands_received
+                    self._silent_since = now
+                elif self._controller_departed(now):
                     return
             self._advance()
         elif now - self._published_at > self.command_timeout_s:
@@ -347,12 +354,18 @@ class SimulatorNode(Node):
     def _controller_departed(self, now: float) -> bool:
         """End the run if the controller has left: no command publisher, or none for too long.
 
-        Called only when a command is overdue (never on the per-step path). Returns True when
-        the run was ended (phase DONE, exit code EXIT_INCOMPLETE).
+        Called only when a command is overdue (never on the per-step path): a command for any
+        step received since the last look counts as a sign of life (a realtime controller that
+        lags behind is slow, not gone). Returns True when the run was ended (phase DONE, exit
+        code EXIT_INCOMPLETE).
         """
-        if self._missing_since is None:
-            self._missing_since = self._published_at
-        silent_s = now - self._missing_since
+        received = self.commands_received
+        if received != self._received_at_check:  # heard from it (any step) since the last look
+            self._received_at_check = received
+            self._silent_since = now
+        elif self._silent_since is None:
+            self._silent_since = self._published_at
+        silent_s = now - self._silent_since
         if self.count_publishers(ELEVATOR_COMMAND_TOPIC) == 0:
             reason = f"no node publishes {ELEVATOR_COMMAND_TOPIC} any more"
         elif silent_s > self.departure_timeout_s:
@@ -372,11 +385,9 @@ class SimulatorNode(Node):
 
     def _commands_resumed(self, step: int) -> None:
         """Close an episode of missed commands (logged once, with its length)."""
-        if self._missed_in_episode:
-            self.get_logger().info(
-                f"commands resumed at step {step} after {self._missed_in_episode} missed"
-            )
-        self._missing_since = None
+        self.get_logger().info(
+            f"commands resumed at step {step} after {self._missed_in_episode} missed"
+        )
         self._missed_in_episode = 0
 
     # --- stepping -----------------------------------------------------------------------------
