@@ -3,7 +3,7 @@
 Both are the one serialisation of :mod:`fairsep_common.design` (:func:`design_to_dict`), placed
 as a ROS 2 parameter file (docs/CONTRACTS.md)::
 
-    controller:
+    /**:                     # any node name: works with `-r __node:=ctrl2` too
       ros__parameters:
         gain_set:
           id: ...            # content hash, re-checked on load
@@ -42,8 +42,10 @@ __all__ = [
     "write_gains_yaml",
 ]
 
-#: Node name under which the parameters are filed.
-NODE_NAME = "controller"
+#: Node name under which the parameters are filed: the wildcard, so the file is read by the
+#: controller whatever it is named (``-r __node:=...``). Files keyed by a node name (e.g. the
+#: former ``controller:``) still load.
+NODE_NAME = "/**"
 #: Prefix of the node's gain set parameters.
 PARAMETER_PREFIX = "gain_set."
 
@@ -102,8 +104,15 @@ def design_from_parameters(flat: Mapping[str, Any]) -> Design:
         raise GainFileError(str(error)) from None
 
 
-def write_gains_yaml(design: Design, path: str | os.PathLike[str]) -> None:
+def write_gains_yaml(
+    design: Design, path: str | os.PathLike[str], node_name: str = NODE_NAME
+) -> None:
     """Write a certified design as a ROS 2 parameter file (atomically: temp file + rename).
+
+    Args:
+        design: a certified design.
+        path: the file to write.
+        node_name: the node the parameters are filed under (default ``/**``: any node).
 
     Raises:
         GainFileError: the design is not certified, or the file cannot be written.
@@ -112,7 +121,7 @@ def write_gains_yaml(design: Design, path: str | os.PathLike[str]) -> None:
         gain_set = design_to_dict(design)
     except DesignError as error:
         raise GainFileError(str(error)) from None
-    document = {NODE_NAME: {"ros__parameters": {"gain_set": gain_set}}}
+    document = {node_name: {"ros__parameters": {"gain_set": gain_set}}}
     target = Path(path)
     header = (
         f"# fairsep gain set {design.id}: theorem {design.theorem}, plant {design.plant}.\n"
@@ -135,6 +144,20 @@ def _get(mapping: Any, key: str, where: str) -> Any:
     return mapping[key]
 
 
+def _node_key(document: Any) -> str:
+    """The node entry holding the gain set: ``/**`` if present, else the only entry that has one."""
+    if not isinstance(document, dict) or NODE_NAME in document:
+        return NODE_NAME
+    holders = [
+        str(key)
+        for key, value in document.items()
+        if isinstance(value, dict)
+        and isinstance(value.get("ros__parameters"), dict)
+        and "gain_set" in value["ros__parameters"]
+    ]
+    return holders[0] if len(holders) == 1 else NODE_NAME
+
+
 def load_gains_yaml(path: str | os.PathLike[str]) -> Design:
     """Load a gains file written by :func:`write_gains_yaml` back into a :class:`Design`.
 
@@ -148,7 +171,7 @@ def load_gains_yaml(path: str | os.PathLike[str]) -> Design:
     except (OSError, yaml.YAMLError) as error:
         raise GainFileError(f"cannot read gains file {source}: {error}") from error
     where = str(source)
-    node = _get(document, NODE_NAME, where)
+    node = _get(document, _node_key(document), where)
     gain_set = _get(_get(node, "ros__parameters", where), "gain_set", where)
     try:
         return design_from_dict(gain_set, where)
