@@ -105,7 +105,7 @@ def test_file_written_before_loads_the_same(tmp_path: Path) -> None:
     assert design.id == "a376e195f49fe161"
     assert design_id(design.gains, design.P, design.region, design.theorem) == design.id
     rewritten = tmp_path / "gains.yaml"
-    write_gains_yaml(design, rewritten)
+    write_gains_yaml(design, rewritten, node_name="controller")  # the old file is keyed by name
     assert rewritten.read_bytes() == GAINS_WRITTEN_BEFORE.read_bytes()
 
 
@@ -122,7 +122,7 @@ def _leaves(mapping: dict[str, Any], prefix: str) -> dict[str, Any]:
 def test_parameters_are_the_file_as_ros_reads_it(tmp_path: Path, design: Design) -> None:
     path = tmp_path / "gains.yaml"
     write_gains_yaml(design, path)
-    gain_set = yaml.safe_load(path.read_text())["controller"]["ros__parameters"]["gain_set"]
+    gain_set = yaml.safe_load(path.read_text())["/**"]["ros__parameters"]["gain_set"]
     assert gain_set == design_to_dict(design)
     assert design_to_parameters(design) == _leaves(gain_set, "gain_set.")
 
