@@ -10,6 +10,14 @@ derives from it: the gains file is that mapping under ``controller.ros__paramete
 (:mod:`fairsep_common.gains_file`), the controller's ROS parameters are its leaves as
 ``gain_set.<key>[.<key>]``, and the fairsep_msgs/GainSet fields are its leaves renamed by the one
 table :data:`GAIN_SET_MESSAGE_FIELDS`.
+
+Mismatch certificate (docs/mismatch.md). :class:`Mismatch` records, for each mismatched pair
+(plant mode i flown with the gains of mode j != i), the certified growth rate beta_ij of V =
+x^T P x, and the mismatch window tau_max over which V grows by at most the factor
+:data:`MISMATCH_WINDOW_FACTOR` = e: tau_max = ln(e) / max_ij beta_ij = 1 / max_ij beta_ij. It is
+derived from P, K_j and the plant, so it is not part of :func:`design_id` (a design without it,
+e.g. an old gains file, keeps its id); it is serialised as the optional ``mismatch`` mapping and
+tau_max is recomputed from the stored growth rates on load.
 """
 
 from __future__ import annotations
@@ -28,17 +36,24 @@ from fairsep_common.errors import DesignError
 
 __all__ = [
     "GAIN_SET_MESSAGE_FIELDS",
+    "MISMATCH_WINDOW_FACTOR",
     "Check",
     "Design",
     "Disk",
+    "Mismatch",
+    "MismatchPair",
     "SolverInfo",
     "design_from_dict",
     "design_id",
     "design_to_dict",
     "gain_set_message_fields",
+    "mismatch_tau_max_s",
 ]
 
 FloatArray = npt.NDArray[np.float64]
+
+#: The factor V may grow by over a certified mismatch window: V_after <= e * V_before [-].
+MISMATCH_WINDOW_FACTOR = math.e
 
 
 @dataclass(frozen=True)
@@ -78,6 +93,64 @@ class SolverInfo:
     solve_time_s: float
 
 
+@dataclass(frozen=True)
+class MismatchPair:
+    """Plant mode i flown with the gains of mode j != i (1-based) and its certified growth rate.
+
+    ``growth_rate`` is beta_ij [1/s], the smallest beta with L_ij^T P + P L_ij <= beta P for
+    L_ij = A_i + D_i F E_i + B_i K_j and every admissible F: V = x^T P x grows at most like
+    exp(beta_ij t) while the modes disagree (negative: it still decays).
+    """
+
+    plant_mode: int
+    gain_mode: int
+    growth_rate: float
+
+
+def mismatch_tau_max_s(
+    growth_rates: tuple[float, ...] | list[float], factor: float = MISMATCH_WINDOW_FACTOR
+) -> float:
+    """Largest window tau with exp(beta tau) <= factor for every beta: ln(factor) / max beta [s].
+
+    Returns:
+        The window [s]; ``inf`` when no rate is positive (V never grows while mismatched).
+    """
+    worst = max(growth_rates, default=0.0)
+    return math.log(factor) / worst if worst > 0.0 else math.inf
+
+
+@dataclass(frozen=True)
+class Mismatch:
+    """The mismatch certificate of a design (module docstring, docs/mismatch.md).
+
+    Attributes:
+        pairs: every mismatched pair (i, j), i != j, in (i, j) order.
+        window_factor: the factor V may grow by over a certified window [-].
+        required_window_s: the window the synthesis was asked to certify
+            (``--mismatch-window``) [s], or None.
+    """
+
+    pairs: tuple[MismatchPair, ...]
+    window_factor: float = MISMATCH_WINDOW_FACTOR
+    required_window_s: float | None = None
+
+    @property
+    def tau_max_s(self) -> float:
+        """Largest certified mismatch window over all pairs [s] (``inf``: V never grows)."""
+        return mismatch_tau_max_s([pair.growth_rate for pair in self.pairs], self.window_factor)
+
+    def growth_rate(self, plant_mode: int, gain_mode: int) -> float:
+        """beta_ij of one pair (1-based modes) [1/s].
+
+        Raises:
+            DesignError: the pair is not recorded.
+        """
+        for pair in self.pairs:
+            if (pair.plant_mode, pair.gain_mode) == (plant_mode, gain_mode):
+                return pair.growth_rate
+        raise DesignError(f"no mismatched pair plant mode {plant_mode}, gain mode {gain_mode}")
+
+
 @dataclass(frozen=True, eq=False)
 class Design:
     """A synthesis result (docs/CONTRACTS.md). Only ``certified`` designs are ever written out.
@@ -101,6 +174,8 @@ class Design:
         smallest_feasible_radius: for an infeasible region problem, the smallest radius at the
             requested centre that is feasible [1/s] (None if none is, or not applicable).
         message: a one-line human explanation of the status.
+        mismatch: growth rates of the mismatched pairs and tau_max (None: not computed, e.g.
+            an old gains file, or a single-mode plant).
     """
 
     status: str
@@ -120,6 +195,7 @@ class Design:
     id: str
     smallest_feasible_radius: float | None = None
     message: str = ""
+    mismatch: Mismatch | None = None
 
     @property
     def failed_checks(self) -> tuple[Check, ...]:
@@ -166,7 +242,7 @@ def design_to_dict(design: Design) -> dict[str, Any]:
             f"refusing to write a {design.status} design: only certified designs are written"
         )
     region = design.region
-    return {
+    mapping: dict[str, Any] = {
         "id": design.id,
         "status": design.status,
         "theorem": design.theorem,
@@ -197,6 +273,16 @@ def design_to_dict(design: Design) -> dict[str, Any]:
             "margins": [float(check.margin) for check in design.checks],
         },
     }
+    if design.mismatch is not None and design.mismatch.pairs:
+        mismatch = design.mismatch
+        mapping["mismatch"] = {
+            "plant_modes": [int(pair.plant_mode) for pair in mismatch.pairs],
+            "gain_modes": [int(pair.gain_mode) for pair in mismatch.pairs],
+            "growth_rates": [float(pair.growth_rate) for pair in mismatch.pairs],
+            "window_factor": float(mismatch.window_factor),
+            "required_window_s": float(mismatch.required_window_s or 0.0),
+        }
+    return mapping
 
 
 def _get(mapping: Any, key: str, where: str) -> Any:
@@ -223,6 +309,27 @@ def _region(region_map: Any, where: str) -> Disk | None:
         return Disk(d, r)
     except DesignError as error:
         raise DesignError(f"{where}: {error}") from error
+
+
+def _mismatch(mapping: Mapping[str, Any], where: str) -> Mismatch | None:
+    """The optional ``mismatch`` mapping (absent in gains files written before it existed)."""
+    if "mismatch" not in mapping:
+        return None
+    block = mapping["mismatch"]
+    plant_modes = [int(v) for v in _get(block, "plant_modes", where)]
+    gain_modes = [int(v) for v in _get(block, "gain_modes", where)]
+    rates = [float(v) for v in _get(block, "growth_rates", where)]
+    if not len(plant_modes) == len(gain_modes) == len(rates):
+        raise DesignError(f"{where}: mismatch plant_modes/gain_modes/growth_rates differ in length")
+    required = float(_get(block, "required_window_s", where))
+    return Mismatch(
+        pairs=tuple(
+            MismatchPair(i, j, rate)
+            for i, j, rate in zip(plant_modes, gain_modes, rates, strict=True)
+        ),
+        window_factor=float(_get(block, "window_factor", where)),
+        required_window_s=required if required > 0.0 else None,
+    )
 
 
 def _parse(mapping: Mapping[str, Any], where: str) -> Design:
@@ -270,6 +377,7 @@ def _parse(mapping: Mapping[str, Any], where: str) -> Design:
         ),
         id=str(_get(mapping, "id", where)),
         message="loaded from " + where,
+        mismatch=_mismatch(mapping, where),
     )
 
 

@@ -7,6 +7,12 @@ Examples::
         --u-max 0.349 --x0 0.0174533 0 --out gains.yaml --json
     synthesize --design default --out gains.yaml
     synthesize --plant paper-3.2 --theorem 4-corrected --disk 0.5 2 --sweep-radius 1 3 5
+    synthesize --design default --mismatch-window 0.12 --json
+
+Every certified design reports its mismatch certificate (docs/mismatch.md): the growth rate
+beta_ij [1/s] of V for each plant mode i flown with the gains of mode j != i, and tau_max [s],
+the longest such window over which V grows by at most e; --mismatch-window TAU adds the
+mismatched-pair LMIs so that TAU is certified (beta_ij <= 1/TAU).
 
 Units: SI and radians (--u-max in rad, --x0 in rad/s and rad, disk in 1/s).
 Exit status: 0 certified design; 1 uncertified (a check failed; nothing written); 2 infeasible,
@@ -17,13 +23,14 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import sys
 from collections.abc import Sequence
 from typing import Any, NoReturn
 
 import numpy as np
 
-from fairsep_common.design import Design, Disk
+from fairsep_common.design import Design, Disk, Mismatch, mismatch_tau_max_s
 from fairsep_common.errors import FairsepError
 from fairsep_common.gains_file import write_gains_yaml
 from fairsep_common.plant import load_plant
@@ -37,7 +44,7 @@ from fairsep_control.core.synthesis import (
     load_design_request,
 )
 
-__all__ = ["design_to_json", "main"]
+__all__ = ["design_to_json", "main", "mismatch_to_json"]
 
 PROGRAM = "synthesize"
 EXIT_CERTIFIED = 0
@@ -92,6 +99,13 @@ def _parser() -> argparse.ArgumentParser:
         metavar="G",
         help="bound on ||K_j|| (needed by max-decay without --u-max)",
     )
+    parser.add_argument(
+        "--mismatch-window",
+        type=float,
+        metavar="SECONDS",
+        help="certify this mismatch window (plant mode i flown with gains j != i): V grows by "
+        "at most e over it (docs/mismatch.md)",
+    )
     parser.add_argument("--solver", choices=SOLVERS, type=str.upper)
     parser.add_argument(
         "--nominal",
@@ -144,6 +158,27 @@ def _matrix(value: np.ndarray[Any, Any] | None) -> list[list[float]] | None:
     return None if value is None else [[float(v) for v in row] for row in np.atleast_2d(value)]
 
 
+def mismatch_to_json(mismatch: Mismatch) -> dict[str, Any]:
+    """The ``mismatch`` object of ``--json`` (1-based modes; tau_max_s null when unbounded)."""
+    tau = mismatch.tau_max_s
+    return {
+        "pairs": [
+            {
+                "plant_mode": pair.plant_mode,
+                "gain_mode": pair.gain_mode,
+                "growth_rate": pair.growth_rate,
+                "tau_max_s": mismatch_tau_max_s([pair.growth_rate], mismatch.window_factor)
+                if pair.growth_rate > 0.0
+                else None,
+            }
+            for pair in mismatch.pairs
+        ],
+        "tau_max_s": tau if math.isfinite(tau) else None,
+        "window_factor": mismatch.window_factor,
+        "required_window_s": mismatch.required_window_s,
+    }
+
+
 def design_to_json(design: Design) -> dict[str, Any]:
     """The ``--json`` object of a design (see the module docstring)."""
     result: dict[str, Any] = {
@@ -169,6 +204,8 @@ def design_to_json(design: Design) -> dict[str, Any]:
         },
         "checks": [{"name": c.name, "passed": c.passed, "margin": c.margin} for c in design.checks],
     }
+    if design.mismatch is not None:
+        result["mismatch"] = mismatch_to_json(design.mismatch)
     if design.region is not None and design.status != "certified":
         result["smallest_feasible_radius"] = design.smallest_feasible_radius
     return result
@@ -191,6 +228,14 @@ def _summary(design: Design, request: DesignRequest) -> str:
         lines.append(
             f"  |u| <= {design.u_max:g} rad on the invariant ellipsoid containing "
             f"{len(request.x0_set)} initial state(s)"
+        )
+    if design.mismatch is not None and design.gains:
+        pairs = ", ".join(
+            f"beta[{p.plant_mode}|{p.gain_mode}] = {p.growth_rate:.4g}"
+            for p in design.mismatch.pairs
+        )
+        lines.append(
+            f"  mismatch (plant|gains): {pairs} 1/s; tau_max = {design.mismatch.tau_max_s:.4g} s"
         )
     passed = sum(check.passed for check in design.checks)
     solver = design.solver
@@ -251,6 +296,7 @@ def main(argv: Sequence[str] | None = None) -> int:
             x0_set=request.x0_set or None,
             solver=request.solver,
             max_gain_norm=request.max_gain_norm,
+            mismatch_window_s=args.mismatch_window,
         )
         synthesizer.plant_label = label
         if args.sweep_radius:

@@ -92,6 +92,7 @@ def assert_same_design(loaded: Design, design: Design) -> None:
         design.plant,
     )
     assert loaded.state_order == design.state_order
+    assert loaded.mismatch == design.mismatch
 
 
 def test_round_trip_is_exact(tmp_path: Path, design: Design) -> None:

@@ -29,6 +29,13 @@ solver reports is trusted. A margin is positive when the check holds; ``passed``
 - ``x0_in_ellipsoid`` (with u_max): 1 - max_i x0_i^T P x0_i [-].
 - ``u_max_on_ellipsoid:<mode>`` (with u_max): u_max - max over {x^T P x <= 1} of ||K_j x||
   = u_max - sqrt(lambda_max(K_j W K_j^T)) [rad].
+- Mismatched pairs (docs/mismatch.md; :func:`mismatch_certificate`): for plant mode i flown with
+  the gains K_j of mode j != i, the growth rate beta_ij = lambda_max(W^(1/2) (L_ij^T P + P L_ij)
+  W^(1/2)) of V with L_ij = A_i + B_i K_j, for uncertain plants over every F (Petersen's lemma,
+  as ``robust_lyapunov_all_F``: beta_ij = -robust_lyapunov_margin(L_ij, P, D_i, E_i, 0)), and
+  tau_max = ln(MISMATCH_WINDOW_FACTOR) / max beta_ij. With a required window tau
+  (``mismatch_window_s``): ``mismatch_window:<plant mode>|<gain mode>``, margin
+  ln(MISMATCH_WINDOW_FACTOR) / tau - beta_ij [1/s] (V grows by at most e over the window).
 """
 
 from __future__ import annotations
@@ -41,13 +48,15 @@ import numpy.typing as npt
 from scipy.linalg import eigvalsh
 from scipy.optimize import minimize_scalar
 
-from fairsep_common.design import Check
+from fairsep_common.design import MISMATCH_WINDOW_FACTOR, Check, Mismatch, MismatchPair
 from fairsep_common.plant import Mode, SwitchedPlant
 
 __all__ = [
     "Check",
     "certify",
     "lyapunov_margin",
+    "mismatch_certificate",
+    "mismatch_growth_rate",
     "pole_margin",
     "robust_lyapunov_margin",
     "uncertainty_samples",
@@ -144,6 +153,50 @@ def robust_lyapunov_margin(
     return float(-min(float(result.fun), values[best]))
 
 
+def mismatch_growth_rate(
+    closed_loop: npt.ArrayLike,
+    P: npt.ArrayLike,
+    D: npt.ArrayLike | None = None,
+    E: npt.ArrayLike | None = None,
+) -> float:
+    """beta: the smallest rate with L^T P + P L <= beta P (for every F^T F <= I with D, E) [1/s].
+
+    V = x^T P x then grows at most like exp(beta t) along x' = L x (docs/mismatch.md). Nominal:
+    lambda_max(W^(1/2) (L^T P + P L) W^(1/2)); uncertain: Petersen's lemma, as the certificate.
+    """
+    P = _symmetric(np.asarray(P, dtype=np.float64))
+    if D is None or E is None:
+        return -lyapunov_margin(closed_loop, np.asarray(np.linalg.inv(P)), 0.0)
+    return -robust_lyapunov_margin(closed_loop, P, D, E, 0.0)
+
+
+def mismatch_certificate(
+    plant: SwitchedPlant,
+    gains: Mapping[str, FloatArray],
+    P: FloatArray,
+    required_window_s: float | None = None,
+) -> Mismatch:
+    """beta_ij of every mismatched pair (plant mode i, gains of mode j != i; 1-based).
+
+    Args:
+        plant: the switched plant (uncertain modes over every F).
+        gains: mode name -> K_j.
+        P: common Lyapunov matrix.
+        required_window_s: the window the design must certify [s], recorded, or None.
+    """
+    pairs = []
+    for i, plant_mode in enumerate(plant.modes, start=1):
+        for j, gain_mode in enumerate(plant.modes, start=1):
+            if i == j:
+                continue
+            closed_loop = plant_mode.A + plant_mode.B @ np.asarray(
+                gains[gain_mode.name], dtype=np.float64
+            )
+            rate = mismatch_growth_rate(closed_loop, P, plant_mode.D, plant_mode.E)
+            pairs.append(MismatchPair(i, j, float(rate)))
+    return Mismatch(tuple(pairs), MISMATCH_WINDOW_FACTOR, required_window_s)
+
+
 def uncertainty_samples(p: int, q: int) -> list[FloatArray]:
     """The F set the sampled checks use (see the module docstring).
 
@@ -188,6 +241,7 @@ def certify(  # noqa: PLR0917 - the certificate's inputs, in the order of the do
     decay_d: float,
     u_max: float | None = None,
     x0_set: Iterable[npt.ArrayLike] | None = None,
+    mismatch_window_s: float | None = None,
 ) -> tuple[Check, ...]:
     """Run every independent check of a design (module docstring lists them).
 
@@ -201,6 +255,7 @@ def certify(  # noqa: PLR0917 - the certificate's inputs, in the order of the do
             stability.
         u_max: elevator limit guaranteed on the ellipsoid {x^T P x <= 1} [rad], or None.
         x0_set: initial states that the ellipsoid must contain (with u_max).
+        mismatch_window_s: mismatch window every mismatched pair must certify [s], or None.
 
     Returns:
         The checks, in a fixed order.
@@ -235,6 +290,10 @@ def certify(  # noqa: PLR0917 - the certificate's inputs, in the order of the do
             K = np.asarray(gains[mode.name], dtype=np.float64)
             peak = float(np.sqrt(max(float(np.max(eigvalsh(_symmetric(K @ W_from_p @ K.T)))), 0.0)))
             add(f"u_max_on_ellipsoid:{mode.name}", u_max - peak)
+    if mismatch_window_s is not None:
+        allowed = float(np.log(MISMATCH_WINDOW_FACTOR)) / mismatch_window_s
+        for pair in mismatch_certificate(plant, gains, P_sym).pairs:
+            add(f"mismatch_window:{pair.plant_mode}|{pair.gain_mode}", allowed - pair.growth_rate)
     return tuple(checks)
 
 

@@ -39,8 +39,17 @@ def recheck(design: Design) -> Design:
     region = None if design.region is None else (design.region.d, design.region.r)
     # decay_rate = 2 d is what the synthesis certified; u_max (if any) is re-checked on the
     # ellipsoid {x^T P x <= 1}; the x0 set is not stored, so its containment is not re-checked.
+    # A certified mismatch window (docs/mismatch.md) is re-checked too.
+    window = None if design.mismatch is None else design.mismatch.required_window_s
     checks = certify(
-        plant, design.gains, design.P, design.W, region, 0.5 * design.decay_rate, design.u_max
+        plant,
+        design.gains,
+        design.P,
+        design.W,
+        region,
+        0.5 * design.decay_rate,
+        design.u_max,
+        mismatch_window_s=window,
     )
     failed = [check for check in checks if not check.passed]
     if failed:

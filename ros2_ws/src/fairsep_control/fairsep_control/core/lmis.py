@@ -23,6 +23,12 @@ Formulations (``theorem``):
   [[M_j + 2 d W + b_j D_j D_j^T, W E_j^T], [E_j W, -b_j I]] < 0, which makes V = x^T W^-1 x decay
   like exp(-2 d t) under arbitrary switching and arbitrary time-varying F(t).
 
+Mismatch window (docs/mismatch.md; ``--mismatch-window``): for every ordered pair i != j (plant
+mode i flown with the gains of mode j), M_ij - beta_mis W < 0 with M_ij = A_i W + W A_i^T +
+B_i Z_j + Z_j^T B_i^T, i.e. V grows at most like exp(beta_mis t) while the modes disagree; for
+uncertain plants the robust form with multiplier c_ij (Petersen's lemma, as the robust decay LMI):
+[[M_ij - beta_mis W + c_ij D_i D_i^T, W E_i^T], [E_i W, -c_ij I]] < 0.
+
 Strictness and normalisation. The LMIs are strict and homogeneous in (W, Z_j, X_j, a, b). Each is
 imposed as LMI <= -eps * blockdiag(W or X_j, ..., a I) with eps = :data:`MARGIN` = 1e-3 1/s: the
 margin is relative, so it is scale-free and means "eps/2 of extra decay of V". Without an
@@ -71,6 +77,7 @@ __all__ = [
     "ellipsoid_lmis",
     "gain_bound_lmis",
     "min_gain_lmis",
+    "mismatch_lmis",
     "mode_lmis",
     "negative_semidefinite",
     "normalisation_lmi",
@@ -202,6 +209,28 @@ def robust_decay_lmi(M: Any, W: Any, DD: Any, E: Any, *, b: Any, beta: Any) -> c
         ]
     )
     return negative_semidefinite(decay)
+
+
+def mismatch_lmis(  # noqa: PLR0917 - the pair's indices and matrices, as mode_lmis
+    i: int, j: int, M: Any, W: Any, DD: Any, E: Any, *, growth: Any
+) -> list[cp.Constraint]:
+    """Mismatched pair (plant i, gains j): M_ij - growth W + eps W <= 0, robust with D_i, E_i.
+
+    ``M`` is M_ij = A_i W + W A_i^T + B_i Z_j + Z_j^T B_i^T; ``DD``/``E`` are D_i D_i^T and E_i
+    (None for a certain plant); ``growth`` the bound beta_mis [1/s] (a parameter).
+    """
+    eps = MARGIN
+    if DD is None:
+        return [negative_semidefinite(M - growth * W + eps * W)]
+    identity_q = np.eye(E.shape[0])
+    c_ij = cp.Variable(1, name=f"c{i}_{j}")
+    block = _cp.bmat(
+        [
+            [M - growth * W + c_ij[0] * DD + eps * W, W @ E.T],
+            [E @ W, -(1 - eps) * c_ij[0] * identity_q],
+        ]
+    )
+    return [c_ij >= 0, negative_semidefinite(block)]
 
 
 def corrected_theorem4_lmis(  # noqa: PLR0917 - the LMI's matrices in docs/theorem4.md's order

@@ -29,6 +29,7 @@ from fairsep_control.core.lmis import (
     ellipsoid_lmis,
     gain_bound_lmis,
     min_gain_lmis,
+    mismatch_lmis,
     mode_lmis,
     normalisation_lmi,
     svec_basis,
@@ -71,6 +72,7 @@ class SynthesisProblem:
         objective: one of :data:`fairsep_control.core.lmis.OBJECTIVES`.
         n_x0: number of initial states for the elevator limit (0 = no limit).
         gain_bound: impose ||K_j|| <= bound (a parameter).
+        mismatch: impose the mismatched-pair growth bound (a parameter; docs/mismatch.md).
         solver: ``CLARABEL`` (compiled path) or ``SCS`` (cvxpy DPP path).
     """
 
@@ -82,12 +84,14 @@ class SynthesisProblem:
         *,
         n_x0: int = 0,
         gain_bound: bool = False,
+        mismatch: bool = False,
         solver: str = "CLARABEL",
     ) -> None:
         self.theorem = theorem
         self.objective = objective
         self.n_x0 = n_x0
         self.solver = solver
+        self.mismatch = mismatch
         self._structure = structure(plant)
         n = plant.n_states
         self.has_beta = theorem in {"1", "3", "4-corrected"} or objective == "max-decay"
@@ -124,12 +128,21 @@ class SynthesisProblem:
                 assert mode.E is not None
                 self._DD.append(cp.Parameter((n, n), name=f"DDt{j}"))
                 self._E.append(cp.Parameter(mode.E.shape, name=f"E{j}"))
+        # A nominal theorem on an uncertain plant: the mismatch LMIs still take D_i, E_i.
+        self._mismatch_DD: list[cp.Parameter] = []
+        self._mismatch_E: list[cp.Parameter] = []
+        if self.mismatch and not self._DD and plant.is_uncertain:
+            for j, mode in enumerate(plant.modes):
+                assert mode.E is not None
+                self._mismatch_DD.append(cp.Parameter((n, n), name=f"mDDt{j}"))
+                self._mismatch_E.append(cp.Parameter(mode.E.shape, name=f"mE{j}"))
         self._d = cp.Parameter(nonneg=True, name="d", value=1.0)
         self._r = cp.Parameter(pos=True, name="r", value=1.0)
         self._beta = cp.Parameter(nonneg=True, name="beta", value=0.0)
         self._x0 = [cp.Parameter(n, name=f"x0_{i}", value=np.ones(n)) for i in range(self.n_x0)]
         self._u2 = cp.Parameter(nonneg=True, name="u_max_sq", value=1.0)
         self._g2 = cp.Parameter(nonneg=True, name="gain_bound_sq", value=1.0)
+        self._growth = cp.Parameter(name="mismatch_growth", value=1.0)
 
     def _constraints(
         self, plant: SwitchedPlant, gain_bound: bool
@@ -163,6 +176,8 @@ class SynthesisProblem:
                 r=self._r,
                 beta=self._beta,
             )
+        if self.mismatch:
+            constraints += self._mismatch_constraints(plant, W, Z)
         if self.n_x0:
             constraints += ellipsoid_lmis(W, Z, self._x0, self._u2)
         else:
@@ -174,6 +189,19 @@ class SynthesisProblem:
             constraints += min_gain_lmis(W, Z, kappa)
             return constraints, cp.Minimize(_cp.sum(kappa))
         return constraints, cp.Minimize(0)
+
+    def _mismatch_constraints(self, plant: SwitchedPlant, W: Any, Z: list[Any]) -> list[Any]:
+        """The mismatched-pair LMIs of every ordered pair i != j (robust when D_i, E_i exist)."""
+        constraints: list[Any] = []
+        for i in range(len(plant.modes)):
+            DD, E = (self._DD[i], self._E[i]) if self._DD else (None, None)
+            if self._mismatch_DD:
+                DD, E = self._mismatch_DD[i], self._mismatch_E[i]
+            for j in range(len(plant.modes)):
+                if i != j:
+                    Q = self._A[i] @ W + self._B[i] @ Z[j]
+                    constraints += mismatch_lmis(i, j, Q + Q.T, W, DD, E, growth=self._growth)
+        return constraints
 
     @property
     def problem(self) -> cp.Problem:
@@ -205,6 +233,10 @@ class SynthesisProblem:
                 assert mode.D is not None and mode.E is not None
                 self._set(self._DD[j], mode.D @ mode.D.T)
                 self._set(self._E[j], mode.E)
+            if self._mismatch_DD:
+                assert mode.D is not None and mode.E is not None
+                self._set(self._mismatch_DD[j], mode.D @ mode.D.T)
+                self._set(self._mismatch_E[j], mode.E)
 
     def solve(
         self,
@@ -215,6 +247,7 @@ class SynthesisProblem:
         x0_set: Sequence[FloatArray] | None = None,
         u_max: float | None = None,
         gain_bound: float | None = None,
+        mismatch_growth: float | None = None,
     ) -> Solved:
         """Set the parameter values and solve (warm: nothing is rebuilt).
 
@@ -225,6 +258,8 @@ class SynthesisProblem:
             x0_set: initial states (exactly ``n_x0`` of them) for the elevator limit.
             u_max: the elevator limit [rad].
             gain_bound: bound on ||K_j|| (when compiled with ``gain_bound``).
+            mismatch_growth: bound on the mismatched pairs' growth rate [1/s] (when compiled
+                with ``mismatch``).
 
         Returns:
             Status, times and the unscaled W, Z_j (None when no solution).
@@ -246,6 +281,8 @@ class SynthesisProblem:
             self._set(self._u2, float(u_max) ** 2 / scale)
         if gain_bound is not None:
             self._set(self._g2, float(gain_bound) ** 2)
+        if mismatch_growth is not None:
+            self._set(self._growth, float(mismatch_growth))
         if self._compiled is not None:
             result = self._compiled.solve(self._values)
             status, solve_time, wall = result.status, result.solve_time_s, result.wall_time_s

@@ -6,6 +6,10 @@ SynthesisProblem` once and reuses it across disks, decay parameters and plants o
 bisection of beta up to :data:`DECAY_CAP`), searches the smallest feasible radius of an infeasible
 region problem, and certifies the result independently
 (:func:`fairsep_control.core.certificates.certify`): K_j = Z_j W^-1, P = W^-1, decay rate 2 d.
+Every design with P also carries its mismatch certificate (growth rates beta_ij of the
+mismatched pairs and tau_max, :func:`fairsep_control.core.certificates.mismatch_certificate`);
+with ``mismatch_window_s`` the mismatched-pair LMIs bound beta_ij by
+ln(MISMATCH_WINDOW_FACTOR) / tau so that the window tau is certified (docs/mismatch.md).
 :func:`synthesize` and :func:`synthesize_request` are the one-call entries (docs/CONTRACTS.md).
 """
 
@@ -17,9 +21,9 @@ from collections.abc import Iterable
 import numpy as np
 import numpy.typing as npt
 
-from fairsep_common.design import Design, Disk, SolverInfo, design_id
+from fairsep_common.design import MISMATCH_WINDOW_FACTOR, Design, Disk, SolverInfo, design_id
 from fairsep_common.plant import SwitchedPlant, load_plant
-from fairsep_control.core.certificates import certify
+from fairsep_control.core.certificates import certify, mismatch_certificate
 from fairsep_control.core.errors import SynthesisError
 from fairsep_control.core.lmis import (
     FORMULATIONS,
@@ -58,6 +62,8 @@ class Synthesizer:
         x0_set: initial states (n values each, SI).
         solver: ``CLARABEL`` or ``SCS``.
         max_gain_norm: ||K_j|| bound (needed by max-decay without u_max).
+        mismatch_window_s: mismatch window [s] every mismatched pair must certify (adds the
+            mismatched-pair LMIs), or None.
 
     Raises:
         SynthesisError, PlantError: on an impossible combination or a bad plant.
@@ -73,6 +79,7 @@ class Synthesizer:
         x0_set: Iterable[npt.ArrayLike] | None = None,
         solver: str = "CLARABEL",
         max_gain_norm: float | None = None,
+        mismatch_window_s: float | None = None,
     ) -> None:
         if isinstance(plant, str):
             self.plant_label = plant
@@ -124,13 +131,27 @@ class Synthesizer:
         self.u_max = u_max
         self.x0_set = tuple(points)
         self.solver = solver
+        if mismatch_window_s is not None:
+            if not (math.isfinite(mismatch_window_s) and mismatch_window_s > 0.0):
+                raise SynthesisError(
+                    f"mismatch window must be a positive number of seconds, got {mismatch_window_s}"
+                )
+            if len(plant.modes) < 2:
+                raise SynthesisError("a mismatch window needs a plant with at least two modes")
         self.max_gain_norm = max_gain_norm
+        self.mismatch_window_s = mismatch_window_s
+        self.mismatch_growth = (
+            None
+            if mismatch_window_s is None
+            else math.log(MISMATCH_WINDOW_FACTOR) / mismatch_window_s
+        )
         self.problem = SynthesisProblem(
             plant,
             theorem,
             objective,
             n_x0=len(points),
             gain_bound=max_gain_norm is not None,
+            mismatch=mismatch_window_s is not None,
             solver=solver,
         )
 
@@ -155,6 +176,7 @@ class Synthesizer:
             x0_set=self.x0_set or None,
             u_max=self.u_max,
             gain_bound=self.max_gain_norm,
+            mismatch_growth=self.mismatch_growth,
         )
 
     def formulation(self) -> str:
@@ -169,6 +191,12 @@ class Synthesizer:
             text += "; normalisation W >= I"
         if self.max_gain_norm is not None:
             text += f"; ||K_j|| <= {self.max_gain_norm}"
+        if self.mismatch_window_s is not None:
+            text += (
+                "; mismatched pairs A_i W + W A_i^T + B_i Z_j + Z_j^T B_i^T <= beta W (robust "
+                f"form with D_i, E_i), beta = 1/tau = {self.mismatch_growth:.6g} 1/s for the "
+                f"window tau = {self.mismatch_window_s:g} s"
+            )
         return text
 
     def design(
@@ -308,6 +336,12 @@ class Synthesizer:
             decay_d,
             self.u_max,
             self.x0_set or None,
+            self.mismatch_window_s,
+        )
+        mismatch = (
+            mismatch_certificate(self.plant, gains, P, self.mismatch_window_s)
+            if len(self.plant.modes) > 1
+            else None
         )
         failed = [check for check in checks if not check.passed]
         if failed:
@@ -337,6 +371,7 @@ class Synthesizer:
             checks=checks,
             id=design_id(gains, P, disk, self.theorem),
             message=message,
+            mismatch=mismatch,
         )
 
     def sweep_radius(self, d: float, radii: Iterable[float]) -> list[Design]:
@@ -353,6 +388,7 @@ def synthesize(  # noqa: PLR0917 - positional order fixed by docs/CONTRACTS.md
     x0_set: Iterable[npt.ArrayLike] | None = None,
     solver: str = "CLARABEL",
     max_gain_norm: float | None = None,
+    mismatch_window_s: float | None = None,
 ) -> Design:
     """Synthesise and independently certify switched gains (docs/CONTRACTS.md).
 
@@ -365,6 +401,7 @@ def synthesize(  # noqa: PLR0917 - positional order fixed by docs/CONTRACTS.md
         x0_set: initial states [rad/s, rad].
         solver: ``CLARABEL`` (default) or ``SCS``.
         max_gain_norm: ||K_j|| bound (max-decay without u_max).
+        mismatch_window_s: mismatch window [s] to certify (docs/mismatch.md), or None.
 
     Returns:
         The design (``status`` certified, infeasible or uncertified).
@@ -380,6 +417,7 @@ def synthesize(  # noqa: PLR0917 - positional order fixed by docs/CONTRACTS.md
         x0_set=x0_set,
         solver=solver,
         max_gain_norm=max_gain_norm,
+        mismatch_window_s=mismatch_window_s,
     )
     return synthesizer.design(disk)
 
