@@ -18,6 +18,18 @@ outside ||F||_2 <= 1 or the gain set does not certify robust decay (passed ``rob
 checks); with such checks any ||F||_2 <= 1 is covered by the certificate
 (``uncertainty_as_disturbance`` makes every F != 0 a disturbance instead). A step violates the
 bound when V > bound (1 + rel_tol) + v_floor.
+
+Mismatch windows (docs/mismatch.md). A mismatch window is a maximal run of steps where the
+command's mode j differs from the recorded plant configuration i (VehicleState.configuration);
+it ends at the first matched state. The GainSet's mismatch certificate gives beta_ij, the
+certified growth rate of V while plant i flies gains K_j, and the window's bound is
+exp(beta_ij tau) for its length tau. Per window: V before (first mismatched state) and after
+(first matched state) about x0_j, ``v_growth`` = V_after / V_before, ``bound``; ``within_bound``
+checks V(t) <= V(t_s) exp(beta_ij (t - t_s)) on the window's disturbance-free steps (t_s the first
+of each run of them; the whole window when it is disturbance-free); ``disturbed`` says whether
+separation loads act during it (then v_growth includes their effect and is not compared);
+``longer_than_tau_max`` flags a window longer than the pair's tau_max = ln(factor) / beta_ij.
+Mismatched steps are not decay-checked (the certificate claims growth at most beta_ij there).
 """
 
 from __future__ import annotations
@@ -156,7 +168,14 @@ def _gain_set_arrays(gain_set: Any) -> dict[str, Any]:
     robust_ok = bool(robust) and all(
         ok for name, ok in zip(checks, passed, strict=False) if name.startswith("robust_lyapunov")
     )
+    plant_modes = [int(v) for v in getattr(gain_set, "mismatch_plant_modes", [])]
+    gain_modes = [int(v) for v in getattr(gain_set, "mismatch_gain_modes", [])]
+    rates = [float(v) for v in getattr(gain_set, "mismatch_growth_rates", [])]
     return {
+        "mismatch_rates": dict(
+            zip(zip(plant_modes, gain_modes, strict=False), rates, strict=False)
+        ),
+        "mismatch_factor": float(getattr(gain_set, "mismatch_window_factor", 0.0)),
         "n": n,
         "m": m,
         "P": P,
@@ -259,6 +278,7 @@ class _Lyapunov:
     v: FloatArray
     bound: FloatArray
     violation: BoolArray
+    mismatch_windows: list[dict[str, Any]] = field(default_factory=list)
 
     @classmethod
     def not_evaluated(cls, n_steps: int) -> _Lyapunov:
@@ -606,7 +626,9 @@ def _decay_bound_check(  # noqa: PLR0917 - the aligned streams of one flight
         f_ok = f_norm == 0
     else:
         f_ok = f_norm <= 1.0 + 1e-12
-    free = loads_zero & f_ok & has_command & ~saturated & ~commands.hold & np.isfinite(series_v)
+    undisturbed = loads_zero & f_ok & has_command & ~saturated & ~commands.hold
+    mismatched = _mismatched(commands, states)
+    free = undisturbed & ~mismatched & np.isfinite(series_v)
     change = np.zeros(n_steps, dtype=bool)
     change[1:] = (mode[1:] != mode[:-1]) | (configuration[1:] != configuration[:-1])
     change[1:] |= np.diff(step) != 1  # a state missing from the bag breaks a stretch too
@@ -654,7 +676,99 @@ def _decay_bound_check(  # noqa: PLR0917 - the aligned streams of one flight
         "max_excess": max((float(v["max_excess"]) for v in violations), default=None),
         "bound_holds": not violations,
     }
-    return _Lyapunov(certificate, series_v, bound, violation_mask)
+    windows = _mismatch_windows(states, commands, mismatched, undisturbed, gains, options)
+    return _Lyapunov(certificate, series_v, bound, violation_mask, windows)
+
+
+def _mismatched(commands: _Commands, states: _States) -> BoolArray:
+    """Steps answered with the gains of a mode other than the plant's configuration."""
+    mismatched: BoolArray = (
+        commands.has_command
+        & (commands.mode > 0)
+        & (states.configuration > 0)
+        & (commands.mode != states.configuration)
+    )
+    return mismatched
+
+
+def _growth_bound_holds(
+    t: FloatArray, v: FloatArray, free: BoolArray, rate: float, options: AnalysisOptions
+) -> tuple[bool, int]:
+    """V(t) <= V(t_s) exp(rate (t - t_s)) on every run of free steps (t_s its first step)."""
+    holds, checked, k = True, 0, 0
+    while k < v.size:
+        if not free[k]:
+            k += 1
+            continue
+        first = k
+        while k < v.size and free[k]:
+            k += 1
+        bound = v[first] * np.exp(rate * (t[first:k] - t[first]))
+        excess = v[first:k] - (bound * (1.0 + options.decay_rel_tol) + options.decay_v_floor)
+        holds = holds and bool(np.all(excess <= 0.0))
+        checked += k - first
+    return holds, checked
+
+
+def _mismatch_windows(  # noqa: PLR0917 - the aligned streams of one flight
+    states: _States,
+    commands: _Commands,
+    mismatched: BoolArray,
+    undisturbed: BoolArray,
+    gains: dict[str, Any],
+    options: AnalysisOptions,
+) -> list[dict[str, Any]]:
+    """Each mismatch window: extent, pair, V growth vs the certified bound (module docstring)."""
+    t, n_steps = states.t, states.n_steps
+    mode, configuration = commands.mode, states.configuration
+    x = np.stack([states.omega, states.alpha], axis=1)
+    x_trim, P = gains["x_trim"], gains["P"]
+    factor = gains["mismatch_factor"]
+    windows: list[dict[str, Any]] = []
+    k = 0
+    while k < n_steps:
+        if not mismatched[k]:
+            k += 1
+            continue
+        first, i, j = k, int(configuration[k]), int(mode[k])
+        while k < n_steps and mismatched[k] and configuration[k] == i and mode[k] == j:
+            k += 1
+        end = min(k, n_steps - 1)  # the first matched state (or the last state recorded)
+        dx = x[first : end + 1] - x_trim[min(j, len(x_trim)) - 1]
+        v = np.einsum("ki,ij,kj->k", dx, P, dx)
+        duration = float(t[end] - t[first])
+        rate = gains["mismatch_rates"].get((i, j))
+        free = undisturbed[first : end + 1] & np.isfinite(v)
+        entry: dict[str, Any] = {
+            "start_s": float(t[first]),
+            "duration_s": duration,
+            "steps": int(k - first),
+            "plant_mode": i,
+            "gain_mode": j,
+            "v_before": float(v[0]),
+            "v_after": float(v[-1]),
+            "v_growth": float(v[-1] / v[0]) if v[0] > options.decay_v_floor else None,
+            "disturbed": not bool(np.all(free)),
+            "growth_rate_1_s": rate,
+            "bound": None,
+            "within_bound": None,
+            "checked_steps": 0,
+            "tau_max_s": None,
+            "longer_than_tau_max": None,
+            "ended": k < n_steps,
+        }
+        if rate is not None:
+            holds, checked = _growth_bound_holds(t[first : end + 1], v, free, rate, options)
+            tau_max = math.log(factor) / rate if rate > 0.0 and factor > 1.0 else math.inf
+            entry.update(
+                bound=float(np.exp(rate * duration)),
+                within_bound=holds,
+                checked_steps=checked,
+                tau_max_s=_nan_to_none(tau_max) if math.isfinite(tau_max) else None,
+                longer_than_tau_max=duration > tau_max,
+            )
+        windows.append(entry)
+    return windows
 
 
 def _flight_summary(  # noqa: PLR0917 - the results of every step
@@ -666,6 +780,7 @@ def _flight_summary(  # noqa: PLR0917 - the results of every step
     gap_after: NDArray[np.int64],
     phases: dict[str, Any],
     certificate: dict[str, Any],
+    mismatch_windows: list[dict[str, Any]],
 ) -> dict[str, Any]:
     """Step 10: the JSON-ready metrics: run, separation and switch timing, lockstep, phases."""
     t, step, dt = states.t, states.step, states.dt
@@ -717,6 +832,7 @@ def _flight_summary(  # noqa: PLR0917 - the results of every step
         },
         "phases": phases,
         "certificate": certificate,
+        "mismatch_windows": mismatch_windows,
     }
 
 
@@ -760,6 +876,7 @@ def analyze_flight(log: FlightLog, options: AnalysisOptions | None = None) -> An
         gap_after,
         phases,
         lyapunov.certificate,
+        lyapunov.mismatch_windows,
     )
     series = {
         "t_s": states.t,

@@ -193,10 +193,38 @@ def _run_section(metrics: dict[str, Any], label: str, figures: Sequence[str]) ->
                 lines.append(
                     f"\n… and {cert['violation_count'] - len(shown)} more (all in metrics.json)."
                 )
+    lines += _mismatch_section(metrics.get("mismatch_windows", []))
     if figures:
         lines += ["", "### Figures", ""]
         lines += [f"![{Path(name).stem}]({name})" for name in figures]
     return [*lines, ""]
+
+
+def _mismatch_section(windows: Sequence[dict[str, Any]]) -> list[str]:
+    """The mismatch windows: controller mode j != plant configuration i (docs/mismatch.md)."""
+    lines = ["", "### Mismatch windows", ""]
+    if not windows:
+        return [*lines, "None: the controller's mode matched the plant configuration throughout."]
+    lines += [
+        "Controller mode (gains K_j) differs from the plant configuration i. Bound exp(beta_ij"
+        " tau) from the gain set's mismatch certificate; within bound = V(t) <= V(t_s)"
+        " exp(beta_ij (t - t_s)) on the window's disturbance-free steps (disturbed windows: their"
+        " V growth includes the separation loads and is not compared).",
+        "",
+    ]
+    lines += _table(
+        ["start [s]", "length [s]", "plant i", "gains j", "beta_ij [1/s]", "V growth",
+         "bound", "disturbed", "checked steps", "within bound", "tau_max [s]",
+         "longer than tau_max"],
+        [
+            [f"{w['start_s']:.4f}", _num(w["duration_s"]), str(w["plant_mode"]),
+             str(w["gain_mode"]), _num(w["growth_rate_1_s"]), _num(w["v_growth"]),
+             _num(w["bound"]), _num(w["disturbed"]), str(w["checked_steps"]),
+             _num(w["within_bound"]), _num(w["tau_max_s"]), _num(w["longer_than_tau_max"])]
+            for w in windows
+        ],
+    )  # fmt: skip
+    return lines
 
 
 def _comparison(first: dict[str, Any], second: dict[str, Any]) -> list[str]:

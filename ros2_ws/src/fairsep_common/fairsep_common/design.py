@@ -435,6 +435,20 @@ GAIN_SET_MESSAGE_FIELDS: dict[str, tuple[str, ...]] = {
     "check_names": ("checks", "names"),
     "check_passed": ("checks", "passed"),
     "check_margins": ("checks", "margins"),
+    "mismatch_plant_modes": ("mismatch", "plant_modes"),
+    "mismatch_gain_modes": ("mismatch", "gain_modes"),
+    "mismatch_growth_rates": ("mismatch", "growth_rates"),
+    "mismatch_window_factor": ("mismatch", "window_factor"),
+    "mismatch_required_window_s": ("mismatch", "required_window_s"),
+}
+
+#: The message's values of the optional ``mismatch`` leaves when a design has none.
+_ABSENT_MISMATCH: dict[str, Any] = {
+    "plant_modes": [],
+    "gain_modes": [],
+    "growth_rates": [],
+    "window_factor": 0.0,
+    "required_window_s": 0.0,
 }
 
 
@@ -445,6 +459,7 @@ def gain_set_message_fields(design: Design) -> dict[str, Any]:
         DesignError: the design is not certified.
     """
     mapping = design_to_dict(design)
+    mapping.setdefault("mismatch", _ABSENT_MISMATCH)
     fields: dict[str, Any] = {}
     for field_name, path in GAIN_SET_MESSAGE_FIELDS.items():
         value: Any = mapping

@@ -126,6 +126,7 @@ class ControllerNode(Node):
         self.gain_set_msg = self._gain_set_message(x_trim, u_trim, u_limit)
         self.gain_set_pub.publish(self.gain_set_msg)
         self.states_answered = 0
+        self.configuration = 0  # VehicleState.configuration of the state last answered
         self.last_stamp = Time()
         self._last_reason = ""
         self.get_logger().info(
@@ -169,8 +170,12 @@ class ControllerNode(Node):
         self.command_pub.publish(command)
         self.last_stamp = state.header.stamp
         self.states_answered += 1
+        # Mode vs plant configuration (docs/mismatch.md): a status whenever their agreement changes.
+        was_mismatched = self.configuration not in (0, self.supervisor.mode)
+        self.configuration = int(state.configuration)
         if (
-            decision.switched
+            was_mismatched != (self.configuration != self.supervisor.mode)
+            or decision.switched
             or decision.hold
             or decision.saturated
             or state.step % self.status_period_steps == 0
@@ -194,6 +199,7 @@ class ControllerNode(Node):
         status.gain_set_id = self.design.id
         status.lyapunov_value = lyapunov
         status.saturated = saturated
+        status.mode_mismatch = self.configuration not in (0, supervisor.mode)
         status.late_steps = supervisor.late_steps
         status.missed_steps = supervisor.missed_steps
         status.rejected_states = supervisor.rejected_states

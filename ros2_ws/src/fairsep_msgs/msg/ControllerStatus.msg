@@ -6,6 +6,9 @@ uint8 active_mode                       # ElevatorCommand.MODE_*
 string gain_set_id                      # GainSet.id of the certificate in use
 float64 lyapunov_value                  # V = x^T P x with x = [omega_z, alpha] in SI [-]
 bool saturated                          # elevator command was clipped at the limit
+bool mode_mismatch                      # active_mode differs from the configuration of the
+                                        # state last answered (VehicleState.configuration): the
+                                        # gains of one configuration fly the other (docs/mismatch.md)
 uint64 late_steps                       # states that arrived later than the stale limit
 uint64 missed_steps                     # lockstep counter gaps (states never seen)
 uint64 rejected_states                  # NaN, out-of-range or stale states held by the watchdog

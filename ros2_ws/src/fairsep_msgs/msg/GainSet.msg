@@ -30,3 +30,10 @@ string status                 # "certified" or "uncertified"
 string[] check_names          # independent verification checks
 bool[] check_passed           # whether each check passed
 float64[] check_margins       # margin of each check (positive = satisfied) [-]
+# Mismatch certificate (docs/mismatch.md): plant mode i flown with the gains of mode j != i.
+# Empty arrays = not computed (a gains file written before it existed).
+uint32[] mismatch_plant_modes   # i of each mismatched pair (1-based)
+uint32[] mismatch_gain_modes    # j of each mismatched pair (1-based)
+float64[] mismatch_growth_rates # beta_ij: V = x^T P x grows at most like exp(beta_ij t) [1/s]
+float64 mismatch_window_factor  # V grows by at most this factor over tau_max [-] (e; 0 = none)
+float64 mismatch_required_window_s  # window certified by --mismatch-window [s] (0 = none)

@@ -1,0 +1,211 @@
+"""Mismatch windows on synthetic bags: a linear flight with the controller switched early.
+
+The bag is written with fairsep's BagWriter from messages built here: plant mode 1 flown with the
+gains K_2 of the default design for a chosen window, exact discretisation (matrix exponential),
+no separation loads. The analysis must report the window, meet the bound exp(beta_12 tau) and
+flag a window longer than tau_max.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import math
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pytest
+from rosbags.typesys import Stores, get_types_from_msg, get_typestore
+from scipy.linalg import expm
+
+from fairsep_analysis.analysis import analyze_flight
+from fairsep_analysis.report import render_markdown
+from fairsep_common.bag.definitions import MessageDefinitionSource
+from fairsep_common.bag.metadata import TopicSpec
+from fairsep_common.bag.reader import (
+    COMMAND_TYPE,
+    DISTURBANCE_TYPE,
+    GAIN_SET_TYPE,
+    STATE_TYPE,
+    read_flight,
+)
+from fairsep_common.bag.writer import BagWriter
+from fairsep_common.design import Design, gain_set_message_fields
+from fairsep_common.plant import load_plant
+from fairsep_common.ros.topics import (
+    AERO_DISTURBANCE_TOPIC,
+    ELEVATOR_COMMAND_TOPIC,
+    GAIN_SET_TOPIC,
+    STATE_TOPIC,
+)
+from fairsep_control.core.synthesis import default_design_request, synthesize_request
+
+DT_S = 0.002
+SWITCH_S = 0.5
+
+
+@pytest.fixture(scope="module")
+def design() -> Design:
+    result = synthesize_request(default_design_request())
+    assert result.status == "certified" and result.mismatch is not None
+    return result
+
+
+@pytest.fixture(scope="module")
+def definitions() -> MessageDefinitionSource:
+    return MessageDefinitionSource()
+
+
+@pytest.fixture(scope="module")
+def typestore(definitions: MessageDefinitionSource) -> Any:
+    store = get_typestore(Stores.ROS2_KILTED)
+    for name in (STATE_TYPE, COMMAND_TYPE, DISTURBANCE_TYPE, GAIN_SET_TYPE):
+        store.register(get_types_from_msg(definitions.msg_text(name), name))
+    return store
+
+
+def _header(types: Any, t_s: float) -> Any:
+    ns = round(t_s * 1e9)
+    stamp = types["builtin_interfaces/msg/Time"](sec=ns // 10**9, nanosec=ns % 10**9)
+    return types["std_msgs/msg/Header"](stamp=stamp, frame_id="body")
+
+
+def _gain_set(types: Any, design: Design) -> Any:
+    fields = gain_set_message_fields(design)
+    arrays = {
+        "gains": np.float64,
+        "p": np.float64,
+        "w": np.float64,
+        "check_margins": np.float64,
+        "check_passed": np.bool_,
+        "mismatch_plant_modes": np.uint32,
+        "mismatch_gain_modes": np.uint32,
+        "mismatch_growth_rates": np.float64,
+    }
+    for name, dtype in arrays.items():
+        fields[name] = np.asarray(fields[name], dtype=dtype)
+    return types[GAIN_SET_TYPE](
+        header=_header(types, 0.0),
+        x_trim=np.zeros(2),
+        u_trim=np.zeros(1),
+        u_limit=0.349,
+        **fields,
+    )
+
+
+def write_flight(  # noqa: PLR0917 - one synthetic flight, start to end
+    bag_dir: Path,
+    definitions: MessageDefinitionSource,
+    typestore: Any,
+    design: Design,
+    window_s: float,
+    end_s: float = 1.5,
+) -> Path:
+    """Mode 1 until SWITCH_S, gains K_2 from then, plant configuration 2 from SWITCH_S + window."""
+    types = typestore.types
+    plant = load_plant(design.plant)
+    writer = BagWriter(bag_dir)
+    channels = {}
+    for topic, kind in (
+        (STATE_TOPIC, STATE_TYPE),
+        (ELEVATOR_COMMAND_TOPIC, COMMAND_TYPE),
+        (AERO_DISTURBANCE_TOPIC, DISTURBANCE_TYPE),
+        (GAIN_SET_TOPIC, GAIN_SET_TYPE),
+    ):
+        spec = TopicSpec(
+            name=topic,
+            type=kind,
+            message_definition=definitions.definition(kind),
+            type_description_hash=definitions.type_hash(kind),
+        )
+        channels[kind] = writer.add_topic(spec)
+
+    def write(kind: str, t_s: float, message: Any) -> None:
+        data = bytes(typestore.serialize_cdr(message, kind))
+        writer.write(channels[kind], round(1e9 * t_s), data, round(1e9 * t_s))
+
+    write(GAIN_SET_TYPE, 0.0, _gain_set(types, design))
+    x = np.array([math.radians(1.0), 0.0])
+    for step in range(round(end_s / DT_S) + 1):
+        t_s = step * DT_S
+        mode = 1 if t_s < SWITCH_S - 1e-9 else 2
+        configuration = 1 if t_s < SWITCH_S + window_s - 1e-9 else 2
+        K = design.gain(mode)
+        u = float((K @ x)[0])
+        header = _header(types, t_s)
+        write(
+            STATE_TYPE,
+            t_s,
+            types[STATE_TYPE](
+                header=header, step=step, omega_z=float(x[0]), alpha=float(x[1]), pitch=0.0,
+                flight_path_angle=0.0, speed=1655.9, altitude=21_000.0, downrange=0.0, mach=5.6,
+                dynamic_pressure=103_800.0, delta_e=u, configuration=configuration,
+            ),
+        )  # fmt: skip
+        write(
+            COMMAND_TYPE,
+            t_s,
+            types[COMMAND_TYPE](
+                header=header, step=step, delta_e=u, delta_e_unsaturated=u, mode=mode, hold=False
+            ),
+        )
+        write(
+            DISTURBANCE_TYPE,
+            t_s,
+            types[DISTURBANCE_TYPE](
+                header=header, step=step, delta_c_l=0.0, delta_c_d=0.0, delta_c_y=0.0,
+                delta_c_mz=0.0, moment_z=0.0, bolt_torque=0.0, uncertainty_factor=np.zeros(1),
+                uncertainty_rows=1, uncertainty_cols=1,
+            ),
+        )  # fmt: skip
+        plant_mode = plant.modes[configuration - 1]
+        x = expm((plant_mode.A + plant_mode.B @ K) * DT_S) @ x
+    writer.close()
+    return bag_dir
+
+
+def test_window_longer_than_tau_max_is_flagged_and_its_bound_is_met(
+    tmp_path: Path, definitions: MessageDefinitionSource, typestore: Any, design: Design
+) -> None:
+    assert design.mismatch is not None
+    beta = design.mismatch.growth_rate(1, 2)
+    tau_max_12 = 1.0 / beta  # V may grow by e
+    window_s = round(2.0 * tau_max_12 / DT_S) * DT_S
+    bag = write_flight(tmp_path / "bag", definitions, typestore, design, window_s)
+    analysis = analyze_flight(read_flight(bag))
+    (window,) = analysis.metrics["mismatch_windows"]
+    assert (window["plant_mode"], window["gain_mode"]) == (1, 2)
+    assert window["start_s"] == pytest.approx(SWITCH_S)
+    assert window["duration_s"] == pytest.approx(window_s)
+    assert window["growth_rate_1_s"] == pytest.approx(beta)
+    assert window["bound"] == pytest.approx(math.exp(beta * window_s))
+    assert not window["disturbed"]
+    assert window["within_bound"] is True
+    assert window["v_growth"] <= window["bound"]
+    assert window["tau_max_s"] == pytest.approx(tau_max_12)
+    assert window["longer_than_tau_max"] is True
+    json.dumps(analysis.metrics)  # JSON-ready
+    assert "### Mismatch windows" in render_markdown([analysis.metrics], ["synthetic"], [])
+    # Mismatched steps are not decay-checked: the flight meets the decay bound elsewhere.
+    assert analysis.metrics["certificate"]["bound_holds"]
+    # Against a growth rate it does not satisfy, the window is outside its bound.
+    log = read_flight(bag)
+    gain_set = log.gain_sets[-1]
+    log.gain_sets = [
+        dataclasses.replace(
+            gain_set, mismatch_growth_rates=np.asarray(gain_set.mismatch_growth_rates) * 0.0 - 1.0
+        )
+    ]
+    (strict,) = analyze_flight(log).metrics["mismatch_windows"]
+    assert strict["within_bound"] is False
+
+
+def test_window_shorter_than_tau_max_is_not_flagged(
+    tmp_path: Path, definitions: MessageDefinitionSource, typestore: Any, design: Design
+) -> None:
+    assert design.mismatch is not None
+    bag = write_flight(tmp_path / "bag", definitions, typestore, design, 0.12)
+    (window,) = analyze_flight(read_flight(bag)).metrics["mismatch_windows"]
+    assert window["duration_s"] == pytest.approx(0.12)
+    assert window["within_bound"] is True and window["longer_than_tau_max"] is False
