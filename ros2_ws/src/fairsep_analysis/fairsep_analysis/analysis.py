@@ -26,7 +26,8 @@ certified growth rate of V while plant i flies gains K_j, and the window's bound
 exp(beta_ij tau) for its length tau. Per window: V before (first mismatched state) and after
 (first matched state) about x0_j, ``v_growth`` = V_after / V_before, ``bound``; ``within_bound``
 checks V(t) <= V(t_s) exp(beta_ij (t - t_s)) on the window's disturbance-free steps (t_s the first
-of each run of them; the whole window when it is disturbance-free); ``disturbed`` says whether
+of each run of them; the whole window when it is disturbance-free; None when no two consecutive
+steps are disturbance-free, i.e. nothing could be compared); ``disturbed`` says whether
 separation loads act during it (then v_growth includes their effect and is not compared);
 ``longer_than_tau_max`` flags a window longer than the pair's tau_max = ln(factor) / beta_ij.
 Mismatched steps are not decay-checked (the certificate claims growth at most beta_ij there).
@@ -694,7 +695,11 @@ def _mismatched(commands: _Commands, states: _States) -> BoolArray:
 def _growth_bound_holds(
     t: FloatArray, v: FloatArray, free: BoolArray, rate: float, options: AnalysisOptions
 ) -> tuple[bool, int]:
-    """V(t) <= V(t_s) exp(rate (t - t_s)) on every run of free steps (t_s its first step)."""
+    """V(t) <= V(t_s) exp(rate (t - t_s)) on every run of free steps (t_s its first step).
+
+    Returns:
+        Whether it holds, and the steps compared (runs of one step compare nothing).
+    """
     holds, checked, k = True, 0, 0
     while k < v.size:
         if not free[k]:
@@ -706,7 +711,7 @@ def _growth_bound_holds(
         bound = v[first] * np.exp(rate * (t[first:k] - t[first]))
         excess = v[first:k] - (bound * (1.0 + options.decay_rel_tol) + options.decay_v_floor)
         holds = holds and bool(np.all(excess <= 0.0))
-        checked += k - first
+        checked += k - first if k - first > 1 else 0
     return holds, checked
 
 
@@ -762,7 +767,7 @@ def _mismatch_windows(  # noqa: PLR0917 - the aligned streams of one flight
             tau_max = math.log(factor) / rate if rate > 0.0 and factor > 1.0 else math.inf
             entry.update(
                 bound=float(np.exp(rate * duration)),
-                within_bound=holds,
+                within_bound=holds if checked else None,
                 checked_steps=checked,
                 tau_max_s=_nan_to_none(tau_max) if math.isfinite(tau_max) else None,
                 longer_than_tau_max=duration > tau_max,
