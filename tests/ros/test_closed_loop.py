@@ -240,6 +240,48 @@ def test_nan_state_gives_hold_and_diagnostic(ros: RosTestEnv, gains_file: Path) 
     )
 
 
+def test_status_reports_a_mode_that_disagrees_with_the_configuration(
+    ros: RosTestEnv, gains_file: Path
+) -> None:
+    controller = ControllerNode(
+        context=ros.context,
+        parameter_overrides=[Parameter("gains_file", value=str(gains_file))],
+    )
+    ros.adopt(controller)
+    probe = ros.node("probe")
+    statuses: list[ControllerStatus] = []
+    commands: list[ElevatorCommand] = []
+    probe.create_subscription(
+        ControllerStatus, CONTROLLER_STATUS_TOPIC, statuses.append, stream_qos(100)
+    )
+    probe.create_subscription(
+        ElevatorCommand, ELEVATOR_COMMAND_TOPIC, commands.append, stream_qos()
+    )
+    state_pub = probe.create_publisher(VehicleState, STATE_TOPIC, stream_qos())
+    ros.wait_for_publisher_match(state_pub)
+    ros.spin_until(
+        lambda: probe.count_publishers(CONTROLLER_STATUS_TOPIC) >= 1, what="status endpoint"
+    )
+    # Mode 1 throughout (no separation event); the configuration goes 1, 2, 2, 1.
+    for step, configuration in enumerate((1, 2, 2, 1)):
+        state = VehicleState(step=step, omega_z=0.01, alpha=0.0, configuration=configuration)
+        state.header.stamp.nanosec = 1_000_000 * step
+        state_pub.publish(state)
+        answered = step + 1
+        ros.spin_until(lambda: len(commands) == answered, what=f"command {step}")  # noqa: B023
+
+    def by_step() -> dict[int, ControllerStatus]:
+        return {status.header.stamp.nanosec // 1_000_000: status for status in statuses}
+
+    ros.spin_until(lambda: 3 in by_step(), what="the status of step 3")
+    seen = by_step()
+    assert all(status.active_mode == ElevatorCommand.MODE_WITH_FAIRING for status in statuses)
+    # step 0: periodic; steps 1 and 3: the agreement changed; step 2 (unchanged) publishes none.
+    assert set(seen) <= {0, 1, 3} and {1, 3} <= set(seen)
+    assert seen[1].mode_mismatch and not seen[3].mode_mismatch
+    assert 0 not in seen or not seen[0].mode_mismatch
+
+
 def test_controller_refuses_tampered_gains(tmp_path: Path, gains_file: Path) -> None:
     document = yaml.safe_load(gains_file.read_text())
     gain_set = document["controller"]["ros__parameters"]["gain_set"]
