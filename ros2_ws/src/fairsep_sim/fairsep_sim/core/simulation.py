@@ -13,7 +13,10 @@ Two models:
       Speed, altitude, Mach and q are the trim condition's; theta stays at its trim value
       (level flight, 0) and pitch = theta + alpha.
     * ``nonlinear``: fairsep_sim.core.longitudinal (eq. 8-9 corrected) from trim, the increments
-      added to its coefficients and the bolt torque as an extra moment.
+      added to its coefficients and the bolt torque as an extra moment. A step runs in the
+      compiled kernel (fairsep_sim.core.kernel: the same operations in the same order, bit for
+      bit) when it covers the vehicle's atmosphere, else on the reference path (rk4_step over
+      LongitudinalModel.derivatives).
 
 :func:`simulate_closed_loop` flies a run ROS-free under the controller node's own law, a
 :class:`fairsep_common.supervisor.SwitchingSupervisor` (gains and trim switched on the separation
@@ -44,6 +47,7 @@ from fairsep_common.plant import SwitchedPlant
 from fairsep_common.supervisor import DEFAULT_U_LIMIT_RAD, SwitchingSupervisor
 from fairsep_sim.core.errors import FairsepSimError
 from fairsep_sim.core.integrator import rk4_step
+from fairsep_sim.core.kernel import NonlinearStepKernel, kernel_supports
 from fairsep_sim.core.scenario import Scenario
 from fairsep_sim.core.separation import SeparationSequence
 from fairsep_sim.core.uncertainty import UncertaintyProfile
@@ -239,6 +243,8 @@ class Simulation:
         substeps: int = 4,
         separation_time_s: float | None = None,
         duration_s: float | None = None,
+        *,
+        compiled: bool = True,
     ) -> None:
         """Set up a run.
 
@@ -248,6 +254,8 @@ class Simulation:
             substeps: RK4 steps per control period (>= 1).
             separation_time_s: t0, bolt time; None = the scenario's (20 s in the shipped ones).
             duration_s: run length; None = the scenario's (40 s in the shipped ones).
+            compiled: nonlinear model only: step in the compiled kernel where it covers the
+                atmosphere (False: always the reference path; both give the same bits).
 
         Raises:
             SimulationError: for a non-positive rate, substeps < 1, or times out of range.
@@ -281,6 +289,7 @@ class Simulation:
         self._configuration_names = self.vehicle.configuration_names
         self._linear: _LinearBackend | None = None
         self._model: Any = None
+        self._kernel: NonlinearStepKernel | None = None
         self._x0: FloatArray
         if scenario.model == "linear":
             assert scenario.plant is not None
@@ -298,7 +307,7 @@ class Simulation:
                 dtype=np.float64,
             )
         else:
-            self._setup_nonlinear()
+            self._setup_nonlinear(compiled)
             self.uncertainty_shape = (0, 0)
         self._step = 0
         self._z = self._x0.copy()
@@ -319,7 +328,7 @@ class Simulation:
             dynamic_pressure_pa=0.5 * air.density_kg_m3 * speed * speed,
         )
 
-    def _setup_nonlinear(self) -> None:
+    def _setup_nonlinear(self, compiled: bool) -> None:
         from fairsep_sim.core import trim as trim_module  # noqa: PLC0415 (part A's module)
         from fairsep_sim.core.longitudinal import (  # noqa: PLC0415
             IDX_OMEGA_Z,
@@ -357,6 +366,15 @@ class Simulation:
         x[IDX_OMEGA_Z] += self.scenario.initial_omega_z_rad_s
         x[IDX_PITCH] += self.scenario.initial_alpha_rad
         self._x0 = np.append(x, float(point.delta_e_rad))
+        if compiled and kernel_supports(model.atmosphere):
+            self._kernel = NonlinearStepKernel(
+                model,
+                self._configuration_names,
+                self.sequence,
+                actuator=self.actuator,
+                substep_s=self.substep_s,
+                substeps=self.substeps,
+            )
 
     # --- public API ---------------------------------------------------------------------------
     @property
@@ -427,6 +445,8 @@ class Simulation:
         self._last_command = command
         if self._linear is not None:
             self._z = self._advance_linear(self._z, t_k, command)
+        elif self._kernel is not None:
+            self._z = self._kernel.advance(self._z, t_k, command)
         else:
             self._z = self._advance_nonlinear(self._z, t_k, command)
         self._step += 1
@@ -501,6 +521,7 @@ class Simulation:
         return np.array((omega, alpha, delta), dtype=np.float64)
 
     def _advance_nonlinear(self, z: FloatArray, t_k: float, command: float) -> FloatArray:
+        """The reference path: rk4_step over LongitudinalModel.derivatives (numpy per stage)."""
         from fairsep_sim.core.longitudinal import NO_INCREMENTS, AeroIncrements  # noqa: PLC0415
 
         model = self._model
