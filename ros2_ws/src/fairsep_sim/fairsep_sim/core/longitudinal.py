@@ -242,6 +242,16 @@ class LongitudinalModel:
         speed_m_s, density_kg_m3, _ = self._air(x)
         return 0.5 * density_kg_m3 * speed_m_s * speed_m_s
 
+    def flight_condition(self, x: NDArray[np.float64]) -> tuple[float, float, float]:
+        """(alpha rad, Mach, q Pa) at a state: :meth:`alpha`, :meth:`mach` and
+        :meth:`dynamic_pressure` with one atmosphere look-up (same formulas, same bits)."""
+        speed_m_s, density_kg_m3, speed_of_sound_m_s = self._air(x)
+        return (
+            self.alpha(x),
+            speed_m_s / speed_of_sound_m_s,
+            0.5 * density_kg_m3 * speed_m_s * speed_m_s,
+        )
+
     def aero_state(
         self,
         x: NDArray[np.float64],

@@ -597,18 +597,18 @@ class Simulation:
                 else (0.0,) * (self.uncertainty_shape[0] * self.uncertainty_shape[1])
             )
         else:
-            model = self._model
             x = z[:6]
+            alpha_rad, mach, dynamic_pressure_pa = self._model.flight_condition(x)
             state = VehicleStateData(
                 omega_z_rad_s=float(x[3]),
-                alpha_rad=float(model.alpha(x)),
+                alpha_rad=alpha_rad,
                 pitch_rad=float(x[2]),
                 flight_path_angle_rad=float(x[1]),
                 speed_m_s=float(x[0]),
                 altitude_m=float(x[4]),
                 downrange_m=float(x[5]),
-                mach=float(model.mach(x)),
-                dynamic_pressure_pa=float(model.dynamic_pressure(x)),
+                mach=mach,
+                dynamic_pressure_pa=dynamic_pressure_pa,
                 delta_e_rad=float(z[6]),
                 configuration=configuration,
             )
