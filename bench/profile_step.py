@@ -26,6 +26,7 @@ from __future__ import annotations
 import argparse
 import collections
 import inspect
+import os
 import re
 import shutil
 import statistics
@@ -206,39 +207,58 @@ def classify(frames: list[str], wait_lines: set[int]) -> str | None:
         return "publish"
     if re.search(r"RecorderNode\.(?!main)|fairsep_common/bag/", text):
         return "recorder take+write"
-    if "_take_subscription" in text:
+    if re.search(r"_msg \(|fairsep_msgs/msg/|(Simulator|Controller)Node\.", text):
+        return "message building"  # and the callbacks' own bookkeeping
+    if re.search(r"Executor\._take_subscription \(", text):
         return "take (deserialise)"
-    leaf = frames[-1]
-    match = re.match(r"Executor\._wait_for_ready_callbacks \(rclpy/executors\.py:(\d+)\)", leaf)
+    match = re.match(r"Executor\._wait_for_ready_callbacks \(rclpy/executors\.py:(\d+)", frames[-1])
     if match and int(match[1]) in wait_lines:
         return "wait"
-    if "_msg" in text or "fairsep_msgs" in text or "_on_state" in text or "_publish_" in text:
-        return "message building"
     if "rclpy/" in text:
         return "executor overhead"
     return "other"
 
 
-def processes(scenario_name: str, duration_s: float, rate_hz: int) -> None:
+def unprofiled_step_us(scenario_name: str, duration_s: float, domain_id: int) -> float:
+    """Wall µs per step of the same recorded run without the sampler."""
+    with tempfile.TemporaryDirectory(prefix="fairsep-profile-") as tmp:
+        steps, wall_s = _run([], scenario_name, duration_s, domain_id, Path(tmp))
+    return wall_s / steps * 1e6
+
+
+def _run(
+    prefix: list[str], scenario_name: str, duration_s: float, domain_id: int, tmp: Path
+) -> tuple[int, float]:
+    """One recorded lockstep run of the scenario executable; (steps, loop wall time s)."""
+    command = [
+        *prefix, str(SCENARIO_EXE), "--scenario", scenario_name,
+        "--duration-s", str(duration_s), "--separation-time-s", str(duration_s / 2),
+        "--runs-dir", str(tmp / "runs"), "--progress-period-s", "100",
+        "--domain-id", str(domain_id),
+    ]  # fmt: skip
+    result = subprocess.run(command, capture_output=True, text=True, timeout=900, check=False)
+    if result.returncode != 0:
+        raise SystemExit(f"profile_step: the run failed:\n{result.stderr[-2000:]}")
+    log = next(tmp.glob("runs/*/logs/simulator.log")).read_text()
+    done = re.search(r"done: (\d+) steps, sim [0-9.]+ s in ([0-9.]+) s wall", log)
+    if not done:
+        raise SystemExit(f"profile_step: the simulator log has no 'done' line:\n{log[-2000:]}")
+    return int(done[1]), float(done[2])
+
+
+def processes(
+    scenario_name: str, duration_s: float, rate_hz: int, domain_id: int, keep_raw: Path | None
+) -> None:
     """Part 2: one recorded lockstep run under py-spy, the breakdown per process."""
     py_spy = shutil.which("py-spy") or str(Path(sys.executable).parent / "py-spy")
+    plain_us = unprofiled_step_us(scenario_name, duration_s, domain_id)
     with tempfile.TemporaryDirectory(prefix="fairsep-profile-") as tmp:
         raw = Path(tmp) / "raw.txt"
-        command = [
-            py_spy, "record", "--subprocesses", "--idle", "--nonblocking",
-            "--rate", str(rate_hz), "--format", "raw", "--output", str(raw), "--",
-            str(SCENARIO_EXE), "--scenario", scenario_name, "--duration-s", str(duration_s),
-            "--separation-time-s", str(duration_s / 2), "--runs-dir", str(Path(tmp) / "runs"),
-            "--progress-period-s", "100",
-        ]  # fmt: skip
-        result = subprocess.run(command, capture_output=True, text=True, timeout=900, check=False)
-        if result.returncode != 0 or not raw.exists():
-            raise SystemExit(f"profile_step: py-spy run failed:\n{result.stderr[-2000:]}")
-        log = next(Path(tmp).glob("runs/*/logs/simulator.log")).read_text()
-        done = re.search(r"done: (\d+) steps, sim [0-9.]+ s in ([0-9.]+) s wall", log)
-        if not done:
-            raise SystemExit("profile_step: the simulator log has no 'done' line")
-        steps, wall_s = int(done[1]), float(done[2])
+        sampler = [py_spy, "record", "--subprocesses", "--idle", "--nonblocking"]
+        sampler += ["--rate", str(rate_hz), "--format", "raw", "--output", str(raw), "--"]
+        steps, wall_s = _run(sampler, scenario_name, duration_s, domain_id, Path(tmp))
+        if keep_raw is not None:
+            shutil.copyfile(raw, keep_raw)
         counts: dict[str, collections.Counter[str]] = collections.defaultdict(collections.Counter)
         wait_lines = _wait_lines()
         for line in raw.read_text().splitlines():
@@ -253,8 +273,9 @@ def processes(scenario_name: str, duration_s: float, rate_hz: int) -> None:
             if category is not None:
                 counts[found[1]][category] += int(number)
     step_us = wall_s / steps * 1e6
+    print(f"processes: the run unprofiled: {plain_us:.0f} us per step (wall)")
     print(
-        f"processes: one recorded lockstep run, {scenario_name}, {steps} steps in {wall_s:.1f} s "
+        f"processes: the same run {scenario_name}, {steps} steps in {wall_s:.1f} s "
         f"wall under py-spy at {rate_hz} Hz ({step_us:.0f} us per step, real-time factor "
         f"{steps / 1000.0 / wall_s:.2f}; the sampler slows the loop). Shares of each process's "
         "spin loop (waiting for peers included); us/step = share x wall time per step"
@@ -284,10 +305,14 @@ def main() -> int:
     parser.add_argument("--duration-s", type=float, default=5.0, help="sim time of the run")
     parser.add_argument("--rate-hz", type=int, default=100, help="py-spy sampling rate")
     parser.add_argument("--no-processes", action="store_true", help="part 1 only")
+    parser.add_argument("--keep-raw", type=Path, help="copy py-spy's raw stacks here")
+    parser.add_argument(
+        "--domain-id", type=int, default=10 + os.getpid() % 90, help="ROS domain of the run"
+    )
     args = parser.parse_args()
     in_process(args.scenario, args.repeats)
     if not args.no_processes:
-        processes(args.scenario, args.duration_s, args.rate_hz)
+        processes(args.scenario, args.duration_s, args.rate_hz, args.domain_id, args.keep_raw)
     return 0
 
 
