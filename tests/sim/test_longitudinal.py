@@ -351,3 +351,20 @@ def test_vehicle_loader_names_the_bad_key(tmp_path: Path) -> None:
 
 def test_polynomial_term_table_is_complete() -> None:
     assert len(set(POLYNOMIAL_TERMS)) == 11
+
+
+def test_flight_condition_is_alpha_mach_and_q_bit_for_bit(model: LongitudinalModel) -> None:
+    rng = np.random.default_rng(7)
+    for _ in range(200):
+        x = state(
+            rng.uniform(1200.0, 2400.0),
+            rng.uniform(-0.2, 0.2),
+            rng.uniform(-0.3, 0.3),
+            rng.uniform(-0.5, 0.5),
+            rng.uniform(15e3, 40e3),
+        )
+        assert model.flight_condition(x) == (
+            model.alpha(x),
+            model.mach(x),
+            model.dynamic_pressure(x),
+        )
