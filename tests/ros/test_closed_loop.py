@@ -13,7 +13,9 @@ import numpy as np
 import pytest
 import yaml
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
+from rclpy.node import Node
 from rclpy.parameter import Parameter
+from rclpy.publisher import Publisher
 
 from fairsep_common.bag.reader import read_flight
 from fairsep_common.exit_codes import EXIT_INCOMPLETE
@@ -163,26 +165,37 @@ def test_cross_process_runs_are_recorded_deterministic_and_certified(
     assert summary["after_switch"]["peak_abs_omega_z_rad_s"] > 0.0
 
 
+def _controller_and_probe(
+    ros: RosTestEnv, gains_file: Path
+) -> tuple[
+    ControllerNode, Node, list[ControllerStatus], list[ElevatorCommand], Publisher[VehicleState]
+]:
+    """An in-process controller flying ``gains_file`` and a probe node that records its status
+    and commands and publishes states to it."""
+    controller = ControllerNode(
+        context=ros.context,
+        parameter_overrides=[Parameter("gains_file", value=str(gains_file))],
+    )
+    ros.adopt(controller)
+    probe = ros.node("probe")
+    statuses: list[ControllerStatus] = []
+    commands: list[ElevatorCommand] = []
+    probe.create_subscription(
+        ControllerStatus, CONTROLLER_STATUS_TOPIC, statuses.append, stream_qos(100)
+    )
+    probe.create_subscription(
+        ElevatorCommand, ELEVATOR_COMMAND_TOPIC, commands.append, stream_qos()
+    )
+    state_pub = probe.create_publisher(VehicleState, STATE_TOPIC, stream_qos())
+    return controller, probe, statuses, commands, state_pub
+
+
 def test_late_controller_takes_mode_from_latched_separation(
     ros: RosTestEnv, gains_file: Path
 ) -> None:
     with peer_process([str(PEERS / "latched_publisher_peer.py")], "latched peer") as peer:
         peer.wait_for_line("PUBLISHED", timeout_s=20.0)
-        controller = ControllerNode(
-            context=ros.context,
-            parameter_overrides=[Parameter("gains_file", value=str(gains_file))],
-        )
-        ros.adopt(controller)
-        probe = ros.node("probe")
-        statuses: list[ControllerStatus] = []
-        commands: list[ElevatorCommand] = []
-        probe.create_subscription(
-            ControllerStatus, CONTROLLER_STATUS_TOPIC, statuses.append, stream_qos(100)
-        )
-        probe.create_subscription(
-            ElevatorCommand, ELEVATOR_COMMAND_TOPIC, commands.append, stream_qos()
-        )
-        state_pub = probe.create_publisher(VehicleState, STATE_TOPIC, stream_qos())
+        controller, _probe, statuses, commands, state_pub = _controller_and_probe(ros, gains_file)
         ros.spin_until(
             lambda: controller.supervisor.separation_phase == SeparationEvent.LATERAL_PUSH_DONE,
             what="latched phases",
@@ -245,21 +258,7 @@ def test_nan_state_gives_hold_and_diagnostic(ros: RosTestEnv, gains_file: Path) 
 def test_status_reports_a_mode_that_disagrees_with_the_configuration(
     ros: RosTestEnv, gains_file: Path
 ) -> None:
-    controller = ControllerNode(
-        context=ros.context,
-        parameter_overrides=[Parameter("gains_file", value=str(gains_file))],
-    )
-    ros.adopt(controller)
-    probe = ros.node("probe")
-    statuses: list[ControllerStatus] = []
-    commands: list[ElevatorCommand] = []
-    probe.create_subscription(
-        ControllerStatus, CONTROLLER_STATUS_TOPIC, statuses.append, stream_qos(100)
-    )
-    probe.create_subscription(
-        ElevatorCommand, ELEVATOR_COMMAND_TOPIC, commands.append, stream_qos()
-    )
-    state_pub = probe.create_publisher(VehicleState, STATE_TOPIC, stream_qos())
+    _controller, probe, statuses, commands, state_pub = _controller_and_probe(ros, gains_file)
     ros.wait_for_publisher_match(state_pub)
     ros.spin_until(
         lambda: probe.count_publishers(CONTROLLER_STATUS_TOPIC) >= 1, what="status endpoint"
