@@ -37,6 +37,7 @@ THIRD_PARTY = {
     "yaml": "python3-yaml",
     "scipy": "python3-scipy",
     "cvxpy": "python3-cvxpy",
+    "numba": "python3-numba",
     "clarabel": "python3-clarabel",
     "matplotlib": "python3-matplotlib",
     "rosbags": "python3-rosbags",
