@@ -1,0 +1,250 @@
+"""Fly a campaign's runs on Dask: tasks are batches of runs (seeds in, metrics out).
+
+The driver sends each task a batch's run indices and seeds plus what all runs share; the worker
+samples the batch's dispersed values from the seeds (``sampling.sample_runs``), flies them with
+``fairsep_sim.core.dispersion.fly_batch`` and returns one array per metric and one error (or
+None) per run — never trajectories, so a task's payload is a few kB. A batch whose worker dies
+is re-run elsewhere (``retries``); a run that raises is recorded failed with its message: if
+``fly_batch`` itself raises, the batch is flown run by run with ``fly_one`` so only the failing
+runs fail. Results are ordered by run index, so the table does not depend on the cluster.
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+import traceback
+from collections.abc import Callable, Iterator, Mapping, Sequence
+from contextlib import contextmanager
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+import numpy.typing as npt
+
+from fairsep_montecarlo.campaign import Dispersion
+from fairsep_montecarlo.sampling import sample_runs
+
+__all__ = [
+    "BatchOutcome",
+    "MergedRuns",
+    "dask_client",
+    "error_text",
+    "fly_dispersed_batch",
+    "merge_outcomes",
+    "run_batches",
+]
+
+FloatArray = npt.NDArray[np.float64]
+#: The sensor-noise seed parameter of fairsep_sim.core.dispersion: set from each run's seed.
+NOISE_SEED = "sensor.noise_seed"
+#: How often Dask re-runs a batch whose task raised or whose worker died.
+TASK_RETRIES = 2
+
+
+@dataclass(frozen=True)
+class BatchOutcome:
+    """What one task returns: per-run values, metrics and errors of its batch."""
+
+    indices: tuple[int, ...]
+    seeds: tuple[int, ...]
+    values: dict[str, FloatArray]
+    metrics: dict[str, FloatArray]
+    errors: tuple[str | None, ...]
+    worker: str
+
+
+@dataclass(frozen=True)
+class MergedRuns:
+    """Every run of a campaign, ordered by run index."""
+
+    indices: npt.NDArray[np.int64]
+    seeds: npt.NDArray[np.uint64]
+    values: dict[str, FloatArray]
+    metrics: dict[str, FloatArray]
+    errors: list[str | None]
+
+
+def noise_seeds(seeds: Sequence[int] | npt.NDArray[np.uint64]) -> FloatArray:
+    """Each run's sensor-noise seed: its run seed modulo 2**53 (exact as a float)."""
+    return np.array([float(int(seed) % (1 << 53)) for seed in seeds], dtype=np.float64)
+
+
+def error_text(error: BaseException) -> str:
+    """How a failed run's error is recorded: fly_batch's message for a RunError, else typed."""
+    from fairsep_sim.core.dispersion import RunError  # noqa: PLC0415
+
+    if isinstance(error, RunError):
+        return str(error)
+    return f"{type(error).__name__}: {error}".strip()
+
+
+def fly_dispersed_batch(
+    case: Any, dispersions: tuple[Dispersion, ...], indices: tuple[int, ...], seeds: tuple[int, ...]
+) -> BatchOutcome:
+    """The Dask task of a dispersion campaign: sample from the seeds, fly the batch.
+
+    Args:
+        case: the ``BatchCase`` all runs share.
+        dispersions: the campaign's dispersions.
+        indices: run indices of the batch.
+        seeds: their 64-bit run seeds.
+    """
+    from fairsep_sim.core.dispersion import fly_batch, fly_one  # noqa: PLC0415
+
+    values = sample_runs(dispersions, seeds)
+    flown = dict(values)
+    flown[NOISE_SEED] = noise_seeds(seeds)
+    try:
+        result = fly_batch(case, flown, n_runs=len(indices))
+        metrics = {
+            name: np.asarray(column, dtype=np.float64) for name, column in result.metrics.items()
+        }
+        errors = tuple(result.errors)
+    except Exception:  # one bad run must not take its batch with it: fly them one by one
+        rows: list[dict[str, float]] = []
+        run_errors: list[str | None] = []
+        for k in range(len(indices)):
+            try:
+                rows.append(fly_one(case, {name: float(v[k]) for name, v in flown.items()}))
+                run_errors.append(None)
+            except Exception as error:
+                rows.append({})
+                run_errors.append(error_text(error))
+        names = sorted({name for row in rows for name in row})
+        metrics = {
+            name: np.array([row.get(name, np.nan) for row in rows], dtype=np.float64)
+            for name in names
+        }
+        errors = tuple(run_errors)
+    return BatchOutcome(tuple(indices), tuple(seeds), values, metrics, errors, _worker_name())
+
+
+def _worker_name() -> str:
+    try:
+        from distributed import get_worker  # noqa: PLC0415
+
+        return str(get_worker().name)
+    except (ImportError, ValueError):
+        return f"pid-{os.getpid()}"
+
+
+def merge_outcomes(outcomes: Sequence[BatchOutcome], n_runs: int) -> MergedRuns:
+    """Concatenate batch outcomes into one table ordered by run index (NaN where missing)."""
+    order = sorted(outcomes, key=lambda outcome: outcome.indices[0] if outcome.indices else 0)
+    indices = np.array([i for o in order for i in o.indices], dtype=np.int64)
+    if indices.size != n_runs or np.unique(indices).size != n_runs:
+        raise RuntimeError(f"campaign lost runs: {indices.size} of {n_runs} returned")
+    seeds = np.array([s for o in order for s in o.seeds], dtype=np.uint64)
+    value_names = sorted({name for o in order for name in o.values})
+    metric_names = sorted({name for o in order for name in o.metrics})
+
+    def column(pick: Callable[[BatchOutcome], Mapping[str, FloatArray]], name: str) -> FloatArray:
+        parts = [
+            np.asarray(pick(o).get(name, np.full(len(o.indices), np.nan)), dtype=np.float64)
+            for o in order
+        ]
+        return np.concatenate(parts) if parts else np.zeros(0)
+
+    values = {name: column(lambda o: o.values, name) for name in value_names}
+    metrics = {name: column(lambda o: o.metrics, name) for name in metric_names}
+    errors = [e for o in order for e in o.errors]
+    return MergedRuns(indices, seeds, values, metrics, errors)
+
+
+@contextmanager
+def dask_client(workers: int | None = None, scheduler: str | None = None) -> Iterator[Any]:
+    """A Dask client: on ``scheduler`` (tcp://host:port) or a LocalCluster of ``workers``.
+
+    The local cluster has one single-threaded worker process per core by default (the physics is
+    compiled and holds the GIL), no dashboard, and is closed on exit.
+    """
+    from distributed import Client, LocalCluster  # noqa: PLC0415
+
+    if scheduler is not None:
+        client = Client(scheduler)
+        try:
+            yield client
+        finally:
+            client.close()
+        return
+    cluster = LocalCluster(
+        n_workers=workers or os.cpu_count() or 1,
+        threads_per_worker=1,
+        processes=True,
+        dashboard_address=None,
+        silence_logs=40,
+    )
+    client = Client(cluster)
+    try:
+        yield client
+    finally:
+        client.close()
+        cluster.close()
+
+
+def run_batches(
+    client: Any,
+    task: Callable[..., BatchOutcome],
+    shared: tuple[Any, ...],
+    seeds: npt.NDArray[np.uint64],
+    batch_size: int,
+    progress: bool = True,
+    label: str = "runs",
+) -> list[BatchOutcome]:
+    """Submit one task per batch of runs and gather them, with a progress bar on stderr.
+
+    Args:
+        client: a ``distributed.Client``.
+        task: the task function, called as ``task(*shared, indices, seeds)``.
+        shared: what every batch gets (the case, the dispersions).
+        seeds: every run's seed (run index = position).
+        batch_size: runs per task.
+        progress: draw the tqdm bar (runs/s and ETA) on stderr.
+        label: the bar's description.
+    """
+    from distributed import as_completed  # noqa: PLC0415
+    from tqdm import tqdm  # noqa: PLC0415
+
+    n_runs = int(seeds.size)
+    futures = []
+    scattered = client.scatter(list(shared), broadcast=True) if shared else []
+    for start in range(0, n_runs, batch_size):
+        indices = tuple(range(start, min(start + batch_size, n_runs)))
+        batch_seeds = tuple(int(seeds[i]) for i in indices)
+        futures.append(
+            client.submit(
+                task, *scattered, indices, batch_seeds, retries=TASK_RETRIES, pure=False
+            )
+        )
+    outcomes: list[BatchOutcome] = []
+    with tqdm(
+        total=n_runs,
+        unit="run",
+        desc=label,
+        file=sys.stderr,
+        disable=not progress,
+        dynamic_ncols=True,
+        smoothing=0.1,
+    ) as bar:
+        for future in as_completed(futures):
+            try:
+                outcome = future.result()
+            except Exception as error:  # the batch failed even after its retries
+                index = futures.index(future)
+                start = index * batch_size
+                indices = tuple(range(start, min(start + batch_size, n_runs)))
+                message = "batch failed after retries: " + "".join(
+                    traceback.format_exception_only(type(error), error)
+                ).strip()
+                outcome = BatchOutcome(
+                    indices,
+                    tuple(int(seeds[i]) for i in indices),
+                    {},
+                    {},
+                    tuple(message for _ in indices),
+                    "",
+                )
+            outcomes.append(outcome)
+            bar.update(len(outcome.indices))
+    return outcomes

@@ -1,0 +1,28 @@
+"""Build script of the fairsep_montecarlo ament_python package."""
+
+from setuptools import find_packages, setup
+
+package_name = "fairsep_montecarlo"
+
+setup(
+    name=package_name,
+    version="0.1.0",
+    packages=find_packages(exclude=["test"]),
+    data_files=[
+        ("share/ament_index/resource_index/packages", ["resource/" + package_name]),
+        ("share/" + package_name, ["package.xml"]),
+    ],
+    package_data={package_name: ["data/campaigns/*.yaml"]},
+    install_requires=["setuptools"],
+    extras_require={"test": ["pytest"]},
+    zip_safe=True,
+    maintainer="fairsep developers",
+    maintainer_email="fairsep@example.com",
+    description="fairsep Monte Carlo campaigns: dispersions on Dask, statistics, reports, refly.",
+    license="Apache-2.0",
+    entry_points={
+        "console_scripts": [
+            "montecarlo = fairsep_montecarlo.cli:main",
+        ]
+    },
+)
