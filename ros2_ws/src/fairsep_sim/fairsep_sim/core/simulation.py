@@ -245,6 +245,7 @@ class Simulation:
         duration_s: float | None = None,
         *,
         compiled: bool = True,
+        vehicle: VehicleData | None = None,
     ) -> None:
         """Set up a run.
 
@@ -256,6 +257,8 @@ class Simulation:
             duration_s: run length; None = the scenario's (40 s in the shipped ones).
             compiled: nonlinear model only: step in the compiled kernel where it covers the
                 atmosphere (False: always the reference path; both give the same bits).
+            vehicle: vehicle data to fly instead of loading ``scenario.vehicle`` (a dispersed
+                copy, fairsep_sim.core.dispersion); None = load the scenario's.
 
         Raises:
             SimulationError: for a non-positive rate, substeps < 1, or times out of range.
@@ -282,10 +285,13 @@ class Simulation:
             raise SimulationError(f"duration_s = {duration} is shorter than one control period")
         self.sequence: SeparationSequence = scenario.sequence(t0)
         self.actuator = scenario.actuator
-        try:
-            self.vehicle = load_vehicle(scenario.vehicle)
-        except FairsepSimError as error:
-            raise SimulationError(f"{scenario.source}: vehicle: {error}") from None
+        if vehicle is not None:
+            self.vehicle = vehicle
+        else:
+            try:
+                self.vehicle = load_vehicle(scenario.vehicle)
+            except FairsepSimError as error:
+                raise SimulationError(f"{scenario.source}: vehicle: {error}") from None
         self._configuration_names = self.vehicle.configuration_names
         self._linear: _LinearBackend | None = None
         self._model: Any = None

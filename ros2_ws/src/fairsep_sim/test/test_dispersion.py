@@ -1,0 +1,186 @@
+"""Dispersed runs (fairsep_sim.core.dispersion): tables, the reference path, the refly files."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from fairsep_common.feedback import SwitchingStateFeedback
+from fairsep_common.gains_file import load_gains_yaml
+from fairsep_common.phases import MODE_WITHOUT_FAIRING
+from fairsep_common.supervisor import DEFAULT_U_LIMIT_RAD, SwitchingSupervisor
+from fairsep_sim.core.dispersion import (
+    METRICS,
+    PARAMETERS,
+    BatchCase,
+    DispersionError,
+    RunError,
+    fly_batch_reference,
+    fly_one,
+    nominal_values,
+    refly_parameters,
+    settling_time_s,
+)
+from fairsep_sim.core.scenario import load_scenario
+from fairsep_sim.core.simulation import RunResult, simulate_closed_loop
+from fairsep_sim.core.vehicle import load_vehicle
+
+GAINS = str(Path(__file__).parent / "data" / "gains_default.yaml")
+NONLINEAR = "separation-nonlinear"
+LINEAR = "paper-3.2-linear-uncertain"
+# A short flight: separation at 1 s, 1.6 s in all (the loads, the switch, part of the recovery).
+SHORT = {"separation_time_s": 1.0}
+SHORT_S = 1.6
+
+
+def _case(scenario: str = NONLINEAR, **options: object) -> BatchCase:
+    return BatchCase(scenario, GAINS, duration_s=SHORT_S, **options)  # type: ignore[arg-type]
+
+
+def _metrics_of(result: RunResult, t0_s: float, alpha_trim: np.ndarray) -> dict[str, float]:
+    """The peak metrics of a simulate_closed_loop run, computed here independently."""
+    after = result.t_s >= t0_s
+    mode = np.where(result.t_s >= t0_s, 2, 1)  # trigger BOLT_FIRED, reported at t0's step
+    return {
+        "peak_omega_z_rad_s": float(np.max(np.abs(result.omega_z_rad_s[after]))),
+        "peak_alpha_dev_rad": float(np.max(np.abs(result.alpha_rad - alpha_trim[mode - 1])[after])),
+        "final_omega_z_rad_s": float(result.omega_z_rad_s[-1]),
+        "settling_time_s": settling_time_s(result.t_s, result.omega_z_rad_s, t0_s),
+    }
+
+
+def test_the_tables_cover_the_issue_list() -> None:
+    for name in (
+        "separation_time_s",
+        "disturbance.scale",
+        "disturbance.phase_delay_s.clear_of_body",
+        "aero.with_fairing.cm_alpha_factor",
+        "mass.without_fairing.mass_factor",
+        "inertia.with_fairing.inertia_zz_factor",
+        "cg.without_fairing.shift_m",
+        "flight.mach",
+        "flight.altitude_m",
+        "actuator.time_constant_s",
+        "actuator.rate_limit_rad_s",
+        "sensor.omega_z.noise_rad_s",
+        "sensor.omega_z.bias_rad_s",
+        "sensor.alpha.noise_rad",
+        "sensor.alpha.bias_rad",
+        "controller.trigger_phase",
+        "controller.switch_delay_s",
+        "uncertainty.factor",
+    ):
+        assert name in PARAMETERS, name
+        assert PARAMETERS[name].unit and PARAMETERS[name].description
+    for name in ("peak_omega_z_rad_s", "peak_alpha_dev_rad", "time_saturated_s", "settling_time_s"):
+        assert name in METRICS
+    assert all(spec.name == name for name, spec in PARAMETERS.items())
+
+
+def test_nominal_values_come_from_the_scenario() -> None:
+    nominal = nominal_values(_case())
+    scenario = load_scenario(NONLINEAR)
+    assert nominal["separation_time_s"] == scenario.separation_time_s
+    assert nominal["flight.mach"] == scenario.flight_condition.mach
+    assert nominal["actuator.time_constant_s"] == scenario.actuator.time_constant_s
+    assert "uncertainty.factor" not in nominal  # linear only
+    assert nominal_values(_case(LINEAR))["uncertainty.factor"] == 1.0
+
+
+def test_the_reference_path_is_the_ros_free_closed_loop() -> None:
+    scenario = load_scenario(NONLINEAR)
+    design = load_gains_yaml(GAINS)
+    result = simulate_closed_loop(scenario, design, separation_time_s=1.0, duration_s=SHORT_S)
+    case = _case()
+    metrics = fly_one(case, SHORT)
+    from fairsep_sim.core.simulation import Simulation  # noqa: PLC0415
+
+    x_trim, _ = Simulation(scenario, duration_s=SHORT_S).controller_operating_points()
+    expected = _metrics_of(result, 1.0, x_trim[:, 1])
+    for name, value in expected.items():
+        assert metrics[name] == value or (math.isnan(value) and math.isnan(metrics[name])), name
+    assert metrics["switch_time_s"] == 1.0
+    assert metrics["hold_steps"] == 0.0
+    assert metrics["peak_omega_z_rad_s"] > math.radians(5.0)  # the separation did disturb it
+
+
+def test_dispersions_change_the_physics() -> None:
+    case = _case()
+    nominal = fly_one(case, SHORT)
+    calm = fly_one(case, {**SHORT, "disturbance.scale": 0.0})
+    assert calm["peak_omega_z_rad_s"] < nominal["peak_omega_z_rad_s"]
+    late = fly_one(case, {**SHORT, "controller.switch_delay_s": 0.05})
+    assert late["switch_time_s"] == pytest.approx(1.05)
+    heavy = fly_one(case, {**SHORT, "inertia.without_fairing.inertia_zz_factor": 1.5})
+    assert heavy["peak_omega_z_rad_s"] != nominal["peak_omega_z_rad_s"]
+    noisy = fly_one(case, {**SHORT, "sensor.omega_z.noise_rad_s": 0.01, "sensor.noise_seed": 5})
+    assert noisy["peak_omega_z_rad_s"] != nominal["peak_omega_z_rad_s"]
+    again = fly_one(case, {**SHORT, "sensor.omega_z.noise_rad_s": 0.01, "sensor.noise_seed": 5})
+    assert again == noisy
+
+
+def test_a_failing_run_is_reported_and_the_others_fly() -> None:
+    case = _case()
+    result = fly_batch_reference(
+        case,
+        {
+            "separation_time_s": np.array([1.0, 1.0]),
+            "disturbance.phase_delay_s.clear_of_body": np.array([0.0, -0.2]),
+        },
+    )
+    assert result.errors[0] is None
+    assert result.errors[1] is not None and "increasing" in result.errors[1]
+    assert math.isfinite(result.metrics["peak_omega_z_rad_s"][0])
+    assert math.isnan(result.metrics["peak_omega_z_rad_s"][1])
+
+
+def test_bad_names_and_models_are_refused() -> None:
+    with pytest.raises(DispersionError, match="unknown dispersion parameter"):
+        fly_one(_case(), {"no.such": 1.0})
+    with pytest.raises(DispersionError, match="linear"):
+        fly_one(_case(), {"uncertainty.factor": 0.5})
+    with pytest.raises(RunError, match="trigger_phase"):
+        fly_one(_case(), {"controller.trigger_phase": 2.5})
+
+
+def test_refly_files_fly_the_same_run(tmp_path: Path) -> None:
+    case = _case()
+    values = {
+        **SHORT,
+        "disturbance.scale": 1.2,
+        "mass.with_fairing.mass_factor": 1.03,
+        "aero.without_fairing.cm_alpha_factor": 0.9,
+        "cg.without_fairing.shift_m": 0.01,
+        "flight.mach": 5.8,
+        "actuator.time_constant_s": 0.025,
+        "disturbance.phase_delay_s.clear_of_body": 0.01,
+        "sensor.alpha.bias_rad": 1e-3,
+    }
+    refly = refly_parameters(case, values, tmp_path)
+    assert refly.not_reflown == ("sensor.alpha.bias_rad",)
+    scenario = load_scenario(refly.simulator["scenario"])
+    vehicle = load_vehicle(scenario.vehicle)
+    assert vehicle.configuration("with_fairing").mass_kg == pytest.approx(750.0 * 1.03, rel=1e-15)
+    controller = refly.controller
+    supervisor = SwitchingSupervisor(
+        law=SwitchingStateFeedback(load_gains_yaml(controller["gains_file"]), None),
+        x_trim=np.reshape(controller["x_trim"], (-1, 2)),
+        u_trim_rad=np.asarray(controller["u_trim_rad"]),
+        u_limit_rad=controller["u_limit_rad"],
+        trigger_phase=controller["trigger_phase"],
+    )
+    assert controller["u_limit_rad"] == DEFAULT_U_LIMIT_RAD
+    result = simulate_closed_loop(
+        scenario,
+        supervisor,
+        separation_time_s=refly.simulator["separation_time_s"],
+        duration_s=refly.simulator["duration_s"],
+    )
+    without_bias = {k: v for k, v in values.items() if k != "sensor.alpha.bias_rad"}
+    metrics = fly_one(case, without_bias)
+    after = result.t_s >= 1.0
+    assert float(np.max(np.abs(result.omega_z_rad_s[after]))) == metrics["peak_omega_z_rad_s"]
+    assert supervisor.mode == MODE_WITHOUT_FAIRING
