@@ -326,6 +326,7 @@ def run_scenario(args: argparse.Namespace) -> int:
         "u_trim_rad": u_trim,
         "design": args.design,
     }
+    controller_params.update(args.controller_param)
     controller_argv = [str(controller)]
     if args.gains:
         controller_argv += ["--ros-args", "--params-file", str(Path(args.gains).resolve())]
@@ -344,6 +345,7 @@ def run_scenario(args: argparse.Namespace) -> int:
         "start_delay_s": 0.0 if args.no_record else 0.5,
         "progress_period_s": float(args.progress_period_s),
     }
+    simulator_params.update(args.simulator_param)
     children: list[Child] = []
     interrupted = False
     code = 0
@@ -426,6 +428,20 @@ def run_scenario(args: argparse.Namespace) -> int:
     return code
 
 
+def node_parameter(text: str) -> tuple[str, object]:
+    """``NAME:=VALUE`` (VALUE as YAML: 1.5, [0.1, 0.2], true, text) -> (name, value)."""
+    import yaml  # noqa: PLC0415
+
+    name, sep, value = text.partition(":=")
+    if not sep or not name:
+        raise argparse.ArgumentTypeError(f"{text!r}: expected NAME:=VALUE")
+    try:
+        parsed = yaml.safe_load(value)
+    except yaml.YAMLError:
+        raise argparse.ArgumentTypeError(f"{text!r}: VALUE is not YAML") from None
+    return name, parsed if parsed is not None else ""
+
+
 def parser() -> argparse.ArgumentParser:
     """Command-line interface."""
     cli = argparse.ArgumentParser(prog="scenario", description=__doc__.split("\n")[0])
@@ -446,6 +462,23 @@ def parser() -> argparse.ArgumentParser:
         "--separation-time-s", type=float, default=None, help="default: the scenario's"
     )
     cli.add_argument("--runs-dir", default="runs")
+    cli.add_argument(
+        "--controller-param",
+        type=node_parameter,
+        action="append",
+        default=[],
+        metavar="NAME:=VALUE",
+        help="a controller node parameter, overriding the runner's (repeatable; montecarlo"
+        " refly passes the nominal trims and trigger phase this way)",
+    )
+    cli.add_argument(
+        "--simulator-param",
+        type=node_parameter,
+        action="append",
+        default=[],
+        metavar="NAME:=VALUE",
+        help="a simulator node parameter, overriding the runner's (repeatable)",
+    )
     cli.add_argument("--progress-period-s", type=float, default=1.0)
     cli.add_argument("--no-record", action="store_true", help="do not start the recorder")
     cli.add_argument(

@@ -224,7 +224,8 @@ def write_report(
     lines.append("")
     flown = ~table.failed
     for name, column in table.metrics.items():
-        if name not in limits and np.ptp(column[flown & np.isfinite(column)], initial=0.0) == 0:
+        shown = column[flown & np.isfinite(column)]
+        if name not in limits and (shown.size == 0 or np.ptp(shown) == 0):
             continue  # a constant metric without a requirement says nothing as a histogram
         file = _metric_figure(
             out_dir, name, column[flown], limits.get(name), metric_units.get(name, "")

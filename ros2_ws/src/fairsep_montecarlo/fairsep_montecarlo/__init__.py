@@ -1,0 +1,1 @@
+"""fairsep Monte Carlo campaigns: seeded dispersions on Dask, statistics, reports, refly on ROS."""
