@@ -1,0 +1,129 @@
+"""Campaign runs on Dask: same table in-process and on two workers, reruns, failed runs kept."""
+
+from __future__ import annotations
+
+import json
+import math
+from collections.abc import Iterator
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pyarrow.parquet as pq
+import pytest
+from distributed import Client, LocalCluster
+
+from fairsep_montecarlo.campaign import Campaign, parse_campaign
+from fairsep_montecarlo.engine import rerun, run_campaign
+from fairsep_montecarlo.results import CampaignTable, clopper_pearson_lower, read_table
+
+GAINS = str(Path(__file__).parent / "data" / "gains_default.yaml")
+
+
+def _campaign(runs: int = 6, **dispersions: Any) -> Campaign:
+    return parse_campaign(
+        {
+            "name": "unit",
+            "runs": runs,
+            "master_seed": 11,
+            "batch_size": 2,
+            "case": {"scenario": "separation-nonlinear", "gains": GAINS, "duration_s": 0.4},
+            "dispersions": {
+                "separation_time_s": {"distribution": "uniform", "low": 0.1, "high": 0.2},
+                "disturbance.scale": {
+                    "distribution": "truncated_normal",
+                    "mean": 1.0,
+                    "std": 0.3,
+                    "low": 0.2,
+                    "high": 1.8,
+                },
+                "sensor.omega_z.noise_rad_s": {"distribution": "uniform", "low": 0, "high": 1e-3},
+                **dispersions,
+            },
+            "requirements": {"peak_omega_z_rad_s": {"max": 0.2}},
+        },
+        "unit.yaml",
+    )
+
+
+@pytest.fixture(scope="module")
+def in_process() -> Iterator[Client]:
+    client = Client(processes=False, n_workers=1, threads_per_worker=1, dashboard_address=":0")
+    yield client
+    client.close()
+
+
+def _same_table(a: CampaignTable, b: CampaignTable) -> None:
+    assert np.array_equal(a.runs, b.runs) and np.array_equal(a.seeds, b.seeds)
+    assert a.values.keys() == b.values.keys() and a.metrics.keys() == b.metrics.keys()
+    for name in a.values:
+        assert np.array_equal(a.values[name], b.values[name]), name
+    for name in a.metrics:
+        assert np.array_equal(a.metrics[name], b.metrics[name], equal_nan=True), name
+    assert a.errors == b.errors
+
+
+@pytest.mark.slow
+def test_in_process_and_two_worker_clusters_give_the_same_table(
+    tmp_path: Path, in_process: Client
+) -> None:
+    campaign = _campaign()
+    local = run_campaign(campaign, tmp_path / "a", client=in_process, progress=False)
+    with LocalCluster(
+        n_workers=2, threads_per_worker=1, processes=True, dashboard_address=":0"
+    ) as cluster, Client(cluster) as client:
+        two = run_campaign(campaign, tmp_path / "b", client=client, progress=False)
+        workers = {name for name in client.scheduler_info()["workers"]}
+    assert len(workers) == 2
+    _same_table(read_table(tmp_path / "a" / "runs.parquet"), read_table(tmp_path / "b" / "runs.parquet"))
+    _same_table(local.table, two.table)
+    assert local.table.n_runs == 6 and not local.table.failed.any()
+    # the dispersions act: a different seed per run gives different peaks
+    assert np.unique(local.table.metrics["peak_omega_z_rad_s"]).size == 6
+    for name in ("runs.parquet", "summary.json", "report.md", "metric_peak_omega_z_rad_s.png"):
+        assert (tmp_path / "a" / name).is_file(), name
+    summary = json.loads((tmp_path / "a" / "summary.json").read_text())
+    passed = int(np.count_nonzero(local.table.passed))
+    assert summary["passed_runs"] == passed
+    assert summary["pass_rate_lower_bound_95"] == pytest.approx(clopper_pearson_lower(passed, 6))
+    peak = local.table.metrics["peak_omega_z_rad_s"]
+    assert summary["metrics"]["peak_omega_z_rad_s"]["max"] == pytest.approx(float(np.max(peak)))
+    assert summary["metrics"]["peak_omega_z_rad_s"]["p50"] == pytest.approx(float(np.median(peak)))
+
+
+@pytest.mark.slow
+def test_a_run_reflown_from_its_seed_matches_its_row(tmp_path: Path, in_process: Client) -> None:
+    output = run_campaign(_campaign(runs=4), tmp_path, client=in_process, progress=False, report=False)
+    for run in (0, 3):
+        again = rerun(tmp_path, run)
+        row = output.table.row(run)
+        assert again.keys() >= row.keys()
+        for name, value in row.items():
+            if isinstance(value, float) and math.isnan(value):
+                assert math.isnan(again[name]), name
+            else:
+                assert again[name] == value, name
+
+
+@pytest.mark.slow
+def test_a_failing_run_is_reported_not_lost(tmp_path: Path, in_process: Client) -> None:
+    # Mach 4.0-12: runs beyond the vehicle's envelope (Mach 4-8) cannot be trimmed and fail
+    campaign = _campaign(runs=6, **{"flight.mach": {"distribution": "uniform", "low": 4.5, "high": 12.0}})
+    output = run_campaign(campaign, tmp_path, client=in_process, progress=False, report=True)
+    table = read_table(tmp_path / "runs.parquet")
+    mach = table.values["flight.mach"]
+    assert table.n_runs == 6
+    assert np.array_equal(table.failed, mach > 8.0), (mach, table.errors)
+    assert table.failed.any() and not table.failed.all()
+    for k in np.nonzero(table.failed)[0]:
+        assert table.errors[k] and "mach" in table.errors[k].lower(), table.errors[k]
+        assert math.isnan(table.metrics["peak_omega_z_rad_s"][k])
+    arrow = pq.read_table(tmp_path / "runs.parquet")
+    assert arrow.column("passed").to_pylist() == list(table.passed)
+    assert not any(np.asarray(arrow.column("passed").to_pylist())[table.failed])
+    summary = output.summary
+    assert summary["failed_runs"] == int(np.count_nonzero(table.failed))
+    assert {f["run"] for f in summary["failures"]} == set(np.nonzero(table.failed)[0].tolist())
+    failed_runs = set(np.nonzero(table.failed)[0].tolist())
+    assert set(summary["worst_runs"][: len(failed_runs)]) == failed_runs  # failed rank worst
+    assert "mach" in (tmp_path / "report.md").read_text().lower()
