@@ -5,7 +5,7 @@ set +u
 # shellcheck disable=SC1091
 source "$_fairsep_root/ros2_ws/install/setup.bash"
 export PATH="$_fairsep_root/.venv/bin:$PATH"
-for _fairsep_pkg in fairsep_sim fairsep_control fairsep_analysis fairsep_bringup; do
+for _fairsep_pkg in fairsep_sim fairsep_control fairsep_analysis fairsep_bringup fairsep_montecarlo; do
   PATH="$_fairsep_root/ros2_ws/install/$_fairsep_pkg/lib/$_fairsep_pkg:$PATH"
 done
 unset _fairsep_pkg

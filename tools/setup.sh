@@ -110,7 +110,8 @@ if [ "$(cat "$venv/.fairsep-build" 2>/dev/null)" != "$src_hash" ] || [ ! -f ros2
       { tail -n 40 build.log >&2; die "colcon build failed (log: ros2_ws/build.log)"; }
     kinds="$(colcon list 2>/dev/null)"
     for pkg in fairsep_msgs:ros.ament_cmake fairsep_common:ros.ament_python fairsep_sim:ros.ament_python \
-      fairsep_control:ros.ament_python fairsep_analysis:ros.ament_python fairsep_bringup:ros.ament_python; do
+      fairsep_control:ros.ament_python fairsep_analysis:ros.ament_python fairsep_bringup:ros.ament_python \
+      fairsep_montecarlo:ros.ament_python; do
       name="${pkg%%:*}" kind="${pkg#*:}"
       [ -d "src/$name" ] || continue
       printf '%s\n' "$kinds" | grep -qE "^$name[[:space:]]+src/$name[[:space:]]+\($kind\)" ||

@@ -3,7 +3,8 @@
 Layers (docs/CONTRACTS.md, "Package graph"): interfaces (fairsep_msgs), then the shared building
 blocks (fairsep_common), then the simulator side, the controller side and the flight analysis
 (fairsep_sim, fairsep_control, fairsep_analysis: none imports another), then orchestration
-(fairsep_bringup). A module may import its own package, a declared package of a lower layer, the
+(fairsep_bringup), then campaigns (fairsep_montecarlo: its refly drives bringup's scenario
+runner). A module may import its own package, a declared package of a lower layer, the
 standard library, and third-party modules its package.xml declares (rosdep keys below). The
 ROS-free cores (fairsep_common outside ``fairsep_common.ros``, ``fairsep_sim.core``,
 ``fairsep_control.core``, fairsep_analysis) import neither rclpy nor message packages.
@@ -29,6 +30,7 @@ LAYERS = {
     "fairsep_control": 2,
     "fairsep_analysis": 2,
     "fairsep_bringup": 3,
+    "fairsep_montecarlo": 4,
 }
 
 #: Top-level Python module -> the rosdep key (or ROS package) that provides it.
@@ -44,6 +46,10 @@ THIRD_PARTY = {
     "mcap": "python3-mcap",
     "mcap_ros2": "python3-mcap",
     "pytest": "python3-pytest",
+    "dask": "python3-dask",
+    "distributed": "python3-distributed",
+    "pyarrow": "python3-pyarrow",
+    "tqdm": "python3-tqdm",
     "rclpy": "rclpy",
     "ament_index_python": "ament_index_python",
     "std_msgs": "std_msgs",

@@ -12,6 +12,7 @@
   <exec_depend>fairsep_control</exec_depend>
   <exec_depend>fairsep_analysis</exec_depend>
   <exec_depend>fairsep_bringup</exec_depend>
+  <exec_depend>ament_index_python</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-scipy</exec_depend>
   <exec_depend>python3-yaml</exec_depend>

@@ -184,9 +184,7 @@ class Campaign:
 class _Section:
     """A mapping being validated: typed getters that name the dotted key on error."""
 
-    def __init__(
-        self, data: Any, where: str, source: str, source_dir: Path | None = None
-    ) -> None:
+    def __init__(self, data: Any, where: str, source: str, source_dir: Path | None = None) -> None:
         self.where = where
         self.source = source
         self.source_dir = source_dir
@@ -210,7 +208,9 @@ class _Section:
             return default
         return self.data[name]
 
-    def string(self, name: str, choices: Iterable[str] | None = None, default: Any = _MISSING) -> Any:
+    def string(
+        self, name: str, choices: Iterable[str] | None = None, default: Any = _MISSING
+    ) -> Any:
         value = self.raw(name, default)
         if value is default and default is not _MISSING:
             return value
@@ -390,8 +390,10 @@ def _poles(section: _Section, mode: str, values: Any, n_states: int) -> tuple[co
             and all(isinstance(v, int | float) and not isinstance(v, bool) for v in entry)
             and float(entry[1]) != 0.0
         ):
-            poles += [complex(float(entry[0]), float(entry[1])),
-                      complex(float(entry[0]), -float(entry[1]))]
+            poles += [
+                complex(float(entry[0]), float(entry[1])),
+                complex(float(entry[0]), -float(entry[1])),
+            ]
         else:
             raise section.error(
                 mode, f"each pole is a real number or [re, im] (a conjugate pair), got {entry!r}"

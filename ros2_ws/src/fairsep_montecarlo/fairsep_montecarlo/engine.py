@@ -23,7 +23,7 @@ import yaml
 
 from fairsep_common.design import Design
 from fairsep_common.gains_file import write_gains_yaml
-from fairsep_montecarlo.campaign import Campaign, CampaignError, load_campaign, parse_campaign
+from fairsep_montecarlo.campaign import Campaign, CampaignError, parse_campaign
 from fairsep_montecarlo.results import (
     CampaignTable,
     read_table,
@@ -34,12 +34,11 @@ from fairsep_montecarlo.results import (
 )
 from fairsep_montecarlo.runner import (
     NOISE_SEED,
-    dask_client,
     error_text,
+    execute,
     fly_dispersed_batch,
     merge_outcomes,
     noise_seeds,
-    run_batches,
 )
 from fairsep_montecarlo.sampling import run_seeds, sample_run, sample_runs
 
@@ -148,6 +147,7 @@ def _prepare_dir(campaign: Campaign, out_dir: Path, design: Design) -> Path:
 def run_campaign(
     campaign: Campaign,
     out_dir: Path,
+    *,
     client: Any | None = None,
     workers: int | None = None,
     scheduler: str | None = None,
@@ -169,26 +169,31 @@ def run_campaign(
     if campaign.mode == "switching_stress":
         from fairsep_montecarlo.switching import run_switching_campaign  # noqa: PLC0415
 
-        return run_switching_campaign(
-            campaign, out_dir, client, workers, scheduler, progress, report
+        output: CampaignOutput = run_switching_campaign(
+            campaign,
+            out_dir,
+            client=client,
+            workers=workers,
+            scheduler=scheduler,
+            progress=progress,
+            report=report,
         )
+        return output
     design = resolve_design(campaign)
     gains = _prepare_dir(campaign, out_dir, design)
     case = batch_case(campaign, gains)
     seeds = run_seeds(campaign.master_seed, campaign.runs)
     started = time.perf_counter()
-    shared = (case, campaign.dispersions)
-    if client is None:
-        with dask_client(workers, scheduler) as own:
-            n_workers = len(own.scheduler_info()["workers"])
-            outcomes = run_batches(
-                own, fly_dispersed_batch, shared, seeds, campaign.batch_size, progress
-            )
-    else:
-        n_workers = len(client.scheduler_info()["workers"])
-        outcomes = run_batches(
-            client, fly_dispersed_batch, shared, seeds, campaign.batch_size, progress
-        )
+    outcomes, n_workers = execute(
+        fly_dispersed_batch,
+        (case, campaign.dispersions),
+        seeds,
+        campaign.batch_size,
+        client=client,
+        workers=workers,
+        scheduler=scheduler,
+        progress=progress,
+    )
     elapsed = time.perf_counter() - started
     merged = merge_outcomes(outcomes, campaign.runs)
     table = CampaignTable(
@@ -219,7 +224,14 @@ def run_campaign(
     if report:
         from fairsep_montecarlo.report import write_report  # noqa: PLC0415
 
-        write_report(out_dir, campaign, table, summary, metric_units(), parameter_units())
+        write_report(
+            out_dir,
+            campaign,
+            table,
+            summary,
+            metric_units=metric_units(),
+            parameter_units=parameter_units(),
+        )
     return CampaignOutput(out_dir, table, summary)
 
 
@@ -231,7 +243,9 @@ def load_output(out_dir: Path) -> tuple[Campaign, CampaignTable]:
     """
     campaign_file, table_file = out_dir / CAMPAIGN_FILE, out_dir / TABLE_FILE
     if not campaign_file.is_file() or not table_file.is_file():
-        raise CampaignError(f"{out_dir}: not a campaign directory (no {CAMPAIGN_FILE} / {TABLE_FILE})")
+        raise CampaignError(
+            f"{out_dir}: not a campaign directory (no {CAMPAIGN_FILE} / {TABLE_FILE})"
+        )
     data = yaml.safe_load(campaign_file.read_text(encoding="utf-8"))
     campaign = parse_campaign(data, str(campaign_file), source_dir=out_dir)
     return campaign, read_table(table_file)

@@ -67,11 +67,21 @@ def _param_text(value: Any) -> str:
 def _compare(batch: float, ros: float | None, tolerance: float) -> dict[str, Any]:
     if ros is None or not math.isfinite(batch):
         same = ros is None and not math.isfinite(batch)
-        return {"batch": batch, "ros": ros, "difference": None, "tolerance": tolerance,
-                "within": same}
+        return {
+            "batch": batch,
+            "ros": ros,
+            "difference": None,
+            "tolerance": tolerance,
+            "within": same,
+        }
     difference = ros - batch
-    return {"batch": batch, "ros": ros, "difference": difference, "tolerance": tolerance,
-            "within": abs(difference) <= tolerance}
+    return {
+        "batch": batch,
+        "ros": ros,
+        "difference": difference,
+        "tolerance": tolerance,
+        "within": abs(difference) <= tolerance,
+    }
 
 
 def refly(

@@ -41,13 +41,14 @@ def sensitivity(table: CampaignTable) -> list[dict[str, Any]]:
     """
     from scipy import stats  # noqa: PLC0415
 
-    targets: dict[str, FloatArray] = {r.metric: table.metrics[r.metric] for r in table.requirements
-                                      if r.metric in table.metrics}
+    targets: dict[str, FloatArray] = {
+        r.metric: table.metrics[r.metric] for r in table.requirements if r.metric in table.metrics
+    }
     if table.requirements:
         targets["worst_ratio"] = table.worst_ratio
     if not targets:
         targets = dict(list(table.metrics.items())[:1])
-    rows = []
+    rows: list[dict[str, Any]] = []
     for name, values in table.values.items():
         rho: dict[str, float] = {}
         for metric, column in targets.items():
@@ -58,7 +59,9 @@ def sensitivity(table: CampaignTable) -> list[dict[str, Any]]:
             rho[metric] = float(stats.spearmanr(values[keep], column[keep]).statistic)
         finite = [abs(v) for v in rho.values() if math.isfinite(v)]
         rows.append({"parameter": name, "rho": rho, "max_abs_rho": max(finite, default=math.nan)})
-    rows.sort(key=lambda row: -row["max_abs_rho"] if math.isfinite(row["max_abs_rho"]) else 1.0)
+    rows.sort(
+        key=lambda row: -float(row["max_abs_rho"]) if math.isfinite(row["max_abs_rho"]) else 1.0
+    )
     return rows
 
 
@@ -110,16 +113,21 @@ def _scatter_figure(out_dir: Path, table: CampaignTable, units: dict[str, str]) 
         x = table.values[name]
         axis.scatter(x[finite], y[finite], s=4, alpha=0.5, color="#4477aa")
         if (~finite).any():
-            axis.scatter(x[~finite], np.full(np.count_nonzero(~finite), np.nanmax(y[finite])
-                                             if finite.any() else 1.0),
-                         s=10, marker="x", color="#cc3311", label="failed")
+            axis.scatter(
+                x[~finite],
+                np.full(np.count_nonzero(~finite), np.nanmax(y[finite]) if finite.any() else 1.0),
+                s=10,
+                marker="x",
+                color="#cc3311",
+                label="failed",
+            )
         if table.requirements:
             axis.axhline(1.0, color="#cc3311", linestyle="--", linewidth=0.8)
         axis.set_xlabel(f"{name} [{units.get(name, '')}]", fontsize=7)
         axis.set_ylabel(label, fontsize=7)
         axis.tick_params(labelsize=6)
         axis.grid(alpha=0.3)
-    for axis in list(axes.flat)[len(names):]:
+    for axis in list(axes.flat)[len(names) :]:
         axis.set_visible(False)
     figure.tight_layout()
     file = "worst_vs_parameters.png"
@@ -169,6 +177,7 @@ def write_report(
     campaign: Campaign,
     table: CampaignTable,
     summary: dict[str, Any],
+    *,
     metric_units: dict[str, str],
     parameter_units: dict[str, str],
 ) -> Path:
@@ -180,7 +189,8 @@ def write_report(
         campaign.description.strip() or "",
         "",
         f"- {table.n_runs} runs, master seed {campaign.master_seed}, scenario"
-        f" `{campaign.case.scenario}` ({campaign.case.model}), design `{summary.get('design_id', '')[:12]}`",
+        f" `{campaign.case.scenario}` ({campaign.case.model}),"
+        f" design `{summary.get('design_id', '')[:12]}`",
         f"- flown in {summary['elapsed_s']:.1f} s on {summary.get('workers', '?')} Dask worker(s)"
         f" ({_fmt(summary.get('runs_per_minute'))} runs/min, batches of {campaign.batch_size})",
         f"- failed runs (raised): {summary['failed_runs']}",
@@ -271,8 +281,10 @@ def write_report(
         k = int(np.nonzero(table.runs == run)[0][0])
         lines.append(
             f"| {run} | {int(table.seeds[k])} | {_fmt(float(ratio[k]))} | "
-            + " | ".join(_fmt(float(table.metrics[m][k])) if m in table.metrics else "–"
-                         for m in shown_metrics)
+            + " | ".join(
+                _fmt(float(table.metrics[m][k])) if m in table.metrics else "–"
+                for m in shown_metrics
+            )
             + f" | {table.errors[k] or ''} |"
         )
     lines.append("")

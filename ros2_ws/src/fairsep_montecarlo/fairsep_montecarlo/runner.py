@@ -30,6 +30,7 @@ __all__ = [
     "MergedRuns",
     "dask_client",
     "error_text",
+    "execute",
     "fly_dispersed_batch",
     "merge_outcomes",
     "run_batches",
@@ -159,23 +160,24 @@ def dask_client(workers: int | None = None, scheduler: str | None = None) -> Ite
     The local cluster has one single-threaded worker process per core by default (the physics is
     compiled and holds the GIL), no dashboard, and is closed on exit.
     """
-    from distributed import Client, LocalCluster  # noqa: PLC0415
+    import distributed  # noqa: PLC0415
 
+    dask: Any = distributed  # partly typed: its calls are untyped
     if scheduler is not None:
-        client = Client(scheduler)
+        client = dask.Client(scheduler)
         try:
             yield client
         finally:
             client.close()
         return
-    cluster = LocalCluster(
+    cluster = dask.LocalCluster(
         n_workers=workers or os.cpu_count() or 1,
         threads_per_worker=1,
         processes=True,
         dashboard_address=":0",
         silence_logs=40,
     )
-    client = Client(cluster)
+    client = dask.Client(cluster)
     try:
         yield client
     finally:
@@ -189,6 +191,7 @@ def run_batches(
     shared: tuple[Any, ...],
     seeds: npt.NDArray[np.uint64],
     batch_size: int,
+    *,
     progress: bool = True,
     label: str = "runs",
 ) -> list[BatchOutcome]:
@@ -203,7 +206,7 @@ def run_batches(
         progress: draw the tqdm bar (runs/s and ETA) on stderr.
         label: the bar's description.
     """
-    from distributed import as_completed  # noqa: PLC0415
+    import distributed  # noqa: PLC0415
     from tqdm import tqdm  # noqa: PLC0415
 
     n_runs = int(seeds.size)
@@ -213,9 +216,7 @@ def run_batches(
         indices = tuple(range(start, min(start + batch_size, n_runs)))
         batch_seeds = tuple(int(seeds[i]) for i in indices)
         futures.append(
-            client.submit(
-                task, *scattered, indices, batch_seeds, retries=TASK_RETRIES, pure=False
-            )
+            client.submit(task, *scattered, indices, batch_seeds, retries=TASK_RETRIES, pure=False)
         )
     outcomes: list[BatchOutcome] = []
     with tqdm(
@@ -227,6 +228,7 @@ def run_batches(
         dynamic_ncols=True,
         smoothing=0.1,
     ) as bar:
+        as_completed: Any = distributed.as_completed
         for future in as_completed(futures):
             try:
                 outcome = future.result()
@@ -234,9 +236,10 @@ def run_batches(
                 index = futures.index(future)
                 start = index * batch_size
                 indices = tuple(range(start, min(start + batch_size, n_runs)))
-                message = "batch failed after retries: " + "".join(
-                    traceback.format_exception_only(type(error), error)
-                ).strip()
+                message = (
+                    "batch failed after retries: "
+                    + "".join(traceback.format_exception_only(type(error), error)).strip()
+                )
                 outcome = BatchOutcome(
                     indices,
                     tuple(int(seeds[i]) for i in indices),
@@ -248,3 +251,29 @@ def run_batches(
             outcomes.append(outcome)
             bar.update(len(outcome.indices))
     return outcomes
+
+
+def execute(
+    task: Callable[..., BatchOutcome],
+    shared: tuple[Any, ...],
+    seeds: npt.NDArray[np.uint64],
+    batch_size: int,
+    *,
+    client: Any | None = None,
+    workers: int | None = None,
+    scheduler: str | None = None,
+    progress: bool = True,
+    label: str = "runs",
+) -> tuple[list[BatchOutcome], int]:
+    """:func:`run_batches` on ``client``, else on a cluster of :func:`dask_client`; (outcomes,
+    number of workers)."""
+    if client is not None:
+        n_workers = len(client.scheduler_info()["workers"])
+        outcomes = run_batches(
+            client, task, shared, seeds, batch_size, progress=progress, label=label
+        )
+        return outcomes, n_workers
+    with dask_client(workers, scheduler) as own:
+        n_workers = len(own.scheduler_info()["workers"])
+        outcomes = run_batches(own, task, shared, seeds, batch_size, progress=progress, label=label)
+    return outcomes, n_workers

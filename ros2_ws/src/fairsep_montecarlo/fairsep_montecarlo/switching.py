@@ -113,7 +113,9 @@ def make_case(campaign: Campaign, design: Design) -> SwitchingCase:
             f"{campaign.source}: the design has no gains for configuration(s) {missing}"
         )
     flight = tuple(np.asarray(design.gains[name], dtype=float) for name in plant.mode_names)
-    return SwitchingCase(plant, {"flight": flight, "comparator": comparator_gains(plant, spec)}, spec)
+    return SwitchingCase(
+        plant, {"flight": flight, "comparator": comparator_gains(plant, spec)}, spec
+    )
 
 
 def _draws(spec: SwitchingStressSpec, seed: int) -> tuple[npt.NDArray[np.int64], float, int]:
@@ -210,6 +212,7 @@ def requirements(spec: SwitchingStressSpec) -> tuple[Requirement, ...]:
 def run_switching_campaign(
     campaign: Campaign,
     out_dir: Path,
+    *,
     client: Any | None,
     workers: int | None,
     scheduler: str | None,
@@ -224,7 +227,7 @@ def run_switching_campaign(
         write_summary,
         write_table,
     )
-    from fairsep_montecarlo.runner import dask_client, merge_outcomes, run_batches  # noqa: PLC0415
+    from fairsep_montecarlo.runner import execute, merge_outcomes  # noqa: PLC0415
     from fairsep_montecarlo.sampling import run_seeds  # noqa: PLC0415
 
     spec = campaign.switching
@@ -234,15 +237,17 @@ def run_switching_campaign(
     case = make_case(campaign, design)
     seeds = run_seeds(campaign.master_seed, campaign.runs)
     started = time.perf_counter()
-    if client is None:
-        with dask_client(workers, scheduler) as own:
-            n_workers = len(own.scheduler_info()["workers"])
-            outcomes = run_batches(own, fly_switching_batch, (case,), seeds, campaign.batch_size,
-                                   progress, "switching runs")
-    else:
-        n_workers = len(client.scheduler_info()["workers"])
-        outcomes = run_batches(client, fly_switching_batch, (case,), seeds, campaign.batch_size,
-                               progress, "switching runs")
+    outcomes, n_workers = execute(
+        fly_switching_batch,
+        (case,),
+        seeds,
+        campaign.batch_size,
+        client=client,
+        workers=workers,
+        scheduler=scheduler,
+        progress=progress,
+        label="switching runs",
+    )
     elapsed = time.perf_counter() - started
     merged = merge_outcomes(outcomes, campaign.runs)
     table = CampaignTable(
@@ -254,12 +259,12 @@ def run_switching_campaign(
         requirements=requirements(spec),
     )
     write_table(table, out_dir / engine.TABLE_FILE)
-    bounded = {
-        design: _bounded_summary(table, design, spec.bounded_growth) for design in DESIGNS
-    }
+    bounded = {design: _bounded_summary(table, design, spec.bounded_growth) for design in DESIGNS}
     gains = {
-        design: {name: case.gains[design][j].ravel().tolist()
-                 for j, name in enumerate(case.plant.mode_names)}
+        design: {
+            name: case.gains[design][j].ravel().tolist()
+            for j, name in enumerate(case.plant.mode_names)
+        }
         for design in DESIGNS
     }
     summary = summarise(
@@ -275,8 +280,9 @@ def run_switching_campaign(
             "dwell_s": list(spec.dwell_s),
             "bounded": bounded,
             "gains": gains,
-            "comparator_poles": {m: [str(p) for p in poles]
-                                 for m, poles in spec.comparator_poles.items()},
+            "comparator_poles": {
+                m: [str(p) for p in poles] for m, poles in spec.comparator_poles.items()
+            },
             "worst_runs": worst_runs(table, 10),
         },
     )
@@ -284,7 +290,9 @@ def run_switching_campaign(
     if report:
         from fairsep_montecarlo.report import write_report  # noqa: PLC0415
 
-        path = write_report(out_dir, campaign, table, summary, SWITCHING_UNITS, {})
+        path = write_report(
+            out_dir, campaign, table, summary, metric_units=SWITCHING_UNITS, parameter_units={}
+        )
         _append_switching_section(path, out_dir, case, table, summary)
     return engine.CampaignOutput(out_dir, table, summary)
 
@@ -321,13 +329,28 @@ def _append_switching_section(
     figure, axis = plt.subplots(figsize=(8.0, 3.6))
     t = np.arange(len(traces["flight"][0])) * every * spec.step_s
     for j, run in enumerate(worst):
-        axis.semilogy(t, traces["comparator"][j], color="#cc3311", alpha=0.7,
-                      label="pole placement per mode" if j == 0 else None)
-        axis.semilogy(t, traces["flight"][j], color="#4477aa", alpha=0.7,
-                      label="flight design (common Lyapunov)" if j == 0 else None)
+        axis.semilogy(
+            t,
+            traces["comparator"][j],
+            color="#cc3311",
+            alpha=0.7,
+            label="pole placement per mode" if j == 0 else None,
+        )
+        axis.semilogy(
+            t,
+            traces["flight"][j],
+            color="#4477aa",
+            alpha=0.7,
+            label="flight design (common Lyapunov)" if j == 0 else None,
+        )
         del run
-    axis.axhline(spec.bounded_growth, color="black", linestyle="--", linewidth=0.8,
-                 label=f"bounded limit {spec.bounded_growth:g}")
+    axis.axhline(
+        spec.bounded_growth,
+        color="black",
+        linestyle="--",
+        linewidth=0.8,
+        label=f"bounded limit {spec.bounded_growth:g}",
+    )
     axis.set_xlabel("t [s]")
     axis.set_ylabel("||x(t)|| / ||x0||")
     axis.set_title("the comparator's 5 worst switching sequences, both designs", fontsize=10)
@@ -346,7 +369,8 @@ def _append_switching_section(
         + (", constant F in [-1, 1] per run" if spec.uncertainty else ", F = 0")
         + f". Bounded: max ||x(t)|| / ||x0|| <= {spec.bounded_growth:g}.",
         "",
-        "| design | bounded runs | fraction | 95 % lower bound | max growth | median final growth |",
+        "| design | bounded runs | fraction | 95 % lower bound | max growth"
+        " | median final growth |",
         "|---|---|---|---|---|---|",
     ]
     for design in DESIGNS:
@@ -359,9 +383,12 @@ def _append_switching_section(
     lines += ["", "Gains (u = K x):", ""]
     for design in DESIGNS:
         for j, name in enumerate(case.plant.mode_names):
-            eig = np.linalg.eigvals(case.plant.modes[j].A + case.plant.modes[j].B @ case.gains[design][j])
+            eig = np.linalg.eigvals(
+                case.plant.modes[j].A + case.plant.modes[j].B @ case.gains[design][j]
+            )
             lines.append(
-                f"- {design}, {name}: K = {np.array2string(case.gains[design][j].ravel(), precision=4)},"
+                f"- {design}, {name}: K ="
+                f" {np.array2string(case.gains[design][j].ravel(), precision=4)},"
                 f" closed-loop eigenvalues {np.array2string(eig, precision=3)}"
             )
     lines += ["", "![norms](switching_norms.png)", ""]

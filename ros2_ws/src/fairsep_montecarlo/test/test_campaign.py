@@ -135,11 +135,12 @@ def test_the_cli_prints_one_line_and_exits_2_on_a_bad_campaign(tmp_path: Path) -
     )  # fmt: skip
     assert run.returncode == 2, run.stderr
     lines = run.stderr.strip().splitlines()
-    assert lines == [f"montecarlo: {path}: dispersions.flight.mach.high: must be greater than low"
-                     " (6), got 5"]
+    assert lines == [
+        f"montecarlo: {path}: dispersions.flight.mach.high: must be greater than low (6), got 5"
+    ]
     assert not (tmp_path / "out").exists()
 
 
 def test_an_unknown_campaign_name_lists_the_shipped_ones() -> None:
-    with pytest.raises(CampaignError, match="shipped: .*example"):
+    with pytest.raises(CampaignError, match=r"shipped: .*example"):
         load_campaign("no-such-campaign")

@@ -8,15 +8,18 @@ from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
+import distributed
 import numpy as np
 import pyarrow.parquet as pq
 import pytest
-from distributed import Client, LocalCluster
 
 from fairsep_montecarlo.campaign import Campaign, parse_campaign
 from fairsep_montecarlo.engine import rerun, run_campaign
 from fairsep_montecarlo.results import CampaignTable, clopper_pearson_lower, read_table
 
+DASK: Any = distributed  # partly typed: its calls are untyped
+Client = DASK.Client
+LocalCluster = DASK.LocalCluster
 GAINS = str(Path(__file__).parent / "data" / "gains_default.yaml")
 
 
@@ -47,7 +50,7 @@ def _campaign(runs: int = 6, **dispersions: Any) -> Campaign:
 
 
 @pytest.fixture(scope="module")
-def in_process() -> Iterator[Client]:
+def in_process() -> Iterator[Any]:
     client = Client(processes=False, n_workers=1, threads_per_worker=1, dashboard_address=":0")
     yield client
     client.close()
@@ -65,17 +68,22 @@ def _same_table(a: CampaignTable, b: CampaignTable) -> None:
 
 @pytest.mark.slow
 def test_in_process_and_two_worker_clusters_give_the_same_table(
-    tmp_path: Path, in_process: Client
+    tmp_path: Path, in_process: Any
 ) -> None:
     campaign = _campaign()
     local = run_campaign(campaign, tmp_path / "a", client=in_process, progress=False)
-    with LocalCluster(
-        n_workers=2, threads_per_worker=1, processes=True, dashboard_address=":0"
-    ) as cluster, Client(cluster) as client:
+    with (
+        LocalCluster(
+            n_workers=2, threads_per_worker=1, processes=True, dashboard_address=":0"
+        ) as cluster,
+        Client(cluster) as client,
+    ):
         two = run_campaign(campaign, tmp_path / "b", client=client, progress=False)
         workers = {name for name in client.scheduler_info()["workers"]}
     assert len(workers) == 2
-    _same_table(read_table(tmp_path / "a" / "runs.parquet"), read_table(tmp_path / "b" / "runs.parquet"))
+    _same_table(
+        read_table(tmp_path / "a" / "runs.parquet"), read_table(tmp_path / "b" / "runs.parquet")
+    )
     _same_table(local.table, two.table)
     assert local.table.n_runs == 6 and not local.table.failed.any()
     # the dispersions act: a different seed per run gives different peaks
@@ -92,8 +100,10 @@ def test_in_process_and_two_worker_clusters_give_the_same_table(
 
 
 @pytest.mark.slow
-def test_a_run_reflown_from_its_seed_matches_its_row(tmp_path: Path, in_process: Client) -> None:
-    output = run_campaign(_campaign(runs=4), tmp_path, client=in_process, progress=False, report=False)
+def test_a_run_reflown_from_its_seed_matches_its_row(tmp_path: Path, in_process: Any) -> None:
+    output = run_campaign(
+        _campaign(runs=4), tmp_path, client=in_process, progress=False, report=False
+    )
     for run in (0, 3):
         again = rerun(tmp_path, run)
         row = output.table.row(run)
@@ -106,9 +116,11 @@ def test_a_run_reflown_from_its_seed_matches_its_row(tmp_path: Path, in_process:
 
 
 @pytest.mark.slow
-def test_a_failing_run_is_reported_not_lost(tmp_path: Path, in_process: Client) -> None:
+def test_a_failing_run_is_reported_not_lost(tmp_path: Path, in_process: Any) -> None:
     # Mach 4.0-12: runs beyond the vehicle's envelope (Mach 4-8) cannot be trimmed and fail
-    campaign = _campaign(runs=6, **{"flight.mach": {"distribution": "uniform", "low": 4.5, "high": 12.0}})
+    campaign = _campaign(
+        runs=6, **{"flight.mach": {"distribution": "uniform", "low": 4.5, "high": 12.0}}
+    )
     output = run_campaign(campaign, tmp_path, client=in_process, progress=False, report=True)
     table = read_table(tmp_path / "runs.parquet")
     mach = table.values["flight.mach"]
@@ -116,7 +128,8 @@ def test_a_failing_run_is_reported_not_lost(tmp_path: Path, in_process: Client) 
     assert np.array_equal(table.failed, mach > 8.0), (mach, table.errors)
     assert table.failed.any() and not table.failed.all()
     for k in np.nonzero(table.failed)[0]:
-        assert table.errors[k] and "mach" in table.errors[k].lower(), table.errors[k]
+        error = table.errors[k]
+        assert error is not None and "mach" in error.lower(), error
         assert math.isnan(table.metrics["peak_omega_z_rad_s"][k])
     arrow = pq.read_table(tmp_path / "runs.parquet")
     assert arrow.column("passed").to_pylist() == list(table.passed)

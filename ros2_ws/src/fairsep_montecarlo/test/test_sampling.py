@@ -35,8 +35,9 @@ def test_a_run_samples_the_same_values_alone_as_in_a_batch() -> None:
         alone = sample_run((UNIFORM, NORMAL, TRUNCATED), int(seeds[i]))
         assert alone == {name: float(column[i]) for name, column in batch.items()}
     # a parameter's value depends on its name and the seed only, not on the other dispersions
-    assert np.array_equal(sample_runs((TRUNCATED,), seeds)["disturbance.scale"],
-                          batch["disturbance.scale"])
+    assert np.array_equal(
+        sample_runs((TRUNCATED,), seeds)["disturbance.scale"], batch["disturbance.scale"]
+    )
 
 
 @pytest.mark.parametrize(
@@ -47,7 +48,9 @@ def test_a_run_samples_the_same_values_alone_as_in_a_batch() -> None:
         (TRUNCATED, stats.truncnorm(-1.5, 2.5, loc=1.0, scale=0.2).cdf),
     ],
 )
-def test_sampled_dispersions_follow_their_distributions(dispersion: Dispersion, cdf: object) -> None:
+def test_sampled_dispersions_follow_their_distributions(
+    dispersion: Dispersion, cdf: object
+) -> None:
     values = sample_runs((dispersion,), run_seeds(2022, N))[dispersion.parameter]
     assert stats.kstest(values, cdf).pvalue > 0.001
     if dispersion.distribution != "normal":
