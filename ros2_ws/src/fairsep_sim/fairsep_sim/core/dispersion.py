@@ -972,10 +972,197 @@ def fly_batch_reference(
     return BatchResult(metrics=metrics, errors=errors)
 
 
+_CONTROLLER_ONLY: Final = ("sensor.", "controller.")
+
+
+def trigger_step(
+    phase_starts_s: Sequence[float],
+    trigger_phase: int,
+    switch_delay_s: float,
+    period_s: float,
+    n_steps: int,
+) -> int:
+    """The first step whose state the supervisor answers in mode 2 (n_steps + 1: never).
+
+    As :func:`fly_one` delivers the phases: a phase starting at s is reported with the state of
+    the first step k with s <= k T + tol (:meth:`Simulation.phase_changes_at_step`) and reaches
+    the supervisor at the first step from then on with s + delay <= k T + tol.
+    """
+    best = n_steps + 1
+    for phase in range(trigger_phase, len(phase_starts_s) + 1):
+        start = phase_starts_s[phase - 1]
+        reported = _first_step_at_or_after(start, period_s)
+        delivered = max(reported, _first_step_at_or_after(start + switch_delay_s, period_s))
+        if reported <= n_steps and delivered <= n_steps:
+            best = min(best, delivered)
+    return best
+
+
+def _first_step_at_or_after(t_s: float, period_s: float) -> int:
+    """The smallest k >= 0 with t_s <= k T + tol (the float expressions of the simulator)."""
+    k = max(0, math.ceil((t_s - TIME_TOLERANCE_S) / period_s))
+    while k > 0 and t_s <= (k - 1) * period_s + TIME_TOLERANCE_S:
+        k -= 1
+    while t_s > k * period_s + TIME_TOLERANCE_S:
+        k += 1
+    return k
+
+
+@dataclass
+class _BatchArrays:
+    """The kernel inputs of the runs that set up (rows), in run order."""
+
+    rows: list[int] = field(default_factory=list)
+    x0: list[FloatArray] = field(default_factory=list)
+    configurations: list[FloatArray] = field(default_factory=list)
+    scalars: list[FloatArray] = field(default_factory=list)
+    knots: list[FloatArray] = field(default_factory=list)
+    shapes: list[FloatArray] = field(default_factory=list)
+    counts: list[npt.NDArray[np.int64]] = field(default_factory=list)
+    peaks: list[FloatArray] = field(default_factory=list)
+    trigger: list[int] = field(default_factory=list)
+    t0: list[float] = field(default_factory=list)
+    sensor: list[tuple[float, float, float, float]] = field(default_factory=list)
+    seeds: list[int] = field(default_factory=list)
+    simulations: list[Simulation] = field(default_factory=list)
+
+
+def _linear_inputs(simulation: Simulation) -> tuple[FloatArray, ...]:
+    """Per-run constants of the linear kernel (batch_kernel.LINEAR_SCALARS)."""
+    backend = simulation._linear
+    assert backend is not None
+    sequence = simulation.sequence
+    disturbance = sequence.disturbance
+    actuator = simulation.actuator
+    factor = backend.factor(0.0)
+    coefficients = np.array([backend.coefficients(j, factor) for j in (1, 2)], dtype=np.float64)
+    scalars = np.array(
+        (
+            simulation.substep_s,
+            actuator.time_constant_s,
+            actuator.position_limit_rad,
+            actuator.rate_limit_rad_s,
+            sequence.switch_time_s,
+            sequence.bolt_time_s,
+            sequence.bolt_time_s + (disturbance.end_offset_s if disturbance is not None else 0.0),
+            1.0 if disturbance is not None else 0.0,
+            disturbance.bolt_torque_peak_nm if disturbance is not None else 0.0,
+            disturbance.bolt_pulse_duration_s if disturbance is not None else 1.0,
+            TIME_TOLERANCE_S,
+        ),
+        dtype=np.float64,
+    )
+    histories = () if disturbance is None else (disturbance.c_mz, disturbance.c_l)
+    width = max((len(h.knot_offsets_s) for h in histories), default=2)
+    knots = np.zeros((2, width))
+    shapes = np.zeros((2, width))
+    counts = np.full(2, 2, dtype=np.int64)
+    peaks = np.zeros(2)
+    for row, history in enumerate(histories):
+        count = len(history.knot_offsets_s)
+        knots[row, :count] = history.knot_offsets_s
+        shapes[row, :count] = history.shape
+        counts[row] = count
+        peaks[row] = history.peak
+    return coefficients, scalars, knots, shapes, counts, peaks
+
+
+def _batch_supported(prepared: _Prepared, names: Sequence[str]) -> bool:
+    """True if the compiled path covers the case (else fly_batch loops over fly_one)."""
+    scenario = prepared.scenario
+    if scenario.model == "linear":
+        return "uncertainty.factor" in names or scenario.uncertainty.profile in (
+            "none",
+            "constant",
+            "vertex",
+        )
+    simulation = prepared.cache.get(("simulation", ()))
+    if simulation is None:
+        simulation = _simulation(prepared, {})
+        prepared.cache[("simulation", ())] = simulation
+    return simulation._kernel is not None
+
+
+def _set_up(prepared: _Prepared, dispersed: dict[str, float], arrays: _BatchArrays) -> None:
+    """Append one run's kernel inputs (its Simulation cached by the plant-side values)."""
+    key = (
+        "simulation",
+        tuple(sorted((n, v) for n, v in dispersed.items() if not n.startswith(_CONTROLLER_ONLY))),
+    )
+    simulation = prepared.cache.get(key)
+    if simulation is None:
+        simulation = _simulation(prepared, dispersed)
+        if len(prepared.cache) > 256:
+            prepared.cache.clear()
+        prepared.cache[key] = simulation
+    controller = _controller(prepared.case, dispersed)
+    _supervisor(prepared, controller.trigger_phase)  # validates as fly_one does
+    if simulation.scenario.model == "linear":
+        coefficients, scalars, knots, shapes, counts, peaks = _linear_inputs(simulation)
+    else:
+        kernel = simulation._kernel
+        assert kernel is not None
+        coefficients, scalars = kernel.configurations, kernel.scalars
+        knots, shapes, counts, peaks = kernel.knots, kernel.shapes, kernel.counts, kernel.peaks
+    arrays.x0.append(simulation._x0)
+    arrays.configurations.append(coefficients)
+    arrays.scalars.append(scalars)
+    arrays.knots.append(knots)
+    arrays.shapes.append(shapes)
+    arrays.counts.append(counts)
+    arrays.peaks.append(peaks)
+    arrays.trigger.append(
+        trigger_step(
+            simulation.sequence.phase_start_times_s(),
+            controller.trigger_phase,
+            controller.switch_delay_s,
+            simulation.control_period_s,
+            simulation.n_steps,
+        )
+    )
+    arrays.t0.append(simulation.separation_time_s)
+    arrays.sensor.append(
+        (
+            controller.omega_bias_rad_s,
+            controller.omega_noise_rad_s,
+            controller.alpha_bias_rad,
+            controller.alpha_noise_rad,
+        )
+    )
+    arrays.seeds.append(controller.noise_seed)
+    arrays.simulations.append(simulation)
+
+
+def _stack(parts: list[FloatArray]) -> FloatArray:
+    """Stack per-run arrays, zero-padding the last axis to the widest."""
+    width = max(part.shape[-1] for part in parts)
+    out = np.zeros((len(parts), *parts[0].shape[:-1], width), dtype=parts[0].dtype)
+    for i, part in enumerate(parts):
+        out[i, ..., : part.shape[-1]] = part
+    return out
+
+
+def _failure_message(simulation: Simulation, code: int, value: float, step: int) -> str:
+    kernel = simulation._kernel
+    assert kernel is not None
+    try:
+        kernel._raise(code, value)
+    except FairsepError as error:
+        message = str(error)
+    else:  # pragma: no cover - _raise always raises
+        message = f"model error {code}"
+    return f"at t = {step * simulation.control_period_s:.6g} s: {message}"
+
+
 def fly_batch(
     case: BatchCase, values: Mapping[str, npt.ArrayLike], n_runs: int | None = None
 ) -> BatchResult:
-    """Fly n dispersed runs of a case; per-run metrics and errors.
+    """Fly n dispersed runs of a case in one compiled loop; per-run metrics and errors.
+
+    The same runs as :func:`fly_one` (equal to round-off, tested): each run's plant constants
+    are those of its own :class:`Simulation` (trim, kernel rows), flown by
+    :mod:`fairsep_sim.core.batch_kernel` with the supervisor's law, metrics computed online. A
+    linear case whose F(t) is not constant (random, scripted) loops over :func:`fly_one`.
 
     Args:
         case: what the runs share.
@@ -988,7 +1175,85 @@ def fly_batch(
     Raises:
         DispersionError: the case, a parameter name or the array lengths are invalid.
     """
-    return fly_batch_reference(case, values, n_runs)
+    from fairsep_sim.core import batch_kernel  # noqa: PLC0415
+
+    prepared = _prepare(case)
+    check_values(case, list(values))
+    columns, n = _columns(values)
+    if n_runs is not None:
+        if columns and n != n_runs:
+            raise DispersionError(f"values hold {n} runs, n_runs is {n_runs}")
+        n = n_runs
+    if not _batch_supported(prepared, list(columns)):
+        return fly_batch_reference(case, values, n_runs)
+    metrics = {name: np.full(n, math.nan) for name in METRICS}
+    errors: list[str | None] = [None] * n
+    arrays = _BatchArrays()
+    for i in range(n):
+        try:
+            dispersed = _checked({name: float(column[i]) for name, column in columns.items()})
+            _set_up(prepared, dispersed, arrays)
+        except RunError as error:
+            errors[i] = str(error)
+            continue
+        arrays.rows.append(i)
+    if not arrays.rows:
+        return BatchResult(metrics=metrics, errors=errors)
+    first = arrays.simulations[0]
+    n_good = len(arrays.rows)
+    out = np.full((n_good, len(batch_kernel.BATCH_METRICS)), math.nan)
+    status = np.zeros(n_good, dtype=np.int64)
+    fail_value = np.zeros(n_good)
+    fail_step = np.zeros(n_good, dtype=np.int64)
+    law = SwitchingStateFeedback(prepared.design, None)
+    gains = np.array(
+        [np.asarray(law.unsaturated_commands(np.eye(2), j)).reshape(-1) for j in (1, 2)],
+        dtype=np.float64,
+    )
+    limits = _supervisor(prepared, case.trigger_phase).limits
+    flyer = (
+        batch_kernel.fly_linear_batch
+        if prepared.scenario.model == "linear"
+        else batch_kernel.fly_nonlinear_batch
+    )
+    flyer(
+        x0=np.ascontiguousarray(np.array(arrays.x0, dtype=np.float64)),
+        configurations=_stack(arrays.configurations),
+        scalars=np.array(arrays.scalars, dtype=np.float64),
+        knots=_stack(arrays.knots),
+        shapes=_stack(arrays.shapes),
+        counts=np.array(arrays.counts, dtype=np.int64),
+        peaks=np.array(arrays.peaks, dtype=np.float64),
+        substeps=int(first.substeps),
+        period_s=float(first.control_period_s),
+        n_steps=int(first.n_steps),
+        trigger_step=np.array(arrays.trigger, dtype=np.int64),
+        t0_s=np.array(arrays.t0, dtype=np.float64),
+        sensor=np.array(arrays.sensor, dtype=np.float64).reshape(n_good, 4),
+        seeds=np.array(arrays.seeds, dtype=np.int64),
+        gains=gains,
+        x_trim=np.ascontiguousarray(prepared.x_trim, dtype=np.float64),
+        u_trim=np.ascontiguousarray(prepared.u_trim, dtype=np.float64),
+        u_limit=float(case.u_limit_rad),
+        limits=np.array([limits.max_abs_omega_z_rad_s, limits.max_abs_alpha_rad]),
+        metrics=out,
+        status=status,
+        fail_value=fail_value,
+        fail_step=fail_step,
+    )
+    column = {name: index for index, name in enumerate(batch_kernel.BATCH_METRICS)}
+    for good, i in enumerate(arrays.rows):
+        if status[good] != 0:
+            errors[i] = _failure_message(
+                arrays.simulations[good],
+                int(status[good]),
+                float(fail_value[good]),
+                int(fail_step[good]),
+            )
+            continue
+        for name in METRICS:
+            metrics[name][i] = out[good, column[name]]
+    return BatchResult(metrics=metrics, errors=errors)
 
 
 # --- refly on ROS ------------------------------------------------------------------------------
