@@ -15,15 +15,38 @@ from typing import Any, Final, TypeVar, cast
 import numba
 import numpy as np
 import numpy.typing as npt
+from numba.np.unsafe.ndarray import to_fixed_tuple
 
+from fairsep_sim.core.atmosphere import EARTH_RADIUS_M, STANDARD_GRAVITY_M_S2
 from fairsep_sim.core.kernel import (
+    _BAD_ALTITUDE,
+    _BAD_SPEED,
+    _BOLT,
+    _BOLT_DURATION,
+    _BOLT_PEAK,
+    _C_D,
+    _C_L,
+    _C_MZ,
     _H,
+    _H0,
+    _HAS_DISTURBANCE,
+    _HIGH,
+    _HISTORY_C_D,
+    _HISTORY_C_L,
+    _HISTORY_C_MZ,
+    _HS,
     _LIMIT,
+    _LOW,
     _OK,
+    _RATE_LIMIT,
+    _RHO0,
+    _ROW,
+    _SOUND,
     _SWITCH,
+    _TAU,
     _TOLERANCE,
+    _WINDOW_END,
     _history,
-    _rates,
 )
 
 __all__ = [
@@ -105,6 +128,11 @@ _TWO_POW_MINUS_53: Final = 1.0 / 9007199254740992.0
 def _compiled(function: _F) -> _F:
     """numba.njit(cache=True), typed as the plain function (compiled on the first call)."""
     return cast(_F, numba.njit(cache=True)(function))
+
+
+def _inlined(function: _F) -> _F:
+    """numba.njit(inline="always"): inlined into its caller (no call, no reference counting)."""
+    return cast(_F, numba.njit(cache=True, inline="always")(function))
 
 
 @_compiled
@@ -203,76 +231,277 @@ def _decide(  # noqa: PLR0917 (numba calls are positional)
 
 
 @_compiled
-def _rk4_nonlinear(  # noqa: PLR0917 (numba calls are positional)
-    x: FloatArray,
-    t_k_s: float,
+def _derivatives(  # noqa: PLR0917 (numba calls are positional)
+    speed_m_s: float,
+    gamma_rad: float,
+    pitch_rad: float,
+    omega_rad_s: float,
+    altitude_m: float,
+    delta_rad: float,
     command_rad: float,
-    substeps: int,
-    configurations: FloatArray,
+    dcl: float,
+    dcd: float,
+    dcmz: float,
+    bolt_nm: float,
+    c: tuple[float, ...],
+    air: tuple[float, ...],
+    actuator: tuple[float, ...],
+) -> tuple[int, float, float, float, float, float, float, float]:
+    """dz/dt (eq. 8-9 with given separation loads, and the actuator rate), scalars only.
+
+    fairsep_sim.core.kernel._rates after its loads, written with the same floating-point
+    operations in the same order (tests/test_batch: batch runs equal fly_one's, which flies the
+    kernel, to the bit), but free of arrays, so numba needs no reference counting per call
+    (``_rates`` costs ~2.5x more for that). ``c`` is
+    a configuration row as a tuple (m, J_z, S, L, then C_D, C_L, C_mz in POLYNOMIAL_TERMS
+    order), ``air`` (rho0, h0, scale height, speed of sound, lowest, highest altitude),
+    ``actuator`` (time constant, position limit, rate limit).
+
+    Returns:
+        (status, the seven rates): status _OK, or _BAD_SPEED / _BAD_ALTITUDE with the
+        offending value first.
+    """
+    if not 0.0 < speed_m_s < math.inf:
+        return _BAD_SPEED, speed_m_s, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
+    if not air[4] <= altitude_m <= air[5]:  # also refuses NaN
+        return _BAD_ALTITUDE, altitude_m, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
+    # Air (eq. 9 density law, isothermal speed of sound), flight condition.
+    density_kg_m3 = air[0] * math.exp(-(altitude_m - air[1]) / air[2])
+    a = pitch_rad - gamma_rad
+    d = delta_rad
+    mach = speed_m_s / air[3]
+    q_pa = 0.5 * density_kg_m3 * speed_m_s * speed_m_s
+    wb = omega_rad_s * c[3] / speed_m_s
+    # Coefficients (AeroPolynomial.value, eq. 9 plus pitch damping) plus increments.
+    c_d = (
+        c[_C_D]
+        + c[_C_D + 1] * a
+        + c[_C_D + 2] * d
+        + c[_C_D + 3] * mach
+        + c[_C_D + 4] * a * a
+        + c[_C_D + 5] * d * d
+        + c[_C_D + 6] * a * d
+        + c[_C_D + 7] * mach * a
+        + c[_C_D + 8] * mach * d
+        + c[_C_D + 9] * mach * mach
+        + c[_C_D + 10] * wb
+    ) + dcd
+    c_l = (
+        c[_C_L]
+        + c[_C_L + 1] * a
+        + c[_C_L + 2] * d
+        + c[_C_L + 3] * mach
+        + c[_C_L + 4] * a * a
+        + c[_C_L + 5] * d * d
+        + c[_C_L + 6] * a * d
+        + c[_C_L + 7] * mach * a
+        + c[_C_L + 8] * mach * d
+        + c[_C_L + 9] * mach * mach
+        + c[_C_L + 10] * wb
+    ) + dcl
+    c_mz = (
+        c[_C_MZ]
+        + c[_C_MZ + 1] * a
+        + c[_C_MZ + 2] * d
+        + c[_C_MZ + 3] * mach
+        + c[_C_MZ + 4] * a * a
+        + c[_C_MZ + 5] * d * d
+        + c[_C_MZ + 6] * a * d
+        + c[_C_MZ + 7] * mach * a
+        + c[_C_MZ + 8] * mach * d
+        + c[_C_MZ + 9] * mach * mach
+        + c[_C_MZ + 10] * wb
+    ) + dcmz
+    q_s = q_pa * c[2]
+    ratio = EARTH_RADIUS_M / (EARTH_RADIUS_M + altitude_m)
+    g_m_s2 = STANDARD_GRAVITY_M_S2 * ratio * ratio
+    sin_gamma = math.sin(gamma_rad)
+    cos_gamma = math.cos(gamma_rad)
+    # Actuator (ElevatorActuator.rate): first-order lag, position then rate limit.
+    limit = actuator[1]
+    target = -limit if command_rad < -limit else min(command_rad, limit)
+    rate = (target - delta_rad) / actuator[0]
+    rate_limit = actuator[2]
+    return (
+        _OK,
+        -q_s * c_d / c[0] - g_m_s2 * sin_gamma,
+        (q_s * c_l / c[0] - g_m_s2 * cos_gamma) / speed_m_s,
+        omega_rad_s,
+        (q_s * c[3] * c_mz + bolt_nm) / c[1],
+        speed_m_s * sin_gamma,
+        speed_m_s * cos_gamma,
+        -rate_limit if rate < -rate_limit else min(rate, rate_limit),
+    )
+
+
+@_compiled
+def _loads(  # noqa: PLR0917 (numba calls are positional)
+    t_s: float,
+    scalars: FloatArray,
+    knots: FloatArray,
+    shapes: FloatArray,
+    counts: npt.NDArray[np.int64],
+    peaks: FloatArray,
+) -> tuple[float, float, float, float]:
+    """(dC_L, dC_D, dC_mz, bolt torque) at t_s (DisturbanceProfile.values), zero outside."""
+    dcl = 0.0
+    dcd = 0.0
+    dcmz = 0.0
+    bolt_nm = 0.0
+    bolt_s = scalars[_BOLT]
+    if scalars[_HAS_DISTURBANCE] != 0.0 and bolt_s < t_s < scalars[_WINDOW_END]:
+        since_s = t_s - bolt_s
+        dcl = _history(
+            knots[_HISTORY_C_L], shapes[_HISTORY_C_L], counts[_HISTORY_C_L], peaks[0], since_s
+        )
+        dcd = _history(
+            knots[_HISTORY_C_D], shapes[_HISTORY_C_D], counts[_HISTORY_C_D], peaks[1], since_s
+        )
+        dcmz = _history(
+            knots[_HISTORY_C_MZ], shapes[_HISTORY_C_MZ], counts[_HISTORY_C_MZ], peaks[2], since_s
+        )
+        duration_s = scalars[_BOLT_DURATION]
+        if 0.0 < since_s < duration_s:
+            bolt_nm = scalars[_BOLT_PEAK] * math.sin(math.pi * since_s / duration_s)
+    return dcl, dcd, dcmz, bolt_nm
+
+
+Tuple7 = tuple[float, float, float, float, float, float, float]
+
+
+@_inlined
+def _plus(x: Tuple7, factor: float, k: Tuple7) -> Tuple7:
+    """x + factor k, component by component (kernel._advance's stage states)."""
+    return (
+        x[0] + factor * k[0],
+        x[1] + factor * k[1],
+        x[2] + factor * k[2],
+        x[3] + factor * k[3],
+        x[4] + factor * k[4],
+        x[5] + factor * k[5],
+        x[6] + factor * k[6],
+    )
+
+
+@_inlined
+def _stage_rates(  # noqa: PLR0917 (numba calls are positional)
+    t_s: float,
+    s: Tuple7,
+    command_rad: float,
+    c: tuple[float, ...],
+    air: tuple[float, ...],
+    actuator: tuple[float, ...],
+    in_window: bool,
     scalars: FloatArray,
     knots: FloatArray,
     shapes: FloatArray,
     counts: IntArray,
     peaks: FloatArray,
-    work: FloatArray,
-) -> tuple[int, float]:
-    """kernel._advance in place on x (the same operations), scratch rows in ``work`` (5 x 7)."""
+) -> tuple[int, float, Tuple7]:
+    """kernel._rates at one RK4 stage: (status, failing value, rates)."""
+    dcl = 0.0
+    dcd = 0.0
+    dcmz = 0.0
+    bolt_nm = 0.0
+    if in_window and scalars[_BOLT] < t_s < scalars[_WINDOW_END]:
+        dcl, dcd, dcmz, bolt_nm = _loads(t_s, scalars, knots, shapes, counts, peaks)
+    r = _derivatives(
+        s[0], s[1], s[2], s[3], s[4], s[6], command_rad, dcl, dcd, dcmz, bolt_nm, c, air, actuator
+    )
+    return r[0], r[1], (r[1], r[2], r[3], r[4], r[5], r[6], r[7])
+
+
+@_inlined
+def _rk4_nonlinear(  # noqa: PLR0917 (numba calls are positional)
+    x: Tuple7,
+    t_k_s: float,
+    command_rad: float,
+    substeps: int,
+    c1: tuple[float, ...],
+    c2: tuple[float, ...],
+    air: tuple[float, ...],
+    actuator: tuple[float, ...],
+    scalars: FloatArray,
+    knots: FloatArray,
+    shapes: FloatArray,
+    counts: IntArray,
+    peaks: FloatArray,
+) -> tuple[int, float, Tuple7]:
+    """kernel._advance on a state tuple (the same operations): (status, failing value, x)."""
     h = scalars[_H]
     half = 0.5 * h
     sixth = h / 6.0
     limit = scalars[_LIMIT]
-    stage = work[0]
-    k1 = work[1]
-    k2 = work[2]
-    k3 = work[3]
-    k4 = work[4]
+    tolerance = scalars[_TOLERANCE]
+    switch_s = scalars[_SWITCH]
+    disturbed = scalars[_HAS_DISTURBANCE] != 0.0
     for i in range(substeps):
         t_a = t_k_s + i * h
-        c = configurations[1 if t_a + scalars[_TOLERANCE] >= scalars[_SWITCH] else 0]
-        for stage_index in range(4):
-            if stage_index == 0:
-                t_stage = t_a
-                for n in range(7):
-                    stage[n] = x[n]
-                k = k1
-            elif stage_index == 1:
-                t_stage = t_a + half
-                for n in range(7):
-                    stage[n] = x[n] + half * k1[n]
-                k = k2
-            elif stage_index == 2:
-                t_stage = t_a + half
-                for n in range(7):
-                    stage[n] = x[n] + half * k2[n]
-                k = k3
-            else:
-                t_stage = t_a + h
-                for n in range(7):
-                    stage[n] = x[n] + h * k3[n]
-                k = k4
-            status = _rates(
-                t_stage,
-                stage[0],
-                stage[1],
-                stage[2],
-                stage[3],
-                stage[4],
-                stage[6],
-                command_rad,
-                c,
-                scalars,
-                knots,
-                shapes,
-                counts,
-                peaks,
-                k,
-            )
-            if status != _OK:
-                return status, k[0]
-        for n in range(7):
-            x[n] = x[n] + sixth * (k1[n] + 2.0 * k2[n] + 2.0 * k3[n] + k4[n])
-        x[6] = -limit if x[6] < -limit else min(x[6], limit)
-    return _OK, 0.0
+        c = c2 if t_a + tolerance >= switch_s else c1
+        st, v, k1 = _stage_rates(
+            t_a, x, command_rad, c, air, actuator, disturbed, scalars, knots, shapes, counts, peaks
+        )
+        if st != _OK:
+            return st, v, x
+        st, v, k2 = _stage_rates(
+            t_a + half,
+            _plus(x, half, k1),
+            command_rad,
+            c,
+            air,
+            actuator,
+            disturbed,
+            scalars,
+            knots,
+            shapes,
+            counts,
+            peaks,
+        )
+        if st != _OK:
+            return st, v, x
+        st, v, k3 = _stage_rates(
+            t_a + half,
+            _plus(x, half, k2),
+            command_rad,
+            c,
+            air,
+            actuator,
+            disturbed,
+            scalars,
+            knots,
+            shapes,
+            counts,
+            peaks,
+        )
+        if st != _OK:
+            return st, v, x
+        st, v, k4 = _stage_rates(
+            t_a + h,
+            _plus(x, h, k3),
+            command_rad,
+            c,
+            air,
+            actuator,
+            disturbed,
+            scalars,
+            knots,
+            shapes,
+            counts,
+            peaks,
+        )
+        if st != _OK:
+            return st, v, x
+        delta = x[6] + sixth * (k1[6] + 2.0 * k2[6] + 2.0 * k3[6] + k4[6])
+        x = (
+            x[0] + sixth * (k1[0] + 2.0 * k2[0] + 2.0 * k3[0] + k4[0]),
+            x[1] + sixth * (k1[1] + 2.0 * k2[1] + 2.0 * k3[1] + k4[1]),
+            x[2] + sixth * (k1[2] + 2.0 * k2[2] + 2.0 * k3[2] + k4[2]),
+            x[3] + sixth * (k1[3] + 2.0 * k2[3] + 2.0 * k3[3] + k4[3]),
+            x[4] + sixth * (k1[4] + 2.0 * k2[4] + 2.0 * k3[4] + k4[4]),
+            x[5] + sixth * (k1[5] + 2.0 * k2[5] + 2.0 * k3[5] + k4[5]),
+            -limit if delta < -limit else min(delta, limit),
+        )
+    return _OK, 0.0, x
 
 
 @_compiled
@@ -439,6 +668,17 @@ def _fly_batch(  # noqa: PLR0917 (numba calls are positional; one loop)
         alpha_bias = sensor[r, 2]
         alpha_sigma = sensor[r, 3]
         seed = seeds[r]
+        c1 = to_fixed_tuple(configurations[r, 0], _ROW)
+        c2 = to_fixed_tuple(configurations[r, 1], _ROW)
+        air = (
+            scalars[r, _RHO0],
+            scalars[r, _H0],
+            scalars[r, _HS],
+            scalars[r, _SOUND],
+            scalars[r, _LOW],
+            scalars[r, _HIGH],
+        )
+        actuator = (scalars[r, _TAU], scalars[r, _LIMIT], scalars[r, _RATE_LIMIT])
         last_good = math.nan
         holds = 0
         saturated = 0
@@ -502,24 +742,28 @@ def _fly_batch(  # noqa: PLR0917 (numba calls are positional; one loop)
                     work,
                 )
             else:
-                code, value = _rk4_nonlinear(
-                    x,
+                code, value, state = _rk4_nonlinear(
+                    (x[0], x[1], x[2], x[3], x[4], x[5], x[6]),
                     t_k,
                     u,
                     substeps,
-                    configurations[r],
+                    c1,
+                    c2,
+                    air,
+                    actuator,
                     scalars[r],
                     knots[r],
                     shapes[r],
                     counts[r],
                     peaks[r],
-                    work,
                 )
                 if code != _OK:
                     status[r] = code
                     fail_value[r] = value
                     fail_step[r] = k
                     break
+                for n in range(7):
+                    x[n] = state[n]
         row = metrics[r]
         if status[r] != _OK:
             for m in range(row.size):
