@@ -89,6 +89,18 @@ class CampaignTable:
             ratio = np.maximum(ratio, this)
         return np.where(self.failed, np.inf, ratio)
 
+    @property
+    def finite_ratio(self) -> FloatArray:
+        """Per run: the largest *finite* metric / limit (ranks runs that share an inf ratio)."""
+        ratio = np.full(self.n_runs, -np.inf)
+        for requirement in self.requirements:
+            metric = self.metrics.get(requirement.metric, np.full(self.n_runs, np.nan))
+            limit = requirement.max if requirement.max != 0.0 else 1.0
+            with np.errstate(invalid="ignore", divide="ignore"):
+                this = np.where(np.isfinite(metric), metric / limit, -np.inf)
+            ratio = np.maximum(ratio, this)
+        return ratio
+
     def row(self, run: int) -> dict[str, Any]:
         """One run's row as plain Python values."""
         k = int(np.nonzero(self.runs == run)[0][0])
@@ -244,16 +256,19 @@ def write_summary(summary: dict[str, Any], path: Path) -> None:
 
 
 def worst_runs(table: CampaignTable, k: int) -> list[int]:
-    """Run indices of the ``k`` worst runs: failed first, then by worst metric / limit.
+    """Run indices of the ``k`` worst runs: failed first, then by worst metric / limit (ties:
+    the largest finite metric / limit).
 
     Without requirements the ranking is by the first metric, largest first.
     """
     if table.requirements:
-        key = table.worst_ratio
+        # failed first, then by worst ratio (inf: a metric undefined, e.g. never settled), ties
+        # broken by the largest finite ratio
+        order = np.lexsort((-table.finite_ratio, -table.worst_ratio, ~table.failed))
     else:
         first = next(iter(table.metrics.values()), np.zeros(table.n_runs))
         key = np.where(table.failed | ~np.isfinite(first), np.inf, first)
-    order = np.argsort(-key, kind="stable")
+        order = np.argsort(-key, kind="stable")
     return [int(table.runs[i]) for i in order[:k]]
 
 

@@ -31,8 +31,8 @@ dispersions:
   flight.altitude_m: {distribution: truncated_normal, mean: 21000.0, std: 300.0, low: 20000.0, high: 22000.0}
   actuator.time_constant_s: {distribution: uniform, low: 0.015, high: 0.025}
   actuator.rate_limit_rad_s: {distribution: uniform, low: 4.5, high: 6.0}
-requirements:
-  peak_omega_z_rad_s: {max: 0.3491}     # 20 deg/s
-  peak_alpha_dev_rad: {max: 0.0349}     # 2 deg
+requirements:                         # each run passes or fails each (a NaN metric fails)
+  peak_omega_z_rad_s: {max: 0.3491}     # 20 deg/s after t0 (nominal: ~14 deg/s)
+  peak_alpha_dev_rad: {max: 0.0873}     # 5 deg from the controller's (nominal) trim alpha
   time_saturated_s: {max: 0.5}
-  settling_time_s: {max: 3.0}
+  settling_time_s: {max: 5.0}           # 2 % omega_z settling after the switch
