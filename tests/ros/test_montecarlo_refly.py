@@ -44,7 +44,7 @@ def _campaign(path: Path) -> Path:
                 "low": 0.97,
                 "high": 1.03,
             },
-        },  # fmt: skip
+        },
         "requirements": {"peak_omega_z_rad_s": {"max": 0.2}},
     }
     path.write_text(yaml.safe_dump(data))
