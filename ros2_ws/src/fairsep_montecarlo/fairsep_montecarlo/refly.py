@@ -136,7 +136,8 @@ def refly(
         )
         (run_dir / "scenario.log").write_text(flown.stdout + flown.stderr, encoding="utf-8")
         flights = sorted(p for p in run_dir.iterdir() if (p / "bag").is_dir())
-        entry["not_reflown"] = list(parameters.not_reflown)
+        # the noise seed (set by the campaign) matters only with a dispersed noise, listed itself
+        entry["not_reflown"] = [name for name in parameters.not_reflown if name != NOISE_SEED]
         entry["scenario_exit_code"] = flown.returncode
         if flown.returncode != 0 or not flights:
             entry["error"] = f"scenario exited {flown.returncode}: {flown.stderr.strip()[-400:]}"
@@ -165,7 +166,7 @@ def refly(
         entry["settling_time_s"] = _compare(
             float(row["settling_time_s"]), settle_ros, SETTLING_TOLERANCE_S
         )
-        entry["partial"] = bool(parameters.not_reflown)
+        entry["partial"] = bool(entry["not_reflown"])
         entry["within_tolerance"] = bool(
             entry["peak_omega_z_rad_s"]["within"] and entry["settling_time_s"]["within"]
         )

@@ -30,8 +30,8 @@ def _campaign(runs: int = 12, **stress: Any) -> Any:
             "case": {"scenario": "paper-3.2-linear-uncertain", "gains": GAINS},
             "switching_stress": {
                 "dwell_s": [0.05, 1.0],
-                "duration_s": 10.0,
-                "step_s": 0.002,
+                "duration_s": 20.0,
+                "step_s": 0.001,
                 "uncertainty": True,
                 "bounded_growth": 100.0,
                 "comparator_poles": {
@@ -74,7 +74,7 @@ def test_the_flight_design_stays_bounded_and_the_comparator_does_not(tmp_path: P
     assert flight["bounded_runs"] == 12 and flight["max_growth"] <= 1.5
     assert comparator["bounded_runs"] < 12 and comparator["max_growth"] > 100.0
     assert not table.failed.any()
-    assert np.all(table.metrics["switches"] >= 9)  # 10 s of dwells of at most 1 s
+    assert np.all(table.metrics["switches"] >= 19)  # 20 s of dwells of at most 1 s
     assert "Which design stays bounded" in (tmp_path / "report.md").read_text()
     assert (tmp_path / "switching_norms.png").is_file()
     for run in (0, 11):
