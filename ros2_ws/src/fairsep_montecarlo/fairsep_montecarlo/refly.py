@@ -64,9 +64,10 @@ def _param_text(value: Any) -> str:
     return str(value)
 
 
-def _compare(batch: float, ros: float | None, tolerance: float) -> dict[str, Any]:
-    if ros is None or not math.isfinite(batch):
-        same = ros is None and not math.isfinite(batch)
+def _compare(batch_value: float, ros: float | None, tolerance: float) -> dict[str, Any]:
+    batch = batch_value if math.isfinite(batch_value) else None  # JSON: null, not NaN
+    if ros is None or batch is None:
+        same = ros is None and batch is None
         return {
             "batch": batch,
             "ros": ros,
