@@ -4,18 +4,23 @@ from __future__ import annotations
 
 import json
 import math
+import os
+import sys
 from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
+import cloudpickle
 import distributed
 import numpy as np
 import pyarrow.parquet as pq
 import pytest
 
 from fairsep_montecarlo.campaign import Campaign, parse_campaign
-from fairsep_montecarlo.engine import rerun, run_campaign
+from fairsep_montecarlo.engine import batch_case, rerun, run_campaign
 from fairsep_montecarlo.results import CampaignTable, clopper_pearson_lower, read_table
+from fairsep_montecarlo.runner import BatchOutcome, fly_dispersed_batch, merge_outcomes, run_batches
+from fairsep_montecarlo.sampling import run_seeds
 
 DASK: Any = distributed  # partly typed: its calls are untyped
 Client = DASK.Client
@@ -140,3 +145,42 @@ def test_a_failing_run_is_reported_not_lost(tmp_path: Path, in_process: Any) -> 
     failed_runs = set(np.nonzero(table.failed)[0].tolist())
     assert set(summary["worst_runs"][: len(failed_runs)]) == failed_runs  # failed rank worst
     assert "mach" in (tmp_path / "report.md").read_text().lower()
+
+
+def _killing_batch(
+    case: Any, dispersions: Any, marker: str, indices: tuple[int, ...], seeds: tuple[int, ...]
+) -> BatchOutcome:
+    """The campaign task, except that the first attempt at the batch of run 2 kills its worker."""
+    if 2 in indices and not os.path.exists(marker):
+        Path(marker).touch()
+        os._exit(1)  # the worker process dies mid-task, as with a SIGKILL or an OOM kill
+    return fly_dispersed_batch(case, dispersions, indices, seeds)
+
+
+@pytest.mark.slow
+def test_a_killed_workers_batch_is_retried(tmp_path: Path, in_process: Any) -> None:
+    cloudpickle.register_pickle_by_value(sys.modules[__name__])  # workers cannot import tests
+    campaign = _campaign(runs=6)
+    case = batch_case(campaign, Path(GAINS))
+    seeds = run_seeds(campaign.master_seed, campaign.runs)
+    marker = tmp_path / "killed"
+    with (
+        LocalCluster(
+            n_workers=2, threads_per_worker=1, processes=True, dashboard_address=":0"
+        ) as cluster,
+        Client(cluster) as client,
+    ):
+        outcomes = run_batches(
+            client, _killing_batch, (case, campaign.dispersions, str(marker)), seeds, 2,
+            progress=False,
+        )  # fmt: skip
+    assert marker.exists()  # a worker was killed
+    killed = merge_outcomes(outcomes, 6)
+    reference = merge_outcomes(
+        run_batches(in_process, fly_dispersed_batch, (case, campaign.dispersions), seeds, 2,
+                    progress=False),
+        6,
+    )  # fmt: skip
+    assert killed.errors == [None] * 6
+    for name, column in reference.metrics.items():
+        assert np.array_equal(killed.metrics[name], column, equal_nan=True), name
