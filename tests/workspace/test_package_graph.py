@@ -50,7 +50,6 @@ THIRD_PARTY = {
     "distributed": "python3-distributed",
     "pyarrow": "python3-pyarrow",
     "tqdm": "python3-tqdm",
-    "cloudpickle": "python3-cloudpickle",
     "rclpy": "rclpy",
     "ament_index_python": "ament_index_python",
     "std_msgs": "std_msgs",

@@ -22,7 +22,6 @@
   <exec_depend>python3-pyarrow</exec_depend>
   <exec_depend>python3-tqdm</exec_depend>
   <test_depend>python3-pytest</test_depend>
-  <test_depend>python3-cloudpickle</test_depend>
 
   <export>
     <build_type>ament_python</build_type>

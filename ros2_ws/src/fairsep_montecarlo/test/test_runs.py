@@ -5,12 +5,10 @@ from __future__ import annotations
 import json
 import math
 import os
-import sys
 from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
-import cloudpickle
 import distributed
 import numpy as np
 import pyarrow.parquet as pq
@@ -147,19 +145,20 @@ def test_a_failing_run_is_reported_not_lost(tmp_path: Path, in_process: Any) -> 
     assert "mach" in (tmp_path / "report.md").read_text().lower()
 
 
-def _killing_batch(
-    case: Any, dispersions: Any, marker: str, indices: tuple[int, ...], seeds: tuple[int, ...]
-) -> BatchOutcome:
-    """The campaign task, except that the first attempt at the batch of run 2 kills its worker."""
-    if 2 in indices and not os.path.exists(marker):
-        Path(marker).touch()
-        os._exit(1)  # the worker process dies mid-task, as with a SIGKILL or an OOM kill
-    return fly_dispersed_batch(case, dispersions, indices, seeds)
-
-
 @pytest.mark.slow
 def test_a_killed_workers_batch_is_retried(tmp_path: Path, in_process: Any) -> None:
-    cloudpickle.register_pickle_by_value(sys.modules[__name__])  # workers cannot import tests
+    def killing_batch(
+        case: Any, dispersions: Any, marker: str, indices: tuple[int, ...], seeds: tuple[int, ...]
+    ) -> BatchOutcome:
+        """The campaign task, but the first attempt at run 2's batch kills its worker process.
+
+        (A local function: Dask ships it by value, the workers cannot import test modules.)
+        """
+        if 2 in indices and not os.path.exists(marker):
+            Path(marker).touch()
+            os._exit(1)  # the worker process dies mid-task, as with a SIGKILL or an OOM kill
+        return fly_dispersed_batch(case, dispersions, indices, seeds)
+
     campaign = _campaign(runs=6)
     case = batch_case(campaign, Path(GAINS))
     seeds = run_seeds(campaign.master_seed, campaign.runs)
@@ -171,7 +170,7 @@ def test_a_killed_workers_batch_is_retried(tmp_path: Path, in_process: Any) -> N
         Client(cluster) as client,
     ):
         outcomes = run_batches(
-            client, _killing_batch, (case, campaign.dispersions, str(marker)), seeds, 2,
+            client, killing_batch, (case, campaign.dispersions, str(marker)), seeds, 2,
             progress=False,
         )  # fmt: skip
     assert marker.exists()  # a worker was killed
