@@ -184,3 +184,86 @@ def test_refly_files_fly_the_same_run(tmp_path: Path) -> None:
     after = result.t_s >= 1.0
     assert float(np.max(np.abs(result.omega_z_rad_s[after]))) == metrics["peak_omega_z_rad_s"]
     assert supervisor.mode == MODE_WITHOUT_FAIRING
+
+
+# --- the batch path ---------------------------------------------------------------------------
+def _dispersed_values(scenario: str, n: int) -> dict[str, np.ndarray]:
+    rng = np.random.default_rng(11)
+    values = {
+        "separation_time_s": rng.uniform(0.9, 1.1, n),
+        "disturbance.scale": rng.uniform(0.5, 1.5, n),
+        "disturbance.duration_factor": rng.uniform(0.8, 1.2, n),
+        "disturbance.phase_delay_s.clear_of_body": rng.uniform(-0.02, 0.02, n),
+        "flight.mach": rng.uniform(5.4, 5.8, n),
+        "actuator.time_constant_s": rng.uniform(0.015, 0.025, n),
+        "actuator.rate_limit_rad_s": rng.uniform(1.0, 6.0, n),
+        "mass.with_fairing.mass_factor": rng.uniform(0.95, 1.05, n),
+        "inertia.without_fairing.inertia_zz_factor": rng.uniform(0.9, 1.1, n),
+        "sensor.omega_z.noise_rad_s": rng.uniform(0.0, 2e-3, n),
+        "sensor.alpha.bias_rad": rng.uniform(-1e-3, 1e-3, n),
+        "sensor.noise_seed": np.arange(n, dtype=float),
+        "controller.switch_delay_s": rng.uniform(0.0, 0.03, n),
+        "controller.trigger_phase": rng.integers(1, 4, n).astype(float),
+    }
+    if scenario == LINEAR:
+        values["uncertainty.factor"] = rng.uniform(-1.0, 1.0, n)
+    else:
+        values["aero.without_fairing.cm_alpha_factor"] = rng.uniform(0.8, 1.2, n)
+        values["cg.with_fairing.shift_m"] = rng.uniform(-0.02, 0.02, n)
+    return values
+
+
+@pytest.mark.parametrize("scenario", [NONLINEAR, LINEAR])
+def test_the_batch_equals_the_reference_run_by_run(scenario: str) -> None:
+    from fairsep_sim.core.dispersion import fly_batch  # noqa: PLC0415
+
+    case = _case(scenario)
+    values = _dispersed_values(scenario, 4)
+    values["disturbance.phase_delay_s.clear_of_body"][2] = -0.5  # out of order: this run fails
+    batch = fly_batch(case, values)
+    reference = fly_batch_reference(case, values)
+    assert batch.errors == reference.errors
+    assert batch.errors[2] is not None
+    for name in METRICS:
+        np.testing.assert_array_equal(batch.metrics[name], reference.metrics[name], err_msg=name)
+    flown = [i for i, error in enumerate(batch.errors) if error is None]
+    assert np.all(np.isfinite(batch.metrics["peak_omega_z_rad_s"][flown]))
+    assert len(set(batch.metrics["peak_omega_z_rad_s"][flown])) == len(flown)  # all different
+
+
+def test_the_undispersed_batch_run_is_the_closed_loop_the_node_flies() -> None:
+    from fairsep_sim.core.dispersion import fly_batch  # noqa: PLC0415
+    from fairsep_sim.core.simulation import Simulation  # noqa: PLC0415
+
+    # The nominal scenario (separation at 20 s), flown to 20.5 s: the separation and its peak.
+    scenario = load_scenario(NONLINEAR)
+    duration_s = scenario.separation_time_s + 0.5
+    case = BatchCase(NONLINEAR, GAINS, duration_s=duration_s)
+    batch = fly_batch(case, {}, n_runs=2)
+    result = simulate_closed_loop(scenario, load_gains_yaml(GAINS), duration_s=duration_s)
+    x_trim, _ = Simulation(scenario, duration_s=duration_s).controller_operating_points()
+    expected = _metrics_of(result, scenario.separation_time_s, x_trim[:, 1])
+    for name, value in expected.items():
+        np.testing.assert_array_equal(batch.metrics[name], [value, value], err_msg=name)
+    # The calibrated separation peak (data/separation/paper-2.1.yaml): 14.00 deg/s.
+    assert math.degrees(batch.metrics["peak_omega_z_rad_s"][0]) == pytest.approx(14.0, abs=5e-3)
+
+
+def test_the_batch_dispersions_change_the_physics() -> None:
+    from fairsep_sim.core.dispersion import fly_batch  # noqa: PLC0415
+
+    case = _case()
+    result = fly_batch(
+        case,
+        {
+            "separation_time_s": np.ones(3),
+            "disturbance.scale": np.array([1.0, 0.0, 2.0]),
+        },
+    )
+    peak = result.metrics["peak_omega_z_rad_s"]
+    assert peak[1] < peak[0] < peak[2]
+    slow = fly_batch(
+        case,
+        {"separation_time_s": np.ones(2), "actuator.rate_limit_rad_s": np.array([5.0, 0.05])},
+    )
+    assert slow.metrics["peak_omega_z_rad_s"][1] > slow.metrics["peak_omega_z_rad_s"][0]

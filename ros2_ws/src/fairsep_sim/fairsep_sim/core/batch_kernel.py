@@ -125,6 +125,10 @@ _MIX_2: Final = np.uint64(0x94D049BB133111EB)
 _TWO_POW_MINUS_53: Final = 1.0 / 9007199254740992.0
 
 
+_fixed_tuple = cast(Callable[[FloatArray, int], tuple[float, ...]], to_fixed_tuple)
+"""numba's to_fixed_tuple (an array row as a UniTuple of a compile-time length), typed."""
+
+
 def _compiled(function: _F) -> _F:
     """numba.njit(cache=True), typed as the plain function (compiled on the first call)."""
     return cast(_F, numba.njit(cache=True)(function))
@@ -668,8 +672,8 @@ def _fly_batch(  # noqa: PLR0917 (numba calls are positional; one loop)
         alpha_bias = sensor[r, 2]
         alpha_sigma = sensor[r, 3]
         seed = seeds[r]
-        c1 = to_fixed_tuple(configurations[r, 0], _ROW)
-        c2 = to_fixed_tuple(configurations[r, 1], _ROW)
+        c1 = _fixed_tuple(configurations[r, 0], _ROW)
+        c2 = _fixed_tuple(configurations[r, 1], _ROW)
         air = (
             scalars[r, _RHO0],
             scalars[r, _H0],

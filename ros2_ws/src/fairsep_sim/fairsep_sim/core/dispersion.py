@@ -1027,7 +1027,9 @@ class _BatchArrays:
     simulations: list[Simulation] = field(default_factory=list)
 
 
-def _linear_inputs(simulation: Simulation) -> tuple[FloatArray, ...]:
+def _linear_inputs(
+    simulation: Simulation,
+) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray, npt.NDArray[np.int64], FloatArray]:
     """Per-run constants of the linear kernel (batch_kernel.LINEAR_SCALARS)."""
     backend = simulation._linear
     assert backend is not None
