@@ -200,7 +200,7 @@ def _settling(
     return t_next - t_from_s
 
 
-@_compiled
+@_inlined
 def _decide(  # noqa: PLR0917 (numba calls are positional)
     omega: float,
     alpha: float,
@@ -508,7 +508,7 @@ def _rk4_nonlinear(  # noqa: PLR0917 (numba calls are positional)
     return _OK, 0.0, x
 
 
-@_compiled
+@_inlined
 def _linear_rates(  # noqa: PLR0917 (numba calls are positional)
     t_s: float,
     omega: float,
@@ -544,7 +544,7 @@ def _linear_rates(  # noqa: PLR0917 (numba calls are positional)
     out[2] = rate
 
 
-@_compiled
+@_inlined
 def _rk4_linear(  # noqa: PLR0917 (numba calls are positional)
     x: FloatArray,
     t_k_s: float,
@@ -683,6 +683,12 @@ def _fly_batch(  # noqa: PLR0917 (numba calls are positional; one loop)
             scalars[r, _HIGH],
         )
         actuator = (scalars[r, _TAU], scalars[r, _LIMIT], scalars[r, _RATE_LIMIT])
+        run_configurations = configurations[r]
+        run_scalars = scalars[r]
+        run_knots = knots[r]
+        run_shapes = shapes[r]
+        run_counts = counts[r]
+        run_peaks = peaks[r]
         last_good = math.nan
         holds = 0
         saturated = 0
@@ -737,12 +743,12 @@ def _fly_batch(  # noqa: PLR0917 (numba calls are positional; one loop)
                     t_k,
                     u,
                     substeps,
-                    configurations[r],
-                    scalars[r],
-                    knots[r],
-                    shapes[r],
-                    counts[r],
-                    peaks[r],
+                    run_configurations,
+                    run_scalars,
+                    run_knots,
+                    run_shapes,
+                    run_counts,
+                    run_peaks,
                     work,
                 )
             else:
@@ -755,11 +761,11 @@ def _fly_batch(  # noqa: PLR0917 (numba calls are positional; one loop)
                     c2,
                     air,
                     actuator,
-                    scalars[r],
-                    knots[r],
-                    shapes[r],
-                    counts[r],
-                    peaks[r],
+                    run_scalars,
+                    run_knots,
+                    run_shapes,
+                    run_counts,
+                    run_peaks,
                 )
                 if code != _OK:
                     status[r] = code
