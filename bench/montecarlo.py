@@ -57,9 +57,11 @@ def dispersions(n_runs: int, seed: int) -> dict[str, np.ndarray]:
     }
 
 
-def fly_task(case: BatchCase, values: dict[str, np.ndarray]) -> BatchResult:
-    """One Dask task: a batch of runs (values in, metrics out)."""
-    return fly_batch(case, values)
+def fly_task(case: BatchCase, values: dict[str, np.ndarray]) -> tuple[BatchResult, float]:
+    """One Dask task: a batch of runs (values in, metrics out) and its CPU seconds."""
+    started = time.process_time()
+    result = fly_batch(case, values)
+    return result, time.process_time() - started
 
 
 def warm(case: BatchCase) -> int:
@@ -69,8 +71,10 @@ def warm(case: BatchCase) -> int:
     return os.getpid()
 
 
-def time_cluster(case: BatchCase, n_workers: int, n_runs: int, batch_size: int) -> float:
-    """Runs per minute on a LocalCluster of n single-threaded worker processes."""
+def time_cluster(
+    case: BatchCase, n_workers: int, n_runs: int, batch_size: int
+) -> tuple[float, float]:
+    """(runs per minute, runs per CPU-minute of the tasks) on a LocalCluster of n workers."""
     import distributed  # noqa: PLC0415
 
     dask: Any = distributed
@@ -96,15 +100,17 @@ def time_cluster(case: BatchCase, n_workers: int, n_runs: int, batch_size: int) 
             )
             for start in range(0, n_runs, batch_size)
         ]
-        results = client.gather(futures)
+        answers: list[tuple[BatchResult, float]] = client.gather(futures)
         elapsed = time.perf_counter() - started
-    failed = sum(error is not None for result in results for error in result.errors)
-    flown = sum(result.n_runs for result in results)
+    failed = sum(error is not None for result, _ in answers for error in result.errors)
+    flown = sum(result.n_runs for result, _ in answers)
+    cpu_s = sum(cpu for _, cpu in answers)
     print(
         f"  {n_workers} worker(s): {flown} runs ({failed} failed) in {elapsed:.2f} s ="
-        f" {60.0 * flown / elapsed:.0f} runs/min"
+        f" {60.0 * flown / elapsed:.0f} runs/min; task CPU {cpu_s:.2f} s ="
+        f" {60.0 * flown / cpu_s:.0f} runs per CPU-minute"
     )
-    return 60.0 * flown / elapsed
+    return 60.0 * flown / elapsed, 60.0 * flown / cpu_s
 
 
 def main() -> int:
@@ -145,30 +151,41 @@ def main() -> int:
     # One process.
     values = dispersions(args.runs, seed=5)
     started = time.perf_counter()
+    cpu_started = time.process_time()
     result = fly_batch(case, values)
     elapsed = time.perf_counter() - started
+    cpu_s = time.process_time() - cpu_started
     one_process = 60.0 * result.n_runs / elapsed
     print(
         f"one process: {result.n_runs} runs in {elapsed:.2f} s = {one_process:.0f} runs/min"
-        f" ({elapsed / (result.n_runs * 40_000) * 1e6:.2f} us per run-step)"
+        f" ({elapsed / (result.n_runs * 40_000) * 1e6:.2f} us per run-step; CPU"
+        f" {cpu_s / (result.n_runs * 40_000) * 1e6:.2f} us per run-step ="
+        f" {60.0 * result.n_runs / cpu_s:.0f} runs per CPU-minute)"
     )
     four = BatchCase(SCENARIO, design, substeps=4)
     warm(four)
-    started = time.perf_counter()
-    fly_batch(four, dispersions(max(args.runs // 4, 1), seed=6))
-    elapsed4 = time.perf_counter() - started
     runs4 = max(args.runs // 4, 1)
+    started = time.perf_counter()
+    cpu_started = time.process_time()
+    fly_batch(four, dispersions(runs4, seed=6))
+    elapsed4 = time.perf_counter() - started
+    cpu4 = time.process_time() - cpu_started
     print(
         f"one process, RK4 x 4 (the simulator's): {60.0 * runs4 / elapsed4:.0f} runs/min"
-        f" ({elapsed4 / (runs4 * 40_000) * 1e6:.2f} us per run-step)"
+        f" ({elapsed4 / (runs4 * 40_000) * 1e6:.2f} us per run-step; CPU"
+        f" {cpu4 / (runs4 * 40_000) * 1e6:.2f} us)"
     )
 
     print("Dask LocalCluster:")
-    one_worker = time_cluster(case, 1, args.runs // 2, args.batch_size)
-    two_workers = time_cluster(case, 2, args.runs, args.batch_size)
+    one_worker, _ = time_cluster(case, 1, args.runs // 2, args.batch_size)
+    two_workers, two_cpu = time_cluster(case, 2, args.runs, args.batch_size)
     speedup = two_workers / one_worker
     load = os.getloadavg()
     print(f"2 workers vs 1 worker: {speedup:.2f}x (issue 11 target 1.7x); load {load[0]:.2f}")
+    print(
+        f"CPU-bound estimate for 2 idle cores: {2.0 * two_cpu:.0f} runs/min (2 x the workers'"
+        " runs per CPU-minute)"
+    )
     ratio = two_workers / 1000.0
     print(f"RESULT montecarlo ratio={ratio:.3f} target=1")
     return 0 if math.isfinite(ratio) else 1

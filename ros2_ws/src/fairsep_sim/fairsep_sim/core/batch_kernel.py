@@ -31,9 +31,6 @@ from fairsep_sim.core.kernel import (
     _H0,
     _HAS_DISTURBANCE,
     _HIGH,
-    _HISTORY_C_D,
-    _HISTORY_C_L,
-    _HISTORY_C_MZ,
     _HS,
     _LIMIT,
     _LOW,
@@ -46,12 +43,13 @@ from fairsep_sim.core.kernel import (
     _TAU,
     _TOLERANCE,
     _WINDOW_END,
-    _history,
 )
 
 __all__ = [
     "BATCH_METRICS",
     "LINEAR_SCALARS",
+    "MAX_KNOTS",
+    "ROW_WIDTH",
     "fly_linear_batch",
     "fly_nonlinear_batch",
     "sensor_noise",
@@ -234,7 +232,7 @@ def _decide(  # noqa: PLR0917 (numba calls are positional)
     return u, 1 if u != u_unsat else 0, 0
 
 
-@_compiled
+@_inlined
 def _derivatives(  # noqa: PLR0917 (numba calls are positional)
     speed_m_s: float,
     gamma_rad: float,
@@ -338,36 +336,85 @@ def _derivatives(  # noqa: PLR0917 (numba calls are positional)
     )
 
 
-@_compiled
-def _loads(  # noqa: PLR0917 (numba calls are positional)
-    t_s: float,
-    scalars: FloatArray,
-    knots: FloatArray,
-    shapes: FloatArray,
-    counts: npt.NDArray[np.int64],
-    peaks: FloatArray,
-) -> tuple[float, float, float, float]:
-    """(dC_L, dC_D, dC_mz, bolt torque) at t_s (DisturbanceProfile.values), zero outside."""
+ROW_WIDTH: Final = _ROW
+"""Width of a configuration row (the nonlinear kernel's; linear rows are zero-padded to it)."""
+
+MAX_KNOTS: Final = 16
+"""Most knots an increment history may have on the batch path (the shipped ones have 13)."""
+
+
+@_inlined
+def _history_of(
+    knots: tuple[float, ...], shape: tuple[float, ...], count: int, peak: float, since_s: float
+) -> float:
+    """kernel._history (IncrementHistory.value) on tuples: the same operations, no arrays."""
+    if since_s < knots[0] or since_s > knots[count - 1]:
+        return 0.0
+    i = 0  # bisect_right(knots, since_s) - 1, at most count - 2
+    while i + 1 < count and knots[i + 1] <= since_s:
+        i += 1
+    i = min(i, count - 2)
+    t_a = knots[i]
+    t_b = knots[i + 1]
+    s_a = shape[i]
+    s_b = shape[i + 1]
+    value: float = peak * (s_a + (s_b - s_a) * (since_s - t_a) / (t_b - t_a))
+    return value
+
+
+@_inlined
+def _loads(t_s: float, loads: Any) -> tuple[float, float, float, float]:
+    """(dC_L, dC_D, dC_mz, bolt torque) at t_s (DisturbanceProfile.values), zero outside.
+
+    ``loads``: (knots x 3, shapes x 3 as tuples, counts, peaks, bolt time, window end, bolt
+    peak, bolt duration, has-disturbance flag), rows C_L, C_D, C_mz as in the kernel.
+    """
     dcl = 0.0
     dcd = 0.0
     dcmz = 0.0
     bolt_nm = 0.0
-    bolt_s = scalars[_BOLT]
-    if scalars[_HAS_DISTURBANCE] != 0.0 and bolt_s < t_s < scalars[_WINDOW_END]:
+    bolt_s = loads[8]
+    if loads[12] != 0.0 and bolt_s < t_s < loads[9]:
         since_s = t_s - bolt_s
-        dcl = _history(
-            knots[_HISTORY_C_L], shapes[_HISTORY_C_L], counts[_HISTORY_C_L], peaks[0], since_s
-        )
-        dcd = _history(
-            knots[_HISTORY_C_D], shapes[_HISTORY_C_D], counts[_HISTORY_C_D], peaks[1], since_s
-        )
-        dcmz = _history(
-            knots[_HISTORY_C_MZ], shapes[_HISTORY_C_MZ], counts[_HISTORY_C_MZ], peaks[2], since_s
-        )
-        duration_s = scalars[_BOLT_DURATION]
+        counts = loads[6]
+        peaks = loads[7]
+        dcl = _history_of(loads[0], loads[3], counts[0], peaks[0], since_s)
+        dcd = _history_of(loads[1], loads[4], counts[1], peaks[1], since_s)
+        dcmz = _history_of(loads[2], loads[5], counts[2], peaks[2], since_s)
+        duration_s = loads[11]
         if 0.0 < since_s < duration_s:
-            bolt_nm = scalars[_BOLT_PEAK] * math.sin(math.pi * since_s / duration_s)
+            bolt_nm = loads[10] * math.sin(math.pi * since_s / duration_s)
     return dcl, dcd, dcmz, bolt_nm
+
+
+@_inlined
+def _loads_tuple(  # noqa: PLR0917 (numba calls are positional)
+    knots: FloatArray,
+    shapes: FloatArray,
+    counts: IntArray,
+    peaks: FloatArray,
+    bolt_s: float,
+    window_end_s: float,
+    bolt_peak_nm: float,
+    bolt_duration_s: float,
+    has_disturbance: float,
+) -> Any:
+    """The ``loads`` tuple of :func:`_loads` from one run's rows (built once per run)."""
+    return (
+        _fixed_tuple(knots[0], MAX_KNOTS),
+        _fixed_tuple(knots[1], MAX_KNOTS),
+        _fixed_tuple(knots[2], MAX_KNOTS),
+        _fixed_tuple(shapes[0], MAX_KNOTS),
+        _fixed_tuple(shapes[1], MAX_KNOTS),
+        _fixed_tuple(shapes[2], MAX_KNOTS),
+        (counts[0], counts[1], counts[2]),
+        (peaks[0], peaks[1], peaks[2]),
+        bolt_s,
+        window_end_s,
+        bolt_peak_nm,
+        bolt_duration_s,
+        has_disturbance,
+    )
 
 
 Tuple7 = tuple[float, float, float, float, float, float, float]
@@ -395,20 +442,10 @@ def _stage_rates(  # noqa: PLR0917 (numba calls are positional)
     c: tuple[float, ...],
     air: tuple[float, ...],
     actuator: tuple[float, ...],
-    in_window: bool,
-    scalars: FloatArray,
-    knots: FloatArray,
-    shapes: FloatArray,
-    counts: IntArray,
-    peaks: FloatArray,
+    loads: Any,
 ) -> tuple[int, float, Tuple7]:
     """kernel._rates at one RK4 stage: (status, failing value, rates)."""
-    dcl = 0.0
-    dcd = 0.0
-    dcmz = 0.0
-    bolt_nm = 0.0
-    if in_window and scalars[_BOLT] < t_s < scalars[_WINDOW_END]:
-        dcl, dcd, dcmz, bolt_nm = _loads(t_s, scalars, knots, shapes, counts, peaks)
+    dcl, dcd, dcmz, bolt_nm = _loads(t_s, loads)
     r = _derivatives(
         s[0], s[1], s[2], s[3], s[4], s[6], command_rad, dcl, dcd, dcmz, bolt_nm, c, air, actuator
     )
@@ -425,74 +462,32 @@ def _rk4_nonlinear(  # noqa: PLR0917 (numba calls are positional)
     c2: tuple[float, ...],
     air: tuple[float, ...],
     actuator: tuple[float, ...],
-    scalars: FloatArray,
-    knots: FloatArray,
-    shapes: FloatArray,
-    counts: IntArray,
-    peaks: FloatArray,
+    loads: Any,
+    h: float,
+    tolerance: float,
+    switch_s: float,
 ) -> tuple[int, float, Tuple7]:
     """kernel._advance on a state tuple (the same operations): (status, failing value, x)."""
-    h = scalars[_H]
     half = 0.5 * h
     sixth = h / 6.0
-    limit = scalars[_LIMIT]
-    tolerance = scalars[_TOLERANCE]
-    switch_s = scalars[_SWITCH]
-    disturbed = scalars[_HAS_DISTURBANCE] != 0.0
+    limit = actuator[1]
     for i in range(substeps):
         t_a = t_k_s + i * h
         c = c2 if t_a + tolerance >= switch_s else c1
-        st, v, k1 = _stage_rates(
-            t_a, x, command_rad, c, air, actuator, disturbed, scalars, knots, shapes, counts, peaks
-        )
+        st, v, k1 = _stage_rates(t_a, x, command_rad, c, air, actuator, loads)
         if st != _OK:
             return st, v, x
         st, v, k2 = _stage_rates(
-            t_a + half,
-            _plus(x, half, k1),
-            command_rad,
-            c,
-            air,
-            actuator,
-            disturbed,
-            scalars,
-            knots,
-            shapes,
-            counts,
-            peaks,
+            t_a + half, _plus(x, half, k1), command_rad, c, air, actuator, loads
         )
         if st != _OK:
             return st, v, x
         st, v, k3 = _stage_rates(
-            t_a + half,
-            _plus(x, half, k2),
-            command_rad,
-            c,
-            air,
-            actuator,
-            disturbed,
-            scalars,
-            knots,
-            shapes,
-            counts,
-            peaks,
+            t_a + half, _plus(x, half, k2), command_rad, c, air, actuator, loads
         )
         if st != _OK:
             return st, v, x
-        st, v, k4 = _stage_rates(
-            t_a + h,
-            _plus(x, h, k3),
-            command_rad,
-            c,
-            air,
-            actuator,
-            disturbed,
-            scalars,
-            knots,
-            shapes,
-            counts,
-            peaks,
-        )
+        st, v, k4 = _stage_rates(t_a + h, _plus(x, h, k3), command_rad, c, air, actuator, loads)
         if st != _OK:
             return st, v, x
         delta = x[6] + sixth * (k1[6] + 2.0 * k2[6] + 2.0 * k3[6] + k4[6])
@@ -515,117 +510,97 @@ def _linear_rates(  # noqa: PLR0917 (numba calls are positional)
     alpha: float,
     delta: float,
     target: float,
-    c: FloatArray,
-    scalars: FloatArray,
-    knots: FloatArray,
-    shapes: FloatArray,
-    counts: IntArray,
-    peaks: FloatArray,
-    out: FloatArray,
-) -> None:
-    """Simulation._advance_linear's rates: (A + D F E) x + B delta + w(t), actuator rate."""
+    c: tuple[float, ...],
+    actuator: tuple[float, ...],
+    loads: Any,
+) -> tuple[float, float, float]:
+    """Simulation._advance_linear's rates: (A + D F E) x + B delta + w(t), actuator rate.
+
+    ``c`` = (a11, a12, a21, a22, b1, b2, 1/J_z, -q S/(m V), q S L) of the active mode.
+    """
     w1 = 0.0
     w2 = 0.0
-    bolt_s = scalars[_L_BOLT]
-    if scalars[_L_HAS_DISTURBANCE] != 0.0 and bolt_s < t_s < scalars[_L_WINDOW_END]:
+    bolt_s = loads[8]
+    if loads[12] != 0.0 and bolt_s < t_s < loads[9]:
         tau_s = t_s - bolt_s
         bolt_nm = 0.0
-        duration_s = scalars[_L_BOLT_DURATION]
+        duration_s = loads[11]
         if 0.0 < tau_s < duration_s:
-            bolt_nm = scalars[_L_BOLT_PEAK] * math.sin(math.pi * tau_s / duration_s)
-        moment = c[8] * _history(knots[0], shapes[0], counts[0], peaks[0], tau_s) + bolt_nm
+            bolt_nm = loads[10] * math.sin(math.pi * tau_s / duration_s)
+        counts = loads[6]
+        peaks = loads[7]
+        moment = c[8] * _history_of(loads[2], loads[5], counts[2], peaks[2], tau_s) + bolt_nm
         w1 = c[6] * moment
-        w2 = c[7] * _history(knots[1], shapes[1], counts[1], peaks[1], tau_s)
-    rate = (target - delta) / scalars[_L_TAU]
-    rate_limit = scalars[_L_RATE_LIMIT]
+        w2 = c[7] * _history_of(loads[0], loads[3], counts[0], peaks[0], tau_s)
+    rate = (target - delta) / actuator[0]
+    rate_limit = actuator[2]
     rate = -rate_limit if rate < -rate_limit else min(rate, rate_limit)
-    out[0] = c[0] * omega + c[1] * alpha + c[4] * delta + w1
-    out[1] = c[2] * omega + c[3] * alpha + c[5] * delta + w2
-    out[2] = rate
+    return (
+        c[0] * omega + c[1] * alpha + c[4] * delta + w1,
+        c[2] * omega + c[3] * alpha + c[5] * delta + w2,
+        rate,
+    )
 
 
 @_inlined
 def _rk4_linear(  # noqa: PLR0917 (numba calls are positional)
-    x: FloatArray,
+    x: tuple[float, float, float],
     t_k_s: float,
     command_rad: float,
     substeps: int,
-    coefficients: FloatArray,
-    scalars: FloatArray,
-    knots: FloatArray,
-    shapes: FloatArray,
-    counts: IntArray,
-    peaks: FloatArray,
-    work: FloatArray,
-) -> None:
-    """Simulation._advance_linear in place on x = [omega_z, alpha, delta_e]."""
-    limit = scalars[_L_LIMIT]
+    c1: tuple[float, ...],
+    c2: tuple[float, ...],
+    actuator: tuple[float, ...],
+    loads: Any,
+    h: float,
+    tolerance: float,
+    switch_s: float,
+) -> tuple[float, float, float]:
+    """Simulation._advance_linear on x = (omega_z, alpha, delta_e): the same operations."""
+    limit = actuator[1]
     target = -limit if command_rad < -limit else min(command_rad, limit)
-    h = scalars[_L_H]
     half = 0.5 * h
     sixth = h / 6.0
-    k1 = work[1]
-    k2 = work[2]
-    k3 = work[3]
-    k4 = work[4]
-    omega = x[0]
-    alpha = x[1]
-    delta = x[2]
+    omega, alpha, delta = x
     for i in range(substeps):
         t_a = t_k_s + i * h
-        c = coefficients[1 if t_a + scalars[_L_TOLERANCE] >= scalars[_L_SWITCH] else 0]
-        _linear_rates(
-            t_a, omega, alpha, delta, target, c, scalars, knots, shapes, counts, peaks, k1
-        )
-        _linear_rates(
+        c = c2 if t_a + tolerance >= switch_s else c1
+        k1 = _linear_rates(t_a, omega, alpha, delta, target, c, actuator, loads)
+        k2 = _linear_rates(
             t_a + half,
             omega + half * k1[0],
             alpha + half * k1[1],
             delta + half * k1[2],
             target,
             c,
-            scalars,
-            knots,
-            shapes,
-            counts,
-            peaks,
-            k2,
+            actuator,
+            loads,
         )
-        _linear_rates(
+        k3 = _linear_rates(
             t_a + half,
             omega + half * k2[0],
             alpha + half * k2[1],
             delta + half * k2[2],
             target,
             c,
-            scalars,
-            knots,
-            shapes,
-            counts,
-            peaks,
-            k3,
+            actuator,
+            loads,
         )
-        _linear_rates(
+        k4 = _linear_rates(
             t_a + h,
             omega + h * k3[0],
             alpha + h * k3[1],
             delta + h * k3[2],
             target,
             c,
-            scalars,
-            knots,
-            shapes,
-            counts,
-            peaks,
-            k4,
+            actuator,
+            loads,
         )
         omega += sixth * (k1[0] + 2.0 * k2[0] + 2.0 * k3[0] + k4[0])
         alpha += sixth * (k1[1] + 2.0 * k2[1] + 2.0 * k3[1] + k4[1])
         delta += sixth * (k1[2] + 2.0 * k2[2] + 2.0 * k3[2] + k4[2])
         delta = -limit if delta < -limit else min(delta, limit)
-    x[0] = omega
-    x[1] = alpha
-    x[2] = delta
+    return omega, alpha, delta
 
 
 @_compiled
@@ -660,7 +635,6 @@ def _fly_batch(  # noqa: PLR0917 (numba calls are positional; one loop)
     size = x0.shape[1]
     omega_buffer = np.empty(n_steps + 1)
     alpha_buffer = np.empty(n_steps + 1)
-    work = np.empty((5, 7))
     x = np.empty(size)
     for r in range(n_runs):
         for n in range(size):
@@ -674,21 +648,41 @@ def _fly_batch(  # noqa: PLR0917 (numba calls are positional; one loop)
         seed = seeds[r]
         c1 = _fixed_tuple(configurations[r, 0], _ROW)
         c2 = _fixed_tuple(configurations[r, 1], _ROW)
-        air = (
-            scalars[r, _RHO0],
-            scalars[r, _H0],
-            scalars[r, _HS],
-            scalars[r, _SOUND],
-            scalars[r, _LOW],
-            scalars[r, _HIGH],
-        )
-        actuator = (scalars[r, _TAU], scalars[r, _LIMIT], scalars[r, _RATE_LIMIT])
-        run_configurations = configurations[r]
-        run_scalars = scalars[r]
-        run_knots = knots[r]
-        run_shapes = shapes[r]
-        run_counts = counts[r]
-        run_peaks = peaks[r]
+        sc = scalars[r]
+        if linear:
+            air = (0.0, 0.0, 1.0, 1.0, 0.0, 0.0)  # unused
+            actuator = (sc[_L_TAU], sc[_L_LIMIT], sc[_L_RATE_LIMIT])
+            h = sc[_L_H]
+            tolerance = sc[_L_TOLERANCE]
+            switch_s = sc[_L_SWITCH]
+            loads = _loads_tuple(
+                knots[r],
+                shapes[r],
+                counts[r],
+                peaks[r],
+                sc[_L_BOLT],
+                sc[_L_WINDOW_END],
+                sc[_L_BOLT_PEAK],
+                sc[_L_BOLT_DURATION],
+                sc[_L_HAS_DISTURBANCE],
+            )
+        else:
+            air = (sc[_RHO0], sc[_H0], sc[_HS], sc[_SOUND], sc[_LOW], sc[_HIGH])
+            actuator = (sc[_TAU], sc[_LIMIT], sc[_RATE_LIMIT])
+            h = sc[_H]
+            tolerance = sc[_TOLERANCE]
+            switch_s = sc[_SWITCH]
+            loads = _loads_tuple(
+                knots[r],
+                shapes[r],
+                counts[r],
+                peaks[r],
+                sc[_BOLT],
+                sc[_WINDOW_END],
+                sc[_BOLT_PEAK],
+                sc[_BOLT_DURATION],
+                sc[_HAS_DISTURBANCE],
+            )
         last_good = math.nan
         holds = 0
         saturated = 0
@@ -738,18 +732,18 @@ def _fly_batch(  # noqa: PLR0917 (numba calls are positional; one loop)
                 last_good = u
             saturated += clipped
             if linear:
-                _rk4_linear(
-                    x,
+                x[0], x[1], x[2] = _rk4_linear(
+                    (x[0], x[1], x[2]),
                     t_k,
                     u,
                     substeps,
-                    run_configurations,
-                    run_scalars,
-                    run_knots,
-                    run_shapes,
-                    run_counts,
-                    run_peaks,
-                    work,
+                    c1,
+                    c2,
+                    actuator,
+                    loads,
+                    h,
+                    tolerance,
+                    switch_s,
                 )
             else:
                 code, value, state = _rk4_nonlinear(
@@ -761,11 +755,10 @@ def _fly_batch(  # noqa: PLR0917 (numba calls are positional; one loop)
                     c2,
                     air,
                     actuator,
-                    run_scalars,
-                    run_knots,
-                    run_shapes,
-                    run_counts,
-                    run_peaks,
+                    loads,
+                    h,
+                    tolerance,
+                    switch_s,
                 )
                 if code != _OK:
                     status[r] = code

@@ -51,6 +51,7 @@ from fairsep_common.feedback import SwitchingStateFeedback
 from fairsep_common.gains_file import load_gains_yaml
 from fairsep_common.phases import DEFAULT_TRIGGER_PHASE, MODE_WITHOUT_FAIRING, SeparationPhase
 from fairsep_common.supervisor import DEFAULT_U_LIMIT_RAD, SwitchingSupervisor
+from fairsep_sim.core import batch_kernel
 from fairsep_sim.core.actuator import ElevatorActuator
 from fairsep_sim.core.batch_kernel import sensor_noise
 from fairsep_sim.core.errors import FairsepSimError
@@ -1037,7 +1038,10 @@ def _linear_inputs(
     disturbance = sequence.disturbance
     actuator = simulation.actuator
     factor = backend.factor(0.0)
-    coefficients = np.array([backend.coefficients(j, factor) for j in (1, 2)], dtype=np.float64)
+    coefficients = np.zeros((2, batch_kernel.ROW_WIDTH), dtype=np.float64)
+    for j in (1, 2):
+        row = backend.coefficients(j, factor)
+        coefficients[j - 1, : len(row)] = row
     scalars = np.array(
         (
             simulation.substep_s,
@@ -1054,18 +1058,18 @@ def _linear_inputs(
         ),
         dtype=np.float64,
     )
-    histories = () if disturbance is None else (disturbance.c_mz, disturbance.c_l)
-    width = max((len(h.knot_offsets_s) for h in histories), default=2)
-    knots = np.zeros((2, width))
-    shapes = np.zeros((2, width))
-    counts = np.full(2, 2, dtype=np.int64)
-    peaks = np.zeros(2)
-    for row, history in enumerate(histories):
+    # Rows as the nonlinear kernel's: C_L, C_D, C_mz (the linear model uses C_L and C_mz).
+    histories = () if disturbance is None else (disturbance.c_l, disturbance.c_d, disturbance.c_mz)
+    knots = np.zeros((3, batch_kernel.MAX_KNOTS))
+    shapes = np.zeros((3, batch_kernel.MAX_KNOTS))
+    counts = np.full(3, 2, dtype=np.int64)
+    peaks = np.zeros(3)
+    for row_index, history in enumerate(histories):
         count = len(history.knot_offsets_s)
-        knots[row, :count] = history.knot_offsets_s
-        shapes[row, :count] = history.shape
-        counts[row] = count
-        peaks[row] = history.peak
+        knots[row_index, :count] = history.knot_offsets_s
+        shapes[row_index, :count] = history.shape
+        counts[row_index] = count
+        peaks[row_index] = history.peak
     return coefficients, scalars, knots, shapes, counts, peaks
 
 
@@ -1082,7 +1086,8 @@ def _batch_supported(prepared: _Prepared, names: Sequence[str]) -> bool:
     if simulation is None:
         simulation = _simulation(prepared, {})
         prepared.cache[("simulation", ())] = simulation
-    return simulation._kernel is not None
+    kernel = simulation._kernel
+    return kernel is not None and kernel.knots.shape[1] <= batch_kernel.MAX_KNOTS
 
 
 def _set_up(prepared: _Prepared, dispersed: dict[str, float], arrays: _BatchArrays) -> None:
@@ -1135,9 +1140,8 @@ def _set_up(prepared: _Prepared, dispersed: dict[str, float], arrays: _BatchArra
     arrays.simulations.append(simulation)
 
 
-def _stack(parts: list[FloatArray]) -> FloatArray:
-    """Stack per-run arrays, zero-padding the last axis to the widest."""
-    width = max(part.shape[-1] for part in parts)
+def _stack(parts: list[FloatArray], width: int) -> FloatArray:
+    """Stack per-run arrays, zero-padding the last axis to ``width``."""
     out = np.zeros((len(parts), *parts[0].shape[:-1], width), dtype=parts[0].dtype)
     for i, part in enumerate(parts):
         out[i, ..., : part.shape[-1]] = part
@@ -1177,8 +1181,6 @@ def fly_batch(
     Raises:
         DispersionError: the case, a parameter name or the array lengths are invalid.
     """
-    from fairsep_sim.core import batch_kernel  # noqa: PLC0415
-
     prepared = _prepare(case)
     check_values(case, list(values))
     columns, n = _columns(values)
@@ -1220,10 +1222,10 @@ def fly_batch(
     )
     flyer(
         x0=np.ascontiguousarray(np.array(arrays.x0, dtype=np.float64)),
-        configurations=_stack(arrays.configurations),
+        configurations=_stack(arrays.configurations, batch_kernel.ROW_WIDTH),
         scalars=np.array(arrays.scalars, dtype=np.float64),
-        knots=_stack(arrays.knots),
-        shapes=_stack(arrays.shapes),
+        knots=_stack(arrays.knots, batch_kernel.MAX_KNOTS),
+        shapes=_stack(arrays.shapes, batch_kernel.MAX_KNOTS),
         counts=np.array(arrays.counts, dtype=np.int64),
         peaks=np.array(arrays.peaks, dtype=np.float64),
         substeps=int(first.substeps),
