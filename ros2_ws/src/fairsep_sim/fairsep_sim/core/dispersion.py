@@ -87,8 +87,10 @@ __all__ = [
     "fly_batch",
     "fly_batch_reference",
     "fly_one",
+    "metrics_markdown",
     "nominal_values",
     "not_reflyable",
+    "parameters_markdown",
     "refly_parameters",
     "scenario_document",
     "settling_time_s",
@@ -414,6 +416,31 @@ METRICS: Final[Mapping[str, MetricSpec]] = {
     )
 }
 """Per-run metrics by name."""
+
+
+def parameters_markdown() -> str:
+    """The PARAMETERS table in Markdown (docs/montecarlo-physics.md holds this text, tested)."""
+    lines = [
+        "| parameter | unit | models | refly | nominal | range | what |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    for spec in PARAMETERS.values():
+        low = "" if spec.minimum is None else f"{spec.minimum:g}"
+        high = "" if spec.maximum is None else f"{spec.maximum:g}"
+        bounds = f"[{low}, {high}]" if low or high else ""
+        lines.append(
+            f"| `{spec.name}` | {spec.unit} | {', '.join(spec.models)} |"
+            f" {'yes' if spec.reflyable else 'no'} | {spec.nominal} | {bounds} |"
+            f" {spec.description}{' (integer)' if spec.integer else ''} |"
+        )
+    return "\n".join(lines) + "\n"
+
+
+def metrics_markdown() -> str:
+    """The METRICS table in Markdown (docs/montecarlo-physics.md holds this text, tested)."""
+    lines = ["| metric | unit | definition |", "|---|---|---|"]
+    lines += [f"| `{m.name}` | {m.unit} | {m.description} |" for m in METRICS.values()]
+    return "\n".join(lines) + "\n"
 
 
 # --- the case ----------------------------------------------------------------------------------
