@@ -1,0 +1,27 @@
+"""`scenario --controller-param/--simulator-param NAME:=VALUE`: parsed as YAML, bad ones refused."""
+
+from __future__ import annotations
+
+import argparse
+
+import pytest
+
+from fairsep_bringup.scenario_cli import node_parameter, parser
+
+
+def test_node_parameters_are_parsed_as_yaml() -> None:
+    assert node_parameter("trigger_phase:=2") == ("trigger_phase", 2)
+    assert node_parameter("x_trim:=[0.0, 0.06]") == ("x_trim", [0.0, 0.06])
+    assert node_parameter("u_limit_rad:=0.3") == ("u_limit_rad", 0.3)
+    assert node_parameter("design:=paper-3.1") == ("design", "paper-3.1")
+    args = parser().parse_args(
+        ["--controller-param", "trigger_phase:=3", "--simulator-param", "substeps:=2"]
+    )
+    assert dict(args.controller_param) == {"trigger_phase": 3}
+    assert dict(args.simulator_param) == {"substeps": 2}
+
+
+@pytest.mark.parametrize("text", ["trigger_phase=2", ":=2", "x:=[1, 2"])
+def test_a_malformed_node_parameter_is_refused(text: str) -> None:
+    with pytest.raises(argparse.ArgumentTypeError):
+        node_parameter(text)
