@@ -136,9 +136,16 @@ def _prepare_dir(campaign: Campaign, out_dir: Path, design: Design) -> Path:
         raise CampaignError(f"--out {out_dir}: cannot create it: {error}") from None
     if (out_dir / TABLE_FILE).exists():
         raise CampaignError(f"--out {out_dir}: holds a campaign already ({TABLE_FILE})")
-    (out_dir / CAMPAIGN_FILE).write_text(
-        yaml.safe_dump(campaign.raw, sort_keys=False), encoding="utf-8"
-    )
+    raw = dict(campaign.raw)
+    case = dict(raw.get("case") or {})
+    if campaign.case.gains is not None:
+        case["gains"] = campaign.case.gains  # absolute: the copy is read from out_dir
+    scenario = Path(campaign.case.scenario).expanduser()
+    if scenario.suffix in (".yaml", ".yml") and scenario.is_file():
+        case["scenario"] = str(scenario.resolve())
+    if case:
+        raw["case"] = case
+    (out_dir / CAMPAIGN_FILE).write_text(yaml.safe_dump(raw, sort_keys=False), encoding="utf-8")
     gains = out_dir / GAINS_FILE
     write_gains_yaml(design, gains)
     return gains
