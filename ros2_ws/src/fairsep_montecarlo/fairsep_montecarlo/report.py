@@ -112,15 +112,18 @@ def _scatter_figure(out_dir: Path, table: CampaignTable, units: dict[str, str]) 
     for axis, name in zip(axes.flat, names, strict=False):
         x = table.values[name]
         axis.scatter(x[finite], y[finite], s=4, alpha=0.5, color="#4477aa")
-        if (~finite).any():
+        if (~finite).any():  # failed, or a metric undefined (never settled): drawn at the top
+            top = float(np.nanmax(y[finite])) * 1.05 if finite.any() else 1.0
             axis.scatter(
                 x[~finite],
-                np.full(np.count_nonzero(~finite), np.nanmax(y[finite]) if finite.any() else 1.0),
+                np.full(np.count_nonzero(~finite), top),
                 s=10,
                 marker="x",
                 color="#cc3311",
-                label="failed",
+                label="failed or undefined (inf)",
             )
+            if axis is axes.flat[0]:
+                axis.legend(fontsize=6, loc="lower right")
         if table.requirements:
             axis.axhline(1.0, color="#cc3311", linestyle="--", linewidth=0.8)
         axis.set_xlabel(f"{name} [{units.get(name, '')}]", fontsize=7)
