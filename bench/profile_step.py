@@ -42,6 +42,8 @@ from typing import Any
 import numpy as np
 import rclpy.executors
 
+from fairsep_common.integrity import PhaseGuard, SourceGuard
+from fairsep_common.ros.topics import SEPARATION_TOPIC, STATE_TOPIC
 from fairsep_control.controller_node import ControllerNode
 from fairsep_control.core.synthesis import load_design_request, synthesize_request
 from fairsep_sim.core.scenario import load_scenario
@@ -116,7 +118,12 @@ def in_process(scenario_name: str, repeats: int) -> None:
     )
     node = stand_in_controller(supervisor, design.id)
     messages = [SimulatorNode._state_msg(o, s) for o, s in zip(outputs, stamps, strict=True)]
-    on_state_us = median_us(lambda k: ControllerNode._on_state(node, messages[k]), repeats)  # type: ignore[arg-type]
+    for message, output in zip(messages, outputs, strict=True):
+        message.separation_phase = int(sim.sequence.phase_at(output.t_s))
+    # One publisher, no sequence numbers (the same state is answered repeatedly): the guards'
+    # identity and phase checks run, the sequence check does not.
+    info = {"publisher_gid": {"data": b"\x01" * 16}, "publication_sequence_number": None}
+    on_state_us = median_us(lambda k: ControllerNode._on_state(node, messages[k], info), repeats)  # type: ignore[arg-type]
     status_us = median_us(
         lambda k: ControllerNode._publish_status(node, stamps[k], False, 1.0),  # type: ignore[arg-type]
         repeats,
@@ -159,7 +166,10 @@ def stand_in_controller(supervisor: Any, design_id: str) -> SimpleNamespace:
         last_stamp=None,
         _last_reason="",
         get_clock=lambda: SimpleNamespace(ros_time_is_active=False),
-        get_logger=lambda: SimpleNamespace(warning=lambda _text: None),
+        get_logger=lambda: SimpleNamespace(warning=lambda _text: None, info=lambda _text: None),
+        state_guard=SourceGuard(STATE_TOPIC, "", lambda _gid: None),
+        separation_guard=SourceGuard(SEPARATION_TOPIC, "", lambda _gid: None),
+        phases=PhaseGuard(),
     )
     node._publish_status = lambda *a: ControllerNode._publish_status(node, *a)  # type: ignore[arg-type]
     node._publish_diagnostics = lambda *a: ControllerNode._publish_diagnostics(node, *a)  # type: ignore[arg-type]

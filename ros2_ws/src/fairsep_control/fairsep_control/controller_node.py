@@ -36,11 +36,13 @@ from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 from rclpy.signals import SignalHandlerOptions
+from rclpy.subscription import MessageInfo
 
 from fairsep_common.design import Design, gain_set_message_fields
 from fairsep_common.exit_codes import EXIT_INVALID_INPUT, EXIT_OK
 from fairsep_common.feedback import SwitchingStateFeedback
 from fairsep_common.gains_file import PARAMETER_PREFIX, design_to_parameters
+from fairsep_common.integrity import PhaseGuard
 from fairsep_common.phases import DEFAULT_TRIGGER_PHASE
 from fairsep_common.ros.executors import make_executor
 from fairsep_common.ros.parameters import (
@@ -51,6 +53,7 @@ from fairsep_common.ros.parameters import (
     refuse_unknown_parameters,
     unknown_parameter_message,
 )
+from fairsep_common.ros.provenance import guard_message, source_guard
 from fairsep_common.ros.stamps import stamp_seconds, time_msg
 from fairsep_common.ros.topics import (
     CONTROLLER_STATUS_TOPIC,
@@ -135,6 +138,11 @@ DIAGNOSTIC_PERIOD = descriptor(
     read_only=False,
     integer_range=(1, 2**31 - 1),
 )
+SIMULATOR_NODE = descriptor(
+    "node whose /fairsep/state and /fairsep/separation publishers are trusted (publisher identity"
+    " from the message info; other publishers are refused and counted); '' = the first"
+    " publisher heard on each topic"
+)
 GAIN_SET = descriptor(
     "the certified gain set (a gains file from 'synthesize', passed with --params-file);"
     " re-certified at start-up"
@@ -176,6 +184,7 @@ class ControllerNode(Node):
             declare(self, "diagnostic_period_steps", 1000, DIAGNOSTIC_PERIOD)
         )
         self.status_period_steps = int(declare(self, "status_period_steps", 10, STATUS_PERIOD))
+        simulator_node = str(declare(self, "simulator_node", "simulator", SIMULATOR_NODE))
         overrides = declare_overrides(self, PARAMETER_PREFIX, GAIN_SET)
         refuse_unknown_parameters(self, allowed_prefixes=(PARAMETER_PREFIX,))
 
@@ -207,6 +216,11 @@ class ControllerNode(Node):
         self.diagnostics_pub = self.create_publisher(
             DiagnosticArray, DIAGNOSTICS_TOPIC, stream_publisher_qos()
         )
+        # Source integrity (fairsep_common.integrity): who may send states and separation events,
+        # in what order, and whether phase and configuration agree.
+        self.state_guard = source_guard(self, STATE_TOPIC, simulator_node)
+        self.separation_guard = source_guard(self, SEPARATION_TOPIC, simulator_node)
+        self.phases = PhaseGuard()
         # Separation first: with both ready, the executor serves subscriptions in creation order.
         self.create_subscription(
             SeparationEvent, SEPARATION_TOPIC, self._on_separation, separation_qos()
@@ -275,15 +289,40 @@ class ControllerNode(Node):
             self._publish_diagnostics(self._last_reason)
 
     # --- callbacks ----------------------------------------------------------------------------
-    def _on_separation(self, event: SeparationEvent) -> None:
-        if self.supervisor.on_separation_phase(int(event.phase)):
+    def _refused(self, reason: str = "") -> None:
+        """A message refused by a guard: log each kind once (source refusals are logged by
+        ``guard_message``), and tell /diagnostics then."""
+        if not reason or self.phases.first_report(reason):
+            if reason:
+                self.get_logger().warning(f"refused: {reason}")
+            self._publish_diagnostics(self._last_reason)
+
+    def _on_separation(self, event: SeparationEvent, info: MessageInfo) -> None:
+        logger = self.get_logger()
+        check = guard_message(self.separation_guard, info, logger.info, logger.warning)
+        if not check.accepted:
+            return self._refused() if check.first else None
+        if reason := self.phases.event(int(event.phase)):
+            return self._refused(reason)
+        if self.supervisor.on_separation_phase(self.phases.phase):
             self.get_logger().info(
                 f"separation phase {event.phase} at t = {stamp_seconds(event.header.stamp):.4f} s:"
                 f" switching to mode {self.supervisor.mode}"
             )
         self._publish_status(event.header.stamp, saturated=False, lyapunov=math.nan)
 
-    def _on_state(self, state: VehicleState) -> None:
+    def _on_state(self, state: VehicleState, info: MessageInfo) -> None:
+        logger = self.get_logger()
+        check = guard_message(self.state_guard, info, logger.info, logger.warning)
+        if not check.accepted:
+            return self._refused() if check.first else None
+        if reason := self.phases.state(int(state.separation_phase), int(state.configuration)):
+            return self._refused(reason)
+        if self.supervisor.on_separation_phase(self.phases.phase):  # the phase the state carries
+            logger.info(
+                f"state {state.step} in separation phase {state.separation_phase}:"
+                f" switching to mode {self.supervisor.mode}"
+            )
         stamp_s = stamp_seconds(state.header.stamp)
         # Staleness is judged against sim time only: stamps are sim time, and without /clock
         # (use_sim_time false or no clock yet) there is nothing to compare them with.
@@ -341,6 +380,12 @@ class ControllerNode(Node):
         status.switch_count = supervisor.switch_count
         status.last_switch_time = time_msg(supervisor.last_switch_time_s)
         status.separation_phase = supervisor.separation_phase
+        status.states_answered = self.states_answered
+        status.refused_foreign = self.state_guard.foreign + self.separation_guard.foreign
+        status.refused_out_of_order = (
+            self.state_guard.out_of_order + self.separation_guard.out_of_order
+        )
+        status.refused_phase = self.phases.refused
         self.status_pub.publish(status)
 
     def _publish_diagnostics(self, reason: str) -> None:
@@ -348,14 +393,29 @@ class ControllerNode(Node):
         status = DiagnosticStatus()
         status.name = DIAGNOSTIC_NAME
         status.hardware_id = "fairsep"
+        refused = self.state_guard.foreign + self.separation_guard.foreign
+        refused += self.state_guard.out_of_order + self.separation_guard.out_of_order
+        refused += self.phases.refused
         status.level = DiagnosticStatus.ERROR if reason else DiagnosticStatus.OK
         status.message = f"holding: {reason}" if reason else "ok"
+        if refused and not reason:
+            status.level = DiagnosticStatus.WARN
+            status.message = f"ok; refused {refused} foreign, out-of-order or disagreeing messages"
         status.values = [
             KeyValue(key="mode", value=str(supervisor.mode)),
             KeyValue(key="gain_set_id", value=self.design.id),
             KeyValue(key="rejected_states", value=str(supervisor.rejected_states)),
             KeyValue(key="missed_steps", value=str(supervisor.missed_steps)),
             KeyValue(key="late_steps", value=str(supervisor.late_steps)),
+            KeyValue(
+                key="refused_foreign",
+                value=str(self.state_guard.foreign + self.separation_guard.foreign),
+            ),
+            KeyValue(
+                key="refused_out_of_order",
+                value=str(self.state_guard.out_of_order + self.separation_guard.out_of_order),
+            ),
+            KeyValue(key="refused_phase", value=str(self.phases.refused)),
         ]
         if self._limits_changed:
             limits = supervisor.limits

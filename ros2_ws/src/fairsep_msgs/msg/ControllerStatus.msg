@@ -15,3 +15,9 @@ uint64 rejected_states                  # NaN, out-of-range or stale states held
 uint64 switch_count                     # number of gain switches since start
 uint8 separation_phase                  # last SeparationEvent.phase received (ARMED if none)
 builtin_interfaces/Time last_switch_time  # sim time of the last switch (zero if none)
+uint64 states_answered                  # states answered since this controller started (drops
+                                        # to a small value at a restart: analyze counts restarts)
+uint64 refused_foreign                  # state/separation messages refused: not from the simulator
+uint64 refused_out_of_order             # ... refused: publication sequence number not increasing
+uint64 refused_phase                    # ... refused: phase out of order, or disagreeing with the
+                                        # state's configuration (fairsep_common.integrity)

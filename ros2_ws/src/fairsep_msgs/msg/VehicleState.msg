@@ -18,3 +18,6 @@ float64 mach                  # Mach number [-]
 float64 dynamic_pressure      # q = rho V^2 / 2 [Pa]
 float64 delta_e               # actual elevator deflection at the actuator output [rad]
 uint8 configuration           # CONFIG_WITH_FAIRING or CONFIG_WITHOUT_FAIRING
+uint8 separation_phase        # SeparationEvent phase in force at this state (ARMED = 0 before
+                              # t0): a (re)started controller knows the phase from the first
+                              # state, before any latched SeparationEvent has arrived

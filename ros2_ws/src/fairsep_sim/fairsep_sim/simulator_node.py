@@ -27,6 +27,7 @@ from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from rclpy.duration import Duration
 from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node, NodeNameNonExistentError
+from rclpy.subscription import MessageInfo
 from rosgraph_msgs.msg import Clock
 
 from fairsep_common.errors import FairsepError
@@ -37,8 +38,10 @@ from fairsep_common.exit_codes import (
     EXIT_OK,
     EXIT_REFUSED,
 )
+from fairsep_common.integrity import Verdict
 from fairsep_common.ros.executors import make_executor
 from fairsep_common.ros.parameters import declare, descriptor, refuse_unknown_parameters
+from fairsep_common.ros.provenance import guard_message, source_guard
 from fairsep_common.ros.stamps import time_msg
 from fairsep_common.ros.topics import (
     AERO_DISTURBANCE_TOPIC,
@@ -118,6 +121,11 @@ EVENT_HANDSHAKE = descriptor(
     " state of that step"
 )
 HANDSHAKE_TIMEOUT = descriptor("wall time to wait for the separation handshake [s]")
+CONTROLLER_NODE = descriptor(
+    "node whose /fairsep/elevator_cmd and /fairsep/controller_status publishers are trusted"
+    " (publisher identity from the message info); a command from any other publisher ends a"
+    " lockstep run (exit 3) and is refused in realtime; '' = the first publisher heard"
+)
 PROGRESS_PERIOD = descriptor("wall time between progress log lines and run status [s]")
 
 
@@ -160,6 +168,7 @@ class SimulatorNode(Node):
             declare(self, "handshake_timeout_s", 1.0, HANDSHAKE_TIMEOUT)
         )
         self.progress_period_s = float(declare(self, "progress_period_s", 2.0, PROGRESS_PERIOD))
+        controller_node = str(declare(self, "controller_node", "controller", CONTROLLER_NODE))
         refuse_unknown_parameters(self)
         if self.mode not in MODES:
             raise ValueError(f"parameter 'mode' must be one of {MODES}, got {self.mode!r}")
@@ -195,6 +204,11 @@ class SimulatorNode(Node):
         self.status_pub = self.create_publisher(
             DiagnosticArray, SIMULATOR_STATUS_TOPIC, run_status_qos()
         )
+        # Source integrity (fairsep_common.integrity): commands and acknowledgements only from
+        # the controller, in sequence.
+        self.command_guard = source_guard(self, ELEVATOR_COMMAND_TOPIC, controller_node)
+        self.status_guard = source_guard(self, CONTROLLER_STATUS_TOPIC, controller_node)
+        self.separation_phase = 0  # the phase announced last, carried by every state
         self.create_subscription(
             ElevatorCommand, ELEVATOR_COMMAND_TOPIC, self._on_command, stream_qos()
         )
@@ -272,7 +286,11 @@ class SimulatorNode(Node):
             return False
         return topics >= LOOP_TOPICS
 
-    def _on_command(self, command: ElevatorCommand) -> None:
+    def _on_command(self, command: ElevatorCommand, info: MessageInfo) -> None:
+        logger = self.get_logger()
+        check = guard_message(self.command_guard, info, logger.info, logger.warning)
+        if not check.accepted:
+            return self._foreign_command(check.verdict)
         self.commands_received += 1
         current = self.current
         if current is None or command.step != current.step:
@@ -287,7 +305,25 @@ class SimulatorNode(Node):
         if self.mode == "lockstep" and self.phase is Phase.AWAITING_COMMAND:
             self._advance()
 
-    def _on_status(self, status: ControllerStatus) -> None:
+    def _foreign_command(self, verdict: Verdict) -> None:
+        """A refused command: a second command source ends a lockstep run (exit 3)."""
+        if verdict is not Verdict.FOREIGN or self.mode != "lockstep":
+            return
+        if self.phase in (Phase.WAITING_FOR_PEERS, Phase.DONE):
+            return  # not flying yet (refused and counted) or already over
+        step = self.current.step if self.current else -1
+        self.get_logger().error(
+            f"a second source of {ELEVATOR_COMMAND_TOPIC} at step {step}: commands from a"
+            f" publisher other than the controller's; ending the run (exit code {EXIT_REFUSED})"
+        )
+        self.exit_code = EXIT_REFUSED
+        self.phase = Phase.DONE
+        self._publish_status(step, self.current.t_s if self.current else 0.0, math.nan, False)
+
+    def _on_status(self, status: ControllerStatus, info: MessageInfo) -> None:
+        logger = self.get_logger()
+        if not guard_message(self.status_guard, info, logger.info, logger.warning).accepted:
+            return
         self.acknowledged_phase = max(self.acknowledged_phase, int(status.separation_phase))
         if self.phase is Phase.AWAITING_EVENT_ACK and self.acknowledged_phase >= self.pending_phase:
             self._release_pending()
@@ -406,6 +442,7 @@ class SimulatorNode(Node):
     def _publish(self, output: StepOutput) -> None:
         self.fresh_command = False
         for event in output.events:
+            self.separation_phase = max(self.separation_phase, int(event.phase))
             message = self._event_msg(event)
             self.separation_pub.publish(message)
             self.separation_phase_pub.publish(message)  # the latest phase, latched alone
@@ -430,7 +467,9 @@ class SimulatorNode(Node):
         self.current = output
         self.phase = Phase.AWAITING_COMMAND
         self._published_at = time.monotonic()
-        self.state_pub.publish(self._state_msg(output, stamp))
+        state = self._state_msg(output, stamp)
+        state.separation_phase = self.separation_phase
+        self.state_pub.publish(state)
         # The disturbance is informational (nobody waits for it): publishing it after the state
         # takes it off the lockstep loop's critical path (it overlaps the controller's work).
         self.disturbance_pub.publish(self._disturbance_msg(output, stamp))
@@ -467,7 +506,8 @@ class SimulatorNode(Node):
             f"done: {self.sim.n_steps} steps, sim {sim_time:.3f} s in {elapsed:.2f} s wall"
             f" (real-time factor {sim_time / elapsed:.2f}), missed commands"
             f" {self.missed_commands}, late commands {self.late_commands}, handshake timeouts"
-            f" {self.handshake_timeouts}"
+            f" {self.handshake_timeouts}, refused commands {self.command_guard.foreign}"
+            f" foreign / {self.command_guard.out_of_order} out of order"
         )
         self._publish_status(self.sim.n_steps, sim_time, sim_time / elapsed, done=True)
 
@@ -491,6 +531,8 @@ class SimulatorNode(Node):
             "sim_time_s": repr(float(sim_time_s)),
             "real_time_factor": repr(float(rtf)),
             "done": "true" if done else "false",
+            "refused_foreign_commands": str(self.command_guard.foreign),
+            "refused_out_of_order_commands": str(self.command_guard.out_of_order),
         }
         status = DiagnosticStatus(
             level=DiagnosticStatus.OK,

@@ -1,0 +1,132 @@
+"""fairsep_common.integrity: per-publisher identity and sequence checks, phase order and
+phase-vs-configuration agreement (issue 14, item 2), without ROS."""
+
+from __future__ import annotations
+
+from fairsep_common.integrity import PhaseGuard, SourceGuard, Verdict
+from fairsep_common.phases import (
+    CONFIGURATION_WITH_FAIRING as WITH,
+)
+from fairsep_common.phases import (
+    CONFIGURATION_WITHOUT_FAIRING as WITHOUT,
+)
+
+SIM = b"\x01" * 15 + b"\x03"
+SIM_RESTARTED = b"\x01" * 15 + b"\x04"
+ATTACKER = b"\x02" * 15 + b"\x03"
+
+
+def _guard(graph: dict[bytes, str]) -> SourceGuard:
+    return SourceGuard("/fairsep/state", "simulator", graph.get)
+
+
+def test_pairs_with_the_peer_and_refuses_a_foreign_publisher_counting_and_reporting_once() -> None:
+    guard = _guard({SIM: "/simulator", ATTACKER: "/attacker"})
+    first = guard.check(SIM, 1, 0.0)
+    assert first.accepted and first.paired and first.first
+    assert guard.pinned == SIM and guard.pairings == 1
+    forged = [guard.check(ATTACKER, k, 0.0) for k in range(1, 4)]
+    assert [c.verdict for c in forged] == [Verdict.FOREIGN] * 3
+    assert [c.first for c in forged] == [True, False, False]
+    assert "/attacker" in forged[0].reason
+    assert guard.foreign == 3
+    assert guard.check(SIM, 2, 0.0).accepted  # the peer is unaffected
+
+
+def test_refuses_a_publisher_the_graph_does_not_list_and_a_missing_identity() -> None:
+    guard = _guard({})
+    assert guard.check(SIM, 1, 0.0).verdict is Verdict.FOREIGN
+    assert guard.check(None, 1, 0.0).verdict is Verdict.FOREIGN
+    assert guard.foreign == 2 and guard.pinned is None
+
+
+def test_sequence_numbers_must_increase_and_gaps_are_counted() -> None:
+    guard = _guard({SIM: "/simulator"})
+    assert guard.check(SIM, 5, 0.0).accepted
+    assert guard.check(SIM, 6, 0.0).accepted
+    replay = guard.check(SIM, 6, 0.0)
+    assert replay.verdict is Verdict.OUT_OF_ORDER and replay.first
+    assert guard.check(SIM, 3, 0.0).verdict is Verdict.OUT_OF_ORDER
+    assert guard.out_of_order == 2
+    skipped = guard.check(SIM, 10, 0.0)
+    assert skipped.accepted and skipped.gap == 3 and guard.gaps == 3
+
+
+def test_a_second_live_publisher_of_the_peer_node_is_foreign() -> None:
+    """An attacker that names its node like the peer does not take over a live, talking peer."""
+    guard = _guard({SIM: "/simulator", SIM_RESTARTED: "/simulator"})
+    assert guard.check(SIM, 1, 0.0).accepted
+    second = guard.check(SIM_RESTARTED, 1, 0.5)
+    assert second.verdict is Verdict.FOREIGN and "second publisher" in second.reason
+    assert guard.pinned == SIM
+
+
+def test_a_restarted_peer_is_paired_again_once_the_old_one_left_or_fell_silent() -> None:
+    graph = {SIM: "/simulator"}
+    guard = _guard(graph)
+    assert guard.check(SIM, 100, 0.0).accepted
+    del graph[SIM]
+    graph[SIM_RESTARTED] = "/simulator"
+    again = guard.check(SIM_RESTARTED, 1, 0.1)  # old endpoint gone: adopted at once
+    assert again.accepted and again.paired and "re-paired" in again.reason
+    assert guard.check(SIM_RESTARTED, 2, 0.2).accepted
+    # The old endpoint still listed (killed, lease not expired) but silent for long enough:
+    third = b"\x05" * 16
+    graph[third] = "/simulator"
+    assert guard.check(third, 1, 0.5).verdict is Verdict.FOREIGN
+    assert guard.check(third, 2, 0.2 + guard.handover_silence_s + 0.01).paired
+    assert guard.pairings == 3
+
+
+def test_with_no_peer_named_the_first_publisher_heard_is_trusted() -> None:
+    guard = SourceGuard("/fairsep/elevator_cmd", "", {SIM: "/probe", ATTACKER: "/x"}.get)
+    assert guard.check(SIM, 1, 0.0).paired
+    second = guard.check(ATTACKER, 1, 0.1)
+    assert second.verdict is Verdict.FOREIGN and "second publisher" in second.reason
+    assert guard.check(SIM, 2, 0.2).accepted
+
+
+def test_namespaced_peer_names_are_compared_fully_qualified() -> None:
+    guard = SourceGuard("/fairsep/state", "/run1/simulator", {SIM: "/run2/simulator"}.get)
+    assert guard.check(SIM, 1, 0.0).verdict is Verdict.FOREIGN
+
+
+def test_separation_events_must_advance_in_order() -> None:
+    phases = PhaseGuard()
+    assert phases.event(0) == "" and phases.event(1) == "" and phases.phase == 1
+    skip = phases.event(5)
+    assert "LATERAL_PUSH_DONE after BOLT_FIRED skips" in skip and phases.phase == 1
+    assert phases.event(9) != ""
+    assert phases.refused == 2
+    assert phases.event(1) == "" and phases.event(0) == ""  # history: accepted, no change
+    assert phases.event(2) == "" and phases.phase == 2
+
+
+def test_a_state_carries_its_phase_which_never_goes_back() -> None:
+    phases = PhaseGuard()
+    assert phases.state(0, WITH) == ""
+    assert phases.state(3, WITHOUT) == "" and phases.phase == 3  # several phases in one step
+    assert "after a state in CLEAR_OF_BODY" in phases.state(2, WITHOUT)
+    assert phases.event(2) == ""  # the latched history arriving afterwards is history
+    assert phases.event(4) == "" and phases.phase == 4
+    assert phases.state(3, WITHOUT) == "" and phases.phase == 4  # announced before its state
+    assert phases.state(4, WITHOUT) == ""
+    assert phases.refused == 1
+
+
+def test_configuration_must_agree_with_the_phase() -> None:
+    phases = PhaseGuard()
+    assert "without fairing while ARMED" in phases.state(0, WITHOUT)
+    assert "not 1 or 2" in phases.state(0, 7)
+    assert phases.state(0, 0) == ""  # the message default: not given, not judged
+    assert phases.state(1, WITH) == ""  # the nonlinear scenario switches at CLEAR_OF_BODY
+    assert phases.state(3, WITHOUT) == ""
+    assert "with fairing after the fairing had gone" in phases.state(4, WITH)
+    assert phases.refused == 3
+
+
+def test_a_restarted_controller_learns_the_phase_from_the_first_state() -> None:
+    """No latched history yet: the state's phase is enough to fly the right gains."""
+    phases = PhaseGuard()
+    assert phases.state(5, WITHOUT) == "" and phases.phase == 5
+    assert all(phases.event(p) == "" for p in range(6)) and phases.phase == 5
