@@ -166,7 +166,7 @@ def test_cross_process_runs_are_recorded_deterministic_and_certified(
 
 
 def _controller_and_probe(
-    ros: RosTestEnv, gains_file: Path
+    ros: RosTestEnv, gains_file: Path, *overrides: Parameter
 ) -> tuple[
     ControllerNode, Node, list[ControllerStatus], list[ElevatorCommand], Publisher[VehicleState]
 ]:
@@ -174,7 +174,12 @@ def _controller_and_probe(
     and commands and publishes states to it."""
     controller = ControllerNode(
         context=ros.context,
-        parameter_overrides=[Parameter("gains_file", value=str(gains_file))],
+        parameter_overrides=[
+            Parameter("gains_file", value=str(gains_file)),
+            # probes stand in for the simulator: trust the first publisher heard on each topic
+            Parameter("simulator_node", value=""),
+            *overrides,
+        ],
     )
     ros.adopt(controller)
     probe = ros.node("probe")
@@ -212,7 +217,11 @@ def test_late_controller_takes_mode_from_latched_separation(
 def test_nan_state_gives_hold_and_diagnostic(ros: RosTestEnv, gains_file: Path) -> None:
     controller = ControllerNode(
         context=ros.context,
-        parameter_overrides=[Parameter("gains_file", value=str(gains_file))],
+        parameter_overrides=[
+            Parameter("gains_file", value=str(gains_file)),
+            # probes stand in for the simulator: trust the first publisher heard on each topic
+            Parameter("simulator_node", value=""),
+        ],
     )
     ros.adopt(controller)
     probe = ros.node("probe")
@@ -258,14 +267,19 @@ def test_nan_state_gives_hold_and_diagnostic(ros: RosTestEnv, gains_file: Path) 
 def test_status_reports_a_mode_that_disagrees_with_the_configuration(
     ros: RosTestEnv, gains_file: Path
 ) -> None:
-    _controller, probe, statuses, commands, state_pub = _controller_and_probe(ros, gains_file)
+    # Trigger phase LATERAL_PUSH_DONE: mode 1 while the states are in BOLT_FIRED, where either
+    # configuration agrees with the phase (issue 14: the phase travels with the state).
+    _controller, probe, statuses, commands, state_pub = _controller_and_probe(
+        ros, gains_file, Parameter("trigger_phase", value=SeparationEvent.LATERAL_PUSH_DONE)
+    )
     ros.wait_for_publisher_match(state_pub)
     ros.spin_until(
         lambda: probe.count_publishers(CONTROLLER_STATUS_TOPIC) >= 1, what="status endpoint"
     )
-    # Mode 1 throughout (no separation event); the configuration goes 1, 2, 2, 1.
+    # Mode 1 throughout (no switch); the configuration goes 1, 2, 2, 1.
     for step, configuration in enumerate((1, 2, 2, 1)):
         state = VehicleState(step=step, omega_z=0.01, alpha=0.0, configuration=configuration)
+        state.separation_phase = SeparationEvent.BOLT_FIRED if step else SeparationEvent.ARMED
         state.header.stamp.nanosec = 1_000_000 * step
         state_pub.publish(state)
         answered = step + 1
@@ -411,7 +425,7 @@ def test_a_longer_recorded_run_has_every_step(tmp_path: Path, gains_file: Path) 
     assert log.state_step.tolist() == list(range(4001))
     assert log.command_step.tolist() == list(range(4001))
     recorder_log = (run / "logs" / "recorder.log").read_text()
-    assert "lost=0 missed=0 bag=" in recorder_log
+    assert "lost=0 missed=0 unseen=0 bag=" in recorder_log
 
 
 def test_scenario_refuses_gains_made_for_another_plant(tmp_path: Path) -> None:

@@ -64,7 +64,11 @@ def controller(ros: RosTestEnv, gains_file: Path) -> ControllerNode:
     return ros.adopt(
         ControllerNode(
             context=ros.context,
-            parameter_overrides=[Parameter("gains_file", value=str(gains_file))],
+            parameter_overrides=[
+                Parameter("gains_file", value=str(gains_file)),
+                # a probe stands in for the simulator: trust the first publisher heard
+                Parameter("simulator_node", value=""),
+            ],
         )
     )
 
@@ -92,18 +96,30 @@ def set_one(ros: RosTestEnv, parameters: AsyncParameterClient, name: str, value:
 
 
 def command_for(ros: RosTestEnv, alpha_rad: float, step: int) -> ElevatorCommand:
-    """Publish one state (with a large alpha error) and return the controller's answer."""
-    node = ros.node(f"probe_{step}")
-    received: list[ElevatorCommand] = []
-    node.create_subscription(ElevatorCommand, ELEVATOR_COMMAND_TOPIC, received.append, stream_qos())
-    publisher = node.create_publisher(VehicleState, STATE_TOPIC, stream_qos())
-    ros.wait_for_publisher_match(publisher)
-    ros.spin_until(lambda: node.count_publishers(ELEVATOR_COMMAND_TOPIC) >= 1)
+    """Publish one state (with a large alpha error) and return the controller's answer.
+
+    One probe node per test sends every state: the controller trusts the first publisher it
+    hears (``simulator_node`` ''), and a second live one would be refused as foreign.
+    """
+    probe = getattr(ros, "_parameters_probe", None)
+    if probe is None:
+        node = ros.node("probe")
+        received: list[ElevatorCommand] = []
+        node.create_subscription(
+            ElevatorCommand, ELEVATOR_COMMAND_TOPIC, received.append, stream_qos()
+        )
+        publisher = node.create_publisher(VehicleState, STATE_TOPIC, stream_qos())
+        ros.wait_for_publisher_match(publisher)
+        ros.spin_until(lambda: node.count_publishers(ELEVATOR_COMMAND_TOPIC) >= 1)
+        probe = (received, publisher)
+        setattr(ros, "_parameters_probe", probe)  # noqa: B010
+    received, publisher = probe
+    before = len(received)
     state = VehicleState()
     state.step = step
     state.alpha = alpha_rad
     publisher.publish(state)
-    ros.spin_until(lambda: bool(received), what="a command")
+    ros.spin_until(lambda: len(received) > before, what="a command")
     return received[-1]
 
 

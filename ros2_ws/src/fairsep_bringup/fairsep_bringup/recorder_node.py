@@ -23,7 +23,10 @@ depend on when the writer thread woke up); ``publish_time`` is the publisher's s
 Loss accounting: per topic, ``received`` (taken from the middleware), ``written`` (to the bag),
 ``lost = received - written``, and ``missed``: samples the middleware reports as lost before
 receipt (``message_lost`` events, e.g. a publisher's KEEP_LAST history overwrote samples the
-recorder had not acknowledged yet).
+recorder had not acknowledged yet), and ``unseen``: samples its publishers' sequence numbers say
+were published but never received (e.g. what a restarted controller sent before the recorder
+matched its new writer; :class:`~fairsep_common.integrity.SequenceTracker`). ``unseen`` per topic
+is stored in the bag's ``custom_data`` (``fairsep.recorder.unseen``).
 """
 
 from __future__ import annotations
@@ -37,7 +40,7 @@ import sys
 import threading
 import time
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -61,6 +64,7 @@ from fairsep_common.bag.definitions import (
 from fairsep_common.bag.metadata import BagError, Qos, TopicSpec, qos_profile
 from fairsep_common.bag.writer import BackgroundBagWriter, BagWriter
 from fairsep_common.exit_codes import EXIT_FAILED, EXIT_INVALID_INPUT, EXIT_OK
+from fairsep_common.integrity import SequenceTracker
 from fairsep_common.ros import topics
 from fairsep_common.ros.parameters import declare, descriptor, refuse_unknown_parameters
 
@@ -115,6 +119,9 @@ def subscriber_node_name(recorder_name: str) -> str:
     return f"_{recorder_name}_subscriptions"
 
 
+#: ``custom_data`` key of the per-topic unseen counts (``topic=n,...``; empty: none unseen).
+UNSEEN_KEY = "fairsep.recorder.unseen"
+
 #: How often the writer thread serves message_lost events [s].
 EVENT_CHECK_PERIOD_S = 0.2
 
@@ -165,6 +172,7 @@ class _RecordedTopic:
     missed: int = 0
     message_class: Any = None
     subscription: Subscription[Any] | None = None
+    sequences: SequenceTracker = field(default_factory=SequenceTracker)
 
 
 class RecorderNode(Node):
@@ -333,6 +341,10 @@ class RecorderNode(Node):
                     if recorded.channel_id < 0:
                         self._register(recorded)
                     recorded.received += 1
+                    gid = info["publisher_gid"]
+                    recorded.sequences.observe(
+                        gid["data"] if gid else None, info["publication_sequence_number"]
+                    )
                     if is_clock:
                         self._sim_now_ns = _clock_ns(data)
                         self._clock_marks.append((received_ns, self._sim_now_ns))
@@ -447,6 +459,10 @@ class RecorderNode(Node):
         for recorded in self._recorded.values():
             if recorded.channel_id < 0:
                 self._register(recorded)
+        unseen = {r.name: r.sequences.unseen for r in self._recorded.values()}
+        self._bag.writer.custom_data[UNSEEN_KEY] = ",".join(
+            f"{name}={count}" for name, count in sorted(unseen.items()) if count
+        )
 
     @property
     def received_total(self) -> int:
@@ -485,25 +501,27 @@ class RecorderNode(Node):
         self._events_executor.shutdown(timeout_sec=1.0)
         self._events_node.destroy_node()
         logger = self.get_logger()
-        total_received = total_written = total_missed = 0
+        total_received = total_written = total_missed = total_unseen = 0
         for name in sorted(self._recorded):
             recorded = self._recorded[name]
             count = written.get(name, 0)
             total_received += recorded.received
             total_written += count
             total_missed += recorded.missed
+            total_unseen += recorded.sequences.unseen
             logger.info(
                 f"{name}: received={recorded.received} written={count} "
                 f"lost={recorded.received - count} missed={recorded.missed}"
+                f" unseen={recorded.sequences.unseen}"
             )
         lost = total_received - total_written
         line = (
             f"total: received={total_received} written={total_written} lost={lost} "
-            f"missed={total_missed} bag={self.bag_dir}"
+            f"missed={total_missed} unseen={total_unseen} bag={self.bag_dir}"
         )
         if error is not None:
             logger.error(f"{line}; writing failed: {error}")
-        elif lost or total_missed:
+        elif lost or total_missed or total_unseen:
             logger.warning(line)
         else:
             logger.info(line)

@@ -11,9 +11,10 @@ and /clock with their recorded sim time, in the simulator's order: separation ev
 - ``recorded``: at the recorded sim-time pace (wall clock, ``rate`` times real time); answers are
   collected, not awaited.
 
-The controller is whatever listens (start it with ``use_sim_time:=true`` and the recorded
-operating points), or ``--controller GAINS`` starts the installed ``controller`` with the gains
-file (``default`` = the default design) and the recorded GainSet's x_trim, u_trim and u_limit.
+The controller is whatever listens (start it with ``use_sim_time:=true``,
+``simulator_node:=replay`` and the recorded operating points), or ``--controller GAINS``
+starts the installed ``controller`` with the gains file (``default`` = the default design) and
+the recorded GainSet's x_trim, u_trim and u_limit.
 ``--diff`` compares the new commands with the recorded ones per step and writes
 ``diff.json`` and ``diff.md`` (default: ``RUN/replay/``).
 
@@ -88,11 +89,15 @@ class ReplayError(RuntimeError):
     """Bad replay input (the message names it)."""
 
 
+#: The replay node's name: a controller replayed against must trust it (``simulator_node``).
+REPLAY_NODE_NAME = "replay"
+
+
 class ReplayNode(Node):
     """Publishes a recorded flight; see the module docstring."""
 
     def __init__(self, **node_options: Any) -> None:
-        super().__init__("replay", **node_options)
+        super().__init__(REPLAY_NODE_NAME, **node_options)
         self.bag_path = str(declare(self, "bag", "", BAG))
         self.pace = str(declare(self, "pace", "fast", PACE))
         self.rate = float(declare(self, "rate", 1.0, RATE))
@@ -266,7 +271,8 @@ def start_controller(log: FlightLog, gains: str) -> subprocess.Popen[str]:
     from fairsep_bringup.scenario_cli import executable, ros_args  # noqa: PLC0415 - ament index
 
     gain_set = log.gain_sets[-1] if log.gain_sets else None
-    params: dict[str, object] = {"use_sim_time": True}
+    # The replay node stands in for the simulator: the controller trusts its publishers.
+    params: dict[str, object] = {"use_sim_time": True, "simulator_node": REPLAY_NODE_NAME}
     if gain_set is not None:
         params["x_trim"] = [float(v) for v in gain_set.x_trim]
         params["u_trim_rad"] = [float(v) for v in gain_set.u_trim]

@@ -42,6 +42,7 @@ from fairsep_common.phases import (
 __all__ = [
     "DEFAULT_HANDOVER_SILENCE_S",
     "PhaseGuard",
+    "SequenceTracker",
     "SourceCheck",
     "SourceGuard",
     "Verdict",
@@ -250,7 +251,6 @@ class PhaseGuard:
     phase: int = ARMED
     state_phase: int = ARMED
     refused: int = 0
-    _configuration: int = 0
     _reported: set[str] = field(default_factory=set)
 
     def event(self, phase: int) -> str:
@@ -274,11 +274,13 @@ class PhaseGuard:
     def state(self, phase: int, configuration: int) -> str:
         """Judge a state's carried phase and configuration; '' if accepted (phase adopted).
 
-        Refused: a phase outside 0..5 or lower than the last accepted state's, a configuration
-        other than 1 or 2 (0, the message default, means "not given" and is not judged),
-        configuration 2 (without fairing) while the phase known is ARMED, or configuration 1
-        again after 2. A state behind a phase already announced by an event is accepted (the
-        phase known stays the higher one): the events announce a phase before its first state.
+        The configuration changes at the scenario's switch phase, somewhere from BOLT_FIRED to
+        LATERAL_PUSH_DONE, so configuration 2 (without fairing) contradicts ARMED and
+        configuration 1 contradicts LATERAL_PUSH_DONE. Refused: a phase outside 0..5 or lower
+        than the last accepted state's, a configuration other than 1 or 2 (0, the message
+        default, means "not given" and is not judged), and those two contradictions, judged on
+        the phase known (the higher of the state's and the events'). A state behind a phase
+        already announced by an event is accepted: events announce a phase before its state.
         """
         if not ARMED <= phase <= LATERAL_PUSH_DONE:
             return self._refuse(f"state phase {phase} is not a phase (0..5)")
@@ -288,17 +290,13 @@ class PhaseGuard:
             return self._refuse(
                 f"state phase {_name(phase)} after a state in {_name(self.state_phase)}"
             )
-        if configuration == CONFIGURATION_WITHOUT_FAIRING and max(phase, self.phase) == ARMED:
+        known = max(phase, self.phase)
+        if configuration == CONFIGURATION_WITHOUT_FAIRING and known == ARMED:
             return self._refuse("configuration without fairing while ARMED")
-        if (
-            configuration == CONFIGURATION_WITH_FAIRING
-            and self._configuration == CONFIGURATION_WITHOUT_FAIRING
-        ):
-            return self._refuse("configuration with fairing after the fairing had gone")
+        if configuration == CONFIGURATION_WITH_FAIRING and known == LATERAL_PUSH_DONE:
+            return self._refuse("configuration with fairing at LATERAL_PUSH_DONE")
         self.state_phase = phase
-        self.phase = max(self.phase, phase)
-        if configuration:
-            self._configuration = configuration
+        self.phase = known
         return ""
 
     def first_report(self, reason: str) -> bool:
@@ -316,3 +314,40 @@ class PhaseGuard:
 
 def _name(phase: int) -> str:
     return PHASE_NAMES.get(phase, str(phase))
+
+
+@dataclass
+class SequenceTracker:
+    """What a subscriber never received, from each publisher's sequence numbers.
+
+    A reliable subscription can still miss samples: those a publisher wrote before the two
+    matched (a restarted controller answering states before the recorder's subscription matched
+    its new writer), and those a KEEP_LAST writer dropped from its history. Each sample carries
+    its writer's publication sequence number (1, 2, ...), so the first sample of a publisher with
+    number n says n - 1 were never received, and a jump from n to m says m - n - 1.
+
+    Attributes:
+        unseen: samples published but never received, over all publishers.
+        publishers: distinct publishers heard.
+    """
+
+    unseen: int = 0
+    publishers: int = 0
+    _last: dict[bytes, int] = field(default_factory=dict)
+
+    def observe(self, gid: bytes | None, sequence: int | None) -> int:
+        """Account one received sample; return how many of its publisher's it found missing."""
+        if gid is None or sequence is None:
+            return 0
+        last = self._last.get(gid)
+        if last is None:
+            self.publishers += 1
+            missing = sequence - 1
+        else:
+            missing = sequence - last - 1
+        if sequence > (last or 0):
+            self._last[gid] = sequence
+        if missing > 0:
+            self.unseen += missing
+            return missing
+        return 0

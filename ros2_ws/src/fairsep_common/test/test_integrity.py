@@ -3,7 +3,7 @@ phase-vs-configuration agreement (issue 14, item 2), without ROS."""
 
 from __future__ import annotations
 
-from fairsep_common.integrity import PhaseGuard, SourceGuard, Verdict
+from fairsep_common.integrity import PhaseGuard, SequenceTracker, SourceGuard, Verdict
 from fairsep_common.phases import (
     CONFIGURATION_WITH_FAIRING as WITH,
 )
@@ -121,8 +121,11 @@ def test_configuration_must_agree_with_the_phase() -> None:
     assert phases.state(0, 0) == ""  # the message default: not given, not judged
     assert phases.state(1, WITH) == ""  # the nonlinear scenario switches at CLEAR_OF_BODY
     assert phases.state(3, WITHOUT) == ""
-    assert "with fairing after the fairing had gone" in phases.state(4, WITH)
-    assert phases.refused == 3
+    assert phases.state(4, WITH) == ""  # a scenario may switch as late as LATERAL_PUSH_DONE
+    assert "with fairing at LATERAL_PUSH_DONE" in phases.state(5, WITH)
+    assert phases.event(5) == ""
+    assert "with fairing at LATERAL_PUSH_DONE" in phases.state(4, WITH)  # phase known: 5
+    assert phases.refused == 4
 
 
 def test_a_restarted_controller_learns_the_phase_from_the_first_state() -> None:
@@ -130,3 +133,16 @@ def test_a_restarted_controller_learns_the_phase_from_the_first_state() -> None:
     phases = PhaseGuard()
     assert phases.state(5, WITHOUT) == "" and phases.phase == 5
     assert all(phases.event(p) == "" for p in range(6)) and phases.phase == 5
+
+
+def test_sequence_tracker_counts_what_a_subscriber_never_received() -> None:
+    """A restarted publisher whose first 101 samples went out before the subscriber matched."""
+    tracker = SequenceTracker()
+    assert [tracker.observe(SIM, k) for k in (1, 2, 3)] == [0, 0, 0]
+    assert tracker.observe(SIM_RESTARTED, 102) == 101
+    assert tracker.observe(SIM_RESTARTED, 105) == 2
+    assert (
+        tracker.observe(SIM_RESTARTED, 104) == 0
+    )  # older than the newest: no new gap (not subtracted)
+    assert tracker.observe(None, 7) == 0
+    assert tracker.unseen == 103 and tracker.publishers == 2
