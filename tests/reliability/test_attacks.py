@@ -119,7 +119,8 @@ def test_forged_separation_event_does_not_switch_the_controller(
     )
     assert loop.answer(loop.state_pub, _state(1)).mode == WITH
     assert controller.supervisor.separation_phase == SeparationEvent.ARMED
-    loop.answer(loop.state_pub, _state(2))
+    loop.answer(loop.state_pub, _state(10))  # a periodic ControllerStatus (every 10 steps)
+    ros.spin_until(lambda: loop.statuses[-1].states_answered == 3, what="the status of step 10")
     assert loop.statuses[-1].refused_foreign == 1  # counted in ControllerStatus
 
 
@@ -138,6 +139,8 @@ def test_forged_state_one_step_ahead_is_not_answered(ros: RosTestEnv, gains_file
     loop.answer(loop.state_pub, _state(2))  # every earlier sample was served by now
     assert [c.step for c in loop.commands] == [0, 1, 2]  # the forged step 1 got no answer
     assert loop.controller.state_guard.foreign == 1
+    loop.answer(loop.state_pub, _state(10))  # a periodic ControllerStatus (every 10 steps)
+    ros.spin_until(lambda: loop.statuses[-1].states_answered == 4, what="the status of step 10")
     assert loop.statuses[-1].refused_foreign == 1
 
 

@@ -166,7 +166,7 @@ def test_cross_process_runs_are_recorded_deterministic_and_certified(
 
 
 def _controller_and_probe(
-    ros: RosTestEnv, gains_file: Path, *overrides: Parameter
+    ros: RosTestEnv, gains_file: Path, *overrides: Parameter[Any]
 ) -> tuple[
     ControllerNode, Node, list[ControllerStatus], list[ElevatorCommand], Publisher[VehicleState]
 ]:

@@ -5,7 +5,13 @@ Input: a :class:`~fairsep_common.bag.reader.FlightLog`. Output: an :class:`Analy
 hold the step-aligned arrays the figures draw.
 
 Phases (from the recorded SeparationEvents): ``pre`` = t < t0 (BOLT_FIRED), ``separation`` =
-t0 <= t <= t4 (LATERAL_PUSH_DONE), ``post`` = t > t4.
+t0 <= t <= t4 (LATERAL_PUSH_DONE), ``post`` = t > t4. The gain switch is located from the events
+(the first state at or after the event of the phase the controller's status first reports the
+without-fairing mode in), not from the first recorded command in the new mode. Per phase:
+holds, states without a recorded command, controller restarts (a drop of
+``ControllerStatus.states_answered``) and refused messages; the lockstep counters are
+reconstructed over restarts (each controller instance counts from zero), and the recorder's
+``unseen`` counts (commands it never received) are reported with them.
 
 Certificate. With the recorded GainSet (K_j, P, decay rate 2d, operating points x0_j), V(x) =
 (x - x0_j)^T P (x - x0_j) with j the mode of the command that answered the state. The design
@@ -54,6 +60,8 @@ __all__ = [
     "analyze_flight",
 ]
 
+#: The command topic's name as the recorder stores it (fairsep_common.ros.topics, ROS-free here).
+ELEVATOR_COMMAND_TOPIC_NAME = "/fairsep/elevator_cmd"
 BOLT_FIRED = SeparationPhase.BOLT_FIRED
 LATERAL_PUSH_DONE = SeparationPhase.LATERAL_PUSH_DONE
 
@@ -188,14 +196,37 @@ def _gain_set_arrays(gain_set: Any) -> dict[str, Any]:
     }
 
 
+def _restart_segments(states_answered: NDArray[np.int64]) -> NDArray[np.int64]:
+    """Per ControllerStatus, which controller instance sent it (0, 1, ...).
+
+    A controller's ``states_answered`` only grows; a drop means a new (restarted) controller,
+    whose counters start again from zero. Bags from before issue 14 have zeros: one instance.
+    """
+    if not states_answered.size:
+        return np.zeros(0, dtype=np.int64)
+    drops = np.diff(states_answered.astype(np.int64), prepend=0) < 0
+    return np.cumsum(drops).astype(np.int64)
+
+
 def _counter_increments(
-    status_t: FloatArray, counter: NDArray[np.int64], mask_of: dict[str, tuple[float, float]]
+    status_t: FloatArray,
+    counter: NDArray[np.int64],
+    mask_of: dict[str, tuple[float, float]],
+    segments: NDArray[np.int64] | None = None,
 ) -> dict[str, int]:
-    """Increments of a cumulative ControllerStatus counter inside each phase window."""
+    """Increments of a cumulative ControllerStatus counter inside each phase window.
+
+    Reconstructed across restarts: each controller instance (``segments``) counts from zero.
+    """
     if not counter.size:
         return dict.fromkeys(mask_of, 0)
-    running = np.maximum.accumulate(counter.astype(np.int64))
-    increments = np.diff(running, prepend=0)
+    if segments is None or segments.size != counter.size:
+        segments = np.zeros(counter.size, dtype=np.int64)
+    increments = np.zeros(counter.size, dtype=np.int64)
+    for segment in np.unique(segments):
+        inside_segment = segments == segment
+        running = np.maximum.accumulate(counter[inside_segment].astype(np.int64))
+        increments[inside_segment] = np.diff(running, prepend=0)
     result = {}
     for name, (start, end) in mask_of.items():
         inside = (status_t >= start) & (status_t <= end)
@@ -394,13 +425,22 @@ def _separation_and_switch(
     configuration = states.configuration
     config_changed = configuration != configuration[0]
     final_mode = int(mode[has_command][-1]) if has_command.any() else 1
+    # The switch located from the events (FlightLog.switch_time_s): the first state at or after
+    # the SeparationEvent the controller switched on; the first command in a new mode otherwise.
+    switch_time = float(t[np.argmax(switched)]) if switched.any() else math.nan
+    switch_step = int(states.step[np.argmax(switched)]) if switched.any() else None
+    from_events = log.switch_time_s
+    at_or_after = t >= from_events - 1e-9 if math.isfinite(from_events) else np.zeros(0, bool)
+    if at_or_after.any():
+        switch_time = float(t[np.argmax(at_or_after)])
+        switch_step = int(states.step[np.argmax(at_or_after)])
     return _Switch(
         t0=t0,
         t4=t4,
         windows=windows,
         masks=masks,
-        switch_time=float(t[np.argmax(switched)]) if switched.any() else math.nan,
-        switch_step=int(states.step[np.argmax(switched)]) if switched.any() else None,
+        switch_time=switch_time,
+        switch_step=switch_step,
         config_time=float(t[np.argmax(config_changed)]) if config_changed.any() else math.nan,
         final_mode=final_mode,
         alpha_ref=(
@@ -419,10 +459,24 @@ def _phase_counters(log: FlightLog, switch: _Switch) -> dict[str, dict[str, int]
         "separation": windows["separation"],
         "post": (windows["post"][0] + 1e-12, inf),
     }
+    segments = _restart_segments(log.status_states_answered)
+    restarts = np.diff(segments, prepend=0) if segments.size else segments
     return {
-        "late": _counter_increments(log.status_t_s, log.status_late_steps, status_windows),
-        "missed": _counter_increments(log.status_t_s, log.status_missed_steps, status_windows),
-        "rejected": _counter_increments(log.status_t_s, log.status_rejected_states, status_windows),
+        "late": _counter_increments(
+            log.status_t_s, log.status_late_steps, status_windows, segments
+        ),
+        "missed": _counter_increments(
+            log.status_t_s, log.status_missed_steps, status_windows, segments
+        ),
+        "rejected": _counter_increments(
+            log.status_t_s, log.status_rejected_states, status_windows, segments
+        ),
+        "refused": _counter_increments(
+            log.status_t_s, log.status_refused, status_windows, segments
+        ),
+        "restarts": _counter_increments(
+            log.status_t_s, np.cumsum(restarts).astype(np.int64), status_windows
+        ),
     }
 
 
@@ -466,6 +520,8 @@ def _phase_metrics(  # noqa: PLR0917 - the aligned streams of one flight
             "saturated_steps": int(np.count_nonzero(saturated & mask)),
             "hold_steps": int(np.count_nonzero(hold & mask)),
             "states_without_command": int(np.count_nonzero(~has_command & mask)),
+            "controller_restarts": counters["restarts"][name],
+            "refused_messages": counters["refused"][name],
             "states_missing_from_bag": int(np.sum(gap_after[mask])),
             "late_steps": counters["late"][name],
             "missed_steps": counters["missed"][name],
@@ -824,9 +880,14 @@ def _flight_summary(  # noqa: PLR0917 - the results of every step
             "peak_abs_alpha_deviation_after_switch_rad": peak_alpha,
         },
         "lockstep": {
-            "late_steps": int(status.late_steps) if status is not None else None,
-            "missed_steps": int(status.missed_steps) if status is not None else None,
-            "rejected_states": int(status.rejected_states) if status is not None else None,
+            # Reconstructed over controller restarts (the last status alone restarts from 0).
+            "late_steps": _total(phases, "late_steps") if status is not None else None,
+            "missed_steps": _total(phases, "missed_steps") if status is not None else None,
+            "rejected_states": _total(phases, "rejected_states") if status is not None else None,
+            "controller_restarts": _total(phases, "controller_restarts"),
+            "refused_messages": _total(phases, "refused_messages"),
+            "commands_not_recorded": log.recorder_unseen.get(ELEVATOR_COMMAND_TOPIC_NAME, 0),
+            "recorder_unseen": dict(log.recorder_unseen),
             "states_without_command": int(np.count_nonzero(~has_command)),
             "states_missing_from_bag": int(np.sum(gap_after)),
             "commands_without_recorded_state": int(
@@ -839,6 +900,11 @@ def _flight_summary(  # noqa: PLR0917 - the results of every step
         "certificate": certificate,
         "mismatch_windows": mismatch_windows,
     }
+
+
+def _total(phases: dict[str, Any], key: str) -> int:
+    """A per-phase count summed over the phases."""
+    return int(sum(int(phase[key]) for phase in phases.values()))
 
 
 def analyze_flight(log: FlightLog, options: AnalysisOptions | None = None) -> Analysis:

@@ -19,6 +19,7 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+import yaml
 from mcap.records import Channel, Message, Schema
 from numpy.typing import NDArray
 from rosbags.highlevel import AnyReader
@@ -84,6 +85,15 @@ STATUS_FIELDS = {
     "switch_count": "uint64",
     "separation_phase": "uint8",
 }
+#: Status fields read when the bag's definition has them (added by issue 14; zeros otherwise).
+STATUS_OPTIONAL_FIELDS = {
+    "states_answered": "uint64",
+    "refused_foreign": "uint64",
+    "refused_out_of_order": "uint64",
+    "refused_phase": "uint64",
+}
+#: ``custom_data`` key under which the recorder stores what it never received (per topic).
+RECORDER_UNSEEN_KEY = "fairsep.recorder.unseen"
 #: Fields of the few latched messages that the analysis uses (deserialised one by one).
 SEPARATION_FIELDS = {**_STAMP, "phase": "uint8"}
 GAIN_SET_FIELDS = {
@@ -166,6 +176,14 @@ class FlightLog:
     status_late_steps: IntArray = field(default_factory=_empty_int)
     status_missed_steps: IntArray = field(default_factory=_empty_int)
     status_rejected_states: IntArray = field(default_factory=_empty_int)
+    status_switch_count: IntArray = field(default_factory=_empty_int)
+    status_separation_phase: IntArray = field(default_factory=_empty_int)
+    #: States answered per ControllerStatus (all zero for bags from before issue 14).
+    status_states_answered: IntArray = field(default_factory=_empty_int)
+    #: Messages the controller refused (foreign + out of order + phase), per ControllerStatus.
+    status_refused: IntArray = field(default_factory=_empty_int)
+    #: Samples the recorder's per-publisher sequence numbers say it never received, per topic.
+    recorder_unseen: dict[str, int] = field(default_factory=dict)
     partial_reason: str = ""
     #: Messages that had to be deserialised one by one (not laid out as columns).
     slow_path_messages: int = 0
@@ -182,7 +200,20 @@ class FlightLog:
 
     @property
     def switch_time_s(self) -> float:
-        """Stamp of the first state answered in a mode other than the first one (nan if none)."""
+        """When the gains switched, located from the separation events (nan if they never did).
+
+        The first ControllerStatus in the without-fairing mode names the phase the controller
+        switched on; the switch is the first state at or after that phase's SeparationEvent
+        (the controller answers it with the new gains). Without such a status or event: the
+        stamp of the first command in another mode than the first one. Commands alone can place
+        the switch late (a restarted controller, commands the recorder never received).
+        """
+        switched = np.nonzero(self.status_mode == 2)[0]
+        if switched.size and self.status_separation_phase.size == self.status_mode.size:
+            event_s = self.event_time_s(int(self.status_separation_phase[switched[0]]))
+            after = self.state_t_s[self.state_t_s >= event_s - 1e-9]
+            if math.isfinite(event_s) and after.size:
+                return float(np.min(after))
         if not self.command_mode.size:
             return math.nan
         changed = np.nonzero(self.command_mode != self.command_mode[0])[0]
@@ -288,11 +319,13 @@ def _read_raw(path: Path) -> _RawBag:
         return _read_stream(path, f"rosbags cannot read the bag ({reason.splitlines()[0]})")
 
 
-def _getter(deserialize: Callable[[bytes, str], Any], kind: str) -> Callable[[bytes], Any]:
+def _getter(
+    deserialize: Callable[[bytes, str], Any], kind: str, wanted: Mapping[str, str]
+) -> Callable[[bytes], Any]:
     def slow(raw: bytes) -> dict[str, Any]:
         message = deserialize(raw, kind)
         values: dict[str, Any] = {}
-        for path in _FIELDS[kind]:
+        for path in wanted:
             value = message
             for part in path.split("."):
                 value = getattr(value, part)
@@ -308,6 +341,33 @@ _FIELDS = {
     DISTURBANCE_TYPE: DISTURBANCE_FIELDS,
     STATUS_TYPE: STATUS_FIELDS,
 }
+
+
+def _present(fielddefs: Mapping[str, Any], kind: str, fields: Mapping[str, str]) -> dict[str, str]:
+    """The subset of ``fields`` the bag's definition of ``kind`` has (with the expected type)."""
+    present = {}
+    for name, type_name in fields.items():
+        try:
+            check_fields(fielddefs, kind, {name: type_name})
+        except FieldSpecError:
+            continue
+        present[name] = type_name
+    return present
+
+
+def _recorder_unseen(path: Path) -> dict[str, int]:
+    """Per topic, what the recorder never received (``custom_data``; {} if not recorded)."""
+    try:
+        info = yaml.safe_load((path / METADATA_FILE).read_text(encoding="utf-8"))
+        text = str(info["rosbag2_bagfile_information"]["custom_data"][RECORDER_UNSEEN_KEY])
+    except Exception:  # no metadata (partial bag), no custom_data, an older recorder
+        return {}
+    unseen = {}
+    for item in filter(None, text.split(",")):
+        topic, _, count = item.rpartition("=")
+        if topic and count.isdigit():
+            unseen[topic] = int(count)
+    return unseen
 
 
 def read_flight(bag_dir: Path | str, keep_raw: bool = False) -> FlightLog:
@@ -335,8 +395,11 @@ def read_flight(bag_dir: Path | str, keep_raw: bool = False) -> FlightLog:
                     name: np.zeros((0, 0) if t.endswith("[]") else 0) for name, t in wanted.items()
                 }
                 continue
+            fields = dict(wanted)
+            if kind == STATUS_TYPE:
+                fields |= _present(bag.fielddefs, kind, STATUS_OPTIONAL_FIELDS)
             columns[kind], slow = extract_columns(
-                bag.raws[kind], bag.fielddefs, kind, wanted, _getter(bag.deserialize, kind)
+                bag.raws[kind], bag.fielddefs, kind, fields, _getter(bag.deserialize, kind, fields)
             )
             slow_total += slow
         for kind, wanted in (
@@ -368,6 +431,13 @@ def read_flight(bag_dir: Path | str, keep_raw: bool = False) -> FlightLog:
     command = columns[COMMAND_TYPE]
     disturbance = columns[DISTURBANCE_TYPE]
     status = columns[STATUS_TYPE]
+
+    n_status = status["active_mode"].size
+    zeros = np.zeros(n_status, dtype=np.int64)
+    refused = sum(
+        (status.get(name, zeros) for name in STATUS_OPTIONAL_FIELDS if name.startswith("refused")),
+        start=zeros,
+    )
 
     def seconds(group: dict[str, NDArray[Any]]) -> FloatArray:
         sec = group["header.stamp.sec"].astype(np.float64)
@@ -409,6 +479,11 @@ def read_flight(bag_dir: Path | str, keep_raw: bool = False) -> FlightLog:
         status_late_steps=status["late_steps"],
         status_missed_steps=status["missed_steps"],
         status_rejected_states=status["rejected_states"],
+        status_switch_count=status["switch_count"],
+        status_separation_phase=status["separation_phase"],
+        status_states_answered=status.get("states_answered", zeros),
+        status_refused=np.asarray(refused, dtype=np.int64),
+        recorder_unseen=_recorder_unseen(path),
         partial_reason=bag.partial_reason,
         slow_path_messages=slow_total,
         raw_messages=bag.raws if keep_raw else {},

@@ -53,5 +53,9 @@ def guard_message(
     gid, sequence = message_source(info)
     check = guard.check(gid, sequence, time.monotonic())
     if check.first and check.reason:
-        (log if check.accepted else warn)(check.reason)
+        # One call site per severity: rclpy's logger refuses a severity change at one site.
+        if check.accepted:
+            log(check.reason)
+        else:
+            warn(check.reason)
     return check
