@@ -141,6 +141,7 @@ def write_flight(  # noqa: PLR0917 - one synthetic flight, start to end
                 header=header, step=step, omega_z=float(x[0]), alpha=float(x[1]), pitch=0.0,
                 flight_path_angle=0.0, speed=1655.9, altitude=21_000.0, downrange=0.0, mach=5.6,
                 dynamic_pressure=103_800.0, delta_e=u, configuration=configuration,
+                separation_phase=0 if mode == 1 else 1,
             ),
         )  # fmt: skip
         write(

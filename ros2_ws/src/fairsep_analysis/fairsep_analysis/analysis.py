@@ -848,7 +848,7 @@ def _flight_summary(  # noqa: PLR0917 - the results of every step
     t0, switch_time, config_time = switch.t0, switch.switch_time, switch.config_time
     has_command = commands.has_command
     t_end = float(t[-1])
-    status = log.last_status
+    counted = log.last_status is not None or bool(log.status_t_s.size)  # statuses recorded
     events = {PHASE_NAMES.get(phase, str(phase)): time_s for phase, time_s in log.separation_events}
     peak_omega, peak_alpha = peaks_after_switch
     return {
@@ -881,9 +881,9 @@ def _flight_summary(  # noqa: PLR0917 - the results of every step
         },
         "lockstep": {
             # Reconstructed over controller restarts (the last status alone restarts from 0).
-            "late_steps": _total(phases, "late_steps") if status is not None else None,
-            "missed_steps": _total(phases, "missed_steps") if status is not None else None,
-            "rejected_states": _total(phases, "rejected_states") if status is not None else None,
+            "late_steps": _total(phases, "late_steps") if counted else None,
+            "missed_steps": _total(phases, "missed_steps") if counted else None,
+            "rejected_states": _total(phases, "rejected_states") if counted else None,
             "controller_restarts": _total(phases, "controller_restarts"),
             "refused_messages": _total(phases, "refused_messages"),
             "commands_not_recorded": log.recorder_unseen.get(ELEVATOR_COMMAND_TOPIC_NAME, 0),

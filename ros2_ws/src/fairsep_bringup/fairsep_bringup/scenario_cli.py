@@ -343,6 +343,7 @@ def run_scenario(args: argparse.Namespace) -> int:
         "wait_for_subscriber_node": "" if args.no_record else RECORDER_SUBSCRIBER_NODE,
         "start_delay_s": 0.0 if args.no_record else 0.5,
         "progress_period_s": float(args.progress_period_s),
+        "departure_timeout_s": float(args.departure_timeout_s),
     }
     children: list[Child] = []
     interrupted = False
@@ -448,6 +449,12 @@ def parser() -> argparse.ArgumentParser:
     cli.add_argument("--runs-dir", default="runs")
     cli.add_argument("--progress-period-s", type=float, default=1.0)
     cli.add_argument("--no-record", action="store_true", help="do not start the recorder")
+    cli.add_argument(
+        "--departure-timeout-s",
+        type=float,
+        default=5.0,
+        help="wall time without any command after which the simulator ends the run (exit 4)",
+    )
     cli.add_argument(
         "--domain-id",
         type=int,

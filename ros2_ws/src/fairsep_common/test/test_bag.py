@@ -88,6 +88,7 @@ def state_message(typestore: Any, step: int) -> Any:
         dynamic_pressure=5.0e4,
         delta_e=-0.01,
         configuration=1 + step % 2,
+        separation_phase=step % 6,
         **values,
     )
 
