@@ -95,7 +95,10 @@ class _Loop:
 
 def _state(step: int, alpha_rad: float = 0.01, configuration: int = 1, phase: int = 0) -> Any:
     state = VehicleState(step=step, alpha=alpha_rad, configuration=configuration)
-    state.separation_phase = phase  # the field issue 14 added (absent before: AttributeError)
+    # The field issue 14 added; set only where it exists, so that a run against the code before
+    # it (done once) fails on the attack itself, not on the missing field.
+    if "separation_phase" in VehicleState.get_fields_and_field_types():
+        state.separation_phase = phase
     return state
 
 

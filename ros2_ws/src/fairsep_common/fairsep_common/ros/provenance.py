@@ -37,7 +37,13 @@ def publisher_owners(node: Node, topic: str) -> dict[bytes, str]:
 
 
 def source_guard(node: Node, topic: str, peer_node: str) -> SourceGuard:
-    """A SourceGuard of ``topic`` trusting ``peer_node`` ('' = the first publisher heard)."""
+    """A SourceGuard of ``topic`` trusting ``peer_node`` ('' = the first publisher heard).
+
+    A relative ``peer_node`` (``simulator``) is resolved in ``node``'s own namespace, so a stack
+    started under a namespace trusts its own peer.
+    """
+    if peer_node and not peer_node.startswith("/"):
+        peer_node = f"{node.get_namespace().rstrip('/')}/{peer_node}"
 
     def owner_of(gid: bytes) -> str | None:
         return publisher_owners(node, topic).get(gid)
