@@ -251,6 +251,7 @@ class PhaseGuard:
     phase: int = ARMED
     state_phase: int = ARMED
     refused: int = 0
+    _last_configuration: int = -1
     _reported: set[str] = field(default_factory=set)
 
     def event(self, phase: int) -> str:
@@ -282,6 +283,9 @@ class PhaseGuard:
         the phase known (the higher of the state's and the events'). A state behind a phase
         already announced by an event is accepted: events announce a phase before its state.
         """
+        unchanged = phase == self.state_phase and configuration == self._last_configuration
+        if unchanged and (self.phase == phase or configuration != CONFIGURATION_WITH_FAIRING):
+            return ""  # the per-step case: nothing changed since the last accepted state
         if not ARMED <= phase <= LATERAL_PUSH_DONE:
             return self._refuse(f"state phase {phase} is not a phase (0..5)")
         if configuration not in (0, CONFIGURATION_WITH_FAIRING, CONFIGURATION_WITHOUT_FAIRING):
@@ -297,6 +301,7 @@ class PhaseGuard:
             return self._refuse("configuration with fairing at LATERAL_PUSH_DONE")
         self.state_phase = phase
         self.phase = known
+        self._last_configuration = configuration
         return ""
 
     def first_report(self, reason: str) -> bool:
