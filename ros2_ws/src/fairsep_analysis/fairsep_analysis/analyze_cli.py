@@ -55,7 +55,7 @@ def run_summary(bag_dir: Path) -> dict[str, object]:
 
 
 def incomplete_reasons(metrics: dict[str, object], summary: dict[str, object]) -> list[str]:
-    """Why a flight is incomplete ([] if it is not): partial bag, cut short, states uncommanded.
+    """Why a flight is incomplete ([] if not): partial, cut short, uncommanded, restarts, refusals.
 
     Args:
         metrics: the analysis metrics of the flight.
@@ -74,6 +74,14 @@ def incomplete_reasons(metrics: dict[str, object], summary: dict[str, object]) -
     missing = lockstep.get("states_without_command", 0) if isinstance(lockstep, dict) else 0
     if missing:
         reasons.append(f"{missing} state(s) without a command")
+    for key, what in (
+        ("controller_restarts", "controller restart(s)"),
+        ("commands_not_recorded", "command(s) the recorder never received"),
+        ("refused_messages", "message(s) refused (foreign, out of order or disagreeing phase)"),
+    ):
+        count = lockstep.get(key, 0) if isinstance(lockstep, dict) else 0
+        if count:
+            reasons.append(f"{count} {what}")
     return reasons
 
 

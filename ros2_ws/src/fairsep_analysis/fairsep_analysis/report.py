@@ -75,6 +75,8 @@ def _phase_rows(metrics: dict[str, Any]) -> list[list[str]]:
         row("late steps", "late_steps", _num),
         row("missed steps", "missed_steps", _num),
         row("states without command", "states_without_command", _num),
+        row("controller restarts", "controller_restarts", _num),
+        row("refused messages (foreign, out of order, phase)", "refused_messages", _num),
         row("states missing from the bag", "states_missing_from_bag", _num),
         row("peak abs delta C_L", "peak_abs_delta_c_l", _num, "disturbance"),
         row("peak abs delta C_D", "peak_abs_delta_c_d", _num, "disturbance"),
@@ -131,8 +133,11 @@ def _run_section(metrics: dict[str, Any], label: str, figures: Sequence[str]) ->
         "",
         "### Lockstep",
         "",
-        f"Controller counters (last ControllerStatus): late {_num(lock['late_steps'])}, missed"
-        f" {_num(lock['missed_steps'])}, rejected {_num(lock['rejected_states'])}. From the bag:"
+        f"Controller counters (reconstructed over {_num(lock.get('controller_restarts'))}"
+        f" controller restart(s)): late {_num(lock['late_steps'])}, missed"
+        f" {_num(lock['missed_steps'])}, rejected {_num(lock['rejected_states'])}, refused"
+        f" messages {_num(lock.get('refused_messages'))}. Commands the recorder never received:"
+        f" {_num(lock.get('commands_not_recorded'))}. From the bag:"
         f" {lock['states_without_command']} states without a command,"
         f" {lock['states_missing_from_bag']} states missing,"
         f" {lock['commands_without_recorded_state']} commands whose state is not in the bag,"
