@@ -21,7 +21,7 @@ from rclpy.duration import Duration
 from rclpy.parameter import Parameter
 
 from fairsep_bringup.recorder_node import RecorderNode
-from fairsep_common.exit_codes import EXIT_REFUSED
+from fairsep_common.exit_codes import EXIT_OK, EXIT_REFUSED
 from fairsep_common.gains_file import write_gains_yaml
 from fairsep_common.ros.topics import (
     CONTROLLER_STATUS_TOPIC,
@@ -232,6 +232,8 @@ def test_restart_after_separation_never_answers_with_the_old_gains(
     assert after, "the restarted controller answered nothing"
     assert {c.mode for c in after} == {WITHOUT}
     assert second.supervisor.mode == WITHOUT
+    assert simulator.exit_code == EXIT_OK  # the restarted controller was paired, not refused
+    assert simulator.command_guard.pairings == 2
 
 
 def test_recorder_counts_the_commands_it_never_received_from_a_restarted_publisher(
