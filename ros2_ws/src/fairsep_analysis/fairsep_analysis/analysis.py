@@ -115,6 +115,23 @@ def _align(
     return order[position], found
 
 
+def _align_held(
+    state_step: NDArray[np.int64], steps: NDArray[np.int64]
+) -> tuple[NDArray[np.int64], BoolArray]:
+    """For each state step: index of the newest message at or before it, and whether one exists.
+
+    For streams published on change (the AeroDisturbance: when a value changes, plus a low-rate
+    keep-alive): the message in force at a step is the last one published up to that step.
+    """
+    if not steps.size:
+        return np.zeros(state_step.size, dtype=np.int64), np.zeros(state_step.size, dtype=bool)
+    order = np.argsort(steps, kind="stable")
+    sorted_steps = steps[order]
+    position = np.searchsorted(sorted_steps, state_step, side="right") - 1
+    found = position >= 0
+    return order[np.clip(position, 0, None)], found
+
+
 def _pick(values: NDArray[Any], index: NDArray[np.int64], found: BoolArray, fill: Any) -> Any:
     """values[index] where found, else fill (also when values is empty)."""
     if not values.size or not found.any():
@@ -340,8 +357,12 @@ def _uncertainty_norms(log: FlightLog) -> FloatArray:
 
 
 def _align_disturbances(log: FlightLog, states: _States) -> _Disturbances:
-    """Step 3: the Disturbance of each state's step (nan where none was recorded)."""
-    disturbance_at, has_disturbance = _align(states.step, log.disturbance_step)
+    """Step 3: the Disturbance in force at each state's step (nan before the first recorded).
+
+    The simulator publishes the disturbance when it changes (and as a keep-alive), so the one in
+    force at a step is the newest recorded at or before it.
+    """
+    disturbance_at, has_disturbance = _align_held(states.step, log.disturbance_step)
 
     def dist(values: FloatArray) -> FloatArray:
         picked: FloatArray = _pick(values, disturbance_at, has_disturbance, np.nan)

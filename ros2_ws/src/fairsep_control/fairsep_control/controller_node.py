@@ -42,7 +42,7 @@ from fairsep_common.exit_codes import EXIT_INVALID_INPUT, EXIT_OK
 from fairsep_common.feedback import SwitchingStateFeedback
 from fairsep_common.gains_file import PARAMETER_PREFIX, design_to_parameters
 from fairsep_common.phases import DEFAULT_TRIGGER_PHASE
-from fairsep_common.ros.executors import make_executor
+from fairsep_common.ros.executors import HotLoop, make_executor
 from fairsep_common.ros.parameters import (
     ParameterError,
     declare,
@@ -207,11 +207,16 @@ class ControllerNode(Node):
         self.diagnostics_pub = self.create_publisher(
             DiagnosticArray, DIAGNOSTICS_TOPIC, stream_publisher_qos()
         )
-        # Separation first: with both ready, the executor serves subscriptions in creation order.
-        self.create_subscription(
+        # Separation first: with both ready, the hot loop (and the executor) serves them in
+        # this order.
+        self.separation_sub = self.create_subscription(
             SeparationEvent, SEPARATION_TOPIC, self._on_separation, separation_qos()
         )
-        self.create_subscription(VehicleState, STATE_TOPIC, self._on_state, stream_qos())
+        self.state_sub = self.create_subscription(
+            VehicleState, STATE_TOPIC, self._on_state, stream_qos()
+        )
+        #: What the per-step loop waits for (fairsep_common.ros.executors.HotLoop).
+        self.hot_subscriptions = (self.separation_sub, self.state_sub)
 
         self.gain_set_msg = self._gain_set_message(x_trim, u_trim, u_limit)
         self.gain_set_pub.publish(self.gain_set_msg)
@@ -286,7 +291,9 @@ class ControllerNode(Node):
     def _on_state(self, state: VehicleState) -> None:
         stamp_s = stamp_seconds(state.header.stamp)
         # Staleness is judged against sim time only: stamps are sim time, and without /clock
-        # (use_sim_time false or no clock yet) there is nothing to compare them with.
+        # (use_sim_time false or no clock yet) there is nothing to compare them with. The node
+        # does not wake for /clock: its time source is served by the hot loop's housekeeping
+        # (50 Hz wall), so "now" is the sim time last received, never ahead of the simulator.
         clock = self.get_clock()
         age_s = None
         if getattr(clock, "ros_time_is_active", False):
@@ -397,8 +404,12 @@ def main(args: list[str] | None = None) -> None:
         node = ControllerNode()
         executor = make_executor()
         executor.add_node(node)
+        # Per step: one wake-up, on the state (separation events in the same wait set); the
+        # rest of the node (parameter services, /clock, events) at the housekeeping rate.
+        loop = HotLoop(node, executor)
         while not stop_requested and rclpy.ok():
-            executor.spin_once(timeout_sec=0.1)
+            loop.wait(node.hot_subscriptions, loop.seconds_to_housekeeping())
+            loop.housekeeping()
         # Let the recorder acknowledge the last commands. Bounded and short: the simulator has
         # usually exited already, and a vanished reader would hold the wait until its lease ends.
         deadline = time.monotonic() + 0.5

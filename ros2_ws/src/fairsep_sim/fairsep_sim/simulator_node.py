@@ -7,8 +7,15 @@ Modes:
   At a step where the separation phase changes, the event is published first and the simulator
   waits (up to ``handshake_timeout_s``) for a ControllerStatus acknowledging that phase before it
   publishes the state, so the controller switches at the same step in every run.
-- ``realtime``: paced by the wall clock at the control rate; whatever command is newest is used;
-  a step without a fresh command is counted as late.
+- ``realtime``: paced by the wall clock at the control rate: the state of step k is published
+  at wall time start + k / rate (an absolute schedule: a slip is caught up, never accumulated).
+  Step k flies the command computed from the state of step k if it arrived before the next
+  tick, else the previous command, and the step is counted as late (docs/ros.md, "Realtime").
+
+Per step the node wakes once, on the command (:class:`~fairsep_common.ros.executors.HotLoop`);
+the controller status (the separation handshake), timers and parameter services are served at
+the hot loop's housekeeping rate, or waited for when the handshake needs them. The disturbance is
+published when it changes, and every ``disturbance_keep_alive_s`` of sim time.
 
 The node is the time source: it publishes /clock and never uses sim time itself.
 """
@@ -21,6 +28,7 @@ import time
 from enum import Enum
 from typing import Any
 
+import numpy as np
 import rclpy
 from builtin_interfaces.msg import Time
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
@@ -37,7 +45,7 @@ from fairsep_common.exit_codes import (
     EXIT_OK,
     EXIT_REFUSED,
 )
-from fairsep_common.ros.executors import make_executor
+from fairsep_common.ros.executors import HotLoop, make_executor
 from fairsep_common.ros.parameters import declare, descriptor, refuse_unknown_parameters
 from fairsep_common.ros.stamps import time_msg
 from fairsep_common.ros.topics import (
@@ -119,6 +127,11 @@ EVENT_HANDSHAKE = descriptor(
 )
 HANDSHAKE_TIMEOUT = descriptor("wall time to wait for the separation handshake [s]")
 PROGRESS_PERIOD = descriptor("wall time between progress log lines and run status [s]")
+DISTURBANCE_KEEP_ALIVE = descriptor(
+    "the aero disturbance is published when it changes and at least every this much sim time"
+    " (a keep-alive); 0 = at every step [s]",
+    constraints=">= 0",
+)
 
 
 class Phase(Enum):
@@ -160,6 +173,9 @@ class SimulatorNode(Node):
             declare(self, "handshake_timeout_s", 1.0, HANDSHAKE_TIMEOUT)
         )
         self.progress_period_s = float(declare(self, "progress_period_s", 2.0, PROGRESS_PERIOD))
+        disturbance_keep_alive_s = float(
+            declare(self, "disturbance_keep_alive_s", 0.1, DISTURBANCE_KEEP_ALIVE)
+        )
         refuse_unknown_parameters(self)
         if self.mode not in MODES:
             raise ValueError(f"parameter 'mode' must be one of {MODES}, got {self.mode!r}")
@@ -171,6 +187,11 @@ class SimulatorNode(Node):
         ):
             if not (math.isfinite(value) and value > 0.0):
                 raise ValueError(f"parameter '{name}' must be finite and > 0, got {value}")
+        if not (math.isfinite(disturbance_keep_alive_s) and disturbance_keep_alive_s >= 0.0):
+            raise ValueError(
+                "parameter 'disturbance_keep_alive_s' must be finite and >= 0, got"
+                f" {disturbance_keep_alive_s}"
+            )
         if substeps < 1:
             raise ValueError(f"parameter 'substeps' must be >= 1, got {substeps}")
         self.sim = Simulation(
@@ -195,10 +216,10 @@ class SimulatorNode(Node):
         self.status_pub = self.create_publisher(
             DiagnosticArray, SIMULATOR_STATUS_TOPIC, run_status_qos()
         )
-        self.create_subscription(
+        self.command_sub = self.create_subscription(
             ElevatorCommand, ELEVATOR_COMMAND_TOPIC, self._on_command, stream_qos()
         )
-        self.create_subscription(
+        self.status_sub = self.create_subscription(
             ControllerStatus, CONTROLLER_STATUS_TOPIC, self._on_status, stream_qos()
         )
 
@@ -224,8 +245,19 @@ class SimulatorNode(Node):
         self._started_at = time.monotonic()
         self._wall_start = 0.0
         self._next_progress = 0.0
-        period = 1.0 / control_rate_hz if self.mode == "realtime" else 0.01
-        self.create_timer(period, self._on_timer)
+        self.control_period_s = 1.0 / control_rate_hz
+        #: Disturbance keep-alive in steps (0: every step), and the last one published.
+        self._keep_alive_steps = round(disturbance_keep_alive_s * control_rate_hz)
+        self._last_disturbance: Any = None
+        self._last_disturbance_step = -1
+        self.disturbances_published = 0
+        #: Wall time from publishing a step's state to receiving its command [s], per step
+        #: (nan: no command for that step).
+        self.latency_s = np.full(self.sim.n_steps + 1, np.nan)
+        #: Realtime: states published more than half a period behind their schedule.
+        self.behind_schedule = 0
+        self._max_behind_s = 0.0
+        self.create_timer(0.01, self._on_timer)
         self.get_logger().info(
             f"scenario {self.scenario_name}: {self.sim.n_steps} steps at {control_rate_hz:g} Hz,"
             f" {substeps} substeps, separation t0 = {separation_time_s:g} s, mode {self.mode}"
@@ -277,6 +309,9 @@ class SimulatorNode(Node):
         current = self.current
         if current is None or command.step != current.step:
             return  # an answer to an old step (after a timeout) or before the start
+        if self.fresh_command:
+            return  # a second answer to the same step: the first one is flown
+        self.latency_s[current.step] = time.monotonic() - self._published_at
         if self._missed_in_episode:
             self._commands_resumed(command.step)
         if not math.isfinite(command.delta_e):
@@ -325,20 +360,9 @@ class SimulatorNode(Node):
                 )
                 self._release_pending()
             return
-        if self.phase is not Phase.AWAITING_COMMAND:
-            return
-        if self.mode == "realtime":
-            if not self.fresh_command:
-                self.late_commands += 1
-                # A lagging realtime controller still answers (older steps): look at the graph
-                # only when nothing at all arrived since the last look.
-                if self.commands_received != self._received_at_check:
-                    self._received_at_check = self.commands_received
-                    self._silent_since = now
-                elif self._controller_departed(now):
-                    return
-            self._advance()
-        elif now - self._published_at > self.command_timeout_s:
+        if self.phase is not Phase.AWAITING_COMMAND or self.mode == "realtime":
+            return  # realtime ticks come from run_once's schedule
+        if now - self._published_at > self.command_timeout_s:
             if self._controller_departed(now):
                 return
             self.missed_commands += 1
@@ -350,6 +374,51 @@ class SimulatorNode(Node):
                     f" (the run ends if none arrives for {self.departure_timeout_s:g} s)"
                 )
             self._advance()
+
+    def _realtime_tick(self, now: float) -> None:
+        """Fly the step whose tick has come: its own command if it arrived, else held (late)."""
+        if not self.fresh_command:
+            self.late_commands += 1
+            # A lagging realtime controller still answers (older steps): look at the graph
+            # only when nothing at all arrived since the last look.
+            if self.commands_received != self._received_at_check:
+                self._received_at_check = self.commands_received
+                self._silent_since = now
+            elif self._controller_departed(now):
+                return
+        self._advance()
+
+    # --- the loop -----------------------------------------------------------------------------
+    def run_once(self, loop: HotLoop) -> None:
+        """One round of the main loop: wait for what the current phase needs, then act."""
+        if self.phase is Phase.WAITING_FOR_PEERS:
+            loop.executor.spin_once(timeout_sec=0.01)  # the 10 ms timer starts the run
+            return
+        if self.mode == "realtime" and self.phase is Phase.AWAITING_COMMAND:
+            current = self.current
+            assert current is not None
+            tick_at = self._wall_start + (current.step + 1) * self.control_period_s
+            now = time.monotonic()
+            if now < tick_at:
+                if not self.fresh_command:
+                    loop.wait(
+                        (self.command_sub,), min(tick_at - now, loop.seconds_to_housekeeping())
+                    )
+                else:  # nothing to wait for but the tick (commands for later steps are ignored)
+                    time.sleep(min(tick_at - now, loop.seconds_to_housekeeping()))
+                loop.housekeeping()
+                return
+            behind_s = now - tick_at
+            if behind_s > 0.5 * self.control_period_s:
+                self.behind_schedule += 1
+            self._max_behind_s = max(self._max_behind_s, behind_s)
+            self._realtime_tick(now)
+            return
+        if self.phase is Phase.AWAITING_COMMAND:
+            loop.wait((self.command_sub,), loop.seconds_to_housekeeping())
+        elif self.phase is Phase.AWAITING_EVENT_ACK:
+            loop.wait((self.status_sub, self.command_sub), loop.seconds_to_housekeeping())
+        loop.housekeeping()
 
     def _controller_departed(self, now: float) -> bool:
         """End the run if the controller has left: no command publisher, or none for too long.
@@ -431,9 +500,19 @@ class SimulatorNode(Node):
         self.phase = Phase.AWAITING_COMMAND
         self._published_at = time.monotonic()
         self.state_pub.publish(self._state_msg(output, stamp))
-        # The disturbance is informational (nobody waits for it): publishing it after the state
-        # takes it off the lockstep loop's critical path (it overlaps the controller's work).
-        self.disturbance_pub.publish(self._disturbance_msg(output, stamp))
+        # The disturbance is informational (nobody waits for it): published after the state
+        # (off the critical path, it overlaps the controller's work), and only when it changes
+        # or the keep-alive is due, and at the last step; `analyze` holds it between messages.
+        values = output.disturbance
+        if (
+            values != self._last_disturbance
+            or output.step - self._last_disturbance_step >= self._keep_alive_steps
+            or output.step >= self.sim.n_steps
+        ):
+            self.disturbance_pub.publish(self._disturbance_msg(output, stamp))
+            self._last_disturbance = values
+            self._last_disturbance_step = output.step
+            self.disturbances_published += 1
         self._report_progress(output)
 
     def wait_for_delivery(self, timeout_s: float = 1.0) -> bool:
@@ -463,13 +542,41 @@ class SimulatorNode(Node):
         self.phase = Phase.DONE
         elapsed = max(time.monotonic() - self._wall_start, 1e-9)
         sim_time = self.current.t_s if self.current else 0.0
+        latency = self.latency_stats()
         self.get_logger().info(
             f"done: {self.sim.n_steps} steps, sim {sim_time:.3f} s in {elapsed:.2f} s wall"
             f" (real-time factor {sim_time / elapsed:.2f}), missed commands"
             f" {self.missed_commands}, late commands {self.late_commands}, handshake timeouts"
-            f" {self.handshake_timeouts}"
+            f" {self.handshake_timeouts}; state->command latency p50"
+            f" {1e3 * latency['p50_s']:.3f} ms, p99 {1e3 * latency['p99_s']:.3f} ms, max"
+            f" {1e3 * latency['max_s']:.3f} ms over {latency['answered']} steps;"
+            f" {self.disturbances_published} disturbance messages"
+            + (
+                f"; {self.behind_schedule} states published > half a period late (worst"
+                f" {1e3 * self._max_behind_s:.3f} ms)"
+                if self.mode == "realtime"
+                else ""
+            )
         )
         self._publish_status(self.sim.n_steps, sim_time, sim_time / elapsed, done=True)
+
+    def latency_stats(self) -> dict[str, Any]:
+        """State->command latency over the steps answered: published state to command received.
+
+        Wall time in the simulator, from just before the state of step k is published to the
+        receipt of the ElevatorCommand of step k (the first one; later answers are ignored).
+        Steps flown: every step but the last (whose state is published, never flown).
+        """
+        flown = self.latency_s[: self.sim.n_steps]
+        answered = flown[np.isfinite(flown)]
+        nan = math.nan
+        return {
+            "steps_flown": int(flown.size),
+            "answered": int(answered.size),
+            "p50_s": float(np.percentile(answered, 50)) if answered.size else nan,
+            "p99_s": float(np.percentile(answered, 99)) if answered.size else nan,
+            "max_s": float(answered.max()) if answered.size else nan,
+        }
 
     def _report_progress(self, output: StepOutput) -> None:
         now = time.monotonic()
@@ -492,6 +599,23 @@ class SimulatorNode(Node):
             "real_time_factor": repr(float(rtf)),
             "done": "true" if done else "false",
         }
+        if done:  # the run's loop figures (scenario writes them into summary.json)
+            latency = self.latency_stats()
+            flown = max(latency["steps_flown"], 1)
+            values |= {
+                "mode": self.mode,
+                "late_commands": str(self.late_commands),
+                "missed_commands": str(self.missed_commands),
+                "handshake_timeouts": str(self.handshake_timeouts),
+                "fresh_share": repr((flown - self.late_commands - self.missed_commands) / flown),
+                "latency_p50_s": repr(latency["p50_s"]),
+                "latency_p99_s": repr(latency["p99_s"]),
+                "latency_max_s": repr(latency["max_s"]),
+                "latency_answered": str(latency["answered"]),
+                "behind_schedule": str(self.behind_schedule),
+                "max_behind_schedule_s": repr(self._max_behind_s),
+                "disturbance_messages": str(self.disturbances_published),
+            }
         status = DiagnosticStatus(
             level=DiagnosticStatus.OK,
             name="simulator",
@@ -563,8 +687,9 @@ def main(args: list[str] | None = None) -> None:
         node = SimulatorNode()
         executor = make_executor()
         executor.add_node(node)
+        loop = HotLoop(node, executor)
         while rclpy.ok() and node.phase is not Phase.DONE:
-            executor.spin_once(timeout_sec=0.1)
+            node.run_once(loop)
         code = node.exit_code
         node.wait_for_delivery()
     except (KeyboardInterrupt, ExternalShutdownException):

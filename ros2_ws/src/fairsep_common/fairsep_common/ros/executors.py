@@ -1,16 +1,151 @@
-"""The executor fairsep's nodes spin in.
+"""How fairsep's nodes wait: a take-based hot loop beside the classic executor.
 
-The classic ``SingleThreadedExecutor``. rclpy's experimental ``EventsExecutor`` (Kilted) was
-tried and rejected: with the controller on sim time it went into a 100 % CPU busy loop and
-stopped answering after about a thousand lockstep steps, and it fails on callbacks that take a
-MessageInfo argument (docs/ros.md, "Executor").
+The per-step path of the simulator (the command) and of the controller (the state) does not go
+through an executor. :class:`HotLoop` waits in one wait set, created once, that holds only the
+subscriptions the step waits for; when it wakes it takes every pending message of those
+subscriptions (``take_message``: message + MessageInfo, one C call) and hands each to the
+subscription's own callback, with or without the MessageInfo exactly as rclpy's executor would.
+Everything else of the node (parameter services, timers, the /clock subscription of its time
+source, QoS-event handlers, the subscriptions of the hot loop too) is served by the classic
+``SingleThreadedExecutor`` in :meth:`HotLoop.housekeeping`, a non-blocking ``spin_once`` at a
+low rate (every ``housekeeping_period_s`` of wall time, 50 Hz by default).
+
+Why not an executor per step: ``SingleThreadedExecutor.spin_once`` rebuilds its wait set from
+every entity of the node on every call (six parameter services, the time source's /clock
+subscription, an event handler per endpoint), about a fifth of each process's loop in
+bench/profile_step.py; a node on sim time is also woken by every /clock message. rclpy's
+experimental ``EventsExecutor`` was tried and rejected (docs/ros.md, "Executor").
+
+Integrity guards belong at the top of the subscription callbacks: both paths (hot loop and
+executor) call those callbacks, with the MessageInfo when the callback takes a second argument.
 """
 
 from __future__ import annotations
 
-from rclpy.executors import Executor, SingleThreadedExecutor
+import time
+from collections.abc import Sequence
+from typing import Any
+
+from rclpy.executors import Executor, ShutdownException, SingleThreadedExecutor, TimeoutException
+from rclpy.impl.implementation_singleton import rclpy_implementation as _rclpy
+from rclpy.node import Node
+from rclpy.subscription import Subscription
+
+#: Wall time between two housekeeping spins (services, timers, /clock, events) [s].
+HOUSEKEEPING_PERIOD_S = 0.02
+#: Most callbacks one housekeeping round runs (``spin_once`` runs one per call).
+HOUSEKEEPING_CALLBACKS = 8
 
 
 def make_executor() -> Executor:
-    """The executor every fairsep node spins in."""
+    """The executor every fairsep node spins in (for everything off the hot path)."""
     return SingleThreadedExecutor()
+
+
+class HotLoop:
+    """Wait for a few subscriptions only; serve the rest of the node at a low rate.
+
+    Args:
+        node: the node whose subscriptions are waited for.
+        executor: the executor the node was added to (serves everything else).
+        housekeeping_period_s: wall time between two housekeeping spins.
+    """
+
+    def __init__(
+        self,
+        node: Node,
+        executor: Executor,
+        housekeeping_period_s: float = HOUSEKEEPING_PERIOD_S,
+    ) -> None:
+        self.node = node
+        self.executor = executor
+        self.housekeeping_period_s = housekeeping_period_s
+        self._wait_sets: dict[int, Any] = {}
+        self._next_housekeeping = 0.0
+        #: Wake-ups of :meth:`wait` and messages it dispatched (bench/profile_step.py reads them).
+        self.wakeups = 0
+        self.dispatched = 0
+
+    def _wait_set(self, count: int) -> Any:
+        wait_set = self._wait_sets.get(count)
+        if wait_set is None:
+            context = self.node.context.handle
+            with context:
+                wait_set = _rclpy.WaitSet(count, 0, 0, 0, 0, 0, context)
+            self._wait_sets[count] = wait_set
+        return wait_set
+
+    def wait(self, subscriptions: Sequence[Subscription[Any]], timeout_s: float) -> int:
+        """Wait up to ``timeout_s`` for a message on ``subscriptions``; dispatch all pending.
+
+        Subscriptions are served in the order given (e.g. separation before state). Returns
+        the number of messages dispatched (0 on a timeout).
+        """
+        dispatched = self.take_pending(subscriptions)
+        if dispatched:
+            return dispatched
+        wait_set = self._wait_set(len(subscriptions))
+        wait_set.clear_entities()
+        handles = [subscription.handle for subscription in subscriptions]
+        for handle in handles:
+            handle.__enter__()
+        try:
+            for handle in handles:
+                wait_set.add_subscription(handle)
+            wait_set.wait(max(int(timeout_s * 1e9), 0))
+        finally:
+            for handle in handles:
+                handle.__exit__(None, None, None)
+        self.wakeups += 1
+        return self.take_pending(subscriptions)
+
+    def take_pending(self, subscriptions: Sequence[Subscription[Any]]) -> int:
+        """Take every pending message of ``subscriptions`` and run its callback; the count."""
+        dispatched = 0
+        for subscription in subscriptions:
+            with_info = subscription._callback_type is Subscription.CallbackType.WithMessageInfo
+            while True:
+                with subscription.handle:
+                    taken = subscription.handle.take_message(
+                        subscription.msg_type, subscription.raw
+                    )
+                if taken is None:
+                    break
+                dispatched += 1
+                if with_info:
+                    subscription.callback(*taken)
+                else:
+                    subscription.callback(taken[0])
+        self.dispatched += dispatched
+        return dispatched
+
+    def housekeeping_due(self) -> bool:
+        """True when the next housekeeping spin is due (wall time)."""
+        return time.monotonic() >= self._next_housekeeping
+
+    def housekeeping(self, force: bool = False) -> int:
+        """Serve the node's other entities without blocking (once per period, or now if forced).
+
+        Runs every callback that is ready at this moment (at most HOUSEKEEPING_CALLBACKS);
+        returns how many ran.
+        """
+        now = time.monotonic()
+        if not force and now < self._next_housekeeping:
+            return 0
+        self._next_housekeeping = now + self.housekeeping_period_s
+        ran = 0
+        while ran < HOUSEKEEPING_CALLBACKS:
+            try:
+                handler, _entity, _node = self.executor.wait_for_ready_callbacks(timeout_sec=0.0)
+            except (TimeoutException, ShutdownException):
+                break
+            handler()
+            exception = handler.exception()
+            if exception is not None:
+                raise exception
+            ran += 1
+        return ran
+
+    def seconds_to_housekeeping(self) -> float:
+        """Wall time until the next housekeeping spin is due [s] (>= 0)."""
+        return max(self._next_housekeeping - time.monotonic(), 0.0)
