@@ -70,6 +70,8 @@ class HotLoop:
         wait_set = self._wait_sets.get(count)
         if wait_set is None:
             context = self.node.context.handle
+            if context is None:
+                raise RuntimeError("the node's context is not initialised")
             with context:
                 wait_set = _rclpy.WaitSet(count, 0, 0, 0, 0, 0, context)
             self._wait_sets[count] = wait_set
@@ -104,18 +106,20 @@ class HotLoop:
         dispatched = 0
         for subscription in subscriptions:
             with_info = subscription._callback_type is Subscription.CallbackType.WithMessageInfo
+            callback: Any = subscription.callback
             while True:
                 with subscription.handle:
-                    taken = subscription.handle.take_message(
+                    # None when nothing is pending (the stub's return type omits it)
+                    taken: tuple[Any, Any] | None = subscription.handle.take_message(
                         subscription.msg_type, subscription.raw
                     )
                 if taken is None:
                     break
                 dispatched += 1
                 if with_info:
-                    subscription.callback(*taken)
+                    callback(*taken)
                 else:
-                    subscription.callback(taken[0])
+                    callback(taken[0])
         self.dispatched += dispatched
         return dispatched
 
