@@ -19,6 +19,7 @@ from pathlib import Path
 
 from fairsep_analysis.analysis import Analysis, AnalysisOptions, analyze_flight
 from fairsep_analysis.report import render_markdown, write_metrics
+from fairsep_common.bag.latency import state_command_latency
 from fairsep_common.bag.metadata import METADATA_FILE
 from fairsep_common.bag.reader import read_flight
 from fairsep_common.errors import FairsepError
@@ -77,6 +78,20 @@ def incomplete_reasons(metrics: dict[str, object], summary: dict[str, object]) -
     return reasons
 
 
+def loop_timing(bag_dir: Path) -> dict[str, object]:
+    """State->command latency from the bag's publish stamps; the simulator's loop figures.
+
+    ``state_to_command_latency_ms`` is read from the bag (fairsep_common.bag.latency); the
+    round trip, the share of steps flown with their own command and the late steps come from
+    the run's ``summary.json`` when there is one (``loop``, written by ``scenario``).
+    """
+    timing: dict[str, object] = {"state_to_command_latency_ms": state_command_latency(bag_dir)}
+    loop = run_summary(bag_dir).get("loop")
+    if isinstance(loop, dict):
+        timing["simulator"] = loop
+    return timing
+
+
 def analyse_paths(
     run: Path,
     compare: Path | None = None,
@@ -95,6 +110,8 @@ def analyse_paths(
         other_bag, _, other_label = resolve_run(compare)
         runs.append((other_bag, other_label if other_label != label else f"{other_label} (2)"))
     analyses = [analyze_flight(read_flight(path), options) for path, _ in runs]
+    for analysis, (path, _) in zip(analyses, runs, strict=True):
+        analysis.metrics["timing"] = loop_timing(path)
     target = out_dir or default_out
     try:
         target.mkdir(parents=True, exist_ok=True)

@@ -85,6 +85,33 @@ def _phase_rows(metrics: dict[str, Any]) -> list[list[str]]:
     ]
 
 
+def _timing_lines(timing: dict[str, Any] | None) -> list[str]:
+    """The loop's timing: state->command latency (bag), the simulator's round trip and pacing."""
+    if not timing:
+        return []
+    latency = timing["state_to_command_latency_ms"]
+    lines = [
+        "",
+        "### Loop timing",
+        "",
+        f"State->command latency over {latency['steps']} steps (publish stamp of a step's"
+        f" command minus its state's, from the bag): p50 {_num(latency['p50_ms'])} ms, p99"
+        f" {_num(latency['p99_ms'])} ms, max {_num(latency['max_ms'])} ms.",
+    ]
+    loop = timing.get("simulator")
+    if isinstance(loop, dict):
+        trip = loop.get("round_trip_ms") or {}
+        lines += [
+            "",
+            f"Simulator ({loop.get('mode')}): round trip state published -> command received"
+            f" p50 {_num(trip.get('p50'))} ms, p99 {_num(trip.get('p99'))} ms, max"
+            f" {_num(trip.get('max'))} ms; steps flown with their own command"
+            f" {_num(100 * float(loop.get('fresh_share', math.nan)))} %, late"
+            f" {loop.get('late_steps')}, missed {loop.get('missed_steps')}.",
+        ]
+    return lines
+
+
 def _run_section(metrics: dict[str, Any], label: str, figures: Sequence[str]) -> list[str]:
     lines = [f"## {label}", "", f"Bag: `{metrics['bag']}`", ""]
     if metrics["partial"]:
@@ -139,6 +166,7 @@ def _run_section(metrics: dict[str, Any], label: str, figures: Sequence[str]) ->
         f" {lock['command_stamp_mismatches']}"
         f" command stamps differing from their state, {lock['hold_steps']} hold commands.",
     ]
+    lines += _timing_lines(metrics.get("timing"))
     lines += ["", "### Certificate along the flight", ""]
     cert = metrics["certificate"]
     if not cert["evaluated"]:

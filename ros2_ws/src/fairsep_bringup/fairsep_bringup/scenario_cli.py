@@ -39,6 +39,7 @@ from rclpy.node import Node
 from rclpy.signals import SignalHandlerOptions
 
 from fairsep_bringup.recorder_node import subscriber_node_name
+from fairsep_common.bag.latency import state_command_latency
 from fairsep_common.bag.reader import FlightLogError, format_summary, read_flight, summarise
 from fairsep_common.errors import FairsepError
 from fairsep_common.exit_codes import (
@@ -228,10 +229,13 @@ def progress_bar(fraction: float, width: int = 30) -> str:
     return "[" + "#" * filled + "-" * (width - filled) + "]"
 
 
-def follow_simulator(child: Child, monitor: RunMonitor, interactive: bool) -> float:
-    """Draw progress from the simulator's status until it exits; return its final real-time factor.
+def follow_simulator(
+    child: Child, monitor: RunMonitor, interactive: bool
+) -> tuple[float, dict[str, str]]:
+    """Draw progress from the simulator's status until it exits.
 
-    Returns NaN when the simulator ended without reporting ``done``.
+    Returns its final real-time factor (NaN when it ended without reporting ``done``) and its
+    last status values (with ``done``: the loop figures, see :func:`loop_figures`).
     """
     status: dict[str, str] = {}
     while True:
@@ -249,7 +253,45 @@ def follow_simulator(child: Child, monitor: RunMonitor, interactive: bool) -> fl
             break
     if interactive:
         print()
-    return float(status["real_time_factor"]) if status.get("done") == "true" else math.nan
+    done = status.get("done") == "true"
+    return (float(status["real_time_factor"]) if done else math.nan), status
+
+
+def loop_figures(status: dict[str, str]) -> dict[str, object]:
+    """The simulator's loop figures from its final status (docs/ros.md, "Realtime").
+
+    ``round_trip_ms``: wall time in the simulator from publishing a step's state to receiving
+    that step's command; ``fresh_share``: share of the steps flown with the command computed
+    from their own state; ``late_steps`` (realtime: flown with the previous command) and
+    ``missed_steps`` (lockstep: command timed out) as the simulator counted them.
+    """
+
+    def number(key: str) -> float:
+        try:
+            return float(status[key])
+        except (KeyError, ValueError):
+            return math.nan
+
+    def count(key: str) -> int | None:
+        value = status.get(key)
+        return int(value) if value is not None and value.isdigit() else None
+
+    return {
+        "mode": status.get("mode"),
+        "fresh_share": number("fresh_share"),
+        "late_steps": count("late_commands"),
+        "missed_steps": count("missed_commands"),
+        "handshake_timeouts": count("handshake_timeouts"),
+        "round_trip_ms": {
+            "p50": 1e3 * number("latency_p50_s"),
+            "p99": 1e3 * number("latency_p99_s"),
+            "max": 1e3 * number("latency_max_s"),
+            "steps": count("latency_answered"),
+        },
+        "states_behind_schedule": count("behind_schedule"),
+        "max_behind_schedule_ms": 1e3 * number("max_behind_schedule_s"),
+        "disturbance_messages": count("disturbance_messages"),
+    }
 
 
 def log_tail(child: Child, lines: int = 5) -> str:
@@ -349,6 +391,7 @@ def run_scenario(args: argparse.Namespace) -> int:
     code = 0
     sim_code: int | None = None
     final_rtf = math.nan
+    final_status: dict[str, str] = {}
     monitor = RunMonitor()
     try:
         if not args.no_record:
@@ -373,7 +416,7 @@ def run_scenario(args: argparse.Namespace) -> int:
         sim = start("simulator", [str(simulator), *ros_args(simulator_params)], log_dir)
         children.append(sim)
         print(f"fairsep: flying {scenario.name} ({probe.n_steps} steps) -> {run_dir}", flush=True)
-        final_rtf = follow_simulator(sim, monitor, interactive=sys.stdout.isatty())
+        final_rtf, final_status = follow_simulator(sim, monitor, interactive=sys.stdout.isatty())
         sim_code = sim.process.wait()
         if sim_code != 0:
             print(
@@ -414,12 +457,24 @@ def run_scenario(args: argparse.Namespace) -> int:
         return code or EXIT_FAILED
     summary["scenario"] = scenario.name
     summary["real_time_factor"] = final_rtf if not interrupted else math.nan
+    summary["loop"] = loop_figures(final_status)
+    summary["state_to_command_latency_ms"] = state_command_latency(bag_dir)
     summary["partial"] = interrupted
     # What `analyze` judges a cut-short flight by: the steps planned and whether all were flown.
     summary["planned_steps"] = int(probe.n_steps)
     summary["completed"] = not interrupted and sim_code == 0 and math.isfinite(final_rtf)
     (run_dir / "summary.json").write_text(json.dumps(summary, indent=2, allow_nan=True) + "\n")
-    text = format_summary(summary) + f"\nreal-time factor {summary['real_time_factor']:.2f}\n"
+    loop = summary["loop"]
+    latency = summary["state_to_command_latency_ms"]
+    text = (
+        format_summary(summary)
+        + f"\nreal-time factor {summary['real_time_factor']:.2f} ({args.mode}),"
+        + f" steps flown with their own command {100 * loop['fresh_share']:.2f} %"
+        + f"\nstate->command latency (bag publish stamps) p50 {latency['p50_ms']:.3f} ms,"
+        + f" p99 {latency['p99_ms']:.3f} ms, max {latency['max_ms']:.3f} ms;"
+        + f" round trip in the simulator p50 {loop['round_trip_ms']['p50']:.3f} ms,"
+        + f" p99 {loop['round_trip_ms']['p99']:.3f} ms, max {loop['round_trip_ms']['max']:.3f} ms\n"
+    )
     (run_dir / "summary.txt").write_text(text)
     print(text, end="")
     print(f"run: {run_dir}")

@@ -1,0 +1,81 @@
+"""State->command latency of a recorded flight, from the publish stamps the bag stores.
+
+Every message the recorder writes carries ``publish_time``: the publisher's source time stamp
+(system clock, the same clock for every process on the machine). Per step k the latency is the
+publish time of the (first) ElevatorCommand of step k minus that of the VehicleState of step k:
+from the simulator writing the state to the controller writing its answer (delivery to the
+controller, its take, the law, building and writing the command). The command's way back to the
+simulator is not in the bag; the simulator measures that round trip itself (its run status).
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+from typing import Any, Literal
+
+import numpy as np
+
+from fairsep_common.bag.metadata import BagError, find_mcap_file
+
+STATE_TOPIC = "/fairsep/state"
+COMMAND_TOPIC = "/fairsep/elevator_cmd"
+
+
+def header_step(cdr: bytes) -> int:
+    """The ``step`` (uint64) right after a std_msgs/Header in a serialized message.
+
+    VehicleState and ElevatorCommand both start ``Header header`` (stamp: int32 + uint32,
+    frame_id: string) then ``uint64 step``; CDR aligns the uint64 to 8 bytes from the payload
+    start (after the 4-byte encapsulation header). Byte order from the encapsulation header.
+    """
+    order: Literal["little", "big"] = "little" if cdr[1] & 1 else "big"
+    offset = 4 + 8
+    length = int.from_bytes(cdr[offset : offset + 4], order)
+    offset += 4 + length
+    offset += -(offset - 4) % 8
+    return int.from_bytes(cdr[offset : offset + 8], order)
+
+
+def publish_times(bag_dir: Path | str) -> dict[str, dict[int, int]]:
+    """{topic: {step: publish time [ns] of its first message}} for state and command.
+
+    Raises:
+        BagError: no readable MCAP file in ``bag_dir``.
+    """
+    from mcap.reader import make_reader  # noqa: PLC0415  (only needed here)
+
+    mcap_path = find_mcap_file(Path(bag_dir))
+    found: dict[str, dict[int, int]] = {STATE_TOPIC: {}, COMMAND_TOPIC: {}}
+    with mcap_path.open("rb") as stream:
+        messages = make_reader(stream).iter_messages(
+            topics=[STATE_TOPIC, COMMAND_TOPIC], log_time_order=False
+        )
+        for _schema, channel, message in messages:
+            found[channel.topic].setdefault(header_step(message.data), int(message.publish_time))
+    return found
+
+
+def state_command_latency(bag_dir: Path | str) -> dict[str, Any]:
+    """p50/p99/max of the state->command latency [ms] over the steps with both messages.
+
+    Returns a JSON-ready mapping (``steps``: how many steps were measured; NaN figures when
+    none, or when the bag cannot be read: ``error`` says why).
+    """
+    nan = math.nan
+    try:
+        times = publish_times(bag_dir)
+    except (BagError, OSError, ValueError, IndexError) as error:
+        return {"steps": 0, "p50_ms": nan, "p99_ms": nan, "max_ms": nan, "error": str(error)}
+    states, commands = times[STATE_TOPIC], times[COMMAND_TOPIC]
+    steps = sorted(set(states) & set(commands))
+    latency_ms = np.array([(commands[k] - states[k]) * 1e-6 for k in steps], dtype=float)
+    if not latency_ms.size:
+        return {"steps": 0, "p50_ms": nan, "p99_ms": nan, "max_ms": nan}
+    return {
+        "steps": int(latency_ms.size),
+        "p50_ms": float(np.percentile(latency_ms, 50)),
+        "p99_ms": float(np.percentile(latency_ms, 99)),
+        "max_ms": float(latency_ms.max()),
+        "definition": "publish time of step k's command minus that of step k's state (bag)",
+    }
