@@ -77,6 +77,8 @@ from fairsep_sim.core.scenario import load_scenario
 from fairsep_sim.core.simulation import Simulation, StepOutput
 
 MODES = ("lockstep", "realtime")
+#: Realtime: housekeeping waits for a step whose command is in hand, at most this long [s].
+HOUSEKEEPING_LIMIT_S = 0.1
 #: Topics a recorder must subscribe to before the run starts (``wait_for_subscriber_node``).
 LOOP_TOPICS = frozenset(
     {
@@ -257,6 +259,8 @@ class SimulatorNode(Node):
         #: Realtime: states published more than half a period behind their schedule.
         self.behind_schedule = 0
         self._max_behind_s = 0.0
+        #: Realtime: the next step, flown as soon as its command arrived (published at its tick).
+        self._prepared: StepOutput | None = None
         self.create_timer(0.01, self._on_timer)
         self.get_logger().info(
             f"scenario {self.scenario_name}: {self.sim.n_steps} steps at {control_rate_hz:g} Hz,"
@@ -319,8 +323,14 @@ class SimulatorNode(Node):
         else:
             self.last_command_rad = float(command.delta_e)
         self.fresh_command = True
-        if self.mode == "lockstep" and self.phase is Phase.AWAITING_COMMAND:
+        if self.phase is not Phase.AWAITING_COMMAND:
+            return
+        if self.mode == "lockstep":
             self._advance()
+        elif not self.sim.done:
+            # Realtime: fly the step now, publish its state at its tick (the tick then costs
+            # only the publication, and the step's physics is off the next round trip).
+            self._prepared = self.sim.step(self.last_command_rad)
 
     def _on_status(self, status: ControllerStatus) -> None:
         self.acknowledged_phase = max(self.acknowledged_phase, int(status.separation_phase))
@@ -386,7 +396,11 @@ class SimulatorNode(Node):
                 self._silent_since = now
             elif self._controller_departed(now):
                 return
-        self._advance()
+        prepared, self._prepared = self._prepared, None
+        if prepared is not None:
+            self._publish(prepared)
+        else:
+            self._advance()
 
     # --- the loop -----------------------------------------------------------------------------
     def run_once(self, loop: HotLoop) -> None:
@@ -401,13 +415,16 @@ class SimulatorNode(Node):
             now = time.monotonic()
             if now < tick_at:
                 if not self.fresh_command:
-                    loop.wait(
-                        (self.command_sub,), min(tick_at - now, loop.seconds_to_housekeeping())
-                    )
-                else:  # nothing to wait for but the tick (commands for later steps are ignored)
-                    time.sleep(min(tick_at - now, loop.seconds_to_housekeeping()))
-                loop.housekeeping()
+                    loop.wait((self.command_sub,), tick_at - now)
+                # With the step's command in hand there is slack until the tick: housekeeping
+                # then (or when long overdue), never while a command may be on its way.
+                if self.fresh_command or now - loop.last_housekeeping > HOUSEKEEPING_LIMIT_S:
+                    loop.housekeeping()
+                if self.fresh_command:  # nothing to wait for but the tick
+                    time.sleep(max(tick_at - time.monotonic(), 0.0))
                 return
+            if not self.fresh_command:  # a command that came at the last moment
+                loop.take_pending((self.command_sub,))
             behind_s = now - tick_at
             if behind_s > 0.5 * self.control_period_s:
                 self.behind_schedule += 1

@@ -62,6 +62,8 @@ class HotLoop:
         self.housekeeping_period_s = housekeeping_period_s
         self._wait_sets: dict[int, Any] = {}
         self._next_housekeeping = 0.0
+        #: Wall time (monotonic) of the last housekeeping spin.
+        self.last_housekeeping = time.monotonic()
         #: Wake-ups of :meth:`wait` and messages it dispatched (bench/profile_step.py reads them).
         self.wakeups = 0
         self.dispatched = 0
@@ -137,6 +139,7 @@ class HotLoop:
         if not force and now < self._next_housekeeping:
             return 0
         self._next_housekeeping = now + self.housekeeping_period_s
+        self.last_housekeeping = now
         ran = 0
         while ran < HOUSEKEEPING_CALLBACKS:
             try:
