@@ -12,7 +12,8 @@
 2. The processes: one recorded lockstep run of ``scenario --duration-s 5`` sampled by py-spy
    (``--subprocesses --idle --nonblocking``), every sample of a process's loop classified by its
    stack: physics, simulator records, control law, message building, publish, take
-   (deserialise), wait (in the wait set), executor overhead (the rest of ``spin_once``), recorder
+   (deserialise), wait (in the wait set), executor overhead (the rest of ``spin_once``, or of
+   the hot loop: ``HotLoop`` in fairsep_common.ros.executors, its housekeeping included), recorder
    take+write, and the recorder's writer thread waiting. Printed as shares of the loop's samples
    and as µs per step (samples / rate / steps). The sampler slows the loop (its real-time factor is
    printed): read the shares, not the absolute numbers, for the processes.
@@ -195,7 +196,7 @@ def classify(frames: list[str], wait_lines: set[int]) -> str | None:
     text = ";".join(frames)
     if "BackgroundBagWriter._run" in text:
         return WRITER[1] if frames[-1].startswith("Condition.wait") else WRITER[0]
-    if "spin_once" not in text:
+    if not re.search(r"spin_once|HotLoop\.|run_once", text):
         return None
     if "fairsep_sim/core/kernel.py" in text or "Simulation._advance" in text:
         return "physics"
@@ -209,12 +210,16 @@ def classify(frames: list[str], wait_lines: set[int]) -> str | None:
         return "recorder take+write"
     if re.search(r"_msg \(|fairsep_msgs/msg/|(Simulator|Controller)Node\.", text):
         return "message building"  # and the callbacks' own bookkeeping
-    if re.search(r"Executor\._take_subscription \(", text):
+    if re.search(r"Executor\._take_subscription \(", text) or frames[-1].startswith(
+        "HotLoop.take_pending ("
+    ):
         return "take (deserialise)"
+    if frames[-1].startswith(("HotLoop.wait (", "sleep (")):
+        return "wait"  # in the hot loop's wait set (or realtime: sleeping until the tick)
     match = re.match(r"Executor\._wait_for_ready_callbacks \(rclpy/executors\.py:(\d+)", frames[-1])
     if match and int(match[1]) in wait_lines:
         return "wait"
-    if "rclpy/" in text:
+    if "rclpy/" in text or "HotLoop." in text:
         return "executor overhead"
     return "other"
 

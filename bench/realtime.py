@@ -6,6 +6,8 @@ time by default, separation at half time) and reads the run's ``summary.json``:
 * ``rtf``: the simulator's real-time factor (sim time / wall time of the loop), target 1.00 ± 0.01;
 * ``fresh``: share of the steps flown with the command computed from their own state (the rest
   were flown with the previous command: late), target >= 0.995;
+* (simulator and controller under SCHED_FIFO at ``--realtime-priority``, 50 by default; 0 for
+  normal scheduling: see docs/ros.md, "Realtime")
 * ``p99_ms``: 99th percentile of the round trip in the simulator (state published -> its
   command received), which must stay under one control period for a step to be fresh; the
   state->command latency from the bag's publish stamps is printed beside it.
@@ -38,15 +40,25 @@ def main() -> int:
     cli.add_argument("--control-rate-hz", type=float, default=1000.0)
     cli.add_argument("--scenario", default="separation-nonlinear")
     cli.add_argument("--no-record", action="store_true", help="without the recorder")
+    cli.add_argument(
+        "--realtime-priority",
+        type=int,
+        default=50,
+        help="SCHED_FIFO priority of simulator and controller (scenario --realtime-priority;"
+        " 0 = normal scheduling)",
+    )
     cli.add_argument("--domain-id", type=int, default=10 + os.getpid() % 90)
+    cli.add_argument("--runs-dir", type=Path, help="keep the run here (default: a temporary one)")
     args = cli.parse_args()
     load_before = os.getloadavg()
-    with tempfile.TemporaryDirectory(prefix="fairsep-realtime-") as tmp:
+    with tempfile.TemporaryDirectory(prefix="fairsep-realtime-") as scratch:
+        tmp = str(args.runs_dir or scratch)
         command = [
             str(SCENARIO), "--scenario", args.scenario, "--mode", "realtime",
             "--duration-s", str(args.duration_s), "--separation-time-s", str(args.duration_s / 2),
             "--control-rate-hz", str(args.control_rate_hz), "--runs-dir", tmp,
             "--progress-period-s", "100", "--domain-id", str(args.domain_id),
+            "--realtime-priority", str(args.realtime_priority),
         ]  # fmt: skip
         if GAINS.is_file():
             command += ["--gains", str(GAINS)]
@@ -59,7 +71,7 @@ def main() -> int:
         if args.no_record:
             print("realtime.py: --no-record writes no summary.json; see the simulator log")
             return 0
-        (summary_path,) = Path(tmp).glob("*/summary.json")
+        summary_path = max(Path(tmp).glob("*/summary.json"), key=lambda p: p.stat().st_mtime)
         summary = json.loads(summary_path.read_text())
     loop = summary["loop"]
     trip = loop["round_trip_ms"]
@@ -68,7 +80,8 @@ def main() -> int:
     print(
         f"machine: {time.strftime('%Y-%m-%d %H:%M')} UTC, load average {load_before[0]:.2f} before,"
         f" {load_after[0]:.2f} after ({os.cpu_count()} CPUs); scenario {args.scenario},"
-        f" {args.duration_s:g} s at {args.control_rate_hz:g} Hz, recorded; {wall_s:.1f} s wall"
+        f" {args.duration_s:g} s at {args.control_rate_hz:g} Hz, recorded, realtime priority"
+        f" {args.realtime_priority}; {wall_s:.1f} s wall"
     )
     steps = trip["steps"]
     print(

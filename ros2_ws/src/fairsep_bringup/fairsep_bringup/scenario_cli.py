@@ -368,6 +368,8 @@ def run_scenario(args: argparse.Namespace) -> int:
         "u_trim_rad": u_trim,
         "design": args.design,
     }
+    if args.mode == "realtime" and args.realtime_priority:
+        controller_params["realtime_priority"] = int(args.realtime_priority)
     controller_argv = [str(controller)]
     if args.gains:
         controller_argv += ["--ros-args", "--params-file", str(Path(args.gains).resolve())]
@@ -386,6 +388,8 @@ def run_scenario(args: argparse.Namespace) -> int:
         "start_delay_s": 0.0 if args.no_record else 0.5,
         "progress_period_s": float(args.progress_period_s),
     }
+    if args.mode == "realtime" and args.realtime_priority:
+        simulator_params["realtime_priority"] = int(args.realtime_priority)
     children: list[Child] = []
     interrupted = False
     code = 0
@@ -494,6 +498,15 @@ def parser() -> argparse.ArgumentParser:
         "--design", default="default", help="design to synthesise when --gains is absent"
     )
     cli.add_argument("--mode", choices=("lockstep", "realtime"), default="lockstep")
+    cli.add_argument(
+        "--realtime-priority",
+        type=int,
+        default=0,
+        choices=range(100),
+        metavar="0..99",
+        help="--mode realtime: run simulator and controller under SCHED_FIFO at this priority"
+        " (docs/ros.md, 'Realtime'); 0 = normal scheduling",
+    )
     cli.add_argument("--control-rate-hz", type=float, default=1000.0)
     cli.add_argument("--substeps", type=int, default=4)
     cli.add_argument("--duration-s", type=float, default=None, help="default: the scenario's")

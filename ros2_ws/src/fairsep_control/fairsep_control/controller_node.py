@@ -42,7 +42,7 @@ from fairsep_common.exit_codes import EXIT_INVALID_INPUT, EXIT_OK
 from fairsep_common.feedback import SwitchingStateFeedback
 from fairsep_common.gains_file import PARAMETER_PREFIX, design_to_parameters
 from fairsep_common.phases import DEFAULT_TRIGGER_PHASE
-from fairsep_common.ros.executors import HotLoop, make_executor
+from fairsep_common.ros.executors import HotLoop, make_executor, request_realtime_priority
 from fairsep_common.ros.parameters import (
     ParameterError,
     declare,
@@ -135,6 +135,11 @@ DIAGNOSTIC_PERIOD = descriptor(
     read_only=False,
     integer_range=(1, 2**31 - 1),
 )
+REALTIME_PRIORITY = descriptor(
+    "run the node's threads under SCHED_FIFO at this priority (1..99), for a realtime run on a"
+    " loaded machine; 0 = normal scheduling (never for lockstep, whose loop never sleeps)",
+    integer_range=(0, 99),
+)
 GAIN_SET = descriptor(
     "the certified gain set (a gains file from 'synthesize', passed with --params-file);"
     " re-certified at start-up"
@@ -176,6 +181,7 @@ class ControllerNode(Node):
             declare(self, "diagnostic_period_steps", 1000, DIAGNOSTIC_PERIOD)
         )
         self.status_period_steps = int(declare(self, "status_period_steps", 10, STATUS_PERIOD))
+        self.realtime_priority = int(declare(self, "realtime_priority", 0, REALTIME_PRIORITY))
         overrides = declare_overrides(self, PARAMETER_PREFIX, GAIN_SET)
         refuse_unknown_parameters(self, allowed_prefixes=(PARAMETER_PREFIX,))
 
@@ -407,6 +413,8 @@ def main(args: list[str] | None = None) -> None:
         # Per step: one wake-up, on the state (separation events in the same wait set); the
         # rest of the node (parameter services, /clock, events) at the housekeeping rate.
         loop = HotLoop(node, executor)
+        if node.realtime_priority:
+            node.get_logger().info(request_realtime_priority(node.realtime_priority))
         while not stop_requested and rclpy.ok():
             loop.wait(node.hot_subscriptions, loop.seconds_to_housekeeping())
             loop.housekeeping()

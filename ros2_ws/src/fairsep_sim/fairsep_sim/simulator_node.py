@@ -45,7 +45,7 @@ from fairsep_common.exit_codes import (
     EXIT_OK,
     EXIT_REFUSED,
 )
-from fairsep_common.ros.executors import HotLoop, make_executor
+from fairsep_common.ros.executors import HotLoop, make_executor, request_realtime_priority
 from fairsep_common.ros.parameters import declare, descriptor, refuse_unknown_parameters
 from fairsep_common.ros.stamps import time_msg
 from fairsep_common.ros.topics import (
@@ -129,6 +129,11 @@ EVENT_HANDSHAKE = descriptor(
 )
 HANDSHAKE_TIMEOUT = descriptor("wall time to wait for the separation handshake [s]")
 PROGRESS_PERIOD = descriptor("wall time between progress log lines and run status [s]")
+REALTIME_PRIORITY = descriptor(
+    "realtime mode: run the node's threads under SCHED_FIFO at this priority (1..99) so the"
+    " 1 ms deadline holds on a loaded machine; 0 = normal scheduling. Ignored in lockstep",
+    integer_range=(0, 99),
+)
 DISTURBANCE_KEEP_ALIVE = descriptor(
     "the aero disturbance is published when it changes and at least every this much sim time"
     " (a keep-alive); 0 = at every step [s]",
@@ -175,6 +180,7 @@ class SimulatorNode(Node):
             declare(self, "handshake_timeout_s", 1.0, HANDSHAKE_TIMEOUT)
         )
         self.progress_period_s = float(declare(self, "progress_period_s", 2.0, PROGRESS_PERIOD))
+        self.realtime_priority = int(declare(self, "realtime_priority", 0, REALTIME_PRIORITY))
         disturbance_keep_alive_s = float(
             declare(self, "disturbance_keep_alive_s", 0.1, DISTURBANCE_KEEP_ALIVE)
         )
@@ -256,6 +262,7 @@ class SimulatorNode(Node):
         #: Wall time from publishing a step's state to receiving its command [s], per step
         #: (nan: no command for that step).
         self.latency_s = np.full(self.sim.n_steps + 1, np.nan)
+        self._state_published_at = np.full(self.sim.n_steps + 1, np.nan)
         #: Realtime: states published more than half a period behind their schedule.
         self.behind_schedule = 0
         self._max_behind_s = 0.0
@@ -311,11 +318,14 @@ class SimulatorNode(Node):
     def _on_command(self, command: ElevatorCommand) -> None:
         self.commands_received += 1
         current = self.current
-        if current is None or command.step != current.step:
+        step = int(command.step)
+        if 0 <= step <= self.sim.n_steps and math.isnan(self.latency_s[step]):
+            # Every step's first answer, on time or not (a late one is not flown).
+            self.latency_s[step] = time.monotonic() - self._state_published_at[step]
+        if current is None or step != current.step:
             return  # an answer to an old step (after a timeout) or before the start
         if self.fresh_command:
             return  # a second answer to the same step: the first one is flown
-        self.latency_s[current.step] = time.monotonic() - self._published_at
         if self._missed_in_episode:
             self._commands_resumed(command.step)
         if not math.isfinite(command.delta_e):
@@ -516,6 +526,7 @@ class SimulatorNode(Node):
         self.current = output
         self.phase = Phase.AWAITING_COMMAND
         self._published_at = time.monotonic()
+        self._state_published_at[output.step] = self._published_at
         self.state_pub.publish(self._state_msg(output, stamp))
         # The disturbance is informational (nobody waits for it): published after the state
         # (off the critical path, it overlaps the controller's work), and only when it changes
@@ -578,11 +589,11 @@ class SimulatorNode(Node):
         self._publish_status(self.sim.n_steps, sim_time, sim_time / elapsed, done=True)
 
     def latency_stats(self) -> dict[str, Any]:
-        """State->command latency over the steps answered: published state to command received.
+        """Round trip over the steps answered: state published to its command received.
 
         Wall time in the simulator, from just before the state of step k is published to the
-        receipt of the ElevatorCommand of step k (the first one; later answers are ignored).
-        Steps flown: every step but the last (whose state is published, never flown).
+        receipt of the first ElevatorCommand of step k, whether it came in time to be flown or
+        not. Steps flown: every step but the last (whose state is published, never flown).
         """
         flown = self.latency_s[: self.sim.n_steps]
         answered = flown[np.isfinite(flown)]
@@ -705,6 +716,8 @@ def main(args: list[str] | None = None) -> None:
         executor = make_executor()
         executor.add_node(node)
         loop = HotLoop(node, executor)
+        if node.mode == "realtime" and node.realtime_priority:
+            node.get_logger().info(request_realtime_priority(node.realtime_priority))
         while rclpy.ok() and node.phase is not Phase.DONE:
             node.run_once(loop)
         code = node.exit_code

@@ -22,6 +22,7 @@ executor) call those callbacks, with the MessageInfo when the callback takes a s
 
 from __future__ import annotations
 
+import os
 import time
 from collections.abc import Sequence
 from typing import Any
@@ -156,3 +157,30 @@ class HotLoop:
     def seconds_to_housekeeping(self) -> float:
         """Wall time until the next housekeeping spin is due [s] (>= 0)."""
         return max(self._next_housekeeping - time.monotonic(), 0.0)
+
+
+def request_realtime_priority(priority: int) -> str:
+    """Put every thread of this process under SCHED_FIFO at ``priority`` (1..99); 0 = no change.
+
+    For ``--mode realtime``: on a loaded machine a control loop at normal (CFS) priority waits
+    for a CPU behind every other runnable task, and its 1 ms deadline is missed; real-time
+    stacks on Linux (ros2_control, PX4) run their loop threads under SCHED_FIFO for this reason.
+    Applied to every thread present (the middleware's receive threads deliver the messages);
+    threads created later inherit it. The kernel's RT throttling (``sched_rt_runtime_us``, 95 %
+    by default) still leaves the machine to other tasks. Never used in lockstep, whose loop never
+    sleeps. Returns what was done, for the log (a refusal, e.g. no CAP_SYS_NICE, is not fatal).
+    """
+    if priority <= 0:
+        return "normal scheduling"
+    if not hasattr(os, "sched_setscheduler"):
+        return "SCHED_FIFO not available on this platform; normal scheduling"
+    try:
+        threads = [int(name) for name in os.listdir("/proc/self/task")]
+    except OSError:
+        threads = [0]
+    try:
+        for thread in threads:
+            os.sched_setscheduler(thread, os.SCHED_FIFO, os.sched_param(priority))
+    except OSError as error:
+        return f"SCHED_FIFO {priority} refused ({error.strerror}); normal scheduling"
+    return f"SCHED_FIFO priority {priority} on {len(threads)} thread(s)"
