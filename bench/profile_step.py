@@ -157,6 +157,8 @@ def stand_in_controller(supervisor: Any, design_id: str) -> SimpleNamespace:
         status_period_steps=10,
         diagnostic_period_steps=1000,
         states_answered=0,
+        configuration=0,
+        _limits_changed=False,
         last_stamp=None,
         _last_reason="",
         get_clock=lambda: SimpleNamespace(ros_time_is_active=False),

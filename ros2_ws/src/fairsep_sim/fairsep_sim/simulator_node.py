@@ -396,8 +396,11 @@ class SimulatorNode(Node):
             self._advance()
 
     def _realtime_tick(self, now: float) -> None:
-        """Fly the step whose tick has come: its own command if it arrived, else held (late)."""
-        if not self.fresh_command:
+        """Fly the step whose tick has come: its own command if it arrived, else held (late).
+
+        At the tick after the last state there is nothing left to fly: the run ends.
+        """
+        if not self.fresh_command and not self.sim.done:
             self.late_commands += 1
             # A lagging realtime controller still answers (older steps): look at the graph
             # only when nothing at all arrived since the last look.
