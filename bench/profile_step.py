@@ -210,14 +210,14 @@ def classify(frames: list[str], wait_lines: set[int]) -> str | None:
         return "publish"
     if re.search(r"RecorderNode\.(?!main)|fairsep_common/bag/", text):
         return "recorder take+write"
-    if re.search(r"_msg \(|fairsep_msgs/msg/|(Simulator|Controller)Node\.", text):
-        return "message building"  # and the callbacks' own bookkeeping
+    if frames[-1].startswith("HotLoop.wait ("):
+        return "wait"  # in the hot loop's wait set
     if re.search(r"Executor\._take_subscription \(", text) or frames[-1].startswith(
         "HotLoop.take_pending ("
     ):
         return "take (deserialise)"
-    if frames[-1].startswith(("HotLoop.wait (", "sleep (")):
-        return "wait"  # in the hot loop's wait set (or realtime: sleeping until the tick)
+    if re.search(r"_msg \(|fairsep_msgs/msg/|(Simulator|Controller)Node\.(?!run_once)", text):
+        return "message building"  # and the callbacks' own bookkeeping
     match = re.match(r"Executor\._wait_for_ready_callbacks \(rclpy/executors\.py:(\d+)", frames[-1])
     if match and int(match[1]) in wait_lines:
         return "wait"

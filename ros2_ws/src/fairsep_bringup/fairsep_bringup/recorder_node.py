@@ -193,6 +193,11 @@ class RecorderNode(Node):
         poll_period_s = float(declare(self, "poll_period_s", 0.01, POLL_PERIOD))
         refuse_unknown_parameters(self)
         self._use_sim_time = bool(self.get_parameter("use_sim_time").value)
+        # With use_sim_time the node's time source subscribes to /clock and the executor would
+        # wake for every tick (1000/s and more in lockstep), for a clock nothing here reads: the
+        # timers run on the steady clock and log times come from the recorded /clock itself.
+        # use_sim_time still says which log time the bag gets.
+        self._time_source.ros_time_is_active = False
 
         bag_dir = Path(output_dir or time.strftime("fairsep_%Y_%m_%d-%H_%M_%S"))
         self.bag_dir = bag_dir
