@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import re
 import subprocess
 import sys
@@ -85,7 +86,12 @@ def main() -> None:
     cli.add_argument("--round-trips", type=int, default=10000)
     cli.add_argument("--scenario", default="separation-nonlinear")
     cli.add_argument("--repeats", type=int, default=2, help="best of N for each measurement")
+    cli.add_argument(
+        "--domain-id", type=int, default=10 + os.getpid() % 90, help="ROS domain of the runs"
+    )
     args = cli.parse_args()
+    os.environ["ROS_DOMAIN_ID"] = str(args.domain_id)  # ping-pong and scenario inherit it
+    load_before = os.getloadavg()[0]
     with tempfile.TemporaryDirectory(prefix="fairsep-bench-") as tmp:
         runs = Path(tmp)
         results: dict[str, float] = {"ceiling": 0.0, "lockstep": 0.0, "lockstep_recorded": 0.0}
@@ -97,7 +103,11 @@ def main() -> None:
             results["lockstep_recorded"] = max(
                 results["lockstep_recorded"], loop_rate(args.duration_s, True, args.scenario, runs)
             )
-    print(f"machine: {time.strftime('%Y-%m-%d')} ({sys.platform}), scenario {args.scenario}")
+    print(
+        f"machine: {time.strftime('%Y-%m-%d %H:%M')} UTC ({sys.platform}, {os.cpu_count()} CPUs,"
+        f" load average {load_before:.2f} before, {os.getloadavg()[0]:.2f} after),"
+        f" scenario {args.scenario}"
+    )
     print(f"ceiling (bare ping-pong)      {results['ceiling']:9.1f} round trips/s")
     print(f"lockstep, no recorder         {results['lockstep']:9.1f} steps/s")
     print(f"lockstep, with recorder       {results['lockstep_recorded']:9.1f} steps/s")
