@@ -87,7 +87,8 @@ def main() -> int:
     print(
         f"steps flown {steps}; late (previous command) {loop['late_steps']};"
         f" states published > half a period behind schedule {loop['states_behind_schedule']}"
-        f" (worst {loop['max_behind_schedule_ms']:.3f} ms)"
+        f" (worst {loop['max_behind_schedule_ms']:.3f} ms), schedule moved on by"
+        f" {loop['schedule_slipped_ms']:.1f} ms"
     )
     print(
         f"round trip in the simulator: p50 {trip['p50']:.3f} ms, p99 {trip['p99']:.3f} ms,"

@@ -290,6 +290,7 @@ def loop_figures(status: dict[str, str]) -> dict[str, object]:
         },
         "states_behind_schedule": count("behind_schedule"),
         "max_behind_schedule_ms": 1e3 * number("max_behind_schedule_s"),
+        "schedule_slipped_ms": 1e3 * number("schedule_slipped_s"),
         "disturbance_messages": count("disturbance_messages"),
     }
 

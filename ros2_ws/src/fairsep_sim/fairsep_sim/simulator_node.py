@@ -77,6 +77,8 @@ from fairsep_sim.core.scenario import load_scenario
 from fairsep_sim.core.simulation import Simulation, StepOutput
 
 MODES = ("lockstep", "realtime")
+#: Realtime: a tick later than this many periods moves the schedule on instead of bursting.
+MAX_CATCH_UP_PERIODS = 5
 #: Realtime: housekeeping waits for a step whose command is in hand, at most this long [s].
 HOUSEKEEPING_LIMIT_S = 0.1
 #: Topics a recorder must subscribe to before the run starts (``wait_for_subscriber_node``).
@@ -265,6 +267,8 @@ class SimulatorNode(Node):
         self._state_published_at = np.full(self.sim.n_steps + 1, np.nan)
         #: Realtime: states published more than half a period behind their schedule.
         self.behind_schedule = 0
+        #: Realtime: wall time the schedule was moved on by (ticks too late to catch up) [s].
+        self.slipped_s = 0.0
         self._max_behind_s = 0.0
         #: Realtime: the next step, flown as soon as its command arrived (published at its tick).
         self._prepared: StepOutput | None = None
@@ -442,6 +446,12 @@ class SimulatorNode(Node):
             if behind_s > 0.5 * self.control_period_s:
                 self.behind_schedule += 1
             self._max_behind_s = max(self._max_behind_s, behind_s)
+            if behind_s > MAX_CATCH_UP_PERIODS * self.control_period_s:
+                # Too far behind to catch up in a burst (which would flood the controller with
+                # states it cannot answer in time): move the schedule on, and count the slip
+                # (it lowers the real-time factor).
+                self._wall_start += behind_s
+                self.slipped_s += behind_s
             self._realtime_tick(now)
             return
         if self.phase is Phase.AWAITING_COMMAND:
@@ -584,7 +594,8 @@ class SimulatorNode(Node):
             f" {self.disturbances_published} disturbance messages"
             + (
                 f"; {self.behind_schedule} states published > half a period late (worst"
-                f" {1e3 * self._max_behind_s:.3f} ms)"
+                f" {1e3 * self._max_behind_s:.3f} ms), schedule moved on by"
+                f" {1e3 * self.slipped_s:.1f} ms"
                 if self.mode == "realtime"
                 else ""
             )
@@ -645,6 +656,7 @@ class SimulatorNode(Node):
                 "latency_answered": str(latency["answered"]),
                 "behind_schedule": str(self.behind_schedule),
                 "max_behind_schedule_s": repr(self._max_behind_s),
+                "schedule_slipped_s": repr(self.slipped_s),
                 "disturbance_messages": str(self.disturbances_published),
             }
         status = DiagnosticStatus(

@@ -23,6 +23,7 @@ executor) call those callbacks, with the MessageInfo when the callback takes a s
 from __future__ import annotations
 
 import os
+import threading
 import time
 from collections.abc import Sequence
 from typing import Any
@@ -178,9 +179,17 @@ def request_realtime_priority(priority: int) -> str:
         threads = [int(name) for name in os.listdir("/proc/self/task")]
     except OSError:
         threads = [0]
+    main = threading.get_native_id()
+    loop_priority = max(priority - 1, 1)
     try:
         for thread in threads:
-            os.sched_setscheduler(thread, os.SCHED_FIFO, os.sched_param(priority))
+            # The middleware's threads one above the loop thread: a busy loop thread never
+            # keeps them (and the messages they deliver) from running on its core.
+            chosen = loop_priority if thread == main else priority
+            os.sched_setscheduler(thread, os.SCHED_FIFO, os.sched_param(chosen))
     except OSError as error:
         return f"SCHED_FIFO {priority} refused ({error.strerror}); normal scheduling"
-    return f"SCHED_FIFO priority {priority} on {len(threads)} thread(s)"
+    return (
+        f"SCHED_FIFO: loop thread priority {loop_priority}, {len(threads) - 1} middleware"
+        f" thread(s) {priority}"
+    )
