@@ -6,7 +6,7 @@ time by default, separation at half time) and reads the run's ``summary.json``:
 * ``rtf``: the simulator's real-time factor (sim time / wall time of the loop), target 1.00 ± 0.01;
 * ``fresh``: share of the steps flown with the command computed from their own state (the rest
   were flown with the previous command: late), target >= 0.995;
-* (simulator and controller under SCHED_FIFO at ``--realtime-priority``, 50 by default; 0 for
+* (``--realtime-priority N``: simulator and controller under SCHED_FIFO at N; default 0,
   normal scheduling: see docs/ros.md, "Realtime")
 * ``p99_ms``: 99th percentile of the round trip in the simulator (state published -> its
   command received), which must stay under one control period for a step to be fresh; the
@@ -43,7 +43,7 @@ def main() -> int:
     cli.add_argument(
         "--realtime-priority",
         type=int,
-        default=50,
+        default=0,
         help="SCHED_FIFO priority of simulator and controller (scenario --realtime-priority;"
         " 0 = normal scheduling)",
     )

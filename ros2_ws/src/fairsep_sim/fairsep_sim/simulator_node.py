@@ -254,6 +254,7 @@ class SimulatorNode(Node):
         self._published_at = time.monotonic()
         self._started_at = time.monotonic()
         self._wall_start = 0.0
+        self._schedule_origin = 0.0
         self._next_progress = 0.0
         self.control_period_s = 1.0 / control_rate_hz
         #: Disturbance keep-alive in steps (0: every step), and the last one published.
@@ -428,7 +429,7 @@ class SimulatorNode(Node):
         if self.mode == "realtime" and self.phase is Phase.AWAITING_COMMAND:
             current = self.current
             assert current is not None
-            tick_at = self._wall_start + (current.step + 1) * self.control_period_s
+            tick_at = self._schedule_origin + (current.step + 1) * self.control_period_s
             now = time.monotonic()
             if now < tick_at:
                 if not self.fresh_command:
@@ -450,7 +451,7 @@ class SimulatorNode(Node):
                 # Too far behind to catch up in a burst (which would flood the controller with
                 # states it cannot answer in time): move the schedule on, and count the slip
                 # (it lowers the real-time factor).
-                self._wall_start += behind_s
+                self._schedule_origin += behind_s
                 self.slipped_s += behind_s
             self._realtime_tick(now)
             return
@@ -502,6 +503,7 @@ class SimulatorNode(Node):
     # --- stepping -----------------------------------------------------------------------------
     def _start(self) -> None:
         self._wall_start = time.monotonic()
+        self._schedule_origin = self._wall_start  # realtime: wall time of step 0's tick
         self._next_progress = self._wall_start + self.progress_period_s
         self.get_logger().info("peers discovered; starting")
         self._publish(self.sim.reset())
