@@ -15,8 +15,10 @@ from pathlib import Path
 from typing import Any, Literal
 
 import numpy as np
+from mcap.records import Channel, Message
 
-from fairsep_common.bag.metadata import BagError, find_mcap_file
+from fairsep_common.bag.metadata import find_mcap_file
+from fairsep_common.bag.recovery import SalvageStream
 
 STATE_TOPIC = "/fairsep/state"
 COMMAND_TOPIC = "/fairsep/elevator_cmd"
@@ -40,19 +42,22 @@ def header_step(cdr: bytes) -> int:
 def publish_times(bag_dir: Path | str) -> dict[str, dict[int, int]]:
     """{topic: {step: publish time [ns] of its first message}} for state and command.
 
+    Reads the .mcap record by record (:class:`~fairsep_common.bag.recovery.SalvageStream`: no
+    index or footer needed), so an unfinished or truncated bag gives what it holds.
+
     Raises:
         BagError: no readable MCAP file in ``bag_dir``.
     """
-    from mcap.reader import make_reader  # noqa: PLC0415  (only needed here)
-
     mcap_path = find_mcap_file(Path(bag_dir))
     found: dict[str, dict[int, int]] = {STATE_TOPIC: {}, COMMAND_TOPIC: {}}
-    with mcap_path.open("rb") as stream:
-        messages = make_reader(stream).iter_messages(
-            topics=[STATE_TOPIC, COMMAND_TOPIC], log_time_order=False
-        )
-        for _schema, channel, message in messages:
-            found[channel.topic].setdefault(header_step(message.data), int(message.publish_time))
+    topics: dict[int, str] = {}  # channel id -> topic
+    for record in SalvageStream(mcap_path):
+        if isinstance(record, Message):
+            by_step = found.get(topics.get(record.channel_id, ""))
+            if by_step is not None:
+                by_step.setdefault(header_step(record.data), int(record.publish_time))
+        elif isinstance(record, Channel):
+            topics[record.id] = record.topic
     return found
 
 
@@ -65,8 +70,9 @@ def state_command_latency(bag_dir: Path | str) -> dict[str, Any]:
     nan = math.nan
     try:
         times = publish_times(bag_dir)
-    except (BagError, OSError, ValueError, IndexError) as error:
-        return {"steps": 0, "p50_ms": nan, "p99_ms": nan, "max_ms": nan, "error": str(error)}
+    except Exception as error:  # auxiliary figures: never a reason to fail an analysis
+        reason = f"{type(error).__name__}: {error}"
+        return {"steps": 0, "p50_ms": nan, "p99_ms": nan, "max_ms": nan, "error": reason}
     states, commands = times[STATE_TOPIC], times[COMMAND_TOPIC]
     steps = sorted(set(states) & set(commands))
     latency_ms = np.array([(commands[k] - states[k]) * 1e-6 for k in steps], dtype=float)
