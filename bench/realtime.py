@@ -85,7 +85,7 @@ def main() -> int:
     )
     steps = trip["steps"]
     print(
-        f"steps flown {steps}; late (previous command) {loop['late_steps']};"
+        f"steps answered {steps}; late (previous command) {loop['late_steps']};"
         f" states published > half a period behind schedule {loop['states_behind_schedule']}"
         f" (worst {loop['max_behind_schedule_ms']:.3f} ms), schedule moved on by"
         f" {loop['schedule_slipped_ms']:.1f} ms"
