@@ -187,6 +187,11 @@ def test_refly_files_fly_the_same_run(tmp_path: Path) -> None:
 
 
 # --- the batch path ---------------------------------------------------------------------------
+# The first fly_batch of a fresh install compiles the batch kernel (~45 s of CPU, minutes of wall
+# time on a loaded machine; numba caches it on disk): room beyond the suite's 300 s per test.
+COMPILES = pytest.mark.timeout(900)
+
+
 def _dispersed_values(scenario: str, n: int) -> dict[str, np.ndarray]:
     rng = np.random.default_rng(11)
     values = {
@@ -213,6 +218,7 @@ def _dispersed_values(scenario: str, n: int) -> dict[str, np.ndarray]:
     return values
 
 
+@COMPILES
 @pytest.mark.parametrize("scenario", [NONLINEAR, LINEAR])
 def test_the_batch_equals_the_reference_run_by_run(scenario: str) -> None:
     from fairsep_sim.core.dispersion import fly_batch  # noqa: PLC0415
@@ -231,6 +237,7 @@ def test_the_batch_equals_the_reference_run_by_run(scenario: str) -> None:
     assert len(set(batch.metrics["peak_omega_z_rad_s"][flown])) == len(flown)  # all different
 
 
+@COMPILES
 def test_the_undispersed_batch_run_is_the_closed_loop_the_node_flies() -> None:
     from fairsep_sim.core.dispersion import fly_batch  # noqa: PLC0415
     from fairsep_sim.core.simulation import Simulation  # noqa: PLC0415
@@ -249,6 +256,7 @@ def test_the_undispersed_batch_run_is_the_closed_loop_the_node_flies() -> None:
     assert math.degrees(batch.metrics["peak_omega_z_rad_s"][0]) == pytest.approx(14.0, abs=5e-3)
 
 
+@COMPILES
 def test_the_batch_dispersions_change_the_physics() -> None:
     from fairsep_sim.core.dispersion import fly_batch  # noqa: PLC0415
 
