@@ -275,3 +275,18 @@ def test_the_batch_dispersions_change_the_physics() -> None:
         {"separation_time_s": np.ones(2), "actuator.rate_limit_rad_s": np.array([5.0, 0.05])},
     )
     assert slow.metrics["peak_omega_z_rad_s"][1] > slow.metrics["peak_omega_z_rad_s"][0]
+
+
+@COMPILES
+def test_a_run_that_leaves_the_model_fails_alike_on_both_paths() -> None:
+    from fairsep_sim.core.dispersion import fly_batch  # noqa: PLC0415
+
+    case = BatchCase(NONLINEAR, GAINS, duration_s=0.05)
+    values = {"aero.with_fairing.cd_factor": np.array([1.0, 1e9])}  # absurd drag: V < 0 at once
+    batch = fly_batch(case, values)
+    reference = fly_batch_reference(case, values)
+    assert batch.errors[0] is None
+    assert batch.errors[1] is not None and "speed_m_s" in batch.errors[1]
+    assert batch.errors == reference.errors
+    assert math.isnan(batch.metrics["final_omega_z_rad_s"][1])
+    assert batch.metrics["final_omega_z_rad_s"][0] == reference.metrics["final_omega_z_rad_s"][0]
