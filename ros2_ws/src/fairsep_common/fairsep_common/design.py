@@ -15,9 +15,15 @@ Mismatch certificate (docs/mismatch.md). :class:`Mismatch` records, for each mis
 (plant mode i flown with the gains of mode j != i), the certified growth rate beta_ij of V =
 x^T P x, and the mismatch window tau_max over which V grows by at most the factor
 :data:`MISMATCH_WINDOW_FACTOR` = e: tau_max = ln(e) / max_ij beta_ij = 1 / max_ij beta_ij. It is
-derived from P, K_j and the plant, so it is not part of :func:`design_id` (a design without it,
-e.g. an old gains file, keeps its id); it is serialised as the optional ``mismatch`` mapping and
-tau_max is recomputed from the stored growth rates on load.
+derived from P, K_j and the plant; it is serialised as the optional ``mismatch`` mapping (a gains
+file written before it existed has none) and tau_max is recomputed from the stored growth rates
+on load. When present it is covered by the id, like every field the law or its certificate reads.
+
+Design id (docs/synthesis.md, "Design id"). :func:`design_id` hashes the canonical mapping of
+:func:`design_to_dict` minus the documented non-law fields :data:`NON_LAW_FIELDS` (the id itself,
+the solver's report and the check results, which the controller recomputes): gains by mode, the
+mode order, P, W, the region, the decay rate, u_max, the plant, the state order, the theorem,
+the mismatch certificate, and any field added to the mapping later, by construction.
 """
 
 from __future__ import annotations
@@ -37,6 +43,7 @@ from fairsep_common.errors import DesignError
 __all__ = [
     "GAIN_SET_MESSAGE_FIELDS",
     "MISMATCH_WINDOW_FACTOR",
+    "NON_LAW_FIELDS",
     "Check",
     "Design",
     "Disk",
@@ -51,6 +58,11 @@ __all__ = [
 ]
 
 FloatArray = npt.NDArray[np.float64]
+
+#: Top-level keys of :func:`design_to_dict` that :func:`design_id` does not hash: the id itself,
+#: the solver's report (its solve time differs run to run) and the independent check results
+#: (recomputed by the controller before flight). Every other key is covered.
+NON_LAW_FIELDS: frozenset[str] = frozenset({"id", "solver", "checks"})
 
 #: The factor V may grow by over a certified mismatch window: V_after <= e * V_before [-].
 MISMATCH_WINDOW_FACTOR = math.e
@@ -170,7 +182,7 @@ class Design:
         state_order: state names.
         solver: solver information of the final solve.
         checks: independent verification results.
-        id: content hash of gains, P, region and theorem.
+        id: content hash of every field the law and its certificate read (:func:`design_id`).
         smallest_feasible_radius: for an infeasible region problem, the smallest radius at the
             requested centre that is feasible [1/s] (None if none is, or not applicable).
         message: a one-line human explanation of the status.
@@ -209,14 +221,33 @@ class Design:
         return self.gains[self.mode_names[mode_index - 1]]
 
 
-def design_id(
-    gains: dict[str, FloatArray], P: FloatArray | None, region: Disk | None, theorem: str
+def _hash(content: Mapping[str, Any]) -> str:
+    text = json.dumps(content, sort_keys=True, allow_nan=True, separators=(",", ":"))
+    return hashlib.sha256(text.encode("utf-8")).hexdigest()[:16]
+
+
+def design_id(design: Design) -> str:
+    """Content hash (16 hex digits) of :func:`design_to_dict` minus :data:`NON_LAW_FIELDS`.
+
+    Floats are hashed by their exact repr, lists in order (so the mode order is covered: mode
+    j flies ``K[mode_names[j - 1]]``). Works for uncertified designs too (they are never written
+    out, but carry an id for reports).
+
+    Raises:
+        DesignError: the design has no P or W (infeasible; its id is ``""``).
+    """
+    mapping = _mapping(design)
+    return _hash({key: value for key, value in mapping.items() if key not in NON_LAW_FIELDS})
+
+
+def _legacy_design_id(
+    gains: Mapping[str, FloatArray], P: FloatArray, region: Disk | None, theorem: str
 ) -> str:
-    """Content hash (16 hex digits) of gains, P, region and theorem (exact float repr)."""
+    """The id scheme before mode order, decay rate, u_max, plant and mismatch were covered."""
     content = {
         "theorem": theorem,
         "region": None if region is None else [float(region.d), float(region.r)],
-        "P": None if P is None else [float(v) for v in np.asarray(P).ravel()],
+        "P": [float(v) for v in np.asarray(P).ravel()],
         "gains": {name: [float(v) for v in np.asarray(K).ravel()] for name, K in gains.items()},
     }
     digest = hashlib.sha256(json.dumps(content, sort_keys=True).encode("utf-8")).hexdigest()
@@ -241,6 +272,13 @@ def design_to_dict(design: Design) -> dict[str, Any]:
         raise DesignError(
             f"refusing to write a {design.status} design: only certified designs are written"
         )
+    return _mapping(design)
+
+
+def _mapping(design: Design) -> dict[str, Any]:
+    """:func:`design_to_dict` without the certified-only guard (needs P and W)."""
+    if design.P is None or design.W is None or not design.gains:
+        raise DesignError(f"a {design.status} design without gains, P and W has no mapping")
     region = design.region
     mapping: dict[str, Any] = {
         "id": design.id,
@@ -301,6 +339,24 @@ def _matrix(values: Any, rows: int, cols: int, where: str) -> FloatArray:
     return array.reshape(rows, cols)
 
 
+def _count(value: Any, where: str) -> int:
+    """A positive integer field (bool and non-integral numbers refused)."""
+    if isinstance(value, bool) or not isinstance(value, int | float) or value != int(value):
+        raise DesignError(f"{where} must be a positive integer, got {value!r}")
+    if not 1 <= int(value) <= 1000:
+        raise DesignError(f"{where} must be a positive integer up to 1000, got {value!r}")
+    return int(value)
+
+
+def _non_negative(value: Any, where: str) -> float:
+    """A finite, non-negative real field."""
+    if isinstance(value, bool) or not isinstance(value, int | float):
+        raise DesignError(f"{where} must be a number, got {value!r}")
+    if not (math.isfinite(value) and value >= 0.0):
+        raise DesignError(f"{where} must be finite and >= 0, got {value!r}")
+    return float(value)
+
+
 def _region(region_map: Any, where: str) -> Disk | None:
     if not bool(_get(region_map, "has_region", where)):
         return None
@@ -334,9 +390,14 @@ def _mismatch(mapping: Mapping[str, Any], where: str) -> Mismatch | None:
 
 def _parse(mapping: Mapping[str, Any], where: str) -> Design:
     """The design of a mapping written by :func:`design_to_dict` (no content checks)."""
-    n = int(_get(mapping, "n_states", where))
-    m = int(_get(mapping, "n_inputs", where))
-    mode_names = tuple(str(name) for name in _get(mapping, "mode_names", where))
+    n = _count(_get(mapping, "n_states", where), f"{where} n_states")
+    m = _count(_get(mapping, "n_inputs", where), f"{where} n_inputs")
+    names = _get(mapping, "mode_names", where)
+    if not isinstance(names, list | tuple) or not names:
+        raise DesignError(f"{where}: field mode_names must be a non-empty list of mode names")
+    mode_names = tuple(str(name) for name in names)
+    if len(set(mode_names)) != len(mode_names):
+        raise DesignError(f"{where}: field mode_names {list(mode_names)} repeats a mode")
     K_map = _get(mapping, "K", where)
     gains = {
         name: _matrix(_get(K_map, name, f"{where} K"), m, n, f"{where} K.{name}")
@@ -345,7 +406,7 @@ def _parse(mapping: Mapping[str, Any], where: str) -> Design:
     P = _matrix(_get(mapping, "P", where), n, n, f"{where} P")
     W = _matrix(_get(mapping, "W", where), n, n, f"{where} W")
     region = _region(_get(mapping, "region", where), where)
-    u_max = float(_get(mapping, "u_max", where))
+    u_max = _non_negative(_get(mapping, "u_max", where), f"{where} u_max")
     solver_map = _get(mapping, "solver", where)
     checks_map = _get(mapping, "checks", where)
     names = list(_get(checks_map, "names", where))
@@ -360,7 +421,7 @@ def _parse(mapping: Mapping[str, Any], where: str) -> Design:
         P=P,
         W=W,
         region=region,
-        decay_rate=float(_get(mapping, "decay_rate", where)),
+        decay_rate=_non_negative(_get(mapping, "decay_rate", where), f"{where} decay_rate"),
         u_max=None if u_max == 0.0 else u_max,
         theorem=str(_get(mapping, "theorem", where)),
         formulation=str(_get(mapping, "formulation", where)),
@@ -394,19 +455,30 @@ def design_from_dict(mapping: Mapping[str, Any], where: str = "gain set") -> Des
     """
     try:
         design = _parse(mapping, where)
-    except (TypeError, ValueError) as error:
+    except (TypeError, ValueError, OverflowError) as error:
         raise DesignError(f"{where}: malformed gain set ({error})") from error
     if design.status != "certified":
         raise DesignError(f"{where}: gain set status is {design.status!r}, not certified")
     if not all(check.passed for check in design.checks):
         raise DesignError(f"{where}: gain set records failed checks")
-    expected = design_id(design.gains, design.P, design.region, design.theorem)
+    expected = design_id(design)
     if expected != design.id:
+        assert design.P is not None
+        if _legacy_design_id(design.gains, design.P, design.region, design.theorem) == design.id:
+            raise DesignError(
+                f"{where}: field id {design.id} is of the old id scheme, which did not cover the"
+                " mode order, decay_rate, u_max or plant; regenerate the gains file with"
+                " 'synthesize ... --out' (docs/synthesis.md, Design id)"
+            )
         raise DesignError(
-            f"{where}: id {design.id} does not match the contents (hash {expected}); "
-            "the file was edited after synthesis"
+            f"{where}: field id {design.id} does not match the contents (hash {expected}): a"
+            f" field it covers ({', '.join(_covered_fields(mapping))}) was edited after synthesis"
         )
     return design
+
+
+def _covered_fields(mapping: Mapping[str, Any]) -> list[str]:
+    return [str(key) for key in mapping if key not in NON_LAW_FIELDS]
 
 
 #: fairsep_msgs/GainSet field -> key path in :func:`design_to_dict`'s mapping. The message's

@@ -31,6 +31,7 @@ import yaml
 
 from fairsep_common.design import Design, design_from_dict, design_to_dict
 from fairsep_common.errors import DesignError, GainFileError
+from fairsep_common.yaml_files import read_yaml
 
 __all__ = [
     "NODE_NAME",
@@ -87,19 +88,28 @@ def nest_parameters(flat: Mapping[str, Any]) -> dict[str, Any]:
         parts = name[len(PARAMETER_PREFIX) :].split(".")
         node = nested
         for part in parts[:-1]:
-            node = node.setdefault(part, {})
+            child = node.setdefault(part, {})
+            if not isinstance(child, dict):
+                raise GainFileError(f"{_PARAMETERS}: {name!r} nests under a value, not a mapping")
+            node = child
+        if isinstance(node.get(parts[-1]), dict):
+            raise GainFileError(f"{_PARAMETERS}: {name!r} is a mapping of further parameters")
         node[parts[-1]] = list(value) if isinstance(value, list | tuple | array.array) else value
     return nested
 
 
-def design_from_parameters(flat: Mapping[str, Any]) -> Design:
+def design_from_parameters(flat: Mapping[str, Any], where: str = _PARAMETERS) -> Design:
     """The certified design of a node's ``gain_set.*`` parameters (other names are ignored).
+
+    Args:
+        flat: the node's parameters.
+        where: what they came from, for the error messages (e.g. the params file).
 
     Raises:
         GainFileError: malformed, not certified, or its id does not match its contents.
     """
     try:
-        return design_from_dict(nest_parameters(flat), _PARAMETERS)
+        return design_from_dict(nest_parameters(flat), where)
     except DesignError as error:
         raise GainFileError(str(error)) from None
 
@@ -166,10 +176,7 @@ def load_gains_yaml(path: str | os.PathLike[str]) -> Design:
             contents (the file was edited).
     """
     source = Path(path)
-    try:
-        document = yaml.safe_load(source.read_text(encoding="utf-8"))
-    except (OSError, yaml.YAMLError) as error:
-        raise GainFileError(f"cannot read gains file {source}: {error}") from error
+    document = read_yaml(source, GainFileError, "gains file")
     where = str(source)
     node = _get(document, _node_key(document), where)
     gain_set = _get(_get(node, "ros__parameters", where), "gain_set", where)

@@ -32,6 +32,7 @@ import numpy.typing as npt
 import yaml
 
 from fairsep_common.errors import PlantError
+from fairsep_common.yaml_files import read_yaml
 
 __all__ = [
     "NOMINAL_SUFFIX",
@@ -191,7 +192,7 @@ def _matrix(value: Any, where: str) -> FloatArray:
     """Convert a nested list to a finite 2-D float array, or raise PlantError naming `where`."""
     try:
         array = np.array(value, dtype=np.float64)
-    except (TypeError, ValueError) as error:
+    except (TypeError, ValueError, OverflowError) as error:
         raise PlantError(f"{where} is not a numeric matrix: {error}") from error
     if array.ndim != 2 or array.size == 0:
         raise PlantError(f"{where} must be a non-empty list of rows, got shape {array.shape}")
@@ -318,8 +319,5 @@ def load_plant(spec: str) -> SwitchedPlant:
     if not path.is_file():
         presets = ", ".join(sorted(PRESETS))
         raise PlantError(f"plant {spec!r} is neither a preset ({presets}) nor a readable file")
-    try:
-        data = yaml.safe_load(path.read_text(encoding="utf-8"))
-    except (OSError, yaml.YAMLError) as error:
-        raise PlantError(f"{spec}: cannot read plant YAML: {error}") from error
+    data = read_yaml(path, PlantError, "plant YAML")
     return plant_from_mapping(data, path.stem, str(path))

@@ -38,6 +38,7 @@ from rclpy.parameter import Parameter
 from rclpy.signals import SignalHandlerOptions
 
 from fairsep_common.design import Design, gain_set_message_fields
+from fairsep_common.errors import FairsepError
 from fairsep_common.exit_codes import EXIT_INVALID_INPUT, EXIT_OK
 from fairsep_common.feedback import SwitchingStateFeedback
 from fairsep_common.gains_file import PARAMETER_PREFIX, design_to_parameters
@@ -48,9 +49,11 @@ from fairsep_common.ros.parameters import (
     declare,
     declare_overrides,
     descriptor,
+    is_overridden,
     refuse_unknown_parameters,
     unknown_parameter_message,
 )
+from fairsep_common.ros.parameters import params_files as params_files_in
 from fairsep_common.ros.stamps import stamp_seconds, time_msg
 from fairsep_common.ros.topics import (
     CONTROLLER_STATUS_TOPIC,
@@ -70,7 +73,7 @@ from fairsep_common.supervisor import (
     SwitchingSupervisor,
     WatchdogLimits,
 )
-from fairsep_control.core.design_source import DesignSourceError, resolve_design
+from fairsep_control.core.design_source import resolve_design
 from fairsep_msgs.msg import (
     ControllerStatus,
     ElevatorCommand,
@@ -149,11 +152,37 @@ def _refuse_unknown_gain_set_names(design: Design, overrides: dict[str, Any]) ->
         raise ParameterError(f"controller: {unknown_parameter_message(unknown, known)}")
 
 
+def _check_operating_points(x_trim: list[float], u_trim: list[float], design: Design) -> None:
+    """Raise ParameterError unless x_trim / u_trim hold finite values, one set or one per mode."""
+    n_states, n_modes = len(design.state_order), len(design.mode_names)
+    for name, values, size in (("x_trim", x_trim, n_states), ("u_trim_rad", u_trim, 1)):
+        if not all(math.isfinite(value) for value in values):
+            raise ParameterError(f"controller: parameter {name!r} must be finite, got {values}")
+        if len(values) not in {size, size * n_modes}:
+            raise ParameterError(
+                f"controller: parameter {name!r} must hold {size} value(s) (all modes) or"
+                f" {size * n_modes} ({size} per mode, {n_modes} modes), got {len(values)}"
+            )
+
+
 class ControllerNode(Node):
     """See the module docstring."""
 
-    def __init__(self, **node_options: Any) -> None:
+    def __init__(self, *, params_files: tuple[str, ...] = (), **node_options: Any) -> None:
+        """Declare the parameters, resolve and re-certify the design, make the endpoints.
+
+        Args:
+            params_files: the ``--params-file`` paths of the process command line (main passes
+                them; rclpy cannot tell a node which files it was given). Those in
+                ``cli_args`` are added.
+            node_options: rclpy Node options (context, parameter_overrides, cli_args, ...).
+
+        Raises:
+            DesignSourceError: no certified design for the exact mapping flown (file, field).
+            ParameterError: a parameter is unknown or out of range (named).
+        """
         super().__init__("controller", **node_options)
+        files = params_files + params_files_in(node_options.get("cli_args"))
         gains_file = str(declare(self, "gains_file", "", GAINS_FILE))
         design_name = str(declare(self, "design", "default", DESIGN))
         self.trigger_phase = int(
@@ -179,15 +208,18 @@ class ControllerNode(Node):
         overrides = declare_overrides(self, PARAMETER_PREFIX, GAIN_SET)
         refuse_unknown_parameters(self, allowed_prefixes=(PARAMETER_PREFIX,))
 
-        self.design, self.design_source = resolve_design(overrides, gains_file, design_name)
+        self.design, self.design_source = resolve_design(
+            overrides,
+            gains_file,
+            design_name,
+            params_files=files,
+            design_named=is_overridden(self, "design"),
+        )
         if overrides:
             _refuse_unknown_gain_set_names(self.design, overrides)
         self.law = SwitchingStateFeedback(self.design, None)  # saturation: the supervisor's
+        _check_operating_points(x_trim, u_trim, self.design)
         n_states = len(self.design.state_order)
-        if len(x_trim) % n_states:
-            raise ValueError(
-                f"parameter 'x_trim' must hold {n_states} values per mode, got {len(x_trim)}"
-            )
         self.supervisor = SwitchingSupervisor(
             law=self.law,
             x_trim=np.asarray(x_trim, dtype=float).reshape(-1, n_states),
@@ -394,7 +426,7 @@ def main(args: list[str] | None = None) -> None:
     node: ControllerNode | None = None
     code = EXIT_OK
     try:
-        node = ControllerNode()
+        node = ControllerNode(params_files=params_files_in(sys.argv if args is None else args))
         executor = make_executor()
         executor.add_node(node)
         while not stop_requested and rclpy.ok():
@@ -407,8 +439,10 @@ def main(args: list[str] | None = None) -> None:
             publisher.wait_for_all_acked(Duration(nanoseconds=int(remaining * 1e9)))
     except (KeyboardInterrupt, ExternalShutdownException):
         code = EXIT_OK  # serving until stopped is the controller's work: stopped = done
-    except (DesignSourceError, ValueError) as error:
-        print(f"controller: {error}", file=sys.stderr)
+    except (FairsepError, ValueError) as error:  # DesignSourceError, ParameterError, ...
+        message = str(error)
+        prefix = "" if message.startswith("controller:") else "controller: "
+        print(f"{prefix}{message}", file=sys.stderr)
         code = EXIT_INVALID_INPUT
     finally:
         if node is not None:

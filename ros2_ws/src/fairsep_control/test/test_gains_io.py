@@ -30,8 +30,11 @@ from fairsep_common.gains_file import (
 )
 from fairsep_control.core.synthesis import synthesize
 
-#: Written by the code before the serialisation was unified (paper-3.1, theorem 2, C(1, 2)).
+#: Written by the code before the serialisation was unified (paper-3.1, theorem 2, C(1, 2)); its
+#: id regenerated when the id came to cover every law field (issue 14), the numbers unchanged.
 GAINS_WRITTEN_BEFORE = Path(__file__).parent / "data" / "gains_paper-3.1_theorem-2.yaml"
+#: The same file with the id of the old scheme (gains, P, region and theorem only).
+GAINS_OLD_ID = Path(__file__).parent / "data" / "gains_paper-3.1_theorem-2_old-id.yaml"
 GAIN_SET_MSG = Path(__file__).resolve().parents[4] / "ros2_ws/src/fairsep_msgs/msg/GainSet.msg"
 
 
@@ -103,11 +106,17 @@ def test_round_trip_is_exact(tmp_path: Path, design: Design) -> None:
 
 def test_file_written_before_loads_the_same(tmp_path: Path) -> None:
     design = load_gains_yaml(GAINS_WRITTEN_BEFORE)
-    assert design.id == "a376e195f49fe161"
-    assert design_id(design.gains, design.P, design.region, design.theorem) == design.id
+    assert design.id == "623291a762aefb94"  # regenerated when the id came to cover every field
+    assert design_id(design) == design.id
     rewritten = tmp_path / "gains.yaml"
     write_gains_yaml(design, rewritten, node_name="controller")  # the old file is keyed by name
     assert rewritten.read_bytes() == GAINS_WRITTEN_BEFORE.read_bytes()
+
+
+def test_file_with_an_old_scheme_id_is_refused_with_how_to_regenerate() -> None:
+    old_scheme = r"old-id\.yaml: field id a376e195f49fe161 is of the old id scheme"
+    with pytest.raises(GainFileError, match=old_scheme):
+        load_gains_yaml(GAINS_OLD_ID)
 
 
 def _leaves(mapping: dict[str, Any], prefix: str) -> dict[str, Any]:

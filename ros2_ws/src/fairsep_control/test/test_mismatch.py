@@ -22,6 +22,7 @@ from fairsep_common.design import (
     design_id,
     design_to_dict,
 )
+from fairsep_common.errors import DesignError
 from fairsep_common.gains_file import (
     design_from_parameters,
     design_to_parameters,
@@ -84,7 +85,7 @@ def test_default_design_reports_both_mismatched_pairs(default_design: Design) ->
     assert mismatch.tau_max_s == pytest.approx(math.log(MISMATCH_WINDOW_FACTOR) / worst)
 
 
-def test_mismatch_is_optional_and_outside_the_id(default_design: Design) -> None:
+def test_mismatch_is_optional_and_covered_by_the_id(default_design: Design) -> None:
     mapping = design_to_dict(default_design)
     assert set(mapping["mismatch"]) == {
         "plant_modes",
@@ -93,13 +94,14 @@ def test_mismatch_is_optional_and_outside_the_id(default_design: Design) -> None
         "window_factor",
         "required_window_s",
     }
+    # The analysis bounds V growth with the stored rates: dropping them is an edit (issue 14).
     without = {key: value for key, value in mapping.items() if key != "mismatch"}
-    loaded = design_from_dict(without)
-    assert loaded.mismatch is None and loaded.id == default_design.id
+    with pytest.raises(DesignError, match=r"field id \w+ does not match the contents"):
+        design_from_dict(without)
     assert design_from_dict(mapping).mismatch == default_design.mismatch
     old = load_gains_yaml(GAINS_WRITTEN_BEFORE)
     assert old.mismatch is None
-    assert design_id(old.gains, old.P, old.region, old.theorem) == old.id
+    assert design_id(old) == old.id
 
 
 def test_mismatch_round_trips_through_file_and_parameters(

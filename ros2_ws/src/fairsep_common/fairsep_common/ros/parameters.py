@@ -24,6 +24,8 @@ __all__ = [
     "declare_overrides",
     "descriptor",
     "flatten",
+    "is_overridden",
+    "params_files",
     "refuse_unknown_parameters",
     "unknown_parameter_message",
 ]
@@ -104,6 +106,31 @@ def _overrides(node: Node) -> list[str]:
     silently ignores every override it does not declare.
     """
     return list(getattr(node, "_parameter_overrides", {}))
+
+
+def is_overridden(node: Node, name: str) -> bool:
+    """True when the node was started with a value for ``name`` (-p, --params-file, options)."""
+    return name in _overrides(node)
+
+
+def params_files(arguments: Iterable[str] | None) -> tuple[str, ...]:
+    """The ``--params-file`` paths among the ROS arguments of a command line (or cli_args).
+
+    Only arguments inside ``--ros-args`` ... (``--`` ends them) count, as for rcl. A node cannot
+    ask rclpy which files it was given, so the controller reads them from its own command line to
+    refuse a params file that carries no gain set (issue 14, finding 1).
+    """
+    files: list[str] = []
+    inside = False
+    items = list(arguments or [])
+    for index, item in enumerate(items):
+        if item == "--ros-args":
+            inside = True
+        elif item == "--":
+            inside = False
+        elif inside and item == "--params-file" and index + 1 < len(items):
+            files.append(items[index + 1])
+    return tuple(files)
 
 
 def declare_overrides(node: Node, prefix: str, description: ParameterDescriptor) -> dict[str, Any]:

@@ -9,33 +9,84 @@ against the plant it names. Nothing uncertified leaves this module.
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+import math
+from collections.abc import Mapping, Sequence
 from typing import Any
 
-from fairsep_common.design import Design
+import numpy as np
+import numpy.typing as npt
+
+from fairsep_common.design import Design, Mismatch
 from fairsep_common.errors import FairsepError
 from fairsep_common.gains_file import PARAMETER_PREFIX, design_from_parameters, load_gains_yaml
-from fairsep_common.plant import load_plant
-from fairsep_control.core.certificates import certify
+from fairsep_common.plant import SwitchedPlant, load_plant
+from fairsep_control.core.certificates import certify, mismatch_certificate
 from fairsep_control.core.errors import FairsepControlError
 from fairsep_control.core.requests import load_design_request
 
-__all__ = ["DesignSourceError", "recheck", "resolve_design", "synthesise_named_design"]
+__all__ = [
+    "DesignSourceError",
+    "flown_gains",
+    "recheck",
+    "resolve_design",
+    "synthesise_named_design",
+]
+
+FloatArray = npt.NDArray[np.float64]
 
 
 class DesignSourceError(FairsepControlError):
     """No usable, certified design could be obtained; the message names the source and check."""
 
 
+def flown_gains(design: Design, plant: SwitchedPlant) -> dict[str, FloatArray]:
+    """The gains the law flies on each plant mode, keyed by the plant's mode name.
+
+    The law flies ``K[mode_names[j - 1]]`` on mode index j (fairsep_common.feedback), and the
+    simulator's configuration j is the plant's mode j; so the certificate must be computed for
+    exactly that index mapping, not for the gains matched by name (issue 14, finding 1: swapped
+    ``mode_names`` kept the names right and flew the gains the wrong way round).
+
+    Raises:
+        DesignSourceError: the mode order, the state order or the sizes differ from the plant.
+    """
+    where = f"gain set {design.id}"
+    if tuple(design.mode_names) != plant.mode_names:
+        raise DesignSourceError(
+            f"{where}: field mode_names {list(design.mode_names)} is not plant {plant.name}'s"
+            f" mode order {list(plant.mode_names)} (mode j flies K[mode_names[j]]); refusing it"
+        )
+    if tuple(design.state_order) != plant.state_order:
+        raise DesignSourceError(
+            f"{where}: field state_order {list(design.state_order)} is not plant"
+            f" {plant.name}'s {list(plant.state_order)}; refusing it"
+        )
+    flown = {mode.name: design.gain(j) for j, mode in enumerate(plant.modes, start=1)}
+    expected = (plant.n_inputs, plant.n_states)
+    for name, K in flown.items():
+        if K.shape != expected:
+            raise DesignSourceError(
+                f"{where}: field K.{name} is {K.shape[0]} x {K.shape[1]}, plant {plant.name}"
+                f" needs {expected[0]} x {expected[1]}; refusing it"
+            )
+    return flown
+
+
 def recheck(design: Design) -> Design:
     """Re-run the independent certificate on the design's own plant; raise if any check fails.
 
+    What is certified is the mapping the law flies (:func:`flown_gains`): mode index j of the
+    plant with ``K[mode_names[j - 1]]``. A stored mismatch certificate must agree with the one
+    recomputed from the flown gains.
+
     Raises:
-        DesignSourceError: the plant cannot be loaded, or a check fails (named, with margin).
+        DesignSourceError: the plant cannot be loaded, the mode/state order differs from the
+            plant's, a check fails (named, with margin) or the stored mismatch rates differ.
     """
     if design.status != "certified" or design.P is None or design.W is None:
         raise DesignSourceError(f"gain set {design.id}: status {design.status!r}, not certified")
     plant = load_plant(design.plant)
+    gains = flown_gains(design, plant)
     region = None if design.region is None else (design.region.d, design.region.r)
     # decay_rate = 2 d is what the synthesis certified; u_max (if any) is re-checked on the
     # ellipsoid {x^T P x <= 1}; the x0 set is not stored, so its containment is not re-checked.
@@ -43,7 +94,7 @@ def recheck(design: Design) -> Design:
     window = None if design.mismatch is None else design.mismatch.required_window_s
     checks = certify(
         plant,
-        design.gains,
+        gains,
         design.P,
         design.W,
         region,
@@ -58,7 +109,26 @@ def recheck(design: Design) -> Design:
             f"gain set {design.id}: independent check {worst.name} fails"
             f" (margin {worst.margin:.3g}); {len(failed)} check(s) failed; refusing to fly it"
         )
+    if design.mismatch is not None:
+        _recheck_mismatch(design, design.mismatch, mismatch_certificate(plant, gains, design.P))
     return design
+
+
+def _recheck_mismatch(design: Design, stored: Mismatch, recomputed: Mismatch) -> None:
+    """Raise unless the stored growth rates are the ones recomputed (the analysis trusts them)."""
+    pairs = {(pair.plant_mode, pair.gain_mode): pair.growth_rate for pair in stored.pairs}
+    for pair in recomputed.pairs:
+        rate = pairs.pop((pair.plant_mode, pair.gain_mode), None)
+        if rate is None or not math.isclose(rate, pair.growth_rate, rel_tol=1e-6, abs_tol=1e-9):
+            raise DesignSourceError(
+                f"gain set {design.id}: field mismatch.growth_rates of pair"
+                f" {pair.plant_mode}|{pair.gain_mode} is {rate}, recomputed"
+                f" {pair.growth_rate:.6g} 1/s; refusing it"
+            )
+    if pairs:
+        raise DesignSourceError(
+            f"gain set {design.id}: field mismatch names pairs {sorted(pairs)} the plant lacks"
+        )
 
 
 def synthesise_named_design(design_name: str) -> Design:
@@ -79,7 +149,12 @@ def synthesise_named_design(design_name: str) -> Design:
 
 
 def resolve_design(
-    parameters: Mapping[str, Any], gains_file: str, design_name: str
+    parameters: Mapping[str, Any],
+    gains_file: str,
+    design_name: str,
+    *,
+    params_files: Sequence[str] = (),
+    design_named: bool = True,
 ) -> tuple[Design, str]:
     """The design to fly and a description of where it came from.
 
@@ -87,20 +162,38 @@ def resolve_design(
         parameters: the node's parameters (only ``gain_set.*`` entries are used).
         gains_file: path of a gains YAML, or "".
         design_name: named design (or design YAML) to synthesise when neither is given.
+        params_files: the ``--params-file`` paths the node was started with (for messages, and:
+            a params file without a gain set is refused unless a gains file or a design is named,
+            since flying a synthesised default instead would be silent).
+        design_named: False when ``design_name`` is only the default (not given by the user).
 
     Raises:
-        DesignSourceError: the source is malformed, uncertified or fails the re-check.
+        DesignSourceError: the source is missing, malformed, uncertified or fails the re-check;
+            the one-line message names the source (file) and the field.
     """
+    files = ", ".join(params_files)
+    if any(name.startswith(PARAMETER_PREFIX) for name in parameters):
+        source = f"params file {files}" if files else "gain_set parameters"
+    elif gains_file:
+        source = f"gains file {gains_file}"
+    elif params_files and not design_named:
+        raise DesignSourceError(
+            f"params file {files}: field gain_set missing (no gain_set.* parameters for this"
+            " node); pass a gains file written by 'synthesize ... --out', or name a design with"
+            " -p design:=NAME; refusing to fly a synthesised default instead"
+        )
+    else:
+        source = f"synthesised design {design_name!r}"
     try:
         if any(name.startswith(PARAMETER_PREFIX) for name in parameters):
-            design, source = design_from_parameters(parameters), "gain_set parameters"
+            design = design_from_parameters(parameters, where=source)
         elif gains_file:
-            design, source = load_gains_yaml(gains_file), f"gains file {gains_file}"
+            design = load_gains_yaml(gains_file)
         else:
             design = synthesise_named_design(design_name)
-            source = f"synthesised design {design_name!r}"
         return recheck(design), source
-    except DesignSourceError:
-        raise
     except FairsepError as error:
-        raise DesignSourceError(str(error)) from None
+        message = str(error)
+        if not message.startswith(source) and not (gains_file and gains_file in message):
+            message = f"{source}: {message}"
+        raise DesignSourceError(message) from None

@@ -15,6 +15,7 @@ ln(MISMATCH_WINDOW_FACTOR) / tau so that the window tau is certified (docs/misma
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from collections.abc import Iterable
 
@@ -354,7 +355,7 @@ class Synthesizer:
         else:
             status = "certified"
             message = f"certified: {len(checks)} independent checks passed"
-        return Design(
+        design = Design(
             status=status,
             mode_names=self.plant.mode_names,
             gains=gains,
@@ -369,10 +370,11 @@ class Synthesizer:
             state_order=self.plant.state_order,
             solver=SolverInfo(self.solver, solved.status, solved.solve_time_s),
             checks=checks,
-            id=design_id(gains, P, disk, self.theorem),
+            id="",
             message=message,
             mismatch=mismatch,
         )
+        return dataclasses.replace(design, id=design_id(design))
 
     def sweep_radius(self, d: float, radii: Iterable[float]) -> list[Design]:
         """Designs for the disks C(d, r) over the radii, on the warm (compiled) path."""

@@ -1,9 +1,9 @@
-# fairsep gain set a376e195f49fe161: theorem 2, plant paper-3.1.
+# fairsep gain set 623291a762aefb94: theorem 2, plant paper-3.1.
 # ROS 2 parameter file of the controller node; u = K_j x, matrices row-major.
 controller:
   ros__parameters:
     gain_set:
-      id: a376e195f49fe161
+      id: 623291a762aefb94
       status: certified
       theorem: '2'
       formulation: 'Theorem 2 (eq. 17 as printed, disk C(d, r)): common W, free Z_j; objective feasibility;
