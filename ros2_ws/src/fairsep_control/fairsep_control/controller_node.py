@@ -49,6 +49,7 @@ from fairsep_common.ros.parameters import (
     declare,
     declare_overrides,
     descriptor,
+    init_or_refuse,
     is_overridden,
     refuse_unknown_parameters,
     unknown_parameter_message,
@@ -419,7 +420,11 @@ def main(args: list[str] | None = None) -> None:
     rclpy's own signal handlers are not installed: they would invalidate the context at once,
     and the last commands could not be acknowledged by the recorder before the process exits.
     """
-    rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
+    try:
+        init_or_refuse(args, signal_handler_options=SignalHandlerOptions.NO)
+    except ParameterError as error:
+        print(f"controller: {error}", file=sys.stderr)
+        sys.exit(EXIT_INVALID_INPUT)
     stop_requested: list[int] = []
     for signum in (signal.SIGINT, signal.SIGTERM):
         signal.signal(signum, lambda received, _frame: stop_requested.append(received))

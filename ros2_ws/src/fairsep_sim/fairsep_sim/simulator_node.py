@@ -38,7 +38,13 @@ from fairsep_common.exit_codes import (
     EXIT_REFUSED,
 )
 from fairsep_common.ros.executors import make_executor
-from fairsep_common.ros.parameters import declare, descriptor, refuse_unknown_parameters
+from fairsep_common.ros.parameters import (
+    ParameterError,
+    declare,
+    descriptor,
+    init_or_refuse,
+    refuse_unknown_parameters,
+)
 from fairsep_common.ros.stamps import time_msg
 from fairsep_common.ros.topics import (
     AERO_DISTURBANCE_TOPIC,
@@ -69,6 +75,8 @@ from fairsep_sim.core.scenario import load_scenario
 from fairsep_sim.core.simulation import Simulation, StepOutput
 
 MODES = ("lockstep", "realtime")
+#: Longest wall-time wait or period a parameter may ask for [s] (a day: longer is a typo).
+MAX_WAIT_S = 86_400.0
 #: Topics a recorder must subscribe to before the run starts (``wait_for_subscriber_node``).
 LOOP_TOPICS = frozenset(
     {
@@ -91,8 +99,10 @@ MODE = descriptor(
 )
 CONTROL_RATE = descriptor("control (and state publication) rate [Hz]", constraints="> 0")
 SUBSTEPS = descriptor("RK4 integration substeps per control period", integer_range=(1, 10_000))
-SEPARATION_TIME = descriptor("separation start t0 (bolt fired), sim time [s]")
-DURATION = descriptor("flight duration, sim time [s]", constraints="> 0")
+SEPARATION_TIME = descriptor(
+    "separation start t0 (bolt fired), sim time [s]", constraints=">= 0, < duration_s"
+)
+DURATION = descriptor("flight duration, sim time [s]", constraints="> 0, <= 3600")
 COMMAND_TIMEOUT = descriptor(
     "lockstep: wall time to wait for a step's command before holding the last one and"
     " counting it missed [s]",
@@ -103,7 +113,9 @@ DEPARTURE_TIMEOUT = descriptor(
     " ends (exit 4); the run also ends at once when no node publishes commands any more [s]",
     constraints="> 0",
 )
-DISCOVERY_TIMEOUT = descriptor("wall time to wait for the controller before giving up [s]")
+DISCOVERY_TIMEOUT = descriptor(
+    "wall time to wait for the controller before giving up [s]", constraints="> 0"
+)
 MIN_STATE_SUBSCRIBERS = descriptor(
     "subscribers of the state topic needed before the run starts (2 with a recorder)",
     integer_range=(0, 1000),
@@ -112,13 +124,17 @@ WAIT_FOR_SUBSCRIBER_NODE = descriptor(
     "node that must subscribe to every loop topic before the run starts (the recorder's"
     " subscriber node); '' = none"
 )
-START_DELAY = descriptor("settle time after the peers are discovered [s]")
+START_DELAY = descriptor("settle time after the peers are discovered [s]", constraints=">= 0")
 EVENT_HANDSHAKE = descriptor(
     "lockstep: at a separation phase wait for the controller's acknowledgement before the"
     " state of that step"
 )
-HANDSHAKE_TIMEOUT = descriptor("wall time to wait for the separation handshake [s]")
-PROGRESS_PERIOD = descriptor("wall time between progress log lines and run status [s]")
+HANDSHAKE_TIMEOUT = descriptor(
+    "wall time to wait for the separation handshake [s]", constraints="> 0"
+)
+PROGRESS_PERIOD = descriptor(
+    "wall time between progress log lines and run status [s]", constraints="> 0"
+)
 
 
 class Phase(Enum):
@@ -171,6 +187,25 @@ class SimulatorNode(Node):
         ):
             if not (math.isfinite(value) and value > 0.0):
                 raise ValueError(f"parameter '{name}' must be finite and > 0, got {value}")
+        for name, value in (
+            ("discovery_timeout_s", self.discovery_timeout_s),
+            ("handshake_timeout_s", self.handshake_timeout_s),
+            ("progress_period_s", self.progress_period_s),
+        ):
+            if not (math.isfinite(value) and 0.0 < value <= MAX_WAIT_S):
+                raise ValueError(
+                    f"parameter '{name}' must be in (0, {MAX_WAIT_S:g}] s, got {value}"
+                )
+        if not (math.isfinite(self.start_delay_s) and 0.0 <= self.start_delay_s <= MAX_WAIT_S):
+            raise ValueError(
+                f"parameter 'start_delay_s' must be in [0, {MAX_WAIT_S:g}] s,"
+                f" got {self.start_delay_s}"
+            )
+        if math.isfinite(separation_time_s) and separation_time_s >= duration_s:
+            raise ValueError(
+                f"parameter 'separation_time_s' = {separation_time_s} s must lie inside the run"
+                f" (duration_s = {duration_s} s): no separation would be flown"
+            )
         if substeps < 1:
             raise ValueError(f"parameter 'substeps' must be >= 1, got {substeps}")
         self.sim = Simulation(
@@ -556,7 +591,11 @@ def main(args: list[str] | None = None) -> None:
     0 flown; 2 bad parameter or scenario; 3 no controller discovered, or another simulation in
     the ROS domain; 4 the controller departed during the run; 130 interrupted before the end.
     """
-    rclpy.init(args=args)
+    try:
+        init_or_refuse(args)
+    except ParameterError as error:
+        print(f"simulator: {error}", file=sys.stderr)
+        sys.exit(EXIT_INVALID_INPUT)
     node: SimulatorNode | None = None
     code = 0
     try:

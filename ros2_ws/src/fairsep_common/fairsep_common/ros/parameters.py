@@ -9,7 +9,8 @@ otherwise be accepted in silence and the default flown.
 from __future__ import annotations
 
 import difflib
-from collections.abc import Iterable, Mapping
+import re
+from collections.abc import Iterable, Mapping, Sequence
 from typing import Any
 
 from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor
@@ -24,6 +25,7 @@ __all__ = [
     "declare_overrides",
     "descriptor",
     "flatten",
+    "init_or_refuse",
     "is_overridden",
     "params_files",
     "refuse_unknown_parameters",
@@ -106,6 +108,29 @@ def _overrides(node: Node) -> list[str]:
     silently ignores every override it does not declare.
     """
     return list(getattr(node, "_parameter_overrides", {}))
+
+
+def init_or_refuse(args: Sequence[str] | None, **init_options: Any) -> None:
+    """``rclpy.init`` that turns rcl's refusal of the arguments into a one-line ParameterError.
+
+    rcl parses ``--params-file`` and ``-p`` while initialising, so a params file it cannot read
+    (a string among the numbers of ``K``, a typo in the YAML) raises ``RCLError`` from
+    ``rclpy.init``, before any node exists (issue 14, finding 5: a traceback).
+
+    Raises:
+        ParameterError: rcl refused the arguments; the message keeps rcl's reason, without its
+            source locations.
+    """
+    import rclpy  # noqa: PLC0415 - this module's other helpers need only a Node
+
+    try:
+        rclpy.init(args=None if args is None else list(args), **init_options)
+    except Exception as error:  # rclpy._rclpy_pybind11.RCLError has no public name
+        if type(error).__name__ != "RCLError":
+            raise
+        reason = str(error).replace("failed to initialize rcl: ", "")
+        reason = re.sub(r", at [^,]*:\d+", "", reason).strip()
+        raise ParameterError(f"the ROS arguments were refused: {reason}") from None
 
 
 def is_overridden(node: Node, name: str) -> bool:

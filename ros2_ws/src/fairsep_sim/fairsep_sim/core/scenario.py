@@ -23,11 +23,11 @@ from typing import Any, Literal
 
 import numpy as np
 import numpy.typing as npt
-import yaml
 
 from fairsep_common.errors import PlantError
 from fairsep_common.phases import SeparationPhase
 from fairsep_common.plant import SwitchedPlant, load_plant
+from fairsep_common.yaml_files import parse_yaml, read_yaml
 from fairsep_sim.core.actuator import ElevatorActuator
 from fairsep_sim.core.errors import FairsepSimError
 from fairsep_sim.core.separation import (
@@ -46,6 +46,7 @@ from fairsep_sim.core.uncertainty import (
 
 __all__ = [
     "DEFAULT_SCENARIO",
+    "MAX_DURATION_S",
     "SCENARIO_NAMES",
     "FlightCondition",
     "Scenario",
@@ -58,6 +59,9 @@ __all__ = [
 FloatArray = npt.NDArray[np.float64]
 PACKAGE = "fairsep_sim"
 DEFAULT_SCENARIO = "separation-nonlinear"
+#: Longest flight a scenario, the simulator or ``scenario --duration-s`` may ask for [s of sim
+#: time]: an hour at 1 kHz is 3.6 M steps (a bag of about 1 GB); longer is a typo, not a flight.
+MAX_DURATION_S = 3600.0
 SCENARIO_NAMES = ("paper-3.1-linear", "paper-3.2-linear-uncertain", "separation-nonlinear")
 #: State order the simulator's linear model flies (and reports as VehicleState omega_z, alpha).
 SIMULATOR_STATE_ORDER = ("omega_z", "alpha")
@@ -319,11 +323,7 @@ def _read_yaml(spec: str, kind: str, referrer: str | None = None) -> tuple[Any, 
     if spec.endswith((".yaml", ".yml")) or path.is_file():
         if not path.is_absolute() and referrer is not None and not path.is_file():
             path = Path(referrer).parent / path
-        label = str(path)
-        try:
-            text = path.read_text(encoding="utf-8")
-        except OSError as exc:
-            raise ScenarioError(f"{label}: cannot read {kind} file: {exc}") from exc
+        return read_yaml(path, ScenarioError, f"{kind.removesuffix('s')} file"), str(path)
     else:
         entry = _data_dir(kind) / f"{spec}.yaml"
         label = f"{PACKAGE}:data/{kind}/{spec}.yaml"
@@ -338,10 +338,7 @@ def _read_yaml(spec: str, kind: str, referrer: str | None = None) -> tuple[Any, 
                 f"{where}unknown {kind} {spec!r}; known: {', '.join(known)} (or give a path)"
             )
         text = entry.read_text(encoding="utf-8")
-    try:
-        return yaml.safe_load(text), label
-    except yaml.YAMLError as exc:
-        raise ScenarioError(f"{label}: not valid YAML: {exc}") from exc
+    return parse_yaml(text, label, ScenarioError), label
 
 
 def _degrees_or_radians(section: _Section, stem: str, unit_rad: str, unit_deg: str) -> float:
@@ -539,7 +536,7 @@ def load_scenario(spec: str = DEFAULT_SCENARIO) -> Scenario:
     initial.finish()
 
     timing = top.section("timing")
-    duration = timing.number("duration_s", positive=True, maximum=3600.0)
+    duration = timing.number("duration_s", positive=True, maximum=MAX_DURATION_S)
     separation_time = timing.number("separation_time_s", minimum=0.0, maximum=duration)
     timing.finish()
 

@@ -48,7 +48,7 @@ from fairsep_common.supervisor import DEFAULT_U_LIMIT_RAD, SwitchingSupervisor
 from fairsep_sim.core.errors import FairsepSimError
 from fairsep_sim.core.integrator import rk4_step
 from fairsep_sim.core.kernel import NonlinearStepKernel, kernel_supports
-from fairsep_sim.core.scenario import Scenario
+from fairsep_sim.core.scenario import MAX_DURATION_S, Scenario
 from fairsep_sim.core.separation import SeparationSequence
 from fairsep_sim.core.uncertainty import UncertaintyProfile
 from fairsep_sim.core.vehicle import VehicleData, load_vehicle
@@ -266,8 +266,10 @@ class Simulation:
             raise SimulationError(f"substeps must be an integer >= 1, got {substeps!r}")
         duration = scenario.duration_s if duration_s is None else float(duration_s)
         t0 = scenario.separation_time_s if separation_time_s is None else float(separation_time_s)
-        if not (math.isfinite(duration) and duration > 0.0):
-            raise SimulationError(f"duration_s must be > 0, got {duration}")
+        if not (math.isfinite(duration) and 0.0 < duration <= MAX_DURATION_S):
+            raise SimulationError(
+                f"duration_s must be in (0, {MAX_DURATION_S:g}] s, got {duration}"
+            )
         if not (math.isfinite(t0) and t0 >= 0.0):
             raise SimulationError(f"separation_time_s must be >= 0, got {t0}")
         self.scenario = scenario
