@@ -40,6 +40,7 @@ from rclpy.signals import SignalHandlerOptions
 
 from fairsep_bringup.recorder_node import subscriber_node_name
 from fairsep_common.bag.reader import FlightLogError, format_summary, read_flight, summarise
+from fairsep_common.cli_args import MAX_WAIT_S, integer, positive, real
 from fairsep_common.errors import FairsepError
 from fairsep_common.exit_codes import (
     EXIT_FAILED,
@@ -59,7 +60,7 @@ from fairsep_common.ros.topics import (
     run_status_qos,
 )
 from fairsep_control.core.requests import load_design_request
-from fairsep_sim.core.scenario import load_scenario
+from fairsep_sim.core.scenario import MAX_DURATION_S, load_scenario
 from fairsep_sim.core.simulation import Simulation
 
 #: Topics the controller publishes: the recorder must match them before the run starts.
@@ -71,6 +72,9 @@ CONTROLLER_TOPICS = {
 }
 #: The recorder's (hidden) node that owns its subscriptions.
 RECORDER_SUBSCRIBER_NODE = subscriber_node_name("recorder")
+
+#: Highest control rate a run may ask for [Hz] (the loop manages ~1-2 kHz; more is a typo).
+MAX_CONTROL_RATE_HZ = 100_000.0
 
 
 class ScenarioRunError(RuntimeError):
@@ -305,6 +309,13 @@ def run_scenario(args: argparse.Namespace) -> int:
     except FairsepError as error:
         print(f"scenario: {error}", file=sys.stderr)
         return EXIT_INVALID_INPUT
+    if probe.separation_time_s >= probe.duration_s:
+        print(
+            f"scenario: --separation-time-s {probe.separation_time_s:g} must lie inside the run"
+            f" (duration {probe.duration_s:g} s): no separation would be flown",
+            file=sys.stderr,
+        )
+        return EXIT_INVALID_INPUT
     x_trim_rows, u_trim_rad = probe.controller_operating_points()
     x_trim = [float(v) for v in x_trim_rows.ravel()]
     u_trim = [float(v) for v in u_trim_rad]
@@ -439,24 +450,32 @@ def parser() -> argparse.ArgumentParser:
         "--design", default="default", help="design to synthesise when --gains is absent"
     )
     cli.add_argument("--mode", choices=("lockstep", "realtime"), default="lockstep")
-    cli.add_argument("--control-rate-hz", type=float, default=1000.0)
-    cli.add_argument("--substeps", type=int, default=4)
-    cli.add_argument("--duration-s", type=float, default=None, help="default: the scenario's")
+    cli.add_argument("--control-rate-hz", type=positive(MAX_CONTROL_RATE_HZ), default=1000.0)
+    cli.add_argument("--substeps", type=integer(1, 10_000), default=4)
     cli.add_argument(
-        "--separation-time-s", type=float, default=None, help="default: the scenario's"
+        "--duration-s",
+        type=positive(MAX_DURATION_S),
+        default=None,
+        help=f"default: the scenario's; at most {MAX_DURATION_S:g} s (bounds the recording)",
+    )
+    cli.add_argument(
+        "--separation-time-s",
+        type=real(0.0),
+        default=None,
+        help="default: the scenario's; must lie inside the run (< the duration)",
     )
     cli.add_argument("--runs-dir", default="runs")
-    cli.add_argument("--progress-period-s", type=float, default=1.0)
+    cli.add_argument("--progress-period-s", type=positive(MAX_WAIT_S), default=1.0)
     cli.add_argument("--no-record", action="store_true", help="do not start the recorder")
     cli.add_argument(
         "--domain-id",
-        type=int,
+        type=integer(0, 232),
         default=None,
         help="ROS_DOMAIN_ID for the run's nodes (default: the environment's, else 0)",
     )
     cli.add_argument(
         "--discovery-timeout-s",
-        type=float,
+        type=positive(MAX_WAIT_S),
         default=30.0,
         help="wall time allowed for the nodes to discover each other",
     )

@@ -30,6 +30,7 @@ from typing import Any, NoReturn
 
 import numpy as np
 
+from fairsep_common.cli_args import positive, real
 from fairsep_common.design import Design, Disk, Mismatch, mismatch_tau_max_s
 from fairsep_common.errors import FairsepError
 from fairsep_common.gains_file import NODE_NAME, write_gains_yaml
@@ -74,34 +75,34 @@ def _parser() -> argparse.ArgumentParser:
     parser.add_argument(
         "--disk",
         nargs=2,
-        type=float,
+        type=real(),
         metavar=("D", "R"),
         help="pole disk C(d, r): centre -d-r, radius r [1/s]",
     )
     parser.add_argument("--objective", choices=OBJECTIVES)
     parser.add_argument(
         "--u-max",
-        type=float,
+        type=positive(),
         metavar="RAD",
         help="elevator limit guaranteed on the invariant ellipsoid [rad]",
     )
     parser.add_argument(
         "--x0",
         nargs="+",
-        type=float,
+        type=real(),
         action="append",
         metavar="X",
         help="initial state the ellipsoid must contain (n values, SI); repeat",
     )
     parser.add_argument(
         "--max-gain-norm",
-        type=float,
+        type=positive(),
         metavar="G",
         help="bound on ||K_j|| (needed by max-decay without --u-max)",
     )
     parser.add_argument(
         "--mismatch-window",
-        type=float,
+        type=positive(),
         metavar="SECONDS",
         help="certify this mismatch window (plant mode i flown with gains j != i): V grows by "
         "at most e over it (docs/mismatch.md)",

@@ -27,6 +27,7 @@ from rosbags.interfaces import (
 from rosbags.rosbag2.metadata import dump_qos_v9, parse_qos
 
 from fairsep_common.errors import FairsepError
+from fairsep_common.yaml_files import read_yaml
 
 __all__ = [
     "METADATA_FILE",
@@ -222,14 +223,21 @@ def read_metadata(bag_dir: Path) -> dict[str, Any]:
         BagError: the file is missing or not rosbag2 metadata.
     """
     path = Path(bag_dir) / METADATA_FILE
-    try:
-        loaded = yaml.safe_load(path.read_text(encoding="utf-8"))
-    except (OSError, yaml.YAMLError) as error:
-        raise BagError(f"{path}: cannot read rosbag2 metadata ({error})") from error
-    if not isinstance(loaded, dict) or "rosbag2_bagfile_information" not in loaded:
+    loaded = read_yaml(path, BagError, "rosbag2 metadata")
+    if not isinstance(loaded, dict) or not isinstance(
+        loaded.get("rosbag2_bagfile_information"), dict
+    ):
         raise BagError(f"{path}: no rosbag2_bagfile_information mapping")
     info: dict[str, Any] = loaded["rosbag2_bagfile_information"]
     return info
+
+
+def _inside(bag_dir: Path, relative: str) -> bool:
+    """True when ``relative`` names a file inside ``bag_dir`` (no ``..`` or absolute escape)."""
+    try:
+        return (bag_dir / relative).resolve().is_relative_to(bag_dir.resolve())
+    except (OSError, ValueError):
+        return False
 
 
 def find_mcap_file(bag_dir: Path) -> Path:
@@ -246,7 +254,9 @@ def find_mcap_file(bag_dir: Path) -> Path:
             files = read_metadata(bag_dir).get("relative_file_paths") or []
         except BagError:
             files = []
-        if len(files) == 1 and (bag_dir / str(files[0])).is_file():
+        if not isinstance(files, list) or not all(isinstance(f, str) for f in files):
+            files = []
+        if len(files) == 1 and _inside(bag_dir, files[0]) and (bag_dir / files[0]).is_file():
             return bag_dir / str(files[0])
     candidates = sorted(bag_dir.glob("*.mcap"))
     if len(candidates) != 1:

@@ -25,8 +25,8 @@ from rosbags.highlevel import AnyReader
 from rosbags.typesys import Stores, get_types_from_msg, get_typestore
 
 from fairsep_common.bag.columns import FieldSpecError, check_fields, extract_columns
-from fairsep_common.bag.metadata import METADATA_FILE, BagError, find_mcap_file
-from fairsep_common.bag.recovery import SalvageStream
+from fairsep_common.bag.metadata import METADATA_FILE, BagError, find_mcap_file, read_metadata
+from fairsep_common.bag.recovery import SalvageStream, recovered_partial_reason
 
 STATE_TYPE = "fairsep_msgs/msg/VehicleState"
 COMMAND_TYPE = "fairsep_msgs/msg/ElevatorCommand"
@@ -280,12 +280,21 @@ def _read_raw(path: Path) -> _RawBag:
     if not (path / METADATA_FILE).is_file():
         return _read_stream(path, f"no {METADATA_FILE} (the recording did not finish cleanly)")
     try:
-        return _read_with_rosbags(path)
+        custom_data = read_metadata(path).get("custom_data") or {}
+    except BagError as error:
+        return _read_stream(path, f"unreadable {METADATA_FILE} ({error})")
+    recovered = recovered_partial_reason(custom_data if isinstance(custom_data, dict) else {})
+    try:
+        raw = _read_with_rosbags(path)
     except FlightLogError:
         raise
     except Exception as error:  # damaged bag: read what the stream still gives
         reason = f"{type(error).__name__}: {error}" if str(error) else type(error).__name__
-        return _read_stream(path, f"rosbags cannot read the bag ({reason.splitlines()[0]})")
+        why = f"rosbags cannot read the bag ({reason.splitlines()[0]})"
+        return _read_stream(path, "; ".join(text for text in (recovered, why) if text))
+    if recovered:  # a bag rewritten by recover-bag: complete file, incomplete recording
+        raw.partial_reason = recovered
+    return raw
 
 
 def _getter(deserialize: Callable[[bytes, str], Any], kind: str) -> Callable[[bytes], Any]:

@@ -28,10 +28,22 @@ from fairsep_common.bag.metadata import (
 )
 from fairsep_common.bag.writer import BagWriter
 
-__all__ = ["RecoveryReport", "SalvageStream", "recover_bag"]
+__all__ = [
+    "MISSING_KEY",
+    "PARTIAL_KEY",
+    "RECOVERED_FROM_KEY",
+    "RecoveryReport",
+    "SalvageStream",
+    "recover_bag",
+    "recovered_partial_reason",
+]
 
 #: Why a salvage stopped when the file simply ends before its footer.
 END_BEFORE_FOOTER = "end of file before the footer"
+#: ``custom_data`` keys a recovered bag's metadata.yaml carries (the reader marks it partial).
+RECOVERED_FROM_KEY = "fairsep.recovered_from"
+PARTIAL_KEY = "fairsep.partial"
+MISSING_KEY = "fairsep.missing"
 
 
 def _describe(error: BaseException) -> str:
@@ -142,14 +154,15 @@ def recover_bag(bag_dir: Path | str, output_dir: Path | str | None = None) -> Re
         BagError: no ``.mcap`` file, or not even the file's header is readable.
     """
     bag_dir = Path(bag_dir)
+    if not bag_dir.is_dir():
+        raise BagError(f"{bag_dir}: not a bag directory")
     source = find_mcap_file(bag_dir)
-    has_metadata = (bag_dir / METADATA_FILE).is_file()
-    if output_dir is None and has_metadata and _has_footer(source):
-        counts = {
-            t["topic_metadata"]["name"]: int(t["message_count"])
-            for t in read_metadata(bag_dir).get("topics_with_message_count") or []
-        }
-        return RecoveryReport(bag_dir, source, True, False, counts)
+    metadata_problem = _metadata_problem(bag_dir)
+    if output_dir is None and not metadata_problem and _has_footer(source):
+        counts = _metadata_counts(bag_dir)
+        if counts is not None:
+            return RecoveryReport(bag_dir, source, True, False, counts)
+        metadata_problem = f"{METADATA_FILE} does not list its topics' message counts"
 
     if output_dir is None:
         damaged = source.with_name(source.name + ".damaged")
@@ -179,6 +192,13 @@ def recover_bag(bag_dir: Path | str, output_dir: Path | str | None = None) -> Re
     except BagError:
         writer.close()
         raise
+    missing = [text for text in (metadata_problem, _missing_records(salvage)) if text]
+    writer.custom_data.update(
+        {
+            PARTIAL_KEY: "true" if missing else "false",
+            MISSING_KEY: "; ".join(missing),
+        }
+    )
     summary = writer.close()
     return RecoveryReport(
         bag_dir=target_dir,
@@ -191,7 +211,39 @@ def recover_bag(bag_dir: Path | str, output_dir: Path | str | None = None) -> Re
 
 
 def _recovery_note(source: Path) -> dict[str, str]:
-    return {"fairsep.recovered_from": source.name}
+    return {RECOVERED_FROM_KEY: source.name}
+
+
+def _metadata_problem(bag_dir: Path) -> str:
+    """What is wrong with the bag's metadata.yaml (``""``: present and readable)."""
+    if not (bag_dir / METADATA_FILE).is_file():
+        return f"{METADATA_FILE} (the recorder did not finish: message counts and end time lost)"
+    try:
+        read_metadata(bag_dir)
+    except BagError as error:
+        return f"a readable {METADATA_FILE} ({error})"
+    return ""
+
+
+def _metadata_counts(bag_dir: Path) -> dict[str, int] | None:
+    """Messages per topic as metadata.yaml lists them, or None when it does not say."""
+    try:
+        counts: dict[str, int] = {}
+        for entry in read_metadata(bag_dir).get("topics_with_message_count") or []:
+            counts[str(entry["topic_metadata"]["name"])] = int(entry["message_count"])
+    except (BagError, KeyError, TypeError, ValueError, AttributeError):
+        return None
+    return counts
+
+
+def _missing_records(salvage: SalvageStream) -> str:
+    """What the salvage could not read (``""`` when it reached the footer)."""
+    if salvage.complete:
+        return ""
+    return (
+        f"every record after the first {salvage.records_read} (the index, the footer and any"
+        f" message written later): {salvage.end_reason}"
+    )
 
 
 def _has_footer(path: Path) -> bool:
@@ -219,3 +271,17 @@ def _spec_of(channel: Channel, schemas: Mapping[int, Schema]) -> TopicSpec:
         offered_qos_profiles=load_qos(channel.metadata.get("offered_qos_profiles", "")),
         serialization_format=channel.message_encoding,
     )
+
+
+def recovered_partial_reason(custom_data: Mapping[str, object]) -> str:
+    """Why a bag written by :func:`recover_bag` is partial, from its metadata ``custom_data``.
+
+    ``""`` for a bag that was not recovered, or whose source was complete (footer and
+    metadata.yaml present). A recovered bag written before these keys existed counts as partial.
+    """
+    if RECOVERED_FROM_KEY not in custom_data:
+        return ""
+    if str(custom_data.get(PARTIAL_KEY, "true")).lower() == "false":
+        return ""
+    missing = str(custom_data.get(MISSING_KEY, "")) or "what followed the cut is unknown"
+    return f"recovered from {custom_data[RECOVERED_FROM_KEY]}; missing: {missing}"

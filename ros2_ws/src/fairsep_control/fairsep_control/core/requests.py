@@ -19,16 +19,23 @@ Design YAML (``fairsep_control/data/designs/<name>.yaml`` or any file)::
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 from importlib import resources
 from pathlib import Path
-
-import yaml
+from typing import Any
 
 from fairsep_common.design import Disk
+from fairsep_common.errors import DesignError
+from fairsep_common.yaml_files import parse_yaml, read_yaml
 from fairsep_control.core.errors import SynthesisError
 
-__all__ = ["DesignRequest", "default_design_request", "load_design_request"]
+__all__ = [
+    "DesignRequest",
+    "default_design_request",
+    "design_request_from_mapping",
+    "load_design_request",
+]
 
 
 @dataclass(frozen=True)
@@ -66,16 +73,33 @@ def load_design_request(spec: str) -> DesignRequest:
     """
     path = Path(spec)
     if path.is_file():
-        text, origin = path.read_text(encoding="utf-8"), str(path)
+        data, origin = read_yaml(path, SynthesisError, "design YAML"), str(path)
     else:
         resource = resources.files("fairsep_control").joinpath("data", "designs", f"{spec}.yaml")
         if not resource.is_file():
             raise SynthesisError(f"design {spec!r} is neither a named design nor a readable file")
-        text, origin = resource.read_text(encoding="utf-8"), f"design {spec}"
-    try:
-        data = yaml.safe_load(text)
-    except yaml.YAMLError as error:
-        raise SynthesisError(f"{origin}: cannot parse YAML: {error}") from error
+        origin = f"design {spec}"
+        data = parse_yaml(resource.read_text(encoding="utf-8"), origin, SynthesisError)
+    return design_request_from_mapping(data, origin, spec)
+
+
+def _positive(data: dict[str, Any], key: str, origin: str) -> float | None:
+    value = data.get(key)
+    if value is None:
+        return None
+    if isinstance(value, bool) or not isinstance(value, int | float):
+        raise SynthesisError(f"{origin}: {key} must be a number, got {value!r}")
+    if not (math.isfinite(value) and value > 0.0):
+        raise SynthesisError(f"{origin}: {key} must be finite and > 0, got {value!r}")
+    return float(value)
+
+
+def design_request_from_mapping(data: Any, origin: str, spec: str = "") -> DesignRequest:
+    """The request of a parsed design YAML (keys as in ``data/designs/default.yaml``).
+
+    Raises:
+        SynthesisError: not a mapping, unknown or missing keys, or malformed values (named).
+    """
     if not isinstance(data, dict):
         raise SynthesisError(f"{origin}: expected a mapping")
     allowed = {
@@ -97,21 +121,25 @@ def load_design_request(spec: str) -> DesignRequest:
         disk_data = data.get("disk")
         disk = None if disk_data is None else Disk(float(disk_data["d"]), float(disk_data["r"]))
         x0_set = tuple(tuple(float(v) for v in x0) for x0 in data.get("x0_set") or [])
-        u_max = data.get("u_max_rad")
-        gain = data.get("max_gain_norm")
+        if not all(math.isfinite(v) for x0 in x0_set for v in x0):
+            raise SynthesisError(f"{origin}: x0_set must hold finite numbers")
         return DesignRequest(
             plant=str(data["plant"]),
             theorem=str(data["theorem"]),
             disk=disk,
             objective=str(data.get("objective", "feasibility")),
-            u_max=None if u_max is None else float(u_max),
+            u_max=_positive(data, "u_max_rad", origin),
             x0_set=x0_set,
             solver=str(data.get("solver", "CLARABEL")).upper(),
-            max_gain_norm=None if gain is None else float(gain),
+            max_gain_norm=_positive(data, "max_gain_norm", origin),
             name=str(data.get("name", spec)),
         )
-    except (KeyError, TypeError, ValueError) as error:
-        raise SynthesisError(f"{origin}: malformed design ({error!r})") from error
+    except KeyError as error:
+        raise SynthesisError(f"{origin}: missing key {error}") from None
+    except (TypeError, ValueError, OverflowError) as error:
+        raise SynthesisError(f"{origin}: malformed design ({error})") from None
+    except DesignError as error:
+        raise SynthesisError(f"{origin}: disk: {error}") from None
 
 
 def default_design_request() -> DesignRequest:
