@@ -36,6 +36,7 @@ import numpy as np
 import numpy.typing as npt
 import scipy.linalg
 
+from fairsep_common.cli_args import positive
 from fairsep_common.design import Design
 from fairsep_common.phases import DEFAULT_TRIGGER_PHASE
 from fairsep_common.plant import load_plant
@@ -155,8 +156,10 @@ def main() -> int:
     """Calibrate, print what was measured, optionally write the magnitudes."""
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--scenario", default="separation-nonlinear")
-    parser.add_argument("--target-deg-s", type=float, default=14.0)
-    parser.add_argument("--window-s", type=float, default=3.0, help="seconds flown after t0")
+    parser.add_argument("--target-deg-s", type=positive(360.0), default=14.0)
+    parser.add_argument(
+        "--window-s", type=positive(600.0), default=3.0, help="seconds flown after t0"
+    )
     parser.add_argument("--gains", choices=("design", "lqr"), default="design")
     parser.add_argument("--design", default="default", help="fairsep_control design request")
     parser.add_argument("--sequence", default="paper-2.1", help="separation file to write")

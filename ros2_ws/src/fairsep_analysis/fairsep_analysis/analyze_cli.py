@@ -145,6 +145,9 @@ def main(argv: list[str] | None = None) -> None:
     except FairsepError as error:
         print(f"analyze: {error}", file=sys.stderr)
         sys.exit(EXIT_ERROR)
+    except OSError as error:  # the report cannot be written (read-only, a file in the way)
+        print(f"analyze: cannot write the report: {error}", file=sys.stderr)
+        sys.exit(EXIT_ERROR)
     except KeyboardInterrupt:
         sys.exit(EXIT_INTERRUPTED)
     incomplete: dict[str, list[str]] = {}

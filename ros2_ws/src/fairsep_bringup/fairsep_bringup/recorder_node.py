@@ -62,7 +62,13 @@ from fairsep_common.bag.metadata import BagError, Qos, TopicSpec, qos_profile
 from fairsep_common.bag.writer import BackgroundBagWriter, BagWriter
 from fairsep_common.exit_codes import EXIT_FAILED, EXIT_INVALID_INPUT, EXIT_OK
 from fairsep_common.ros import topics
-from fairsep_common.ros.parameters import declare, descriptor, refuse_unknown_parameters
+from fairsep_common.ros.parameters import (
+    ParameterError,
+    declare,
+    descriptor,
+    init_or_refuse,
+    refuse_unknown_parameters,
+)
 
 __all__ = ["KNOWN_TOPICS", "RecorderNode", "main", "qos_record", "subscriber_node_name"]
 
@@ -516,10 +522,11 @@ def main(args: Sequence[str] | None = None) -> int:
     SIGINT and SIGTERM stop the spin loop (rclpy's own handlers are not installed, so the
     context stays valid while the bag is finished and the summary is logged).
     """
-    rclpy.init(
-        args=None if args is None else list(args),
-        signal_handler_options=SignalHandlerOptions.NO,
-    )
+    try:
+        init_or_refuse(args, signal_handler_options=SignalHandlerOptions.NO)
+    except ParameterError as error:
+        print(f"recorder: {error}", file=sys.stderr)
+        return EXIT_INVALID_INPUT
     stop_requested: list[int] = []
 
     def request_stop(signum: int, _frame: object) -> None:

@@ -44,10 +44,17 @@ from rosgraph_msgs.msg import Clock
 from fairsep_analysis.analyze_cli import resolve_run
 from fairsep_analysis.command_diff import NewCommand, diff_commands, format_diff
 from fairsep_common.bag.reader import SEPARATION_TYPE, STATE_TYPE, FlightLog, read_flight
+from fairsep_common.cli_args import MAX_WAIT_S, positive, real
 from fairsep_common.errors import FairsepError
 from fairsep_common.exit_codes import EXIT_INTERRUPTED, EXIT_INVALID_INPUT, EXIT_REFUSED
 from fairsep_common.ros.executors import make_executor
-from fairsep_common.ros.parameters import declare, descriptor, refuse_unknown_parameters
+from fairsep_common.ros.parameters import (
+    ParameterError,
+    declare,
+    descriptor,
+    init_or_refuse,
+    refuse_unknown_parameters,
+)
 from fairsep_common.ros.stamps import time_msg
 from fairsep_common.ros.topics import (
     CLOCK_TOPIC,
@@ -111,9 +118,14 @@ class ReplayNode(Node):
             ("rate", self.rate),
             ("answer_timeout_s", self.answer_timeout_s),
             ("handshake_timeout_s", self.handshake_timeout_s),
+            ("discovery_timeout_s", self.discovery_timeout_s),
         ):
-            if not (math.isfinite(value) and value > 0.0):
-                raise ReplayError(f"parameter '{name}' must be finite and > 0, got {value}")
+            if not (math.isfinite(value) and 0.0 < value <= MAX_WAIT_S):
+                raise ReplayError(
+                    f"parameter '{name}' must be finite, > 0 and <= {MAX_WAIT_S:g}, got {value}"
+                )
+        if not (math.isfinite(self.settle_s) and 0.0 <= self.settle_s <= MAX_WAIT_S):
+            raise ReplayError(f"parameter 'settle_s' must be in [0, {MAX_WAIT_S:g}] s")
         if not self.bag_path:
             raise ReplayError("no bag given (argument BAG or parameter 'bag')")
         bag_dir, _, _ = resolve_run(Path(self.bag_path))
@@ -300,9 +312,11 @@ def parser() -> argparse.ArgumentParser:
     cli = argparse.ArgumentParser(prog="replay", description=__doc__.split("\n")[0])
     cli.add_argument("bag", nargs="?", help="run directory (with bag/) or bag directory")
     cli.add_argument("--pace", choices=PACES, help="fast (default) or recorded")
-    cli.add_argument("--rate", type=float, help="recorded pace: times real time (default 1)")
+    cli.add_argument(
+        "--rate", type=positive(1000.0), help="recorded pace: times real time (default 1)"
+    )
     cli.add_argument("--diff", action="store_true", help="compare new and recorded commands")
-    cli.add_argument("--tolerance-rad", type=float, default=1e-9, help="for --diff [rad]")
+    cli.add_argument("--tolerance-rad", type=real(0.0), default=1e-9, help="for --diff [rad]")
     cli.add_argument("--out", type=Path, help="--diff output directory (default RUN/replay)")
     cli.add_argument(
         "--controller",
@@ -323,7 +337,11 @@ def main(argv: list[str] | None = None) -> None:
         overrides.append(Parameter("pace", value=args.pace))
     if args.rate is not None:
         overrides.append(Parameter("rate", value=float(args.rate)))
-    rclpy.init(args=all_args)
+    try:
+        init_or_refuse(all_args)
+    except ParameterError as error:
+        print(f"replay: {error}", file=sys.stderr)
+        sys.exit(EXIT_INVALID_INPUT)
     node: ReplayNode | None = None
     controller: subprocess.Popen[str] | None = None
     code = 0
