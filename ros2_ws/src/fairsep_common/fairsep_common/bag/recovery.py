@@ -142,7 +142,13 @@ def recover_bag(bag_dir: Path | str, output_dir: Path | str | None = None) -> Re
 
     Reads the bag's ``.mcap`` through :class:`SalvageStream` and keeps every record up to the
     first incomplete or corrupt one: every complete chunk the writer flushed survives. A bag
-    that already has its footer and ``metadata.yaml`` is left alone.
+    that already has its footer and a readable ``metadata.yaml`` is left alone.
+
+    The rewritten bag's ``metadata.yaml`` says what happened in its ``custom_data``:
+    ``fairsep.recovered_from`` (the file read), ``fairsep.partial`` (``true`` when records were
+    lost: the source ended before its footer) and ``fairsep.missing`` (what is missing: the
+    records after the cut and why the read stopped; a lost or garbage ``metadata.yaml``). The
+    flight reader marks such a bag partial (:func:`recovered_partial_reason`).
 
     Args:
         bag_dir: the bag directory to recover.
@@ -157,12 +163,11 @@ def recover_bag(bag_dir: Path | str, output_dir: Path | str | None = None) -> Re
     if not bag_dir.is_dir():
         raise BagError(f"{bag_dir}: not a bag directory")
     source = find_mcap_file(bag_dir)
-    metadata_problem = _metadata_problem(bag_dir)
+    metadata_problem = _metadata_problem(bag_dir, source)
     if output_dir is None and not metadata_problem and _has_footer(source):
         counts = _metadata_counts(bag_dir)
-        if counts is not None:
-            return RecoveryReport(bag_dir, source, True, False, counts)
-        metadata_problem = f"{METADATA_FILE} does not list its topics' message counts"
+        assert counts is not None  # _metadata_problem checked them
+        return RecoveryReport(bag_dir, source, True, False, counts)
 
     if output_dir is None:
         damaged = source.with_name(source.name + ".damaged")
@@ -192,10 +197,12 @@ def recover_bag(bag_dir: Path | str, output_dir: Path | str | None = None) -> Re
     except BagError:
         writer.close()
         raise
+    # Partial = records were lost (no footer reached). A lost or garbage metadata.yaml alone
+    # loses nothing the rewritten metadata does not restore; it is still noted.
     missing = [text for text in (metadata_problem, _missing_records(salvage)) if text]
     writer.custom_data.update(
         {
-            PARTIAL_KEY: "true" if missing else "false",
+            PARTIAL_KEY: "false" if salvage.complete else "true",
             MISSING_KEY: "; ".join(missing),
         }
     )
@@ -214,14 +221,33 @@ def _recovery_note(source: Path) -> dict[str, str]:
     return {RECOVERED_FROM_KEY: source.name}
 
 
-def _metadata_problem(bag_dir: Path) -> str:
-    """What is wrong with the bag's metadata.yaml (``""``: present and readable)."""
+#: Keys of rosbag2 metadata a reader needs (rosbags refuses the bag without them).
+_REQUIRED_METADATA = (
+    "version",
+    "storage_identifier",
+    "relative_file_paths",
+    "duration",
+    "starting_time",
+    "message_count",
+    "topics_with_message_count",
+)
+
+
+def _metadata_problem(bag_dir: Path, source: Path) -> str:
+    """What is wrong with the bag's metadata.yaml (``""``: present, readable, describes source)."""
     if not (bag_dir / METADATA_FILE).is_file():
-        return f"{METADATA_FILE} (the recorder did not finish: message counts and end time lost)"
+        return f"{METADATA_FILE} (the recorder did not finish; rewritten from what was read)"
     try:
-        read_metadata(bag_dir)
+        info = read_metadata(bag_dir)
     except BagError as error:
         return f"a readable {METADATA_FILE} ({error})"
+    absent = [key for key in _REQUIRED_METADATA if key not in info]
+    if absent:
+        return f"a complete {METADATA_FILE} (no {', '.join(absent)}; rewritten)"
+    if info["relative_file_paths"] != [source.name]:
+        return f"a {METADATA_FILE} naming {source.name} (it names {info['relative_file_paths']!r})"
+    if _metadata_counts(bag_dir) is None:
+        return f"a {METADATA_FILE} with its topics' message counts (rewritten)"
     return ""
 
 
