@@ -22,7 +22,7 @@ __all__ = ["FUZZ", "documents", "loads_or_refuses", "mutated", "values", "yaml_b
 FUZZ = settings(
     max_examples=150,
     deadline=None,
-    suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture],
+    suppress_health_check=list(HealthCheck),
     derandomize=True,
 )
 

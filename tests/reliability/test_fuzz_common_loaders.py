@@ -21,7 +21,8 @@ from fairsep_common.gains_file import design_from_parameters, load_gains_yaml
 from fairsep_common.plant import load_plant, plant_from_mapping
 from fuzz_strategies import FUZZ, documents, loads_or_refuses, values, yaml_bytes
 
-PLANTS = Path(__file__).resolve().parents[1] / "fairsep_common" / "data" / "plants"
+SRC = Path(__file__).resolve().parents[2] / "ros2_ws" / "src"
+PLANTS = SRC / "fairsep_common" / "fairsep_common" / "data" / "plants"
 PLANT_TEXT = (PLANTS / "paper-3.2.yaml").read_text()
 PLANT = yaml.safe_load(PLANT_TEXT)
 #: A gain set in the layout of design_to_dict (paper-3.1, theorem 2; the numbers are not a

@@ -22,9 +22,10 @@ from fairsep_control.core.design_source import recheck
 from fairsep_control.core.requests import design_request_from_mapping, load_design_request
 from fuzz_strategies import FUZZ, documents, loads_or_refuses, yaml_bytes
 
-DESIGNS = Path(__file__).resolve().parents[1] / "fairsep_control" / "data" / "designs"
+CONTROL = Path(__file__).resolve().parents[2] / "ros2_ws" / "src" / "fairsep_control"
+DESIGNS = CONTROL / "fairsep_control" / "data" / "designs"
 REQUESTS = {path.stem: path.read_text() for path in sorted(DESIGNS.glob("*.yaml"))}
-GAINS = Path(__file__).parent / "data" / "gains_paper-3.1_theorem-2.yaml"
+GAINS = CONTROL / "test" / "data" / "gains_paper-3.1_theorem-2.yaml"
 
 
 @FUZZ

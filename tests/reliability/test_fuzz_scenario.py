@@ -18,7 +18,8 @@ from fairsep_sim.core.scenario import load_scenario
 from fairsep_sim.core.simulation import Simulation
 from fuzz_strategies import FUZZ, documents, loads_or_refuses, yaml_bytes
 
-DATA = Path(__file__).resolve().parents[1] / "fairsep_sim" / "data"
+SRC = Path(__file__).resolve().parents[2] / "ros2_ws" / "src"
+DATA = SRC / "fairsep_sim" / "fairsep_sim" / "data"
 SCENARIOS = {path.stem: path.read_text() for path in sorted((DATA / "scenarios").glob("*.yaml"))}
 SEPARATION = (DATA / "separation" / "paper-2.1.yaml").read_text()
 
@@ -60,6 +61,7 @@ def test_separation_file_loads_or_refuses(document: Any) -> None:
         scenario["separation"]["sequence"] = str(separation)
         path = _load_from(directory, yaml.safe_dump(scenario))
         loads_or_refuses(lambda: load_scenario(str(path)), str(path), str(separation))
+        # (a timeline that no longer fits the scenario is reported against the scenario)
 
 
 @FUZZ
