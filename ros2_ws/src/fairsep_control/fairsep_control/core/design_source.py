@@ -172,8 +172,10 @@ def resolve_design(
             the one-line message names the source (file) and the field.
     """
     files = ", ".join(params_files)
+    where = ""  # what the error messages name, when it is not the source itself
     if any(name.startswith(PARAMETER_PREFIX) for name in parameters):
-        source = f"params file {files}" if files else "gain_set parameters"
+        source = "gain_set parameters"
+        where = f"params file {files}" if files else ""
     elif gains_file:
         source = f"gains file {gains_file}"
     elif params_files and not design_named:
@@ -186,14 +188,14 @@ def resolve_design(
         source = f"synthesised design {design_name!r}"
     try:
         if any(name.startswith(PARAMETER_PREFIX) for name in parameters):
-            design = design_from_parameters(parameters, where=source)
+            design = design_from_parameters(parameters, where=where or source)
         elif gains_file:
             design = load_gains_yaml(gains_file)
         else:
             design = synthesise_named_design(design_name)
         return recheck(design), source
     except FairsepError as error:
-        message = str(error)
-        if not message.startswith(source) and not (gains_file and gains_file in message):
-            message = f"{source}: {message}"
+        message, named = str(error), where or source
+        if not message.startswith(named) and not (gains_file and gains_file in message):
+            message = f"{named}: {message}"
         raise DesignSourceError(message) from None
