@@ -1,9 +1,9 @@
-# fairsep gain set e8373354ca05afd7: theorem 4-corrected, plant paper-3.2.
+# fairsep gain set 683f14038d7161bf: theorem 4-corrected, plant paper-3.2.
 # ROS 2 parameter file of the controller node; u = K_j x, matrices row-major.
 /**:
   ros__parameters:
     gain_set:
-      id: e8373354ca05afd7
+      id: 683f14038d7161bf
       status: certified
       theorem: 4-corrected
       formulation: 'corrected Theorem 4 (docs/theorem4.md): dilated robust disk LMI with per-mode X_j
