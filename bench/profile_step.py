@@ -12,7 +12,8 @@
 2. The processes: one recorded lockstep run of ``scenario --duration-s 5`` sampled by py-spy
    (``--subprocesses --idle --nonblocking``), every sample of a process's loop classified by its
    stack: physics, simulator records, control law, message building, publish, take
-   (deserialise), wait (in the wait set), executor overhead (the rest of ``spin_once``), recorder
+   (deserialise), wait (in the wait set), executor overhead (the rest of ``spin_once``, or of
+   the hot loop: ``HotLoop`` in fairsep_common.ros.executors, its housekeeping included), recorder
    take+write, and the recorder's writer thread waiting. Printed as shares of the loop's samples
    and as µs per step (samples / rate / steps). The sampler slows the loop (its real-time factor is
    printed): read the shares, not the absolute numbers, for the processes.
@@ -42,6 +43,8 @@ from typing import Any
 import numpy as np
 import rclpy.executors
 
+from fairsep_common.integrity import PhaseGuard, SourceGuard
+from fairsep_common.ros.topics import SEPARATION_TOPIC, STATE_TOPIC
 from fairsep_control.controller_node import ControllerNode
 from fairsep_control.core.synthesis import load_design_request, synthesize_request
 from fairsep_sim.core.scenario import load_scenario
@@ -116,7 +119,12 @@ def in_process(scenario_name: str, repeats: int) -> None:
     )
     node = stand_in_controller(supervisor, design.id)
     messages = [SimulatorNode._state_msg(o, s) for o, s in zip(outputs, stamps, strict=True)]
-    on_state_us = median_us(lambda k: ControllerNode._on_state(node, messages[k]), repeats)  # type: ignore[arg-type]
+    for message, output in zip(messages, outputs, strict=True):
+        message.separation_phase = int(sim.sequence.phase_at(output.t_s))
+    # One publisher, no sequence numbers (the same state is answered repeatedly): the guards'
+    # identity and phase checks run, the sequence check does not.
+    info = {"publisher_gid": {"data": b"\x01" * 16}, "publication_sequence_number": None}
+    on_state_us = median_us(lambda k: ControllerNode._on_state(node, messages[k], info), repeats)  # type: ignore[arg-type]
     status_us = median_us(
         lambda k: ControllerNode._publish_status(node, stamps[k], False, 1.0),  # type: ignore[arg-type]
         repeats,
@@ -156,10 +164,15 @@ def stand_in_controller(supervisor: Any, design_id: str) -> SimpleNamespace:
         status_period_steps=10,
         diagnostic_period_steps=1000,
         states_answered=0,
+        configuration=0,
+        _limits_changed=False,
         last_stamp=None,
         _last_reason="",
         get_clock=lambda: SimpleNamespace(ros_time_is_active=False),
-        get_logger=lambda: SimpleNamespace(warning=lambda _text: None),
+        get_logger=lambda: SimpleNamespace(warning=lambda _text: None, info=lambda _text: None),
+        state_guard=SourceGuard(STATE_TOPIC, "", lambda _gid: None),
+        separation_guard=SourceGuard(SEPARATION_TOPIC, "", lambda _gid: None),
+        phases=PhaseGuard(),
     )
     node._publish_status = lambda *a: ControllerNode._publish_status(node, *a)  # type: ignore[arg-type]
     node._publish_diagnostics = lambda *a: ControllerNode._publish_diagnostics(node, *a)  # type: ignore[arg-type]
@@ -195,7 +208,7 @@ def classify(frames: list[str], wait_lines: set[int]) -> str | None:
     text = ";".join(frames)
     if "BackgroundBagWriter._run" in text:
         return WRITER[1] if frames[-1].startswith("Condition.wait") else WRITER[0]
-    if "spin_once" not in text:
+    if not re.search(r"spin_once|HotLoop\.|run_once", text):
         return None
     if "fairsep_sim/core/kernel.py" in text or "Simulation._advance" in text:
         return "physics"
@@ -207,14 +220,18 @@ def classify(frames: list[str], wait_lines: set[int]) -> str | None:
         return "publish"
     if re.search(r"RecorderNode\.(?!main)|fairsep_common/bag/", text):
         return "recorder take+write"
-    if re.search(r"_msg \(|fairsep_msgs/msg/|(Simulator|Controller)Node\.", text):
-        return "message building"  # and the callbacks' own bookkeeping
-    if re.search(r"Executor\._take_subscription \(", text):
+    if frames[-1].startswith("HotLoop.wait ("):
+        return "wait"  # in the hot loop's wait set
+    if re.search(r"Executor\._take_subscription \(", text) or frames[-1].startswith(
+        "HotLoop.take_pending ("
+    ):
         return "take (deserialise)"
+    if re.search(r"_msg \(|fairsep_msgs/msg/|(Simulator|Controller)Node\.(?!run_once)", text):
+        return "message building"  # and the callbacks' own bookkeeping
     match = re.match(r"Executor\._wait_for_ready_callbacks \(rclpy/executors\.py:(\d+)", frames[-1])
     if match and int(match[1]) in wait_lines:
         return "wait"
-    if "rclpy/" in text:
+    if "rclpy/" in text or "HotLoop." in text:
         return "executor overhead"
     return "other"
 

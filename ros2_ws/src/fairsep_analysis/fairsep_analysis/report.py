@@ -75,6 +75,8 @@ def _phase_rows(metrics: dict[str, Any]) -> list[list[str]]:
         row("late steps", "late_steps", _num),
         row("missed steps", "missed_steps", _num),
         row("states without command", "states_without_command", _num),
+        row("controller restarts", "controller_restarts", _num),
+        row("refused messages (foreign, out of order, phase)", "refused_messages", _num),
         row("states missing from the bag", "states_missing_from_bag", _num),
         row("peak abs delta C_L", "peak_abs_delta_c_l", _num, "disturbance"),
         row("peak abs delta C_D", "peak_abs_delta_c_d", _num, "disturbance"),
@@ -83,6 +85,33 @@ def _phase_rows(metrics: dict[str, Any]) -> list[list[str]]:
         row("peak abs bolt torque [N m]", "peak_abs_bolt_torque_nm", _num, "disturbance"),
         row("peak norm F", "peak_uncertainty_norm", _num, "disturbance"),
     ]
+
+
+def _timing_lines(timing: dict[str, Any] | None) -> list[str]:
+    """The loop's timing: state->command latency (bag), the simulator's round trip and pacing."""
+    if not timing:
+        return []
+    latency = timing["state_to_command_latency_ms"]
+    lines = [
+        "",
+        "### Loop timing",
+        "",
+        f"State->command latency over {latency['steps']} steps (publish stamp of a step's"
+        f" command minus its state's, from the bag): p50 {_num(latency['p50_ms'])} ms, p99"
+        f" {_num(latency['p99_ms'])} ms, max {_num(latency['max_ms'])} ms.",
+    ]
+    loop = timing.get("simulator")
+    if isinstance(loop, dict):
+        trip = loop.get("round_trip_ms") or {}
+        lines += [
+            "",
+            f"Simulator ({loop.get('mode')}): round trip state published -> command received"
+            f" p50 {_num(trip.get('p50'))} ms, p99 {_num(trip.get('p99'))} ms, max"
+            f" {_num(trip.get('max'))} ms; steps flown with their own command"
+            f" {_num(100 * float(loop.get('fresh_share', math.nan)))} %, late"
+            f" {loop.get('late_steps')}, missed {loop.get('missed_steps')}.",
+        ]
+    return lines
 
 
 def _run_section(metrics: dict[str, Any], label: str, figures: Sequence[str]) -> list[str]:
@@ -131,14 +160,18 @@ def _run_section(metrics: dict[str, Any], label: str, figures: Sequence[str]) ->
         "",
         "### Lockstep",
         "",
-        f"Controller counters (last ControllerStatus): late {_num(lock['late_steps'])}, missed"
-        f" {_num(lock['missed_steps'])}, rejected {_num(lock['rejected_states'])}. From the bag:"
+        f"Controller counters (reconstructed over {_num(lock.get('controller_restarts'))}"
+        f" controller restart(s)): late {_num(lock['late_steps'])}, missed"
+        f" {_num(lock['missed_steps'])}, rejected {_num(lock['rejected_states'])}, refused"
+        f" messages {_num(lock.get('refused_messages'))}. Commands the recorder never received:"
+        f" {_num(lock.get('commands_not_recorded'))}. From the bag:"
         f" {lock['states_without_command']} states without a command,"
         f" {lock['states_missing_from_bag']} states missing,"
         f" {lock['commands_without_recorded_state']} commands whose state is not in the bag,"
         f" {lock['command_stamp_mismatches']}"
         f" command stamps differing from their state, {lock['hold_steps']} hold commands.",
     ]
+    lines += _timing_lines(metrics.get("timing"))
     lines += ["", "### Certificate along the flight", ""]
     cert = metrics["certificate"]
     if not cert["evaluated"]:

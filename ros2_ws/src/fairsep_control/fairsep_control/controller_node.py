@@ -36,14 +36,16 @@ from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 from rclpy.signals import SignalHandlerOptions
+from rclpy.subscription import MessageInfo
 
 from fairsep_common.design import Design, gain_set_message_fields
 from fairsep_common.errors import FairsepError
 from fairsep_common.exit_codes import EXIT_INVALID_INPUT, EXIT_OK
 from fairsep_common.feedback import SwitchingStateFeedback
 from fairsep_common.gains_file import PARAMETER_PREFIX, design_to_parameters
+from fairsep_common.integrity import PhaseGuard
 from fairsep_common.phases import DEFAULT_TRIGGER_PHASE
-from fairsep_common.ros.executors import make_executor
+from fairsep_common.ros.executors import HotLoop, make_executor, request_realtime_priority
 from fairsep_common.ros.parameters import (
     ParameterError,
     declare,
@@ -55,6 +57,7 @@ from fairsep_common.ros.parameters import (
     unknown_parameter_message,
 )
 from fairsep_common.ros.parameters import params_files as params_files_in
+from fairsep_common.ros.provenance import guard_message, source_guard
 from fairsep_common.ros.stamps import stamp_seconds, time_msg
 from fairsep_common.ros.topics import (
     CONTROLLER_STATUS_TOPIC,
@@ -139,6 +142,16 @@ DIAGNOSTIC_PERIOD = descriptor(
     read_only=False,
     integer_range=(1, 2**31 - 1),
 )
+SIMULATOR_NODE = descriptor(
+    "node whose /fairsep/state and /fairsep/separation publishers are trusted (publisher identity"
+    " from the message info; other publishers are refused and counted); '' = the first"
+    " publisher heard on each topic"
+)
+REALTIME_PRIORITY = descriptor(
+    "run the node's threads under SCHED_FIFO at this priority (1..99), for a realtime run on a"
+    " loaded machine; 0 = normal scheduling (never for lockstep, whose loop never sleeps)",
+    integer_range=(0, 99),
+)
 GAIN_SET = descriptor(
     "the certified gain set (a gains file from 'synthesize', passed with --params-file);"
     " re-certified at start-up"
@@ -206,6 +219,8 @@ class ControllerNode(Node):
             declare(self, "diagnostic_period_steps", 1000, DIAGNOSTIC_PERIOD)
         )
         self.status_period_steps = int(declare(self, "status_period_steps", 10, STATUS_PERIOD))
+        simulator_node = str(declare(self, "simulator_node", "simulator", SIMULATOR_NODE))
+        self.realtime_priority = int(declare(self, "realtime_priority", 0, REALTIME_PRIORITY))
         overrides = declare_overrides(self, PARAMETER_PREFIX, GAIN_SET)
         refuse_unknown_parameters(self, allowed_prefixes=(PARAMETER_PREFIX,))
 
@@ -240,11 +255,21 @@ class ControllerNode(Node):
         self.diagnostics_pub = self.create_publisher(
             DiagnosticArray, DIAGNOSTICS_TOPIC, stream_publisher_qos()
         )
-        # Separation first: with both ready, the executor serves subscriptions in creation order.
-        self.create_subscription(
+        # Source integrity (fairsep_common.integrity): who may send states and separation events,
+        # in what order, and whether phase and configuration agree.
+        self.state_guard = source_guard(self, STATE_TOPIC, simulator_node)
+        self.separation_guard = source_guard(self, SEPARATION_TOPIC, simulator_node)
+        self.phases = PhaseGuard()
+        # Separation first: with both ready, the hot loop (and the executor) serves them in
+        # this order.
+        self.separation_sub = self.create_subscription(
             SeparationEvent, SEPARATION_TOPIC, self._on_separation, separation_qos()
         )
-        self.create_subscription(VehicleState, STATE_TOPIC, self._on_state, stream_qos())
+        self.state_sub = self.create_subscription(
+            VehicleState, STATE_TOPIC, self._on_state, stream_qos()
+        )
+        #: What the per-step loop waits for (fairsep_common.ros.executors.HotLoop).
+        self.hot_subscriptions = (self.separation_sub, self.state_sub)
 
         self.gain_set_msg = self._gain_set_message(x_trim, u_trim, u_limit)
         self.gain_set_pub.publish(self.gain_set_msg)
@@ -308,18 +333,45 @@ class ControllerNode(Node):
             self._publish_diagnostics(self._last_reason)
 
     # --- callbacks ----------------------------------------------------------------------------
-    def _on_separation(self, event: SeparationEvent) -> None:
-        if self.supervisor.on_separation_phase(int(event.phase)):
+    def _refused(self, reason: str = "") -> None:
+        """A message refused by a guard: log each kind once (source refusals are logged by
+        ``guard_message``), and tell /diagnostics then."""
+        if not reason or self.phases.first_report(reason):
+            if reason:
+                self.get_logger().warning(f"refused: {reason}")
+            self._publish_diagnostics(self._last_reason)
+
+    def _on_separation(self, event: SeparationEvent, info: MessageInfo) -> None:
+        logger = self.get_logger()
+        check = guard_message(self.separation_guard, info, logger.info, logger.warning)
+        if not check.accepted:
+            return self._refused() if check.first else None
+        if reason := self.phases.event(int(event.phase)):
+            return self._refused(reason)
+        if self.supervisor.on_separation_phase(self.phases.phase):
             self.get_logger().info(
                 f"separation phase {event.phase} at t = {stamp_seconds(event.header.stamp):.4f} s:"
                 f" switching to mode {self.supervisor.mode}"
             )
         self._publish_status(event.header.stamp, saturated=False, lyapunov=math.nan)
 
-    def _on_state(self, state: VehicleState) -> None:
+    def _on_state(self, state: VehicleState, info: MessageInfo) -> None:
+        logger = self.get_logger()
+        check = guard_message(self.state_guard, info, logger.info, logger.warning)
+        if not check.accepted:
+            return self._refused() if check.first else None
+        if reason := self.phases.state(int(state.separation_phase), int(state.configuration)):
+            return self._refused(reason)
+        if self.supervisor.on_separation_phase(self.phases.phase):  # the phase the state carries
+            logger.info(
+                f"state {state.step} in separation phase {state.separation_phase}:"
+                f" switching to mode {self.supervisor.mode}"
+            )
         stamp_s = stamp_seconds(state.header.stamp)
         # Staleness is judged against sim time only: stamps are sim time, and without /clock
-        # (use_sim_time false or no clock yet) there is nothing to compare them with.
+        # (use_sim_time false or no clock yet) there is nothing to compare them with. The node
+        # does not wake for /clock: its time source is served by the hot loop's housekeeping
+        # (50 Hz wall), so "now" is the sim time last received, never ahead of the simulator.
         clock = self.get_clock()
         age_s = None
         if getattr(clock, "ros_time_is_active", False):
@@ -374,6 +426,12 @@ class ControllerNode(Node):
         status.switch_count = supervisor.switch_count
         status.last_switch_time = time_msg(supervisor.last_switch_time_s)
         status.separation_phase = supervisor.separation_phase
+        status.states_answered = self.states_answered
+        status.refused_foreign = self.state_guard.foreign + self.separation_guard.foreign
+        status.refused_out_of_order = (
+            self.state_guard.out_of_order + self.separation_guard.out_of_order
+        )
+        status.refused_phase = self.phases.refused
         self.status_pub.publish(status)
 
     def _publish_diagnostics(self, reason: str) -> None:
@@ -381,14 +439,29 @@ class ControllerNode(Node):
         status = DiagnosticStatus()
         status.name = DIAGNOSTIC_NAME
         status.hardware_id = "fairsep"
+        refused = self.state_guard.foreign + self.separation_guard.foreign
+        refused += self.state_guard.out_of_order + self.separation_guard.out_of_order
+        refused += self.phases.refused
         status.level = DiagnosticStatus.ERROR if reason else DiagnosticStatus.OK
         status.message = f"holding: {reason}" if reason else "ok"
+        if refused and not reason:
+            status.level = DiagnosticStatus.WARN
+            status.message = f"ok; refused {refused} foreign, out-of-order or disagreeing messages"
         status.values = [
             KeyValue(key="mode", value=str(supervisor.mode)),
             KeyValue(key="gain_set_id", value=self.design.id),
             KeyValue(key="rejected_states", value=str(supervisor.rejected_states)),
             KeyValue(key="missed_steps", value=str(supervisor.missed_steps)),
             KeyValue(key="late_steps", value=str(supervisor.late_steps)),
+            KeyValue(
+                key="refused_foreign",
+                value=str(self.state_guard.foreign + self.separation_guard.foreign),
+            ),
+            KeyValue(
+                key="refused_out_of_order",
+                value=str(self.state_guard.out_of_order + self.separation_guard.out_of_order),
+            ),
+            KeyValue(key="refused_phase", value=str(self.phases.refused)),
         ]
         if self._limits_changed:
             limits = supervisor.limits
@@ -434,8 +507,14 @@ def main(args: list[str] | None = None) -> None:
         node = ControllerNode(params_files=params_files_in(sys.argv if args is None else args))
         executor = make_executor()
         executor.add_node(node)
+        # Per step: one wake-up, on the state (separation events in the same wait set); the
+        # rest of the node (parameter services, /clock, events) at the housekeeping rate.
+        loop = HotLoop(node, executor)
+        if node.realtime_priority:
+            node.get_logger().info(request_realtime_priority(node.realtime_priority))
         while not stop_requested and rclpy.ok():
-            executor.spin_once(timeout_sec=0.1)
+            loop.wait(node.hot_subscriptions, loop.seconds_to_housekeeping())
+            loop.housekeeping()
         # Let the recorder acknowledge the last commands. Bounded and short: the simulator has
         # usually exited already, and a vanished reader would hold the wait until its lease ends.
         deadline = time.monotonic() + 0.5

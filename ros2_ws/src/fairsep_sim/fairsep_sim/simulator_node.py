@@ -7,8 +7,15 @@ Modes:
   At a step where the separation phase changes, the event is published first and the simulator
   waits (up to ``handshake_timeout_s``) for a ControllerStatus acknowledging that phase before it
   publishes the state, so the controller switches at the same step in every run.
-- ``realtime``: paced by the wall clock at the control rate; whatever command is newest is used;
-  a step without a fresh command is counted as late.
+- ``realtime``: paced by the wall clock at the control rate: the state of step k is published
+  at wall time start + k / rate (an absolute schedule: a slip is caught up, never accumulated).
+  Step k flies the command computed from the state of step k if it arrived before the next
+  tick, else the previous command, and the step is counted as late (docs/ros.md, "Realtime").
+
+Per step the node wakes once, on the command (:class:`~fairsep_common.ros.executors.HotLoop`);
+the controller status (the separation handshake), timers and parameter services are served at
+the hot loop's housekeeping rate, or waited for when the handshake needs them. The disturbance is
+published when it changes, and every ``disturbance_keep_alive_s`` of sim time.
 
 The node is the time source: it publishes /clock and never uses sim time itself.
 """
@@ -21,12 +28,14 @@ import time
 from enum import Enum
 from typing import Any
 
+import numpy as np
 import rclpy
 from builtin_interfaces.msg import Time
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from rclpy.duration import Duration
 from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node, NodeNameNonExistentError
+from rclpy.subscription import MessageInfo
 from rosgraph_msgs.msg import Clock
 
 from fairsep_common.errors import FairsepError
@@ -37,7 +46,8 @@ from fairsep_common.exit_codes import (
     EXIT_OK,
     EXIT_REFUSED,
 )
-from fairsep_common.ros.executors import make_executor
+from fairsep_common.integrity import Verdict
+from fairsep_common.ros.executors import HotLoop, make_executor, request_realtime_priority
 from fairsep_common.ros.parameters import (
     ParameterError,
     declare,
@@ -45,6 +55,7 @@ from fairsep_common.ros.parameters import (
     init_or_refuse,
     refuse_unknown_parameters,
 )
+from fairsep_common.ros.provenance import guard_message, source_guard
 from fairsep_common.ros.stamps import time_msg
 from fairsep_common.ros.topics import (
     AERO_DISTURBANCE_TOPIC,
@@ -77,6 +88,10 @@ from fairsep_sim.core.simulation import Simulation, StepOutput
 MODES = ("lockstep", "realtime")
 #: Longest wall-time wait or period a parameter may ask for [s] (a day: longer is a typo).
 MAX_WAIT_S = 86_400.0
+#: Realtime: a tick later than this many periods moves the schedule on instead of bursting.
+MAX_CATCH_UP_PERIODS = 5
+#: Realtime: housekeeping waits for a step whose command is in hand, at most this long [s].
+HOUSEKEEPING_LIMIT_S = 0.1
 #: Topics a recorder must subscribe to before the run starts (``wait_for_subscriber_node``).
 LOOP_TOPICS = frozenset(
     {
@@ -132,8 +147,23 @@ EVENT_HANDSHAKE = descriptor(
 HANDSHAKE_TIMEOUT = descriptor(
     "wall time to wait for the separation handshake [s]", constraints="> 0"
 )
+CONTROLLER_NODE = descriptor(
+    "node whose /fairsep/elevator_cmd and /fairsep/controller_status publishers are trusted"
+    " (publisher identity from the message info); a command from any other publisher ends a"
+    " lockstep run (exit 3) and is refused in realtime; '' = the first publisher heard"
+)
 PROGRESS_PERIOD = descriptor(
     "wall time between progress log lines and run status [s]", constraints="> 0"
+)
+REALTIME_PRIORITY = descriptor(
+    "realtime mode: run the node's threads under SCHED_FIFO at this priority (1..99) so the"
+    " 1 ms deadline holds on a loaded machine; 0 = normal scheduling. Ignored in lockstep",
+    integer_range=(0, 99),
+)
+DISTURBANCE_KEEP_ALIVE = descriptor(
+    "the aero disturbance is published when it changes and at least every this much sim time"
+    " (a keep-alive); 0 = at every step [s]",
+    constraints=">= 0",
 )
 
 
@@ -176,6 +206,11 @@ class SimulatorNode(Node):
             declare(self, "handshake_timeout_s", 1.0, HANDSHAKE_TIMEOUT)
         )
         self.progress_period_s = float(declare(self, "progress_period_s", 2.0, PROGRESS_PERIOD))
+        controller_node = str(declare(self, "controller_node", "controller", CONTROLLER_NODE))
+        self.realtime_priority = int(declare(self, "realtime_priority", 0, REALTIME_PRIORITY))
+        disturbance_keep_alive_s = float(
+            declare(self, "disturbance_keep_alive_s", 0.1, DISTURBANCE_KEEP_ALIVE)
+        )
         refuse_unknown_parameters(self)
         if self.mode not in MODES:
             raise ValueError(f"parameter 'mode' must be one of {MODES}, got {self.mode!r}")
@@ -206,6 +241,11 @@ class SimulatorNode(Node):
                 f"parameter 'separation_time_s' = {separation_time_s} s must lie inside the run"
                 f" (duration_s = {duration_s} s): no separation would be flown"
             )
+        if not (math.isfinite(disturbance_keep_alive_s) and disturbance_keep_alive_s >= 0.0):
+            raise ValueError(
+                "parameter 'disturbance_keep_alive_s' must be finite and >= 0, got"
+                f" {disturbance_keep_alive_s}"
+            )
         if substeps < 1:
             raise ValueError(f"parameter 'substeps' must be >= 1, got {substeps}")
         self.sim = Simulation(
@@ -230,10 +270,15 @@ class SimulatorNode(Node):
         self.status_pub = self.create_publisher(
             DiagnosticArray, SIMULATOR_STATUS_TOPIC, run_status_qos()
         )
-        self.create_subscription(
+        # Source integrity (fairsep_common.integrity): commands and acknowledgements only from
+        # the controller, in sequence.
+        self.command_guard = source_guard(self, ELEVATOR_COMMAND_TOPIC, controller_node)
+        self.status_guard = source_guard(self, CONTROLLER_STATUS_TOPIC, controller_node)
+        self.separation_phase = 0  # the phase announced last, carried by every state
+        self.command_sub = self.create_subscription(
             ElevatorCommand, ELEVATOR_COMMAND_TOPIC, self._on_command, stream_qos()
         )
-        self.create_subscription(
+        self.status_sub = self.create_subscription(
             ControllerStatus, CONTROLLER_STATUS_TOPIC, self._on_status, stream_qos()
         )
 
@@ -258,9 +303,26 @@ class SimulatorNode(Node):
         self._published_at = time.monotonic()
         self._started_at = time.monotonic()
         self._wall_start = 0.0
+        self._schedule_origin = 0.0
         self._next_progress = 0.0
-        period = 1.0 / control_rate_hz if self.mode == "realtime" else 0.01
-        self.create_timer(period, self._on_timer)
+        self.control_period_s = 1.0 / control_rate_hz
+        #: Disturbance keep-alive in steps (0: every step), and the last one published.
+        self._keep_alive_steps = round(disturbance_keep_alive_s * control_rate_hz)
+        self._last_disturbance: Any = None
+        self._last_disturbance_step = -1
+        self.disturbances_published = 0
+        #: Wall time from publishing a step's state to receiving its command [s], per step
+        #: (nan: no command for that step).
+        self.latency_s = np.full(self.sim.n_steps + 1, np.nan)
+        self._state_published_at = np.full(self.sim.n_steps + 1, np.nan)
+        #: Realtime: states published more than half a period behind their schedule.
+        self.behind_schedule = 0
+        #: Realtime: wall time the schedule was moved on by (ticks too late to catch up) [s].
+        self.slipped_s = 0.0
+        self._max_behind_s = 0.0
+        #: Realtime: the next step, flown as soon as its command arrived (published at its tick).
+        self._prepared: StepOutput | None = None
+        self.create_timer(0.01, self._on_timer)
         self.get_logger().info(
             f"scenario {self.scenario_name}: {self.sim.n_steps} steps at {control_rate_hz:g} Hz,"
             f" {substeps} substeps, separation t0 = {separation_time_s:g} s, mode {self.mode}"
@@ -307,11 +369,21 @@ class SimulatorNode(Node):
             return False
         return topics >= LOOP_TOPICS
 
-    def _on_command(self, command: ElevatorCommand) -> None:
+    def _on_command(self, command: ElevatorCommand, info: MessageInfo) -> None:
+        logger = self.get_logger()
+        check = guard_message(self.command_guard, info, logger.info, logger.warning)
+        if not check.accepted:
+            return self._foreign_command(check.verdict)
         self.commands_received += 1
         current = self.current
-        if current is None or command.step != current.step:
+        step = int(command.step)
+        if 0 <= step <= self.sim.n_steps and math.isnan(self.latency_s[step]):
+            # Every step's first answer, on time or not (a late one is not flown).
+            self.latency_s[step] = time.monotonic() - self._state_published_at[step]
+        if current is None or step != current.step:
             return  # an answer to an old step (after a timeout) or before the start
+        if self.fresh_command:
+            return  # a second answer to the same step: the first one is flown
         if self._missed_in_episode:
             self._commands_resumed(command.step)
         if not math.isfinite(command.delta_e):
@@ -319,10 +391,34 @@ class SimulatorNode(Node):
         else:
             self.last_command_rad = float(command.delta_e)
         self.fresh_command = True
-        if self.mode == "lockstep" and self.phase is Phase.AWAITING_COMMAND:
+        if self.phase is not Phase.AWAITING_COMMAND:
+            return
+        if self.mode == "lockstep":
             self._advance()
+        elif not self.sim.done:
+            # Realtime: fly the step now, publish its state at its tick (the tick then costs
+            # only the publication, and the step's physics is off the next round trip).
+            self._prepared = self.sim.step(self.last_command_rad)
 
-    def _on_status(self, status: ControllerStatus) -> None:
+    def _foreign_command(self, verdict: Verdict) -> None:
+        """A refused command: a second command source ends a lockstep run (exit 3)."""
+        if verdict is not Verdict.FOREIGN or self.mode != "lockstep":
+            return
+        if self.phase in (Phase.WAITING_FOR_PEERS, Phase.DONE):
+            return  # not flying yet (refused and counted) or already over
+        step = self.current.step if self.current else -1
+        self.get_logger().error(
+            f"a second source of {ELEVATOR_COMMAND_TOPIC} at step {step}: commands from a"
+            f" publisher other than the controller's; ending the run (exit code {EXIT_REFUSED})"
+        )
+        self.exit_code = EXIT_REFUSED
+        self.phase = Phase.DONE
+        self._publish_status(step, self.current.t_s if self.current else 0.0, math.nan, False)
+
+    def _on_status(self, status: ControllerStatus, info: MessageInfo) -> None:
+        logger = self.get_logger()
+        if not guard_message(self.status_guard, info, logger.info, logger.warning).accepted:
+            return
         self.acknowledged_phase = max(self.acknowledged_phase, int(status.separation_phase))
         if self.phase is Phase.AWAITING_EVENT_ACK and self.acknowledged_phase >= self.pending_phase:
             self._release_pending()
@@ -360,20 +456,9 @@ class SimulatorNode(Node):
                 )
                 self._release_pending()
             return
-        if self.phase is not Phase.AWAITING_COMMAND:
-            return
-        if self.mode == "realtime":
-            if not self.fresh_command:
-                self.late_commands += 1
-                # A lagging realtime controller still answers (older steps): look at the graph
-                # only when nothing at all arrived since the last look.
-                if self.commands_received != self._received_at_check:
-                    self._received_at_check = self.commands_received
-                    self._silent_since = now
-                elif self._controller_departed(now):
-                    return
-            self._advance()
-        elif now - self._published_at > self.command_timeout_s:
+        if self.phase is not Phase.AWAITING_COMMAND or self.mode == "realtime":
+            return  # realtime ticks come from run_once's schedule
+        if now - self._published_at > self.command_timeout_s:
             if self._controller_departed(now):
                 return
             self.missed_commands += 1
@@ -385,6 +470,67 @@ class SimulatorNode(Node):
                     f" (the run ends if none arrives for {self.departure_timeout_s:g} s)"
                 )
             self._advance()
+
+    def _realtime_tick(self, now: float) -> None:
+        """Fly the step whose tick has come: its own command if it arrived, else held (late).
+
+        At the tick after the last state there is nothing left to fly: the run ends.
+        """
+        if not self.fresh_command and not self.sim.done:
+            self.late_commands += 1
+            # A lagging realtime controller still answers (older steps): look at the graph
+            # only when nothing at all arrived since the last look.
+            if self.commands_received != self._received_at_check:
+                self._received_at_check = self.commands_received
+                self._silent_since = now
+            elif self._controller_departed(now):
+                return
+        prepared, self._prepared = self._prepared, None
+        if prepared is not None:
+            self._publish(prepared)
+        else:
+            self._advance()
+
+    # --- the loop -----------------------------------------------------------------------------
+    def run_once(self, loop: HotLoop) -> None:
+        """One round of the main loop: wait for what the current phase needs, then act."""
+        if self.phase is Phase.WAITING_FOR_PEERS:
+            loop.executor.spin_once(timeout_sec=0.01)  # the 10 ms timer starts the run
+            return
+        if self.mode == "realtime" and self.phase is Phase.AWAITING_COMMAND:
+            current = self.current
+            assert current is not None
+            tick_at = self._schedule_origin + (current.step + 1) * self.control_period_s
+            now = time.monotonic()
+            if now < tick_at:
+                if not self.fresh_command:
+                    loop.wait((self.command_sub,), tick_at - now)
+                # With the step's command in hand there is slack until the tick: housekeeping
+                # then (or when long overdue), never while a command may be on its way.
+                if self.fresh_command or now - loop.last_housekeeping > HOUSEKEEPING_LIMIT_S:
+                    loop.housekeeping()
+                if self.fresh_command:  # nothing to wait for but the tick
+                    time.sleep(max(tick_at - time.monotonic(), 0.0))
+                return
+            if not self.fresh_command:  # a command that came at the last moment
+                loop.take_pending((self.command_sub,))
+            behind_s = now - tick_at
+            if behind_s > 0.5 * self.control_period_s:
+                self.behind_schedule += 1
+            self._max_behind_s = max(self._max_behind_s, behind_s)
+            if behind_s > MAX_CATCH_UP_PERIODS * self.control_period_s:
+                # Too far behind to catch up in a burst (which would flood the controller with
+                # states it cannot answer in time): move the schedule on, and count the slip
+                # (it lowers the real-time factor).
+                self._schedule_origin += behind_s
+                self.slipped_s += behind_s
+            self._realtime_tick(now)
+            return
+        if self.phase is Phase.AWAITING_COMMAND:
+            loop.wait((self.command_sub,), loop.seconds_to_housekeeping())
+        elif self.phase is Phase.AWAITING_EVENT_ACK:
+            loop.wait((self.status_sub, self.command_sub), loop.seconds_to_housekeeping())
+        loop.housekeeping()
 
     def _controller_departed(self, now: float) -> bool:
         """End the run if the controller has left: no command publisher, or none for too long.
@@ -428,6 +574,7 @@ class SimulatorNode(Node):
     # --- stepping -----------------------------------------------------------------------------
     def _start(self) -> None:
         self._wall_start = time.monotonic()
+        self._schedule_origin = self._wall_start  # realtime: wall time of step 0's tick
         self._next_progress = self._wall_start + self.progress_period_s
         self.get_logger().info("peers discovered; starting")
         self._publish(self.sim.reset())
@@ -441,6 +588,7 @@ class SimulatorNode(Node):
     def _publish(self, output: StepOutput) -> None:
         self.fresh_command = False
         for event in output.events:
+            self.separation_phase = max(self.separation_phase, int(event.phase))
             message = self._event_msg(event)
             self.separation_pub.publish(message)
             self.separation_phase_pub.publish(message)  # the latest phase, latched alone
@@ -465,10 +613,23 @@ class SimulatorNode(Node):
         self.current = output
         self.phase = Phase.AWAITING_COMMAND
         self._published_at = time.monotonic()
-        self.state_pub.publish(self._state_msg(output, stamp))
-        # The disturbance is informational (nobody waits for it): publishing it after the state
-        # takes it off the lockstep loop's critical path (it overlaps the controller's work).
-        self.disturbance_pub.publish(self._disturbance_msg(output, stamp))
+        self._state_published_at[output.step] = self._published_at
+        state = self._state_msg(output, stamp)
+        state.separation_phase = self.separation_phase
+        self.state_pub.publish(state)
+        # The disturbance is informational (nobody waits for it): published after the state
+        # (off the critical path, it overlaps the controller's work), and only when it changes
+        # or the keep-alive is due, and at the last step; `analyze` holds it between messages.
+        values = output.disturbance
+        if (
+            values != self._last_disturbance
+            or output.step - self._last_disturbance_step >= self._keep_alive_steps
+            or output.step >= self.sim.n_steps
+        ):
+            self.disturbance_pub.publish(self._disturbance_msg(output, stamp))
+            self._last_disturbance = values
+            self._last_disturbance_step = output.step
+            self.disturbances_published += 1
         self._report_progress(output)
 
     def wait_for_delivery(self, timeout_s: float = 1.0) -> bool:
@@ -498,13 +659,43 @@ class SimulatorNode(Node):
         self.phase = Phase.DONE
         elapsed = max(time.monotonic() - self._wall_start, 1e-9)
         sim_time = self.current.t_s if self.current else 0.0
+        latency = self.latency_stats()
         self.get_logger().info(
             f"done: {self.sim.n_steps} steps, sim {sim_time:.3f} s in {elapsed:.2f} s wall"
             f" (real-time factor {sim_time / elapsed:.2f}), missed commands"
             f" {self.missed_commands}, late commands {self.late_commands}, handshake timeouts"
-            f" {self.handshake_timeouts}"
+            f" {self.handshake_timeouts}, refused commands {self.command_guard.foreign}"
+            f" foreign / {self.command_guard.out_of_order} out of order; state->command latency p50"
+            f" {1e3 * latency['p50_s']:.3f} ms, p99 {1e3 * latency['p99_s']:.3f} ms, max"
+            f" {1e3 * latency['max_s']:.3f} ms over {latency['answered']} steps;"
+            f" {self.disturbances_published} disturbance messages"
+            + (
+                f"; {self.behind_schedule} states published > half a period late (worst"
+                f" {1e3 * self._max_behind_s:.3f} ms), schedule moved on by"
+                f" {1e3 * self.slipped_s:.1f} ms"
+                if self.mode == "realtime"
+                else ""
+            )
         )
         self._publish_status(self.sim.n_steps, sim_time, sim_time / elapsed, done=True)
+
+    def latency_stats(self) -> dict[str, Any]:
+        """Round trip over the steps answered: state published to its command received.
+
+        Wall time in the simulator, from just before the state of step k is published to the
+        receipt of the first ElevatorCommand of step k, whether it came in time to be flown or
+        not. Steps flown: every step but the last (whose state is published, never flown).
+        """
+        flown = self.latency_s[: self.sim.n_steps]
+        answered = flown[np.isfinite(flown)]
+        nan = math.nan
+        return {
+            "steps_flown": int(flown.size),
+            "answered": int(answered.size),
+            "p50_s": float(np.percentile(answered, 50)) if answered.size else nan,
+            "p99_s": float(np.percentile(answered, 99)) if answered.size else nan,
+            "max_s": float(answered.max()) if answered.size else nan,
+        }
 
     def _report_progress(self, output: StepOutput) -> None:
         now = time.monotonic()
@@ -526,7 +717,27 @@ class SimulatorNode(Node):
             "sim_time_s": repr(float(sim_time_s)),
             "real_time_factor": repr(float(rtf)),
             "done": "true" if done else "false",
+            "refused_foreign_commands": str(self.command_guard.foreign),
+            "refused_out_of_order_commands": str(self.command_guard.out_of_order),
         }
+        if done:  # the run's loop figures (scenario writes them into summary.json)
+            latency = self.latency_stats()
+            flown = max(latency["steps_flown"], 1)
+            values |= {
+                "mode": self.mode,
+                "late_commands": str(self.late_commands),
+                "missed_commands": str(self.missed_commands),
+                "handshake_timeouts": str(self.handshake_timeouts),
+                "fresh_share": repr((flown - self.late_commands - self.missed_commands) / flown),
+                "latency_p50_s": repr(latency["p50_s"]),
+                "latency_p99_s": repr(latency["p99_s"]),
+                "latency_max_s": repr(latency["max_s"]),
+                "latency_answered": str(latency["answered"]),
+                "behind_schedule": str(self.behind_schedule),
+                "max_behind_schedule_s": repr(self._max_behind_s),
+                "schedule_slipped_s": repr(self.slipped_s),
+                "disturbance_messages": str(self.disturbances_published),
+            }
         status = DiagnosticStatus(
             level=DiagnosticStatus.OK,
             name="simulator",
@@ -602,8 +813,11 @@ def main(args: list[str] | None = None) -> None:
         node = SimulatorNode()
         executor = make_executor()
         executor.add_node(node)
+        loop = HotLoop(node, executor)
+        if node.mode == "realtime" and node.realtime_priority:
+            node.get_logger().info(request_realtime_priority(node.realtime_priority))
         while rclpy.ok() and node.phase is not Phase.DONE:
-            executor.spin_once(timeout_sec=0.1)
+            node.run_once(loop)
         code = node.exit_code
         node.wait_for_delivery()
     except (KeyboardInterrupt, ExternalShutdownException):
