@@ -159,6 +159,7 @@ def test_second_command_source_ends_the_lockstep_run(ros: RosTestEnv, gains_file
             parameter_overrides=[
                 Parameter("scenario", value=LINEAR),
                 Parameter("duration_s", value=2.0),
+                Parameter("separation_time_s", value=1.0),  # inside the run (validated)
                 Parameter("min_state_subscribers", value=2),
             ],
         )
