@@ -43,6 +43,7 @@ from fairsep_sim.core.kernel import (
     _TAU,
     _TOLERANCE,
     _WINDOW_END,
+    _history,
 )
 
 __all__ = [
@@ -344,23 +345,9 @@ MAX_KNOTS: Final = 16
 """Most knots an increment history may have on the batch path (the shipped ones have 13)."""
 
 
-@_inlined
-def _history_of(
-    knots: tuple[float, ...], shape: tuple[float, ...], count: int, peak: float, since_s: float
-) -> float:
-    """kernel._history (IncrementHistory.value) on tuples: the same operations, no arrays."""
-    if since_s < knots[0] or since_s > knots[count - 1]:
-        return 0.0
-    i = 0  # bisect_right(knots, since_s) - 1, at most count - 2
-    while i + 1 < count and knots[i + 1] <= since_s:
-        i += 1
-    i = min(i, count - 2)
-    t_a = knots[i]
-    t_b = knots[i + 1]
-    s_a = shape[i]
-    s_b = shape[i + 1]
-    value: float = peak * (s_a + (s_b - s_a) * (since_s - t_a) / (t_b - t_a))
-    return value
+_history_of = numba.njit(inline="always")(cast(Any, _history).py_func)
+"""kernel._history (IncrementHistory.value): its source compiled again, inlined, for tuples (no
+disk cache of its own: it lives in its cached callers)."""
 
 
 @_inlined
