@@ -28,6 +28,7 @@ consulted only for a publisher not seen before.
 
 from __future__ import annotations
 
+import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from enum import Enum
@@ -40,6 +41,7 @@ from fairsep_common.phases import (
 )
 
 __all__ = [
+    "DEFAULT_DISCOVERY_GRACE_S",
     "DEFAULT_HANDOVER_SILENCE_S",
     "PhaseGuard",
     "SequenceTracker",
@@ -55,6 +57,18 @@ MAX_CACHED_OWNERS = 1024
 #: A pinned publisher silent for this long may be replaced by a new endpoint of the peer node
 #: (a restart whose old endpoint has not left the graph yet, e.g. after SIGKILL) [s].
 DEFAULT_HANDOVER_SILENCE_S = 1.0
+
+#: A publisher the ROS graph does not list yet may be a peer whose endpoint information has not
+#: arrived: DDS matches endpoints and delivers data before the node-name mapping (the
+#: ``ros_discovery_info`` topic) reaches the graph cache, a race seen under load (a lockstep run
+#: ended "a second source of /fairsep/elevator_cmd" on its first command). While the guard may pair,
+#: such a publisher's owner is looked up again for up to this long before it is judged [s].
+DEFAULT_DISCOVERY_GRACE_S = 2.0
+#: Time between two graph lookups during the discovery grace [s].
+DISCOVERY_POLL_S = 0.005
+#: Distinct publishers granted the discovery grace per guard (bounds the stall a flood of
+#: unlisted endpoints can cause to a few grace periods).
+MAX_GRACED_PUBLISHERS = 4
 
 ARMED = int(SeparationPhase.ARMED)
 LATERAL_PUSH_DONE = int(SeparationPhase.LATERAL_PUSH_DONE)
@@ -120,6 +134,10 @@ class SourceGuard:
         owner_of: graph lookup GID -> owning node's fully qualified name (None: not listed).
         handover_silence_s: a pinned publisher silent this long may be replaced by a new
             endpoint of the peer node [s].
+        discovery_grace_s: how long a publisher the graph does not list yet is looked up again
+            before it is judged, while the guard may (re)pair [s]; 0 = judge at once.
+        clock / sleep: the monotonic clock and the sleep of the discovery grace (injectable for
+            tests).
 
     Attributes:
         foreign: messages refused from a publisher other than the peer's.
@@ -132,6 +150,9 @@ class SourceGuard:
     peer_node: str
     owner_of: OwnerLookup
     handover_silence_s: float = DEFAULT_HANDOVER_SILENCE_S
+    discovery_grace_s: float = DEFAULT_DISCOVERY_GRACE_S
+    clock: Callable[[], float] = time.monotonic
+    sleep: Callable[[float], None] = time.sleep
     foreign: int = 0
     out_of_order: int = 0
     gaps: int = 0
@@ -141,6 +162,7 @@ class SourceGuard:
     _last_accepted_s: float = 0.0
     _reported: set[tuple[bytes | None, Verdict]] = field(default_factory=set)
     _owners: dict[bytes, str] = field(default_factory=dict)
+    _graced: set[bytes] = field(default_factory=set)
 
     def __post_init__(self) -> None:
         self.peer_node = _qualified(self.peer_node) if self.peer_node else ""
@@ -189,7 +211,7 @@ class SourceGuard:
         if gid is None:
             self.foreign += 1
             return self._refuse(gid, Verdict.FOREIGN, "no publisher identity in the message info")
-        owner = self._owner(gid)
+        owner = self._owner(gid, may_pair=self._may_pair(now_s))
         if self.peer_node and owner != self.peer_node:
             self.foreign += 1
             who = f"node {owner}" if owner else "a publisher not (yet) in the ROS graph"
@@ -220,11 +242,38 @@ class SourceGuard:
             paired=True,
         )
 
-    def _owner(self, gid: bytes) -> str | None:
-        """The graph's owner of ``gid``, cached once known (an endpoint never changes owner)."""
+    def _may_pair(self, now_s: float) -> bool:
+        """True when a new endpoint of the peer would be adopted (none pinned, or it left or
+        fell silent): only then is an unlisted publisher worth the discovery grace."""
+        if self._pinned is None:
+            return True
+        if now_s - self._last_accepted_s >= self.handover_silence_s:
+            return True
+        return self.owner_of(self._pinned) is None
+
+    def _owner(self, gid: bytes, may_pair: bool = False) -> str | None:
+        """The graph's owner of ``gid``, cached once known (an endpoint never changes owner).
+
+        With a peer named and ``may_pair``, a publisher the graph does not list yet is looked
+        up again for up to ``discovery_grace_s`` (once per publisher, for at most
+        MAX_GRACED_PUBLISHERS publishers): its node-name mapping may still be on its way.
+        """
         owner = self._owners.get(gid)
         if owner is None:
             owner = self.owner_of(gid)
+            if (
+                owner is None
+                and may_pair
+                and self.peer_node
+                and self.discovery_grace_s > 0.0
+                and gid not in self._graced
+                and len(self._graced) < MAX_GRACED_PUBLISHERS
+            ):
+                self._graced.add(gid)
+                deadline = self.clock() + self.discovery_grace_s
+                while owner is None and self.clock() < deadline:
+                    self.sleep(DISCOVERY_POLL_S)
+                    owner = self.owner_of(gid)
             if owner is not None and len(self._owners) < MAX_CACHED_OWNERS:
                 self._owners[gid] = owner
         return owner

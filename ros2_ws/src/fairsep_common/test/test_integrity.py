@@ -3,7 +3,16 @@ phase-vs-configuration agreement (issue 14, item 2), without ROS."""
 
 from __future__ import annotations
 
-from fairsep_common.integrity import PhaseGuard, SequenceTracker, SourceGuard, Verdict
+from collections.abc import Callable
+
+from fairsep_common.integrity import (
+    DEFAULT_DISCOVERY_GRACE_S,
+    MAX_GRACED_PUBLISHERS,
+    PhaseGuard,
+    SequenceTracker,
+    SourceGuard,
+    Verdict,
+)
 from fairsep_common.phases import (
     CONFIGURATION_WITH_FAIRING as WITH,
 )
@@ -16,8 +25,27 @@ SIM_RESTARTED = b"\x01" * 15 + b"\x04"
 ATTACKER = b"\x02" * 15 + b"\x03"
 
 
-def _guard(graph: dict[bytes, str]) -> SourceGuard:
-    return SourceGuard("/fairsep/state", "simulator", graph.get)
+class FakeTime:
+    """A monotonic clock that only the guard's sleeps advance (no real waiting in tests)."""
+
+    def __init__(self) -> None:
+        self.now_s = 0.0
+        self.slept_s = 0.0
+
+    def clock(self) -> float:
+        return self.now_s
+
+    def sleep(self, seconds: float) -> None:
+        self.now_s += seconds
+        self.slept_s += seconds
+
+
+def _guard(
+    graph: dict[bytes, str] | Callable[[bytes], str | None], fake: FakeTime | None = None
+) -> SourceGuard:
+    fake = fake or FakeTime()
+    owner_of = graph.get if isinstance(graph, dict) else graph
+    return SourceGuard("/fairsep/state", "simulator", owner_of, clock=fake.clock, sleep=fake.sleep)
 
 
 def test_pairs_with_the_peer_and_refuses_a_foreign_publisher_counting_and_reporting_once() -> None:
@@ -38,6 +66,47 @@ def test_refuses_a_publisher_the_graph_does_not_list_and_a_missing_identity() ->
     assert guard.check(SIM, 1, 0.0).verdict is Verdict.FOREIGN
     assert guard.check(None, 1, 0.0).verdict is Verdict.FOREIGN
     assert guard.foreign == 2 and guard.pinned is None
+
+
+def test_a_peer_the_graph_lists_late_is_paired_within_the_discovery_grace() -> None:
+    """DDS delivers before the node-name mapping reaches the graph (a race seen under load)."""
+    lookups: list[bytes] = []
+
+    def late_graph(gid: bytes) -> str | None:
+        lookups.append(gid)
+        return "/simulator" if len(lookups) > 3 else None
+
+    fake = FakeTime()
+    guard = _guard(late_graph, fake)
+    first = guard.check(SIM, 1, 0.0)
+    assert first.accepted and first.paired and guard.pinned == SIM
+    assert 0.0 < fake.slept_s < DEFAULT_DISCOVERY_GRACE_S
+    assert guard.foreign == 0
+
+
+def test_an_unlisted_publisher_is_foreign_after_one_grace_and_none_once_paired() -> None:
+    fake = FakeTime()
+    guard = _guard({SIM: "/simulator"}, fake)
+    # Before pairing: an unlisted publisher is looked up for the grace once, then refused.
+    assert guard.check(ATTACKER, 1, 0.0).verdict is Verdict.FOREIGN
+    assert fake.slept_s >= DEFAULT_DISCOVERY_GRACE_S
+    waited = fake.slept_s
+    assert guard.check(ATTACKER, 2, 0.0).verdict is Verdict.FOREIGN
+    assert fake.slept_s == waited  # no second grace for the same publisher
+    # Paired with a live peer: an unlisted newcomer is refused at once.
+    assert guard.check(SIM, 1, 0.0).accepted
+    other = b"\x05" * 16
+    assert guard.check(other, 1, 0.1).verdict is Verdict.FOREIGN
+    assert fake.slept_s == waited
+    assert guard.foreign == 3
+
+
+def test_the_discovery_grace_is_bounded_to_a_few_publishers() -> None:
+    fake = FakeTime()
+    guard = _guard({}, fake)
+    for k in range(MAX_GRACED_PUBLISHERS + 3):
+        assert guard.check(bytes([k]) * 16, 1, 0.0).verdict is Verdict.FOREIGN
+    assert fake.slept_s < (MAX_GRACED_PUBLISHERS + 1) * DEFAULT_DISCOVERY_GRACE_S
 
 
 def test_sequence_numbers_must_increase_and_gaps_are_counted() -> None:

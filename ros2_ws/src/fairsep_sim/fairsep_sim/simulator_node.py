@@ -298,6 +298,9 @@ class SimulatorNode(Node):
         #: Wall time since which no command at all has arrived (judged when one is overdue).
         self._silent_since: float | None = None
         self._received_at_check = 0
+        # The graph listed a command publisher at some look (before that, an empty listing may
+        # only mean the node-name mapping has not arrived yet: DDS delivers data first).
+        self._command_publisher_listed = False
         #: Commands missed in the current stretch (warned about once, at its start).
         self._missed_in_episode = 0
         self._published_at = time.monotonic()
@@ -547,7 +550,12 @@ class SimulatorNode(Node):
         elif self._silent_since is None:
             self._silent_since = self._published_at
         silent_s = now - self._silent_since
-        if self.count_publishers(ELEVATOR_COMMAND_TOPIC) == 0:
+        listed = self.count_publishers(ELEVATOR_COMMAND_TOPIC) > 0
+        self._command_publisher_listed = self._command_publisher_listed or listed
+        if not listed and (self._command_publisher_listed or received > 0):
+            # A controller heard from (or seen in the graph) is gone from the graph. One never
+            # listed yet is judged by its silence only: under load a run's first commands can
+            # arrive before the graph maps the controller's endpoints to its node.
             reason = f"no node publishes {ELEVATOR_COMMAND_TOPIC} any more"
         elif silent_s > self.departure_timeout_s:
             reason = f"no command for {silent_s:.1f} s (departure_timeout_s)"
