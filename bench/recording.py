@@ -312,10 +312,10 @@ def loop_run(duration_s: float, params: list[str] | None, runs: Path) -> dict[st
 #: name -> recorder parameters (None: no recorder)
 LOOP_VARIANTS: dict[str, list[str] | None] = {
     "no recorder": None,
-    "reliable keep-all, /clock": ["stream_reliability:=reliable", "record_clock:=true"],
-    "best-effort keep-all, /clock": ["stream_reliability:=best_effort", "record_clock:=true"],
-    "reliable keep-all, no /clock": ["stream_reliability:=reliable", "record_clock:=false"],
-    "best-effort, no /clock": ["stream_reliability:=best_effort", "record_clock:=false"],
+    "reliable keep-all, /clock": ["stream_reliability:=reliable"],
+    "best-effort keep-all, /clock": ["stream_reliability:=best_effort"],
+    "reliable keep-all, no /clock": ["stream_reliability:=reliable", "extra_topics:=[/diagnostics]"],
+    "best-effort, no /clock": ["stream_reliability:=best_effort", "extra_topics:=[/diagnostics]"],
 }
 
 
@@ -341,7 +341,7 @@ def main() -> None:
     cli.add_argument("--candidates", default=",".join(CANDIDATES))
     cli.add_argument("--loop", action="store_true", help="also part 2 (scenario runs)")
     cli.add_argument("--no-micro", action="store_true", help="skip part 1")
-    cli.add_argument("--loop-variants", default=",".join(LOOP_VARIANTS))
+    cli.add_argument("--loop-variants", default=";".join(LOOP_VARIANTS), help="; separated")
     cli.add_argument("--duration-s", type=float, default=10.0, help="sim time per loop run")
     cli.add_argument("--domain-id", type=int, default=10 + os.getpid() % 90)
     cli.add_argument("--reader", nargs=3, help=argparse.SUPPRESS)
@@ -374,7 +374,7 @@ def main() -> None:
                   f"{r.get('unseen', '-')!s:>7s}")
         print(json.dumps(best))
     if args.loop:
-        names = ["no recorder", *(n for n in args.loop_variants.split(",") if n != "no recorder")]
+        names = ["no recorder", *(n for n in args.loop_variants.split(";") if n != "no recorder")]
         best = loop(args.duration_s, args.repeats, names)
         base = best["no recorder"]["rate"]
         print(f"part 2: scenario lockstep (processes layout), {args.duration_s:g} s sim, best of "

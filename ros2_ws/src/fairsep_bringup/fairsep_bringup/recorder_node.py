@@ -118,6 +118,14 @@ FLUSH_PERIOD = descriptor("wall time between flushes of the bag file [s]")
 DISCOVERY_PERIOD = descriptor("wall time between polls of the ROS graph for new topics [s]")
 COMPRESSION = descriptor("MCAP chunk compression", constraints="zstd, lz4 or none")
 POLL_PERIOD = descriptor("wall time between the writer thread's takes [s]")
+STREAM_RELIABILITY = descriptor(
+    "reliability of the recorder's subscriptions to volatile streams (latched topics: reliable)",
+    constraints="best_effort or reliable",
+)
+STREAM_RELIABILITIES = {
+    "best_effort": ReliabilityPolicy.BEST_EFFORT,
+    "reliable": ReliabilityPolicy.RELIABLE,
+}
 
 
 def subscriber_node_name(recorder_name: str) -> str:
@@ -127,6 +135,8 @@ def subscriber_node_name(recorder_name: str) -> str:
 
 #: ``custom_data`` key of the per-topic unseen counts (``topic=n,...``; empty: none unseen).
 UNSEEN_KEY = "fairsep.recorder.unseen"
+#: ``custom_data`` key of the reliability the volatile streams were recorded with.
+STREAM_RELIABILITY_KEY = "fairsep.recorder.stream_reliability"
 
 #: How often the writer thread serves message_lost events [s].
 EVENT_CHECK_PERIOD_S = 0.2
@@ -139,6 +149,8 @@ def _never_called(_message: bytes) -> None:
 def _clock_ns(data: bytes) -> int:
     """Sim time [ns] in a serialized rosgraph_msgs/Clock (CDR: 4-byte header, int32, uint32).
 
+    Also the header stamp of a serialized message starting with a std_msgs/Header (the state).
+
     Hand decoder on the writer thread's per-message path: 1.5 us per /clock against 6.8 us for
     rosbags' ``deserialize_cdr`` and 43 us for rclpy's ``deserialize_message`` (measured here).
     """
@@ -147,21 +159,30 @@ def _clock_ns(data: bytes) -> int:
     return int(seconds) * 1_000_000_000 + int(nanoseconds)
 
 
-def _recorder_qos(profile: QoSProfile) -> QoSProfile:
-    """The publishers' QoS, with KEEP_ALL history for volatile streams.
+def _recorder_qos(
+    profile: QoSProfile, stream_reliability: ReliabilityPolicy = ReliabilityPolicy.BEST_EFFORT
+) -> QoSProfile:
+    """The publishers' QoS, with KEEP_ALL history and ``stream_reliability`` for volatile streams.
 
-    History is not part of QoS matching; it is the recorder's receive buffer. KEEP_ALL (with
-    reliable delivery) means a briefly busy recorder makes the middleware wait instead of
-    overwriting unread samples, and samples a publisher drops before the recorder acknowledged
-    them are reported as ``message_lost`` (counted as ``missed``). Transient-local topics keep
-    their exact profile (its depth is the latched history they offer).
+    History is not part of QoS matching; it is the recorder's receive buffer: KEEP_ALL, so
+    nothing the middleware delivered is overwritten before the writer thread takes it (a
+    KEEP_LAST 10 reader lost 74 % of the samples in bench/recording.py). Best-effort (the
+    default) matches a reliable publisher and costs it about half of a reliable reader per
+    sample (no heartbeats, acknowledgements or per-reader history bookkeeping;
+    bench/recording.py); what it does not receive shows as a gap in its publisher's sequence
+    numbers (``unseen``, stored in the bag). Reliable: a briefly busy recorder makes the
+    publishers wait instead, and samples a KEEP_LAST publisher drops before the recorder
+    acknowledged them are reported as ``message_lost`` (``missed``). Transient-local topics keep
+    their exact profile (reliable, and its depth is the latched history they offer).
     """
     if profile.durability == DurabilityPolicy.TRANSIENT_LOCAL:
         return profile
     return QoSProfile(
         history=HistoryPolicy.KEEP_ALL,
         depth=int(profile.depth),
-        reliability=profile.reliability,
+        reliability=stream_reliability
+        if profile.reliability == ReliabilityPolicy.RELIABLE
+        else profile.reliability,
         durability=profile.durability,
     )
 
@@ -205,7 +226,17 @@ class RecorderNode(Node):
         discovery_period_s = float(declare(self, "discovery_period_s", 0.5, DISCOVERY_PERIOD))
         compression = str(declare(self, "compression", "zstd", COMPRESSION))
         poll_period_s = float(declare(self, "poll_period_s", 0.01, POLL_PERIOD))
+        reliability_name = str(
+            declare(self, "stream_reliability", "best_effort", STREAM_RELIABILITY)
+        )
         refuse_unknown_parameters(self)
+        if reliability_name not in STREAM_RELIABILITIES:
+            raise ValueError(
+                f"stream_reliability {reliability_name!r}: expected one of"
+                f" {', '.join(sorted(STREAM_RELIABILITIES))}"
+            )
+        self._stream_reliability = STREAM_RELIABILITIES[reliability_name]
+        self._cpu_start_s = time.process_time()
         self._use_sim_time = bool(self.get_parameter("use_sim_time").value)
         # With use_sim_time the node's time source subscribes to /clock and the executor would
         # wake for every tick (1000/s and more in lockstep), for a clock nothing here reads: the
@@ -219,7 +250,10 @@ class RecorderNode(Node):
             bag_dir,
             chunk_size_bytes=chunk_size_bytes,
             compression=compression,
-            custom_data={"fairsep.recorder": "fairsep_sim recorder"},
+            custom_data={
+                "fairsep.recorder": "fairsep_sim recorder",
+                STREAM_RELIABILITY_KEY: reliability_name,
+            },
         )
         self._recorded: dict[str, _RecordedTopic] = {}
         #: What the writer thread polls; replaced (never mutated) when a topic is added.
@@ -258,13 +292,20 @@ class RecorderNode(Node):
         )
         self._skipped: set[str] = set()
         self._finished = False
+        #: The topic whose stamps give the sim time of log_time: /clock when recorded, else
+        #: the state (its header stamp is the sim time of its step, the one /clock announces).
+        self._time_topic = (
+            topics.CLOCK_TOPIC if self._wanted(topics.CLOCK_TOPIC) else topics.STATE_TOPIC
+        )
         self.get_logger().info(
             f"recording to {bag_dir} (chunk {chunk_size_bytes} B, {compression}, flush every "
             f"{flush_period_s} s, {'sim' if self._use_sim_time else 'system'} time)"
         )
         for name, (type_name, qos_factory) in KNOWN_TOPICS.items():
             if self._wanted(name):
-                self._subscribe(name, type_name, _recorder_qos(qos_factory()))
+                self._subscribe(
+                    name, type_name, _recorder_qos(qos_factory(), self._stream_reliability)
+                )
         # Wall-clock (steady) timers: with use_sim_time a ROS-time timer would not fire before
         # /clock runs, and the run starts only once the recorder has matched the publishers.
         steady = Clock(clock_type=ClockType.STEADY_TIME)
@@ -317,8 +358,8 @@ class RecorderNode(Node):
                 self._subscriber_node.remove_waitable(handler)
                 self._events_node.add_waitable(handler)
         recorded.subscription = subscription
-        if name == topics.CLOCK_TOPIC:
-            self._polled = (recorded, *self._polled)  # /clock first: it dates the others
+        if name == self._time_topic:
+            self._polled = (recorded, *self._polled)  # first: it dates the others
         else:
             self._polled = (*self._polled, recorded)
         self._recorded[name] = recorded
@@ -342,7 +383,7 @@ class RecorderNode(Node):
             subscription = recorded.subscription
             if subscription is None:
                 continue
-            is_clock = sim_time and recorded.name == topics.CLOCK_TOPIC
+            is_clock = sim_time and recorded.name == self._time_topic
             with subscription.handle:
                 take = subscription.handle.take_message
                 message_class = recorded.message_class
@@ -455,9 +496,10 @@ class RecorderNode(Node):
             qos = QoSProfile(
                 history=HistoryPolicy.KEEP_ALL,
                 depth=max(1, *(int(p.depth) for p in profiles)),
-                reliability=ReliabilityPolicy.RELIABLE
-                if reliable
-                else ReliabilityPolicy.BEST_EFFORT,
+                # latched: reliable (their history); streams: stream_reliability
+                reliability=ReliabilityPolicy.BEST_EFFORT
+                if not reliable
+                else (ReliabilityPolicy.RELIABLE if latched else self._stream_reliability),
                 durability=DurabilityPolicy.TRANSIENT_LOCAL
                 if latched
                 else DurabilityPolicy.VOLATILE,
@@ -528,7 +570,8 @@ class RecorderNode(Node):
         lost = total_received - total_written
         line = (
             f"total: received={total_received} written={total_written} lost={lost} "
-            f"missed={total_missed} unseen={total_unseen} bag={self.bag_dir}"
+            f"missed={total_missed} unseen={total_unseen} bag={self.bag_dir}; "
+            f"cpu {time.process_time() - self._cpu_start_s:.2f} s"
         )
         if error is not None:
             logger.error(f"{line}; writing failed: {error}")

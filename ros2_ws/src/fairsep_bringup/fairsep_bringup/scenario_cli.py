@@ -103,6 +103,8 @@ def ros_args(node_params: dict[str, object]) -> list[str]:
     for name, value in node_params.items():
         if isinstance(value, bool):
             text = "true" if value else "false"
+        elif isinstance(value, list | tuple) and value and all(isinstance(v, str) for v in value):
+            text = "[" + ",".join("'" + v.replace("'", "''") + "'" for v in value) + "]"
         elif isinstance(value, list | tuple):
             text = "[" + ",".join(repr(float(v)) for v in value) + "]"
         elif isinstance(value, float | int):
@@ -416,7 +418,13 @@ def run_scenario(args: argparse.Namespace) -> int:
         if not args.no_record:
             recorder_child = start(
                 "recorder",
-                [str(recorder), *ros_args({"output_dir": str(bag_dir), "use_sim_time": True})],
+                [
+                    str(recorder),
+                    *ros_args(
+                        {"output_dir": str(bag_dir), "use_sim_time": True}
+                        | dict(args.recorder_param)
+                    ),
+                ],
                 log_dir,
             )
             children.append(recorder_child)
@@ -567,6 +575,15 @@ def parser() -> argparse.ArgumentParser:
         default=[],
         metavar="NAME:=VALUE",
         help="a simulator node parameter, overriding the runner's (repeatable)",
+    )
+    cli.add_argument(
+        "--recorder-param",
+        type=node_parameter,
+        action="append",
+        default=[],
+        metavar="NAME:=VALUE",
+        help="a recorder node parameter, overriding the runner's (repeatable; e.g."
+        " stream_reliability:=reliable)",
     )
     cli.add_argument("--progress-period-s", type=positive(MAX_WAIT_S), default=1.0)
     cli.add_argument("--no-record", action="store_true", help="do not start the recorder")
