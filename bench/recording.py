@@ -42,6 +42,12 @@ import time
 from pathlib import Path
 from typing import Any
 
+import rclpy
+from rclpy.impl.implementation_singleton import rclpy_implementation as _rclpy
+from rclpy.node import Node
+from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
+from std_msgs.msg import Float64
+
 HERE = Path(__file__).resolve().parent
 SCENARIO = (
     HERE.parent / "ros2_ws" / "install" / "fairsep_bringup" / "lib" / "fairsep_bringup" / "scenario"
@@ -65,8 +71,6 @@ CANDIDATES: dict[str, tuple[str, str, str, int, tuple[str, ...]]] = {
 
 
 def _qos(reliability: str, depth: int) -> Any:
-    from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
-
     return QoSProfile(
         history=HistoryPolicy.KEEP_ALL if depth == 0 else HistoryPolicy.KEEP_LAST,
         depth=max(depth, 1),
@@ -80,10 +84,10 @@ class Reader:
     """The recorder's receive pattern: raw subscriptions taken in bulk every ``period_s``."""
 
     def __init__(self, node: Any, reliability: str, depth: int, topics: tuple[str, ...]) -> None:
-        from std_msgs.msg import Float64
-
         self.subs = [
-            node.create_subscription(Float64, t, lambda _m: None, _qos(reliability, depth), raw=True)
+            node.create_subscription(
+                Float64, t, lambda _m: None, _qos(reliability, depth), raw=True
+            )
             for t in topics
         ]
         self.received = 0
@@ -92,8 +96,6 @@ class Reader:
 
     def take_all(self) -> None:
         """Take every pending sample; account sequence-number gaps."""
-        from std_msgs.msg import Float64
-
         for index, sub in enumerate(self.subs):
             with sub.handle:
                 while (result := sub.handle.take_message(Float64, True)) is not None:
@@ -108,15 +110,17 @@ class Reader:
 
 def run_reader(reliability: str, depth: int, topics: tuple[str, ...]) -> None:
     """Child process: read until stdin closes, then print the counts as JSON."""
-    import rclpy
-    from rclpy.node import Node
-
     rclpy.init()
     node = Node("rb_reader")
     reader = Reader(node, reliability, depth, topics)
     print("READY", flush=True)
     done = threading.Event()
-    threading.Thread(target=lambda: (sys.stdin.read(), done.set()), daemon=True).start()
+
+    def wait_for_eof() -> None:
+        sys.stdin.read()
+        done.set()
+
+    threading.Thread(target=wait_for_eof, daemon=True).start()
     while not done.is_set():
         reader.take_all()
         time.sleep(0.01)
@@ -128,12 +132,6 @@ def run_reader(reliability: str, depth: int, topics: tuple[str, ...]) -> None:
 
 def run_pair(steps: int, readers: int, inproc: str) -> None:
     """Child process: the lockstep pair; prints steps/s (and an in-process reader's counts)."""
-    import rclpy
-    from rclpy.impl.implementation_singleton import rclpy_implementation as _rclpy
-    from rclpy.node import Node
-    from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
-    from std_msgs.msg import Float64
-
     pub_qos = QoSProfile(
         history=HistoryPolicy.KEEP_LAST, depth=1000, reliability=ReliabilityPolicy.RELIABLE
     )
@@ -161,7 +159,10 @@ def run_pair(steps: int, readers: int, inproc: str) -> None:
                 time.sleep(0.01)
 
         poller = threading.Thread(target=poll, daemon=True)
-    wait_set = _rclpy.WaitSet(1, 0, 0, 0, 0, 0, sim.context.handle)
+    assert sim.context is not None
+    context_handle = sim.context.handle
+    assert context_handle is not None
+    wait_set = _rclpy.WaitSet(1, 0, 0, 0, 0, 0, context_handle)
     waits = [0]
 
     def take(sub: Any) -> Any:
@@ -298,11 +299,19 @@ def loop_run(duration_s: float, params: list[str] | None, runs: Path) -> dict[st
     out: dict[str, Any] = {"rate": int(match[1]) / float(match[2])}
     if params is not None:
         log = (run_dir / "recorder.log").read_text()
-        total = re.search(r"total: received=(\d+) written=(\d+) lost=(\d+) missed=(\d+) "
-                          r"unseen=(\d+)", log)
+        total = re.search(
+            r"total: received=(\d+) written=(\d+) lost=(\d+) missed=(\d+) "
+            r"unseen=(\d+)",
+            log,
+        )
         if total:
-            out |= dict(zip(("received", "written", "lost", "missed", "unseen"),
-                            map(int, total.groups()), strict=True))
+            out |= dict(
+                zip(
+                    ("received", "written", "lost", "missed", "unseen"),
+                    map(int, total.groups()),
+                    strict=True,
+                )
+            )
         cpu = re.search(r"cpu ([0-9.]+) s", log)
         if cpu:
             out["recorder_cpu_s"] = float(cpu[1])
@@ -314,7 +323,10 @@ LOOP_VARIANTS: dict[str, list[str] | None] = {
     "no recorder": None,
     "reliable keep-all, /clock": ["stream_reliability:=reliable"],
     "best-effort keep-all, /clock": ["stream_reliability:=best_effort"],
-    "reliable keep-all, no /clock": ["stream_reliability:=reliable", "extra_topics:=[/diagnostics]"],
+    "reliable keep-all, no /clock": [
+        "stream_reliability:=reliable",
+        "extra_topics:=[/diagnostics]",
+    ],
     "best-effort, no /clock": ["stream_reliability:=best_effort", "extra_topics:=[/diagnostics]"],
 }
 
@@ -327,8 +339,9 @@ def loop(duration_s: float, repeats: int, names: list[str]) -> dict[str, dict[st
             for name in names:
                 result = loop_run(duration_s, LOOP_VARIANTS[name], Path(tmp))
                 prior = best.get(name, {})
-                worst = {k: max(prior.get(k, 0), result.get(k, 0)) for k in ("lost", "unseen",
-                                                                              "missed")}
+                worst = {
+                    k: max(prior.get(k, 0), result.get(k, 0)) for k in ("lost", "unseen", "missed")
+                }
                 best[name] = (result if result["rate"] > prior.get("rate", 0) else prior) | worst
     return best
 
@@ -360,32 +373,45 @@ def main() -> None:
         names = ["none", *(n for n in args.candidates.split(",") if n != "none")]
         best = micro(args.steps, args.repeats, names)
         base = best["none"]["rate"]
-        print(f"part 1: lockstep pair in one process + one reader, {args.steps} steps, best of "
-              f"{args.repeats}")
-        print(f"{'candidate':28s} {'steps/s':>8s} {'ratio':>6s} {'us/sample':>9s} "
-              f"{'received':>9s} {'expected':>9s} {'unseen':>7s}")
+        print(
+            f"part 1: lockstep pair in one process + one reader, {args.steps} steps, best of "
+            f"{args.repeats}"
+        )
+        print(
+            f"{'candidate':28s} {'steps/s':>8s} {'ratio':>6s} {'us/sample':>9s} "
+            f"{'received':>9s} {'expected':>9s} {'unseen':>7s}"
+        )
         for name in names:
             r = best[name]
             samples = len(CANDIDATES[name][4]) or 1
             per = 1e6 * (1 / r["rate"] - 1 / base) / samples if name != "none" else 0.0
             got = r.get("received", "-")
-            print(f"{name:28s} {r['rate']:8.0f} {r['rate'] / base:6.3f} {per:9.1f} "
-                  f"{got!s:>9s} {r['expected'] if name != 'none' else '-'!s:>9s} "
-                  f"{r.get('unseen', '-')!s:>7s}")
+            print(
+                f"{name:28s} {r['rate']:8.0f} {r['rate'] / base:6.3f} {per:9.1f} "
+                f"{got!s:>9s} {r['expected'] if name != 'none' else '-'!s:>9s} "
+                f"{r.get('unseen', '-')!s:>7s}"
+            )
         print(json.dumps(best))
     if args.loop:
         names = ["no recorder", *(n for n in args.loop_variants.split(";") if n != "no recorder")]
         best = loop(args.duration_s, args.repeats, names)
         base = best["no recorder"]["rate"]
-        print(f"part 2: scenario lockstep (processes layout), {args.duration_s:g} s sim, best of "
-              f"{args.repeats}")
+        print(
+            f"part 2: scenario lockstep (processes layout), {args.duration_s:g} s sim, best of "
+            f"{args.repeats}"
+        )
         for name in names:
             r = best[name]
-            print(f"{name:30s} {r['rate']:8.1f} steps/s  cost {100 * (1 - r['rate'] / base):5.1f} %"
-                  + (f"  received {r.get('received')} lost {r.get('lost')} missed "
-                     f"{r.get('missed')} unseen {r.get('unseen')} recorder cpu "
-                     f"{r.get('recorder_cpu_s', float('nan')):.1f} s" if name != "no recorder"
-                     else ""))
+            print(
+                f"{name:30s} {r['rate']:8.1f} steps/s  cost {100 * (1 - r['rate'] / base):5.1f} %"
+                + (
+                    f"  received {r.get('received')} lost {r.get('lost')} missed "
+                    f"{r.get('missed')} unseen {r.get('unseen')} recorder cpu "
+                    f"{r.get('recorder_cpu_s', float('nan')):.1f} s"
+                    if name != "no recorder"
+                    else ""
+                )
+            )
         print(json.dumps(best))
     print(f"load after {os.getloadavg()[0]:.2f}")
 

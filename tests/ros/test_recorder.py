@@ -30,6 +30,7 @@ from rosgraph_msgs.msg import Clock
 from std_msgs.msg import String
 
 from fairsep_common.bag.metadata import METADATA_FILE, find_mcap_file, read_metadata
+from fairsep_common.bag.reader import format_summary, read_flight, summarise
 from fairsep_common.bag.recovery import recover_bag
 from fairsep_common.ros.topics import (
     CLOCK_TOPIC,
@@ -331,3 +332,93 @@ def test_sim_time_stamps_messages_with_the_latest_clock(ros: RosTestEnv, tmp_pat
     first, second = 5_000_000_250, 7_000_000_250
     assert [t for topic, t in stamps if topic == CLOCK_TOPIC] == [first, second]
     assert [t for topic, t in stamps if topic == STATE_TOPIC] == [first] * 10 + [second] * 10
+
+
+def test_streams_are_recorded_best_effort_and_what_was_never_received_is_counted(
+    ros: RosTestEnv, tmp_path: Path
+) -> None:
+    """Volatile streams: best-effort subscriptions (latched topics stay reliable); samples
+    published but never received show as ``unseen`` in the log, the bag and the summary."""
+    node = ros.node("recorder_best_effort_publisher")
+    state = node.create_publisher(VehicleState, STATE_TOPIC, stream_qos(DEEP))  # reliable
+    separation = node.create_publisher(SeparationEvent, SEPARATION_TOPIC, separation_qos())
+    separation.publish(SeparationEvent(phase=0))
+    for k in range(7):  # before the recorder exists: published, never received
+        state.publish(VehicleState(step=k))
+    bag = tmp_path / "bag"
+    with peer_process(recorder_argv(bag, "use_sim_time:=true"), "recorder") as recorder:
+        recorder.wait_for_line("recording to", timeout_s=20.0)
+        for publisher in (state, separation):
+            ros.wait_for_publisher_match(publisher, timeout_s=20.0)
+        sent = []
+        for k in range(7, 307):
+            message = VehicleState(step=k)
+            message.header.stamp = Time(sec=k // 1000, nanosec=(k % 1000) * 1_000_000)
+            sent.append(message)
+            state.publish(message)
+            if k % 50 == 0:
+                ros.spin_for(0.02)  # a reader that keeps up (its shared-memory queue is finite)
+        ros.spin_for(0.3)
+        lines = finish(recorder)
+        assert recorder.process.returncode == 0, "\n".join(lines)
+    subscribed = {
+        m[1]: m[2] for line in lines if (m := re.match(r"^subscribed (\S+) \[\S+\] (\S+)", line))
+    }
+    assert subscribed[STATE_TOPIC] == "best_effort"
+    assert subscribed[SEPARATION_TOPIC] == "reliable"
+    state_line = next(line for line in lines if line.startswith(f"{STATE_TOPIC}: received="))
+    assert "received=300 written=300 lost=0 missed=0 unseen=7" in state_line
+    assert any(line.startswith("total: ") and "unseen=7" in line for line in lines)
+    custom = read_metadata(bag)["custom_data"]
+    assert custom["fairsep.recorder.unseen"] == f"{STATE_TOPIC}=7"
+    assert custom["fairsep.recorder.stream_reliability"] == "best_effort"
+    log = read_flight(bag)
+    assert log.state_step.tolist() == list(range(7, 307))
+    assert log.recorder_unseen == {STATE_TOPIC: 7}
+    summary = summarise(log)
+    assert summary["recorder_unseen"] == {STATE_TOPIC: 7}
+    assert summary["recorder_stream_reliability"] == "best_effort"
+    assert (
+        f"NOT RECORDED: 7 published message(s) the recorder never received (best_effort"
+        f" streams): {STATE_TOPIC} 7" in format_summary(summary)
+    )
+    # Without /clock in the bag, log_time is the sim time of the latest state (its stamp).
+    with find_mcap_file(bag).open("rb") as stream:
+        log_times = [
+            message.log_time
+            for _, channel, message in make_reader(stream).iter_messages(log_time_order=False)
+            if channel.topic == STATE_TOPIC
+        ]
+    assert log_times == [k * 1_000_000 for k in range(7, 307)]
+
+
+def test_streams_can_be_recorded_reliable(ros: RosTestEnv, tmp_path: Path) -> None:
+    """``stream_reliability:=reliable`` subscribes the streams reliable; a bad value: exit 2."""
+    node = ros.node("recorder_reliable_publisher")
+    state = node.create_publisher(VehicleState, STATE_TOPIC, stream_qos(DEEP))
+    bag = tmp_path / "bag"
+    with peer_process(recorder_argv(bag, "stream_reliability:=reliable"), "recorder") as recorder:
+        recorder.wait_for_line("recording to", timeout_s=20.0)
+        ros.wait_for_publisher_match(state, timeout_s=20.0)
+        for k in range(500):
+            state.publish(VehicleState(step=k))
+        wait_acked([state])  # reliable: acknowledged = received
+        lines = finish(recorder)
+        assert recorder.process.returncode == 0, "\n".join(lines)
+    assert any(
+        line.startswith(f"subscribed {STATE_TOPIC} ") and " reliable volatile keep_all" in line
+        for line in lines
+    )
+    assert counts_from(lines)[STATE_TOPIC] == {
+        "received": 500,
+        "written": 500,
+        "lost": 0,
+        "missed": 0,
+    }
+    assert read_metadata(bag)["custom_data"]["fairsep.recorder.stream_reliability"] == "reliable"
+    with peer_process(
+        recorder_argv(tmp_path / "bad", "stream_reliability:=sometimes"), "recorder"
+    ) as bad:
+        output, _ = bad.process.communicate(timeout=30)
+    assert bad.process.returncode == 2, output
+    assert "stream_reliability 'sometimes'" in output

@@ -94,6 +94,8 @@ STATUS_OPTIONAL_FIELDS = {
 }
 #: ``custom_data`` key under which the recorder stores what it never received (per topic).
 RECORDER_UNSEEN_KEY = "fairsep.recorder.unseen"
+#: ``custom_data`` key of the reliability the recorder subscribed the volatile streams with.
+RECORDER_RELIABILITY_KEY = "fairsep.recorder.stream_reliability"
 #: Fields of the few latched messages that the analysis uses (deserialised one by one).
 SEPARATION_FIELDS = {**_STAMP, "phase": "uint8"}
 GAIN_SET_FIELDS = {
@@ -184,6 +186,8 @@ class FlightLog:
     status_refused: IntArray = field(default_factory=_empty_int)
     #: Samples the recorder's per-publisher sequence numbers say it never received, per topic.
     recorder_unseen: dict[str, int] = field(default_factory=dict)
+    #: ``best_effort`` or ``reliable`` (None: an older recorder, whose streams were reliable).
+    recorder_stream_reliability: str | None = None
     partial_reason: str = ""
     #: Messages that had to be deserialised one by one (not laid out as columns).
     slow_path_messages: int = 0
@@ -364,13 +368,18 @@ def _present(fielddefs: Mapping[str, Any], kind: str, fields: Mapping[str, str])
     return present
 
 
-def _recorder_unseen(path: Path) -> dict[str, int]:
-    """Per topic, what the recorder never received (``custom_data``; {} if not recorded)."""
+def _custom_data(path: Path, key: str) -> str | None:
+    """One ``custom_data`` entry of the bag's metadata (None: no metadata or no such key)."""
     try:
         info = yaml.safe_load((path / METADATA_FILE).read_text(encoding="utf-8"))
-        text = str(info["rosbag2_bagfile_information"]["custom_data"][RECORDER_UNSEEN_KEY])
+        return str(info["rosbag2_bagfile_information"]["custom_data"][key])
     except Exception:  # no metadata (partial bag), no custom_data, an older recorder
-        return {}
+        return None
+
+
+def _recorder_unseen(path: Path) -> dict[str, int]:
+    """Per topic, what the recorder never received (``custom_data``; {} if not recorded)."""
+    text = _custom_data(path, RECORDER_UNSEEN_KEY) or ""
     unseen = {}
     for item in filter(None, text.split(",")):
         topic, _, count = item.rpartition("=")
@@ -493,6 +502,7 @@ def read_flight(bag_dir: Path | str, keep_raw: bool = False) -> FlightLog:
         status_states_answered=status.get("states_answered", zeros),
         status_refused=np.asarray(refused, dtype=np.int64),
         recorder_unseen=_recorder_unseen(path),
+        recorder_stream_reliability=_custom_data(path, RECORDER_RELIABILITY_KEY),
         partial_reason=bag.partial_reason,
         slow_path_messages=slow_total,
         raw_messages=bag.raws if keep_raw else {},
@@ -528,6 +538,10 @@ def summarise(log: FlightLog) -> dict[str, Any]:
         "missed_steps": int(status.missed_steps) if status is not None else None,
         "rejected_states": int(status.rejected_states) if status is not None else None,
         "gain_set_id": log.gain_sets[-1].id if log.gain_sets else None,
+        # Samples the recorder never received (its publishers' sequence numbers), per topic:
+        # with best-effort recording (the default) this is where any recording loss shows.
+        "recorder_unseen": dict(log.recorder_unseen),
+        "recorder_stream_reliability": log.recorder_stream_reliability,
     }
     for label, mask in (("before_switch", before), ("after_switch", after)):
         summary[label] = {
@@ -548,6 +562,13 @@ def format_summary(summary: dict[str, Any]) -> str:
         f"late steps {summary['late_steps']}, missed steps {summary['missed_steps']},"
         f" rejected states {summary['rejected_states']}, hold commands {summary['holds']}",
     ]
+    unseen = summary.get("recorder_unseen") or {}
+    if unseen:
+        lines.append(
+            f"NOT RECORDED: {sum(unseen.values())} published message(s) the recorder never"
+            f" received ({summary.get('recorder_stream_reliability') or 'unknown'} streams): "
+            + ", ".join(f"{topic} {count}" for topic, count in sorted(unseen.items()))
+        )
     for label in ("before_switch", "after_switch"):
         peaks = summary[label]
         lines.append(
