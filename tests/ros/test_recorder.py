@@ -109,6 +109,18 @@ def counts_from(lines: Sequence[str]) -> dict[str, dict[str, int]]:
     return found
 
 
+def wait_matched(recorder: Peer, topics: Sequence[str]) -> None:
+    """Wait until the recorder logs ``matched <topic>`` for each topic (its side of the match).
+
+    A best-effort reader drops what a writer sends before the reader's side has matched the
+    writer (no repair), so the publishers' own match count is not enough before publishing.
+    """
+    pending = set(topics)
+    while pending:
+        line = recorder.wait_for_line("matched ", timeout_s=20.0)
+        pending.discard(line.split()[1])
+
+
 def wait_acked(publishers: Sequence[Publisher[Any]]) -> None:
     for publisher in publishers:
         assert publisher.wait_for_all_acked(Duration(seconds=20)), publisher.topic_name
@@ -258,6 +270,7 @@ def test_sigkilled_recorder_leaves_a_recoverable_bag(ros: RosTestEnv, tmp_path: 
     with peer_process(argv, "recorder") as recorder:
         recorder.wait_for_line("recording to", timeout_s=20.0)
         ros.wait_for_publisher_match(state, timeout_s=20.0)
+        wait_matched(recorder, [STATE_TOPIC])
         for message in states[:1000]:
             state.publish(message)
         wait_acked([state])
@@ -315,6 +328,7 @@ def test_sim_time_stamps_messages_with_the_latest_clock(ros: RosTestEnv, tmp_pat
         recorder.wait_for_line("recording to", timeout_s=20.0)
         for publisher in (clock, state):
             ros.wait_for_publisher_match(publisher, timeout_s=20.0)
+        wait_matched(recorder, [CLOCK_TOPIC, STATE_TOPIC])  # best-effort streams (the default)
         for seconds in (5, 7):
             clock.publish(Clock(clock=Time(sec=seconds, nanosec=250)))
             wait_acked([clock])
@@ -346,10 +360,19 @@ def test_streams_are_recorded_best_effort_and_what_was_never_received_is_counted
     for k in range(7):  # before the recorder exists: published, never received
         state.publish(VehicleState(step=k))
     bag = tmp_path / "bag"
-    with peer_process(recorder_argv(bag, "use_sim_time:=true"), "recorder") as recorder:
+    argv = recorder_argv(bag, "use_sim_time:=true", "extra_topics:=['/diagnostics']")
+    with peer_process(argv, "recorder") as recorder:
         recorder.wait_for_line("recording to", timeout_s=20.0)
         for publisher in (state, separation):
             ros.wait_for_publisher_match(publisher, timeout_s=20.0)
+        wait_matched(recorder, [STATE_TOPIC, SEPARATION_TOPIC])
+        qos = {
+            topic: [
+                (i.node_name, i.qos_profile.reliability.name)
+                for i in node.get_subscriptions_info_by_topic(topic)
+            ]
+            for topic in (STATE_TOPIC, SEPARATION_TOPIC)
+        }
         sent = []
         for k in range(7, 307):
             message = VehicleState(step=k)
@@ -361,11 +384,8 @@ def test_streams_are_recorded_best_effort_and_what_was_never_received_is_counted
         ros.spin_for(0.3)
         lines = finish(recorder)
         assert recorder.process.returncode == 0, "\n".join(lines)
-    subscribed = {
-        m[1]: m[2] for line in lines if (m := re.match(r"^subscribed (\S+) \[\S+\] (\S+)", line))
-    }
-    assert subscribed[STATE_TOPIC] == "best_effort"
-    assert subscribed[SEPARATION_TOPIC] == "reliable"
+    assert qos[STATE_TOPIC] == [("_recorder_subscriptions", "BEST_EFFORT")]
+    assert qos[SEPARATION_TOPIC] == [("_recorder_subscriptions", "RELIABLE")]
     state_line = next(line for line in lines if line.startswith(f"{STATE_TOPIC}: received="))
     assert "received=300 written=300 lost=0 missed=0 unseen=7" in state_line
     assert any(line.startswith("total: ") and "unseen=7" in line for line in lines)
@@ -382,7 +402,7 @@ def test_streams_are_recorded_best_effort_and_what_was_never_received_is_counted
         f"NOT RECORDED: 7 published message(s) the recorder never received (best_effort"
         f" streams): {STATE_TOPIC} 7" in format_summary(summary)
     )
-    # Without /clock in the bag, log_time is the sim time of the latest state (its stamp).
+    # Without /clock recorded, log_time is the sim time of the latest state (its stamp).
     with find_mcap_file(bag).open("rb") as stream:
         log_times = [
             message.log_time
@@ -422,3 +442,21 @@ def test_streams_can_be_recorded_reliable(ros: RosTestEnv, tmp_path: Path) -> No
         output, _ = bad.process.communicate(timeout=30)
     assert bad.process.returncode == 2, output
     assert "stream_reliability 'sometimes'" in output
+
+
+def test_with_sim_time_the_recorder_has_one_clock_reader(ros: RosTestEnv, tmp_path: Path) -> None:
+    """Only the recording subscription reads /clock: the helper nodes' time sources (which the
+    process-wide ``use_sim_time:=true`` turns on) would be two more readers per tick."""
+    node = ros.node("recorder_clock_readers_probe")
+    clock = node.create_publisher(Clock, CLOCK_TOPIC, clock_qos())
+    with peer_process(recorder_argv(tmp_path / "bag", "use_sim_time:=true"), "recorder") as rec:
+        rec.wait_for_line("recording to", timeout_s=20.0)
+        ros.wait_for_publisher_match(clock, timeout_s=20.0)
+        ros.spin_for(1.0)  # let every endpoint of the recorder's process be discovered
+        readers = [
+            (info.node_name, info.qos_profile.reliability.name)
+            for info in node.get_subscriptions_info_by_topic(CLOCK_TOPIC)
+        ]
+        lines = finish(rec)
+        assert rec.process.returncode == 0, "\n".join(lines)
+    assert readers == [("_recorder_subscriptions", "BEST_EFFORT")]

@@ -278,6 +278,12 @@ class RecorderNode(Node):
             start_parameter_services=False,
             enable_rosout=False,
         )
+        # The helper nodes get the process's global ``-p use_sim_time:=true`` too: their time
+        # sources would subscribe /clock, two more readers the simulator writes every tick to
+        # (best-effort depth 1, never taken; bench/recording.py: each reader costs the publisher
+        # tens of us per sample). Neither reads a clock.
+        for helper in (self._subscriber_node, self._events_node):
+            helper._time_source.ros_time_is_active = False
         self._events_executor = SingleThreadedExecutor(context=self.context)
         self._events_executor.add_node(self._events_node)
         self._events_lock = threading.Lock()
