@@ -1,5 +1,7 @@
 """Where the recorder's cost comes from: the lockstep pattern with one more reader, per candidate.
 
+Part 0: the recorder's own write path, CPU per message of ``BagWriter.write`` per compression.
+
 Part 1 (publisher side, no fairsep nodes): a lockstep pair of rclpy nodes in one process (as in a
 composed layout; Fast DDS delivers between them synchronously inside ``publish``), per step
 "sim" publishes state + clock, "ctrl" takes the state and publishes command + status, "sim" takes
@@ -22,8 +24,9 @@ ratio to ``none`` measured in the same run (best of ``--repeats``, interleaved),
 publisher time per sample per reader [us] = (1/rate - 1/rate_none) / samples per step.
 
 Part 2 (``--loop``, the real nodes): ``scenario`` lockstep runs (processes layout) without the
-recorder and with the recorder in its QoS variants (``--recorder-param``), steps/s from the
-simulator's log and the recorder's totals from its log.
+recorder and with the recorder's streams reliable or best-effort (``--recorder-param
+stream_reliability:=...``), steps/s from the simulator's log, the recorder's totals
+(received/lost/missed/unseen) and its process's CPU time from its log.
 
 No timed assertions. Run: ``source tools/env.sh && .venv/bin/python bench/recording.py``.
 """
@@ -47,6 +50,9 @@ from rclpy.impl.implementation_singleton import rclpy_implementation as _rclpy
 from rclpy.node import Node
 from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
 from std_msgs.msg import Float64
+
+from fairsep_common.bag.metadata import TopicSpec
+from fairsep_common.bag.writer import BagWriter
 
 HERE = Path(__file__).resolve().parent
 SCENARIO = (
@@ -270,6 +276,31 @@ def micro(steps: int, repeats: int, names: list[str]) -> dict[str, dict[str, Any
     return best
 
 
+def write_path(messages: int) -> dict[str, float]:
+    """Part 0: CPU [us] per message of the recorder's write path (``BagWriter.write``, 1 MiB
+    chunks, 140-byte messages: about a VehicleState), per compression."""
+    result = {}
+    data = os.urandom(40) + bytes(100)
+    for compression in ("zstd", "lz4", "none"):
+        with tempfile.TemporaryDirectory(prefix="fairsep-recording-") as tmp:
+            writer = BagWriter(Path(tmp) / "bag", compression=compression)
+            channel = writer.add_topic(
+                TopicSpec(
+                    name="/x",
+                    type="std_msgs/msg/String",
+                    message_definition="string data",
+                    type_description_hash="",
+                    offered_qos_profiles=(),
+                )
+            )
+            start = time.process_time()
+            for k in range(messages):
+                writer.write(channel, k * 1000, data, k)
+            writer.close()
+            result[compression] = 1e6 * (time.process_time() - start) / messages
+    return result
+
+
 def loop_run(duration_s: float, params: list[str] | None, runs: Path) -> dict[str, Any]:
     """One ``scenario`` lockstep run: steps/s and the recorder's totals."""
     command = [
@@ -321,13 +352,9 @@ def loop_run(duration_s: float, params: list[str] | None, runs: Path) -> dict[st
 #: name -> recorder parameters (None: no recorder)
 LOOP_VARIANTS: dict[str, list[str] | None] = {
     "no recorder": None,
-    "reliable keep-all, /clock": ["stream_reliability:=reliable"],
-    "best-effort keep-all, /clock": ["stream_reliability:=best_effort"],
-    "reliable keep-all, no /clock": [
-        "stream_reliability:=reliable",
-        "extra_topics:=[/diagnostics]",
-    ],
-    "best-effort, no /clock": ["stream_reliability:=best_effort", "extra_topics:=[/diagnostics]"],
+    # /clock stays recorded: the simulator starts only once the recorder subscribes to it
+    "reliable keep-all": ["stream_reliability:=reliable"],
+    "best-effort keep-all (default)": ["stream_reliability:=best_effort"],
 }
 
 
@@ -370,6 +397,11 @@ def main() -> None:
     load = os.getloadavg()[0]
     print(f"machine: {time.strftime('%Y-%m-%d %H:%M')} UTC, {os.cpu_count()} CPUs, load {load:.2f}")
     if not args.no_micro:
+        costs = write_path(30_000)
+        print(
+            "part 0: BagWriter.write CPU per message: "
+            + ", ".join(f"{name} {us:.1f} us" for name, us in costs.items())
+        )
         names = ["none", *(n for n in args.candidates.split(",") if n != "none")]
         best = micro(args.steps, args.repeats, names)
         base = best["none"]["rate"]
