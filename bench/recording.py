@@ -64,6 +64,9 @@ NO_CLOCK = ("/rb/state", "/rb/cmd", "/rb/status")
 #: name -> (where, transport, reliability, depth (0 = KEEP_ALL), topics)
 CANDIDATES: dict[str, tuple[str, str, str, int, tuple[str, ...]]] = {
     "none": ("none", "shm", "", 0, ()),
+    # main before issue 10 item 4: reliable streams plus two never-taken /clock readers (the
+    # recorder's helper nodes' time sources under the process-wide use_sim_time:=true)
+    "main-recorder": ("remote", "shm", "reliable+2clock", 0, TOPICS),
     "remote-reliable-keepall": ("remote", "shm", "reliable", 0, TOPICS),
     "remote-reliable-depth10": ("remote", "shm", "reliable", 10, TOPICS),
     "remote-besteffort-keepall": ("remote", "shm", "best_effort", 0, TOPICS),
@@ -118,6 +121,15 @@ def run_reader(reliability: str, depth: int, topics: tuple[str, ...]) -> None:
     """Child process: read until stdin closes, then print the counts as JSON."""
     rclpy.init()
     node = Node("rb_reader")
+    phantoms: list[Any] = []  # kept referenced until the process ends
+    if reliability.endswith("+2clock"):
+        reliability = reliability.removesuffix("+2clock")
+        phantoms = [  # best-effort depth 1, as rclpy's TimeSource subscribes; never taken
+            Node(f"rb_phantom_{k}").create_subscription(
+                Float64, TOPICS[1], lambda _m: None, _qos("best_effort", 1)
+            )
+            for k in range(2)
+        ]
     reader = Reader(node, reliability, depth, topics)
     print("READY", flush=True)
     done = threading.Event()
@@ -132,7 +144,10 @@ def run_reader(reliability: str, depth: int, topics: tuple[str, ...]) -> None:
         time.sleep(0.01)
     time.sleep(0.2)
     reader.take_all()
-    print(json.dumps({"received": reader.received, "unseen": reader.unseen}), flush=True)
+    print(
+        json.dumps({"received": reader.received, "unseen": reader.unseen, "extra": len(phantoms)}),
+        flush=True,
+    )
     rclpy.try_shutdown()
 
 
