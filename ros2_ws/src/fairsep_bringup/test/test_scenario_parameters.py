@@ -1,4 +1,5 @@
-"""`scenario --controller-param/--simulator-param NAME:=VALUE`: parsed as YAML, bad ones refused."""
+"""`scenario --controller-param/--simulator-param/--recorder-param NAME:=VALUE`: parsed as YAML,
+bad ones refused."""
 
 from __future__ import annotations
 
@@ -6,7 +7,7 @@ import argparse
 
 import pytest
 
-from fairsep_bringup.scenario_cli import node_parameter, parser
+from fairsep_bringup.scenario_cli import node_parameter, parser, ros_args
 
 
 def test_node_parameters_are_parsed_as_yaml() -> None:
@@ -25,3 +26,27 @@ def test_node_parameters_are_parsed_as_yaml() -> None:
 def test_a_malformed_node_parameter_is_refused(text: str) -> None:
     with pytest.raises(argparse.ArgumentTypeError):
         node_parameter(text)
+
+
+def test_recorder_parameters_reach_its_command_line() -> None:
+    args = parser().parse_args(
+        [
+            "--recorder-param",
+            "stream_reliability:=reliable",
+            "--recorder-param",
+            "extra_topics:=[/diagnostics, /clock]",
+        ]
+    )
+    assert dict(args.recorder_param) == {
+        "stream_reliability": "reliable",
+        "extra_topics": ["/diagnostics", "/clock"],
+    }
+    # a list of strings stays strings (a list of numbers is floats, as before)
+    assert ros_args(dict(args.recorder_param)) == [
+        "--ros-args",
+        "-p",
+        "stream_reliability:='reliable'",
+        "-p",
+        "extra_topics:=['/diagnostics','/clock']",
+    ]
+    assert ros_args({"x_trim": [0, 0.5]}) == ["--ros-args", "-p", "x_trim:=[0.0,0.5]"]
