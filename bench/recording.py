@@ -19,9 +19,11 @@ topics is added per candidate:
   10 ms (in-process delivery; the GIL shared with the loop).
 
 Every reader counts what it received and what its publishers' sequence numbers say it never
-received (``unseen``); a candidate that loses samples says so. Printed: steps/s of the pair, the
-ratio to ``none`` measured in the same run (best of ``--repeats``, interleaved), and the
-publisher time per sample per reader [us] = (1/rate - 1/rate_none) / samples per step.
+received (``unseen``; ``at start``: of those, the ones before its first sample from a publisher,
+i.e. sent before the reader's side had matched); a candidate that loses samples says so.
+Printed: steps/s of the pair, the ratio to ``none`` measured in the same run (best of
+``--repeats``, interleaved), and the publisher time per sample per reader [us] =
+(1/rate - 1/rate_none) / samples per step.
 
 Part 2 (``--loop``, the real nodes): ``scenario`` lockstep runs (processes layout) without the
 recorder and with the recorder's streams reliable or best-effort (``--recorder-param
@@ -101,6 +103,8 @@ class Reader:
         ]
         self.received = 0
         self.unseen = 0
+        #: of ``unseen``: before the first sample received from a publisher (start-up matching)
+        self.unseen_at_start = 0
         self._last: dict[tuple[int, bytes], int] = {}
 
     def take_all(self) -> None:
@@ -114,6 +118,8 @@ class Reader:
                     seq = int(info["publication_sequence_number"])
                     last = self._last.get((index, gid))
                     self.unseen += seq - (last if last is not None else 0) - 1
+                    if last is None:
+                        self.unseen_at_start += seq - 1
                     self._last[(index, gid)] = seq
 
 
@@ -145,7 +151,14 @@ def run_reader(reliability: str, depth: int, topics: tuple[str, ...]) -> None:
     time.sleep(0.2)
     reader.take_all()
     print(
-        json.dumps({"received": reader.received, "unseen": reader.unseen, "extra": len(phantoms)}),
+        json.dumps(
+            {
+                "received": reader.received,
+                "unseen": reader.unseen,
+                "at_start": reader.unseen_at_start,
+                "extra": len(phantoms),
+            }
+        ),
         flush=True,
     )
     rclpy.try_shutdown()
@@ -226,7 +239,11 @@ def run_pair(steps: int, readers: int, inproc: str) -> None:
         stop.set()
         poller.join()
         reader.take_all()
-        result |= {"received": reader.received, "unseen": reader.unseen}
+        result |= {
+            "received": reader.received,
+            "unseen": reader.unseen,
+            "at_start": reader.unseen_at_start,
+        }
     print(json.dumps(result), flush=True)
     rclpy.try_shutdown()
 
@@ -284,10 +301,10 @@ def micro(steps: int, repeats: int, names: list[str]) -> dict[str, dict[str, Any
         for name in names:
             result = candidate(name, steps)
             prior = best.get(name, {})
-            unseen = max(prior.get("unseen", 0), result.get("unseen", 0))  # the worst run's
-            best[name] = (result if result["rate"] > prior.get("rate", 0) else prior) | {
-                "unseen": unseen
+            worst = {  # loss: the worst run's
+                key: max(prior.get(key, 0), result.get(key, 0)) for key in ("unseen", "at_start")
             }
+            best[name] = (result if result["rate"] > prior.get("rate", 0) else prior) | worst
     return best
 
 
@@ -426,7 +443,7 @@ def main() -> None:
         )
         print(
             f"{'candidate':28s} {'steps/s':>8s} {'ratio':>6s} {'us/sample':>9s} "
-            f"{'received':>9s} {'expected':>9s} {'unseen':>7s}"
+            f"{'received':>9s} {'expected':>9s} {'unseen':>7s} {'at start':>8s}"
         )
         for name in names:
             r = best[name]
@@ -436,7 +453,7 @@ def main() -> None:
             print(
                 f"{name:28s} {r['rate']:8.0f} {r['rate'] / base:6.3f} {per:9.1f} "
                 f"{got!s:>9s} {r['expected'] if name != 'none' else '-'!s:>9s} "
-                f"{r.get('unseen', '-')!s:>7s}"
+                f"{r.get('unseen', '-')!s:>7s} {r.get('at_start', '-')!s:>8s}"
             )
         print(json.dumps(best))
     if args.loop:
