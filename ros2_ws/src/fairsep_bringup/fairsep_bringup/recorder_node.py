@@ -1,9 +1,11 @@
 """recorder: records every /fairsep/* topic, /clock and /diagnostics as raw CDR into a rosbag2 bag.
 
 Subscriptions are raw (the CDR bytes, never deserialised). The known topics of
-:mod:`fairsep_common.ros.topics` are subscribed at start-up with their publishers' reliability and
-durability (latched topics transient-local with their depth, so their history arrives; streams
-KEEP_ALL, so a busy recorder makes the middleware wait instead of overwriting). The ROS graph is
+:mod:`fairsep_common.ros.topics` are subscribed at start-up: latched topics with their
+publishers' profile (reliable, transient-local with their depth, so their history arrives);
+volatile streams KEEP_ALL with ``stream_reliability`` (default best-effort: half the
+publishers' per-sample cost of a reliable reader, bench/recording.py; what it misses shows as
+``unseen``; ``reliable``: a busy recorder makes the middleware wait instead). The ROS graph is
 polled every ``discovery_period_s`` for further topics matching ``topics_regex``, subscribed
 with a QoS adapted to their publishers.
 
