@@ -33,6 +33,7 @@ from fairsep_common.bag.metadata import (
     qos_profile,
     read_metadata,
 )
+from fairsep_common.bag.reader import read_flight
 from fairsep_common.bag.recovery import SalvageStream, recover_bag
 from fairsep_common.bag.writer import BackgroundBagWriter, BagWriter
 
@@ -392,3 +393,45 @@ def test_background_writer_reports_a_failed_write(
     with pytest.raises(BagError, match="failed"):
         background.close()
     shutil.rmtree(tmp_path / "bag")
+
+
+def test_time_series_are_read_in_stamp_order_not_arrival_order(
+    tmp_path: Path, definitions: MessageDefinitionSource, typestore: Any
+) -> None:
+    """A reliable sample repaired after a loss arrives after newer ones: read in arrival order,
+    a ControllerStatus 460 steps late looked like a controller restart to ``analyze``."""
+    status_type = "fairsep_msgs/msg/ControllerStatus"
+    typestore.register(get_types_from_msg(definitions.msg_text(status_type), status_type))
+    types = typestore.types
+    writer, _ = write_states(tmp_path / "bag", definitions, typestore, 100)
+    channel = writer.add_topic(spec(definitions, "/fairsep/controller_status", status_type))
+    arrival = [10, 30, 20, 40]  # the status of step 20 arrives after the one of step 30
+    for position, step in enumerate(arrival):
+        time_type = types["builtin_interfaces/msg/Time"]
+        status = types[status_type](
+            header=types["std_msgs/msg/Header"](
+                stamp=time_type(sec=0, nanosec=step * 1_000_000), frame_id=""
+            ),
+            active_mode=1,
+            gain_set_id="x",
+            lyapunov_value=float(step),
+            saturated=False,
+            mode_mismatch=False,
+            late_steps=0,
+            missed_steps=0,
+            rejected_states=0,
+            switch_count=0,
+            separation_phase=0,
+            last_switch_time=time_type(sec=0, nanosec=0),
+            states_answered=step + 1,
+            refused_foreign=0,
+            refused_out_of_order=0,
+            refused_phase=0,
+        )
+        data = bytes(typestore.serialize_cdr(status, status_type))
+        writer.write(channel, 2_000_000_000 + position, data, publish_time_ns=position)
+    writer.close()
+    log = read_flight(tmp_path / "bag")
+    assert log.status_states_answered.tolist() == [11, 21, 31, 41]
+    assert log.status_lyapunov.tolist() == [10.0, 20.0, 30.0, 40.0]
+    assert log.last_status is not None and int(log.last_status.states_answered) == 41

@@ -388,6 +388,26 @@ def _recorder_unseen(path: Path) -> dict[str, int]:
     return unseen
 
 
+def _stamp_order(group: dict[str, NDArray[Any]]) -> NDArray[np.int64]:
+    """Indices that put a column group in header-stamp order (stable: ties keep arrival order)."""
+    sec = group.get("header.stamp.sec")
+    nanosec = group.get("header.stamp.nanosec")
+    if sec is None or nanosec is None or not sec.size:
+        return np.zeros(0, dtype=np.int64)
+    stamp_ns = sec.astype(np.int64) * 1_000_000_000 + nanosec.astype(np.int64)
+    return np.argsort(stamp_ns, kind="stable").astype(np.int64)
+
+
+def _reordered(group: dict[str, NDArray[Any]], order: NDArray[np.int64]) -> dict[str, NDArray[Any]]:
+    """Every per-message column of ``group`` taken in ``order`` (others unchanged)."""
+    if not order.size or bool(np.all(order == np.arange(order.size))):
+        return group
+    return {
+        name: column[order] if column.shape[:1] == order.shape else column
+        for name, column in group.items()
+    }
+
+
 def read_flight(bag_dir: Path | str, keep_raw: bool = False) -> FlightLog:
     """Read a fairsep bag directory (complete, or unfinished/damaged: then marked partial).
 
@@ -431,8 +451,17 @@ def read_flight(bag_dir: Path | str, keep_raw: bool = False) -> FlightLog:
             message = bag.deserialize(raw, SEPARATION_TYPE)
             events.append((int(message.phase), _stamp(message.header)))
         gain_sets = [bag.deserialize(raw, GAIN_SET_TYPE) for raw in bag.raws[GAIN_SET_TYPE]]
+        # Time series in stamp order, not arrival order: a reliable sample repaired after a loss
+        # arrives after newer ones (a loaded run's bag had a ControllerStatus 460 steps late,
+        # which read in arrival order looked like a controller restart).
+        status_order = _stamp_order(columns[STATUS_TYPE])
+        columns[STATUS_TYPE] = _reordered(columns[STATUS_TYPE], status_order)
+        columns[DISTURBANCE_TYPE] = _reordered(
+            columns[DISTURBANCE_TYPE], _stamp_order(columns[DISTURBANCE_TYPE])
+        )
         status_raws = bag.raws[STATUS_TYPE]
-        last_status = bag.deserialize(status_raws[-1], STATUS_TYPE) if status_raws else None
+        last_index = int(status_order[-1]) if status_order.size == len(status_raws) else -1
+        last_status = bag.deserialize(status_raws[last_index], STATUS_TYPE) if status_raws else None
     except FieldSpecError as error:
         raise FlightLogError(f"{path}: {error}") from None
     except FlightLogError:
