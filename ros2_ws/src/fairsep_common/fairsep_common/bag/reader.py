@@ -460,7 +460,9 @@ def read_flight(bag_dir: Path | str, keep_raw: bool = False) -> FlightLog:
             columns[DISTURBANCE_TYPE], _stamp_order(columns[DISTURBANCE_TYPE])
         )
         status_raws = bag.raws[STATUS_TYPE]
-        last_index = int(status_order[-1]) if status_order.size == len(status_raws) else -1
+        last_index = (
+            int(status_order[-1]) if status_raws and status_order.size == len(status_raws) else -1
+        )
         last_status = bag.deserialize(status_raws[last_index], STATUS_TYPE) if status_raws else None
     except FieldSpecError as error:
         raise FlightLogError(f"{path}: {error}") from None
