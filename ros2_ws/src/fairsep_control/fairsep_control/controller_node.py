@@ -410,6 +410,21 @@ class ControllerNode(Node):
             self._publish_diagnostics(decision.reason)
         self._last_reason = decision.reason
 
+    def wait_for_delivery(self, timeout_s: float = 0.5) -> bool:
+        """Let the readers (the recorder) acknowledge the last commands, statuses, diagnostics.
+
+        Bounded and short: the simulator has usually exited already, and a vanished reader would
+        hold the wait until its lease ends. True if everything was acknowledged.
+        """
+        deadline = time.monotonic() + timeout_s
+        acked = True
+        for publisher in (self.command_pub, self.status_pub, self.diagnostics_pub):
+            remaining = max(deadline - time.monotonic(), 0.0)
+            acked = (
+                publisher.wait_for_all_acked(Duration(nanoseconds=int(remaining * 1e9))) and acked
+            )
+        return acked
+
     # --- outputs ------------------------------------------------------------------------------
     def _publish_status(self, stamp: Time, saturated: bool, lyapunov: float) -> None:
         supervisor = self.supervisor
@@ -515,12 +530,7 @@ def main(args: list[str] | None = None) -> None:
         while not stop_requested and rclpy.ok():
             loop.wait(node.hot_subscriptions, loop.seconds_to_housekeeping())
             loop.housekeeping()
-        # Let the recorder acknowledge the last commands. Bounded and short: the simulator has
-        # usually exited already, and a vanished reader would hold the wait until its lease ends.
-        deadline = time.monotonic() + 0.5
-        for publisher in (node.command_pub, node.status_pub, node.diagnostics_pub):
-            remaining = max(deadline - time.monotonic(), 0.0)
-            publisher.wait_for_all_acked(Duration(nanoseconds=int(remaining * 1e9)))
+        node.wait_for_delivery()
     except (KeyboardInterrupt, ExternalShutdownException):
         code = EXIT_OK  # serving until stopped is the controller's work: stopped = done
     except (FairsepError, ValueError) as error:  # DesignSourceError, ParameterError, ...

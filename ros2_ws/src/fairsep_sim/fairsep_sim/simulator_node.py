@@ -25,6 +25,7 @@ from __future__ import annotations
 import math
 import sys
 import time
+from collections.abc import Sequence
 from enum import Enum
 from typing import Any
 
@@ -35,7 +36,7 @@ from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from rclpy.duration import Duration
 from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node, NodeNameNonExistentError
-from rclpy.subscription import MessageInfo
+from rclpy.subscription import MessageInfo, Subscription
 from rosgraph_msgs.msg import Clock
 
 from fairsep_common.errors import FairsepError
@@ -492,8 +493,17 @@ class SimulatorNode(Node):
             self._advance()
 
     # --- the loop -----------------------------------------------------------------------------
-    def run_once(self, loop: HotLoop) -> None:
-        """One round of the main loop: wait for what the current phase needs, then act."""
+    def run_once(self, loop: HotLoop, peers: Sequence[Subscription[Any]] = ()) -> None:
+        """One round of the main loop: wait for what the current phase needs, then act.
+
+        Args:
+            loop: the hot loop of this node (its executor serves the housekeeping).
+            peers: hot subscriptions of nodes hosted in the same process (the composed layout,
+                fairsep_bringup.flight: the controller's separation and state). They are pumped
+                before this node's own in the same take / wait: the state this node publishes is
+                delivered to them inside ``publish`` (same DDS participant), their callbacks run
+                here and publish the command, which this node then takes without a wake-up.
+        """
         if self.phase is Phase.WAITING_FOR_PEERS:
             loop.executor.spin_once(timeout_sec=0.01)  # the 10 ms timer starts the run
             return
@@ -504,7 +514,7 @@ class SimulatorNode(Node):
             now = time.monotonic()
             if now < tick_at:
                 if not self.fresh_command:
-                    loop.wait((self.command_sub,), tick_at - now)
+                    loop.wait((*peers, self.command_sub), tick_at - now)
                 # With the step's command in hand there is slack until the tick: housekeeping
                 # then (or when long overdue), never while a command may be on its way.
                 if self.fresh_command or now - loop.last_housekeeping > HOUSEKEEPING_LIMIT_S:
@@ -513,7 +523,7 @@ class SimulatorNode(Node):
                     time.sleep(max(tick_at - time.monotonic(), 0.0))
                 return
             if not self.fresh_command:  # a command that came at the last moment
-                loop.take_pending((self.command_sub,))
+                loop.take_pending((*peers, self.command_sub))
             behind_s = now - tick_at
             if behind_s > 0.5 * self.control_period_s:
                 self.behind_schedule += 1
@@ -527,9 +537,9 @@ class SimulatorNode(Node):
             self._realtime_tick(now)
             return
         if self.phase is Phase.AWAITING_COMMAND:
-            loop.wait((self.command_sub,), loop.seconds_to_housekeeping())
+            loop.wait((*peers, self.command_sub), loop.seconds_to_housekeeping())
         elif self.phase is Phase.AWAITING_EVENT_ACK:
-            loop.wait((self.status_sub, self.command_sub), loop.seconds_to_housekeeping())
+            loop.wait((*peers, self.status_sub, self.command_sub), loop.seconds_to_housekeeping())
         loop.housekeeping()
 
     def _controller_departed(self, now: float) -> bool:
