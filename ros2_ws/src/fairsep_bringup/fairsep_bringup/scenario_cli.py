@@ -1,7 +1,10 @@
-"""`scenario`: fly one scenario end to end as separate ROS 2 processes and summarise the run.
+"""`scenario`: fly one scenario end to end as ROS 2 processes and summarise the run.
 
 Starts the recorder, the controller and the simulator exactly as ``ros2 run`` would (executables
-found through the ament index, parameters passed with ``--ros-args``), talks to them only through
+found through the ament index, parameters passed with ``--ros-args``): ``--layout processes``
+(default) runs simulator and controller as two processes, ``--layout composed`` hosts both in one
+``flight`` process (fairsep_bringup.flight; docs/ros.md, "Layouts") with one params file keyed by
+node name (``flight.yaml`` in the run directory). It talks to them only through
 ROS (the recorder's and the simulator's latched run status topics, exit codes), shows a progress
 bar from the simulator's status (sim time, real-time factor), stops everything cleanly (Ctrl-C
 included: the recorder always closes its bag) and writes::
@@ -9,6 +12,7 @@ included: the recorder always closes its bag) and writes::
     runs/<UTC timestamp>-<scenario>/
         bag/            rosbag2 directory, MCAP storage
         logs/           each process's output
+        flight.yaml     --layout composed: the params file of the flight process
         summary.json    peaks before/after the switch, switch time, steps, late/missed steps
         summary.txt     the same, for people
 """
@@ -42,7 +46,7 @@ from fairsep_bringup.recorder_node import subscriber_node_name
 from fairsep_common.bag.latency import state_command_latency
 from fairsep_common.bag.reader import FlightLogError, format_summary, read_flight, summarise
 from fairsep_common.cli_args import MAX_WAIT_S, integer, positive, real
-from fairsep_common.errors import FairsepError
+from fairsep_common.errors import FairsepError, GainFileError
 from fairsep_common.exit_codes import (
     EXIT_FAILED,
     EXIT_INCOMPLETE,
@@ -60,6 +64,7 @@ from fairsep_common.ros.topics import (
     SIMULATOR_STATUS_TOPIC,
     run_status_qos,
 )
+from fairsep_common.yaml_files import read_yaml
 from fairsep_control.core.requests import load_design_request
 from fairsep_sim.core.scenario import MAX_DURATION_S, load_scenario
 from fairsep_sim.core.simulation import Simulation
@@ -76,6 +81,10 @@ RECORDER_SUBSCRIBER_NODE = subscriber_node_name("recorder")
 
 #: Highest control rate a run may ask for [Hz] (the loop manages ~1-2 kHz; more is a typo).
 MAX_CONTROL_RATE_HZ = 100_000.0
+#: Where simulator and controller run: two processes, or composed in one (``flight``).
+LAYOUTS = ("processes", "composed")
+#: Children whose exit code is the run's (the simulator's codes, docs/ros.md).
+SIMULATOR_CHILDREN = ("simulator", "flight")
 
 
 class ScenarioRunError(RuntimeError):
@@ -197,6 +206,48 @@ class RunMonitor:
         self._thread.join(2.0)
         self._executor.shutdown()
         self._node.destroy_node()
+
+
+def flight_params(
+    simulator_params: dict[str, object],
+    controller_params: dict[str, object],
+    gains: str | None,
+) -> dict[str, object]:
+    """The params file of the composed ``flight`` process: one section per node name.
+
+    A gains file (filed under ``/**`` by ``synthesize``) is moved under ``controller``: in one
+    process a ``/**`` section would reach the simulator too, which refuses ``gain_set.*``. Its
+    floats are written back with the shortest round-trip repr (bit for bit the same numbers).
+
+    Raises:
+        ScenarioRunError: the gains file cannot be read or holds no ``gain_set`` section.
+    """
+    controller: dict[str, object] = {}
+    if gains:
+        try:
+            document = read_yaml(Path(gains), GainFileError, "gains file")
+        except GainFileError as error:
+            raise ScenarioRunError(str(error)) from None
+        for section in document.values() if isinstance(document, dict) else ():
+            parameters = section.get("ros__parameters") if isinstance(section, dict) else None
+            if isinstance(parameters, dict) and "gain_set" in parameters:
+                controller["gain_set"] = parameters["gain_set"]
+                break
+        else:
+            raise ScenarioRunError(f"gains file {gains}: field gain_set missing")
+    controller.update(controller_params)
+    return {
+        "simulator": {"ros__parameters": dict(simulator_params)},
+        "controller": {"ros__parameters": controller},
+    }
+
+
+def write_flight_params(path: Path, document: dict[str, object]) -> None:
+    """Write the composed layout's params file (YAML)."""
+    import yaml  # noqa: PLC0415
+
+    header = "# fairsep scenario --layout composed: parameters of the flight process, per node.\n"
+    path.write_text(header + yaml.safe_dump(document, sort_keys=False, width=100))
 
 
 def start(name: str, argv: list[str], log_dir: Path) -> Child:
@@ -371,8 +422,12 @@ def run_scenario(args: argparse.Namespace) -> int:
     log_dir.mkdir(parents=True, exist_ok=False)
     bag_dir = run_dir / "bag"
 
-    simulator = executable("fairsep_sim", "simulator")
-    controller = executable("fairsep_control", "controller")
+    composed = args.layout == "composed"
+    if composed:
+        flight = executable("fairsep_bringup", "flight")
+    else:
+        simulator = executable("fairsep_sim", "simulator")
+        controller = executable("fairsep_control", "controller")
     recorder = executable("fairsep_bringup", "recorder")
     controller_params: dict[str, object] = {
         "use_sim_time": True,
@@ -383,12 +438,14 @@ def run_scenario(args: argparse.Namespace) -> int:
     if args.mode == "realtime" and args.realtime_priority:
         controller_params["realtime_priority"] = int(args.realtime_priority)
     controller_params.update(args.controller_param)
-    controller_argv = [str(controller)]
-    if args.gains:
-        controller_argv += ["--ros-args", "--params-file", str(Path(args.gains).resolve())]
-        controller_argv += ros_args(controller_params)[1:]
-    else:
-        controller_argv += ros_args(controller_params)
+    controller_argv: list[str] = []
+    if not composed:
+        controller_argv = [str(controller)]
+        if args.gains:
+            controller_argv += ["--ros-args", "--params-file", str(Path(args.gains).resolve())]
+            controller_argv += ros_args(controller_params)[1:]
+        else:
+            controller_argv += ros_args(controller_params)
     simulator_params: dict[str, object] = {
         "scenario": args.scenario,
         "mode": args.mode,
@@ -420,8 +477,19 @@ def run_scenario(args: argparse.Namespace) -> int:
                 log_dir,
             )
             children.append(recorder_child)
-        children.append(start("controller", controller_argv, log_dir))
-        if not args.no_record:
+        if composed:
+            # One process, one DDS participant: the simulator waits for the recorder's
+            # subscriptions (wait_for_subscriber_node) and for its own writers to match them;
+            # the controller's writers live in the same participant and match with them.
+            params_path = run_dir / "flight.yaml"
+            write_flight_params(
+                params_path, flight_params(simulator_params, controller_params, args.gains)
+            )
+            argv = [str(flight), "--ros-args", "--params-file", str(params_path)]
+            sim = start("flight", argv, log_dir)
+        else:
+            children.append(start("controller", controller_argv, log_dir))
+        if not args.no_record and not composed:
             # The recorder must have matched the controller's publishers before step 0: DDS
             # discovery between two processes that start together can take a few seconds.
             missing = monitor.wait_for_matches(
@@ -432,14 +500,16 @@ def run_scenario(args: argparse.Namespace) -> int:
                     f"the recorder did not match {sorted(missing)} within"
                     f" {args.discovery_timeout_s:g} s (logs: {log_dir})"
                 )
-        sim = start("simulator", [str(simulator), *ros_args(simulator_params)], log_dir)
+        if not composed:
+            sim = start("simulator", [str(simulator), *ros_args(simulator_params)], log_dir)
         children.append(sim)
         print(f"fairsep: flying {scenario.name} ({probe.n_steps} steps) -> {run_dir}", flush=True)
         final_rtf, final_status = follow_simulator(sim, monitor, interactive=sys.stdout.isatty())
         sim_code = sim.process.wait()
         if sim_code != 0:
             print(
-                f"scenario: simulator exited with code {sim_code} (log: {log_dir}/simulator.log)"
+                f"scenario: {sim.name} exited with code {sim_code}"
+                f" (log: {log_dir}/{sim.name}.log)"
                 f"\n{log_tail(sim)}",
                 file=sys.stderr,
             )
@@ -457,7 +527,7 @@ def run_scenario(args: argparse.Namespace) -> int:
             exit_code = stop(child)
             if (
                 exit_code not in (0, -signal.SIGINT)
-                and child.name != "simulator"
+                and child.name not in SIMULATOR_CHILDREN
                 and not interrupted
             ):
                 print(
@@ -527,6 +597,13 @@ def parser() -> argparse.ArgumentParser:
         "--design", default="default", help="design to synthesise when --gains is absent"
     )
     cli.add_argument("--mode", choices=("lockstep", "realtime"), default="lockstep")
+    cli.add_argument(
+        "--layout",
+        choices=LAYOUTS,
+        default="processes",
+        help="processes: simulator and controller as two processes; composed: both in one"
+        " 'flight' process, one hot loop (docs/ros.md, 'Layouts'; make run uses it)",
+    )
     cli.add_argument(
         "--realtime-priority",
         type=int,
