@@ -1,12 +1,22 @@
-"""Lockstep loop speed against the bare DDS ping-pong ceiling, all measured in this run.
+"""Lockstep loop speed of both layouts, each against its own ping-pong ceiling, all in this run.
 
+Processes layout (simulator and controller as two processes, ``scenario --layout processes``):
 1. ceiling: bench/pingpong.py, two processes, reliable depth-1 std_msgs/Float64 round trips/s;
-2. the lockstep loop (simulator + controller processes, ``scenario --no-record``) in steps/s;
+2. the lockstep loop without the recorder (``--no-record``), in steps/s;
 3. the same with the recorder.
 
-Ends with ``RESULT loop ratio=<lockstep with recorder / ceiling> target=0.85`` and prints the
-recording cost (1 - with/without). Steps/s of a run = simulated steps / wall time of the loop, as
-the simulator reports it (real-time factor x control rate).
+Composed layout (both nodes in one ``flight`` process, ``scenario --layout composed``):
+4. ceiling: bench/pingpong.py inproc, two nodes in one process, the same messages, take-based
+   in one thread as the composed hot loop is;
+5. and 6. the lockstep loop without / with the recorder.
+
+Ends with two RESULT lines, one per layout, each the loop with the recorder over its own ceiling::
+
+    RESULT loop ratio=<processes, recorded / two-process ceiling> target=0.85 layout=processes
+    RESULT loop_composed ratio=<composed, recorded / in-process ceiling> target=0.85 layout=composed
+
+and prints the recording cost (1 - with/without) of each. Steps/s of a run = simulated steps /
+wall time of the loop, as the simulator reports it (real-time factor x control rate).
 """
 
 from __future__ import annotations
@@ -25,6 +35,21 @@ HERE = Path(__file__).resolve().parent
 SCENARIO = (
     HERE.parent / "ros2_ws" / "install" / "fairsep_bringup" / "lib" / "fairsep_bringup" / "scenario"
 )
+
+
+def inproc_ceiling(round_trips: int) -> float:
+    """Round trips/s of the bare ping-pong between two nodes of one process, one thread."""
+    out = subprocess.run(
+        [sys.executable, str(HERE / "pingpong.py"), "inproc", str(round_trips)],
+        capture_output=True,
+        text=True,
+        check=True,
+        timeout=300,
+    ).stdout
+    match = re.search(r"ROUNDTRIPS_PER_S ([0-9.]+)", out)
+    if not match:
+        raise RuntimeError(f"in-process ping-pong printed no rate: {out!r}")
+    return float(match[1])
 
 
 def ceiling(round_trips: int) -> float:
@@ -51,10 +76,14 @@ def ceiling(round_trips: int) -> float:
     return float(match[1])
 
 
-def loop_rate(duration_s: float, record: bool, scenario: str, runs_dir: Path) -> float:
+def loop_rate(
+    duration_s: float, record: bool, scenario: str, runs_dir: Path, layout: str = "processes"
+) -> float:
     """Steps/s of the lockstep loop run through the ``scenario`` executable."""
     command = [
         str(SCENARIO),
+        "--layout",
+        layout,
         "--scenario",
         scenario,
         "--duration-s",
@@ -71,7 +100,8 @@ def loop_rate(duration_s: float, record: bool, scenario: str, runs_dir: Path) ->
     result = subprocess.run(command, capture_output=True, text=True, timeout=900, check=False)
     if result.returncode != 0:
         raise RuntimeError(f"scenario failed ({result.returncode}):\n{result.stderr[-2000:]}")
-    logs = sorted(runs_dir.glob("*/logs/simulator.log"), key=lambda p: p.stat().st_mtime)
+    log_name = "flight.log" if layout == "composed" else "simulator.log"
+    logs = sorted(runs_dir.glob(f"*/logs/{log_name}"), key=lambda p: p.stat().st_mtime)
     text = logs[-1].read_text()
     match = re.search(r"done: (\d+) steps, sim [0-9.]+ s in ([0-9.]+) s wall", text)
     if not match:
@@ -94,28 +124,44 @@ def main() -> None:
     load_before = os.getloadavg()[0]
     with tempfile.TemporaryDirectory(prefix="fairsep-bench-") as tmp:
         runs = Path(tmp)
-        results: dict[str, float] = {"ceiling": 0.0, "lockstep": 0.0, "lockstep_recorded": 0.0}
-        for _ in range(args.repeats):  # interleaved, so drift hits all three alike
-            results["ceiling"] = max(results["ceiling"], ceiling(args.round_trips))
-            results["lockstep"] = max(
-                results["lockstep"], loop_rate(args.duration_s, False, args.scenario, runs)
-            )
-            results["lockstep_recorded"] = max(
-                results["lockstep_recorded"], loop_rate(args.duration_s, True, args.scenario, runs)
-            )
+        measurements = {
+            "ceiling": lambda: ceiling(args.round_trips),
+            "lockstep": lambda: loop_rate(args.duration_s, False, args.scenario, runs),
+            "lockstep_recorded": lambda: loop_rate(args.duration_s, True, args.scenario, runs),
+            "ceiling_inproc": lambda: inproc_ceiling(args.round_trips),
+            "composed": lambda: loop_rate(args.duration_s, False, args.scenario, runs, "composed"),
+            "composed_recorded": lambda: loop_rate(
+                args.duration_s, True, args.scenario, runs, "composed"
+            ),
+        }
+        results = dict.fromkeys(measurements, 0.0)
+        for _ in range(args.repeats):  # interleaved, so drift hits all six alike
+            for name, measure in measurements.items():
+                results[name] = max(results[name], measure())
     print(
         f"machine: {time.strftime('%Y-%m-%d %H:%M')} UTC ({sys.platform}, {os.cpu_count()} CPUs,"
         f" load average {load_before:.2f} before, {os.getloadavg()[0]:.2f} after),"
         f" scenario {args.scenario}"
     )
-    print(f"ceiling (bare ping-pong)      {results['ceiling']:9.1f} round trips/s")
-    print(f"lockstep, no recorder         {results['lockstep']:9.1f} steps/s")
-    print(f"lockstep, with recorder       {results['lockstep_recorded']:9.1f} steps/s")
+    print("layout processes (simulator, controller: two processes)")
+    print(f"  ceiling (two-process ping-pong)  {results['ceiling']:9.1f} round trips/s")
+    print(f"  lockstep, no recorder            {results['lockstep']:9.1f} steps/s")
+    print(f"  lockstep, with recorder          {results['lockstep_recorded']:9.1f} steps/s")
     cost = 1.0 - results["lockstep_recorded"] / results["lockstep"]
-    print(f"recording cost                {100 * cost:9.1f} % (target <= 10 %)")
+    print(f"  recording cost                   {100 * cost:9.1f} % (target <= 10 %)")
+    print("layout composed (simulator + controller in one flight process)")
+    print(f"  ceiling (in-process ping-pong)   {results['ceiling_inproc']:9.1f} round trips/s")
+    print(f"  lockstep, no recorder            {results['composed']:9.1f} steps/s")
+    print(f"  lockstep, with recorder          {results['composed_recorded']:9.1f} steps/s")
+    cost_composed = 1.0 - results["composed_recorded"] / results["composed"]
+    print(f"  recording cost                   {100 * cost_composed:9.1f} % (target <= 10 %)")
+    speedup = results["composed_recorded"] / results["lockstep_recorded"]
+    print(f"composed / processes, recorded     {speedup:9.2f} x")
     print(json.dumps(results))
     ratio = results["lockstep_recorded"] / results["ceiling"]
-    print(f"RESULT loop ratio={ratio:.3f} target=0.85")
+    print(f"RESULT loop ratio={ratio:.3f} target=0.85 layout=processes")
+    ratio_composed = results["composed_recorded"] / results["ceiling_inproc"]
+    print(f"RESULT loop_composed ratio={ratio_composed:.3f} target=0.85 layout=composed")
 
 
 if __name__ == "__main__":

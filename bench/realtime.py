@@ -1,7 +1,9 @@
 """Real time that holds: one recorded ``--mode realtime`` run at 1 kHz, its pacing and freshness.
 
-Flies ``scenario --mode realtime`` (simulator, controller, recorder as processes; 60 s of sim
-time by default, separation at half time) and reads the run's ``summary.json``:
+Flies ``scenario --mode realtime`` (``--layout processes``: simulator, controller, recorder as
+processes; ``--layout composed``: simulator and controller in one flight process, the recorder
+in another; 60 s of sim time by default, separation at half time) and reads the run's
+``summary.json``:
 
 * ``rtf``: the simulator's real-time factor (sim time / wall time of the loop), target 1.00 ± 0.01;
 * ``fresh``: share of the steps flown with the command computed from their own state (the rest
@@ -41,6 +43,12 @@ def main() -> int:
     cli.add_argument("--scenario", default="separation-nonlinear")
     cli.add_argument("--no-record", action="store_true", help="without the recorder")
     cli.add_argument(
+        "--layout",
+        choices=("processes", "composed"),
+        default="processes",
+        help="scenario --layout: simulator and controller as two processes, or in one",
+    )
+    cli.add_argument(
         "--realtime-priority",
         type=int,
         default=0,
@@ -58,7 +66,7 @@ def main() -> int:
             "--duration-s", str(args.duration_s), "--separation-time-s", str(args.duration_s / 2),
             "--control-rate-hz", str(args.control_rate_hz), "--runs-dir", tmp,
             "--progress-period-s", "100", "--domain-id", str(args.domain_id),
-            "--realtime-priority", str(args.realtime_priority),
+            "--realtime-priority", str(args.realtime_priority), "--layout", args.layout,
         ]  # fmt: skip
         if GAINS.is_file():
             command += ["--gains", str(GAINS)]
@@ -80,7 +88,8 @@ def main() -> int:
     print(
         f"machine: {time.strftime('%Y-%m-%d %H:%M')} UTC, load average {load_before[0]:.2f} before,"
         f" {load_after[0]:.2f} after ({os.cpu_count()} CPUs); scenario {args.scenario},"
-        f" {args.duration_s:g} s at {args.control_rate_hz:g} Hz, recorded, realtime priority"
+        f" {args.duration_s:g} s at {args.control_rate_hz:g} Hz, layout {args.layout}, recorded,"
+        f" realtime priority"
         f" {args.realtime_priority}; {wall_s:.1f} s wall"
     )
     steps = trip["steps"]
@@ -101,7 +110,7 @@ def main() -> int:
     )
     print(
         f"RESULT realtime fresh={loop['fresh_share']:.4f} rtf={summary['real_time_factor']:.4f}"
-        f" p99_ms={trip['p99']:.3f}"
+        f" p99_ms={trip['p99']:.3f} layout={args.layout}"
     )
     return 0
 

@@ -19,6 +19,7 @@ from pathlib import Path
 from typing import IO, Any, TypeVar
 
 import rclpy
+from mcap.reader import make_reader
 from rclpy.context import Context
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
@@ -59,6 +60,25 @@ def fly_scenario(
         line.split(": ", 1)[1] for line in result.stdout.splitlines() if line.startswith("run: ")
     ]
     return Path(run_dir)
+
+
+def cdr_by_topic(run_dir: Path, topics: tuple[str, ...]) -> dict[str, list[bytes]]:
+    """The serialized messages of ``topics`` in the run's bag, in log order."""
+    (mcap_path,) = sorted((run_dir / "bag").glob("*.mcap"))
+    found: dict[str, list[bytes]] = {topic: [] for topic in topics}
+    with mcap_path.open("rb") as stream:
+        for _schema, channel, message in make_reader(stream).iter_messages(topics=list(topics)):
+            found[channel.topic].append(bytes(message.data))
+    return found
+
+
+def step_of(cdr: bytes) -> int:
+    """The ``step`` field after a std_msgs/Header (stamp, frame_id) in little-endian CDR."""
+    offset = 4 + 8  # encapsulation header, stamp (int32 sec, uint32 nanosec)
+    length = int.from_bytes(cdr[offset : offset + 4], "little")
+    offset += 4 + length
+    offset += -(offset - 4) % 8  # uint64 aligned to 8 from the start of the payload
+    return int.from_bytes(cdr[offset : offset + 8], "little")
 
 
 def domain_id_for_process(pid: int | None = None) -> int:

@@ -11,34 +11,14 @@ from __future__ import annotations
 from pathlib import Path
 
 import numpy as np
-from mcap.reader import make_reader
 
 from fairsep_common.bag.reader import read_flight
 from fairsep_common.ros.topics import ELEVATOR_COMMAND_TOPIC, STATE_TOPIC
-from ros_harness import fly_scenario
+from ros_harness import cdr_by_topic, fly_scenario, step_of
 
 SCENARIO = "separation-nonlinear"
 DURATION_S = 0.6
 SEPARATION_S = 0.2  # bolt at 0.2 s: the handshake, the switch and the loads are in the run
-
-
-def cdr_by_topic(run_dir: Path, topics: tuple[str, ...]) -> dict[str, list[bytes]]:
-    """The serialized messages of ``topics`` in the run's bag, in log order."""
-    (mcap_path,) = sorted((run_dir / "bag").glob("*.mcap"))
-    found: dict[str, list[bytes]] = {topic: [] for topic in topics}
-    with mcap_path.open("rb") as stream:
-        for _schema, channel, message in make_reader(stream).iter_messages(topics=list(topics)):
-            found[channel.topic].append(bytes(message.data))
-    return found
-
-
-def step_of(cdr: bytes) -> int:
-    """The ``step`` field after a std_msgs/Header (stamp, frame_id) in little-endian CDR."""
-    offset = 4 + 8  # encapsulation header, stamp (int32 sec, uint32 nanosec)
-    length = int.from_bytes(cdr[offset : offset + 4], "little")
-    offset += 4 + length
-    offset += -(offset - 4) % 8  # uint64 aligned to 8 from the start of the payload
-    return int.from_bytes(cdr[offset : offset + 8], "little")
 
 
 def test_two_lockstep_runs_give_bit_identical_states_and_commands(tmp_path: Path) -> None:
