@@ -29,6 +29,7 @@ import subprocess
 import sys
 import tempfile
 import time
+from collections.abc import Callable
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
@@ -124,7 +125,7 @@ def main() -> None:
     load_before = os.getloadavg()[0]
     with tempfile.TemporaryDirectory(prefix="fairsep-bench-") as tmp:
         runs = Path(tmp)
-        measurements = {
+        measurements: dict[str, Callable[[], float]] = {
             "ceiling": lambda: ceiling(args.round_trips),
             "lockstep": lambda: loop_rate(args.duration_s, False, args.scenario, runs),
             "lockstep_recorded": lambda: loop_rate(args.duration_s, True, args.scenario, runs),
