@@ -41,7 +41,7 @@ from fairsep_common.ros.parameters import params_files as params_files_in
 from fairsep_control.controller_node import ControllerNode
 from fairsep_sim.simulator_node import Phase, SimulatorNode
 
-__all__ = ["bad_input_line", "main"]
+__all__ = ["bad_input_line", "fly", "main"]
 
 
 def bad_input_line(node_name: str, error: BaseException) -> str:
@@ -62,45 +62,52 @@ def main(args: list[str] | None = None) -> None:
     simulator: SimulatorNode | None = None
     controller: ControllerNode | None = None
     code = EXIT_OK
-    building = "simulator"
     try:
-        simulator = SimulatorNode()
-        building = "controller"
-        controller = ControllerNode(
-            params_files=params_files_in(sys.argv if args is None else args)
-        )
-        building = ""
-        executor = make_executor()
-        executor.add_node(simulator)
-        executor.add_node(controller)
-        loop = HotLoop(simulator, executor)
-        priority = max(
-            simulator.realtime_priority if simulator.mode == "realtime" else 0,
-            controller.realtime_priority,
-        )
-        if priority:
-            simulator.get_logger().info(request_realtime_priority(priority))
-        peers = controller.hot_subscriptions
-        simulator.get_logger().info(
-            "composed layout: simulator and controller in one process, one hot loop"
-        )
-        while rclpy.ok() and simulator.phase is not Phase.DONE:
-            simulator.run_once(loop, peers)
-        code = simulator.exit_code
-        simulator.wait_for_delivery()
-        controller.wait_for_delivery()
+        building = "simulator"
+        try:
+            simulator = SimulatorNode()
+            building = "controller"
+            controller = ControllerNode(
+                params_files=params_files_in(sys.argv if args is None else args)
+            )
+        except (ValueError, OSError, FairsepError) as error:  # bad parameters, scenario, gains
+            # Only while building: an error in flight is a failure (traceback, exit 1), not input.
+            print(bad_input_line(building, error), file=sys.stderr)
+            code = EXIT_INVALID_INPUT
+        else:
+            code = fly(simulator, controller)
     except (KeyboardInterrupt, ExternalShutdownException):
         done = simulator is not None and simulator.phase is Phase.DONE
         code = simulator.exit_code if done and simulator is not None else EXIT_INTERRUPTED
-    except (ValueError, OSError, FairsepError) as error:  # bad parameters, scenario or gains
-        print(bad_input_line(building or "flight", error), file=sys.stderr)
-        code = EXIT_INVALID_INPUT
     finally:
         for node in (controller, simulator):
             if node is not None:
                 node.destroy_node()
         rclpy.try_shutdown()
     sys.exit(code)
+
+
+def fly(simulator: SimulatorNode, controller: ControllerNode) -> int:
+    """Step both nodes in one hot loop until the simulator is done; its exit code."""
+    executor = make_executor()
+    executor.add_node(simulator)
+    executor.add_node(controller)
+    loop = HotLoop(simulator, executor)
+    priority = max(
+        simulator.realtime_priority if simulator.mode == "realtime" else 0,
+        controller.realtime_priority,
+    )
+    if priority:
+        simulator.get_logger().info(request_realtime_priority(priority))
+    peers = controller.hot_subscriptions
+    simulator.get_logger().info(
+        "composed layout: simulator and controller in one process, one hot loop"
+    )
+    while rclpy.ok() and simulator.phase is not Phase.DONE:
+        simulator.run_once(loop, peers)
+    simulator.wait_for_delivery()
+    controller.wait_for_delivery()
+    return simulator.exit_code
 
 
 if __name__ == "__main__":
