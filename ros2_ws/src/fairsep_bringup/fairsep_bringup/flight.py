@@ -29,6 +29,7 @@ another simulation, a foreign command source), 4 the controller departed, 130 in
 from __future__ import annotations
 
 import sys
+import time
 
 import rclpy
 from rclpy.executors import ExternalShutdownException
@@ -41,7 +42,11 @@ from fairsep_common.ros.parameters import params_files as params_files_in
 from fairsep_control.controller_node import ControllerNode
 from fairsep_sim.simulator_node import Phase, SimulatorNode
 
-__all__ = ["bad_input_line", "fly", "main"]
+__all__ = ["FINAL_DELIVERY_S", "bad_input_line", "deliver", "fly", "main"]
+
+#: Longest wait at the end of a run for the readers' acknowledgements [s] (a few of Fast DDS's
+#: 3 s heartbeat periods would be too long; one is enough for the repair of a lagging reader).
+FINAL_DELIVERY_S = 4.0
 
 
 def bad_input_line(node_name: str, error: BaseException) -> str:
@@ -105,9 +110,30 @@ def fly(simulator: SimulatorNode, controller: ControllerNode) -> int:
     )
     while rclpy.ok() and simulator.phase is not Phase.DONE:
         simulator.run_once(loop, peers)
-    simulator.wait_for_delivery()
-    controller.wait_for_delivery()
+    deliver(simulator, controller)
     return simulator.exit_code
+
+
+def deliver(simulator: SimulatorNode, controller: ControllerNode) -> bool:
+    """Before exiting: wait (bounded) until every reader acknowledged every sample of both nodes.
+
+    The composed loop outruns a remote reader (the recorder): at the end of a run it can be
+    hundreds of samples behind, some to be repaired only on the writers' next heartbeat. In the
+    processes layout the controller's process lives on until ``scenario`` stops it; here both
+    writers leave with this process, so it waits up to ``FINAL_DELIVERY_S`` (a vanished reader
+    holds the wait until then). Logs the outcome; True if everything was acknowledged.
+    """
+    started = time.monotonic()
+    acked = simulator.wait_for_delivery(FINAL_DELIVERY_S)
+    remaining = max(started + FINAL_DELIVERY_S - time.monotonic(), 0.5)
+    acked = controller.wait_for_delivery(remaining) and acked
+    waited = time.monotonic() - started
+    logger = simulator.get_logger()
+    if acked:
+        logger.info(f"every sample acknowledged by every reader after {waited:.2f} s")
+    else:
+        logger.warning(f"samples not acknowledged by every reader after {waited:.2f} s")
+    return acked
 
 
 if __name__ == "__main__":
