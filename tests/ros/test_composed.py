@@ -76,12 +76,17 @@ def test_composed_lockstep_flies_the_processes_flight_bit_for_bit(
 
 
 def test_composed_run_is_recorded_and_analysed(tmp_path: Path, gains_file: Path) -> None:
+    """Every state and command of a 4 s run is in the bag: the composed loop outruns the
+    recorder, whose last samples once left with the flight process (a 40 s run lost 454
+    commands) before it waited for the readers' acknowledgements."""
     run = fly_scenario(
-        tmp_path, LINEAR, 2.0, 1.0, "--gains", str(gains_file), "--layout", "composed"
+        tmp_path, LINEAR, 4.0, 2.0, "--gains", str(gains_file), "--layout", "composed"
     )
     log = read_flight(run / "bag")
-    assert log.state_step.tolist() == list(range(2001))
-    assert log.command_step.tolist() == list(range(2001))
+    assert log.state_step.tolist() == list(range(4001))
+    assert log.command_step.tolist() == list(range(4001))
+    flight_log = (run / "logs" / "flight.log").read_text()
+    assert "every sample acknowledged by every reader" in flight_log
     recorder_log = (run / "logs" / "recorder.log").read_text()
     assert "lost=0 missed=0 unseen=0 bag=" in recorder_log
     summary = yaml.safe_load((run / "summary.json").read_text())
