@@ -40,13 +40,9 @@ from fairsep_common.ros.executors import HotLoop, make_executor, request_realtim
 from fairsep_common.ros.parameters import ParameterError, init_or_refuse
 from fairsep_common.ros.parameters import params_files as params_files_in
 from fairsep_control.controller_node import ControllerNode
-from fairsep_sim.simulator_node import Phase, SimulatorNode
+from fairsep_sim.simulator_node import FINAL_DELIVERY_S, Phase, SimulatorNode
 
-__all__ = ["FINAL_DELIVERY_S", "bad_input_line", "deliver", "fly", "main"]
-
-#: Longest wait at the end of a run for the readers' acknowledgements [s] (a few of Fast DDS's
-#: 3 s heartbeat periods would be too long; one is enough for the repair of a lagging reader).
-FINAL_DELIVERY_S = 4.0
+__all__ = ["bad_input_line", "deliver", "fly", "main"]
 
 
 def bad_input_line(node_name: str, error: BaseException) -> str:
@@ -118,10 +114,10 @@ def deliver(simulator: SimulatorNode, controller: ControllerNode) -> bool:
     """Before exiting: wait (bounded) until every reader acknowledged every sample of both nodes.
 
     The composed loop outruns a remote reader (the recorder): at the end of a run it can be
-    hundreds of samples behind, some to be repaired only on the writers' next heartbeat. In the
-    processes layout the controller's process lives on until ``scenario`` stops it; here both
-    writers leave with this process, so it waits up to ``FINAL_DELIVERY_S`` (a vanished reader
-    holds the wait until then). Logs the outcome; True if everything was acknowledged.
+    hundreds of samples behind. In the processes layout the controller's process lives on until
+    ``scenario`` stops it; here both nodes' writers leave with this process, so it waits up to
+    the simulator's ``FINAL_DELIVERY_S`` for all of them (a vanished reader holds the wait until
+    then). Logs the outcome; True if everything was acknowledged.
     """
     started = time.monotonic()
     acked = simulator.wait_for_delivery(FINAL_DELIVERY_S)

@@ -93,6 +93,10 @@ MAX_WAIT_S = 86_400.0
 MAX_CATCH_UP_PERIODS = 5
 #: Realtime: housekeeping waits for a step whose command is in hand, at most this long [s].
 HOUSEKEEPING_LIMIT_S = 0.1
+#: Longest wait at the end of a run for every reader's acknowledgement [s]: a recorder that lags
+#: behind the loop (under load) is still receiving the last samples when the loop ends; with
+#: 1 s a loaded recorded run once lost its last 230 of 601 states from the bag.
+FINAL_DELIVERY_S = 4.0
 #: Topics a recorder must subscribe to before the run starts (``wait_for_subscriber_node``).
 LOOP_TOPICS = frozenset(
     {
@@ -642,13 +646,14 @@ class SimulatorNode(Node):
             self.disturbances_published += 1
         self._report_progress(output)
 
-    def wait_for_delivery(self, timeout_s: float = 1.0) -> bool:
+    def wait_for_delivery(self, timeout_s: float = FINAL_DELIVERY_S) -> bool:
         """Wait (bounded) until every reader acknowledged every sample published.
 
         Called before the process exits: a reliable sample still being (re)sent when the writer
         disappears is lost for a slow reader (the last states of a run, for the recorder).
         Bounded because Fast DDS readers acknowledge on the writer's next heartbeat (seconds
-        apart); the samples themselves are already delivered by then in the normal case.
+        apart); the samples themselves are already delivered by then in the normal case, but a
+        recorder lagging behind the loop under load is still receiving them (FINAL_DELIVERY_S).
         """
         deadline = time.monotonic() + timeout_s
         acked = True
