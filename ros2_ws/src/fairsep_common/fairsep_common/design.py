@@ -32,13 +32,14 @@ import hashlib
 import json
 import math
 from collections.abc import Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any
 
 import numpy as np
 import numpy.typing as npt
 
 from fairsep_common.errors import DesignError
+from fairsep_common.trim_schedule import OperatingPoints
 
 __all__ = [
     "GAIN_SET_MESSAGE_FIELDS",
@@ -53,6 +54,7 @@ __all__ = [
     "design_from_dict",
     "design_id",
     "design_to_dict",
+    "flown_about",
     "gain_set_message_fields",
     "mismatch_tau_max_s",
 ]
@@ -188,6 +190,9 @@ class Design:
         message: a one-line human explanation of the status.
         mismatch: growth rates of the mismatched pairs and tau_max (None: not computed, e.g.
             an old gains file, or a single-mode plant).
+        operating_points: the operating points the controller flies the gains about (fixed or
+            a trim schedule, fairsep_common.trim_schedule), attached by :func:`flown_about`;
+            None for a synthesised design (its gains file carries none).
     """
 
     status: str
@@ -208,6 +213,7 @@ class Design:
     smallest_feasible_radius: float | None = None
     message: str = ""
     mismatch: Mismatch | None = None
+    operating_points: OperatingPoints | None = None
 
     @property
     def failed_checks(self) -> tuple[Check, ...]:
@@ -320,7 +326,23 @@ def _mapping(design: Design) -> dict[str, Any]:
             "window_factor": float(mismatch.window_factor),
             "required_window_s": float(mismatch.required_window_s or 0.0),
         }
+    if design.operating_points is not None:
+        mapping["operating_points"] = design.operating_points.law_mapping()
     return mapping
+
+
+def flown_about(design: Design, points: OperatingPoints, where: str) -> Design:
+    """The design as flown about ``points``: the points attached and the id recomputed.
+
+    The id then covers the operating points too (every grid node and table value, the mode
+    order), so the gain set id a controller publishes names the whole law it flies.
+
+    Raises:
+        TrimScheduleError: the points' modes do not match the design's (naming ``where``).
+    """
+    named = points.with_mode_names(design.mode_names, where)
+    attached = replace(design, operating_points=named, id="")
+    return replace(attached, id=design_id(attached))
 
 
 def _get(mapping: Any, key: str, where: str) -> Any:

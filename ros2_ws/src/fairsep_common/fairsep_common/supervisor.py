@@ -7,8 +7,10 @@ law that is analysed. Per state it decides
 
     u = sat(u0_j + K_j (x - x0_j)),   j = 1 before the trigger phase, 2 from it on,
 
-where (x0_j, u0_j) is mode j's operating point the linear design is flown about (zero for the
-linear scenarios, each configuration's trim point for the nonlinear one: gains and trim switch
+where (x0_j, u0_j) is mode j's operating point the linear design is flown about
+(:class:`fairsep_common.trim_schedule.OperatingPoints`: fixed, zero for the linear scenarios and
+the paper's trim point per configuration; or scheduled, interpolated bilinearly at the state's
+Mach number and dynamic pressure from the nonlinear model's trim tables; gains and trim switch
 together, since the fairing's removal moves the trim) and sat clips to +/- u_limit. A state that is
 non-finite, out of range or stale is not fed to the law: the supervisor returns a *hold* (the last
 good command, or u0 if there was none) and says why.
@@ -27,6 +29,7 @@ from typing import Protocol
 import numpy as np
 from numpy.typing import NDArray
 
+from fairsep_common.trim_schedule import OperatingPoints, TrimScheduleError
 from fairsep_common.phases import (
     DEFAULT_TRIGGER_PHASE,
     MODE_WITH_FAIRING,
@@ -126,17 +129,20 @@ class SwitchingSupervisor:
 
     Args:
         law: the certified feedback law.
-        x_trim: operating points x0_j [rad/s, rad], one row per mode (a single row is used
-            for every mode).
-        u_trim_rad: operating points u0_j [rad], one per mode (a single value for all).
+        x_trim: fixed operating points x0_j [rad/s, rad], one row per mode (a single row is
+            used for every mode); None with ``operating_points``.
+        u_trim_rad: fixed operating points u0_j [rad], one per mode (a single value for all).
+        operating_points: the operating points (fixed or scheduled in Mach and q) instead of
+            ``x_trim`` / ``u_trim_rad``.
         u_limit_rad: saturation of the absolute command [rad]; None for no limit.
         trigger_phase: first separation phase that selects mode 2 (default BOLT_FIRED = t0).
         limits: watchdog limits.
     """
 
     law: FeedbackLaw
-    x_trim: NDArray[np.float64]
+    x_trim: NDArray[np.float64] | None = None
     u_trim_rad: NDArray[np.float64] | float = 0.0
+    operating_points: OperatingPoints | None = None
     u_limit_rad: float | None = None
     trigger_phase: int = DEFAULT_TRIGGER_PHASE
     limits: WatchdogLimits = field(default_factory=WatchdogLimits)
@@ -157,17 +163,25 @@ class SwitchingSupervisor:
                 f"trigger_phase must be a separation phase 1..5 (BOLT_FIRED..LATERAL_PUSH_DONE),"
                 f" got {self.trigger_phase}"
             )
-        self._x_trim = np.atleast_2d(np.asarray(self.x_trim, dtype=float))
-        self._u_trim = np.atleast_1d(np.asarray(self.u_trim_rad, dtype=float)).reshape(-1)
-        if not (np.all(np.isfinite(self._x_trim)) and np.all(np.isfinite(self._u_trim))):
-            raise SupervisorError("operating points (x_trim, u_trim) must be finite")
-        if len(self._x_trim) != len(self._u_trim) and 1 not in (
-            len(self._x_trim),
-            len(self._u_trim),
-        ):
-            raise SupervisorError(
-                f"{len(self._x_trim)} x_trim rows but {len(self._u_trim)} u_trim values"
-            )
+        if self.operating_points is None:
+            x_trim = np.atleast_2d(np.asarray(0.0 if self.x_trim is None else self.x_trim,
+                                              dtype=float))
+            u_trim = np.atleast_1d(np.asarray(self.u_trim_rad, dtype=float)).reshape(-1)
+            if not (np.all(np.isfinite(x_trim)) and np.all(np.isfinite(u_trim))):
+                raise SupervisorError("operating points (x_trim, u_trim) must be finite")
+            if len(x_trim) != len(u_trim) and 1 not in (len(x_trim), len(u_trim)):
+                raise SupervisorError(f"{len(x_trim)} x_trim rows but {len(u_trim)} u_trim values")
+            n_modes = max(len(x_trim), len(u_trim))
+            try:
+                self.operating_points = OperatingPoints.fixed(
+                    x_trim, u_trim, n_modes, x_trim.shape[1]
+                )
+            except TrimScheduleError as error:
+                raise SupervisorError(str(error)) from None
+        elif self.x_trim is not None:
+            raise SupervisorError("give either x_trim / u_trim_rad or operating_points, not both")
+        self._points: OperatingPoints = self.operating_points
+        self._u_trim = np.asarray(self._points.u0_rad).reshape(-1)
         self.check_u_limit(self.u_limit_rad)
 
     def check_u_limit(self, u_limit_rad: float | None) -> None:
@@ -195,11 +209,16 @@ class SwitchingSupervisor:
         self.u_limit_rad = u_limit_rad
         self.limits = limits
 
-    def operating_point(self, mode: int) -> tuple[NDArray[np.float64], float]:
-        """(x0_j, u0_j) of the 1-based mode j."""
-        x0 = self._x_trim[min(mode, len(self._x_trim)) - 1]
-        u0 = float(self._u_trim[min(mode, len(self._u_trim)) - 1])
-        return x0, u0
+    @property
+    def scheduled(self) -> bool:
+        """True when the operating points follow the flight condition (Mach, q)."""
+        return self._points.scheduled
+
+    def operating_point(
+        self, mode: int, mach: float = math.nan, dynamic_pressure_pa: float = math.nan
+    ) -> tuple[NDArray[np.float64], float]:
+        """(x0_j, u0_j) of the 1-based mode j at (Mach, q [Pa]) (fixed points ignore both)."""
+        return self._points.at(mode, mach, dynamic_pressure_pa)
 
     def on_separation_phase(self, phase: int) -> bool:
         """Record a separation phase; return True if it selects a new mode.
@@ -215,9 +234,13 @@ class SwitchingSupervisor:
             return True
         return False
 
-    def _check(self, x: NDArray[np.float64], age_s: float | None) -> str:
+    def _check(
+        self, x: NDArray[np.float64], age_s: float | None, mach: float, q_pa: float
+    ) -> str:
         if not np.all(np.isfinite(x)):
             return "non-finite state"
+        if self._points.scheduled and not (math.isfinite(mach) and math.isfinite(q_pa)):
+            return "non-finite flight condition (mach, dynamic_pressure) for the trim schedule"
         if abs(x[0]) > self.limits.max_abs_omega_z_rad_s:
             return (
                 f"|omega_z| = {abs(x[0]):.3g} rad/s exceeds"
@@ -244,8 +267,14 @@ class SwitchingSupervisor:
             return True
         return False
 
-    def decide(
-        self, x: NDArray[np.float64], step: int, stamp_s: float, age_s: float | None = None
+    def decide(  # noqa: PLR0913 (the state's fields)
+        self,
+        x: NDArray[np.float64],
+        step: int,
+        stamp_s: float,
+        age_s: float | None = None,
+        mach: float = math.nan,
+        dynamic_pressure_pa: float = math.nan,
     ) -> Decision:
         """Answer one state.
 
@@ -254,11 +283,13 @@ class SwitchingSupervisor:
             step: the state's lockstep counter (gaps are counted as missed steps).
             stamp_s: the state's time stamp [s] (recorded as the switch time).
             age_s: current time minus the stamp [s], or None if no clock is known.
+            mach: the state's Mach number (read by a trim schedule only).
+            dynamic_pressure_pa: the state's dynamic pressure [Pa] (read by a schedule only).
         """
         x = np.asarray(x, dtype=float).reshape(-1)
         switched = self._count_step(step, stamp_s, age_s)
-        reason = self._check(x, age_s)
-        x0, u0 = self.operating_point(self.mode)
+        reason = self._check(x, age_s, mach, dynamic_pressure_pa)
+        x0, u0 = self.operating_point(self.mode, mach, dynamic_pressure_pa)
         if reason:
             self.rejected_states += 1
             held = u0 if self._last_good_u is None else self._last_good_u
@@ -286,6 +317,8 @@ class SwitchingSupervisor:
         step: int,
         stamp_s: float,
         last_good_u_rad: NDArray[np.float64] | None = None,
+        mach: NDArray[np.float64] | None = None,
+        dynamic_pressure_pa: NDArray[np.float64] | None = None,
     ) -> BatchDecision:
         """Answer the states of N runs that share this supervisor's separation history.
 
@@ -301,13 +334,27 @@ class SwitchingSupervisor:
             stamp_s: their common time stamp [s].
             last_good_u_rad: the previous answer's ``last_good_u_rad`` (N,) [rad]; None before the
                 first step.
+            mach: the states' Mach numbers (N,) (a trim schedule needs them; fixed points not).
+            dynamic_pressure_pa: the states' dynamic pressures (N,) [Pa] (likewise).
 
         Returns:
             The per-run commands and flags.
         """
         states = np.asarray(x, dtype=float)
         switched = self._count_step(step, stamp_s, None)
-        x0, u0 = self.operating_point(self.mode)
+        x0: NDArray[np.float64] | float
+        u0: NDArray[np.float64] | float
+        if self._points.scheduled:
+            if mach is None or dynamic_pressure_pa is None:
+                raise SupervisorError("a trim schedule needs the states' mach and dynamic pressure")
+            rows = [
+                self.operating_point(self.mode, float(m), float(q))
+                for m, q in zip(mach, dynamic_pressure_pa, strict=True)
+            ]
+            x0 = np.array([row[0] for row in rows], dtype=float)
+            u0 = np.array([row[1] for row in rows], dtype=float)
+        else:
+            x0, u0 = self.operating_point(self.mode)
         limits = self.limits
         with np.errstate(invalid="ignore", over="ignore"):
             good = (
@@ -316,6 +363,9 @@ class SwitchingSupervisor:
                 & (np.abs(states[:, 1]) <= limits.max_abs_alpha_rad)
             )
             u_unsat = self.law.unsaturated_commands(states - x0, self.mode)[:, 0] + u0
+            if self._points.scheduled:
+                assert mach is not None and dynamic_pressure_pa is not None
+                good &= np.isfinite(mach) & np.isfinite(dynamic_pressure_pa)
         u = u_unsat
         if self.u_limit_rad is not None:
             u = np.clip(u_unsat, -self.u_limit_rad, self.u_limit_rad)
