@@ -51,6 +51,7 @@ from numpy.typing import NDArray
 from fairsep_common.bag.reader import FlightLog
 from fairsep_common.errors import FairsepError
 from fairsep_common.phases import PHASE_NAMES, SeparationPhase
+from fairsep_common.trim_schedule import OperatingPoints
 
 __all__ = [
     "PHASE_NAMES",
@@ -185,8 +186,23 @@ def _settling_time(
 def _gain_set_arrays(gain_set: Any) -> dict[str, Any]:
     n = int(gain_set.n_states)
     m = int(gain_set.n_inputs)
-    x_trim = np.asarray(gain_set.x_trim, dtype=float).reshape(-1, n) if n else np.zeros((1, 0))
-    u_trim = np.asarray(gain_set.u_trim, dtype=float).reshape(-1, m) if m else np.zeros((1, 0))
+    trim_mach = [float(v) for v in getattr(gain_set, "trim_mach", [])]
+    points = None
+    if trim_mach:  # a trim schedule was flown: V about the scheduled point (the one flown)
+        points = OperatingPoints.from_message_fields(
+            list(gain_set.x_trim),
+            list(gain_set.u_trim),
+            trim_mach,
+            [float(v) for v in getattr(gain_set, "trim_dynamic_pressure", [])],
+            n_modes=len(gain_set.mode_names),
+            n_states=n,
+            where="recorded GainSet",
+        )
+        x_trim, u_trim = points.fixed_rows()  # first node: replaced per state below
+        u_trim = u_trim.reshape(-1, m)
+    else:
+        x_trim = np.asarray(gain_set.x_trim, dtype=float).reshape(-1, n) if n else np.zeros((1, 0))
+        u_trim = np.asarray(gain_set.u_trim, dtype=float).reshape(-1, m) if m else np.zeros((1, 0))
     P = np.asarray(gain_set.p, dtype=float).reshape(n, n)
     checks = list(getattr(gain_set, "check_names", []))
     passed = list(getattr(gain_set, "check_passed", []))
@@ -207,6 +223,7 @@ def _gain_set_arrays(gain_set: Any) -> dict[str, Any]:
         "P": P,
         "x_trim": x_trim if x_trim.size else np.zeros((1, n)),
         "u_trim": u_trim if u_trim.size else np.zeros((1, m)),
+        "points": points,
         "decay_rate": float(gain_set.decay_rate),
         "u_limit": float(gain_set.u_limit),
         "robust_decay": robust_ok,
@@ -264,6 +281,8 @@ class _States:
     n_steps: int
     dt: float
     duplicate_states: int
+    mach: FloatArray = field(default_factory=lambda: np.zeros(0))
+    dynamic_pressure_pa: FloatArray = field(default_factory=lambda: np.zeros(0))
 
 
 @dataclass(frozen=True)
@@ -357,6 +376,12 @@ def _align_states(log: FlightLog) -> _States:
         n_steps=n_steps,
         dt=float(np.median(np.diff(t))) if n_steps > 1 else math.nan,
         duplicate_states=int(log.state_step.size - steps_unique.size),
+        mach=log.state_mach[state_index] if log.state_mach.size else np.full(n_steps, np.nan),
+        dynamic_pressure_pa=(
+            log.state_dynamic_pressure_pa[state_index]
+            if log.state_dynamic_pressure_pa.size
+            else np.full(n_steps, np.nan)
+        ),
     )
 
 
@@ -695,6 +720,14 @@ def _decay_bound_check(  # noqa: PLR0917 - the aligned streams of one flight
     x_trim = gains["x_trim"]
     mode_index = np.clip(np.where(has_command, mode, 1), 1, None)
     x0 = x_trim[np.minimum(mode_index, len(x_trim)) - 1]
+    points = gains.get("points")
+    if points is not None:  # the scheduled operating point at each state's (Mach, q)
+        x0 = np.array(
+            [
+                points.at(int(j), float(m), float(q))[0]
+                for j, m, q in zip(mode_index, states.mach, states.dynamic_pressure_pa, strict=True)
+            ]
+        ).reshape(-1, x_trim.shape[1])
     dx = np.stack([states.omega, states.alpha], axis=1) - x0
     P = gains["P"]
     series_v = np.einsum("ki,ij,kj->k", dx, P, dx)
@@ -946,6 +979,16 @@ def analyze_flight(log: FlightLog, options: AnalysisOptions | None = None) -> An
     disturbances = _align_disturbances(log, states)
     gain_set = log.gain_sets[-1] if log.gain_sets else None
     gains = _gain_set_arrays(gain_set) if gain_set is not None else None
+    if gains is not None and gains["points"] is not None and states.n_steps:
+        # Settling references of a scheduled flight: mode 1's point at the first state, each
+        # later mode's at the last state (where the settling is judged).
+        points = gains["points"]
+        first = points.at(1, float(states.mach[0]), float(states.dynamic_pressure_pa[0]))[0]
+        last = [
+            points.at(j, float(states.mach[-1]), float(states.dynamic_pressure_pa[-1]))[0]
+            for j in range(2, points.n_modes + 1)
+        ]
+        gains["x_trim"] = np.array([first, *last])
     u_limit = gains["u_limit"] if gains and gains["u_limit"] > 0 else math.inf
     saturated = _saturated(commands, u_limit)
     switch = _separation_and_switch(log, states, commands, gains)

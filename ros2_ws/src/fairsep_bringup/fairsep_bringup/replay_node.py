@@ -30,6 +30,7 @@ import math
 import signal
 import subprocess
 import sys
+import tempfile
 import time
 from pathlib import Path
 from typing import Any
@@ -69,6 +70,7 @@ from fairsep_common.ros.topics import (
     separation_qos,
     stream_qos,
 )
+from fairsep_common.trim_schedule import OperatingPoints, schedule_file_text
 from fairsep_msgs.msg import (
     ControllerStatus,
     ElevatorCommand,
@@ -278,6 +280,35 @@ class ReplayNode(Node):
         return result
 
 
+def _recorded_trim_parameters(gain_set: Any) -> dict[str, object]:
+    """The controller parameters that fly the recorded operating points again.
+
+    Fixed points go back as x_trim / u_trim_rad; a recorded trim schedule (GainSet trim_mach /
+    trim_dynamic_pressure non-empty) is written as a schedule file in a temporary directory and named by
+    ``trim_schedule``. Either way the new controller's gain set id covers the same values, so it
+    equals the recorded one for the same design.
+    """
+    mach = [float(v) for v in getattr(gain_set, "trim_mach", [])]
+    q = [float(v) for v in getattr(gain_set, "trim_dynamic_pressure", [])]
+    if not mach:
+        return {
+            "x_trim": [float(v) for v in gain_set.x_trim],
+            "u_trim_rad": [float(v) for v in gain_set.u_trim],
+        }
+    points = OperatingPoints.from_message_fields(
+        list(gain_set.x_trim),
+        list(gain_set.u_trim),
+        mach,
+        q,
+        n_modes=len(gain_set.mode_names),
+        n_states=int(gain_set.n_states),
+        where="recorded GainSet",
+    ).with_mode_names(tuple(gain_set.mode_names), "recorded GainSet")
+    path = Path(tempfile.mkdtemp(prefix="fairsep-replay-")) / "trim_schedule.yaml"
+    path.write_text(schedule_file_text(points, "the recorded GainSet's trim schedule"), "utf-8")
+    return {"trim_schedule": str(path)}
+
+
 def start_controller(log: FlightLog, gains: str) -> subprocess.Popen[str]:
     """Start the installed controller with the recorded operating points and ``gains``."""
     from fairsep_bringup.scenario_cli import executable, ros_args  # noqa: PLC0415 - ament index
@@ -286,8 +317,7 @@ def start_controller(log: FlightLog, gains: str) -> subprocess.Popen[str]:
     # The replay node stands in for the simulator: the controller trusts its publishers.
     params: dict[str, object] = {"use_sim_time": True, "simulator_node": REPLAY_NODE_NAME}
     if gain_set is not None:
-        params["x_trim"] = [float(v) for v in gain_set.x_trim]
-        params["u_trim_rad"] = [float(v) for v in gain_set.u_trim]
+        params.update(_recorded_trim_parameters(gain_set))
         params["u_limit_rad"] = float(gain_set.u_limit)
     argv = [str(executable("fairsep_control", "controller"))]
     if gains != "default":

@@ -338,6 +338,26 @@ def design_plant_mismatch(args: argparse.Namespace, scenario_plant: str | None) 
     )
 
 
+def controller_trim_parameters(simulation: Simulation) -> dict[str, object]:
+    """The controller's operating-point parameters for a scenario (one source of truth).
+
+    The scenario's trim schedule by name (the controller loads and verifies the file), or the
+    fixed per-mode points with their id (``trim_id``), so an edited value is refused.
+
+    Raises:
+        SimulationError: the scenario's schedule cannot be loaded.
+    """
+    points = simulation.controller_trim()
+    if simulation.scenario.trim_schedule is not None:
+        return {"trim_schedule": simulation.scenario.trim_schedule}
+    x_trim, u_trim = points.fixed_rows()
+    return {
+        "x_trim": [float(v) for v in x_trim.ravel()],
+        "u_trim_rad": [float(v) for v in u_trim],
+        "trim_id": points.id,
+    }
+
+
 def run_scenario(args: argparse.Namespace) -> int:
     """Fly the scenario; return the process exit code."""
     try:
@@ -359,9 +379,11 @@ def run_scenario(args: argparse.Namespace) -> int:
             file=sys.stderr,
         )
         return EXIT_INVALID_INPUT
-    x_trim_rows, u_trim_rad = probe.controller_operating_points()
-    x_trim = [float(v) for v in x_trim_rows.ravel()]
-    u_trim = [float(v) for v in u_trim_rad]
+    try:
+        trim_parameters = controller_trim_parameters(probe)
+    except FairsepError as error:
+        print(f"scenario: {error}", file=sys.stderr)
+        return EXIT_INVALID_INPUT
     if mismatch := design_plant_mismatch(args, scenario.plant.name if scenario.plant else None):
         print(f"scenario: {mismatch}", file=sys.stderr)
         return EXIT_INVALID_INPUT
@@ -376,8 +398,7 @@ def run_scenario(args: argparse.Namespace) -> int:
     recorder = executable("fairsep_bringup", "recorder")
     controller_params: dict[str, object] = {
         "use_sim_time": True,
-        "x_trim": x_trim,
-        "u_trim_rad": u_trim,
+        **trim_parameters,
         "design": args.design,
     }
     if args.mode == "realtime" and args.realtime_priority:

@@ -38,7 +38,7 @@ from rclpy.parameter import Parameter
 from rclpy.signals import SignalHandlerOptions
 from rclpy.subscription import MessageInfo
 
-from fairsep_common.design import Design, gain_set_message_fields
+from fairsep_common.design import Design, flown_about, gain_set_message_fields
 from fairsep_common.errors import FairsepError
 from fairsep_common.exit_codes import EXIT_INVALID_INPUT, EXIT_OK
 from fairsep_common.feedback import SwitchingStateFeedback
@@ -77,6 +77,7 @@ from fairsep_common.supervisor import (
     SwitchingSupervisor,
     WatchdogLimits,
 )
+from fairsep_common.trim_schedule import OperatingPoints, TrimScheduleError, load_trim_schedule
 from fairsep_control.core.design_source import resolve_design
 from fairsep_msgs.msg import (
     ControllerStatus,
@@ -114,6 +115,15 @@ X_TRIM = descriptor(
     " mode (or n for all modes)"
 )
 U_TRIM = descriptor("trim elevator u0_j [rad], one per mode (or one for all modes)")
+TRIM_SCHEDULE = descriptor(
+    "trim schedule flown instead of x_trim / u_trim_rad: a preset name (e.g. 'default') or a"
+    " schedule YAML (fairsep_common/data/trim_schedules, docs/trim-schedule.md); its id is"
+    " verified; '' = fixed operating points"
+)
+TRIM_ID = descriptor(
+    "expected id of the operating points given by x_trim / u_trim_rad (OperatingPoints.id with"
+    " the design's mode names); refused when they do not hash to it; '' = not checked"
+)
 MAX_OMEGA = descriptor(
     "watchdog: a state with |omega_z| above this is held, not fed to the law [rad/s]",
     read_only=False,
@@ -205,6 +215,8 @@ class ControllerNode(Node):
         u_limit = float(declare(self, "u_limit_rad", DEFAULT_U_LIMIT_RAD, U_LIMIT))
         x_trim = [float(v) for v in declare(self, "x_trim", [0.0, 0.0], X_TRIM)]
         u_trim = [float(v) for v in declare(self, "u_trim_rad", [0.0], U_TRIM)]
+        trim_schedule = str(declare(self, "trim_schedule", "", TRIM_SCHEDULE))
+        trim_id = str(declare(self, "trim_id", "", TRIM_ID))
         defaults = WatchdogLimits()
         limits = WatchdogLimits(
             max_abs_omega_z_rad_s=float(
@@ -234,12 +246,13 @@ class ControllerNode(Node):
         if overrides:
             _refuse_unknown_gain_set_names(self.design, overrides)
         self.law = SwitchingStateFeedback(self.design, None)  # saturation: the supervisor's
-        _check_operating_points(x_trim, u_trim, self.design)
-        n_states = len(self.design.state_order)
+        points = self._operating_points(trim_schedule, trim_id, x_trim, u_trim)
+        # The design as flown: its id covers the operating points too (published on the
+        # GainSet, every ControllerStatus and the run summary).
+        self.design = flown_about(self.design, points, self._points_source)
         self.supervisor = SwitchingSupervisor(
             law=self.law,
-            x_trim=np.asarray(x_trim, dtype=float).reshape(-1, n_states),
-            u_trim_rad=np.asarray(u_trim, dtype=float),
+            operating_points=self.design.operating_points,
             u_limit_rad=u_limit if u_limit > 0.0 else None,
             trigger_phase=self.trigger_phase,
             limits=limits,
@@ -271,7 +284,7 @@ class ControllerNode(Node):
         #: What the per-step loop waits for (fairsep_common.ros.executors.HotLoop).
         self.hot_subscriptions = (self.separation_sub, self.state_sub)
 
-        self.gain_set_msg = self._gain_set_message(x_trim, u_trim, u_limit)
+        self.gain_set_msg = self._gain_set_message(u_limit)
         self.gain_set_pub.publish(self.gain_set_msg)
         self.states_answered = 0
         self.configuration = 0  # VehicleState.configuration of the state last answered
@@ -284,8 +297,43 @@ class ControllerNode(Node):
         self.add_post_set_parameters_callback(self._apply_parameters)
         self.get_logger().info(
             f"flying gain set {self.design.id} ({self.design_source}; theorem"
-            f" {self.design.theorem}, {self.design.status}); trigger phase {self.trigger_phase}"
+            f" {self.design.theorem}, {self.design.status}; operating points"
+            f" {self._points_source}); trigger phase {self.trigger_phase}"
         )
+
+    def _operating_points(
+        self, trim_schedule: str, trim_id: str, x_trim: list[float], u_trim: list[float]
+    ) -> OperatingPoints:
+        """The operating points to fly: the schedule file, or the fixed x_trim / u_trim_rad.
+
+        Raises:
+            ParameterError: both given, wrong sizes, or they do not hash to ``trim_id``.
+            TrimScheduleError: the schedule file is unreadable, edited or for other modes.
+        """
+        names = self.design.mode_names
+        if trim_schedule:
+            if any(is_overridden(self, n) for n in ("x_trim", "u_trim_rad", "trim_id")):
+                raise ParameterError(
+                    "controller: parameter 'trim_schedule' and x_trim / u_trim_rad / trim_id"
+                    " given together; fly either the schedule or fixed operating points"
+                )
+            schedule = load_trim_schedule(trim_schedule)
+            self._points_source = f"trim schedule {trim_schedule} (id {schedule.id})"
+            return schedule.with_mode_names(names, f"trim_schedule {trim_schedule}")
+        _check_operating_points(x_trim, u_trim, self.design)
+        try:
+            points = OperatingPoints.fixed(
+                x_trim, u_trim, len(names), len(self.design.state_order), names
+            )
+        except TrimScheduleError as error:
+            raise ParameterError(f"controller: {error}") from None
+        if trim_id and points.id != trim_id:
+            raise ParameterError(
+                f"controller: parameter 'trim_id' is {trim_id} but x_trim / u_trim_rad hash to"
+                f" {points.id}: the operating points were changed (or are for other modes)"
+            )
+        self._points_source = f"fixed x_trim / u_trim_rad (id {points.id})"
+        return points
 
     # --- parameters changed in flight -----------------------------------------------------------
     def _tuning(self, parameters: list[Parameter[Any]]) -> tuple[float, WatchdogLimits]:
@@ -474,15 +522,14 @@ class ControllerNode(Node):
         array.status = [status]
         self.diagnostics_pub.publish(array)
 
-    def _gain_set_message(
-        self, x_trim: list[float], u_trim: list[float], u_limit: float
-    ) -> GainSet:
+    def _gain_set_message(self, u_limit: float) -> GainSet:
         msg = GainSet()
         msg.header.stamp = self.get_clock().now().to_msg()
         for name, value in gain_set_message_fields(self.design).items():
             setattr(msg, name, value)
-        msg.x_trim = [float(v) for v in x_trim]
-        msg.u_trim = [float(v) for v in u_trim]
+        assert self.design.operating_points is not None
+        for name, value in self.design.operating_points.message_fields().items():
+            setattr(msg, name, value)
         msg.u_limit = float(u_limit)
         return msg
 

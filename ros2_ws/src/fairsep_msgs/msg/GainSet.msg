@@ -3,7 +3,8 @@
 # Matrices are row-major; x = [omega_z, alpha] unless state_order says otherwise.
 
 std_msgs/Header header        # stamp: sim time at which the controller adopted this gain set
-string id                     # content hash of the gain set
+string id                     # content hash of the gain set as flown: the design and the
+                              # operating points (x_trim, u_trim, trim_* grids) it is flown about
 string[] mode_names           # mode j -> name, e.g. ["with_fairing", "without_fairing"]
 string[] state_order          # names of the state components, e.g. ["omega_z", "alpha"]
 uint32 n_states               # n
@@ -15,9 +16,14 @@ bool has_region               # a pole region C(d, r) was imposed
 float64 region_d              # d: disk C(d, r) has centre -d - r [1/s]
 float64 region_r              # r: radius of the disk [1/s]
 float64 decay_rate            # certified V decay rate 2d: V(t) <= V(0) exp(-decay_rate t) [1/s]
-float64[] x_trim              # operating points x0_j [rad/s, rad], n per mode (or n for all)
-float64[] u_trim              # operating points u0_j (trim elevator) [rad], m per mode (or m)
-                              # the law flown: u = sat(u0_j + K_j (x - x0_j))
+float64[] x_trim              # operating points x0_j [rad/s, rad], n per mode (fixed), or with
+                              # a trim schedule n per (mode, Mach node, q node), mode-major
+float64[] u_trim              # operating points u0_j (trim elevator) [rad], m per mode, or m per
+                              # (mode, Mach node, q node) with a schedule
+                              # the law flown: u = sat(u0_j + K_j (x - x0_j)), (x0_j, u0_j)
+                              # bilinear in the state's (mach, dynamic_pressure) when scheduled
+float64[] trim_mach           # Mach nodes of the trim schedule (empty: fixed operating points)
+float64[] trim_dynamic_pressure  # dynamic-pressure nodes of the trim schedule [Pa] (empty: fixed)
 float64 u_limit               # elevator saturation applied by the controller [rad]
 float64 u_max                 # elevator limit guaranteed on the invariant ellipsoid [rad]; 0 = none
 string theorem                # "1", "2", "3", "4" or "4-corrected"

@@ -252,8 +252,20 @@ def test_the_undispersed_batch_run_is_the_closed_loop_the_node_flies() -> None:
     expected = _metrics_of(result, scenario.separation_time_s, x_trim[:, 1])
     for name, value in expected.items():
         np.testing.assert_array_equal(batch.metrics[name], [value, value], err_msg=name)
-    # The calibrated separation peak (data/separation/paper-2.1.yaml): 14.00 deg/s.
-    assert math.degrees(batch.metrics["peak_omega_z_rad_s"][0]) == pytest.approx(14.0, abs=5e-3)
+    # The scenario flies its trim schedule (docs/trim-schedule.md): peak 14.254 deg/s. The loads
+    # were calibrated (data/separation/paper-2.1.yaml) to 14.00 deg/s about the paper's fixed
+    # operating point, which still flies it exactly.
+    assert math.degrees(batch.metrics["peak_omega_z_rad_s"][0]) == pytest.approx(14.254, abs=5e-3)
+    simulation = Simulation(scenario, duration_s=duration_s)
+    fixed = simulate_closed_loop(
+        scenario,
+        load_gains_yaml(GAINS),
+        duration_s=duration_s,
+        operating_points=simulation.controller_trim(fixed=True),
+    )
+    after = fixed.t_s >= scenario.separation_time_s
+    peak_fixed = math.degrees(float(np.max(np.abs(fixed.omega_z_rad_s[after]))))
+    assert peak_fixed == pytest.approx(14.0, abs=5e-3)
 
 
 @COMPILES

@@ -52,6 +52,8 @@ STATE_FIELDS = {
     "alpha": "float64",
     "delta_e": "float64",
     "configuration": "uint8",
+    "mach": "float64",
+    "dynamic_pressure": "float64",
 }
 COMMAND_FIELDS = {
     **_STAMP,
@@ -192,6 +194,9 @@ class FlightLog:
     #: (phase, stamp [s]) of every recorded SeparationEvent in recorded order, latched repeats
     #: included: entry k decodes ``raw_messages[SEPARATION_TYPE][k]``.
     separation_messages: list[tuple[int, float]] = field(default_factory=list)
+    #: VehicleState.mach / dynamic_pressure [Pa] per state (what a trim schedule is flown at).
+    state_mach: FloatArray = field(default_factory=_empty_float)
+    state_dynamic_pressure_pa: FloatArray = field(default_factory=_empty_float)
 
     @property
     def partial(self) -> bool:
@@ -497,6 +502,8 @@ def read_flight(bag_dir: Path | str, keep_raw: bool = False) -> FlightLog:
         slow_path_messages=slow_total,
         raw_messages=bag.raws if keep_raw else {},
         separation_messages=events,
+        state_mach=state["mach"],
+        state_dynamic_pressure_pa=state["dynamic_pressure"],
     )
 
 

@@ -200,34 +200,70 @@ def _settling(
 
 
 @_inlined
+def _bracket(grid: FloatArray, value: float) -> tuple[int, int, float]:
+    """fairsep_common.trim_schedule.bracket, the same operations in the same order."""
+    n = grid.shape[0]
+    if n <= 1 or not value > grid[0]:
+        return 0, 0, 0.0
+    if not value < grid[n - 1]:
+        return n - 1, n - 1, 0.0
+    i = 0
+    while i < n - 2 and not value < grid[i + 1]:
+        i += 1
+    return i, i + 1, (value - grid[i]) / (grid[i + 1] - grid[i])
+
+
+@_inlined
+def _interpolate(  # noqa: PLR0917 (numba calls are positional)
+    table: FloatArray, i0: int, i1: int, t: float, k0: int, k1: int, s: float
+) -> float:
+    """fairsep_common.trim_schedule.interpolate's bilinear blend of one table."""
+    low = (1.0 - t) * table[i0, k0] + t * table[i1, k0]
+    high = (1.0 - t) * table[i0, k1] + t * table[i1, k1]
+    return (1.0 - s) * low + s * high
+
+
+@_inlined
 def _decide(  # noqa: PLR0917 (numba calls are positional)
     omega: float,
     alpha: float,
+    mach: float,
+    q_pa: float,
     mode: int,
     gains: FloatArray,
-    x_trim: FloatArray,
-    u_trim: FloatArray,
+    trim_mach: FloatArray,
+    trim_q: FloatArray,
+    trim_x0: FloatArray,
+    trim_u0: FloatArray,
     u_limit: float,
     limits: FloatArray,
     last_good: float,
 ) -> tuple[float, int, int]:
     """SwitchingSupervisor.decide for one state: (command, saturated, hold).
 
-    Range checks (non-finite, |omega_z|, |alpha|) reject the state: a hold of the last good
+    The operating point (x0_j, u0_j) at (Mach, q) from the trim tables (a fixed point: 1 x 1
+    tables, empty grids, the node's value to the bit). Range checks (non-finite, |omega_z|,
+    |alpha|; a non-finite Mach or q when scheduled) reject the state: a hold of the last good
     command (u0_j if none, ``last_good`` NaN); else u = sat(u0_j + K_j (x - x0_j)).
     """
     j = mode - 1
-    u0 = u_trim[j]
+    i0, i1, t = _bracket(trim_mach, mach)
+    k0, k1, s = _bracket(trim_q, q_pa)
+    u0 = _interpolate(trim_u0[j], i0, i1, t, k0, k1, s)
+    x00 = _interpolate(trim_x0[j, :, :, 0], i0, i1, t, k0, k1, s)
+    x01 = _interpolate(trim_x0[j, :, :, 1], i0, i1, t, k0, k1, s)
+    condition_ok = trim_mach.shape[0] == 0 or (math.isfinite(mach) and math.isfinite(q_pa))
     if not (
         math.isfinite(omega)
         and math.isfinite(alpha)
         and abs(omega) <= limits[0]
         and abs(alpha) <= limits[1]
+        and condition_ok
     ):
         held = u0 if math.isnan(last_good) else last_good
         return held, 0, 1
-    dx0 = omega - x_trim[j, 0]
-    dx1 = alpha - x_trim[j, 1]
+    dx0 = omega - x00
+    dx1 = alpha - x01
     u_unsat = (gains[j, 0] * dx0 + gains[j, 1] * dx1) + u0
     u = min(max(u_unsat, -u_limit), u_limit)
     return u, 1 if u != u_unsat else 0, 0
@@ -610,7 +646,10 @@ def _fly_batch(  # noqa: PLR0917 (numba calls are positional; one loop)
     seeds: IntArray,
     gains: FloatArray,
     x_trim: FloatArray,
-    u_trim: FloatArray,
+    trim_mach: FloatArray,
+    trim_q: FloatArray,
+    trim_x0: FloatArray,
+    trim_u0: FloatArray,
     u_limit: float,
     limits: FloatArray,
     metrics: FloatArray,
@@ -703,13 +742,24 @@ def _fly_batch(  # noqa: PLR0917 (numba calls are positional; one loop)
             noise_alpha = sensor_noise(seed, k, 1) if alpha_sigma != 0.0 else 0.0
             measured_omega = omega + omega_bias + omega_sigma * noise_omega
             measured_alpha = alpha + alpha_bias + alpha_sigma * noise_alpha
+            if linear:
+                mach = math.nan  # fixed operating points only (a schedule needs the model)
+                q_pa = math.nan
+            else:  # VehicleState.mach / dynamic_pressure: LongitudinalModel.flight_condition
+                mach = x[0] / air[3]
+                density = air[0] * math.exp(-(x[4] - air[1]) / air[2])
+                q_pa = 0.5 * density * x[0] * x[0]
             u, clipped, hold = _decide(
                 measured_omega,
                 measured_alpha,
+                mach,
+                q_pa,
                 mode,
                 gains,
-                x_trim,
-                u_trim,
+                trim_mach,
+                trim_q,
+                trim_x0,
+                trim_u0,
                 u_limit,
                 limits,
                 last_good,
@@ -813,7 +863,10 @@ _ARGUMENTS: Final = (
     "seeds",
     "gains",
     "x_trim",
-    "u_trim",
+    "trim_mach",
+    "trim_q",
+    "trim_x0",
+    "trim_u0",
     "u_limit",
     "limits",
     "metrics",

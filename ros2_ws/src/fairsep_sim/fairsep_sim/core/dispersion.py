@@ -51,6 +51,7 @@ from fairsep_common.feedback import SwitchingStateFeedback
 from fairsep_common.gains_file import load_gains_yaml
 from fairsep_common.phases import DEFAULT_TRIGGER_PHASE, MODE_WITHOUT_FAIRING, SeparationPhase
 from fairsep_common.supervisor import DEFAULT_U_LIMIT_RAD, SwitchingSupervisor
+from fairsep_common.trim_schedule import OperatingPoints
 from fairsep_sim.core import batch_kernel
 from fairsep_sim.core.actuator import ElevatorActuator
 from fairsep_sim.core.batch_kernel import sensor_noise
@@ -494,6 +495,7 @@ class _Prepared:
     design: Design
     x_trim: FloatArray
     u_trim: FloatArray
+    points: OperatingPoints
     duration_s: float
     cache: dict[Any, Any] = field(default_factory=dict)
 
@@ -532,6 +534,10 @@ def _prepare(case: BatchCase) -> _Prepared:
     except FairsepError as error:
         raise DispersionError(str(error)) from None
     x_trim, u_trim = nominal.controller_operating_points()
+    try:
+        points = nominal.controller_trim()
+    except FairsepError as error:
+        raise DispersionError(str(error)) from None
     prepared = _Prepared(
         case=case,
         scenario=scenario,
@@ -539,6 +545,7 @@ def _prepare(case: BatchCase) -> _Prepared:
         design=design,
         x_trim=x_trim,
         u_trim=u_trim,
+        points=points,
         duration_s=nominal.duration_s,
     )
     if len(_PREPARED) > 8:
@@ -814,12 +821,23 @@ def _simulation(prepared: _Prepared, values: Mapping[str, float]) -> Simulation:
         raise RunError(str(error)) from None
 
 
+def _trim_parameters(prepared: _Prepared) -> dict[str, Any]:
+    """The controller node's operating-point parameters of the nominal case (as ``scenario``)."""
+    if prepared.scenario.trim_schedule is not None:
+        return {"trim_schedule": prepared.scenario.trim_schedule}
+    x_trim, u_trim = prepared.points.fixed_rows()
+    return {
+        "x_trim": [float(v) for v in x_trim.ravel()],
+        "u_trim_rad": [float(v) for v in u_trim],
+        "trim_id": prepared.points.id,
+    }
+
+
 def _supervisor(prepared: _Prepared, trigger_phase: int) -> SwitchingSupervisor:
     try:
         return SwitchingSupervisor(
             law=SwitchingStateFeedback(prepared.design, None),
-            x_trim=prepared.x_trim,
-            u_trim_rad=prepared.u_trim,
+            operating_points=prepared.points,
             u_limit_rad=prepared.case.u_limit_rad,
             trigger_phase=trigger_phase,
         )
@@ -943,7 +961,9 @@ def fly_one(case: BatchCase, values: Mapping[str, float]) -> dict[str, float]:
                 ),
                 dtype=float,
             )
-            decision = supervisor.decide(measured, k, output.t_s)
+            decision = supervisor.decide(
+                measured, k, output.t_s, None, state.mach, state.dynamic_pressure_pa
+            )
             saturated[k] = decision.saturated
             hold[k] = decision.hold
             output = simulation.step(decision.delta_e_rad)
@@ -1264,7 +1284,10 @@ def fly_batch(
         seeds=np.array(arrays.seeds, dtype=np.int64),
         gains=gains,
         x_trim=np.ascontiguousarray(prepared.x_trim, dtype=np.float64),
-        u_trim=np.ascontiguousarray(prepared.u_trim, dtype=np.float64),
+        trim_mach=np.ascontiguousarray(prepared.points.mach_grid, dtype=np.float64),
+        trim_q=np.ascontiguousarray(prepared.points.dynamic_pressure_grid_pa, dtype=np.float64),
+        trim_x0=np.ascontiguousarray(prepared.points.x0, dtype=np.float64),
+        trim_u0=np.ascontiguousarray(prepared.points.u0_rad, dtype=np.float64),
         u_limit=float(case.u_limit_rad),
         limits=np.array([limits.max_abs_omega_z_rad_s, limits.max_abs_alpha_rad]),
         metrics=out,
@@ -1501,8 +1524,7 @@ def refly_parameters(
         "gains_file": gains_file,
         "trigger_phase": int(controller.trigger_phase),
         "u_limit_rad": float(case.u_limit_rad),
-        "x_trim": [float(v) for v in prepared.x_trim.ravel()],
-        "u_trim_rad": [float(v) for v in prepared.u_trim],
+        **_trim_parameters(prepared),
     }
     return ReflyParameters(
         simulator=simulator_parameters,

@@ -152,6 +152,9 @@ class Scenario:
         switch_phase: phase at which the configuration changes 1 -> 2.
         uncertainty: F(t) profile specification.
         actuator: elevator actuator.
+        trim_schedule: the trim schedule the controller flies (a fairsep_common preset name or
+            a file, fairsep_common.trim_schedule), or None for fixed operating points (the
+            trim at ``flight_condition``; zero for the linear model).
     """
 
     name: str
@@ -170,6 +173,7 @@ class Scenario:
     switch_phase: SeparationPhase
     uncertainty: UncertaintySpec
     actuator: ElevatorActuator
+    trim_schedule: str | None = None
 
     def sequence(self, separation_time_s: float | None = None) -> SeparationSequence:
         """The separation sequence placed at t0 (default: the scenario's separation time)."""
@@ -550,6 +554,9 @@ def load_scenario(spec: str = DEFAULT_SCENARIO) -> Scenario:
         top.section("uncertainty") if top.has("uncertainty") else None, plant
     )
     actuator = _load_actuator(top.raw("actuator"), label)
+    trim_schedule = top.string("trim_schedule") if top.has("trim_schedule") else None
+    if trim_schedule is not None and model == "linear":
+        raise top.error("trim_schedule", "a trim schedule needs the nonlinear model")
     top.finish()
     return Scenario(
         name=name,
@@ -568,4 +575,5 @@ def load_scenario(spec: str = DEFAULT_SCENARIO) -> Scenario:
         switch_phase=switch_phase,
         uncertainty=uncertainty,
         actuator=actuator,
+        trim_schedule=trim_schedule,
     )

@@ -45,6 +45,7 @@ from fairsep_common.phases import (
 )
 from fairsep_common.plant import SwitchedPlant
 from fairsep_common.supervisor import DEFAULT_U_LIMIT_RAD, SwitchingSupervisor
+from fairsep_common.trim_schedule import OperatingPoints, load_trim_schedule
 from fairsep_sim.core.errors import FairsepSimError
 from fairsep_sim.core.integrator import rk4_step
 from fairsep_sim.core.kernel import NonlinearStepKernel, kernel_supports
@@ -430,6 +431,27 @@ class Simulation:
         u_trim = np.array([float(p.delta_e_rad) for p in self.operating_points], dtype=np.float64)
         return x_trim, u_trim
 
+    def controller_trim(self, fixed: bool = False) -> OperatingPoints:
+        """The operating points the controller flies on this scenario (modes named).
+
+        The scenario's ``trim_schedule`` (the nominal schedule file: what the flight computer
+        carries, also for a dispersed vehicle), or with none or ``fixed`` the fixed points of
+        :meth:`controller_operating_points`.
+
+        Raises:
+            SimulationError: the schedule cannot be loaded or its modes are not the vehicle's
+                configurations.
+        """
+        names = self._configuration_names
+        if self.scenario.trim_schedule is None or fixed:
+            x_trim, u_trim = self.controller_operating_points()
+            return OperatingPoints.fixed(x_trim, u_trim, len(x_trim), mode_names=names)
+        try:
+            schedule = load_trim_schedule(self.scenario.trim_schedule)
+            return schedule.with_mode_names(names, f"trim schedule {schedule.id}")
+        except FairsepError as error:
+            raise SimulationError(f"{self.scenario.source}: trim_schedule: {error}") from None
+
     def reset(self) -> StepOutput:
         """Back to t = 0; returns the state at step 0 and the ARMED event."""
         self._step = 0
@@ -686,12 +708,14 @@ def closed_loop_supervisor(
     law: SwitchingSupervisor | Design | GainsLike,
     trigger_phase: int | None = None,
     u_limit_rad: float | None = DEFAULT_U_LIMIT_RAD,
+    operating_points: OperatingPoints | None = None,
 ) -> SwitchingSupervisor:
     """The supervisor the controller node would fly on this simulation.
 
     A Design (or bare gains) becomes ``SwitchingSupervisor(SwitchingStateFeedback(design, None),
-    ...)`` as in the controller node: the simulation's per-mode operating points
-    (:meth:`Simulation.controller_operating_points`, as the scenario runner passes them),
+    ...)`` as in the controller node: the simulation's operating points
+    (:meth:`Simulation.controller_trim`: the scenario's trim schedule, or fixed per-mode points;
+    as the scenario runner passes them),
     saturation at ``u_limit_rad``, the trigger phase and the default watchdog limits.
 
     Args:
@@ -701,6 +725,8 @@ def closed_loop_supervisor(
             (DEFAULT_TRIGGER_PHASE, BOLT_FIRED = t0). Not allowed with a supervisor.
         u_limit_rad: saturation of the absolute command [rad] (the node's default), None for
             none. Ignored for a given supervisor.
+        operating_points: fly these instead of the simulation's (e.g. ``controller_trim(
+            fixed=True)`` for the paper's fixed operating point). Ignored for a supervisor.
 
     Returns:
         The supervisor.
@@ -721,11 +747,10 @@ def closed_loop_supervisor(
             feedback = SwitchingStateFeedback.from_gains([law[j] for j in sorted(law)])
         else:
             feedback = SwitchingStateFeedback.from_gains(law)
-        x_trim, u_trim = simulation.controller_operating_points()
+        points = simulation.controller_trim() if operating_points is None else operating_points
         return SwitchingSupervisor(
             law=feedback,
-            x_trim=x_trim,
-            u_trim_rad=u_trim,
+            operating_points=points,
             u_limit_rad=u_limit_rad,
             trigger_phase=DEFAULT_TRIGGER_PHASE if trigger_phase is None else int(trigger_phase),
         )
@@ -739,6 +764,7 @@ def simulate_closed_loop(
     switch_phase: int | None = None,
     *,
     u_limit_rad: float | None = DEFAULT_U_LIMIT_RAD,
+    operating_points: OperatingPoints | None = None,
     **simulation_options: Any,
 ) -> RunResult:
     """Run a scenario ROS-free under the controller node's law (see :func:`closed_loop_supervisor`).
@@ -746,13 +772,15 @@ def simulate_closed_loop(
     Per step, as the controller node is fed: the step's separation events go to
     ``supervisor.on_separation_phase`` first, then the state x = [omega_z, alpha] to
     ``supervisor.decide`` (step counter, time stamp, no clock), whose delta_e is the command:
-    u = sat(u0_j + K_j (x - x0_j)), j = 1 before the trigger phase and 2 from it on.
+    u = sat(u0_j + K_j (x - x0_j)), j = 1 before the trigger phase and 2 from it on, with
+    (x0_j, u0_j) at the state's Mach number and dynamic pressure when a trim schedule is flown.
 
     Args:
         scenario: the scenario.
         law: a fresh supervisor, a design, or bare gains K_j (1 x 2) per mode.
         switch_phase: the supervisor's trigger phase; None = the node's default (BOLT_FIRED).
         u_limit_rad: saturation of the absolute command [rad], None for none.
+        operating_points: fly these instead of the scenario's (see :func:`closed_loop_supervisor`).
         **simulation_options: passed to :class:`Simulation` (control_rate_hz, substeps, ...).
 
     Returns:
@@ -762,13 +790,17 @@ def simulate_closed_loop(
         SimulationError: bad arguments (see :class:`Simulation`, :func:`closed_loop_supervisor`).
     """
     simulation = Simulation(scenario, **simulation_options)
-    supervisor = closed_loop_supervisor(simulation, law, switch_phase, u_limit_rad)
+    supervisor = closed_loop_supervisor(
+        simulation, law, switch_phase, u_limit_rad, operating_points
+    )
 
     def controller(output: StepOutput) -> float:
         for event in output.events:
             supervisor.on_separation_phase(event.phase)
         state = output.state
         x = np.array([state.omega_z_rad_s, state.alpha_rad], dtype=float)
-        return supervisor.decide(x, output.step, output.t_s).delta_e_rad
+        return supervisor.decide(
+            x, output.step, output.t_s, None, state.mach, state.dynamic_pressure_pa
+        ).delta_e_rad
 
     return simulation.run(controller)

@@ -21,3 +21,6 @@ separation:
 uncertainty:
   profile: none
 actuator: default
+# The controller flies its gains about the trim schedule in Mach and q (fairsep_common
+# data/trim_schedules/default.yaml, docs/trim-schedule.md), not the fixed trim above.
+trim_schedule: default
