@@ -426,7 +426,9 @@ class ControllerNode(Node):
             now_s = clock.now().nanoseconds * 1e-9
             age_s = now_s - stamp_s if now_s > 0.0 else None
         x = np.array([state.omega_z, state.alpha], dtype=float)
-        decision = self.supervisor.decide(x, int(state.step), stamp_s, age_s)
+        decision = self.supervisor.decide(
+            x, int(state.step), stamp_s, age_s, state.mach, state.dynamic_pressure
+        )
 
         command = ElevatorCommand()
         command.header = state.header
