@@ -313,10 +313,10 @@ class OperatingPoints:
     def file_mapping(self) -> dict[str, Any]:
         """The schedule file's mapping (without its id): grids, then per mode 2-D tables."""
         modes = []
-        for j, name in enumerate(self.mode_names):
+        for j in range(self.n_modes):  # every mode's values, named or not
             modes.append(
                 {
-                    "name": name,
+                    "name": self.mode_names[j] if self.mode_names else "",
                     "omega_z_rad_s": [_floats(row) for row in self.x0[j, :, :, 0]],
                     "alpha_rad": [_floats(row) for row in self.x0[j, :, :, 1]],
                     "delta_e_rad": [_floats(row) for row in self.u0_rad[j]],
@@ -354,7 +354,10 @@ def schedule_file_text(points: OperatingPoints, header: str = "") -> str:
 
 
 def _table(value: Any, rows: int, cols: int, where: str) -> FloatArray:
-    array = np.asarray(value, dtype=np.float64)
+    try:
+        array = np.asarray(value, dtype=np.float64)
+    except (TypeError, ValueError):
+        raise TrimScheduleError(f"{where} must be a {rows} x {cols} table of numbers") from None
     if array.shape != (rows, cols):
         raise TrimScheduleError(f"{where} must be a {rows} x {cols} table, got shape {array.shape}")
     return array
