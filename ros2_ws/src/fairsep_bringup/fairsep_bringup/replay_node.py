@@ -284,9 +284,9 @@ def _recorded_trim_parameters(gain_set: Any) -> dict[str, object]:
     """The controller parameters that fly the recorded operating points again.
 
     Fixed points go back as x_trim / u_trim_rad; a recorded trim schedule (GainSet trim_mach /
-    trim_dynamic_pressure non-empty) is written as a schedule file in a temporary directory and named by
-    ``trim_schedule``. Either way the new controller's gain set id covers the same values, so it
-    equals the recorded one for the same design.
+    trim_dynamic_pressure non-empty) is written as a schedule file in a temporary directory and
+    named by ``trim_schedule``. Either way the new controller's gain set id covers the same
+    values, so it equals the recorded one for the same design.
     """
     mach = [float(v) for v in getattr(gain_set, "trim_mach", [])]
     q = [float(v) for v in getattr(gain_set, "trim_dynamic_pressure", [])]

@@ -29,13 +29,13 @@ from typing import Protocol
 import numpy as np
 from numpy.typing import NDArray
 
-from fairsep_common.trim_schedule import OperatingPoints, TrimScheduleError
 from fairsep_common.phases import (
     DEFAULT_TRIGGER_PHASE,
     MODE_WITH_FAIRING,
     MODE_WITHOUT_FAIRING,
     SeparationPhase,
 )
+from fairsep_common.trim_schedule import OperatingPoints, TrimScheduleError
 
 ARMED = SeparationPhase.ARMED
 LATERAL_PUSH_DONE = SeparationPhase.LATERAL_PUSH_DONE
@@ -164,8 +164,9 @@ class SwitchingSupervisor:
                 f" got {self.trigger_phase}"
             )
         if self.operating_points is None:
-            x_trim = np.atleast_2d(np.asarray(0.0 if self.x_trim is None else self.x_trim,
-                                              dtype=float))
+            x_trim = np.atleast_2d(
+                np.asarray(0.0 if self.x_trim is None else self.x_trim, dtype=float)
+            )
             u_trim = np.atleast_1d(np.asarray(self.u_trim_rad, dtype=float)).reshape(-1)
             if not (np.all(np.isfinite(x_trim)) and np.all(np.isfinite(u_trim))):
                 raise SupervisorError("operating points (x_trim, u_trim) must be finite")
@@ -234,9 +235,7 @@ class SwitchingSupervisor:
             return True
         return False
 
-    def _check(
-        self, x: NDArray[np.float64], age_s: float | None, mach: float, q_pa: float
-    ) -> str:
+    def _check(self, x: NDArray[np.float64], age_s: float | None, mach: float, q_pa: float) -> str:
         if not np.all(np.isfinite(x)):
             return "non-finite state"
         if self._points.scheduled and not (math.isfinite(mach) and math.isfinite(q_pa)):
@@ -267,12 +266,13 @@ class SwitchingSupervisor:
             return True
         return False
 
-    def decide(  # noqa: PLR0913 (the state's fields)
+    def decide(
         self,
         x: NDArray[np.float64],
         step: int,
         stamp_s: float,
         age_s: float | None = None,
+        *,
         mach: float = math.nan,
         dynamic_pressure_pa: float = math.nan,
     ) -> Decision:
@@ -317,6 +317,7 @@ class SwitchingSupervisor:
         step: int,
         stamp_s: float,
         last_good_u_rad: NDArray[np.float64] | None = None,
+        *,
         mach: NDArray[np.float64] | None = None,
         dynamic_pressure_pa: NDArray[np.float64] | None = None,
     ) -> BatchDecision:

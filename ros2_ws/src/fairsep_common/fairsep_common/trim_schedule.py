@@ -204,6 +204,7 @@ class OperatingPoints:
         u_trim: Sequence[float],
         trim_mach: Sequence[float],
         trim_dynamic_pressure_pa: Sequence[float],
+        *,
         n_modes: int,
         n_states: int = 2,
         where: str = "parameters",
@@ -257,8 +258,9 @@ class OperatingPoints:
             return np.asarray(self.x0[j, 0, 0]), float(self.u0_rad[j, 0, 0])
         x0 = np.array(
             [
-                interpolate(self.x0[j, :, :, n], self.mach_grid, self.dynamic_pressure_grid_pa,
-                            mach, q_pa)
+                interpolate(
+                    self.x0[j, :, :, n], self.mach_grid, self.dynamic_pressure_grid_pa, mach, q_pa
+                )
                 for n in range(self.x0.shape[3])
             ],
             dtype=np.float64,
@@ -431,16 +433,16 @@ def load_trim_schedule(spec: str) -> OperatingPoints:
             (a value, the grid, the mode names or their order was edited), naming the file and
             the field.
     """
-    if spec in SCHEDULE_PRESETS:
-        resource = resources.files("fairsep_common").joinpath(
-            "data", "trim_schedules", f"{spec}.yaml"
-        )
-        where, read = f"trim schedule {spec!r}", resource.read_text
-    else:
-        path = Path(spec)
-        where, read = str(path), lambda: path.read_text(encoding="utf-8")
+    where = f"trim schedule {spec!r}" if spec in SCHEDULE_PRESETS else str(Path(spec))
     try:
-        data = yaml.safe_load(read())
+        if spec in SCHEDULE_PRESETS:
+            resource = resources.files("fairsep_common").joinpath(
+                "data", "trim_schedules", f"{spec}.yaml"
+            )
+            text = resource.read_text(encoding="utf-8")
+        else:
+            text = Path(spec).read_text(encoding="utf-8")
+        data = yaml.safe_load(text)
     except (OSError, UnicodeDecodeError, yaml.YAMLError) as error:
         raise TrimScheduleError(f"{where}: cannot read the trim schedule ({error})") from None
     points, stated = _parse(data, where)

@@ -1,4 +1,4 @@
-"""Operating points: bilinear, edge-clamped interpolation; the schedule file's id; the supervisor."""
+"""Operating points: bilinear edge-clamped interpolation, the schedule file's id, the supervisor."""
 
 from __future__ import annotations
 
@@ -60,7 +60,11 @@ def test_every_value_grid_node_and_the_mode_order_change_the_id() -> None:
     u0 = np.array(base.u0_rad)
     u0[0, 0, 0] += 1e-12
     ids.add(OperatingPoints(base.mode_names, MACH, Q_PA, base.x0, u0).id)
-    ids.add(OperatingPoints(base.mode_names, MACH + [0, 1e-9, 0], Q_PA, base.x0, base.u0_rad).id)
+    ids.add(
+        OperatingPoints(
+            base.mode_names, MACH + np.array([0, 1e-9, 0]), Q_PA, base.x0, base.u0_rad
+        ).id
+    )
     swapped = OperatingPoints(base.mode_names, MACH, Q_PA, base.x0[::-1], base.u0_rad[::-1])
     ids.add(swapped.id)
     renamed = OperatingPoints(base.mode_names[::-1], MACH, Q_PA, base.x0, base.u0_rad)
@@ -122,7 +126,7 @@ def test_the_shipped_schedule_loads_and_matches_its_id() -> None:
 class _Law:
     """u = K x with K = [1, 2] in every mode; V = |x|^2 (a stand-in for the certified law)."""
 
-    def command(self, x: np.ndarray, mode_index: int) -> object:  # noqa: ARG002
+    def command(self, x: np.ndarray, mode_index: int) -> object:
         u = np.array([x[0] + 2.0 * x[1]])
 
         class Output:
@@ -133,7 +137,7 @@ class _Law:
         out.saturated = False  # type: ignore[attr-defined]
         return out
 
-    def unsaturated_commands(self, x: np.ndarray, mode_index: int) -> np.ndarray:  # noqa: ARG002
+    def unsaturated_commands(self, x: np.ndarray, mode_index: int) -> np.ndarray:
         return (x[:, 0] + 2.0 * x[:, 1]).reshape(-1, 1)
 
     def lyapunov(self, x: np.ndarray) -> float:
@@ -146,14 +150,23 @@ def test_the_supervisor_flies_the_scheduled_point_of_the_state() -> None:
     mach, q = 5.3, 9.2e4
     x0, u0 = schedule.at(1, mach, q)
     assert x0[1] == pytest.approx(0.01 * (2 * mach + 1e-5 * q))
-    decision = supervisor.decide(np.array([0.001, 0.1]), 0, 0.0, None, mach, q)
+    decision = supervisor.decide(
+        np.array([0.001, 0.1]), 0, 0.0, None, mach=mach, dynamic_pressure_pa=q
+    )
     assert decision.delta_e_rad == pytest.approx(u0 + 0.001 + 2.0 * (0.1 - x0[1]))
     assert decision.lyapunov_value == pytest.approx(0.001**2 + (0.1 - x0[1]) ** 2)
     batch = supervisor.decide_batch(
-        np.array([[0.001, 0.1]]), 1, 0.001, None, np.array([mach]), np.array([q])
+        np.array([[0.001, 0.1]]),
+        1,
+        0.001,
+        None,
+        mach=np.array([mach]),
+        dynamic_pressure_pa=np.array([q]),
     )
     assert batch.delta_e_rad[0] == decision.delta_e_rad
-    held = supervisor.decide(np.array([0.001, 0.1]), 2, 0.002, None, math.nan, q)
+    held = supervisor.decide(
+        np.array([0.001, 0.1]), 2, 0.002, None, mach=math.nan, dynamic_pressure_pa=q
+    )
     assert held.hold and "flight condition" in held.reason
 
 

@@ -427,7 +427,12 @@ class ControllerNode(Node):
             age_s = now_s - stamp_s if now_s > 0.0 else None
         x = np.array([state.omega_z, state.alpha], dtype=float)
         decision = self.supervisor.decide(
-            x, int(state.step), stamp_s, age_s, state.mach, state.dynamic_pressure
+            x,
+            int(state.step),
+            stamp_s,
+            age_s,
+            mach=state.mach,
+            dynamic_pressure_pa=state.dynamic_pressure,
         )
 
         command = ElevatorCommand()

@@ -218,8 +218,8 @@ def _interpolate(  # noqa: PLR0917 (numba calls are positional)
     table: FloatArray, i0: int, i1: int, t: float, k0: int, k1: int, s: float
 ) -> float:
     """fairsep_common.trim_schedule.interpolate's bilinear blend of one table."""
-    low = (1.0 - t) * table[i0, k0] + t * table[i1, k0]
-    high = (1.0 - t) * table[i0, k1] + t * table[i1, k1]
+    low: float = (1.0 - t) * table[i0, k0] + t * table[i1, k0]
+    high: float = (1.0 - t) * table[i0, k1] + t * table[i1, k1]
     return (1.0 - s) * low + s * high
 
 

@@ -962,7 +962,11 @@ def fly_one(case: BatchCase, values: Mapping[str, float]) -> dict[str, float]:
                 dtype=float,
             )
             decision = supervisor.decide(
-                measured, k, output.t_s, None, state.mach, state.dynamic_pressure_pa
+                measured,
+                k,
+                output.t_s,
+                mach=state.mach,
+                dynamic_pressure_pa=state.dynamic_pressure_pa,
             )
             saturated[k] = decision.saturated
             hold[k] = decision.hold

@@ -800,7 +800,11 @@ def simulate_closed_loop(
         state = output.state
         x = np.array([state.omega_z_rad_s, state.alpha_rad], dtype=float)
         return supervisor.decide(
-            x, output.step, output.t_s, None, state.mach, state.dynamic_pressure_pa
+            x,
+            output.step,
+            output.t_s,
+            mach=state.mach,
+            dynamic_pressure_pa=state.dynamic_pressure_pa,
         ).delta_e_rad
 
     return simulation.run(controller)
