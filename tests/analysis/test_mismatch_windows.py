@@ -89,6 +89,8 @@ def _gain_set(types: Any, design: Design) -> Any:
         header=_header(types, 0.0),
         x_trim=np.zeros(2),
         u_trim=np.zeros(1),
+        trim_mach=np.zeros(0),
+        trim_dynamic_pressure=np.zeros(0),
         u_limit=0.349,
         **fields,
     )

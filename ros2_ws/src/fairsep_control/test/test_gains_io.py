@@ -177,7 +177,14 @@ def _message_fields() -> list[str]:
 
 
 def test_gain_set_message_fields_are_the_mapping_renamed(design: Design) -> None:
-    operating_point = {"header", "x_trim", "u_trim", "u_limit"}
+    operating_point = {
+        "header",
+        "x_trim",
+        "u_trim",
+        "trim_mach",
+        "trim_dynamic_pressure",
+        "u_limit",
+    }
     assert set(GAIN_SET_MESSAGE_FIELDS) == set(_message_fields()) - operating_point
     fields = gain_set_message_fields(design)
     assert list(fields) == list(GAIN_SET_MESSAGE_FIELDS)

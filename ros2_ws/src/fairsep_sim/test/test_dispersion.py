@@ -12,6 +12,7 @@ from fairsep_common.feedback import SwitchingStateFeedback
 from fairsep_common.gains_file import load_gains_yaml
 from fairsep_common.phases import MODE_WITHOUT_FAIRING
 from fairsep_common.supervisor import DEFAULT_U_LIMIT_RAD, SwitchingSupervisor
+from fairsep_common.trim_schedule import load_trim_schedule
 from fairsep_sim.core.dispersion import (
     METRICS,
     PARAMETERS,
@@ -165,10 +166,15 @@ def test_refly_files_fly_the_same_run(tmp_path: Path) -> None:
     vehicle = load_vehicle(scenario.vehicle)
     assert vehicle.configuration("with_fairing").mass_kg == pytest.approx(750.0 * 1.03, rel=1e-15)
     controller = refly.controller
+    # The nominal trim schedule, by name, as the scenario runner passes it (not the dispersed
+    # vehicle's: the flight computer carries the nominal one).
+    assert controller["trim_schedule"] == "default" and "x_trim" not in controller
+    design = load_gains_yaml(controller["gains_file"])
     supervisor = SwitchingSupervisor(
-        law=SwitchingStateFeedback(load_gains_yaml(controller["gains_file"]), None),
-        x_trim=np.reshape(controller["x_trim"], (-1, 2)),
-        u_trim_rad=np.asarray(controller["u_trim_rad"]),
+        law=SwitchingStateFeedback(design, None),
+        operating_points=load_trim_schedule(controller["trim_schedule"]).with_mode_names(
+            design.mode_names, "refly"
+        ),
         u_limit_rad=controller["u_limit_rad"],
         trigger_phase=controller["trigger_phase"],
     )

@@ -13,6 +13,7 @@ from fairsep_common.design import Check, Design, SolverInfo
 from fairsep_common.feedback import SwitchingStateFeedback
 from fairsep_common.phases import DEFAULT_TRIGGER_PHASE, SeparationPhase
 from fairsep_common.supervisor import SwitchingSupervisor
+from fairsep_common.trim_schedule import load_trim_schedule
 from fairsep_sim.core.linear_batch import FactorTable, LinearBatchSimulation
 from fairsep_sim.core.scenario import UncertaintySpec, load_scenario
 from fairsep_sim.core.simulation import Simulation, SimulationError, simulate_closed_loop
@@ -115,9 +116,19 @@ def test_closed_loop_helper_switches_gains_at_the_phase() -> None:
 
 
 def _node_supervisor(
-    design: Design, sim: Simulation, trigger: int = DEFAULT_TRIGGER_PHASE
+    design: Design, sim: Simulation, trigger: int = DEFAULT_TRIGGER_PHASE, *, fixed: bool = False
 ) -> SwitchingSupervisor:
-    """The supervisor exactly as the controller node builds it (node defaults, scenario trim)."""
+    """The supervisor exactly as the controller node builds it (node defaults, scenario trim:
+    the scenario's trim schedule file as the node loads it, or with ``fixed`` / none the fixed
+    per-mode trim points)."""
+    if sim.scenario.trim_schedule is not None and not fixed:
+        schedule = load_trim_schedule(sim.scenario.trim_schedule)
+        return SwitchingSupervisor(
+            law=SwitchingStateFeedback(design, None),
+            operating_points=schedule.with_mode_names(design.mode_names, "test"),
+            u_limit_rad=math.radians(20.0),
+            trigger_phase=trigger,
+        )
     x_trim, u_trim = [], []
     for point in sim.operating_points:  # as Simulation.controller_operating_points gives them
         x_trim += [0.0, float(point.alpha_rad)]
@@ -145,16 +156,38 @@ def test_closed_loop_flies_the_node_supervisor_with_trim_and_saturation() -> Non
         for event in output.events:
             supervisor.on_separation_phase(event.phase)
         x = np.array([output.state.omega_z_rad_s, output.state.alpha_rad], dtype=float)
-        decisions.append(supervisor.decide(x, output.step, output.t_s))
+        decisions.append(
+            supervisor.decide(
+                x,
+                output.step,
+                output.t_s,
+                mach=output.state.mach,
+                dynamic_pressure_pa=output.state.dynamic_pressure_pa,
+            )
+        )
         return decisions[-1].delta_e_rad
 
     flown = sim.run(node)
     np.testing.assert_array_equal(result.delta_e_command_rad, flown.delta_e_command_rad)
     np.testing.assert_array_equal(result.omega_z_rad_s, flown.omega_z_rad_s)
-    # Trim flown about, switched with the gains at BOLT_FIRED (t0), and saturation applied.
+    # Trim flown about, switched with the gains at BOLT_FIRED (t0), and saturation applied. The
+    # scenario flies its trim schedule: at the initial condition it is the trim to 1e-15 rad.
+    assert supervisor.scheduled
     k0 = int(np.argmax(result.t_s >= 0.2))
     assert [d.mode for d in decisions[k0 - 1 : k0 + 1]] == [1, 2]
-    assert result.delta_e_command_rad[0] == sim.operating_points[0].delta_e_rad
+    assert result.delta_e_command_rad[0] == pytest.approx(
+        sim.operating_points[0].delta_e_rad, abs=1e-13
+    )
+    # The paper's fixed operating point (today's behaviour, kept available) flies as before.
+    fixed = simulate_closed_loop(
+        scenario, design, operating_points=sim.controller_trim(fixed=True), **options
+    )
+    fixed_given = simulate_closed_loop(
+        scenario, _node_supervisor(design, Simulation(scenario, **options), fixed=True), **options
+    )
+    np.testing.assert_array_equal(fixed.delta_e_command_rad, fixed_given.delta_e_command_rad)
+    assert fixed.delta_e_command_rad[0] == sim.operating_points[0].delta_e_rad
+    assert not np.array_equal(fixed.delta_e_command_rad, result.delta_e_command_rad)
     assert any(d.saturated for d in decisions)
     assert np.max(np.abs(result.delta_e_command_rad)) == math.radians(20.0)
     # The same from a supervisor given directly, and the switch phase is the trigger phase.
