@@ -2,7 +2,8 @@
 
 Every input either loads or raises a FairsepError subclass with one line naming the file or
 the key: never another exception. Plant files (mapping and bytes), the gains-file and design
-mapping parser (:func:`design_from_dict`), ``gain_set.*`` parameters and bag ``metadata.yaml``.
+mapping parser (:func:`design_from_dict`), ``gain_set.*`` parameters, trim schedule files and bag
+``metadata.yaml``.
 """
 
 from __future__ import annotations
@@ -19,6 +20,7 @@ from fairsep_common.bag.metadata import METADATA_FILE, find_mcap_file, read_meta
 from fairsep_common.design import design_from_dict
 from fairsep_common.gains_file import design_from_parameters, load_gains_yaml
 from fairsep_common.plant import load_plant, plant_from_mapping
+from fairsep_common.trim_schedule import OperatingPoints, load_trim_schedule, schedule_file_text
 from fuzz_strategies import FUZZ, documents, loads_or_refuses, values, yaml_bytes
 
 SRC = Path(__file__).resolve().parents[2] / "ros2_ws" / "src"
@@ -99,6 +101,39 @@ def test_gains_file_bytes_load_or_refuse(content: bytes) -> None:
 @given(st.dictionaries(st.text(max_size=30).map(lambda s: "gain_set." + s), values, max_size=6))
 def test_gain_set_parameters_load_or_refuse(parameters: dict[str, Any]) -> None:
     loads_or_refuses(lambda: design_from_parameters(parameters), "gain_set")
+
+
+#: A small valid trim schedule (2 Mach x 2 q nodes, two modes) as its file text and mapping.
+SCHEDULE_TEXT = schedule_file_text(
+    OperatingPoints(
+        ("with_fairing", "without_fairing"),
+        [5.0, 6.0],
+        [8.0e4, 1.0e5],
+        [[[[0.0, 0.06], [0.0, 0.05]], [[0.0, 0.055], [0.0, 0.045]]]] * 2,
+        [[[-0.05, -0.04], [-0.045, -0.035]]] * 2,
+        "fuzz",
+        "fuzz tables",
+    )
+)
+SCHEDULE = yaml.safe_load(SCHEDULE_TEXT)
+
+
+@FUZZ
+@given(documents(SCHEDULE))
+def test_trim_schedule_file_loads_or_refuses(document: Any) -> None:
+    with tempfile.TemporaryDirectory() as directory:
+        path = Path(directory) / "schedule.yaml"
+        path.write_text(yaml.safe_dump(document))
+        loads_or_refuses(lambda: load_trim_schedule(str(path)), str(path))
+
+
+@FUZZ
+@given(st.one_of(yaml_bytes(SCHEDULE_TEXT), st.binary(max_size=200)))
+def test_trim_schedule_bytes_load_or_refuse(content: bytes) -> None:
+    with tempfile.TemporaryDirectory() as directory:
+        path = Path(directory) / "schedule.yaml"
+        path.write_bytes(content)
+        loads_or_refuses(lambda: load_trim_schedule(str(path)), str(path))
 
 
 METADATA = {

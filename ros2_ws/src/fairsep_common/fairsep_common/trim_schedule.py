@@ -376,7 +376,7 @@ def _parse(data: Any, where: str) -> tuple[OperatingPoints, str]:
     for key in known:
         if key not in body:
             raise TrimScheduleError(f"{where}: field {key}: missing")
-    if list(body["state_order"]) != ["omega_z", "alpha"]:
+    if body["state_order"] != ["omega_z", "alpha"]:
         raise TrimScheduleError(f"{where}: field state_order must be [omega_z, alpha]")
     try:
         mach = np.asarray(body["mach"], dtype=np.float64).reshape(-1)
@@ -444,7 +444,8 @@ def load_trim_schedule(spec: str) -> OperatingPoints:
             text = Path(spec).read_text(encoding="utf-8")
         data = yaml.safe_load(text)
     except (OSError, UnicodeDecodeError, yaml.YAMLError) as error:
-        raise TrimScheduleError(f"{where}: cannot read the trim schedule ({error})") from None
+        reason = " ".join(str(error).split())  # one line (YAML errors span several)
+        raise TrimScheduleError(f"{where}: cannot read the trim schedule ({reason})") from None
     points, stated = _parse(data, where)
     if stated != points.id:
         raise TrimScheduleError(
