@@ -71,7 +71,7 @@ def settling(t: np.ndarray, deviation: np.ndarray, t0: float) -> float | None:
 def study(design: Design, phase: SeparationPhase) -> dict[str, Any]:
     """One run with the given trigger phase, reduced to the figures the docs quote."""
     scenario = load_scenario(SCENARIO)
-    x_trim, _ = Simulation(scenario).controller_operating_points()
+    points = Simulation(scenario).controller_trim()  # the operating points flown (the schedule)
     result: RunResult = simulate_closed_loop(scenario, design, switch_phase=int(phase))
     t = result.t_s
     t0 = float(scenario.separation_time_s)
@@ -79,7 +79,13 @@ def study(design: Design, phase: SeparationPhase) -> dict[str, Any]:
     mode = np.where(phase_at_state >= int(phase), 2, 1)  # the gains that answered each state
     mismatched = mode != result.configuration
     x = np.stack([result.omega_z_rad_s, result.alpha_rad], axis=1)
-    dx = x - x_trim[mode - 1]
+    x0 = np.array(
+        [
+            points.at(int(j), float(m), float(q))[0]
+            for j, m, q in zip(mode, result.mach, result.dynamic_pressure_pa, strict=True)
+        ]
+    )
+    dx = x - x0
     if design.P is None:
         raise SystemExit("trigger_study: the design has no Lyapunov matrix P")
     v = np.einsum("ki,ij,kj->k", dx, design.P, dx)
@@ -88,7 +94,7 @@ def study(design: Design, phase: SeparationPhase) -> dict[str, Any]:
         "trigger_phase": phase.name,
         "peak_omega_z_deg_s": math.degrees(float(np.max(np.abs(result.omega_z_rad_s[after])))),
         "settling_omega_z_s": settling(t, result.omega_z_rad_s, t0),
-        "settling_alpha_s": settling(t, result.alpha_rad - x_trim[1][1], t0),
+        "settling_alpha_s": settling(t, result.alpha_rad - x0[:, 1], t0),
         "peak_v_first_second": float(np.max(v[after & (t <= t0 + 1.0)])),
         "mismatch_window": None,
     }
