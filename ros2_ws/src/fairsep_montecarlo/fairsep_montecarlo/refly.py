@@ -129,7 +129,10 @@ def refly(
             "--duration-s", repr(float(simulator["duration_s"])),
             "--runs-dir", str(run_dir),
         ]  # fmt: skip
-        for name in ("x_trim", "u_trim_rad", "trigger_phase", "u_limit_rad"):
+        # The nominal operating points (the schedule by name, or fixed trims with their id),
+        # not the ones `scenario` would compute from the dispersed vehicle.
+        trims = ("trim_schedule", "x_trim", "u_trim_rad", "trim_id")
+        for name in (*(n for n in trims if n in controller), "trigger_phase", "u_limit_rad"):
             argv += ["--controller-param", f"{name}:={_param_text(controller[name])}"]
         print(f"montecarlo refly: run {run} -> {run_dir}", file=sys.stderr, flush=True)
         flown = subprocess.run(
