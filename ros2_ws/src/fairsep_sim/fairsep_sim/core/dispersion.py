@@ -375,8 +375,8 @@ METRICS: Final[Mapping[str, MetricSpec]] = {
         MetricSpec(
             "peak_alpha_dev_rad",
             "rad",
-            "max |alpha - alpha0_j| over the states at t >= t0, alpha0_j the controller's trim"
-            " alpha of the mode answering that state",
+            "max |alpha - alpha0_j| over the states at t >= t0, alpha0_j the nominal fixed trim"
+            " alpha (at the scenario's flight condition) of the mode answering that state",
         ),
         MetricSpec("peak_delta_e_rad", "rad", "max |delta_e| (elevator position) over t >= t0"),
         MetricSpec(
