@@ -119,7 +119,7 @@ def test_a_schedule_for_other_modes_is_refused() -> None:
 def test_the_shipped_schedule_loads_and_matches_its_id() -> None:
     schedule = load_trim_schedule("default")
     assert schedule.mode_names == ("with_fairing", "without_fairing")
-    assert schedule.scheduled and schedule.x0.shape[1:] == (7, 13, 2)
+    assert schedule.scheduled and schedule.x0.shape[1:] == (8, 17, 2)
     assert np.all(schedule.x0[:, :, :, 0] == 0.0)  # level trim: no pitch rate
 
 

@@ -65,16 +65,17 @@ def altitude_for_dynamic_pressure(model: LongitudinalModel, mach: float, q_pa: f
 def default_grid(vehicle: VehicleData) -> tuple[list[float], list[float]]:
     """The shipped grid: nodes through the vehicle's reference trim point (M0, q0).
 
-    Mach M0 - 1.0 .. M0 + 0.2 in steps of 0.2, q from 0.6 q0 to 1.2 q0 in steps of 0.05 q0
+    Mach M0 - 1.0 .. M0 + 0.4 in steps of 0.2, q from 0.6 q0 to 1.4 q0 in steps of 0.05 q0
     (the 40 s unpowered flight of ``separation-nonlinear`` stays inside: Mach 5.60 -> 5.20,
-    q 103.8 -> about 93 kPa).
+    q 103.8 -> about 92 kPa; so do the example Monte Carlo campaign's dispersed starts,
+    Mach 5.4-5.8 at 20-22 km, q up to 1.26 q0).
     """
     model = LongitudinalModel(vehicle, vehicle.atmosphere())
     air = model.atmosphere.properties(vehicle.trim_altitude_m)
     speed = vehicle.trim_mach * air.speed_of_sound_m_s
     q0 = 0.5 * air.density_kg_m3 * speed * speed
-    mach = [round(vehicle.trim_mach + 0.2 * k, 12) for k in range(-5, 2)]
-    q = [q0 * (1.0 + 0.05 * k) for k in range(-8, 5)]
+    mach = [round(vehicle.trim_mach + 0.2 * k, 12) for k in range(-5, 3)]
+    q = [q0 * (1.0 + 0.05 * k) for k in range(-8, 9)]
     return mach, q
 
 
