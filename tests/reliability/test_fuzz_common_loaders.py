@@ -12,6 +12,7 @@ import tempfile
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 import yaml
 from hypothesis import given
 from hypothesis import strategies as st
@@ -107,10 +108,10 @@ def test_gain_set_parameters_load_or_refuse(parameters: dict[str, Any]) -> None:
 SCHEDULE_TEXT = schedule_file_text(
     OperatingPoints(
         ("with_fairing", "without_fairing"),
-        [5.0, 6.0],
-        [8.0e4, 1.0e5],
-        [[[[0.0, 0.06], [0.0, 0.05]], [[0.0, 0.055], [0.0, 0.045]]]] * 2,
-        [[[-0.05, -0.04], [-0.045, -0.035]]] * 2,
+        np.array([5.0, 6.0]),
+        np.array([8.0e4, 1.0e5]),
+        np.array([[[[0.0, 0.06], [0.0, 0.05]], [[0.0, 0.055], [0.0, 0.045]]]] * 2),
+        np.array([[[-0.05, -0.04], [-0.045, -0.035]]] * 2),
         "fuzz",
         "fuzz tables",
     )

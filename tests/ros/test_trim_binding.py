@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import subprocess
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pytest
@@ -48,7 +49,7 @@ def gains_file(tmp_path_factory: pytest.TempPathFactory) -> Path:
     return path
 
 
-def _controller(ros: RosTestEnv, gains_file: Path, *extra: Parameter) -> ControllerNode:
+def _controller(ros: RosTestEnv, gains_file: Path, *extra: Parameter[Any]) -> ControllerNode:
     return ros.adopt(
         ControllerNode(
             context=ros.context,
