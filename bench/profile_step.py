@@ -47,6 +47,7 @@ from fairsep_common.integrity import PhaseGuard, SourceGuard
 from fairsep_common.ros.topics import SEPARATION_TOPIC, STATE_TOPIC
 from fairsep_control.controller_node import ControllerNode
 from fairsep_control.core.synthesis import load_design_request, synthesize_request
+from fairsep_msgs.msg import ElevatorCommand
 from fairsep_sim.core.scenario import load_scenario
 from fairsep_sim.core.simulation import Simulation, StepOutput, closed_loop_supervisor
 from fairsep_sim.simulator_node import SimulatorNode
@@ -159,6 +160,7 @@ def stand_in_controller(supervisor: Any, design_id: str) -> SimpleNamespace:
         supervisor=supervisor,
         design=SimpleNamespace(id=design_id),
         command_pub=_NullPublisher(),
+        _command_out=ElevatorCommand(),
         status_pub=_NullPublisher(),
         diagnostics_pub=_NullPublisher(),
         status_period_steps=10,
@@ -176,6 +178,7 @@ def stand_in_controller(supervisor: Any, design_id: str) -> SimpleNamespace:
     )
     node._publish_status = lambda *a: ControllerNode._publish_status(node, *a)  # type: ignore[arg-type]
     node._publish_diagnostics = lambda *a: ControllerNode._publish_diagnostics(node, *a)  # type: ignore[arg-type]
+    node._refused = lambda *a: ControllerNode._refused(node, *a)  # type: ignore[arg-type]
     return node
 
 

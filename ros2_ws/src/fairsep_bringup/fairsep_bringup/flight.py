@@ -42,7 +42,14 @@ from fairsep_common.ros.parameters import params_files as params_files_in
 from fairsep_control.controller_node import ControllerNode
 from fairsep_sim.simulator_node import FINAL_DELIVERY_S, Phase, SimulatorNode
 
-__all__ = ["bad_input_line", "deliver", "fly", "main"]
+__all__ = ["LOCKSTEP_HOUSEKEEPING_PERIOD_S", "bad_input_line", "deliver", "fly", "main"]
+
+#: Wall time between two housekeeping spins of a lockstep flight [s]. Housekeeping serves only
+#: parameter services, timers (progress, command timeout, departure), /clock and QoS events;
+#: each spin rebuilds rclpy's wait set over both nodes' entities (~0.5 ms), which at the
+#: default 20 ms cost ~10 % of the composed loop. A lockstep step waits for nothing on a clock,
+#: so 10 Hz is enough; realtime keeps the default (its schedule relies on it).
+LOCKSTEP_HOUSEKEEPING_PERIOD_S = 0.1
 
 
 def bad_input_line(node_name: str, error: BaseException) -> str:
@@ -93,7 +100,10 @@ def fly(simulator: SimulatorNode, controller: ControllerNode) -> int:
     executor = make_executor()
     executor.add_node(simulator)
     executor.add_node(controller)
-    loop = HotLoop(simulator, executor)
+    if simulator.mode == "lockstep":
+        loop = HotLoop(simulator, executor, LOCKSTEP_HOUSEKEEPING_PERIOD_S)
+    else:
+        loop = HotLoop(simulator, executor)
     priority = max(
         simulator.realtime_priority if simulator.mode == "realtime" else 0,
         controller.realtime_priority,

@@ -49,6 +49,7 @@ __all__ = [
     "SCHEDULE_PRESETS",
     "OperatingPoints",
     "TrimScheduleError",
+    "bilinear",
     "bracket",
     "interpolate",
     "load_trim_schedule",
@@ -89,8 +90,15 @@ def interpolate(
     table: FloatArray, mach_grid: FloatArray, q_grid: FloatArray, mach: float, q_pa: float
 ) -> float:
     """Bilinear, edge-clamped value of ``table`` (n_mach x n_q) at (Mach, q) (module docstring)."""
-    i0, i1, t = bracket(mach_grid, mach)
-    k0, k1, s = bracket(q_grid, q_pa)
+    return bilinear(table, bracket(mach_grid, mach), bracket(q_grid, q_pa))
+
+
+def bilinear(
+    table: FloatArray, mach_at: tuple[int, int, float], q_at: tuple[int, int, float]
+) -> float:
+    """``table`` (n_mach x n_q) at the brackets (i0, i1, t) in Mach and (k0, k1, s) in q."""
+    i0, i1, t = mach_at
+    k0, k1, s = q_at
     low = (1.0 - t) * table[i0, k0] + t * table[i1, k0]
     high = (1.0 - t) * table[i0, k1] + t * table[i1, k1]
     return float((1.0 - s) * low + s * high)
@@ -256,17 +264,15 @@ class OperatingPoints:
         j = min(mode, self.n_modes) - 1
         if not self.scheduled:
             return np.asarray(self.x0[j, 0, 0]), float(self.u0_rad[j, 0, 0])
+        # interpolate() of every table, its two brackets found once (the same arithmetic).
+        mach_at = bracket(self.mach_grid, mach)
+        q_at = bracket(self.dynamic_pressure_grid_pa, q_pa)
+        tables = self.x0[j]
         x0 = np.array(
-            [
-                interpolate(
-                    self.x0[j, :, :, n], self.mach_grid, self.dynamic_pressure_grid_pa, mach, q_pa
-                )
-                for n in range(self.x0.shape[3])
-            ],
+            [bilinear(tables[:, :, n], mach_at, q_at) for n in range(self.x0.shape[3])],
             dtype=np.float64,
         )
-        u0 = interpolate(self.u0_rad[j], self.mach_grid, self.dynamic_pressure_grid_pa, mach, q_pa)
-        return x0, u0
+        return x0, bilinear(self.u0_rad[j], mach_at, q_at)
 
     def fixed_rows(self) -> tuple[FloatArray, FloatArray]:
         """(x_trim rows, u_trim) of fixed points (for a scheduled one: its first node's)."""

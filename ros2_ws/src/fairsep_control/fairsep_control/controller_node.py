@@ -261,6 +261,7 @@ class ControllerNode(Node):
         self.command_pub = self.create_publisher(
             ElevatorCommand, ELEVATOR_COMMAND_TOPIC, stream_publisher_qos()
         )
+        self._command_out = ElevatorCommand()  # _on_state refills and publishes it
         self.status_pub = self.create_publisher(
             ControllerStatus, CONTROLLER_STATUS_TOPIC, stream_publisher_qos()
         )
@@ -435,7 +436,7 @@ class ControllerNode(Node):
             dynamic_pressure_pa=state.dynamic_pressure,
         )
 
-        command = ElevatorCommand()
+        command = self._command_out  # refilled every state (publish converts it at once)
         command.header = state.header
         command.step = state.step
         command.delta_e = decision.delta_e_rad

@@ -269,6 +269,9 @@ class SimulatorNode(Node):
             SeparationEvent, SEPARATION_TOPIC, separation_qos()
         )
         self.clock_pub = self.create_publisher(Clock, CLOCK_TOPIC, clock_qos())
+        #: The messages _publish_stream refills and publishes every step.
+        self._clock_out = Clock()
+        self._state_out = VehicleState()
         self.separation_phase_pub = self.create_publisher(
             SeparationEvent, SEPARATION_PHASE_TOPIC, latched_qos()
         )
@@ -631,12 +634,17 @@ class SimulatorNode(Node):
 
     def _publish_stream(self, output: StepOutput) -> None:
         stamp = time_msg(output.t_s)
-        self.clock_pub.publish(Clock(clock=stamp))
+        # One Clock and one VehicleState object, refilled every step: publish converts the
+        # message synchronously, so reuse is safe, and a fresh message per step cost its
+        # constructor (every field's default, a Header and a Time built only to be replaced).
+        clock = self._clock_out
+        clock.clock = stamp
+        self.clock_pub.publish(clock)
         self.current = output
         self.phase = Phase.AWAITING_COMMAND
         self._published_at = time.monotonic()
         self._state_published_at[output.step] = self._published_at
-        state = self._state_msg(output, stamp)
+        state = self._state_msg(output, stamp, self._state_out)
         state.separation_phase = self.separation_phase
         self.state_pub.publish(state)
         # The disturbance is informational (nobody waits for it): published after the state
@@ -771,9 +779,14 @@ class SimulatorNode(Node):
 
     # --- messages -----------------------------------------------------------------------------
     @staticmethod
-    def _state_msg(output: StepOutput, stamp: Time) -> VehicleState:
+    def _state_msg(
+        output: StepOutput, stamp: Time, msg: VehicleState | None = None
+    ) -> VehicleState:
+        """The VehicleState of ``output``: filled into ``msg`` (every field but
+        ``separation_phase``, which the caller sets) or into a new message if None."""
         state = output.state
-        msg = VehicleState()
+        if msg is None:
+            msg = VehicleState()
         msg.header.stamp = stamp
         msg.header.frame_id = "body"
         msg.step = output.step
