@@ -236,7 +236,7 @@ class SwitchingSupervisor:
         return False
 
     def _check(self, x: NDArray[np.float64], age_s: float | None, mach: float, q_pa: float) -> str:
-        if not np.all(np.isfinite(x)):
+        if not all(map(math.isfinite, x.tolist())):  # np.all(np.isfinite(x)), without numpy
             return "non-finite state"
         if self._points.scheduled and not (math.isfinite(mach) and math.isfinite(q_pa)):
             return "non-finite flight condition (mach, dynamic_pressure) for the trim schedule"

@@ -627,19 +627,19 @@ class Simulation:
                 else (0.0,) * (self.uncertainty_shape[0] * self.uncertainty_shape[1])
             )
         else:
-            x = z[:6]
-            alpha_rad, mach, dynamic_pressure_pa = self._model.flight_condition(x)
+            alpha_rad, mach, dynamic_pressure_pa = self._model.flight_condition(z[:6])
+            values = z.tolist()  # the same doubles as float(z[i]), in one call
             state = VehicleStateData(
-                omega_z_rad_s=float(x[3]),
+                omega_z_rad_s=values[3],
                 alpha_rad=alpha_rad,
-                pitch_rad=float(x[2]),
-                flight_path_angle_rad=float(x[1]),
-                speed_m_s=float(x[0]),
-                altitude_m=float(x[4]),
-                downrange_m=float(x[5]),
+                pitch_rad=values[2],
+                flight_path_angle_rad=values[1],
+                speed_m_s=values[0],
+                altitude_m=values[4],
+                downrange_m=values[5],
                 mach=mach,
                 dynamic_pressure_pa=dynamic_pressure_pa,
-                delta_e_rad=float(z[6]),
+                delta_e_rad=values[6],
                 configuration=configuration,
             )
             flat = ()
