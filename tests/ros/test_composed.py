@@ -201,3 +201,27 @@ def test_flight_refuses_bad_input_in_one_line(
     assert len(lines) == 1, result.stderr
     assert lines[0].startswith(expected), lines[0]
     assert "Traceback" not in result.stdout + result.stderr
+
+
+def test_a_refilled_state_message_serialises_as_a_fresh_one() -> None:
+    # The simulator refills one VehicleState every step (no constructor per step): each
+    # refilled message must be the fresh message's CDR, whatever the previous step left in it.
+    from rclpy.serialization import serialize_message  # noqa: PLC0415
+
+    from fairsep_common.ros.stamps import time_msg  # noqa: PLC0415
+    from fairsep_sim.core.scenario import load_scenario  # noqa: PLC0415
+    from fairsep_sim.core.simulation import Simulation  # noqa: PLC0415
+    from fairsep_sim.simulator_node import SimulatorNode  # noqa: PLC0415
+
+    sim = Simulation(load_scenario("separation-nonlinear"))
+    outputs = [sim.reset()]
+    outputs += [sim.step(0.01 * (k % 7 - 3)) for k in range(200)]
+    reused = SimulatorNode._state_msg(outputs[-1], time_msg(outputs[-1].t_s))
+    reused.separation_phase = 4
+    for output in outputs:
+        stamp = time_msg(output.t_s)
+        refilled = SimulatorNode._state_msg(output, stamp, reused)
+        fresh = SimulatorNode._state_msg(output, stamp)
+        assert refilled is reused
+        refilled.separation_phase = fresh.separation_phase = output.step % 3
+        assert serialize_message(refilled) == serialize_message(fresh)

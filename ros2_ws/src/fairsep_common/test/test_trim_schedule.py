@@ -123,6 +123,26 @@ def test_the_shipped_schedule_loads_and_matches_its_id() -> None:
     assert np.all(schedule.x0[:, :, :, 0] == 0.0)  # level trim: no pitch rate
 
 
+def test_at_is_interpolate_of_every_table_to_the_bit() -> None:
+    # at() finds the two brackets once for all tables; the values must be interpolate()'s.
+    schedule = load_trim_schedule("default")
+    mach_grid, q_grid = schedule.mach_grid, schedule.dynamic_pressure_grid_pa
+    rng = np.random.default_rng(7)
+    machs = [*mach_grid, *rng.uniform(mach_grid[0] - 0.5, mach_grid[-1] + 0.5, 40), math.nan]
+    qs = [*q_grid[::4], *rng.uniform(q_grid[0] * 0.8, q_grid[-1] * 1.2, 10), math.inf]
+    for mode in (1, 2):
+        j = mode - 1
+        for mach in machs:
+            for q in qs:
+                x0, u0 = schedule.at(mode, float(mach), float(q))
+                expected = [
+                    interpolate(schedule.x0[j, :, :, n], mach_grid, q_grid, float(mach), float(q))
+                    for n in range(schedule.x0.shape[3])
+                ]
+                assert x0.tolist() == expected
+                assert u0 == interpolate(schedule.u0_rad[j], mach_grid, q_grid, mach, q)
+
+
 class _Law:
     """u = K x with K = [1, 2] in every mode; V = |x|^2 (a stand-in for the certified law)."""
 
