@@ -14,7 +14,8 @@ take finds it and runs the controller's callback, which publishes the command; t
 command subscription, taken next in the same pass, finds that and flies the step. When nothing is
 pending (a message not there yet) the loop waits in a real wait set on all of those
 subscriptions, never spins. Housekeeping (parameter services, timers, /clock, QoS events) of both
-nodes is served by one executor at the hot loop's rate, as in each process of the other layout.
+nodes is served by one executor: every 20 ms in realtime, as in each process of the other
+layout, every 100 ms in lockstep (``LOCKSTEP_HOUSEKEEPING_PERIOD_S``).
 
 Parameters: one params file keyed by node name (``simulator:`` / ``controller:``), e.g.::
 
