@@ -116,7 +116,14 @@ def in_process(scenario_name: str, repeats: int) -> None:
         supervisor.on_separation_phase(event.phase)
     states = [np.array([o.state.omega_z_rad_s, o.state.alpha_rad]) for o in outputs]
     decide_us = median_us(
-        lambda k: supervisor.decide(states[k], outputs[k].step, outputs[k].t_s), repeats
+        lambda k: supervisor.decide(
+            states[k],
+            outputs[k].step,
+            outputs[k].t_s,
+            mach=outputs[k].state.mach,
+            dynamic_pressure_pa=outputs[k].state.dynamic_pressure_pa,
+        ),
+        repeats,
     )
     node = stand_in_controller(supervisor, design.id)
     messages = [SimulatorNode._state_msg(o, s) for o, s in zip(outputs, stamps, strict=True)]
