@@ -14,7 +14,8 @@ take finds it and runs the controller's callback, which publishes the command; t
 command subscription, taken next in the same pass, finds that and flies the step. When nothing is
 pending (a message not there yet) the loop waits in a real wait set on all of those
 subscriptions, never spins. Housekeeping (parameter services, timers, /clock, QoS events) of both
-nodes is served by one executor at the hot loop's rate, as in each process of the other layout.
+nodes is served by one executor: every 20 ms in realtime, as in each process of the other
+layout, every 100 ms in lockstep (``LOCKSTEP_HOUSEKEEPING_PERIOD_S``).
 
 Parameters: one params file keyed by node name (``simulator:`` / ``controller:``), e.g.::
 
@@ -42,7 +43,14 @@ from fairsep_common.ros.parameters import params_files as params_files_in
 from fairsep_control.controller_node import ControllerNode
 from fairsep_sim.simulator_node import FINAL_DELIVERY_S, Phase, SimulatorNode
 
-__all__ = ["bad_input_line", "deliver", "fly", "main"]
+__all__ = ["LOCKSTEP_HOUSEKEEPING_PERIOD_S", "bad_input_line", "deliver", "fly", "main"]
+
+#: Wall time between two housekeeping spins of a lockstep flight [s]. Housekeeping serves only
+#: parameter services, timers (progress, command timeout, departure), /clock and QoS events;
+#: each spin rebuilds rclpy's wait set over both nodes' entities (~0.5 ms), which at the
+#: default 20 ms cost ~10 % of the composed loop. A lockstep step waits for nothing on a clock,
+#: so 10 Hz is enough; realtime keeps the default (its schedule relies on it).
+LOCKSTEP_HOUSEKEEPING_PERIOD_S = 0.1
 
 
 def bad_input_line(node_name: str, error: BaseException) -> str:
@@ -93,7 +101,10 @@ def fly(simulator: SimulatorNode, controller: ControllerNode) -> int:
     executor = make_executor()
     executor.add_node(simulator)
     executor.add_node(controller)
-    loop = HotLoop(simulator, executor)
+    if simulator.mode == "lockstep":
+        loop = HotLoop(simulator, executor, LOCKSTEP_HOUSEKEEPING_PERIOD_S)
+    else:
+        loop = HotLoop(simulator, executor)
     priority = max(
         simulator.realtime_priority if simulator.mode == "realtime" else 0,
         controller.realtime_priority,
