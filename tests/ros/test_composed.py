@@ -205,10 +205,14 @@ def test_flight_refuses_bad_input_in_one_line(
 
 def test_a_refilled_state_message_serialises_as_a_fresh_one() -> None:
     # The simulator refills one VehicleState every step (no constructor per step): each
-    # refilled message must be the fresh message's CDR, whatever the previous step left in it.
-    from rclpy.serialization import serialize_message  # noqa: PLC0415
+    # refilled message must carry exactly the fresh message's content, whatever the previous
+    # step left in it. Compared field by field and through a CDR round trip, not as raw bytes:
+    # rmw_serialize leaves CDR alignment padding unwritten (its buffer is not zeroed), so two
+    # serialisations of equal messages may differ in padding bytes (seen in a fresh-clone run).
+    from rclpy.serialization import deserialize_message, serialize_message  # noqa: PLC0415
 
     from fairsep_common.ros.stamps import time_msg  # noqa: PLC0415
+    from fairsep_msgs.msg import VehicleState  # noqa: PLC0415
     from fairsep_sim.core.scenario import load_scenario  # noqa: PLC0415
     from fairsep_sim.core.simulation import Simulation  # noqa: PLC0415
     from fairsep_sim.simulator_node import SimulatorNode  # noqa: PLC0415
@@ -224,4 +228,5 @@ def test_a_refilled_state_message_serialises_as_a_fresh_one() -> None:
         fresh = SimulatorNode._state_msg(output, stamp)
         assert refilled is reused
         refilled.separation_phase = fresh.separation_phase = output.step % 3
-        assert serialize_message(refilled) == serialize_message(fresh)
+        assert refilled == fresh
+        assert deserialize_message(serialize_message(refilled), VehicleState) == fresh
