@@ -17,6 +17,7 @@ import numpy as np
 import numpy.typing as npt
 from numba.np.unsafe.ndarray import to_fixed_tuple
 
+from fairsep_common import trim_schedule
 from fairsep_sim.core.atmosphere import EARTH_RADIUS_M, STANDARD_GRAVITY_M_S2
 from fairsep_sim.core.kernel import (
     _BAD_ALTITUDE,
@@ -199,18 +200,9 @@ def _settling(
     return t_next - t_from_s
 
 
-@_inlined
-def _bracket(grid: FloatArray, value: float) -> tuple[int, int, float]:
-    """fairsep_common.trim_schedule.bracket, the same operations in the same order."""
-    n = grid.shape[0]
-    if n <= 1 or not value > grid[0]:
-        return 0, 0, 0.0
-    if not value < grid[n - 1]:
-        return n - 1, n - 1, 0.0
-    i = 0
-    while i < n - 2 and not value < grid[i + 1]:
-        i += 1
-    return i, i + 1, (value - grid[i]) / (grid[i + 1] - grid[i])
+_bracket = numba.njit(inline="always")(trim_schedule.bracket)
+"""fairsep_common.trim_schedule.bracket: its own source compiled, inlined into the cached callers
+(no disk cache of its own), so the batch path brackets exactly as the supervisor does."""
 
 
 @_inlined
