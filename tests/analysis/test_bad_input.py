@@ -13,6 +13,7 @@ import pytest
 from mcap.reader import make_reader
 
 from fairsep_common.exit_codes import EXIT_INCOMPLETE, EXIT_INVALID_INPUT
+from fairsep_common.ros.topics import STATE_TOPIC
 
 from .conftest import ANALYZE, copy_run, rewrite_bag
 
@@ -82,9 +83,14 @@ def test_overwritten_bytes_stop_at_the_corrupt_chunk(linear_run: Path, tmp_path:
     with mcap.open("rb") as stream:
         summary = make_reader(stream).get_summary()
     assert summary is not None
+    # Damage a chunk after the first one holding states, so that some states come before it:
+    # the recorder may flush a chunk with the latched GainSet alone first, and how many chunks a
+    # 2 s flight fills depends on timing (the middle chunk by count was once the first state one).
+    (state_channel,) = [c.id for c in summary.channels.values() if c.topic == STATE_TOPIC]
     chunks = sorted(summary.chunk_indexes, key=lambda c: c.chunk_start_offset)
-    assert len(chunks) >= 3
-    target = chunks[len(chunks) // 2]  # a chunk in the middle of the flight
+    with_states = [c for c in chunks if state_channel in c.message_index_offsets]
+    assert len(with_states) >= 2, [c.message_index_offsets for c in chunks]
+    target = with_states[max(len(with_states) // 2, 1)]  # in the middle of the flight
     middle = target.chunk_start_offset + target.chunk_length // 2
     data = bytearray(mcap.read_bytes())
     data[middle : middle + 64] = b"\xa5" * 64
