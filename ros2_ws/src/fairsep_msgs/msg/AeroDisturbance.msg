@@ -12,3 +12,9 @@ float64 bolt_torque           # explosive-bolt pitching torque pulse [N m]
 float64[] uncertainty_factor  # F(t) of Delta A = D F E, row-major, |F| <= 1 [-]
 uint32 uncertainty_rows       # rows of F (columns of D)
 uint32 uncertainty_cols       # columns of F (rows of E)
+# The loads' direct contribution to the linear state's rates at this state (docs/mismatch.md,
+# "Input-to-state bound"): the rates of [omega_z, alpha] with these loads minus without them,
+# everything else (state, elevator, configuration) equal. Nonlinear plant: (q S L delta_c_mz +
+# bolt_torque) / J_z and -q S delta_c_l / (m V); linear plant: its w(t). Zero without loads.
+float64 state_rate_omega_z    # [rad/s^2]
+float64 state_rate_alpha      # [rad/s]

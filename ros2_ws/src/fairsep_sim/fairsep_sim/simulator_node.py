@@ -818,6 +818,8 @@ class SimulatorNode(Node):
         msg.bolt_torque = disturbance.bolt_torque_nm
         msg.uncertainty_factor = [float(v) for v in disturbance.uncertainty_factor]
         msg.uncertainty_rows, msg.uncertainty_cols = disturbance.uncertainty_shape
+        msg.state_rate_omega_z = disturbance.state_rate_omega_z_rad_s2
+        msg.state_rate_alpha = disturbance.state_rate_alpha_rad_s
         return msg
 
     @staticmethod

@@ -52,7 +52,7 @@ from fairsep_sim.core.kernel import NonlinearStepKernel, kernel_supports
 from fairsep_sim.core.scenario import MAX_DURATION_S, Scenario
 from fairsep_sim.core.separation import SeparationSequence
 from fairsep_sim.core.uncertainty import UncertaintyProfile
-from fairsep_sim.core.vehicle import VehicleData, load_vehicle
+from fairsep_sim.core.vehicle import ConfigurationData, VehicleData, load_vehicle
 
 __all__ = [
     "DisturbanceData",
@@ -64,6 +64,7 @@ __all__ = [
     "StepOutput",
     "VehicleStateData",
     "closed_loop_supervisor",
+    "load_state_rates",
     "simulate_closed_loop",
 ]
 
@@ -103,6 +104,38 @@ class DisturbanceData:
     bolt_torque_nm: float
     uncertainty_factor: tuple[float, ...]
     uncertainty_shape: tuple[int, int]
+    #: The loads' direct contribution to d omega_z / dt at this state [rad/s^2]
+    #: (:func:`load_state_rates`).
+    state_rate_omega_z_rad_s2: float = 0.0
+    #: The loads' direct contribution to d alpha / dt at this state [rad/s].
+    state_rate_alpha_rad_s: float = 0.0
+
+
+def load_state_rates(
+    config: ConfigurationData,
+    speed_m_s: float,
+    dynamic_pressure_pa: float,
+    *,
+    delta_c_l: float,
+    delta_c_mz: float,
+    bolt_torque_nm: float,
+) -> tuple[float, float]:
+    """The separation loads' direct contribution to the short-period state's rates.
+
+    From eq. 8 (corrected, :mod:`fairsep_sim.core.longitudinal`): the loads enter
+    J_z d omega_z/dt through q S L delta_c_mz + M_bolt, and d alpha/dt = omega_z - d theta/dt
+    through -q S delta_c_l / (m V) (the lift increment bends the path). delta_c_d acts on the
+    speed only, which is not a state of the linear model. The same mapping is the linear plant's
+    w(t) (:class:`_LinearBackend`, at its operating V and q).
+
+    Returns:
+        (d omega_z/dt [rad/s^2], d alpha/dt [rad/s]) added by the loads.
+    """
+    area = config.reference_area_m2
+    moment_nm = dynamic_pressure_pa * area * config.reference_length_m * delta_c_mz
+    omega_rate = (moment_nm + bolt_torque_nm) / config.inertia_zz_kg_m2
+    alpha_rate = -dynamic_pressure_pa * area * delta_c_l / (config.mass_kg * speed_m_s)
+    return omega_rate, alpha_rate
 
 
 @dataclass(frozen=True)
@@ -649,6 +682,18 @@ class Simulation:
             * config.reference_length_m
             * loads.delta_c_mz
         )
+        rate_omega, rate_alpha = (
+            load_state_rates(
+                config,
+                state.speed_m_s,
+                state.dynamic_pressure_pa,
+                delta_c_l=loads.delta_c_l,
+                delta_c_mz=loads.delta_c_mz,
+                bolt_torque_nm=loads.bolt_torque_nm,
+            )
+            if loads.delta_c_l or loads.delta_c_mz or loads.bolt_torque_nm
+            else (0.0, 0.0)
+        )
         disturbance = DisturbanceData(
             delta_c_l=loads.delta_c_l,
             delta_c_d=loads.delta_c_d,
@@ -658,6 +703,8 @@ class Simulation:
             bolt_torque_nm=loads.bolt_torque_nm,
             uncertainty_factor=flat,
             uncertainty_shape=self.uncertainty_shape,
+            state_rate_omega_z_rad_s2=rate_omega,
+            state_rate_alpha_rad_s=rate_alpha,
         )
         return StepOutput(
             step=self._step, t_s=t_s, state=state, disturbance=disturbance, events=events
