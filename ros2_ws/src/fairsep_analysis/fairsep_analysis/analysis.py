@@ -48,6 +48,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
+from fairsep_analysis.iss import EPS_GRID_1_S, interval_inputs, iss_bound
 from fairsep_common.bag.reader import FlightLog
 from fairsep_common.errors import FairsepError
 from fairsep_common.phases import PHASE_NAMES, SeparationPhase
@@ -308,6 +309,10 @@ class _Disturbances:
     moment_z: FloatArray
     bolt: FloatArray
     f_norm: FloatArray
+    #: The loads' direct state rates g_w = (d omega_z', d alpha') per state (nan: unknown).
+    rate_omega: FloatArray = field(default_factory=lambda: np.zeros(0))
+    rate_alpha: FloatArray = field(default_factory=lambda: np.zeros(0))
+    rates_recorded: bool = False
 
     def loads_zero(self) -> BoolArray:
         """Where every separation load (coefficient increments, moment, bolt torque) is zero."""
@@ -347,6 +352,11 @@ class _Lyapunov:
     bound: FloatArray
     violation: BoolArray
     mismatch_windows: list[dict[str, Any]] = field(default_factory=list)
+    #: The ISS bound (module docstring) where it was evaluated (nan elsewhere), its violations.
+    iss_bound: FloatArray = field(default_factory=lambda: np.zeros(0))
+    iss_violation: BoolArray = field(default_factory=lambda: np.zeros(0, dtype=bool))
+    #: The ISS bound on the decay check's own stretches (drift input only; nan elsewhere).
+    iss_drift_bound: FloatArray = field(default_factory=lambda: np.zeros(0))
 
     @classmethod
     def not_evaluated(cls, n_steps: int) -> _Lyapunov:
@@ -356,6 +366,9 @@ class _Lyapunov:
             np.full(n_steps, np.nan),
             np.full(n_steps, np.nan),
             np.zeros(n_steps, dtype=bool),
+            iss_bound=np.full(n_steps, np.nan),
+            iss_violation=np.zeros(n_steps, dtype=bool),
+            iss_drift_bound=np.full(n_steps, np.nan),
         )
 
 
@@ -436,7 +449,26 @@ def _align_disturbances(log: FlightLog, states: _States) -> _Disturbances:
         if f_norm_all.size
         else np.where(has_disturbance, 0.0, np.nan)
     )
-    return _Disturbances(delta_c_l, delta_c_d, delta_c_y, delta_c_mz, moment_z, bolt, f_norm)
+    recorded = log.disturbance_state_rates_recorded
+    if recorded:
+        rate_omega = dist(log.disturbance_state_rate_omega_z)
+        rate_alpha = dist(log.disturbance_state_rate_alpha)
+    else:  # an older bag: the loads' rates are unknown (zero where no load acts)
+        zero = (delta_c_l == 0) & (delta_c_mz == 0) & (bolt == 0)
+        rate_omega = np.where(zero, 0.0, np.nan)
+        rate_alpha = rate_omega.copy()
+    return _Disturbances(
+        delta_c_l,
+        delta_c_d,
+        delta_c_y,
+        delta_c_mz,
+        moment_z,
+        bolt,
+        f_norm,
+        rate_omega=rate_omega,
+        rate_alpha=rate_alpha,
+        rates_recorded=recorded,
+    )
 
 
 def _saturated(commands: _Commands, u_limit: float) -> BoolArray:
@@ -787,8 +819,165 @@ def _decay_bound_check(  # noqa: PLR0917 - the aligned streams of one flight
         "max_excess": max((float(v["max_excess"]) for v in violations), default=None),
         "bound_holds": not violations,
     }
-    windows = _mismatch_windows(states, commands, mismatched, undisturbed, gains, options)
-    return _Lyapunov(certificate, series_v, bound, violation_mask, windows)
+    iss_ok = (
+        f_ok
+        & has_command
+        & ~saturated
+        & ~commands.hold
+        & np.isfinite(series_v)
+        & np.isfinite(disturbances.rate_omega)
+        & np.isfinite(disturbances.rate_alpha)
+    )
+    load_rates = np.stack([disturbances.rate_omega, disturbances.rate_alpha], axis=1)
+    iss = _Iss(x0=x0, v=series_v, load_rates=load_rates, ok=iss_ok, loads_zero=loads_zero, P=P)
+    iss_free = iss_ok & ~mismatched
+    iss_start = iss_free & (~np.concatenate([[False], iss_free[:-1]]) | change)
+    iss_series, iss_violation, iss_certificate = _iss_check(
+        states, mode, iss, iss_free, iss_start, -rate, options
+    )
+    iss_certificate["loads_input"] = (
+        "AeroDisturbance.state_rate_omega_z / state_rate_alpha"
+        if disturbances.rates_recorded
+        else "not recorded (an older bag): steps under loads are not ISS-checked"
+    )
+    # The same ISS form on exactly the decay check's stretches (same t_s; loads are zero there,
+    # so the input is the drift alone): what the moving operating point explains of V.
+    drift_series, drift_violation, drift_certificate = _iss_check(
+        states, mode, iss, free, start, -rate, options
+    )
+    drift_certificate["on_decay_violations"] = [
+        _iss_on_interval(t, v, series_v, drift_series, drift_violation, v_floor) for v in violations
+    ][: options.max_listed_violations]
+    iss_certificate["on_decay_stretches"] = drift_certificate
+    certificate["iss"] = iss_certificate
+    windows = _mismatch_windows(
+        states, commands, mismatched, undisturbed, gains, options, iss, iss_series, iss_violation
+    )
+    return _Lyapunov(
+        certificate,
+        series_v,
+        bound,
+        violation_mask,
+        windows,
+        iss_bound=iss_series,
+        iss_violation=iss_violation,
+        iss_drift_bound=drift_series,
+    )
+
+
+@dataclass(frozen=True)
+class _Iss:
+    """What the ISS bound needs per step: x0 flown, V about it, g_w, where the model applies."""
+
+    x0: FloatArray
+    v: FloatArray
+    load_rates: FloatArray
+    ok: BoolArray
+    loads_zero: BoolArray
+    P: FloatArray
+
+    def run(
+        self, t: FloatArray, first: int, last: int, rate_1_s: float
+    ) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray]:
+        """The ISS bound on steps first..last, with the eps attaining it and |g_w|_P, |g_x0|_P."""
+        idx = slice(first, last + 1)
+        g_start, g_end, drift = interval_inputs(t[idx], self.load_rates[idx], self.x0[idx], self.P)
+        bound, eps = iss_bound(t[idx], float(self.v[first]), g_start, g_end, rate_1_s)
+        loads = self.load_rates[idx]
+        load_norm = np.sqrt(np.einsum("ki,ij,kj->k", loads, self.P, loads))
+        drift_norm = np.sqrt(np.einsum("ki,ij,kj->k", drift, self.P, drift))
+        return bound, eps, load_norm, drift_norm
+
+
+def _iss_check(  # noqa: PLR0917 - the aligned streams of one flight
+    states: _States,
+    mode: NDArray[np.int64],
+    iss: _Iss,
+    free: BoolArray,
+    start: BoolArray,
+    rate_1_s: float,
+    options: AnalysisOptions,
+) -> tuple[FloatArray, BoolArray, dict[str, Any]]:
+    """The ISS form of the decay bound on matched stretches (module docstring, "ISS")."""
+    t, n_steps, v = states.t, states.n_steps, iss.v
+    v_floor = options.decay_v_floor
+    series = np.full(n_steps, np.nan)
+    stretches: list[dict[str, Any]] = []
+    starts = np.nonzero(start)[0]
+    for number, first in enumerate(starts):
+        last = int(first)
+        while last + 1 < n_steps and free[last + 1] and not start[last + 1]:
+            last += 1
+        bound, eps, load_norm, drift_norm = iss.run(t, int(first), last, rate_1_s)
+        series[first : last + 1] = bound
+        members = slice(int(first), last + 1)
+        bad = v[members] > bound * (1.0 + options.decay_rel_tol) + v_floor
+        stretches.append(
+            {
+                "stretch": number,
+                "start_s": float(t[first]),
+                "end_s": float(t[last]),
+                "steps": last - int(first) + 1,
+                "mode": int(mode[first]),
+                "configuration": int(states.configuration[first]),
+                "loaded_steps": int(np.count_nonzero(~iss.loads_zero[members])),
+                "v_start": float(v[first]),
+                "v_end": float(v[last]),
+                "iss_bound_end": float(bound[-1]),
+                "eps_at_end_1_s": float(eps[-1]),
+                "violating_steps": int(np.count_nonzero(bad)),
+                "max_ratio_v_to_iss_bound": _max_or_none(_ratio(v[members], bound, v_floor)),
+                "peak_load_input_p_norm": float(np.max(load_norm)) if load_norm.size else 0.0,
+                "peak_drift_input_p_norm": float(np.max(drift_norm)) if drift_norm.size else 0.0,
+            }
+        )
+    violation = free & (v > series * (1.0 + options.decay_rel_tol) + v_floor)
+    violations = _violation_intervals(t, start, v, series, violation, v_floor=v_floor)
+    for entry in violations:
+        entry["max_ratio_v_to_iss_bound"] = entry.pop("max_ratio_v_to_bound")
+    certificate: dict[str, Any] = {
+        "form": "V(t) <= min_eps [exp((r + eps)(t - t_s)) V(t_s)"
+        " + (1/eps) int_{t_s}^{t} exp((r + eps)(t - s)) g(s)^T P g(s) ds], g = g_w + g_x0",
+        "rate_1_s": rate_1_s,
+        "eps_grid_1_s": list(EPS_GRID_1_S),
+        "drift_input": "g_x0 = -dx0/dt of the operating point flown, forward difference per period",
+        "checked_steps": int(np.count_nonzero(free)),
+        "loaded_steps": int(np.count_nonzero(free & ~iss.loads_zero)),
+        "stretches": stretches,
+        "violating_steps": int(np.count_nonzero(violation)),
+        "violation_count": len(violations),
+        "violations": violations[: options.max_listed_violations],
+        "violations_listed": min(len(violations), options.max_listed_violations),
+        "max_ratio_v_to_iss_bound": max(
+            (v["max_ratio_v_to_iss_bound"] or 0.0 for v in violations), default=None
+        ),
+        "max_excess": max((float(v["max_excess"]) for v in violations), default=None),
+        "bound_holds": not violations,
+    }
+    return series, violation, certificate
+
+
+def _iss_on_interval(  # noqa: PLR0917 - one interval of the decay check and both bounds
+    t: FloatArray,
+    interval: dict[str, Any],
+    v: FloatArray,
+    iss_series: FloatArray,
+    iss_violation: BoolArray,
+    v_floor: float,
+) -> dict[str, Any]:
+    """The ISS bound over one violating interval of the disturbance-free decay check."""
+    members = (t >= interval["start_s"]) & (t <= interval["end_s"]) & np.isfinite(iss_series)
+    excess = v[members] - iss_series[members]
+    return {
+        "start_s": interval["start_s"],
+        "end_s": interval["end_s"],
+        "steps": interval["steps"],
+        "iss_checked_steps": int(np.count_nonzero(members)),
+        "iss_violating_steps": int(np.count_nonzero(iss_violation & members)),
+        "max_ratio_v_to_iss_bound": _max_or_none(_ratio(v[members], iss_series[members], v_floor)),
+        "max_excess_over_iss_bound": float(np.max(excess)) if excess.size else None,
+        "iss_bound_holds": not bool(np.any(iss_violation & members)),
+    }
 
 
 def _mismatched(commands: _Commands, states: _States) -> BoolArray:
@@ -832,8 +1021,15 @@ def _mismatch_windows(  # noqa: PLR0917 - the aligned streams of one flight
     undisturbed: BoolArray,
     gains: dict[str, Any],
     options: AnalysisOptions,
+    iss: _Iss,
+    iss_series: FloatArray,
+    iss_violation: BoolArray,
 ) -> list[dict[str, Any]]:
-    """Each mismatch window: extent, pair, V growth vs the certified bound (module docstring)."""
+    """Each mismatch window: extent, pair, V growth vs the certified bound (module docstring).
+
+    Also the ISS bound of the window (r = beta_ij, the recorded inputs), written into
+    ``iss_series`` / ``iss_violation`` for the window's mismatched steps.
+    """
     t, n_steps = states.t, states.n_steps
     mode, configuration = commands.mode, states.configuration
     x = np.stack([states.omega, states.alpha], axis=1)
@@ -872,6 +1068,17 @@ def _mismatch_windows(  # noqa: PLR0917 - the aligned streams of one flight
             "longer_than_tau_max": None,
             "ended": k < n_steps,
         }
+        entry.update(
+            iss_bound=None,
+            iss_v_before=None,
+            iss_v_after=None,
+            iss_v_bound_after=None,
+            iss_eps_at_end_1_s=None,
+            within_iss_bound=None,
+            iss_checked_steps=0,
+            iss_max_ratio_v_to_bound=None,
+            within_bound_basis=None,
+        )
         if rate is not None:
             holds, checked = _growth_bound_holds(t[first : end + 1], v, free, rate, options)
             tau_max = math.log(factor) / rate if rate > 0.0 and factor > 1.0 else math.inf
@@ -881,9 +1088,50 @@ def _mismatch_windows(  # noqa: PLR0917 - the aligned streams of one flight
                 checked_steps=checked,
                 tau_max_s=_nan_to_none(tau_max) if math.isfinite(tau_max) else None,
                 longer_than_tau_max=duration > tau_max,
+                within_bound_basis="disturbance_free" if checked else None,
             )
+            if end > first and bool(np.all(iss.ok[first : end + 1])):
+                _window_iss(entry, t, first, end, rate, iss, iss_series, iss_violation, options)
         windows.append(entry)
     return windows
+
+
+def _window_iss(  # noqa: PLR0917 - one window and the flight's ISS arrays
+    entry: dict[str, Any],
+    t: FloatArray,
+    first: int,
+    end: int,
+    rate: float,
+    iss: _Iss,
+    iss_series: FloatArray,
+    iss_violation: BoolArray,
+    options: AnalysisOptions,
+) -> None:
+    """The window's ISS bound (r = beta_ij, recorded inputs), V about the x0 flown per step.
+
+    A disturbed window's ``within_bound`` is its ISS verdict (``within_bound_basis`` "iss"): the
+    certificate bounds the mismatch, the ISS form adds what the recorded loads can add; the
+    disturbance-free ``bound`` stays reported beside it.
+    """
+    bound, eps, _, _ = iss.run(t, first, end, rate)
+    v = iss.v[first : end + 1]
+    v_floor = options.decay_v_floor
+    bad = v > bound * (1.0 + options.decay_rel_tol) + v_floor
+    iss_series[first:end] = bound[:-1]
+    iss_violation[first:end] = bad[:-1]
+    within = not bool(np.any(bad))
+    entry.update(
+        iss_bound=float(bound[-1] / v[0]) if v[0] > v_floor else None,
+        iss_v_before=float(v[0]),
+        iss_v_after=float(v[-1]),
+        iss_v_bound_after=float(bound[-1]),
+        iss_eps_at_end_1_s=float(eps[-1]),
+        within_iss_bound=within,
+        iss_checked_steps=int(v.size),
+        iss_max_ratio_v_to_bound=_max_or_none(_ratio(v, bound, v_floor)),
+    )
+    if entry["disturbed"]:
+        entry.update(within_bound=within, within_bound_basis="iss")
 
 
 def _flight_summary(  # noqa: PLR0917 - the results of every step
@@ -1030,6 +1278,9 @@ def analyze_flight(log: FlightLog, options: AnalysisOptions | None = None) -> An
         "lyapunov": lyapunov.v,
         "bound": lyapunov.bound,
         "violation": lyapunov.violation,
+        "iss_bound": lyapunov.iss_bound,
+        "iss_violation": lyapunov.iss_violation,
+        "iss_drift_bound": lyapunov.iss_drift_bound,
         "events": list(log.separation_events),
         "switch_time_s": switch.switch_time,
         "u_limit_rad": u_limit,

@@ -76,6 +76,12 @@ DISTURBANCE_FIELDS = {
     "uncertainty_rows": "uint32",
     "uncertainty_cols": "uint32",
 }
+#: Disturbance fields read when the bag's definition has them (the loads' state rates, added for
+#: the input-to-state bound; a bag without them has ``disturbance_state_rates_recorded`` False).
+DISTURBANCE_OPTIONAL_FIELDS = {
+    "state_rate_omega_z": "float64",
+    "state_rate_alpha": "float64",
+}
 STATUS_FIELDS = {
     **_STAMP,
     "active_mode": "uint8",
@@ -173,6 +179,12 @@ class FlightLog:
     uncertainty_factor: FloatArray = field(default_factory=lambda: np.zeros((0, 0)))
     uncertainty_rows: IntArray = field(default_factory=_empty_int)
     uncertainty_cols: IntArray = field(default_factory=_empty_int)
+    #: The loads' direct contribution to d omega_z/dt [rad/s^2] and d alpha/dt [rad/s] per
+    #: disturbance message (AeroDisturbance.state_rate_*; zeros when not recorded).
+    disturbance_state_rate_omega_z: FloatArray = field(default_factory=_empty_float)
+    disturbance_state_rate_alpha: FloatArray = field(default_factory=_empty_float)
+    #: Whether the bag's AeroDisturbance definition carries the state rates (False: older bag).
+    disturbance_state_rates_recorded: bool = False
     status_t_s: FloatArray = field(default_factory=_empty_float)
     status_mode: IntArray = field(default_factory=_empty_int)
     status_lyapunov: FloatArray = field(default_factory=_empty_float)
@@ -441,6 +453,8 @@ def read_flight(bag_dir: Path | str, keep_raw: bool = False) -> FlightLog:
             fields = dict(wanted)
             if kind == STATUS_TYPE:
                 fields |= _present(bag.fielddefs, kind, STATUS_OPTIONAL_FIELDS)
+            if kind == DISTURBANCE_TYPE:
+                fields |= _present(bag.fielddefs, kind, DISTURBANCE_OPTIONAL_FIELDS)
             columns[kind], slow = extract_columns(
                 bag.raws[kind], bag.fielddefs, kind, fields, _getter(bag.deserialize, kind, fields)
             )
@@ -526,6 +540,14 @@ def read_flight(bag_dir: Path | str, keep_raw: bool = False) -> FlightLog:
         uncertainty_factor=disturbance["uncertainty_factor"],
         uncertainty_rows=disturbance["uncertainty_rows"],
         uncertainty_cols=disturbance["uncertainty_cols"],
+        disturbance_state_rate_omega_z=disturbance.get(
+            "state_rate_omega_z", np.zeros(disturbance["step"].size)
+        ),
+        disturbance_state_rate_alpha=disturbance.get(
+            "state_rate_alpha", np.zeros(disturbance["step"].size)
+        ),
+        disturbance_state_rates_recorded="state_rate_omega_z" in disturbance
+        and "state_rate_alpha" in disturbance,
         status_t_s=seconds(status),
         status_mode=status["active_mode"],
         status_lyapunov=status["lyapunov_value"],
