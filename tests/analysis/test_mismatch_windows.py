@@ -159,7 +159,8 @@ def write_flight(  # noqa: PLR0917 - one synthetic flight, start to end
             types[DISTURBANCE_TYPE](
                 header=header, step=step, delta_c_l=0.0, delta_c_d=0.0, delta_c_y=0.0,
                 delta_c_mz=0.0, moment_z=0.0, bolt_torque=0.0, uncertainty_factor=np.zeros(1),
-                uncertainty_rows=1, uncertainty_cols=1,
+                uncertainty_rows=1, uncertainty_cols=1, state_rate_omega_z=0.0,
+                state_rate_alpha=0.0,
             ),
         )  # fmt: skip
         plant_mode = plant.modes[configuration - 1]

@@ -203,7 +203,7 @@ def write_figures(
     ax.legend(loc="upper right", fontsize="small")
     names.append(_finish(fig, out_dir / "elevator.png"))
 
-    # V(x), log scale, with the decay bound on the checked stretches
+    # V(x), log scale, with the decay bound on the checked stretches and the ISS bounds
     fig = _figure(10, 4.5, left=0.1)
     ax = fig.subplots()
     for series, label, style in zip(runs, labels, _RUN_STYLES, strict=False):
@@ -212,16 +212,30 @@ def write_figures(
         bound = np.where(series["bound"] > 0, series["bound"], np.nan)
         _plot(ax, {**series, "b": bound}, "b", 1.0, (f"{label}: decay bound",
               {"color": style["color"], "linestyle": ":", "alpha": 0.8}))  # fmt: skip
+        iss = series.get("iss_bound")
+        if iss is not None and np.any(iss > 0):
+            iss_v = np.where(iss > 0, iss, np.nan)
+            _plot(ax, {**series, "i": iss_v}, "i", 1.0, (f"{label}: ISS bound (loads + drift)",
+                  {"color": style["color"], "linestyle": "--", "alpha": 0.6}))  # fmt: skip
+        drift = series.get("iss_drift_bound")
+        if drift is not None and np.any(drift > 0):
+            drift_v = np.where(drift > 0, drift, np.nan)
+            _plot(ax, {**series, "d": drift_v}, "d", 1.0, (f"{label}: ISS bound (drift only)",
+                  {"color": style["color"], "linestyle": "-.", "alpha": 0.6}))  # fmt: skip
         bad = series["violation"]
         if np.any(bad):
             ax.plot(series["t_s"][bad], v[bad], ".", color="red", markersize=2,
-                    label=f"{label}: violation")  # fmt: skip
+                    label=f"{label}: decay-bound violation")  # fmt: skip
+        iss_bad = series.get("iss_violation")
+        if iss_bad is not None and np.any(iss_bad):
+            ax.plot(series["t_s"][iss_bad], v[iss_bad], "x", color="black", markersize=3,
+                    label=f"{label}: ISS-bound violation")  # fmt: skip
     _shade(ax, base["events"], t_end)
     ax.set_yscale("log")
     ax.set_xlabel("t [s]")
     ax.set_ylabel("V(x) = (x - x0)^T P (x - x0)")
     ax.set_title("Lyapunov function along the flight")
     ax.grid(alpha=0.3, which="both")
-    ax.legend(loc="upper right", fontsize="small")
+    ax.legend(loc="lower right", fontsize="small")
     names.append(_finish(fig, out_dir / "lyapunov.png"))
     return names

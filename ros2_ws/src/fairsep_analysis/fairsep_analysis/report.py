@@ -226,11 +226,81 @@ def _run_section(metrics: dict[str, Any], label: str, figures: Sequence[str]) ->
                 lines.append(
                     f"\n… and {cert['violation_count'] - len(shown)} more (all in metrics.json)."
                 )
+        lines += _iss_section(cert.get("iss"))
     lines += _mismatch_section(metrics.get("mismatch_windows", []))
     if figures:
         lines += ["", "### Figures", ""]
         lines += [f"![{Path(name).stem}]({name})" for name in figures]
     return [*lines, ""]
+
+
+def _iss_rows(stretches: Sequence[dict[str, Any]]) -> list[list[str]]:
+    return [
+        [str(s["stretch"]), f"{s['start_s']:.4f}", f"{s['end_s']:.4f}", str(s["steps"]),
+         str(s["loaded_steps"]), _num(s["v_start"]), _num(s["v_end"]), _num(s["iss_bound_end"]),
+         str(s["violating_steps"]), _num(s["max_ratio_v_to_iss_bound"], 6),
+         _num(s["peak_load_input_p_norm"]), _num(s["peak_drift_input_p_norm"])]
+        for s in stretches
+    ]  # fmt: skip
+
+
+_ISS_HEADER = ["stretch", "t_s [s]", "end [s]", "steps", "loaded steps", "V(t_s)", "V(end)",
+               "ISS bound (end)", "violating steps", "max V/ISS bound", "peak |g_w|_P",
+               "peak |g_x0|_P"]  # fmt: skip
+
+
+def _iss_section(iss: dict[str, Any] | None) -> list[str]:
+    """The input-to-state form of the decay bound (docs/mismatch.md, "Input-to-state bound")."""
+    if not iss:
+        return []
+    verdict = (
+        "**holds**"
+        if iss["bound_holds"]
+        else f"**violated** in {iss['violation_count']} interval(s), {iss['violating_steps']}"
+        f" steps (max V/ISS bound {_num(iss['max_ratio_v_to_iss_bound'], 6)}, max excess"
+        f" {_num(iss['max_excess'])})"
+    )
+    lines = [
+        "",
+        "#### ISS bound (the recorded inputs: separation loads and operating-point drift)",
+        "",
+        "V(t) <= min over eps of exp((r + eps)(t - t_s)) V(t_s) + (1/eps) int exp((r + eps)(t -"
+        f" s)) g^T P g ds, r = {iss['rate_1_s']:g} 1/s, g = g_w (loads: {iss['loads_input']}) +"
+        f" g_x0 (-dx0/dt), eps on a grid of {len(iss['eps_grid_1_s'])} values"
+        f" {iss['eps_grid_1_s'][0]:g}-{iss['eps_grid_1_s'][-1]:g} 1/s. Stretches as above but"
+        " loads allowed (they are the input). Checked"
+        f" {iss['checked_steps']} steps ({iss['loaded_steps']} under loads): {verdict}.",
+        "",
+    ]
+    lines += _table(_ISS_HEADER, _iss_rows(iss["stretches"]))
+    drift = iss.get("on_decay_stretches")
+    if drift:
+        lines += [
+            "",
+            "On the decay check's own stretches (same t_s; no load acts there, so g = g_x0):"
+            f" {'**holds**' if drift['bound_holds'] else '**violated**'}"
+            f" ({drift['violating_steps']} violating steps).",
+            "",
+        ]
+        lines += _table(_ISS_HEADER, _iss_rows(drift["stretches"]))
+        if drift["on_decay_violations"]:
+            lines += ["", "Where the disturbance-free decay bound is violated:", ""]
+            lines += _table(
+                ["from [s]", "to [s]", "steps", "ISS-violating steps", "max V/ISS bound",
+                 "max V - ISS bound"],
+                [
+                    [f"{v['start_s']:.4f}", f"{v['end_s']:.4f}", str(v["steps"]),
+                     str(v["iss_violating_steps"]), _num(v["max_ratio_v_to_iss_bound"], 6),
+                     _num(v["max_excess_over_iss_bound"])]
+                    for v in drift["on_decay_violations"]
+                ],
+            )  # fmt: skip
+    return lines
+
+
+def _growth(window: dict[str, Any]) -> float | None:
+    before, after = window.get("iss_v_before"), window.get("iss_v_after")
+    return after / before if before and after is not None else None
 
 
 def _mismatch_section(windows: Sequence[dict[str, Any]]) -> list[str]:
@@ -241,19 +311,24 @@ def _mismatch_section(windows: Sequence[dict[str, Any]]) -> list[str]:
     lines += [
         "Controller mode (gains K_j) differs from the plant configuration i. Bound exp(beta_ij"
         " tau) from the gain set's mismatch certificate; within bound = V(t) <= V(t_s)"
-        " exp(beta_ij (t - t_s)) on the window's disturbance-free steps (disturbed windows: their"
-        " V growth includes the separation loads and is not compared).",
+        " exp(beta_ij (t - t_s)) on the window's disturbance-free steps. ISS bound: the same"
+        " growth rate with the recorded inputs (loads, drift) added, V about the x0 flown at"
+        " each step (V(t_s) below); a disturbed window's within bound is its ISS verdict"
+        " (basis iss), the disturbance-free bound stays shown.",
         "",
     ]
     lines += _table(
         ["start [s]", "length [s]", "plant i", "gains j", "beta_ij [1/s]", "V growth",
-         "bound", "disturbed", "checked steps", "within bound", "tau_max [s]",
-         "longer than tau_max"],
+         "bound", "disturbed", "checked steps", "ISS: V(t_s)", "ISS: V growth", "ISS bound",
+         "within ISS bound", "within bound", "basis", "tau_max [s]", "longer than tau_max"],
         [
             [f"{w['start_s']:.4f}", _num(w["duration_s"]), str(w["plant_mode"]),
              str(w["gain_mode"]), _num(w["growth_rate_1_s"]), _num(w["v_growth"]),
              _num(w["bound"]), _num(w["disturbed"]), str(w["checked_steps"]),
-             _num(w["within_bound"]), _num(w["tau_max_s"]), _num(w["longer_than_tau_max"])]
+             _num(w.get("iss_v_before")), _num(_growth(w)), _num(w.get("iss_bound")),
+             _num(w.get("within_iss_bound")), _num(w["within_bound"]),
+             str(w.get("within_bound_basis") or "–"), _num(w["tau_max_s"]),
+             _num(w["longer_than_tau_max"])]
             for w in windows
         ],
     )  # fmt: skip
