@@ -199,6 +199,15 @@ def main(argv: list[str] | None = None) -> None:
                 else f"violated ({cert['violation_count']} intervals, {cert['violating_steps']}"
                 f" steps, max excess {cert['max_excess']:.3g})"
             )
+            iss = cert.get("iss")
+            iss_verdict = (
+                ""
+                if not iss
+                else "; ISS bound holds"
+                if iss["bound_holds"]
+                else f"; ISS bound violated ({iss['violation_count']} intervals,"
+                f" {iss['violating_steps']} steps, max excess {iss['max_excess']:.3g})"
+            )
             peak_text = "–" if peak is None else f"{peak * 57.29577951308232:.3f} deg/s"
             settle = post["settling_time_s"]
             reasons = incomplete.get(metrics["bag"], [])
@@ -207,6 +216,7 @@ def main(argv: list[str] | None = None) -> None:
                 + (f" (INCOMPLETE: {'; '.join(reasons)})" if reasons else "")
                 + f"; peak |omega_z| after switch {peak_text}; omega_z settling"
                 f" {'not settled' if settle is None else f'{settle:.3f} s'}; decay bound {verdict}"
+                + iss_verdict
             )
         print(f"report: {target / 'report.md'} ({time.perf_counter() - started:.2f} s)")
     sys.exit(EXIT_INCOMPLETE if incomplete else EXIT_OK)
