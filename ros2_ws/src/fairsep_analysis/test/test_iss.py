@@ -10,7 +10,6 @@ disturbance-free one (up to the smallest eps of the grid).
 from __future__ import annotations
 
 import numpy as np
-from scipy.linalg import expm, solve_continuous_lyapunov
 
 from fairsep_analysis.iss import EPS_GRID_1_S, interval_inputs, iss_bound
 
@@ -18,9 +17,20 @@ L = np.array([[-3.0, -8.0], [1.0, -1.5]])
 H_S = 0.001
 
 
+def _expm(M: np.ndarray) -> np.ndarray:
+    """exp(M) of a diagonalisable matrix (numpy only; the package does not depend on scipy)."""
+    values, vectors = np.linalg.eig(M)
+    result: np.ndarray = np.real(vectors @ np.diag(np.exp(values)) @ np.linalg.inv(vectors))
+    return result
+
+
 def _certified() -> tuple[np.ndarray, float]:
-    """P with L^T P + P L = -Q, and the decay rate r: L^T P + P L <= r P."""
-    P = solve_continuous_lyapunov(L.T, -np.eye(2))
+    """P with L^T P + P L = -I, and the decay rate r: L^T P + P L <= r P."""
+    n = L.shape[0]
+    kron = np.kron(np.eye(n), L.T) + np.kron(L.T, np.eye(n))
+    P = np.linalg.solve(kron, -np.eye(n).reshape(-1)).reshape(n, n)
+    P = 0.5 * (P + P.T)
+    assert np.allclose(L.T @ P + P @ L, -np.eye(n))
     root = np.linalg.cholesky(np.linalg.inv(P))
     M = root.T @ (L.T @ P + P @ L) @ root
     return P, float(np.max(np.linalg.eigvalsh(M)))
@@ -32,11 +42,13 @@ def test_a_moving_operating_point_breaks_the_decay_bound_and_meets_the_iss_bound
     t = np.arange(0.0, 3.0 + H_S / 2, H_S)
     rate = np.array([0.0, 2e-3])  # x0 moves: alpha0 rises at 2 mrad/s
     x0 = t[:, None] * rate[None, :]
-    # Exact flight of x' = L (x - x0(t)) from x = x0(0): dx' = L dx - rate.
-    step = expm(np.block([[L * H_S, -rate[:, None] * H_S], [np.zeros((1, 3))]]))
+    # Exact flight of x' = L (x - x0(t)) from x = x0(0): dx' = L dx - rate, so
+    # dx(t + h) = e^{L h} dx(t) + L^-1 (e^{L h} - I) (-rate).
+    transition = _expm(L * H_S)
+    forced = np.linalg.solve(L, (transition - np.eye(2)) @ -rate)
     dx = np.zeros((t.size, 2))
     for k in range(t.size - 1):
-        dx[k + 1] = step[:2, :2] @ dx[k] + step[:2, 2]
+        dx[k + 1] = transition @ dx[k] + forced
     v = np.einsum("ki,ij,kj->k", dx, P, dx)
     decay_bound = v[0] * np.exp(r * t)
     assert np.all(v[1:] > decay_bound[1:] + 1e-12)  # the disturbance-free bound fails
