@@ -15,7 +15,8 @@ g = g_w + g_x0, g_w the separation loads' direct state rates (AeroDisturbance.st
 sample per step) and g_x0 = -dx0/dt, the drift of the operating point flown, as the forward
 difference of x0 over each control period (its exact mean over the period). The integral is the
 trapezoidal rule per period of e^{(r+eps)(t_{k+1}-s)} |g(s)|_P^2 with g_w sampled at both ends and
-the period's g_x0 (exact for an input constant over the period).
+the period's g_x0 (exact for an input constant over the period), evaluated in closed form over
+short blocks of steps (:func:`iss_bound`).
 """
 
 from __future__ import annotations
@@ -28,6 +29,9 @@ from numpy.typing import NDArray
 __all__ = ["EPS_GRID_1_S", "interval_inputs", "iss_bound"]
 
 FloatArray = NDArray[np.float64]
+
+#: Largest exponent |r + eps| (t - t_s) inside one block of the closed-form evaluation.
+BLOCK_EXPONENT: Final = 50.0
 
 #: The fixed grid of Young's eps [1/s]: 25 values, 1e-3 to 1e3, logarithmically spaced.
 EPS_GRID_1_S: Final[tuple[float, ...]] = tuple(float(v) for v in np.logspace(-3.0, 3.0, 25))
@@ -68,8 +72,11 @@ def iss_bound(
 ) -> tuple[FloatArray, FloatArray]:
     """min over eps of e^{(r+eps)(t-t_s)} V(t_s) + (1/eps) int e^{(r+eps)(t-s)} |g(s)|_P^2 ds.
 
-    Computed by the exact one-period recursion B_{k+1} = e^{a h_k} B_k + I_k / eps, a = r + eps,
-    I_k = h_k / 2 (e^{a h_k} G_start,k + G_end,k) (the module docstring), for all eps at once.
+    The exact one-period recursion B_{k+1} = e^{a h_k} B_k + I_k / eps, a = r + eps,
+    I_k = h_k / 2 (e^{a h_k} G_start,k + G_end,k) (the module docstring), for all eps at once. It
+    is evaluated in closed form over blocks of steps, B_j = E_j (B_s + sum_{k=s}^{j-1} c_k /
+    E_{k+1}) with E_j = e^{a (t_j - t_s)} from the block's first step s and c_k = I_k / eps,
+    the blocks short enough that |a| (t_j - t_s) <= BLOCK_EXPONENT (no overflow).
 
     Args:
         t: step times of one stretch (n,), t[0] = t_s [s].
@@ -88,12 +95,19 @@ def iss_bound(
     out = np.empty((n, eps.size))
     out[0] = v_start
     h = np.diff(t)
-    current = np.full(eps.size, float(v_start))
+    growth = np.exp(np.outer(h, a))  # (n - 1, n_eps)
+    c = 0.5 * h[:, None] * (growth * g_start[:, None] + g_end[:, None]) / eps
+    span_s = BLOCK_EXPONENT / float(np.max(np.abs(a)))
+    first = 0
     with np.errstate(over="ignore"):  # a large eps's bound may overflow to inf: never the min
-        for k in range(n - 1):
-            growth = np.exp(a * h[k])
-            current = growth * current + 0.5 * h[k] * (growth * g_start[k] + g_end[k]) / eps
-            out[k + 1] = current
+        while first < n - 1:
+            last = int(np.searchsorted(t, t[first] + span_s, side="right")) - 1
+            last = min(max(last, first + 1), n - 1)
+            tau = t[first + 1 : last + 1] - t[first]
+            exponent = np.outer(tau, a)  # E_j for j = first+1..last
+            scaled = np.cumsum(c[first:last] * np.exp(-exponent), axis=0)
+            out[first + 1 : last + 1] = np.exp(exponent) * (out[first] + scaled)
+            first = last
     best = np.argmin(out, axis=1)
     bound: FloatArray = out[np.arange(n), best]
     return bound, eps[best]
