@@ -37,6 +37,14 @@ steps are disturbance-free, i.e. nothing could be compared); ``disturbed`` says 
 separation loads act during it (then v_growth includes their effect and is not compared);
 ``longer_than_tau_max`` flags a window longer than the pair's tau_max = ln(factor) / beta_ij.
 Mismatched steps are not decay-checked (the certificate claims growth at most beta_ij there).
+
+ISS (docs/mismatch.md, "Input-to-state bound"; :mod:`fairsep_analysis.iss`). Beside both
+disturbance-free bounds, their input-to-state form with the recorded inputs g = g_w + g_x0 (the
+loads' state rates from AeroDisturbance.state_rate_*, the flown operating point's drift
+-dx0/dt): ``certificate.iss`` on matched stretches where loads are allowed (r = -2d),
+``certificate.iss.on_decay_stretches`` on the decay check's own stretches (drift only), and per
+mismatch window (r = beta_ij) ``iss_bound`` / ``within_iss_bound``. A disturbed window's
+``within_bound`` is its ISS verdict (``within_bound_basis`` "iss").
 """
 
 from __future__ import annotations
