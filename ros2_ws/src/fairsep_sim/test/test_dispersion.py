@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import importlib.resources
 import math
 from pathlib import Path
 
@@ -12,7 +13,7 @@ from fairsep_common.feedback import SwitchingStateFeedback
 from fairsep_common.gains_file import load_gains_yaml
 from fairsep_common.phases import MODE_WITHOUT_FAIRING
 from fairsep_common.supervisor import DEFAULT_U_LIMIT_RAD, SwitchingSupervisor
-from fairsep_common.trim_schedule import load_trim_schedule
+from fairsep_common.trim_schedule import OperatingPoints, load_trim_schedule
 from fairsep_sim.core.dispersion import (
     METRICS,
     PARAMETERS,
@@ -41,13 +42,24 @@ def _case(scenario: str = NONLINEAR, **options: object) -> BatchCase:
     return BatchCase(scenario, GAINS, duration_s=SHORT_S, **options)  # type: ignore[arg-type]
 
 
-def _metrics_of(result: RunResult, t0_s: float, alpha_trim: np.ndarray) -> dict[str, float]:
-    """The peak metrics of a simulate_closed_loop run, computed here independently."""
+def _metrics_of(result: RunResult, t0_s: float, points: OperatingPoints) -> dict[str, float]:
+    """The peak metrics of a simulate_closed_loop run, computed here independently.
+
+    alpha is measured about the operating point flown at each state: the answering mode's, at
+    the state's Mach and q (the trim schedule of the scenario).
+    """
     after = result.t_s >= t0_s
     mode = np.where(result.t_s >= t0_s, 2, 1)  # trigger BOLT_FIRED, reported at t0's step
+    alpha0 = np.array(
+        [
+            points.at(int(j), float(m), float(q))[0][1]
+            for j, m, q in zip(mode, result.mach, result.dynamic_pressure_pa, strict=True)
+        ]
+    )
     return {
         "peak_omega_z_rad_s": float(np.max(np.abs(result.omega_z_rad_s[after]))),
-        "peak_alpha_dev_rad": float(np.max(np.abs(result.alpha_rad - alpha_trim[mode - 1])[after])),
+        "peak_alpha_dev_rad": float(np.max(np.abs(result.alpha_rad - alpha0)[after])),
+        "final_alpha_dev_rad": float(result.alpha_rad[-1] - alpha0[-1]),
         "final_omega_z_rad_s": float(result.omega_z_rad_s[-1]),
         "settling_time_s": settling_time_s(result.t_s, result.omega_z_rad_s, t0_s),
     }
@@ -99,8 +111,9 @@ def test_the_reference_path_is_the_ros_free_closed_loop() -> None:
     metrics = fly_one(case, SHORT)
     from fairsep_sim.core.simulation import Simulation  # noqa: PLC0415
 
-    x_trim, _ = Simulation(scenario, duration_s=SHORT_S).controller_operating_points()
-    expected = _metrics_of(result, 1.0, x_trim[:, 1])
+    points = Simulation(scenario, duration_s=SHORT_S).controller_trim()
+    assert points.scheduled  # the scenario flies its schedule: the reference must follow it
+    expected = _metrics_of(result, 1.0, points)
     for name, value in expected.items():
         assert metrics[name] == value or (math.isnan(value) and math.isnan(metrics[name])), name
     assert metrics["switch_time_s"] == 1.0
@@ -254,8 +267,8 @@ def test_the_undispersed_batch_run_is_the_closed_loop_the_node_flies() -> None:
     case = BatchCase(NONLINEAR, GAINS, duration_s=duration_s)
     batch = fly_batch(case, {}, n_runs=2)
     result = simulate_closed_loop(scenario, load_gains_yaml(GAINS), duration_s=duration_s)
-    x_trim, _ = Simulation(scenario, duration_s=duration_s).controller_operating_points()
-    expected = _metrics_of(result, scenario.separation_time_s, x_trim[:, 1])
+    points = Simulation(scenario, duration_s=duration_s).controller_trim()
+    expected = _metrics_of(result, scenario.separation_time_s, points)
     for name, value in expected.items():
         np.testing.assert_array_equal(batch.metrics[name], [value, value], err_msg=name)
     # The scenario flies its trim schedule (docs/trim-schedule.md): peak 14.254 deg/s. The loads
@@ -272,6 +285,40 @@ def test_the_undispersed_batch_run_is_the_closed_loop_the_node_flies() -> None:
     after = fixed.t_s >= scenario.separation_time_s
     peak_fixed = math.degrees(float(np.max(np.abs(fixed.omega_z_rad_s[after]))))
     assert peak_fixed == pytest.approx(14.0, abs=5e-3)
+
+
+def test_the_alpha_metrics_are_about_the_point_flown(tmp_path: Path) -> None:
+    """Scheduled: alpha about alpha0_j(M, q) at each state; fixed points: the old definition."""
+    scenario = load_scenario(NONLINEAR)
+    design = load_gains_yaml(GAINS)
+    from fairsep_sim.core.simulation import Simulation  # noqa: PLC0415
+
+    simulation = Simulation(scenario, duration_s=SHORT_S)
+    fixed_points = simulation.controller_trim(fixed=True)
+    shipped = importlib.resources.files("fairsep_sim") / "data" / "scenarios" / f"{NONLINEAR}.yaml"
+    text = shipped.read_text(encoding="utf-8")
+    assert "\ntrim_schedule: default" in text
+    fixed_file = tmp_path / "separation-nonlinear-fixed.yaml"
+    fixed_file.write_text(text.replace("\ntrim_schedule: default", "\n"), encoding="utf-8")
+    fixed_metrics = fly_one(BatchCase(str(fixed_file), GAINS, duration_s=SHORT_S), SHORT)
+    fixed_run = simulate_closed_loop(
+        scenario, design, separation_time_s=1.0, duration_s=SHORT_S, operating_points=fixed_points
+    )
+    # Fixed points: alpha about the nominal fixed trim of the answering mode (unchanged).
+    x_trim, _ = simulation.controller_operating_points()
+    mode = np.where(fixed_run.t_s >= 1.0, 2, 1)
+    after = fixed_run.t_s >= 1.0
+    old = float(np.max(np.abs(fixed_run.alpha_rad - x_trim[mode - 1, 1])[after]))
+    assert fixed_metrics["peak_alpha_dev_rad"] == old
+    assert fixed_metrics["final_alpha_dev_rad"] == fixed_run.alpha_rad[-1] - x_trim[1, 1]
+    # Scheduled: the flown point moves with (M, q), so the fixed trim is not the reference.
+    scheduled = fly_one(_case(), SHORT)
+    run = simulate_closed_loop(scenario, design, separation_time_s=1.0, duration_s=SHORT_S)
+    points = simulation.controller_trim()
+    alpha0_end = points.at(2, float(run.mach[-1]), float(run.dynamic_pressure_pa[-1]))[0][1]
+    assert alpha0_end != x_trim[1, 1]
+    assert scheduled["final_alpha_dev_rad"] == run.alpha_rad[-1] - alpha0_end
+    assert scheduled["final_alpha_dev_rad"] != run.alpha_rad[-1] - x_trim[1, 1]
 
 
 @COMPILES

@@ -637,7 +637,6 @@ def _fly_batch(  # noqa: PLR0917 (numba calls are positional; one loop)
     sensor: FloatArray,
     seeds: IntArray,
     gains: FloatArray,
-    x_trim: FloatArray,
     trim_mach: FloatArray,
     trim_q: FloatArray,
     trim_x0: FloatArray,
@@ -649,7 +648,11 @@ def _fly_batch(  # noqa: PLR0917 (numba calls are positional; one loop)
     fail_value: FloatArray,
     fail_step: IntArray,
 ) -> None:
-    """Fly every run (row) to the end under the supervisor; metrics online, no trajectories."""
+    """Fly every run (row) to the end under the supervisor; metrics online, no trajectories.
+
+    The alpha metrics are about the operating point flown at each state: alpha0 of the
+    answering mode at the state's Mach and q (``alpha_buffer`` holds alpha - alpha0).
+    """
     n_runs = x0.shape[0]
     size = x0.shape[1]
     omega_buffer = np.empty(n_steps + 1)
@@ -721,19 +724,6 @@ def _fly_batch(  # noqa: PLR0917 (numba calls are positional; one loop)
                 alpha = x[2] - x[1]
                 delta = x[6]
             mode = 2 if k >= switch_k else 1
-            omega_buffer[k] = abs(omega)
-            alpha_buffer[k] = alpha
-            if t_k >= t0:
-                any_after = True
-                peak_omega = max(peak_omega, abs(omega))
-                peak_alpha = max(peak_alpha, abs(alpha - x_trim[mode - 1, 1]))
-                peak_delta = max(peak_delta, abs(delta))
-            if k == n_steps:
-                break
-            noise_omega = sensor_noise(seed, k, 0) if omega_sigma != 0.0 else 0.0
-            noise_alpha = sensor_noise(seed, k, 1) if alpha_sigma != 0.0 else 0.0
-            measured_omega = omega + omega_bias + omega_sigma * noise_omega
-            measured_alpha = alpha + alpha_bias + alpha_sigma * noise_alpha
             if linear:
                 mach = math.nan  # fixed operating points only (a schedule needs the model)
                 q_pa = math.nan
@@ -741,6 +731,23 @@ def _fly_batch(  # noqa: PLR0917 (numba calls are positional; one loop)
                 mach = x[0] / air[3]
                 density = air[0] * math.exp(-(x[4] - air[1]) / air[2])
                 q_pa = 0.5 * density * x[0] * x[0]
+            # the flown point's alpha (OperatingPoints.at, as _decide interpolates it)
+            i0, i1, tm = _bracket(trim_mach, mach)
+            k0, k1, sq = _bracket(trim_q, q_pa)
+            alpha_dev = alpha - _interpolate(trim_x0[mode - 1, :, :, 1], i0, i1, tm, k0, k1, sq)
+            omega_buffer[k] = abs(omega)
+            alpha_buffer[k] = alpha_dev
+            if t_k >= t0:
+                any_after = True
+                peak_omega = max(peak_omega, abs(omega))
+                peak_alpha = max(peak_alpha, abs(alpha_dev))
+                peak_delta = max(peak_delta, abs(delta))
+            if k == n_steps:
+                break
+            noise_omega = sensor_noise(seed, k, 0) if omega_sigma != 0.0 else 0.0
+            noise_alpha = sensor_noise(seed, k, 1) if alpha_sigma != 0.0 else 0.0
+            measured_omega = omega + omega_bias + omega_sigma * noise_omega
+            measured_alpha = alpha + alpha_bias + alpha_sigma * noise_alpha
             u, clipped, hold = _decide(
                 measured_omega,
                 measured_alpha,
@@ -808,17 +815,15 @@ def _fly_batch(  # noqa: PLR0917 (numba calls are positional; one loop)
         row[_M_PEAK_DELTA] = peak_delta if any_after else nan
         row[_M_SATURATED] = saturated * period_s
         row[_M_HOLDS] = float(holds)
-        final_mode = 2 if n_steps >= switch_k else 1
-        alpha_ref = x_trim[final_mode - 1, 1]
         row[_M_FINAL_OMEGA] = x[0] if linear else x[3]
-        row[_M_FINAL_ALPHA] = alpha_buffer[n_steps] - alpha_ref
+        row[_M_FINAL_ALPHA] = alpha_buffer[n_steps]
         row[_M_DIVERGED] = 1.0 if holds else 0.0
         if switch_k < n_steps:
             switch_time = switch_k * period_s
             row[_M_SWITCH] = switch_time
             row[_M_SETTLING] = _settling(omega_buffer, n_steps + 1, switch_k, period_s, switch_time)
-            for k in range(n_steps + 1):
-                alpha_buffer[k] = abs(alpha_buffer[k] - alpha_ref)
+            for k in range(n_steps + 1):  # from switch_k on: the final mode's deviation
+                alpha_buffer[k] = abs(alpha_buffer[k])
             row[_M_SETTLING_ALPHA] = _settling(
                 alpha_buffer, n_steps + 1, switch_k, period_s, switch_time
             )
@@ -854,7 +859,6 @@ _ARGUMENTS: Final = (
     "sensor",
     "seeds",
     "gains",
-    "x_trim",
     "trim_mach",
     "trim_q",
     "trim_x0",

@@ -375,8 +375,10 @@ METRICS: Final[Mapping[str, MetricSpec]] = {
         MetricSpec(
             "peak_alpha_dev_rad",
             "rad",
-            "max |alpha - alpha0_j| over the states at t >= t0, alpha0_j the nominal fixed trim"
-            " alpha (at the scenario's flight condition) of the mode answering that state",
+            "max |alpha - alpha0_j(M, q)| over the states at t >= t0, alpha0_j(M, q) the alpha"
+            " of the operating point the controller flies about at that state: the mode answering"
+            " it, at the state's own Mach and q (the nominal trim schedule interpolated; fixed"
+            " points: the nominal fixed trim)",
         ),
         MetricSpec("peak_delta_e_rad", "rad", "max |delta_e| (elevator position) over t >= t0"),
         MetricSpec(
@@ -405,10 +407,15 @@ METRICS: Final[Mapping[str, MetricSpec]] = {
         MetricSpec(
             "settling_time_alpha_s",
             "s",
-            "the same for alpha - alpha0 of the final mode (analysis settling_time_alpha_s)",
+            "the same for alpha - alpha0_j(M, q) (analysis settling_time_alpha_s; states from the"
+            " switch on, all answered in the final mode)",
         ),
         MetricSpec("final_omega_z_rad_s", "rad/s", "omega_z at the last state"),
-        MetricSpec("final_alpha_dev_rad", "rad", "alpha - alpha0 of the final mode, last state"),
+        MetricSpec(
+            "final_alpha_dev_rad",
+            "rad",
+            "alpha - alpha0_j(M, q) at the last state (the final mode's point at its Mach and q)",
+        ),
         MetricSpec(
             "diverged",
             "1",
@@ -872,17 +879,21 @@ def _metrics(  # noqa: PLR0917 (the aligned arrays of one run)
     mode: npt.NDArray[np.int64],
     saturated: npt.NDArray[np.bool_],
     hold: npt.NDArray[np.bool_],
-    alpha_trim: FloatArray,
+    alpha0: FloatArray,
     t0_s: float,
     period_s: float,
 ) -> dict[str, float]:
-    """The METRICS of one run from its states (k = 0..n) and decisions (k = 0..n-1)."""
+    """The METRICS of one run from its states (k = 0..n) and decisions (k = 0..n-1).
+
+    ``alpha0[k]`` is the alpha of the operating point flown about at state k (the answering
+    mode's, at the state's Mach and q). The mode only rises, so from the switch on every state
+    is answered in the final mode: ``alpha - alpha0`` there is the final mode's deviation.
+    """
     after = t_s >= t0_s
-    alpha_dev = alpha - alpha_trim[mode - 1]
+    alpha_dev = alpha - alpha0
     switched = np.nonzero(mode[:-1] == MODE_WITHOUT_FAIRING)[0]
     switch_time = float(t_s[switched[0]]) if switched.size else math.nan
-    final_mode = int(mode[-1])
-    final_dev = alpha - alpha_trim[final_mode - 1]
+    final_dev = alpha_dev
     holds = int(np.count_nonzero(hold))
     return {
         "peak_omega_z_rad_s": float(np.max(np.abs(omega[after]))) if after.any() else math.nan,
@@ -926,6 +937,7 @@ def fly_one(case: BatchCase, values: Mapping[str, float]) -> dict[str, float]:
     omega = np.empty(n + 1)
     alpha = np.empty(n + 1)
     delta_e = np.empty(n + 1)
+    alpha0 = np.empty(n + 1)
     mode = np.empty(n + 1, dtype=np.int64)
     saturated = np.zeros(n, dtype=bool)
     hold = np.zeros(n, dtype=bool)
@@ -948,6 +960,9 @@ def fly_one(case: BatchCase, values: Mapping[str, float]) -> dict[str, float]:
             alpha[k] = state.alpha_rad
             delta_e[k] = state.delta_e_rad
             mode[k] = supervisor.mode
+            alpha0[k] = supervisor.operating_point(
+                supervisor.mode, state.mach, state.dynamic_pressure_pa
+            )[0][1]
             if simulation.done:
                 break
             measured = np.array(
@@ -973,7 +988,6 @@ def fly_one(case: BatchCase, values: Mapping[str, float]) -> dict[str, float]:
             output = simulation.step(decision.delta_e_rad)
     except FairsepError as error:
         raise RunError(f"at t = {simulation.t_s:.6g} s: {error}") from None
-    alpha_trim = np.asarray(prepared.x_trim[:, 1], dtype=float)
     return _metrics(
         t,
         omega,
@@ -982,7 +996,7 @@ def fly_one(case: BatchCase, values: Mapping[str, float]) -> dict[str, float]:
         mode,
         saturated,
         hold,
-        alpha_trim,
+        alpha0,
         simulation.separation_time_s,
         simulation.control_period_s,
     )
@@ -1287,7 +1301,6 @@ def fly_batch(
         sensor=np.array(arrays.sensor, dtype=np.float64).reshape(n_good, 4),
         seeds=np.array(arrays.seeds, dtype=np.int64),
         gains=gains,
-        x_trim=np.ascontiguousarray(prepared.x_trim, dtype=np.float64),
         trim_mach=np.ascontiguousarray(prepared.points.mach_grid, dtype=np.float64),
         trim_q=np.ascontiguousarray(prepared.points.dynamic_pressure_grid_pa, dtype=np.float64),
         trim_x0=np.ascontiguousarray(prepared.points.x0, dtype=np.float64),
