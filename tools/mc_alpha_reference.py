@@ -23,6 +23,7 @@ import sys
 from typing import Any
 
 import numpy as np
+import numpy.typing as npt
 
 from fairsep_montecarlo.campaign import load_campaign
 from fairsep_montecarlo.engine import resolve_design
@@ -34,21 +35,23 @@ from fairsep_sim.core.batch_kernel import sensor_noise
 NOISE_SEED = "sensor.noise_seed"
 
 
-def trace(case: Any, values: dict[str, float], fixed: bool) -> dict[str, np.ndarray]:
+def trace(case: Any, values: dict[str, float], fixed: bool) -> dict[str, npt.NDArray[Any]]:
     """One run on fly_one's loop (no sensor model, no switch delay: the example has none)."""
-    prepared = dispersion._prepare(case)  # noqa: SLF001 (a diagnosis of the reference path)
+    prepared = dispersion._prepare(case)
     if fixed:
         x_trim, u_trim = prepared.x_trim, prepared.u_trim
         points = type(prepared.points).fixed(
             x_trim, u_trim, len(x_trim), mode_names=prepared.points.mode_names
         )
         prepared = dataclasses.replace(prepared, points=points)
-    scheduled = dispersion._prepare(case).points  # noqa: SLF001
-    controller = dispersion._controller(case, values)  # noqa: SLF001
-    simulation = dispersion._simulation(prepared, values)  # noqa: SLF001
-    supervisor = dispersion._supervisor(prepared, controller.trigger_phase)  # noqa: SLF001
+    scheduled = dispersion._prepare(case).points
+    controller = dispersion._controller(case, values)
+    simulation = dispersion._simulation(prepared, values)
+    supervisor = dispersion._supervisor(prepared, controller.trigger_phase)
     n = simulation.n_steps
-    columns = {name: np.empty(n + 1) for name in ("t", "omega", "alpha", "mach", "q", "a0s")}
+    columns: dict[str, npt.NDArray[Any]] = {
+        name: np.empty(n + 1) for name in ("t", "omega", "alpha", "mach", "q", "a0s")
+    }
     mode = np.empty(n + 1, dtype=np.int64)
     output = simulation.reset()
     while True:
@@ -84,7 +87,7 @@ def trace(case: Any, values: dict[str, float], fixed: bool) -> dict[str, np.ndar
     return columns
 
 
-def summary(columns: dict[str, np.ndarray]) -> dict[str, float]:
+def summary(columns: dict[str, npt.NDArray[Any]]) -> dict[str, float]:
     """What the metrics see of one trace (radians, seconds)."""
     t, alpha, omega = columns["t"], columns["alpha"], columns["omega"]
     t0 = float(columns["t0"][0])
@@ -104,9 +107,7 @@ def summary(columns: dict[str, np.ndarray]) -> dict[str, float]:
         "offset_before_t0_sched": float(np.mean(dev_sched[before])),
         "peak_dev_fixed_ref": float(np.max(np.abs(dev_fixed[after]))),
         "peak_dev_sched_ref": float(np.max(np.abs(dev_sched[after]))),
-        "peak_alpha_minus_pre_t0": float(
-            np.max(np.abs(alpha[after] - np.mean(alpha[before])))
-        ),
+        "peak_alpha_minus_pre_t0": float(np.max(np.abs(alpha[after] - np.mean(alpha[before])))),
         "settling_s": dispersion.settling_time_s(t, omega, t_switch),
         "peak_omega": float(np.max(np.abs(omega[after]))),
         "final_dev_fixed": float(dev_fixed[-1]),
@@ -134,7 +135,9 @@ def main(argv: list[str] | None = None) -> int:
     seeds = run_seeds(campaign.master_seed, max(runs) + 1)
     rows = []
     for run in runs:
-        values = {n: float(v[0]) for n, v in sample_runs(campaign.dispersions, [seeds[run]]).items()}
+        values = {
+            n: float(v[0]) for n, v in sample_runs(campaign.dispersions, [seeds[run]]).items()
+        }
         values[NOISE_SEED] = float(noise_seeds([seeds[run]])[0])
         row: dict[str, Any] = {"run": run}
         for label, fixed in (("sched", False), ("fixed", True)):

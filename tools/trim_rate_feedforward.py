@@ -1,4 +1,4 @@
-"""STUDY (not shipped): a trim-rate feedforward omega_z0 = d alpha0/dt + d gamma/dt (issue 12 item 4).
+"""STUDY (not shipped): trim-rate feedforward omega_z0 = d alpha0/dt + d gamma/dt (issue 12, 4).
 
 The supervisor flies u = sat(u0_j + K_j (x - x0_j)) about the trim schedule's operating point,
 a level trim with omega_z0 = 0 (docs/trim-schedule.md). On ``separation-nonlinear`` the
@@ -39,6 +39,7 @@ from fairsep_sim.core.scenario import load_scenario
 from fairsep_sim.core.simulation import RunResult, Simulation, StepOutput
 
 FloatArray = npt.NDArray[np.float64]
+Arrays = dict[str, npt.NDArray[Any]]
 SCENARIO = "separation-nonlinear"
 REL_TOL = 1e-9  # analyze's AnalysisOptions.decay_rel_tol
 V_FLOOR = 1e-20  # analyze's AnalysisOptions.decay_v_floor
@@ -69,7 +70,7 @@ def default_design() -> Design:
     return design
 
 
-def fly(design: Design, feedforward: bool) -> tuple[RunResult, dict[str, FloatArray]]:
+def fly(design: Design, feedforward: bool) -> tuple[RunResult, Arrays]:
     """Fly the scenario; return the run and per state the point flown, mode and saturation."""
     scenario = load_scenario(SCENARIO)
     simulation = Simulation(scenario)
@@ -100,7 +101,11 @@ def fly(design: Design, feedforward: bool) -> tuple[RunResult, dict[str, FloatAr
         supervisor.omega_z0_rad_s = rate
         x = np.array([state.omega_z_rad_s, state.alpha_rad], dtype=float)
         decision = supervisor.decide(
-            x, output.step, output.t_s, mach=state.mach, dynamic_pressure_pa=state.dynamic_pressure_pa
+            x,
+            output.step,
+            output.t_s,
+            mach=state.mach,
+            dynamic_pressure_pa=state.dynamic_pressure_pa,
         )
         flown.append(supervisor.operating_point(mode, state.mach, state.dynamic_pressure_pa)[0])
         modes.append(decision.mode)
@@ -120,7 +125,7 @@ def fly(design: Design, feedforward: bool) -> tuple[RunResult, dict[str, FloatAr
     }
 
 
-def decay_check(run: RunResult, extra: dict[str, FloatArray], design: Design) -> dict[str, Any]:
+def decay_check(run: RunResult, extra: Arrays, design: Design) -> dict[str, Any]:
     """analyze's decay-bound check on the run's disturbance-free stretches (module docstring)."""
     assert design.P is not None
     t = run.t_s
@@ -164,7 +169,7 @@ def decay_check(run: RunResult, extra: dict[str, FloatArray], design: Design) ->
     return {"violating_steps": int(np.count_nonzero(violation)), "intervals": intervals, "v": v}
 
 
-def summary(run: RunResult, extra: dict[str, FloatArray], design: Design) -> dict[str, Any]:
+def summary(run: RunResult, extra: Arrays, design: Design) -> dict[str, Any]:
     """The study's figures of one run (SI units, radians)."""
     t = run.t_s
     points = Simulation(load_scenario(SCENARIO)).controller_trim()
