@@ -110,6 +110,11 @@ def summary(columns: dict[str, npt.NDArray[Any]]) -> dict[str, float]:
         "peak_alpha_minus_pre_t0": float(np.max(np.abs(alpha[after] - np.mean(alpha[before])))),
         "settling_s": dispersion.settling_time_s(t, omega, t_switch),
         "peak_omega": float(np.max(np.abs(omega[after]))),
+        "alpha_before_t0": float(alpha[k0 - 1]),
+        "alpha0_sched_before_t0": float(columns["a0s"][k0 - 1]),
+        "q_before_t0_pa": float(columns["q"][k0 - 1]),
+        "final_omega": float(omega[-1]),
+        "alpha_rate_last_5_s": float((alpha[-1] - alpha[np.searchsorted(t, t[-1] - 5.0)]) / 5.0),
         "final_dev_fixed": float(dev_fixed[-1]),
         "final_dev_sched": float(dev_sched[-1]),
     }
