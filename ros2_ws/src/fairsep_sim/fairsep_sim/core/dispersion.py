@@ -407,8 +407,9 @@ METRICS: Final[Mapping[str, MetricSpec]] = {
         MetricSpec(
             "settling_time_alpha_s",
             "s",
-            "the same for alpha - alpha0_j(M, q) (analysis settling_time_alpha_s; states from the"
-            " switch on, all answered in the final mode)",
+            "the same rule for alpha - alpha0_j(M, q) (states from the switch on, all answered in"
+            " the final mode); fairsep_analysis's settling_time_alpha_s uses one reference alpha"
+            " instead",
         ),
         MetricSpec("final_omega_z_rad_s", "rad/s", "omega_z at the last state"),
         MetricSpec(
