@@ -294,7 +294,8 @@ class MessageCodec:
         """The serialised message (encapsulation header included) of the leaf values.
 
         Args:
-            values: one value per leaf, in :attr:`leaf_names` order; strings as ``str``.
+            values: one value per leaf, in :attr:`leaf_names` order; strings as ``str`` or as
+                their UTF-8 bytes (what :meth:`getter` reads from a view).
 
         Raises:
             CdrError: a wrong number of values, a value out of its type's range, or a bounded
@@ -306,7 +307,8 @@ class MessageCodec:
             arguments = list(values)
             lengths = []
             for index in reversed(self._strings):
-                data = arguments[index].encode("utf-8")
+                value = arguments[index]
+                data = value if isinstance(value, bytes) else value.encode("utf-8")
                 bound = self._leaves[index].max_length
                 if bound is not None and len(data) > bound:
                     raise CdrError(
