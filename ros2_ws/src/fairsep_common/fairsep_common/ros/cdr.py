@@ -255,6 +255,12 @@ class MessageCodec:
         self._attributes: Callable[[Any], Any] = (
             getter if len(self.leaf_names) > 1 else lambda message: (getter(message),)
         )
+        #: One string (a Header's frame_id): its index and its length word's offset in the
+        #: buffer are fixed, so encode / decode skip the general walk.
+        self._single = len(self._strings) == 1
+        if self._single:
+            self._string_index = self._strings[0]
+            self._string_offset = _HEADER_SIZE + self._length_offset(())
         if not self._strings:
             self._fixed_encoder = self._encoder(())
             self._fixed_decoder = self._decoder(())
@@ -304,6 +310,15 @@ class MessageCodec:
         try:
             if not self._strings:
                 return ENCAPSULATION + self._fixed_encoder.pack(*values)
+            if self._single and len(values) == len(self._leaves):
+                i = self._string_index
+                value = values[i]
+                data = value if isinstance(value, bytes) else value.encode("utf-8")
+                layout = self._encoders.get((len(data),))
+                if layout is not None:  # a length met before (else: the general path)
+                    return ENCAPSULATION + layout.pack(
+                        *values[:i], len(data) + 1, data, *values[i + 1 :]
+                    )
             arguments = list(values)
             lengths = []
             for index in reversed(self._strings):
@@ -351,6 +366,11 @@ class MessageCodec:
         try:
             if not self._strings:
                 return self.view_type(self._fixed_decoder.unpack_from(data, _HEADER_SIZE))
+            if self._single:
+                (length,) = _LENGTH.unpack_from(data, self._string_offset)
+                layout = self._decoders.get((length - 1,))
+                if layout is not None:  # a length met before (else: the general path)
+                    return self.view_type(layout.unpack_from(data, _HEADER_SIZE))
             lengths: tuple[int, ...] = ()
             for _ in self._strings:
                 offset = _HEADER_SIZE + self._length_offset(lengths)
