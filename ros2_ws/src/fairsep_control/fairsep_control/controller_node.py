@@ -435,7 +435,9 @@ class ControllerNode(Node):
         clock = self.get_clock()
         age_s = None
         if getattr(clock, "ros_time_is_active", False):
-            now_s = clock.now().nanoseconds * 1e-9
+            # clock.now().nanoseconds without building an rclpy Time (~3 % of a composed step)
+            with clock.handle:
+                now_s = clock.handle.get_now().nanoseconds * 1e-9
             age_s = now_s - stamp_s if now_s > 0.0 else None
         x = np.array([state.omega_z, state.alpha], dtype=float)
         decision = self.supervisor.decide(
