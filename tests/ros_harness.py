@@ -9,11 +9,12 @@ next test. Child processes inherit the environment, hence the domain.
 from __future__ import annotations
 
 import os
+import signal
 import subprocess
 import sys
 import time
 from collections.abc import Callable, Iterator, Sequence
-from contextlib import contextmanager
+from contextlib import contextmanager, suppress
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import IO, Any, TypeVar
@@ -60,6 +61,38 @@ def fly_scenario(
         line.split(": ", 1)[1] for line in result.stdout.splitlines() if line.startswith("run: ")
     ]
     return Path(run_dir)
+
+
+#: Exec ``argv[1:]`` with SIGINT at its default disposition (kept across exec, unlike a handler).
+_EXEC_WITH_SIGINT = (
+    "import os, signal, sys; signal.signal(signal.SIGINT, signal.SIG_DFL);"
+    " os.execv(sys.argv[1], sys.argv[1:])"
+)
+
+
+def start_interruptible(argv: Sequence[str]) -> subprocess.Popen[str]:
+    """Start ``argv`` (text pipes) so that a SIGINT sent to it acts as Ctrl-C, in its own session.
+
+    A non-interactive shell starts background jobs with SIGINT ignored, and an ignored signal
+    stays ignored across exec: without the reset a Ctrl-C test run from such a job (``cmd &``)
+    would send a SIGINT nobody receives. The reset is a tiny exec wrapper (no ``preexec_fn``,
+    which is unsafe with threads). The session lets :func:`kill_session` reap the children.
+    """
+    return subprocess.Popen(
+        [sys.executable, "-c", _EXEC_WITH_SIGINT, *argv],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        start_new_session=True,
+    )
+
+
+def kill_session(process: subprocess.Popen[str]) -> None:
+    """SIGKILL ``process``'s whole session (it and every child it started) if it still runs."""
+    if process.poll() is None:
+        with suppress(ProcessLookupError):
+            os.killpg(process.pid, signal.SIGKILL)
+        process.wait()
 
 
 def cdr_by_topic(run_dir: Path, topics: tuple[str, ...]) -> dict[str, list[bytes]]:

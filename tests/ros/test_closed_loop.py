@@ -41,7 +41,15 @@ from fairsep_msgs.msg import (
     VehicleState,
 )
 from fairsep_sim.simulator_node import Phase, SimulatorNode
-from ros_harness import INSTALL_DIR, SCENARIO, RosTestEnv, fly_scenario, peer_process
+from ros_harness import (
+    INSTALL_DIR,
+    SCENARIO,
+    RosTestEnv,
+    fly_scenario,
+    kill_session,
+    peer_process,
+    start_interruptible,
+)
 
 PEERS = Path(__file__).resolve().parent / "peers"
 CONTROLLER = INSTALL_DIR / "fairsep_control" / "lib" / "fairsep_control" / "controller"
@@ -366,7 +374,7 @@ def test_realtime_mode_flies_the_whole_run(tmp_path: Path, gains_file: Path) -> 
 
 
 def test_ctrl_c_stops_every_node_and_closes_the_bag(tmp_path: Path, gains_file: Path) -> None:
-    process = subprocess.Popen(
+    process = start_interruptible(
         [
             str(SCENARIO),
             "--scenario",
@@ -380,9 +388,6 @@ def test_ctrl_c_stops_every_node_and_closes_the_bag(tmp_path: Path, gains_file: 
             "--progress-period-s",
             "0.2",
         ],
-        stdout=subprocess.PIPE,
-        stderr=subprocess.PIPE,
-        text=True,
     )
     try:
         assert process.stdout is not None
@@ -392,8 +397,7 @@ def test_ctrl_c_stops_every_node_and_closes_the_bag(tmp_path: Path, gains_file: 
         process.send_signal(signal.SIGINT)
         _, stderr = process.communicate(timeout=60)
     finally:
-        if process.poll() is None:
-            process.kill()
+        kill_session(process)
     assert process.returncode == 130, stderr
     (run,) = tmp_path.iterdir()
     assert (run / "bag" / "metadata.yaml").is_file()  # the recorder finished its bag

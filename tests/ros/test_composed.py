@@ -21,7 +21,15 @@ from fairsep_common.exit_codes import EXIT_INCOMPLETE, EXIT_INVALID_INPUT
 from fairsep_common.gains_file import write_gains_yaml
 from fairsep_common.ros.topics import ELEVATOR_COMMAND_TOPIC, STATE_TOPIC
 from fairsep_control.core.synthesis import default_design_request, synthesize_request
-from ros_harness import INSTALL_DIR, SCENARIO, cdr_by_topic, fly_scenario, step_of
+from ros_harness import (
+    INSTALL_DIR,
+    SCENARIO,
+    cdr_by_topic,
+    fly_scenario,
+    kill_session,
+    start_interruptible,
+    step_of,
+)
 
 pytestmark = pytest.mark.ros
 
@@ -123,15 +131,12 @@ def test_composed_realtime_short_run(tmp_path: Path, gains_file: Path) -> None:
 def test_ctrl_c_stops_the_composed_flight_and_closes_the_bag(
     tmp_path: Path, gains_file: Path
 ) -> None:
-    process = subprocess.Popen(
+    process = start_interruptible(
         [
             str(SCENARIO), "--scenario", LINEAR, "--duration-s", "60", "--runs-dir",
             str(tmp_path), "--gains", str(gains_file), "--progress-period-s", "0.2",
             "--layout", "composed",
         ],
-        stdout=subprocess.PIPE,
-        stderr=subprocess.PIPE,
-        text=True,
     )  # fmt: skip
     try:
         assert process.stdout is not None
@@ -141,8 +146,7 @@ def test_ctrl_c_stops_the_composed_flight_and_closes_the_bag(
         process.send_signal(signal.SIGINT)
         _, stderr = process.communicate(timeout=60)
     finally:
-        if process.poll() is None:
-            process.kill()
+        kill_session(process)
     assert process.returncode == 130, stderr
     (run,) = tmp_path.iterdir()
     assert (run / "bag" / "metadata.yaml").is_file()
