@@ -15,6 +15,7 @@ import os
 import sys
 import traceback
 from collections.abc import Callable, Iterator, Mapping, Sequence
+from concurrent.futures import CancelledError
 from contextlib import contextmanager
 from dataclasses import dataclass
 from typing import Any
@@ -185,6 +186,21 @@ def dask_client(workers: int | None = None, scheduler: str | None = None) -> Ite
         cluster.close()
 
 
+def _failed_batch(
+    batch: int, batch_size: int, seeds: npt.NDArray[np.uint64], error: BaseException
+) -> BatchOutcome:
+    """The outcome of a batch that failed even after its retries: every run keeps the error."""
+    n_runs = int(seeds.size)
+    indices = tuple(range(batch * batch_size, min((batch + 1) * batch_size, n_runs)))
+    message = (
+        "batch failed after retries: "
+        + "".join(traceback.format_exception_only(type(error), error)).strip()
+    )
+    return BatchOutcome(
+        indices, tuple(int(seeds[i]) for i in indices), {}, {}, tuple(message for _ in indices), ""
+    )
+
+
 def run_batches(
     client: Any,
     task: Callable[..., BatchOutcome],
@@ -210,14 +226,20 @@ def run_batches(
     from tqdm import tqdm  # noqa: PLC0415
 
     n_runs = int(seeds.size)
-    futures = []
     scattered = client.scatter(list(shared), broadcast=True) if shared else []
-    for start in range(0, n_runs, batch_size):
-        indices = tuple(range(start, min(start + batch_size, n_runs)))
+
+    def submit(batch: int) -> Any:
+        indices = tuple(range(batch * batch_size, min((batch + 1) * batch_size, n_runs)))
         batch_seeds = tuple(int(seeds[i]) for i in indices)
-        futures.append(
-            client.submit(task, *scattered, indices, batch_seeds, retries=TASK_RETRIES, pure=False)
+        return client.submit(
+            task, *scattered, indices, batch_seeds, retries=TASK_RETRIES, pure=False
         )
+
+    batch_of: dict[Any, int] = {}  # future key -> batch number
+    resubmitted = [0] * ((n_runs + batch_size - 1) // batch_size)
+    futures = [submit(batch) for batch in range(len(resubmitted))]
+    for batch, future in enumerate(futures):
+        batch_of[future.key] = batch
     outcomes: list[BatchOutcome] = []
     with tqdm(
         total=n_runs,
@@ -229,25 +251,24 @@ def run_batches(
         smoothing=0.1,
     ) as bar:
         as_completed: Any = distributed.as_completed
-        for future in as_completed(futures):
+        pending = as_completed(futures)
+        for future in pending:
+            batch = batch_of.pop(future.key)
             try:
                 outcome = future.result()
+            except CancelledError as error:
+                # A batch whose result was lost with a dying worker (it had finished there) is
+                # cancelled by the scheduler rather than re-run: submit it again, a bounded
+                # number of times; Dask's own retries cover a task that raised or was killed.
+                if resubmitted[batch] < TASK_RETRIES:
+                    resubmitted[batch] += 1
+                    again = submit(batch)
+                    batch_of[again.key] = batch
+                    pending.add(again)
+                    continue
+                outcome = _failed_batch(batch, batch_size, seeds, error)
             except Exception as error:  # the batch failed even after its retries
-                index = futures.index(future)
-                start = index * batch_size
-                indices = tuple(range(start, min(start + batch_size, n_runs)))
-                message = (
-                    "batch failed after retries: "
-                    + "".join(traceback.format_exception_only(type(error), error)).strip()
-                )
-                outcome = BatchOutcome(
-                    indices,
-                    tuple(int(seeds[i]) for i in indices),
-                    {},
-                    {},
-                    tuple(message for _ in indices),
-                    "",
-                )
+                outcome = _failed_batch(batch, batch_size, seeds, error)
             outcomes.append(outcome)
             bar.update(len(outcome.indices))
     return outcomes
