@@ -15,6 +15,11 @@ from ros_harness import isolate_environment
 
 isolate_environment(os.environ)
 
+from fairsep_common.gains_file import write_gains_yaml  # noqa: E402
+from fairsep_control.core.synthesis import (  # noqa: E402
+    default_design_request,
+    synthesize_request,
+)
 from ros_harness import RosTestEnv, ros_test_env  # noqa: E402
 
 
@@ -23,3 +28,16 @@ def ros() -> Iterator[RosTestEnv]:
     """A private rclpy context and executor for one test (see ros_harness.RosTestEnv)."""
     with ros_test_env() as env:
         yield env
+
+
+@pytest.fixture(scope="session")
+def gains_file(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """The project's default design, synthesised once per session and written as a gains file.
+
+    Read-only for the tests that use it (a test that edits gains copies the file first).
+    """
+    design = synthesize_request(default_design_request())
+    assert design.status == "certified", design.message
+    path = tmp_path_factory.mktemp("gains") / "default.yaml"
+    write_gains_yaml(design, path)
+    return path

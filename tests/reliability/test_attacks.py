@@ -15,14 +15,12 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-import pytest
 import yaml
 from rclpy.duration import Duration
 from rclpy.parameter import Parameter
 
 from fairsep_bringup.recorder_node import RecorderNode
 from fairsep_common.exit_codes import EXIT_OK, EXIT_REFUSED
-from fairsep_common.gains_file import write_gains_yaml
 from fairsep_common.ros.topics import (
     CONTROLLER_STATUS_TOPIC,
     ELEVATOR_COMMAND_TOPIC,
@@ -33,7 +31,6 @@ from fairsep_common.ros.topics import (
     stream_qos,
 )
 from fairsep_control.controller_node import ControllerNode
-from fairsep_control.core.synthesis import default_design_request, synthesize_request
 from fairsep_msgs.msg import ControllerStatus, ElevatorCommand, SeparationEvent, VehicleState
 from fairsep_sim.simulator_node import Phase, SimulatorNode
 from ros_harness import RosTestEnv
@@ -41,16 +38,6 @@ from ros_harness import RosTestEnv
 LINEAR = "paper-3.2-linear-uncertain"
 WITH = ElevatorCommand.MODE_WITH_FAIRING
 WITHOUT = ElevatorCommand.MODE_WITHOUT_FAIRING
-
-
-@pytest.fixture(scope="module")
-def gains_file(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    """The project's default design as a gains file."""
-    design = synthesize_request(default_design_request())
-    assert design.status == "certified", design.message
-    path = tmp_path_factory.mktemp("gains") / "default.yaml"
-    write_gains_yaml(design, path)
-    return path
 
 
 def _refused(controller: ControllerNode, guard: str) -> int:

@@ -19,7 +19,6 @@ from rclpy.publisher import Publisher
 
 from fairsep_common.bag.reader import read_flight
 from fairsep_common.exit_codes import EXIT_INCOMPLETE
-from fairsep_common.gains_file import write_gains_yaml
 from fairsep_common.ros.stamps import stamp_seconds
 from fairsep_common.ros.topics import (
     CONTROLLER_STATUS_TOPIC,
@@ -32,7 +31,6 @@ from fairsep_common.ros.topics import (
     stream_qos,
 )
 from fairsep_control.controller_node import ControllerNode
-from fairsep_control.core.synthesis import default_design_request, synthesize_request
 from fairsep_msgs.msg import (
     ControllerStatus,
     ElevatorCommand,
@@ -56,16 +54,6 @@ CONTROLLER = INSTALL_DIR / "fairsep_control" / "lib" / "fairsep_control" / "cont
 SIMULATOR = INSTALL_DIR / "fairsep_sim" / "lib" / "fairsep_sim" / "simulator"
 ANALYZE = INSTALL_DIR / "fairsep_analysis" / "lib" / "fairsep_analysis" / "analyze"
 LINEAR = "paper-3.2-linear-uncertain"
-
-
-@pytest.fixture(scope="module")
-def gains_file(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    """The project's default design, synthesised once and written as a gains file."""
-    design = synthesize_request(default_design_request())
-    assert design.status == "certified", design.message
-    path = tmp_path_factory.mktemp("gains") / "default.yaml"
-    write_gains_yaml(design, path)
-    return path
 
 
 def expected_command(gain_set: GainSet, mode: int, omega_z: float, alpha: float) -> float:

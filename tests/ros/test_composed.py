@@ -18,9 +18,7 @@ import yaml
 
 from fairsep_common.bag.reader import read_flight
 from fairsep_common.exit_codes import EXIT_INCOMPLETE, EXIT_INVALID_INPUT
-from fairsep_common.gains_file import write_gains_yaml
 from fairsep_common.ros.topics import ELEVATOR_COMMAND_TOPIC, STATE_TOPIC
-from fairsep_control.core.synthesis import default_design_request, synthesize_request
 from ros_harness import (
     INSTALL_DIR,
     SCENARIO,
@@ -38,16 +36,6 @@ ANALYZE = INSTALL_DIR / "fairsep_analysis" / "lib" / "fairsep_analysis" / "analy
 LINEAR = "paper-3.2-linear-uncertain"
 NONLINEAR = "separation-nonlinear"
 LOG = re.compile(r"^\[(DEBUG|INFO|WARN|ERROR|FATAL)\] ")
-
-
-@pytest.fixture(scope="module")
-def gains_file(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    """The project's default design, synthesised once and written as a gains file."""
-    design = synthesize_request(default_design_request())
-    assert design.status == "certified", design.message
-    path = tmp_path_factory.mktemp("gains") / "default.yaml"
-    write_gains_yaml(design, path)
-    return path
 
 
 def test_composed_lockstep_flies_the_processes_flight_bit_for_bit(

@@ -10,30 +10,17 @@ from __future__ import annotations
 import time
 from pathlib import Path
 
-import pytest
 from rclpy.parameter import Parameter
 
 from fairsep_common.exit_codes import EXIT_INCOMPLETE
-from fairsep_common.gains_file import write_gains_yaml
 from fairsep_common.ros.topics import ELEVATOR_COMMAND_TOPIC, STATE_TOPIC, stream_qos
 from fairsep_control.controller_node import ControllerNode
-from fairsep_control.core.synthesis import default_design_request, synthesize_request
 from fairsep_msgs.msg import ElevatorCommand, VehicleState
 from fairsep_sim.simulator_node import Phase, SimulatorNode
 from ros_harness import INSTALL_DIR, RosTestEnv, peer_process
 
 SIMULATOR = INSTALL_DIR / "fairsep_sim" / "lib" / "fairsep_sim" / "simulator"
 LINEAR = "paper-3.2-linear-uncertain"
-
-
-@pytest.fixture(scope="module")
-def gains_file(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    """The project's default design as a gains file."""
-    design = synthesize_request(default_design_request())
-    assert design.status == "certified", design.message
-    path = tmp_path_factory.mktemp("gains") / "default.yaml"
-    write_gains_yaml(design, path)
-    return path
 
 
 def test_controller_that_leaves_the_graph_ends_the_run_at_once(

@@ -21,7 +21,6 @@ from rclpy.parameter_client import AsyncParameterClient
 from rclpy.task import Future
 
 from fairsep_bringup.recorder_node import RecorderNode
-from fairsep_common.gains_file import write_gains_yaml
 from fairsep_common.ros.parameters import ParameterError
 from fairsep_common.ros.topics import (
     ELEVATOR_COMMAND_TOPIC,
@@ -33,7 +32,6 @@ from fairsep_common.ros.topics import (
     stream_qos,
 )
 from fairsep_control.controller_node import ControllerNode
-from fairsep_control.core.synthesis import default_design_request, synthesize_request
 from fairsep_msgs.msg import ElevatorCommand, GainSet, SeparationEvent, VehicleState
 from fairsep_sim.simulator_node import Phase, SimulatorNode
 from ros_harness import INSTALL_DIR, RosTestEnv
@@ -46,16 +44,6 @@ WAITING_SIMULATOR = [
     Parameter("scenario", value=LINEAR),
     Parameter("min_state_subscribers", value=99),
 ]
-
-
-@pytest.fixture(scope="module")
-def gains_file(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    """The project's default design as a gains file (keyed ``/**``)."""
-    design = synthesize_request(default_design_request())
-    assert design.status == "certified", design.message
-    path = tmp_path_factory.mktemp("gains") / "default.yaml"
-    write_gains_yaml(design, path)
-    return path
 
 
 @pytest.fixture

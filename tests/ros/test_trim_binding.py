@@ -18,7 +18,7 @@ import yaml
 from rclpy.parameter import Parameter
 
 from fairsep_common.design import flown_about
-from fairsep_common.gains_file import load_gains_yaml, write_gains_yaml
+from fairsep_common.gains_file import load_gains_yaml
 from fairsep_common.ros.parameters import ParameterError
 from fairsep_common.ros.topics import (
     ELEVATOR_COMMAND_TOPIC,
@@ -29,7 +29,6 @@ from fairsep_common.ros.topics import (
 )
 from fairsep_common.trim_schedule import OperatingPoints, TrimScheduleError, load_trim_schedule
 from fairsep_control.controller_node import ControllerNode
-from fairsep_control.core.synthesis import default_design_request, synthesize_request
 from fairsep_msgs.msg import ElevatorCommand, GainSet, VehicleState
 from ros_harness import INSTALL_DIR, RosTestEnv
 
@@ -38,15 +37,6 @@ SHIPPED = (
     Path(__file__).resolve().parents[2]
     / "ros2_ws/src/fairsep_common/fairsep_common/data/trim_schedules/default.yaml"
 )
-
-
-@pytest.fixture(scope="module")
-def gains_file(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    """The project's default design as a gains file."""
-    design = synthesize_request(default_design_request())
-    path = tmp_path_factory.mktemp("gains") / "default.yaml"
-    write_gains_yaml(design, path)
-    return path
 
 
 def _controller(ros: RosTestEnv, gains_file: Path, *extra: Parameter[Any]) -> ControllerNode:
