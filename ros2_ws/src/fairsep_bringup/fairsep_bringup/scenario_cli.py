@@ -29,6 +29,8 @@ import subprocess
 import sys
 import threading
 import time
+from collections.abc import Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
 from typing import IO
@@ -185,8 +187,8 @@ class RunMonitor:
     def wait_for_matches(self, topics: set[str], timeout_s: float, child: Child) -> set[str]:
         """Wait until the recorder reports every topic matched (or timeout / its exit)."""
         deadline = time.monotonic() + timeout_s
-        with self._changed:
-            while not topics <= self.matched:
+        with _interrupts_deferred(), self._changed:
+            while not topics <= self.matched and not _SIGNALS["pending"]:
                 remaining = deadline - time.monotonic()
                 if remaining <= 0.0 or child.process.poll() is not None:
                     break
@@ -196,8 +198,12 @@ class RunMonitor:
     def wait_for_status(self, timeout_s: float, after: dict[str, str] | None) -> dict[str, str]:
         """The simulator's newest status, waiting up to ``timeout_s`` for one newer than after."""
         deadline = time.monotonic() + timeout_s
-        with self._changed:
-            while self.simulator == (after or {}) and time.monotonic() < deadline:
+        with _interrupts_deferred(), self._changed:
+            while (
+                self.simulator == (after or {})
+                and time.monotonic() < deadline
+                and not _SIGNALS["pending"]
+            ):
                 self._changed.wait(max(0.0, min(deadline - time.monotonic(), 0.1)))
             return dict(self.simulator)
 
@@ -706,7 +712,35 @@ def parser() -> argparse.ArgumentParser:
     return cli
 
 
+#: "deferring": the main thread is inside :func:`_interrupts_deferred`; "pending": a SIGINT or
+#: SIGTERM arrived meanwhile. Plain flags, no locks: a signal handler must not wait on one the
+#: interrupted main thread may hold.
+_SIGNALS = {"deferring": False, "pending": False}
+
+
+@contextmanager
+def _interrupts_deferred() -> Iterator[None]:
+    """Hold Ctrl-C/SIGTERM back while the main thread waits on a Condition, then raise it.
+
+    A KeyboardInterrupt raised inside ``Condition.wait`` can land after the lock was released
+    and before it is re-acquired; the ``with`` block then fails to release it ("cannot release
+    un-acquired lock", exit 1 instead of 130). Inside this section the handler only sets
+    a flag (the waits poll it every <= 0.1 s); the interrupt is raised once outside.
+    """
+    _SIGNALS["deferring"] = True
+    try:
+        yield
+    finally:
+        _SIGNALS["deferring"] = False
+    if _SIGNALS["pending"]:
+        _SIGNALS["pending"] = False
+        raise KeyboardInterrupt
+
+
 def _raise_interrupt(signum: int, frame: object) -> None:
+    if _SIGNALS["deferring"]:
+        _SIGNALS["pending"] = True
+        return
     raise KeyboardInterrupt
 
 
@@ -723,6 +757,8 @@ def main(argv: list[str] | None = None) -> None:
         sys.exit(EXIT_INVALID_INPUT)
     # Ctrl-C reaches only us (children run in their own sessions); we stop them in order.
     signal.signal(signal.SIGTERM, _raise_interrupt)
+    if signal.getsignal(signal.SIGINT) is not signal.SIG_IGN:  # keep an inherited "ignore"
+        signal.signal(signal.SIGINT, _raise_interrupt)
     sys.exit(run_scenario(args))
 
 
