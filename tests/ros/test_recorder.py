@@ -8,6 +8,7 @@ import os
 import re
 import signal
 import subprocess
+import time
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
@@ -119,6 +120,25 @@ def wait_matched(recorder: Peer, topics: Sequence[str]) -> None:
     while pending:
         line = recorder.wait_for_line("matched ", timeout_s=20.0)
         pending.discard(line.split()[1])
+
+
+def subscriptions_of(
+    ros: RosTestEnv, node: Any, topic: str, timeout_s: float = 10.0
+) -> list[tuple[str, str]]:
+    """(node name, reliability) of every subscription on ``topic``, once every owner is named.
+
+    DDS discovers an endpoint before the node-name mapping (ros_discovery_info) reaches the
+    graph cache; until then its node reads ``_NODE_NAME_UNKNOWN_``. Waits up to ``timeout_s``.
+    """
+    deadline = time.monotonic() + timeout_s
+    while True:
+        found = [
+            (info.node_name, info.qos_profile.reliability.name)
+            for info in node.get_subscriptions_info_by_topic(topic)
+        ]
+        if all(name != "_NODE_NAME_UNKNOWN_" for name, _ in found) or time.monotonic() > deadline:
+            return found
+        ros.spin_for(0.05)
 
 
 def wait_acked(publishers: Sequence[Publisher[Any]]) -> None:
@@ -367,11 +387,7 @@ def test_streams_are_recorded_best_effort_and_what_was_never_received_is_counted
             ros.wait_for_publisher_match(publisher, timeout_s=20.0)
         wait_matched(recorder, [STATE_TOPIC, SEPARATION_TOPIC])
         qos = {
-            topic: [
-                (i.node_name, i.qos_profile.reliability.name)
-                for i in node.get_subscriptions_info_by_topic(topic)
-            ]
-            for topic in (STATE_TOPIC, SEPARATION_TOPIC)
+            topic: subscriptions_of(ros, node, topic) for topic in (STATE_TOPIC, SEPARATION_TOPIC)
         }
         sent = []
         for k in range(7, 307):
@@ -453,10 +469,7 @@ def test_with_sim_time_the_recorder_has_one_clock_reader(ros: RosTestEnv, tmp_pa
         rec.wait_for_line("recording to", timeout_s=20.0)
         ros.wait_for_publisher_match(clock, timeout_s=20.0)
         ros.spin_for(1.0)  # let every endpoint of the recorder's process be discovered
-        readers = [
-            (info.node_name, info.qos_profile.reliability.name)
-            for info in node.get_subscriptions_info_by_topic(CLOCK_TOPIC)
-        ]
+        readers = subscriptions_of(ros, node, CLOCK_TOPIC)
         lines = finish(rec)
         assert rec.process.returncode == 0, "\n".join(lines)
     assert readers == [("_recorder_subscriptions", "BEST_EFFORT")]
