@@ -5,12 +5,19 @@ from __future__ import annotations
 import shutil
 from collections.abc import Callable, Iterable
 from pathlib import Path
+from typing import Any
 
+import numpy as np
 import pytest
 from mcap.reader import make_reader
+from rosbags.typesys import Stores, get_types_from_msg, get_typestore
 
+from fairsep_common.bag.definitions import MessageDefinitionSource
 from fairsep_common.bag.metadata import TopicSpec
+from fairsep_common.bag.reader import COMMAND_TYPE, DISTURBANCE_TYPE, GAIN_SET_TYPE, STATE_TYPE
 from fairsep_common.bag.writer import BagWriter
+from fairsep_common.design import Design, gain_set_message_fields
+from fairsep_control.core.synthesis import default_design_request, synthesize_request
 from ros_harness import INSTALL_DIR, fly_scenario
 
 ANALYZE = INSTALL_DIR / "fairsep_analysis" / "lib" / "fairsep_analysis" / "analyze"
@@ -76,3 +83,57 @@ def rewrite_bag(
             writer.write(channels[channel.id], message.log_time, message.data, message.publish_time)
     writer.close()
     return target_bag
+
+
+@pytest.fixture(scope="module")
+def design() -> Design:
+    """The default design, certified, with its mismatch rates (synthetic-bag tests)."""
+    result = synthesize_request(default_design_request())
+    assert result.status == "certified" and result.mismatch is not None
+    return result
+
+
+@pytest.fixture(scope="module")
+def definitions() -> MessageDefinitionSource:
+    return MessageDefinitionSource()
+
+
+@pytest.fixture(scope="module")
+def typestore(definitions: MessageDefinitionSource) -> Any:
+    store = get_typestore(Stores.ROS2_KILTED)
+    for name in (STATE_TYPE, COMMAND_TYPE, DISTURBANCE_TYPE, GAIN_SET_TYPE):
+        store.register(get_types_from_msg(definitions.msg_text(name), name))
+    return store
+
+
+def synthetic_header(types: Any, t_s: float) -> Any:
+    """A std_msgs/Header (rosbags type) stamped t_s, frame "body"."""
+    ns = round(t_s * 1e9)
+    stamp = types["builtin_interfaces/msg/Time"](sec=ns // 10**9, nanosec=ns % 10**9)
+    return types["std_msgs/msg/Header"](stamp=stamp, frame_id="body")
+
+
+def synthetic_gain_set(types: Any, design: Design) -> Any:
+    """The GainSet (rosbags type) of ``design`` about zero trims, for synthetic bags."""
+    fields = gain_set_message_fields(design)
+    arrays = {
+        "gains": np.float64,
+        "p": np.float64,
+        "w": np.float64,
+        "check_margins": np.float64,
+        "check_passed": np.bool_,
+        "mismatch_plant_modes": np.uint32,
+        "mismatch_gain_modes": np.uint32,
+        "mismatch_growth_rates": np.float64,
+    }
+    for name, dtype in arrays.items():
+        fields[name] = np.asarray(fields[name], dtype=dtype)
+    return types[GAIN_SET_TYPE](
+        header=synthetic_header(types, 0.0),
+        x_trim=np.zeros(2),
+        u_trim=np.zeros(1),
+        trim_mach=np.zeros(0),
+        trim_dynamic_pressure=np.zeros(0),
+        u_limit=0.349,
+        **fields,
+    )

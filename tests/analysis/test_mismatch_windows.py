@@ -16,7 +16,6 @@ from typing import Any
 
 import numpy as np
 import pytest
-from rosbags.typesys import Stores, get_types_from_msg, get_typestore
 from scipy.linalg import expm
 
 from fairsep_analysis.analysis import analyze_flight
@@ -31,7 +30,7 @@ from fairsep_common.bag.reader import (
     read_flight,
 )
 from fairsep_common.bag.writer import BagWriter
-from fairsep_common.design import Design, gain_set_message_fields
+from fairsep_common.design import Design
 from fairsep_common.plant import load_plant
 from fairsep_common.ros.topics import (
     AERO_DISTURBANCE_TOPIC,
@@ -39,61 +38,11 @@ from fairsep_common.ros.topics import (
     GAIN_SET_TOPIC,
     STATE_TOPIC,
 )
-from fairsep_control.core.synthesis import default_design_request, synthesize_request
+
+from .conftest import synthetic_gain_set, synthetic_header
 
 DT_S = 0.002
 SWITCH_S = 0.5
-
-
-@pytest.fixture(scope="module")
-def design() -> Design:
-    result = synthesize_request(default_design_request())
-    assert result.status == "certified" and result.mismatch is not None
-    return result
-
-
-@pytest.fixture(scope="module")
-def definitions() -> MessageDefinitionSource:
-    return MessageDefinitionSource()
-
-
-@pytest.fixture(scope="module")
-def typestore(definitions: MessageDefinitionSource) -> Any:
-    store = get_typestore(Stores.ROS2_KILTED)
-    for name in (STATE_TYPE, COMMAND_TYPE, DISTURBANCE_TYPE, GAIN_SET_TYPE):
-        store.register(get_types_from_msg(definitions.msg_text(name), name))
-    return store
-
-
-def _header(types: Any, t_s: float) -> Any:
-    ns = round(t_s * 1e9)
-    stamp = types["builtin_interfaces/msg/Time"](sec=ns // 10**9, nanosec=ns % 10**9)
-    return types["std_msgs/msg/Header"](stamp=stamp, frame_id="body")
-
-
-def _gain_set(types: Any, design: Design) -> Any:
-    fields = gain_set_message_fields(design)
-    arrays = {
-        "gains": np.float64,
-        "p": np.float64,
-        "w": np.float64,
-        "check_margins": np.float64,
-        "check_passed": np.bool_,
-        "mismatch_plant_modes": np.uint32,
-        "mismatch_gain_modes": np.uint32,
-        "mismatch_growth_rates": np.float64,
-    }
-    for name, dtype in arrays.items():
-        fields[name] = np.asarray(fields[name], dtype=dtype)
-    return types[GAIN_SET_TYPE](
-        header=_header(types, 0.0),
-        x_trim=np.zeros(2),
-        u_trim=np.zeros(1),
-        trim_mach=np.zeros(0),
-        trim_dynamic_pressure=np.zeros(0),
-        u_limit=0.349,
-        **fields,
-    )
 
 
 def write_flight(  # noqa: PLR0917 - one synthetic flight, start to end
@@ -127,7 +76,7 @@ def write_flight(  # noqa: PLR0917 - one synthetic flight, start to end
         data = bytes(typestore.serialize_cdr(message, kind))
         writer.write(channels[kind], round(1e9 * t_s), data, round(1e9 * t_s))
 
-    write(GAIN_SET_TYPE, 0.0, _gain_set(types, design))
+    write(GAIN_SET_TYPE, 0.0, synthetic_gain_set(types, design))
     x = np.array([math.radians(1.0), 0.0])
     for step in range(round(end_s / DT_S) + 1):
         t_s = step * DT_S
@@ -135,7 +84,7 @@ def write_flight(  # noqa: PLR0917 - one synthetic flight, start to end
         configuration = 1 if t_s < SWITCH_S + window_s - 1e-9 else 2
         K = design.gain(mode)
         u = float((K @ x)[0])
-        header = _header(types, t_s)
+        header = synthetic_header(types, t_s)
         write(
             STATE_TYPE,
             t_s,
