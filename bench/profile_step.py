@@ -5,9 +5,10 @@
    * physics: one nonlinear step, all substeps (``Simulation``'s compiled kernel), and for
      comparison the reference path (``compiled=False``);
    * the rest of ``Simulation.step`` (state, disturbance and event records);
-   * message building: VehicleState and AeroDisturbance (the simulator node's own builders),
-     ElevatorCommand + ControllerStatus (the controller node's ``_on_state`` and
-     ``_publish_status`` run on a stand-in node whose publishers do nothing, minus ``decide``);
+   * message building: VehicleState (raw CDR, the simulator node's own encoder) and
+     AeroDisturbance (its builder), the ElevatorCommand (the controller node's ``_on_state`` on
+     the state's raw CDR: decode, guards, encode; run on a stand-in node whose publishers do
+     nothing, minus ``decide`` and the status share) and ControllerStatus (``_publish_status``);
    * the supervisor's ``decide`` (the default design, as the controller node flies it).
 2. The processes: one recorded lockstep run of ``scenario --duration-s 5`` sampled by py-spy
    (``--subprocesses --idle --nonblocking``), every sample of a process's loop classified by its
@@ -47,7 +48,6 @@ from fairsep_common.integrity import PhaseGuard, SourceGuard
 from fairsep_common.ros.topics import SEPARATION_TOPIC, STATE_TOPIC
 from fairsep_control.controller_node import ControllerNode
 from fairsep_control.core.synthesis import load_design_request, synthesize_request
-from fairsep_msgs.msg import ElevatorCommand
 from fairsep_sim.core.scenario import load_scenario
 from fairsep_sim.core.simulation import Simulation, StepOutput, closed_loop_supervisor
 from fairsep_sim.simulator_node import SimulatorNode
@@ -103,10 +103,14 @@ def in_process(scenario_name: str, repeats: int) -> None:
     sim._step, sim._z = first, z.copy()
     for _ in range(WINDOW_STEPS):
         outputs.append(sim.step(command))
-    from fairsep_common.ros.stamps import time_msg  # noqa: PLC0415
+    from fairsep_common.ros.stamps import stamp_parts, time_msg  # noqa: PLC0415
 
     stamps = [time_msg(o.t_s) for o in outputs]
-    state_us = median_us(lambda k: SimulatorNode._state_msg(outputs[k], stamps[k]), repeats)
+    parts = [stamp_parts(o.t_s) for o in outputs]
+    phases = [int(sim.sequence.phase_at(o.t_s)) for o in outputs]
+    state_us = median_us(
+        lambda k: SimulatorNode._state_cdr(outputs[k], *parts[k], phases[k]), repeats
+    )
     disturbance_us = median_us(
         lambda k: SimulatorNode._disturbance_msg(outputs[k], stamps[k]), repeats
     )
@@ -126,9 +130,10 @@ def in_process(scenario_name: str, repeats: int) -> None:
         repeats,
     )
     node = stand_in_controller(supervisor, design.id)
-    messages = [SimulatorNode._state_msg(o, s) for o, s in zip(outputs, stamps, strict=True)]
-    for message, output in zip(messages, outputs, strict=True):
-        message.separation_phase = int(sim.sequence.phase_at(output.t_s))
+    messages = [
+        SimulatorNode._state_cdr(o, *p, phase)
+        for o, p, phase in zip(outputs, parts, phases, strict=True)
+    ]
     # One publisher, no sequence numbers (the same state is answered repeatedly): the guards'
     # identity and phase checks run, the sequence check does not.
     info = {"publisher_gid": {"data": b"\x01" * 16}, "publication_sequence_number": None}
@@ -145,7 +150,7 @@ def in_process(scenario_name: str, repeats: int) -> None:
         ("physics: nonlinear step, all substeps (compiled kernel)", physics_us),
         ("  the same on the reference path (numpy per stage)", reference_us),
         ("Simulation.step besides physics (records, events)", step_us - physics_us),
-        ("message: VehicleState (simulator node builder)", state_us),
+        ("message: VehicleState raw CDR (simulator node encoder)", state_us),
         ("message: AeroDisturbance (simulator node builder)", disturbance_us),
         ("message: ElevatorCommand (controller _on_state - decide)", command_us),
         (f"message: ControllerStatus (1 in {node.status_period_steps} steps)", status_us),
@@ -167,7 +172,6 @@ def stand_in_controller(supervisor: Any, design_id: str) -> SimpleNamespace:
         supervisor=supervisor,
         design=SimpleNamespace(id=design_id),
         command_pub=_NullPublisher(),
-        _command_out=ElevatorCommand(),
         status_pub=_NullPublisher(),
         diagnostics_pub=_NullPublisher(),
         status_period_steps=10,
@@ -175,7 +179,7 @@ def stand_in_controller(supervisor: Any, design_id: str) -> SimpleNamespace:
         states_answered=0,
         configuration=0,
         _limits_changed=False,
-        last_stamp=None,
+        last_stamp_parts=(0, 0),
         _last_reason="",
         get_clock=lambda: SimpleNamespace(ros_time_is_active=False),
         get_logger=lambda: SimpleNamespace(warning=lambda _text: None, info=lambda _text: None),

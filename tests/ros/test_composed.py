@@ -195,30 +195,41 @@ def test_flight_refuses_bad_input_in_one_line(
     assert "Traceback" not in result.stdout + result.stderr
 
 
-def test_a_refilled_state_message_serialises_as_a_fresh_one() -> None:
-    # The simulator refills one VehicleState every step (no constructor per step): each
-    # refilled message must carry exactly the fresh message's content, whatever the previous
-    # step left in it. Compared field by field and through a CDR round trip, not as raw bytes:
-    # rmw_serialize leaves CDR alignment padding unwritten (its buffer is not zeroed), so two
-    # serialisations of equal messages may differ in padding bytes (seen in a fresh-clone run).
-    from rclpy.serialization import deserialize_message, serialize_message  # noqa: PLC0415
+def test_the_raw_state_the_simulator_publishes_is_the_vehicle_state_of_its_step() -> None:
+    # The simulator publishes each state as raw CDR (fairsep_common.ros.cdr): rclpy must read
+    # from it exactly the VehicleState of that step, field by field, whatever the step (the
+    # separation window included), and equal steps give equal bytes (zero padding).
+    from rclpy.serialization import deserialize_message  # noqa: PLC0415
 
-    from fairsep_common.ros.stamps import time_msg  # noqa: PLC0415
+    from fairsep_common.ros.stamps import stamp_parts, time_msg  # noqa: PLC0415
     from fairsep_msgs.msg import VehicleState  # noqa: PLC0415
     from fairsep_sim.core.scenario import load_scenario  # noqa: PLC0415
     from fairsep_sim.core.simulation import Simulation  # noqa: PLC0415
     from fairsep_sim.simulator_node import SimulatorNode  # noqa: PLC0415
 
-    sim = Simulation(load_scenario("separation-nonlinear"))
+    sim = Simulation(load_scenario("separation-nonlinear"), separation_time_s=0.05)
     outputs = [sim.reset()]
     outputs += [sim.step(0.01 * (k % 7 - 3)) for k in range(200)]
-    reused = SimulatorNode._state_msg(outputs[-1], time_msg(outputs[-1].t_s))
-    reused.separation_phase = 4
+    assert {o.state.configuration for o in outputs} == {1, 2}
     for output in outputs:
-        stamp = time_msg(output.t_s)
-        refilled = SimulatorNode._state_msg(output, stamp, reused)
-        fresh = SimulatorNode._state_msg(output, stamp)
-        assert refilled is reused
-        refilled.separation_phase = fresh.separation_phase = output.step % 3
-        assert refilled == fresh
-        assert deserialize_message(serialize_message(refilled), VehicleState) == fresh
+        phase = output.step % 6
+        raw = SimulatorNode._state_cdr(output, *stamp_parts(output.t_s), phase)
+        state = output.state
+        fresh = VehicleState()
+        fresh.header.stamp = time_msg(output.t_s)
+        fresh.header.frame_id = "body"
+        fresh.step = output.step
+        fresh.omega_z = state.omega_z_rad_s
+        fresh.alpha = state.alpha_rad
+        fresh.pitch = state.pitch_rad
+        fresh.flight_path_angle = state.flight_path_angle_rad
+        fresh.speed = state.speed_m_s
+        fresh.altitude = state.altitude_m
+        fresh.downrange = state.downrange_m
+        fresh.mach = state.mach
+        fresh.dynamic_pressure = state.dynamic_pressure_pa
+        fresh.delta_e = state.delta_e_rad
+        fresh.configuration = state.configuration
+        fresh.separation_phase = phase
+        assert deserialize_message(raw, VehicleState) == fresh
+        assert SimulatorNode._state_cdr(output, *stamp_parts(output.t_s), phase) == raw

@@ -50,6 +50,7 @@ THIRD_PARTY = {
     "distributed": "python3-distributed",
     "pyarrow": "python3-pyarrow",
     "tqdm": "python3-tqdm",
+    "hypothesis": "python3-hypothesis",
     "rclpy": "rclpy",
     "ament_index_python": "ament_index_python",
     "std_msgs": "std_msgs",
@@ -57,6 +58,7 @@ THIRD_PARTY = {
     "rosgraph_msgs": "rosgraph_msgs",
     "diagnostic_msgs": "diagnostic_msgs",
     "rcl_interfaces": "rcl_interfaces",
+    "rosidl_parser": "rosidl_parser",
 }
 ROS_MODULES = {
     "rclpy",
@@ -65,6 +67,7 @@ ROS_MODULES = {
     "rosgraph_msgs",
     "diagnostic_msgs",
     "rcl_interfaces",
+    "rosidl_parser",
 }
 
 

@@ -9,8 +9,10 @@ starts; uncertified gains are refused (non-zero exit, the failed check named).
 Per VehicleState the node publishes an ElevatorCommand (same stamp, same step); a
 ControllerStatus every ``status_period_steps`` states and at every switch, hold or saturated
 command, and on every separation event (the simulator's lockstep handshake waits for that one).
-The GainSet it flies is latched on /fairsep/gain_set. The watchdog turns a non-finite,
-out-of-range or stale state into a hold command plus a diagnostic.
+The state is taken and the command published as raw CDR (:mod:`fairsep_common.ros.cdr`: no
+Python message built on the per-step path). The GainSet it flies is latched on /fairsep/gain_set.
+The watchdog turns a non-finite, out-of-range or stale state into a hold command plus a
+diagnostic.
 
 Parameters (docs/ros.md) are declared with descriptors; an unknown override is refused at
 start-up. ``u_limit_rad``, the watchdog limits and the status/diagnostic periods can be set in
@@ -45,6 +47,7 @@ from fairsep_common.feedback import SwitchingStateFeedback
 from fairsep_common.gains_file import PARAMETER_PREFIX, design_to_parameters
 from fairsep_common.integrity import PhaseGuard
 from fairsep_common.phases import DEFAULT_TRIGGER_PHASE
+from fairsep_common.ros.cdr import codec
 from fairsep_common.ros.executors import HotLoop, make_executor, request_realtime_priority
 from fairsep_common.ros.parameters import (
     ParameterError,
@@ -58,7 +61,7 @@ from fairsep_common.ros.parameters import (
 )
 from fairsep_common.ros.parameters import params_files as params_files_in
 from fairsep_common.ros.provenance import guard_message, source_guard
-from fairsep_common.ros.stamps import stamp_seconds, time_msg
+from fairsep_common.ros.stamps import parts_seconds, stamp_seconds, time_msg
 from fairsep_common.ros.topics import (
     CONTROLLER_STATUS_TOPIC,
     DIAGNOSTICS_TOPIC,
@@ -88,6 +91,11 @@ from fairsep_msgs.msg import (
 )
 
 DIAGNOSTIC_NAME = "fairsep/controller"
+#: Raw CDR of the per-step messages (the state taken, the command published).
+STATE_CDR = codec(VehicleState)
+COMMAND_CDR = codec(ElevatorCommand)
+#: The state's header fields, read in one C call (the command echoes them).
+_STATE_HEADER = STATE_CDR.getter("header.stamp.sec", "header.stamp.nanosec", "header.frame_id")
 #: Watchdog parameters (fields of WatchdogLimits), changeable in flight.
 WATCHDOG_PARAMETERS = ("max_abs_omega_z_rad_s", "max_abs_alpha_rad", "stale_limit_s")
 
@@ -261,7 +269,6 @@ class ControllerNode(Node):
         self.command_pub = self.create_publisher(
             ElevatorCommand, ELEVATOR_COMMAND_TOPIC, stream_publisher_qos()
         )
-        self._command_out = ElevatorCommand()  # _on_state refills and publishes it
         self.status_pub = self.create_publisher(
             ControllerStatus, CONTROLLER_STATUS_TOPIC, stream_publisher_qos()
         )
@@ -279,8 +286,9 @@ class ControllerNode(Node):
         self.separation_sub = self.create_subscription(
             SeparationEvent, SEPARATION_TOPIC, self._on_separation, separation_qos()
         )
+        # Raw: the callback reads the CDR bytes through a view (STATE_CDR), no message built.
         self.state_sub = self.create_subscription(
-            VehicleState, STATE_TOPIC, self._on_state, stream_qos()
+            VehicleState, STATE_TOPIC, self._on_state, stream_qos(), raw=True
         )
         #: What the per-step loop waits for (fairsep_common.ros.executors.HotLoop).
         self.hot_subscriptions = (self.separation_sub, self.state_sub)
@@ -289,7 +297,8 @@ class ControllerNode(Node):
         self.gain_set_pub.publish(self.gain_set_msg)
         self.states_answered = 0
         self.configuration = 0  # VehicleState.configuration of the state last answered
-        self.last_stamp = Time()
+        #: (sec, nanosec) of the stamp of the state last answered (the diagnostics' stamp).
+        self.last_stamp_parts = (0, 0)
         self._last_reason = ""
         self._limits_changed = False
         # Validation before a `ros2 param set` is accepted, the change applied after it: no
@@ -404,11 +413,12 @@ class ControllerNode(Node):
             )
         self._publish_status(event.header.stamp, saturated=False, lyapunov=math.nan)
 
-    def _on_state(self, state: VehicleState, info: MessageInfo) -> None:
+    def _on_state(self, data: bytes, info: MessageInfo) -> None:
         logger = self.get_logger()
         check = guard_message(self.state_guard, info, logger.info, logger.warning)
         if not check.accepted:
             return self._refused() if check.first else None
+        state = STATE_CDR.decode(data)  # a read-only VehicleState view
         if reason := self.phases.state(int(state.separation_phase), int(state.configuration)):
             return self._refused(reason)
         if self.supervisor.on_separation_phase(self.phases.phase):  # the phase the state carries
@@ -416,7 +426,8 @@ class ControllerNode(Node):
                 f"state {state.step} in separation phase {state.separation_phase}:"
                 f" switching to mode {self.supervisor.mode}"
             )
-        stamp_s = stamp_seconds(state.header.stamp)
+        sec, nanosec, frame_id = _STATE_HEADER(state)
+        stamp_s = parts_seconds(sec, nanosec)
         # Staleness is judged against sim time only: stamps are sim time, and without /clock
         # (use_sim_time false or no clock yet) there is nothing to compare them with. The node
         # does not wake for /clock: its time source is served by the hot loop's housekeeping
@@ -424,7 +435,9 @@ class ControllerNode(Node):
         clock = self.get_clock()
         age_s = None
         if getattr(clock, "ros_time_is_active", False):
-            now_s = clock.now().nanoseconds * 1e-9
+            # clock.now().nanoseconds without building an rclpy Time (~3 % of a composed step)
+            with clock.handle:
+                now_s = clock.handle.get_now().nanoseconds * 1e-9
             age_s = now_s - stamp_s if now_s > 0.0 else None
         x = np.array([state.omega_z, state.alpha], dtype=float)
         decision = self.supervisor.decide(
@@ -436,15 +449,20 @@ class ControllerNode(Node):
             dynamic_pressure_pa=state.dynamic_pressure,
         )
 
-        command = self._command_out  # refilled every state (publish converts it at once)
-        command.header = state.header
-        command.step = state.step
-        command.delta_e = decision.delta_e_rad
-        command.delta_e_unsaturated = decision.delta_e_unsaturated_rad
-        command.mode = decision.mode
-        command.hold = decision.hold
-        self.command_pub.publish(command)
-        self.last_stamp = state.header.stamp
+        # The command echoes the state's header and step (COMMAND_CDR.leaf_names order).
+        self.command_pub.publish(
+            COMMAND_CDR.encode(
+                sec,
+                nanosec,
+                frame_id,
+                state.step,
+                decision.delta_e_rad,
+                decision.delta_e_unsaturated_rad,
+                decision.mode,
+                decision.hold,
+            )
+        )
+        self.last_stamp_parts = (sec, nanosec)
         self.states_answered += 1
         # Mode vs plant configuration (docs/mismatch.md): a status whenever their agreement changes.
         was_mismatched = self.configuration not in (0, self.supervisor.mode)
@@ -456,7 +474,9 @@ class ControllerNode(Node):
             or decision.saturated
             or state.step % self.status_period_steps == 0
         ):
-            self._publish_status(state.header.stamp, decision.saturated, decision.lyapunov_value)
+            self._publish_status(
+                Time(sec=sec, nanosec=nanosec), decision.saturated, decision.lyapunov_value
+            )
 
         if decision.hold and decision.reason != self._last_reason:
             self.get_logger().warning(f"step {state.step}: {decision.reason}; holding command")
@@ -541,7 +561,7 @@ class ControllerNode(Node):
                 for name in WATCHDOG_PARAMETERS
             ]
         array = DiagnosticArray()
-        array.header.stamp = self.last_stamp
+        array.header.stamp = Time(sec=self.last_stamp_parts[0], nanosec=self.last_stamp_parts[1])
         array.status = [status]
         self.diagnostics_pub.publish(array)
 

@@ -13,6 +13,8 @@ Modes:
   tick, else the previous command, and the step is counted as late (docs/ros.md, "Realtime").
 
 Per step the node wakes once, on the command (:class:`~fairsep_common.ros.executors.HotLoop`);
+the state, /clock and the command cross rclpy as raw CDR (:mod:`fairsep_common.ros.cdr`: bytes
+published and taken, no Python message built);
 the controller status (the separation handshake), timers and parameter services are served at
 the hot loop's housekeeping rate, or waited for when the handshake needs them. The disturbance is
 published when it changes, and every ``disturbance_keep_alive_s`` of sim time.
@@ -48,6 +50,7 @@ from fairsep_common.exit_codes import (
     EXIT_REFUSED,
 )
 from fairsep_common.integrity import Verdict
+from fairsep_common.ros.cdr import codec
 from fairsep_common.ros.executors import HotLoop, make_executor, request_realtime_priority
 from fairsep_common.ros.parameters import (
     ParameterError,
@@ -57,7 +60,7 @@ from fairsep_common.ros.parameters import (
     refuse_unknown_parameters,
 )
 from fairsep_common.ros.provenance import guard_message, source_guard
-from fairsep_common.ros.stamps import time_msg
+from fairsep_common.ros.stamps import stamp_parts, time_msg
 from fairsep_common.ros.topics import (
     AERO_DISTURBANCE_TOPIC,
     CLOCK_TOPIC,
@@ -87,6 +90,12 @@ from fairsep_sim.core.scenario import load_scenario
 from fairsep_sim.core.simulation import Simulation, StepOutput
 
 MODES = ("lockstep", "realtime")
+#: Raw CDR of the per-step messages (the state and /clock published, the command taken).
+STATE_CDR = codec(VehicleState)
+CLOCK_CDR = codec(Clock)
+COMMAND_CDR = codec(ElevatorCommand)
+#: VehicleState.header.frame_id.
+STATE_FRAME_ID = "body"
 #: Longest wall-time wait or period a parameter may ask for [s] (a day: longer is a typo).
 MAX_WAIT_S = 86_400.0
 #: Realtime: a tick later than this many periods moves the schedule on instead of bursting.
@@ -269,9 +278,6 @@ class SimulatorNode(Node):
             SeparationEvent, SEPARATION_TOPIC, separation_qos()
         )
         self.clock_pub = self.create_publisher(Clock, CLOCK_TOPIC, clock_qos())
-        #: The messages _publish_stream refills and publishes every step.
-        self._clock_out = Clock()
-        self._state_out = VehicleState()
         self.separation_phase_pub = self.create_publisher(
             SeparationEvent, SEPARATION_PHASE_TOPIC, latched_qos()
         )
@@ -283,8 +289,9 @@ class SimulatorNode(Node):
         self.command_guard = source_guard(self, ELEVATOR_COMMAND_TOPIC, controller_node)
         self.status_guard = source_guard(self, CONTROLLER_STATUS_TOPIC, controller_node)
         self.separation_phase = 0  # the phase announced last, carried by every state
+        # Raw: the callback reads the CDR bytes through a view (COMMAND_CDR), no message built.
         self.command_sub = self.create_subscription(
-            ElevatorCommand, ELEVATOR_COMMAND_TOPIC, self._on_command, stream_qos()
+            ElevatorCommand, ELEVATOR_COMMAND_TOPIC, self._on_command, stream_qos(), raw=True
         )
         self.status_sub = self.create_subscription(
             ControllerStatus, CONTROLLER_STATUS_TOPIC, self._on_status, stream_qos()
@@ -380,11 +387,12 @@ class SimulatorNode(Node):
             return False
         return topics >= LOOP_TOPICS
 
-    def _on_command(self, command: ElevatorCommand, info: MessageInfo) -> None:
+    def _on_command(self, data: bytes, info: MessageInfo) -> None:
         logger = self.get_logger()
         check = guard_message(self.command_guard, info, logger.info, logger.warning)
         if not check.accepted:
             return self._foreign_command(check.verdict)
+        command = COMMAND_CDR.decode(data)  # a read-only ElevatorCommand view
         self.commands_received += 1
         current = self.current
         step = int(command.step)
@@ -633,20 +641,15 @@ class SimulatorNode(Node):
             self._publish_stream(output)
 
     def _publish_stream(self, output: StepOutput) -> None:
-        stamp = time_msg(output.t_s)
-        # One Clock and one VehicleState object, refilled every step: publish converts the
-        # message synchronously, so reuse is safe, and a fresh message per step cost its
-        # constructor (every field's default, a Header and a Time built only to be replaced).
-        clock = self._clock_out
-        clock.clock = stamp
-        self.clock_pub.publish(clock)
+        # /clock and the state as raw CDR (fairsep_common.ros.cdr): rclpy's conversion of a
+        # Python message cost more than the rest of the publication.
+        sec, nanosec = stamp_parts(output.t_s)
+        self.clock_pub.publish(CLOCK_CDR.encode(sec, nanosec))
         self.current = output
         self.phase = Phase.AWAITING_COMMAND
         self._published_at = time.monotonic()
         self._state_published_at[output.step] = self._published_at
-        state = self._state_msg(output, stamp, self._state_out)
-        state.separation_phase = self.separation_phase
-        self.state_pub.publish(state)
+        self.state_pub.publish(self._state_cdr(output, sec, nanosec, self.separation_phase))
         # The disturbance is informational (nobody waits for it): published after the state
         # (off the critical path, it overlaps the controller's work), and only when it changes
         # or the keep-alive is due, and at the last step; `analyze` holds it between messages.
@@ -656,7 +659,7 @@ class SimulatorNode(Node):
             or output.step - self._last_disturbance_step >= self._keep_alive_steps
             or output.step >= self.sim.n_steps
         ):
-            self.disturbance_pub.publish(self._disturbance_msg(output, stamp))
+            self.disturbance_pub.publish(self._disturbance_msg(output, time_msg(output.t_s)))
             self._last_disturbance = values
             self._last_disturbance_step = output.step
             self.disturbances_published += 1
@@ -779,29 +782,28 @@ class SimulatorNode(Node):
 
     # --- messages -----------------------------------------------------------------------------
     @staticmethod
-    def _state_msg(
-        output: StepOutput, stamp: Time, msg: VehicleState | None = None
-    ) -> VehicleState:
-        """The VehicleState of ``output``: filled into ``msg`` (every field but
-        ``separation_phase``, which the caller sets) or into a new message if None."""
+    def _state_cdr(output: StepOutput, sec: int, nanosec: int, separation_phase: int) -> bytes:
+        """The VehicleState of ``output`` as raw CDR (stamp ``sec``/``nanosec``), every field in
+        STATE_CDR.leaf_names order."""
         state = output.state
-        if msg is None:
-            msg = VehicleState()
-        msg.header.stamp = stamp
-        msg.header.frame_id = "body"
-        msg.step = output.step
-        msg.omega_z = state.omega_z_rad_s
-        msg.alpha = state.alpha_rad
-        msg.pitch = state.pitch_rad
-        msg.flight_path_angle = state.flight_path_angle_rad
-        msg.speed = state.speed_m_s
-        msg.altitude = state.altitude_m
-        msg.downrange = state.downrange_m
-        msg.mach = state.mach
-        msg.dynamic_pressure = state.dynamic_pressure_pa
-        msg.delta_e = state.delta_e_rad
-        msg.configuration = state.configuration
-        return msg
+        return STATE_CDR.encode(
+            sec,
+            nanosec,
+            STATE_FRAME_ID,
+            output.step,
+            state.omega_z_rad_s,
+            state.alpha_rad,
+            state.pitch_rad,
+            state.flight_path_angle_rad,
+            state.speed_m_s,
+            state.altitude_m,
+            state.downrange_m,
+            state.mach,
+            state.dynamic_pressure_pa,
+            state.delta_e_rad,
+            state.configuration,
+            separation_phase,
+        )
 
     @staticmethod
     def _disturbance_msg(output: StepOutput, stamp: Time) -> AeroDisturbance:
