@@ -87,9 +87,33 @@ def start_interruptible(argv: Sequence[str]) -> subprocess.Popen[str]:
     )
 
 
+def descendants(pid: int) -> list[int]:
+    """Every live process below ``pid`` (children first found, then theirs), from /proc."""
+    parents: dict[int, list[int]] = {}
+    for stat in Path("/proc").glob("[0-9]*/stat"):
+        with suppress(OSError, ValueError, IndexError):
+            fields = stat.read_text().rsplit(")", 1)[1].split()
+            parents.setdefault(int(fields[1]), []).append(int(stat.parent.name))
+    found: list[int] = []
+    pending = [pid]
+    while pending:
+        children = parents.get(pending.pop(), [])
+        found += children
+        pending += children
+    return found
+
+
 def kill_session(process: subprocess.Popen[str]) -> None:
-    """SIGKILL ``process``'s whole session (it and every child it started) if it still runs."""
+    """SIGKILL ``process``'s session and every process below it, if it still runs.
+
+    ``scenario`` starts its nodes in sessions of their own (a terminal's Ctrl-C reaches only
+    it, and it stops them in order), so a kill of its session alone would leave them flying in
+    the test domain, where they break the tests that follow.
+    """
     if process.poll() is None:
+        for pid in descendants(process.pid):
+            with suppress(ProcessLookupError):
+                os.kill(pid, signal.SIGKILL)
         with suppress(ProcessLookupError):
             os.killpg(process.pid, signal.SIGKILL)
         process.wait()

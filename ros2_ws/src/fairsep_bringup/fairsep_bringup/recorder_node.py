@@ -16,6 +16,11 @@ writes it. One wake-up serves many messages, instead of one executor round per m
 MCAP file is chunked and flushed every ``flush_period_s``; a recorder killed with SIGKILL leaves
 a file that ``recover-bag`` makes readable again.
 
+Flow control: after every round that took states, the writer thread publishes the stamp of the
+newest one on ``/fairsep/run/recorder_progress`` (rosgraph_msgs/Clock, not recorded). A lockstep
+simulator flies at most its ``recorder_window_s`` of sim time ahead of that, so a recorder that
+falls behind (a stall under load) slows the loop down instead of losing best-effort samples.
+
 Time stamps (rosbag2 conventions): ``log_time`` is the receive time: the middleware's reception
 time stamp (system clock), or with ``use_sim_time`` the sim time of the latest /clock message
 the recorder received before the message (read from the recorded /clock itself, so it does not
@@ -56,6 +61,7 @@ from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.signals import SignalHandlerOptions
 from rclpy.subscription import Subscription
+from rosgraph_msgs.msg import Clock as ClockMsg
 from std_msgs.msg import Header
 
 from fairsep_common.bag.definitions import (
@@ -309,6 +315,13 @@ class RecorderNode(Node):
             f"recording to {bag_dir} (chunk {chunk_size_bytes} B, {compression}, flush every "
             f"{flush_period_s} s, {'sim' if self._use_sim_time else 'system'} time)"
         )
+        # Flow control of a lockstep loop (before the subscriptions, so that the simulator,
+        # which waits for those, finds this publisher too): after every round that took states,
+        # the stamp of the newest one. Published from the writer thread (publish is thread-safe).
+        self._progress_pub = self.create_publisher(
+            ClockMsg, topics.RECORDER_PROGRESS_TOPIC, topics.recorder_progress_qos()
+        )
+        self._progress = ClockMsg()
         for name, (type_name, qos_factory) in KNOWN_TOPICS.items():
             if self._wanted(name):
                 self._subscribe(
@@ -387,11 +400,13 @@ class RecorderNode(Node):
         taken = 0
         put = self._bag.put
         sim_time = self._use_sim_time
+        newest_state: bytes | None = None
         for recorded in self._polled:
             subscription = recorded.subscription
             if subscription is None:
                 continue
             is_clock = sim_time and recorded.name == self._time_topic
+            is_state = recorded.name == topics.STATE_TOPIC
             with subscription.handle:
                 take = subscription.handle.take_message
                 message_class = recorded.message_class
@@ -414,12 +429,22 @@ class RecorderNode(Node):
                     else:
                         log_time = received_ns
                     put((recorded.channel_id, log_time, info["source_timestamp"], data))
+                    if is_state:
+                        newest_state = data
                     taken += 1
         if len(self._clock_marks) > 1:
             del self._clock_marks[:-1]  # the latest mark dates messages of the next round
+        if newest_state is not None:
+            self._publish_progress(_clock_ns(newest_state))
         if time.monotonic() - self._events_checked >= EVENT_CHECK_PERIOD_S:
             self.check_events()
         return taken
+
+    def _publish_progress(self, stamp_ns: int) -> None:
+        """Announce the stamp of the newest state taken (RECORDER_PROGRESS_TOPIC)."""
+        stamp = self._progress.clock
+        stamp.sec, stamp.nanosec = divmod(stamp_ns, 1_000_000_000)
+        self._progress_pub.publish(self._progress)
 
     def check_events(self) -> None:
         """Serve pending message_lost events (never waits; called from the writer thread)."""

@@ -326,7 +326,10 @@ def loop_figures(status: dict[str, str]) -> dict[str, object]:
     ``round_trip_ms``: wall time in the simulator from publishing a step's state to receiving
     that step's command; ``fresh_share``: share of the steps flown with the command computed
     from their own state; ``late_steps`` (realtime: flown with the previous command) and
-    ``missed_steps`` (lockstep: command timed out) as the simulator counted them.
+    ``missed_steps`` (lockstep: command timed out) as the simulator counted them;
+    ``recorder_waits`` / ``recorder_wait_ms`` / ``recorder_timeouts``: steps the lockstep loop
+    held back for a recorder that fell a window behind (``flow_control``), the wall time that
+    cost, and waits given up.
     """
 
     def number(key: str) -> float:
@@ -355,6 +358,10 @@ def loop_figures(status: dict[str, str]) -> dict[str, object]:
         "max_behind_schedule_ms": 1e3 * number("max_behind_schedule_s"),
         "schedule_slipped_ms": 1e3 * number("schedule_slipped_s"),
         "disturbance_messages": count("disturbance_messages"),
+        "flow_control": status.get("flow_control") == "true",
+        "recorder_waits": count("recorder_waits"),
+        "recorder_wait_ms": 1e3 * number("recorder_wait_s"),
+        "recorder_timeouts": count("recorder_timeouts"),
     }
 
 

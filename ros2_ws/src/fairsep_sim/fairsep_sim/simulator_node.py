@@ -60,7 +60,7 @@ from fairsep_common.ros.parameters import (
     refuse_unknown_parameters,
 )
 from fairsep_common.ros.provenance import guard_message, source_guard
-from fairsep_common.ros.stamps import stamp_parts, time_msg
+from fairsep_common.ros.stamps import stamp_parts, stamp_seconds, time_msg
 from fairsep_common.ros.topics import (
     AERO_DISTURBANCE_TOPIC,
     CLOCK_TOPIC,
@@ -68,12 +68,14 @@ from fairsep_common.ros.topics import (
     DIAGNOSTICS_TOPIC,
     ELEVATOR_COMMAND_TOPIC,
     GAIN_SET_TOPIC,
+    RECORDER_PROGRESS_TOPIC,
     SEPARATION_PHASE_TOPIC,
     SEPARATION_TOPIC,
     SIMULATOR_STATUS_TOPIC,
     STATE_TOPIC,
     clock_qos,
     latched_qos,
+    recorder_progress_qos,
     run_status_qos,
     separation_qos,
     stream_publisher_qos,
@@ -106,6 +108,11 @@ HOUSEKEEPING_LIMIT_S = 0.1
 #: behind the loop (under load) is still receiving the last samples when the loop ends; with
 #: 1 s a loaded recorded run once lost its last 230 of 601 states from the bag.
 FINAL_DELIVERY_S = 4.0
+#: Flow control (lockstep): steps the loop may run ahead of the recorder's progress. Bounded by
+#: the middleware's buffers, not by time: about 3 samples per step (state, command, /clock) stay
+#: well inside the 512 descriptors of a Fast DDS shared-memory port the recorder's reader
+#: drains, which a composed loop overran (601 states lost) when nothing held it back.
+DEFAULT_RECORDER_WINDOW_STEPS = 100
 #: Topics a recorder must subscribe to before the run starts (``wait_for_subscriber_node``).
 LOOP_TOPICS = frozenset(
     {
@@ -174,6 +181,17 @@ REALTIME_PRIORITY = descriptor(
     " 1 ms deadline holds on a loaded machine; 0 = normal scheduling. Ignored in lockstep",
     integer_range=(0, 99),
 )
+RECORDER_WINDOW = descriptor(
+    "lockstep with a recorder that announces its progress (/fairsep/run/recorder_progress):"
+    " fly at most this many steps ahead of the newest state it has taken, so that a recorder"
+    " that falls behind slows the loop down instead of losing samples; 0 = no flow control",
+    integer_range=(0, 1_000_000),
+)
+RECORDER_TIMEOUT = descriptor(
+    "wall time the loop waits for a lagging recorder's progress before it flies on without"
+    " flow control (warned once) [s]",
+    constraints="> 0",
+)
 DISTURBANCE_KEEP_ALIVE = descriptor(
     "the aero disturbance is published when it changes and at least every this much sim time"
     " (a keep-alive); 0 = at every step [s]",
@@ -187,6 +205,7 @@ class Phase(Enum):
     WAITING_FOR_PEERS = "waiting for peers"
     AWAITING_COMMAND = "awaiting command"
     AWAITING_EVENT_ACK = "awaiting event acknowledgement"
+    AWAITING_RECORDER = "awaiting the recorder"
     DONE = "done"
 
 
@@ -225,6 +244,10 @@ class SimulatorNode(Node):
         disturbance_keep_alive_s = float(
             declare(self, "disturbance_keep_alive_s", 0.1, DISTURBANCE_KEEP_ALIVE)
         )
+        self.recorder_window_steps = int(
+            declare(self, "recorder_window_steps", DEFAULT_RECORDER_WINDOW_STEPS, RECORDER_WINDOW)
+        )
+        self.recorder_timeout_s = float(declare(self, "recorder_timeout_s", 5.0, RECORDER_TIMEOUT))
         refuse_unknown_parameters(self)
         if self.mode not in MODES:
             raise ValueError(f"parameter 'mode' must be one of {MODES}, got {self.mode!r}")
@@ -233,6 +256,7 @@ class SimulatorNode(Node):
             ("duration_s", duration_s),
             ("command_timeout_s", self.command_timeout_s),
             ("departure_timeout_s", self.departure_timeout_s),
+            ("recorder_timeout_s", self.recorder_timeout_s),
         ):
             if not (math.isfinite(value) and value > 0.0):
                 raise ValueError(f"parameter '{name}' must be finite and > 0, got {value}")
@@ -296,6 +320,22 @@ class SimulatorNode(Node):
         self.status_sub = self.create_subscription(
             ControllerStatus, CONTROLLER_STATUS_TOPIC, self._on_status, stream_qos()
         )
+        # Flow control (lockstep): the recorder's progress, taken only when the loop is a
+        # window ahead of what it last heard (about once per window, off the per-step path).
+        self.recorder_progress_sub = self.create_subscription(
+            Clock, RECORDER_PROGRESS_TOPIC, self._on_recorder_progress, recorder_progress_qos()
+        )
+        #: Flow control: the window in sim time [s] (half a step less, against rounding).
+        self._recorder_window_s = (self.recorder_window_steps - 0.5) / control_rate_hz
+        #: Sim time of the newest state the recorder announced it has taken [s].
+        self.recorder_progress_s = -math.inf
+        #: Active once a recorder's progress publisher is seen at the start (lockstep only).
+        self.flow_control = False
+        #: Steps held back for the recorder, their wall time [s], and the flow-control timeouts.
+        self.recorder_waits = 0
+        self.recorder_wait_s = 0.0
+        self.recorder_timeouts = 0
+        self._recorder_wait_since = 0.0
 
         self.phase = Phase.WAITING_FOR_PEERS
         self._ready_since: float | None = None
@@ -475,6 +515,18 @@ class SimulatorNode(Node):
                 )
                 self._release_pending()
             return
+        if self.phase is Phase.AWAITING_RECORDER:
+            if now - self._recorder_wait_since > self.recorder_timeout_s:
+                self.recorder_timeouts += 1
+                self.flow_control = False
+                self.get_logger().warning(
+                    f"no progress from the recorder for {self.recorder_timeout_s:g} s at step"
+                    f" {self.current.step if self.current else -1} (its newest state: sim"
+                    f" {self.recorder_progress_s:.3f} s); flying on without flow control: the"
+                    " bag may miss samples"
+                )
+                self._advance()
+            return
         if self.phase is not Phase.AWAITING_COMMAND or self.mode == "realtime":
             return  # realtime ticks come from run_once's schedule
         if now - self._published_at > self.command_timeout_s:
@@ -558,6 +610,8 @@ class SimulatorNode(Node):
             loop.wait((*peers, self.command_sub), loop.seconds_to_housekeeping())
         elif self.phase is Phase.AWAITING_EVENT_ACK:
             loop.wait((*peers, self.status_sub, self.command_sub), loop.seconds_to_housekeeping())
+        elif self.phase is Phase.AWAITING_RECORDER:
+            loop.wait((self.recorder_progress_sub,), loop.seconds_to_housekeeping())
         loop.housekeeping()
 
     def _controller_departed(self, now: float) -> bool:
@@ -606,6 +660,16 @@ class SimulatorNode(Node):
 
     # --- stepping -----------------------------------------------------------------------------
     def _start(self) -> None:
+        self.flow_control = (
+            self.mode == "lockstep"
+            and self.recorder_window_steps > 0
+            and self.recorder_progress_sub.get_publisher_count() > 0
+        )
+        if self.flow_control:
+            self.get_logger().info(
+                f"flow control: at most {self.recorder_window_steps} steps ahead of the"
+                " recorder's progress"
+            )
         self._wall_start = time.monotonic()
         self._schedule_origin = self._wall_start  # realtime: wall time of step 0's tick
         self._next_progress = self._wall_start + self.progress_period_s
@@ -616,7 +680,40 @@ class SimulatorNode(Node):
         if self.sim.done:
             self._finish()
             return
+        if self.flow_control and self._recorder_behind():
+            if self.phase is not Phase.AWAITING_RECORDER:
+                self.phase = Phase.AWAITING_RECORDER
+                self.recorder_waits += 1
+                self._recorder_wait_since = time.monotonic()
+            return  # run_once waits for the recorder's progress; _on_recorder_progress goes on
+        if self.phase is Phase.AWAITING_RECORDER:
+            self.recorder_wait_s += time.monotonic() - self._recorder_wait_since
         self._publish(self.sim.step(self.last_command_rad))
+
+    def _recorder_behind(self) -> bool:
+        """True if the step last published is a window or more ahead of the recorder's progress.
+
+        The progress is taken only when the last one heard is a window behind (a recorder
+        announces it every poll, ~10 ms wall): one take per window in steady state.
+        """
+        current = self.current
+        if current is None or current.t_s - self.recorder_progress_s < self._recorder_window_s:
+            return False
+        with self.recorder_progress_sub.handle:
+            taken = self.recorder_progress_sub.handle.take_message(Clock, False)
+        if taken is not None:
+            self.recorder_progress_s = max(self.recorder_progress_s, stamp_seconds(taken[0].clock))
+        return current.t_s - self.recorder_progress_s >= self._recorder_window_s
+
+    def _on_recorder_progress(self, progress: Clock) -> None:
+        self.recorder_progress_s = max(self.recorder_progress_s, stamp_seconds(progress.clock))
+        current = self.current
+        if (
+            self.phase is Phase.AWAITING_RECORDER
+            and current is not None
+            and current.t_s - self.recorder_progress_s < self._recorder_window_s
+        ):
+            self._advance()
 
     def _publish(self, output: StepOutput) -> None:
         self.fresh_command = False
@@ -704,6 +801,12 @@ class SimulatorNode(Node):
             f" {1e3 * latency['max_s']:.3f} ms over {latency['answered']} steps;"
             f" {self.disturbances_published} disturbance messages"
             + (
+                f"; flow control held {self.recorder_waits} step(s) for the recorder,"
+                f" {self.recorder_wait_s:.3f} s wall, {self.recorder_timeouts} timeout(s)"
+                if self.flow_control or self.recorder_timeouts
+                else ""
+            )
+            + (
                 f"; {self.behind_schedule} states published > half a period late (worst"
                 f" {1e3 * self._max_behind_s:.3f} ms), schedule moved on by"
                 f" {1e3 * self.slipped_s:.1f} ms"
@@ -771,6 +874,10 @@ class SimulatorNode(Node):
                 "max_behind_schedule_s": repr(self._max_behind_s),
                 "schedule_slipped_s": repr(self.slipped_s),
                 "disturbance_messages": str(self.disturbances_published),
+                "flow_control": "true" if self.flow_control or self.recorder_timeouts else "false",
+                "recorder_waits": str(self.recorder_waits),
+                "recorder_wait_s": repr(self.recorder_wait_s),
+                "recorder_timeouts": str(self.recorder_timeouts),
             }
         status = DiagnosticStatus(
             level=DiagnosticStatus.OK,

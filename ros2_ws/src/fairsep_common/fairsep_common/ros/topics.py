@@ -29,6 +29,11 @@ DIAGNOSTICS_TOPIC = "/diagnostics"
 RUN_STATUS_NAMESPACE = f"{NAMESPACE}/run"
 RECORDER_STATUS_TOPIC = f"{RUN_STATUS_NAMESPACE}/recorder_status"
 SIMULATOR_STATUS_TOPIC = f"{RUN_STATUS_NAMESPACE}/simulator_status"
+#: The recorder's progress (rosgraph_msgs/Clock): the header stamp (sim time) of the newest state
+#: the recorder has taken from the middleware. A lockstep simulator runs at most
+#: ``recorder_window_s`` of sim time ahead of it (flow control: a recorder that falls behind
+#: slows the loop down instead of losing samples).
+RECORDER_PROGRESS_TOPIC = f"{RUN_STATUS_NAMESPACE}/recorder_progress"
 #: The current separation phase (fairsep_msgs/SeparationEvent, latched, depth 1): what
 #: ``ros2 topic echo --once`` shows at once. The full history stays on SEPARATION_TOPIC, whose
 #: depth-6 latched history an echo with default QoS prints oldest first (ARMED).
@@ -74,6 +79,17 @@ def latched_qos(depth: int = 1) -> QoSProfile:
 def run_status_qos() -> QoSProfile:
     """Latched QoS of the run status topics: a late subscriber gets the newest status."""
     return latched_qos(1)
+
+
+def recorder_progress_qos() -> QoSProfile:
+    """QoS of the recorder's progress: best-effort, volatile, keep-last 1 (only the newest
+    counts; a lost one is superseded by the next, one poll period later)."""
+    return QoSProfile(
+        history=HistoryPolicy.KEEP_LAST,
+        depth=1,
+        reliability=ReliabilityPolicy.BEST_EFFORT,
+        durability=DurabilityPolicy.VOLATILE,
+    )
 
 
 def is_run_status_topic(name: str) -> bool:

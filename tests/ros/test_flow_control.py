@@ -1,0 +1,112 @@
+"""Flow control between a lockstep loop and its recorder, over real DDS (docs/ros.md).
+
+The recorder is stopped (SIGSTOP) for STALL_S in the middle of a composed lockstep run. With
+flow control (the default) the loop waits for its progress and the bag holds every state and
+command; without it (``recorder_window_steps:=0``) the loop flies on and the best-effort
+recorder misses what the middleware could not buffer: what flow control exists to prevent.
+"""
+
+from __future__ import annotations
+
+import os
+import re
+import signal
+import time
+from pathlib import Path
+from typing import Any
+
+import pytest
+import yaml
+
+from fairsep_common.bag.reader import read_flight
+from ros_harness import SCENARIO, descendants, kill_session, start_interruptible
+
+pytestmark = pytest.mark.ros
+
+LINEAR = "paper-3.2-linear-uncertain"
+DURATION_S = 10.0
+STEPS = 10_000  # at the default 1 kHz
+STALL_S = 1.5
+TOTAL = re.compile(r"total: received=(\d+) written=(\d+) lost=(\d+) missed=(\d+) unseen=(\d+)")
+
+
+def recorder_of(scenario_pid: int) -> int:
+    """The pid of the recorder ``scenario`` started."""
+    for pid in descendants(scenario_pid):
+        try:
+            argv = Path(f"/proc/{pid}/cmdline").read_bytes().split(b"\0")
+        except OSError:
+            continue
+        if any(part.endswith(b"/recorder") for part in argv):
+            return pid
+    raise AssertionError("scenario started no recorder")
+
+
+def fly_with_a_stalled_recorder(runs: Path, gains_file: Path, *extra: str) -> Path:
+    """A composed lockstep run whose recorder stops for STALL_S once the run is flying."""
+    process = start_interruptible(
+        [
+            str(SCENARIO), "--scenario", LINEAR, "--duration-s", str(DURATION_S),
+            "--separation-time-s", "5", "--runs-dir", str(runs), "--gains", str(gains_file),
+            "--progress-period-s", "0.2", "--layout", "composed", *extra,
+        ],
+    )  # fmt: skip
+    try:
+        assert process.stdout is not None
+        for line in process.stdout:
+            if "sim t =" in line:
+                break  # flying
+        recorder = recorder_of(process.pid)
+        os.kill(recorder, signal.SIGSTOP)
+        time.sleep(STALL_S)
+        os.kill(recorder, signal.SIGCONT)
+        stdout, stderr = process.communicate(timeout=240)
+    finally:
+        kill_session(process)
+    assert process.returncode == 0, stdout[-2000:] + stderr[-2000:]
+    (run,) = runs.iterdir()
+    return run
+
+
+def recorder_totals(run: Path) -> dict[str, int]:
+    (match,) = TOTAL.findall((run / "logs" / "recorder.log").read_text())
+    return dict(
+        zip(("received", "written", "lost", "missed", "unseen"), map(int, match), strict=True)
+    )
+
+
+def loop_of(run: Path) -> dict[str, Any]:
+    summary = yaml.safe_load((run / "summary.json").read_text())
+    assert summary["completed"] is True
+    loop: dict[str, Any] = summary["loop"]
+    return loop
+
+
+def test_a_stalled_recorder_holds_the_loop_back_and_misses_nothing(
+    tmp_path: Path, gains_file: Path
+) -> None:
+    run = fly_with_a_stalled_recorder(tmp_path, gains_file)
+    loop = loop_of(run)
+    assert loop["flow_control"] is True
+    assert loop["recorder_waits"] >= 1 and loop["recorder_timeouts"] == 0
+    # The loop stood still for (nearly) the whole stall, not for one poll period.
+    assert loop["recorder_wait_ms"] >= 0.6e3 * STALL_S, loop
+    log = read_flight(run / "bag")
+    assert log.state_step.tolist() == list(range(STEPS + 1))
+    assert log.command_step.tolist() == list(range(STEPS + 1))
+    totals = recorder_totals(run)
+    assert totals["lost"] == totals["missed"] == totals["unseen"] == 0, totals
+    assert "flow control: at most 100 steps ahead" in (run / "logs" / "flight.log").read_text()
+
+
+def test_without_flow_control_the_same_stall_loses_samples(
+    tmp_path: Path, gains_file: Path
+) -> None:
+    run = fly_with_a_stalled_recorder(
+        tmp_path, gains_file, "--simulator-param", "recorder_window_steps:=0"
+    )
+    loop = loop_of(run)
+    assert loop["flow_control"] is False and loop["recorder_waits"] == 0
+    totals = recorder_totals(run)
+    assert totals["unseen"] > 0, totals
+    assert read_flight(run / "bag").state_step.size < STEPS + 1
