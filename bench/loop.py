@@ -78,9 +78,16 @@ def ceiling(round_trips: int) -> float:
 
 
 def loop_rate(
-    duration_s: float, record: bool, scenario: str, runs_dir: Path, layout: str = "processes"
+    duration_s: float,
+    record: bool,
+    scenario: str,
+    runs_dir: Path,
+    layout: str = "processes",
+    *,
+    extra: tuple[str, ...] = (),
 ) -> float:
-    """Steps/s of the lockstep loop run through the ``scenario`` executable."""
+    """Steps/s of the lockstep loop run through the ``scenario`` executable (``extra``: more
+    of its arguments)."""
     command = [
         str(SCENARIO),
         "--layout",
@@ -96,6 +103,7 @@ def loop_rate(
         "--progress-period-s",
         "100",
     ]
+    command += extra
     if not record:
         command.append("--no-record")
     result = subprocess.run(command, capture_output=True, text=True, timeout=900, check=False)
@@ -120,19 +128,33 @@ def main() -> None:
     cli.add_argument(
         "--domain-id", type=int, default=10 + os.getpid() % 90, help="ROS domain of the runs"
     )
+    cli.add_argument(
+        "--scenario-arg",
+        action="append",
+        default=[],
+        help="one more argument for every loop run's scenario (repeat it), e.g."
+        " --scenario-arg=--recorder-param --scenario-arg=poll_period_s:=0.02",
+    )
     args = cli.parse_args()
+    extra = tuple(args.scenario_arg)
     os.environ["ROS_DOMAIN_ID"] = str(args.domain_id)  # ping-pong and scenario inherit it
     load_before = os.getloadavg()[0]
     with tempfile.TemporaryDirectory(prefix="fairsep-bench-") as tmp:
         runs = Path(tmp)
         measurements: dict[str, Callable[[], float]] = {
             "ceiling": lambda: ceiling(args.round_trips),
-            "lockstep": lambda: loop_rate(args.duration_s, False, args.scenario, runs),
-            "lockstep_recorded": lambda: loop_rate(args.duration_s, True, args.scenario, runs),
+            "lockstep": lambda: loop_rate(
+                args.duration_s, False, args.scenario, runs, "processes", extra=extra
+            ),
+            "lockstep_recorded": lambda: loop_rate(
+                args.duration_s, True, args.scenario, runs, "processes", extra=extra
+            ),
             "ceiling_inproc": lambda: inproc_ceiling(args.round_trips),
-            "composed": lambda: loop_rate(args.duration_s, False, args.scenario, runs, "composed"),
+            "composed": lambda: loop_rate(
+                args.duration_s, False, args.scenario, runs, "composed", extra=extra
+            ),
             "composed_recorded": lambda: loop_rate(
-                args.duration_s, True, args.scenario, runs, "composed"
+                args.duration_s, True, args.scenario, runs, "composed", extra=extra
             ),
         }
         results = dict.fromkeys(measurements, 0.0)

@@ -360,6 +360,7 @@ class SimulatorNode(Node):
         self._missed_in_episode = 0
         self._published_at = time.monotonic()
         self._started_at = time.monotonic()
+        self._cpu_start_s = time.process_time()
         self._wall_start = 0.0
         self._schedule_origin = 0.0
         self._next_progress = 0.0
@@ -671,6 +672,7 @@ class SimulatorNode(Node):
                 " recorder's progress"
             )
         self._wall_start = time.monotonic()
+        self._cpu_start_s = time.process_time()
         self._schedule_origin = self._wall_start  # realtime: wall time of step 0's tick
         self._next_progress = self._wall_start + self.progress_period_s
         self.get_logger().info("peers discovered; starting")
@@ -799,7 +801,8 @@ class SimulatorNode(Node):
             f" foreign / {self.command_guard.out_of_order} out of order; state->command latency p50"
             f" {1e3 * latency['p50_s']:.3f} ms, p99 {1e3 * latency['p99_s']:.3f} ms, max"
             f" {1e3 * latency['max_s']:.3f} ms over {latency['answered']} steps;"
-            f" {self.disturbances_published} disturbance messages"
+            f" {self.disturbances_published} disturbance messages; process CPU"
+            f" {time.process_time() - self._cpu_start_s:.2f} s"
             + (
                 f"; flow control held {self.recorder_waits} step(s) for the recorder,"
                 f" {self.recorder_wait_s:.3f} s wall, {self.recorder_timeouts} timeout(s)"
