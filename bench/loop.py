@@ -32,6 +32,8 @@ import time
 from collections.abc import Callable
 from pathlib import Path
 
+from hostcheck import cpu_share
+
 HERE = Path(__file__).resolve().parent
 SCENARIO = (
     HERE.parent / "ros2_ws" / "install" / "fairsep_bringup" / "lib" / "fairsep_bringup" / "scenario"
@@ -139,6 +141,7 @@ def main() -> None:
     extra = tuple(args.scenario_arg)
     os.environ["ROS_DOMAIN_ID"] = str(args.domain_id)  # ping-pong and scenario inherit it
     load_before = os.getloadavg()[0]
+    share_before = cpu_share()
     with tempfile.TemporaryDirectory(prefix="fairsep-bench-") as tmp:
         runs = Path(tmp)
         measurements: dict[str, Callable[[], float]] = {
@@ -165,6 +168,10 @@ def main() -> None:
         f"machine: {time.strftime('%Y-%m-%d %H:%M')} UTC ({sys.platform}, {os.cpu_count()} CPUs,"
         f" load average {load_before:.2f} before, {os.getloadavg()[0]:.2f} after),"
         f" scenario {args.scenario}"
+    )
+    print(
+        f"vCPU share of a busy loop {share_before:.2f} before, {cpu_share():.2f} after"
+        " (CPU time / wall time; below 1 the host took the vCPU away: every figure drops)"
     )
     print("layout processes (simulator, controller: two processes)")
     print(f"  ceiling (two-process ping-pong)  {results['ceiling']:9.1f} round trips/s")

@@ -29,6 +29,8 @@ import tempfile
 import time
 from pathlib import Path
 
+from hostcheck import cpu_share
+
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parent
 SCENARIO = ROOT / "ros2_ws" / "install" / "fairsep_bringup" / "lib" / "fairsep_bringup" / "scenario"
@@ -59,6 +61,7 @@ def main() -> int:
     cli.add_argument("--runs-dir", type=Path, help="keep the run here (default: a temporary one)")
     args = cli.parse_args()
     load_before = os.getloadavg()
+    share_before = cpu_share()
     with tempfile.TemporaryDirectory(prefix="fairsep-realtime-") as scratch:
         tmp = str(args.runs_dir or scratch)
         command = [
@@ -85,12 +88,17 @@ def main() -> int:
     trip = loop["round_trip_ms"]
     latency = summary["state_to_command_latency_ms"]
     load_after = os.getloadavg()
+    share_after = cpu_share()
     print(
         f"machine: {time.strftime('%Y-%m-%d %H:%M')} UTC, load average {load_before[0]:.2f} before,"
         f" {load_after[0]:.2f} after ({os.cpu_count()} CPUs); scenario {args.scenario},"
         f" {args.duration_s:g} s at {args.control_rate_hz:g} Hz, layout {args.layout}, recorded,"
         f" realtime priority"
         f" {args.realtime_priority}; {wall_s:.1f} s wall"
+    )
+    print(
+        f"vCPU share of a busy loop {share_before:.2f} before, {share_after:.2f} after"
+        " (CPU time / wall time; below 1 the host took the vCPU away)"
     )
     steps = trip["steps"]
     print(
