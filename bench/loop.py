@@ -32,7 +32,7 @@ import time
 from collections.abc import Callable
 from pathlib import Path
 
-from hostcheck import cpu_share
+from hostcheck import cpu_share, work_ms
 
 HERE = Path(__file__).resolve().parent
 SCENARIO = (
@@ -141,7 +141,7 @@ def main() -> None:
     extra = tuple(args.scenario_arg)
     os.environ["ROS_DOMAIN_ID"] = str(args.domain_id)  # ping-pong and scenario inherit it
     load_before = os.getloadavg()[0]
-    share_before = cpu_share()
+    share_before, work_before = cpu_share(), work_ms()
     with tempfile.TemporaryDirectory(prefix="fairsep-bench-") as tmp:
         runs = Path(tmp)
         measurements: dict[str, Callable[[], float]] = {
@@ -171,7 +171,9 @@ def main() -> None:
     )
     print(
         f"vCPU share of a busy loop {share_before:.2f} before, {cpu_share():.2f} after"
-        " (CPU time / wall time; below 1 the host took the vCPU away: every figure drops)"
+        " (CPU time / wall time; below 1 the host took the vCPU away: every figure drops);"
+        f" fixed workload {work_before:.1f} ms before, {work_ms():.1f} ms after (CPU time;"
+        " higher: a slower vCPU)"
     )
     print("layout processes (simulator, controller: two processes)")
     print(f"  ceiling (two-process ping-pong)  {results['ceiling']:9.1f} round trips/s")

@@ -29,7 +29,7 @@ import tempfile
 import time
 from pathlib import Path
 
-from hostcheck import cpu_share
+from hostcheck import cpu_share, work_ms
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parent
@@ -61,7 +61,7 @@ def main() -> int:
     cli.add_argument("--runs-dir", type=Path, help="keep the run here (default: a temporary one)")
     args = cli.parse_args()
     load_before = os.getloadavg()
-    share_before = cpu_share()
+    share_before, work_before = cpu_share(), work_ms()
     with tempfile.TemporaryDirectory(prefix="fairsep-realtime-") as scratch:
         tmp = str(args.runs_dir or scratch)
         command = [
@@ -88,7 +88,7 @@ def main() -> int:
     trip = loop["round_trip_ms"]
     latency = summary["state_to_command_latency_ms"]
     load_after = os.getloadavg()
-    share_after = cpu_share()
+    share_after, work_after = cpu_share(), work_ms()
     print(
         f"machine: {time.strftime('%Y-%m-%d %H:%M')} UTC, load average {load_before[0]:.2f} before,"
         f" {load_after[0]:.2f} after ({os.cpu_count()} CPUs); scenario {args.scenario},"
@@ -98,7 +98,9 @@ def main() -> int:
     )
     print(
         f"vCPU share of a busy loop {share_before:.2f} before, {share_after:.2f} after"
-        " (CPU time / wall time; below 1 the host took the vCPU away)"
+        " (CPU time / wall time; below 1 the host took the vCPU away); fixed workload"
+        f" {work_before:.1f} ms before, {work_after:.1f} ms after (CPU time; higher: a slower"
+        " vCPU)"
     )
     steps = trip["steps"]
     print(
