@@ -87,6 +87,19 @@ def start_interruptible(argv: Sequence[str]) -> subprocess.Popen[str]:
     )
 
 
+def wait_until_flying(process: subprocess.Popen[str]) -> None:
+    """Read ``scenario``'s output until its first progress line (the run is flying).
+
+    Raises:
+        AssertionError: it ended its output first (exited before flying).
+    """
+    assert process.stdout is not None
+    for line in process.stdout:
+        if "sim t =" in line:
+            return
+    raise AssertionError(f"scenario ended before flying (exit {process.wait()})")
+
+
 def descendants(pid: int) -> list[int]:
     """Every live process below ``pid`` (children first found, then theirs), from /proc."""
     parents: dict[int, list[int]] = {}

@@ -47,6 +47,7 @@ from ros_harness import (
     kill_session,
     peer_process,
     start_interruptible,
+    wait_until_flying,
 )
 
 PEERS = Path(__file__).resolve().parent / "peers"
@@ -378,10 +379,7 @@ def test_ctrl_c_stops_every_node_and_closes_the_bag(tmp_path: Path, gains_file: 
         ],
     )
     try:
-        assert process.stdout is not None
-        for line in process.stdout:
-            if "sim t =" in line:
-                break  # flying
+        wait_until_flying(process)
         process.send_signal(signal.SIGINT)
         _, stderr = process.communicate(timeout=60)
     finally:

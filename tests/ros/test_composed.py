@@ -27,6 +27,7 @@ from ros_harness import (
     kill_session,
     start_interruptible,
     step_of,
+    wait_until_flying,
 )
 
 pytestmark = pytest.mark.ros
@@ -127,10 +128,7 @@ def test_ctrl_c_stops_the_composed_flight_and_closes_the_bag(
         ],
     )  # fmt: skip
     try:
-        assert process.stdout is not None
-        for line in process.stdout:
-            if "sim t =" in line:
-                break  # flying
+        wait_until_flying(process)
         process.send_signal(signal.SIGINT)
         _, stderr = process.communicate(timeout=60)
     finally:

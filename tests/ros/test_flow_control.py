@@ -19,7 +19,13 @@ import pytest
 import yaml
 
 from fairsep_common.bag.reader import read_flight
-from ros_harness import SCENARIO, descendants, kill_session, start_interruptible
+from ros_harness import (
+    SCENARIO,
+    descendants,
+    kill_session,
+    start_interruptible,
+    wait_until_flying,
+)
 
 pytestmark = pytest.mark.ros
 
@@ -52,10 +58,7 @@ def fly_with_a_stalled_recorder(runs: Path, gains_file: Path, *extra: str) -> Pa
         ],
     )  # fmt: skip
     try:
-        assert process.stdout is not None
-        for line in process.stdout:
-            if "sim t =" in line:
-                break  # flying
+        wait_until_flying(process)
         recorder = recorder_of(process.pid)
         os.kill(recorder, signal.SIGSTOP)
         time.sleep(STALL_S)
