@@ -32,7 +32,11 @@ pytestmark = pytest.mark.ros
 LINEAR = "paper-3.2-linear-uncertain"
 DURATION_S = 10.0
 STEPS = 10_000  # at the default 1 kHz
-STALL_S = 1.5
+#: Below 1 s: Fast DDS's shared-memory transport gives up on a port whose listener has not
+#: answered for ``healthy_check_timeout_ms`` (1000 by default), and a stopped recorder process
+#: stops its listener thread too: a 1.5 s stall once lost the ~100 steps in flight even with
+#: flow control (counted, "lost before receipt").
+STALL_S = 0.6
 TOTAL = re.compile(r"total: received=(\d+) written=(\d+) lost=(\d+) missed=(\d+) unseen=(\d+)")
 
 

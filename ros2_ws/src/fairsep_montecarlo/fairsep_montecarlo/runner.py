@@ -226,7 +226,7 @@ def run_batches(
     from tqdm import tqdm  # noqa: PLC0415
 
     n_runs = int(seeds.size)
-    scattered = client.scatter(list(shared), broadcast=True) if shared else []
+    scattered: list[Any] = client.scatter(list(shared), broadcast=True) if shared else []
 
     def submit(batch: int) -> Any:
         indices = tuple(range(batch * batch_size, min((batch + 1) * batch_size, n_runs)))
@@ -234,6 +234,15 @@ def run_batches(
         return client.submit(
             task, *scattered, indices, batch_seeds, retries=TASK_RETRIES, pure=False
         )
+
+    def rescatter_if_lost() -> None:
+        """Scatter the shared inputs again if a dying worker took the last copy with it.
+
+        The scheduler cannot recover scattered data ("lost dependencies"): a batch resubmitted
+        on the old futures would be cancelled again at once.
+        """
+        if any(future.status != "finished" for future in scattered):
+            scattered[:] = client.scatter(list(shared), broadcast=True)
 
     batch_of: dict[Any, int] = {}  # future key -> batch number
     resubmitted = [0] * ((n_runs + batch_size - 1) // batch_size)
@@ -257,11 +266,13 @@ def run_batches(
             try:
                 outcome = future.result()
             except CancelledError as error:
-                # A batch whose result was lost with a dying worker (it had finished there) is
-                # cancelled by the scheduler rather than re-run: submit it again, a bounded
-                # number of times; Dask's own retries cover a task that raised or was killed.
+                # A batch whose result (or whose scattered inputs) was lost with a dying
+                # worker is cancelled by the scheduler rather than re-run: submit it again, on
+                # inputs scattered again if they were lost, a bounded number of times; Dask's
+                # own retries cover a task that raised or was killed.
                 if resubmitted[batch] < TASK_RETRIES:
                     resubmitted[batch] += 1
+                    rescatter_if_lost()
                     again = submit(batch)
                     batch_of[again.key] = batch
                     pending.add(again)
