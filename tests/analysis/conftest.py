@@ -113,6 +113,24 @@ def synthetic_header(types: Any, t_s: float) -> Any:
     return types["std_msgs/msg/Header"](stamp=stamp, frame_id="body")
 
 
+def synthetic_step(
+    types: Any, header: Any, step: int, x: Any, *, u: float, mode: int, configuration: int
+) -> tuple[Any, Any]:
+    """The VehicleState and ElevatorCommand (rosbags types) of one step of a synthetic flight:
+    state ``x`` = (omega_z, alpha), command ``u`` in ``mode``, plant ``configuration``, at the
+    default run's operating point."""
+    state = types[STATE_TYPE](
+        header=header, step=step, omega_z=float(x[0]), alpha=float(x[1]), pitch=0.0,
+        flight_path_angle=0.0, speed=1655.9, altitude=21_000.0, downrange=0.0, mach=5.6,
+        dynamic_pressure=103_800.0, delta_e=u, configuration=configuration,
+        separation_phase=0 if mode == 1 else 1,
+    )  # fmt: skip
+    command = types[COMMAND_TYPE](
+        header=header, step=step, delta_e=u, delta_e_unsaturated=u, mode=mode, hold=False
+    )
+    return state, command
+
+
 def synthetic_gain_set(types: Any, design: Design) -> Any:
     """The GainSet (rosbags type) of ``design`` about zero trims, for synthetic bags."""
     fields = gain_set_message_fields(design)

@@ -45,7 +45,7 @@ from fairsep_common.ros.topics import (
     STATE_TOPIC,
 )
 
-from .conftest import synthetic_gain_set, synthetic_header
+from .conftest import synthetic_gain_set, synthetic_header, synthetic_step
 
 DT_S = 0.001
 SWITCH_S = 0.3
@@ -121,23 +121,11 @@ def write_flight(  # noqa: PLR0917 - one synthetic flight, start to end
         K = design.gain(mode)
         u = float((K @ x)[0])
         header = synthetic_header(types, t_s)
-        write(
-            STATE_TYPE,
-            t_s,
-            types[STATE_TYPE](
-                header=header, step=step, omega_z=float(x[0]), alpha=float(x[1]), pitch=0.0,
-                flight_path_angle=0.0, speed=1655.9, altitude=21_000.0, downrange=0.0, mach=5.6,
-                dynamic_pressure=103_800.0, delta_e=u, configuration=configuration,
-                separation_phase=0 if mode == 1 else 1,
-            ),
-        )  # fmt: skip
-        write(
-            COMMAND_TYPE,
-            t_s,
-            types[COMMAND_TYPE](
-                header=header, step=step, delta_e=u, delta_e_unsaturated=u, mode=mode, hold=False
-            ),
+        state, command = synthetic_step(
+            types, header, step, x, u=u, mode=mode, configuration=configuration
         )
+        write(STATE_TYPE, t_s, state)
+        write(COMMAND_TYPE, t_s, command)
         g = pulse(t_s)
         loaded = float(g[0] != 0.0)
         recorded = recorded_fraction * g
