@@ -17,6 +17,12 @@ from fairsep_common.bag.metadata import TopicSpec
 from fairsep_common.bag.reader import COMMAND_TYPE, DISTURBANCE_TYPE, GAIN_SET_TYPE, STATE_TYPE
 from fairsep_common.bag.writer import BagWriter
 from fairsep_common.design import Design, gain_set_message_fields
+from fairsep_common.ros.topics import (
+    AERO_DISTURBANCE_TOPIC,
+    ELEVATOR_COMMAND_TOPIC,
+    GAIN_SET_TOPIC,
+    STATE_TOPIC,
+)
 from fairsep_control.core.synthesis import default_design_request, synthesize_request
 from ros_harness import INSTALL_DIR, fly_scenario
 
@@ -104,6 +110,51 @@ def typestore(definitions: MessageDefinitionSource) -> Any:
     for name in (STATE_TYPE, COMMAND_TYPE, DISTURBANCE_TYPE, GAIN_SET_TYPE):
         store.register(get_types_from_msg(definitions.msg_text(name), name))
     return store
+
+
+class SyntheticBag:
+    """A bag of a synthetic flight's four topics (state, command, disturbance, gain set),
+    written with fairsep's BagWriter from rosbags messages.
+
+    ``disturbance_definition``: the AeroDisturbance definition to store instead of the current
+    one (a bag recorded with an older message).
+    """
+
+    def __init__(
+        self,
+        bag_dir: Path,
+        definitions: MessageDefinitionSource,
+        typestore: Any,
+        disturbance_definition: str | None = None,
+    ) -> None:
+        self._writer = BagWriter(bag_dir)
+        self._typestore = typestore
+        self._channels: dict[str, int] = {}
+        for topic, kind in (
+            (STATE_TOPIC, STATE_TYPE),
+            (ELEVATOR_COMMAND_TOPIC, COMMAND_TYPE),
+            (AERO_DISTURBANCE_TOPIC, DISTURBANCE_TYPE),
+            (GAIN_SET_TOPIC, GAIN_SET_TYPE),
+        ):
+            definition = definitions.definition(kind)
+            if kind == DISTURBANCE_TYPE and disturbance_definition is not None:
+                definition = disturbance_definition
+            spec = TopicSpec(
+                name=topic,
+                type=kind,
+                message_definition=definition,
+                type_description_hash=definitions.type_hash(kind),
+            )
+            self._channels[kind] = self._writer.add_topic(spec)
+
+    def write(self, kind: str, t_s: float, message: Any) -> None:
+        """Write ``message`` of type ``kind`` logged and published at ``t_s``."""
+        data = bytes(self._typestore.serialize_cdr(message, kind))
+        self._writer.write(self._channels[kind], round(1e9 * t_s), data, round(1e9 * t_s))
+
+    def close(self) -> None:
+        """Finish the bag."""
+        self._writer.close()
 
 
 def synthetic_header(types: Any, t_s: float) -> Any:

@@ -27,7 +27,6 @@ from fairsep_analysis.analysis import Analysis, analyze_flight
 from fairsep_analysis.iss import EPS_GRID_1_S
 from fairsep_analysis.report import render_markdown
 from fairsep_common.bag.definitions import MessageDefinitionSource
-from fairsep_common.bag.metadata import TopicSpec
 from fairsep_common.bag.reader import (
     COMMAND_TYPE,
     DISTURBANCE_TYPE,
@@ -35,17 +34,10 @@ from fairsep_common.bag.reader import (
     STATE_TYPE,
     read_flight,
 )
-from fairsep_common.bag.writer import BagWriter
 from fairsep_common.design import Design
 from fairsep_common.plant import load_plant
-from fairsep_common.ros.topics import (
-    AERO_DISTURBANCE_TOPIC,
-    ELEVATOR_COMMAND_TOPIC,
-    GAIN_SET_TOPIC,
-    STATE_TOPIC,
-)
 
-from .conftest import synthetic_gain_set, synthetic_header, synthetic_step
+from .conftest import SyntheticBag, synthetic_gain_set, synthetic_header, synthetic_step
 
 DT_S = 0.001
 SWITCH_S = 0.3
@@ -90,27 +82,15 @@ def write_flight(  # noqa: PLR0917 - one synthetic flight, start to end
         typestore.register(get_types_from_msg(old, DISTURBANCE_TYPE))
     types = typestore.types
     plant = load_plant(design.plant)
-    writer = BagWriter(bag_dir)
-    channels = {}
-    for topic, kind in (
-        (STATE_TOPIC, STATE_TYPE),
-        (ELEVATOR_COMMAND_TOPIC, COMMAND_TYPE),
-        (AERO_DISTURBANCE_TOPIC, DISTURBANCE_TYPE),
-        (GAIN_SET_TOPIC, GAIN_SET_TYPE),
-    ):
-        spec = TopicSpec(
-            name=topic,
-            type=kind,
-            message_definition=_without_rate_fields(definitions.definition(kind))
-            if older_definition and kind == DISTURBANCE_TYPE
-            else definitions.definition(kind),
-            type_description_hash=definitions.type_hash(kind),
-        )
-        channels[kind] = writer.add_topic(spec)
-
-    def write(kind: str, t_s: float, message: Any) -> None:
-        data = bytes(typestore.serialize_cdr(message, kind))
-        writer.write(channels[kind], round(1e9 * t_s), data, round(1e9 * t_s))
+    bag = SyntheticBag(
+        bag_dir,
+        definitions,
+        typestore,
+        disturbance_definition=_without_rate_fields(definitions.definition(DISTURBANCE_TYPE))
+        if older_definition
+        else None,
+    )
+    write = bag.write
 
     write(GAIN_SET_TYPE, 0.0, synthetic_gain_set(types, design))
     x = np.array([math.radians(0.5), 0.0])
@@ -151,7 +131,7 @@ def write_flight(  # noqa: PLR0917 - one synthetic flight, start to end
         block[:2, 2] = pulse(t_s + 0.5 * DT_S) * DT_S
         block = expm(block)
         x = block[:2, :2] @ x + block[:2, 2]
-    writer.close()
+    bag.close()
     return bag_dir
 
 

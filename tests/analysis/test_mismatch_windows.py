@@ -21,7 +21,6 @@ from scipy.linalg import expm
 from fairsep_analysis.analysis import analyze_flight
 from fairsep_analysis.report import render_markdown
 from fairsep_common.bag.definitions import MessageDefinitionSource
-from fairsep_common.bag.metadata import TopicSpec
 from fairsep_common.bag.reader import (
     COMMAND_TYPE,
     DISTURBANCE_TYPE,
@@ -29,17 +28,10 @@ from fairsep_common.bag.reader import (
     STATE_TYPE,
     read_flight,
 )
-from fairsep_common.bag.writer import BagWriter
 from fairsep_common.design import Design
 from fairsep_common.plant import load_plant
-from fairsep_common.ros.topics import (
-    AERO_DISTURBANCE_TOPIC,
-    ELEVATOR_COMMAND_TOPIC,
-    GAIN_SET_TOPIC,
-    STATE_TOPIC,
-)
 
-from .conftest import synthetic_gain_set, synthetic_header, synthetic_step
+from .conftest import SyntheticBag, synthetic_gain_set, synthetic_header, synthetic_step
 
 DT_S = 0.002
 SWITCH_S = 0.5
@@ -56,25 +48,8 @@ def write_flight(  # noqa: PLR0917 - one synthetic flight, start to end
     """Mode 1 until SWITCH_S, gains K_2 from then, plant configuration 2 from SWITCH_S + window."""
     types = typestore.types
     plant = load_plant(design.plant)
-    writer = BagWriter(bag_dir)
-    channels = {}
-    for topic, kind in (
-        (STATE_TOPIC, STATE_TYPE),
-        (ELEVATOR_COMMAND_TOPIC, COMMAND_TYPE),
-        (AERO_DISTURBANCE_TOPIC, DISTURBANCE_TYPE),
-        (GAIN_SET_TOPIC, GAIN_SET_TYPE),
-    ):
-        spec = TopicSpec(
-            name=topic,
-            type=kind,
-            message_definition=definitions.definition(kind),
-            type_description_hash=definitions.type_hash(kind),
-        )
-        channels[kind] = writer.add_topic(spec)
-
-    def write(kind: str, t_s: float, message: Any) -> None:
-        data = bytes(typestore.serialize_cdr(message, kind))
-        writer.write(channels[kind], round(1e9 * t_s), data, round(1e9 * t_s))
+    bag = SyntheticBag(bag_dir, definitions, typestore)
+    write = bag.write
 
     write(GAIN_SET_TYPE, 0.0, synthetic_gain_set(types, design))
     x = np.array([math.radians(1.0), 0.0])
@@ -102,7 +77,7 @@ def write_flight(  # noqa: PLR0917 - one synthetic flight, start to end
         )  # fmt: skip
         plant_mode = plant.modes[configuration - 1]
         x = expm((plant_mode.A + plant_mode.B @ K) * DT_S) @ x
-    writer.close()
+    bag.close()
     return bag_dir
 
 
