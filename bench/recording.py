@@ -16,7 +16,13 @@ topics is added per candidate:
 * ``udp-*``: the same with Fast DDS restricted to UDPv4 loopback (``FASTDDS_BUILTIN_TRANSPORTS``)
   in both processes, instead of the default shared memory;
 * ``inproc-*``: the reader on a third node of the pair's own process, taken by a thread every
-  10 ms (in-process delivery; the GIL shared with the loop).
+  10 ms (in-process delivery; the GIL shared with the loop); ``inproc-besteffort-write`` also
+  writes every sample it takes to a zstd bag in that thread, as a recorder would.
+
+``--work-us W`` spins W us of wall time after each take (the controller's law, the simulator's
+physics): with 0 the samples come back to back and a remote reader's listener thread never
+sleeps; the real loop spaces them by tens of microseconds, and then every isolated sample wakes
+it (README, "Where the recording cost is").
 
 Every reader counts what it received and what its publishers' sequence numbers say it never
 received (``unseen``; ``at start``: of those, the ones before its first sample from a publisher,
@@ -78,6 +84,8 @@ CANDIDATES: dict[str, tuple[str, str, str, int, tuple[str, ...]]] = {
     "udp-besteffort-keepall": ("remote", "udp", "best_effort", 0, TOPICS),
     "inproc-reliable-keepall": ("inproc", "shm", "reliable", 0, TOPICS),
     "inproc-besteffort-keepall": ("inproc", "shm", "best_effort", 0, TOPICS),
+    # the same reader writing every sample it takes to a zstd bag in its thread (the GIL's cost)
+    "inproc-besteffort-write": ("inproc", "shm", "best_effort+write", 0, TOPICS),
 }
 
 
@@ -106,6 +114,8 @@ class Reader:
         #: of ``unseen``: before the first sample received from a publisher (start-up matching)
         self.unseen_at_start = 0
         self._last: dict[tuple[int, bytes], int] = {}
+        #: called with (topic index, data, receive time [ns]) for every sample taken
+        self.sink: Any = None
 
     def take_all(self) -> None:
         """Take every pending sample; account sequence-number gaps."""
@@ -114,6 +124,8 @@ class Reader:
                 while (result := sub.handle.take_message(Float64, True)) is not None:
                     info = result[1]
                     self.received += 1
+                    if self.sink is not None:
+                        self.sink(index, result[0], info["received_timestamp"])
                     gid = bytes(info["publisher_gid"]["data"])
                     seq = int(info["publication_sequence_number"])
                     last = self._last.get((index, gid))
@@ -164,8 +176,19 @@ def run_reader(reliability: str, depth: int, topics: tuple[str, ...]) -> None:
     rclpy.try_shutdown()
 
 
-def run_pair(steps: int, readers: int, inproc: str) -> None:
-    """Child process: the lockstep pair; prints steps/s (and an in-process reader's counts)."""
+def _busy(seconds: float) -> None:
+    """Spin for ``seconds`` of wall time (the loop's own work between two publishes)."""
+    until = time.perf_counter() + seconds
+    while time.perf_counter() < until:
+        pass
+
+
+def run_pair(steps: int, readers: int, inproc: str, work_s: float = 0.0) -> None:
+    """Child process: the lockstep pair; prints steps/s (and an in-process reader's counts).
+
+    ``work_s``: wall time spun after each take (the controller's law, the simulator's physics),
+    so that the samples come as far apart as in the real loop instead of back to back.
+    """
     pub_qos = QoSProfile(
         history=HistoryPolicy.KEEP_LAST, depth=1000, reliability=ReliabilityPolicy.RELIABLE
     )
@@ -182,9 +205,27 @@ def run_pair(steps: int, readers: int, inproc: str) -> None:
     cmd_sub = sim.create_subscription(Float64, TOPICS[2], lambda _m: None, sub_qos)
     reader = None
     stop = threading.Event()
+    bag: BagWriter | None = None
+    bag_dir = tempfile.TemporaryDirectory(prefix="fairsep-recording-")
     if inproc:
         reliability, depth, count = inproc.split(",")
+        reliability, _, write = reliability.partition("+")
         reader = Reader(Node("rb_inproc"), reliability, int(depth), TOPICS[: int(count)])
+        if write:
+            bag = BagWriter(Path(bag_dir.name) / "bag", compression="zstd")
+            channels = [
+                bag.add_topic(
+                    TopicSpec(
+                        name=topic,
+                        type="std_msgs/msg/Float64",
+                        message_definition="float64 data",
+                        type_description_hash="",
+                        offered_qos_profiles=(),
+                    )
+                )
+                for topic in TOPICS[: int(count)]
+            ]
+            reader.sink = lambda index, data, stamp: bag.write(channels[index], stamp, data, stamp)
 
         def poll() -> None:
             assert reader is not None
@@ -228,10 +269,14 @@ def run_pair(steps: int, readers: int, inproc: str) -> None:
         state_pub.publish(message)
         if take(state_sub) is None:
             raise RuntimeError("state lost")
+        if work_s:
+            _busy(work_s)
         cmd_pub.publish(message)
         status_pub.publish(message)
         if take(cmd_sub) is None:
             raise RuntimeError("command lost")
+        if work_s:
+            _busy(work_s)
     elapsed = time.perf_counter() - start
     result: dict[str, Any] = {"rate": steps / elapsed, "waits": waits[0]}
     if reader is not None:
@@ -239,6 +284,8 @@ def run_pair(steps: int, readers: int, inproc: str) -> None:
         stop.set()
         poller.join()
         reader.take_all()
+        if bag is not None:
+            bag.close()
         result |= {
             "received": reader.received,
             "unseen": reader.unseen,
@@ -248,8 +295,8 @@ def run_pair(steps: int, readers: int, inproc: str) -> None:
     rclpy.try_shutdown()
 
 
-def candidate(name: str, steps: int) -> dict[str, Any]:
-    """One measurement of one candidate (fresh processes)."""
+def candidate(name: str, steps: int, work_us: float = 0.0) -> dict[str, Any]:
+    """One measurement of one candidate (fresh processes; ``work_us``: see :func:`run_pair`)."""
     where, transport, reliability, depth, topics = CANDIDATES[name]
     env = dict(os.environ)
     if transport == "udp":
@@ -274,7 +321,7 @@ def candidate(name: str, steps: int) -> dict[str, Any]:
         inproc = f"{reliability},{depth},{len(topics)}"
     try:
         out = subprocess.run(
-            [*me, "--pair", str(steps), str(readers), inproc],
+            [*me, "--pair", str(steps), str(readers), inproc, "--work-us", str(work_us)],
             capture_output=True,
             text=True,
             check=True,
@@ -294,12 +341,14 @@ def candidate(name: str, steps: int) -> dict[str, Any]:
     return result
 
 
-def micro(steps: int, repeats: int, names: list[str]) -> dict[str, dict[str, Any]]:
+def micro(
+    steps: int, repeats: int, names: list[str], work_us: float = 0.0
+) -> dict[str, dict[str, Any]]:
     """Part 1: best of ``repeats`` per candidate, interleaved."""
     best: dict[str, dict[str, Any]] = {}
     for _ in range(repeats):
         for name in names:
-            result = candidate(name, steps)
+            result = candidate(name, steps, work_us)
             prior = best.get(name, {})
             worst = {  # loss: the worst run's
                 key: max(prior.get(key, 0), result.get(key, 0)) for key in ("unseen", "at_start")
@@ -418,12 +467,18 @@ def main() -> None:
     cli.add_argument("--domain-id", type=int, default=10 + os.getpid() % 90)
     cli.add_argument("--reader", nargs=3, help=argparse.SUPPRESS)
     cli.add_argument("--pair", nargs=3, help=argparse.SUPPRESS)
+    cli.add_argument(
+        "--work-us",
+        type=float,
+        default=0.0,
+        help="part 1: wall time the pair spins after each take [us] (0: samples back to back)",
+    )
     args = cli.parse_args()
     if args.reader:
         run_reader(args.reader[0], int(args.reader[1]), tuple(args.reader[2].split(",")))
         return
     if args.pair:
-        run_pair(int(args.pair[0]), int(args.pair[1]), args.pair[2])
+        run_pair(int(args.pair[0]), int(args.pair[1]), args.pair[2], 1e-6 * args.work_us)
         return
     os.environ["ROS_DOMAIN_ID"] = str(args.domain_id)
     load = os.getloadavg()[0]
@@ -435,11 +490,11 @@ def main() -> None:
             + ", ".join(f"{name} {us:.1f} us" for name, us in costs.items())
         )
         names = ["none", *(n for n in args.candidates.split(",") if n != "none")]
-        best = micro(args.steps, args.repeats, names)
+        best = micro(args.steps, args.repeats, names, args.work_us)
         base = best["none"]["rate"]
         print(
             f"part 1: lockstep pair in one process + one reader, {args.steps} steps, best of "
-            f"{args.repeats}"
+            f"{args.repeats}, {args.work_us:g} us of work after each take"
         )
         print(
             f"{'candidate':28s} {'steps/s':>8s} {'ratio':>6s} {'us/sample':>9s} "
