@@ -4,7 +4,8 @@ Subscribes /fairsep/state, /fairsep/elevator_cmd and /clock (raw, best-effort, k
 a process of its own and never takes a message, so all it costs the publishers is the
 middleware's delivery of every sample to one more process. Start it, then a run without the
 recorder in the same ROS domain, and compare that run's wall time with one without it
-(README, "Loop speed": the idle reader slowed the composed loop about as much as the recorder)::
+(docs/loop-history.md, 2026-12-17: the idle reader slowed the composed loop about as much as the
+recorder)::
 
     python bench/idle_reader.py 60 &
     scenario --layout composed --no-record --duration-s 20 --gains runs/gains/default.yaml
