@@ -16,10 +16,12 @@ writes it. One wake-up serves many messages, instead of one executor round per m
 MCAP file is chunked and flushed every ``flush_period_s``; a recorder killed with SIGKILL leaves
 a file that ``recover-bag`` makes readable again.
 
-Flow control: after every round that took states, the writer thread publishes the stamp of the
-newest one on ``/fairsep/run/recorder_progress`` (rosgraph_msgs/Clock, not recorded). A lockstep
-simulator flies at most its ``recorder_window_s`` of sim time ahead of that, so a recorder that
-falls behind (a stall under load) slows the loop down instead of losing best-effort samples.
+Flow control: after every round of takes, the writer thread publishes the stamp of the newest
+state taken so far on ``/fairsep/run/recorder_progress`` (rosgraph_msgs/Clock, not recorded),
+again in rounds that took none, so that a lost announcement is replaced one poll later. A
+lockstep simulator flies at most ``recorder_window_steps`` steps ahead of that, so a recorder
+that falls behind (a stall under load) slows the loop down instead of losing best-effort
+samples. A recorder that does not record the state announces nothing (no publisher).
 
 Time stamps (rosbag2 conventions): ``log_time`` is the receive time: the middleware's reception
 time stamp (system clock), or with ``use_sim_time`` the sim time of the latest /clock message
@@ -318,10 +320,17 @@ class RecorderNode(Node):
         # Flow control of a lockstep loop (before the subscriptions, so that the simulator,
         # which waits for those, finds this publisher too): after every round that took states,
         # the stamp of the newest one. Published from the writer thread (publish is thread-safe).
-        self._progress_pub = self.create_publisher(
-            ClockMsg, topics.RECORDER_PROGRESS_TOPIC, topics.recorder_progress_qos()
+        # Only a recorder of the state announces: a simulator that sees the publisher waits for it.
+        self._progress_pub = (
+            self.create_publisher(
+                ClockMsg, topics.RECORDER_PROGRESS_TOPIC, topics.recorder_progress_qos()
+            )
+            if self._wanted(topics.STATE_TOPIC)
+            else None
         )
         self._progress = ClockMsg()
+        #: Stamp of the newest state taken [ns] (None: none yet), announced after every round.
+        self._progress_ns: int | None = None
         for name, (type_name, qos_factory) in KNOWN_TOPICS.items():
             if self._wanted(name):
                 self._subscribe(
@@ -435,13 +444,17 @@ class RecorderNode(Node):
         if len(self._clock_marks) > 1:
             del self._clock_marks[:-1]  # the latest mark dates messages of the next round
         if newest_state is not None:
-            self._publish_progress(_clock_ns(newest_state))
+            self._progress_ns = _clock_ns(newest_state)
+        if self._progress_ns is not None:
+            self._publish_progress(self._progress_ns)
         if time.monotonic() - self._events_checked >= EVENT_CHECK_PERIOD_S:
             self.check_events()
         return taken
 
     def _publish_progress(self, stamp_ns: int) -> None:
         """Announce the stamp of the newest state taken (RECORDER_PROGRESS_TOPIC)."""
+        if self._progress_pub is None:
+            return
         stamp = self._progress.clock
         stamp.sec, stamp.nanosec = divmod(stamp_ns, 1_000_000_000)
         self._progress_pub.publish(self._progress)

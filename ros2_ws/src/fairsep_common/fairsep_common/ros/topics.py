@@ -30,9 +30,9 @@ RUN_STATUS_NAMESPACE = f"{NAMESPACE}/run"
 RECORDER_STATUS_TOPIC = f"{RUN_STATUS_NAMESPACE}/recorder_status"
 SIMULATOR_STATUS_TOPIC = f"{RUN_STATUS_NAMESPACE}/simulator_status"
 #: The recorder's progress (rosgraph_msgs/Clock): the header stamp (sim time) of the newest state
-#: the recorder has taken from the middleware. A lockstep simulator runs at most
-#: ``recorder_window_s`` of sim time ahead of it (flow control: a recorder that falls behind
-#: slows the loop down instead of losing samples).
+#: the recorder has taken from the middleware, announced after every round of takes. A lockstep
+#: simulator runs at most ``recorder_window_steps`` steps ahead of it (flow control: a recorder
+#: that falls behind slows the loop down instead of losing samples).
 RECORDER_PROGRESS_TOPIC = f"{RUN_STATUS_NAMESPACE}/recorder_progress"
 #: The current separation phase (fairsep_msgs/SeparationEvent, latched, depth 1): what
 #: ``ros2 topic echo --once`` shows at once. The full history stays on SEPARATION_TOPIC, whose
@@ -83,7 +83,8 @@ def run_status_qos() -> QoSProfile:
 
 def recorder_progress_qos() -> QoSProfile:
     """QoS of the recorder's progress: best-effort, volatile, keep-last 1 (only the newest
-    counts; a lost one is superseded by the next, one poll period later)."""
+    counts; the recorder repeats it after every round of takes, so a lost one is superseded by
+    the next, one poll period later, also while the loop waits and sends no new states)."""
     return QoSProfile(
         history=HistoryPolicy.KEEP_LAST,
         depth=1,
