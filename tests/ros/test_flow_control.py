@@ -95,7 +95,8 @@ def test_a_stalled_recorder_holds_the_loop_back_and_misses_nothing(
     run = fly_with_a_stalled_recorder(tmp_path, gains_file)
     loop = loop_of(run)
     assert loop["flow_control"] is True
-    assert loop["recorder_waits"] >= 1 and loop["recorder_timeouts"] == 0
+    # One wait at the start (no progress heard yet) and at least one for the stall.
+    assert loop["recorder_waits"] >= 2 and loop["recorder_timeouts"] == 0
     # The loop stood still for (nearly) the whole stall, not for one poll period.
     assert loop["recorder_wait_ms"] >= 0.6e3 * STALL_S, loop
     log = read_flight(run / "bag")
@@ -117,3 +118,28 @@ def test_without_flow_control_the_same_stall_loses_samples(
     totals = recorder_totals(run)
     assert totals["unseen"] > 0, totals
     assert read_flight(run / "bag").state_step.size < STEPS + 1
+
+
+def test_a_recorder_that_leaves_mid_run_releases_the_loop_at_once(
+    tmp_path: Path, gains_file: Path
+) -> None:
+    """Stopped cleanly (SIGINT) mid-run, the recorder leaves the graph: the loop's next wait
+    gives up on it at once instead of after ``recorder_timeout_s`` (5 s)."""
+    process = start_interruptible(
+        [
+            str(SCENARIO), "--scenario", LINEAR, "--duration-s", str(DURATION_S),
+            "--separation-time-s", "5", "--runs-dir", str(tmp_path), "--gains", str(gains_file),
+            "--progress-period-s", "0.2", "--layout", "composed",
+        ],
+    )  # fmt: skip
+    try:
+        wait_until_flying(process)
+        os.kill(recorder_of(process.pid), signal.SIGINT)
+        stdout, stderr = process.communicate(timeout=240)
+    finally:
+        kill_session(process)
+    (run,) = tmp_path.iterdir()
+    loop = loop_of(run)
+    assert loop["recorder_timeouts"] == 1, (loop, stdout[-2000:] + stderr[-2000:])
+    assert loop["recorder_wait_ms"] < 2.5e3, loop  # the timeout is 5 s
+    assert "the recorder left the graph" in (run / "logs" / "flight.log").read_text()

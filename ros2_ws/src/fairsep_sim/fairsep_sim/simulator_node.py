@@ -320,8 +320,9 @@ class SimulatorNode(Node):
         self.status_sub = self.create_subscription(
             ControllerStatus, CONTROLLER_STATUS_TOPIC, self._on_status, stream_qos()
         )
-        # Flow control (lockstep): the recorder's progress, taken only when the loop is a
-        # window ahead of what it last heard (about once per window, off the per-step path).
+        # Flow control (lockstep): the recorder's progress, taken on the step path only when the
+        # loop is a window ahead of what it last heard (about once per window); housekeeping
+        # serves whatever else arrives (the recorder repeats it every poll, ~100/s wall).
         self.recorder_progress_sub = self.create_subscription(
             Clock, RECORDER_PROGRESS_TOPIC, self._on_recorder_progress, recorder_progress_qos()
         )
@@ -517,14 +518,20 @@ class SimulatorNode(Node):
                 self._release_pending()
             return
         if self.phase is Phase.AWAITING_RECORDER:
-            if now - self._recorder_wait_since > self.recorder_timeout_s:
+            departed = self.recorder_progress_sub.get_publisher_count() == 0
+            if departed or now - self._recorder_wait_since > self.recorder_timeout_s:
                 self.recorder_timeouts += 1
                 self.flow_control = False
+                why = (
+                    "the recorder left the graph"
+                    if departed
+                    else f"the recorder's progress did not come within the window for"
+                    f" {self.recorder_timeout_s:g} s"
+                )
                 self.get_logger().warning(
-                    f"no progress from the recorder for {self.recorder_timeout_s:g} s at step"
-                    f" {self.current.step if self.current else -1} (its newest state: sim"
-                    f" {self.recorder_progress_s:.3f} s); flying on without flow control: the"
-                    " bag may miss samples"
+                    f"{why} at step {self.current.step if self.current else -1} (its newest"
+                    f" state: sim {self.recorder_progress_s:.3f} s); flying on without flow"
+                    " control: the bag may miss samples"
                 )
                 self._advance()
             return
