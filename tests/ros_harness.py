@@ -132,6 +132,24 @@ def kill_session(process: subprocess.Popen[str]) -> None:
         process.wait()
 
 
+def interrupt_when_flying(
+    argv: Sequence[str],
+    interrupt: Callable[[subprocess.Popen[str]], None],
+    timeout_s: float = 240.0,
+) -> tuple[int, str, str]:
+    """Start ``scenario`` (``argv``) interruptible, call ``interrupt`` with it once the run is
+    flying, and wait for its end: (exit code, rest of stdout, stderr). Its session and nodes are
+    reaped whatever happens (:func:`kill_session`)."""
+    process = start_interruptible(argv)
+    try:
+        wait_until_flying(process)
+        interrupt(process)
+        stdout, stderr = process.communicate(timeout=timeout_s)
+    finally:
+        kill_session(process)
+    return process.returncode, stdout, stderr
+
+
 def cdr_by_topic(run_dir: Path, topics: tuple[str, ...]) -> dict[str, list[bytes]]:
     """The serialized messages of ``topics`` in the run's bag, in log order."""
     (mcap_path,) = sorted((run_dir / "bag").glob("*.mcap"))

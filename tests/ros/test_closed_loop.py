@@ -44,10 +44,8 @@ from ros_harness import (
     SCENARIO,
     RosTestEnv,
     fly_scenario,
-    kill_session,
+    interrupt_when_flying,
     peer_process,
-    start_interruptible,
-    wait_until_flying,
 )
 
 PEERS = Path(__file__).resolve().parent / "peers"
@@ -363,7 +361,7 @@ def test_realtime_mode_flies_the_whole_run(tmp_path: Path, gains_file: Path) -> 
 
 
 def test_ctrl_c_stops_every_node_and_closes_the_bag(tmp_path: Path, gains_file: Path) -> None:
-    process = start_interruptible(
+    code, _, stderr = interrupt_when_flying(
         [
             str(SCENARIO),
             "--scenario",
@@ -377,14 +375,10 @@ def test_ctrl_c_stops_every_node_and_closes_the_bag(tmp_path: Path, gains_file: 
             "--progress-period-s",
             "0.2",
         ],
+        lambda process: process.send_signal(signal.SIGINT),
+        timeout_s=60,
     )
-    try:
-        wait_until_flying(process)
-        process.send_signal(signal.SIGINT)
-        _, stderr = process.communicate(timeout=60)
-    finally:
-        kill_session(process)
-    assert process.returncode == 130, stderr
+    assert code == 130, stderr
     (run,) = tmp_path.iterdir()
     assert (run / "bag" / "metadata.yaml").is_file()  # the recorder finished its bag
     summary = yaml.safe_load((run / "summary.json").read_text())

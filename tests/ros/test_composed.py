@@ -24,10 +24,8 @@ from ros_harness import (
     SCENARIO,
     cdr_by_topic,
     fly_scenario,
-    kill_session,
-    start_interruptible,
+    interrupt_when_flying,
     step_of,
-    wait_until_flying,
 )
 
 pytestmark = pytest.mark.ros
@@ -120,20 +118,16 @@ def test_composed_realtime_short_run(tmp_path: Path, gains_file: Path) -> None:
 def test_ctrl_c_stops_the_composed_flight_and_closes_the_bag(
     tmp_path: Path, gains_file: Path
 ) -> None:
-    process = start_interruptible(
+    code, _, stderr = interrupt_when_flying(
         [
             str(SCENARIO), "--scenario", LINEAR, "--duration-s", "60", "--runs-dir",
             str(tmp_path), "--gains", str(gains_file), "--progress-period-s", "0.2",
             "--layout", "composed",
         ],
+        lambda process: process.send_signal(signal.SIGINT),
+        timeout_s=60,
     )  # fmt: skip
-    try:
-        wait_until_flying(process)
-        process.send_signal(signal.SIGINT)
-        _, stderr = process.communicate(timeout=60)
-    finally:
-        kill_session(process)
-    assert process.returncode == 130, stderr
+    assert code == 130, stderr
     (run,) = tmp_path.iterdir()
     assert (run / "bag" / "metadata.yaml").is_file()
     summary = yaml.safe_load((run / "summary.json").read_text())

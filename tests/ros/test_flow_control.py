@@ -11,6 +11,7 @@ from __future__ import annotations
 import os
 import re
 import signal
+import subprocess
 import time
 from pathlib import Path
 from typing import Any
@@ -22,9 +23,7 @@ from fairsep_common.bag.reader import read_flight
 from ros_harness import (
     SCENARIO,
     descendants,
-    kill_session,
-    start_interruptible,
-    wait_until_flying,
+    interrupt_when_flying,
 )
 
 pytestmark = pytest.mark.ros
@@ -52,25 +51,26 @@ def recorder_of(scenario_pid: int) -> int:
     raise AssertionError("scenario started no recorder")
 
 
+def flight_argv(runs: Path, gains_file: Path, *extra: str) -> list[str]:
+    """``scenario``'s command line for a composed lockstep run of the linear scenario."""
+    return [
+        str(SCENARIO), "--scenario", LINEAR, "--duration-s", str(DURATION_S),
+        "--separation-time-s", "5", "--runs-dir", str(runs), "--gains", str(gains_file),
+        "--progress-period-s", "0.2", "--layout", "composed", *extra,
+    ]  # fmt: skip
+
+
 def fly_with_a_stalled_recorder(runs: Path, gains_file: Path, *extra: str) -> Path:
     """A composed lockstep run whose recorder stops for STALL_S once the run is flying."""
-    process = start_interruptible(
-        [
-            str(SCENARIO), "--scenario", LINEAR, "--duration-s", str(DURATION_S),
-            "--separation-time-s", "5", "--runs-dir", str(runs), "--gains", str(gains_file),
-            "--progress-period-s", "0.2", "--layout", "composed", *extra,
-        ],
-    )  # fmt: skip
-    try:
-        wait_until_flying(process)
+
+    def stall(process: subprocess.Popen[str]) -> None:
         recorder = recorder_of(process.pid)
         os.kill(recorder, signal.SIGSTOP)
         time.sleep(STALL_S)
         os.kill(recorder, signal.SIGCONT)
-        stdout, stderr = process.communicate(timeout=240)
-    finally:
-        kill_session(process)
-    assert process.returncode == 0, stdout[-2000:] + stderr[-2000:]
+
+    code, stdout, stderr = interrupt_when_flying(flight_argv(runs, gains_file, *extra), stall)
+    assert code == 0, stdout[-2000:] + stderr[-2000:]
     (run,) = runs.iterdir()
     return run
 
@@ -125,19 +125,10 @@ def test_a_recorder_that_leaves_mid_run_releases_the_loop_at_once(
 ) -> None:
     """Stopped cleanly (SIGINT) mid-run, the recorder leaves the graph: the loop's next wait
     gives up on it at once instead of after ``recorder_timeout_s`` (5 s)."""
-    process = start_interruptible(
-        [
-            str(SCENARIO), "--scenario", LINEAR, "--duration-s", str(DURATION_S),
-            "--separation-time-s", "5", "--runs-dir", str(tmp_path), "--gains", str(gains_file),
-            "--progress-period-s", "0.2", "--layout", "composed",
-        ],
-    )  # fmt: skip
-    try:
-        wait_until_flying(process)
-        os.kill(recorder_of(process.pid), signal.SIGINT)
-        stdout, stderr = process.communicate(timeout=240)
-    finally:
-        kill_session(process)
+    _, stdout, stderr = interrupt_when_flying(
+        flight_argv(tmp_path, gains_file),
+        lambda process: os.kill(recorder_of(process.pid), signal.SIGINT),
+    )
     (run,) = tmp_path.iterdir()
     loop = loop_of(run)
     assert loop["recorder_timeouts"] == 1, (loop, stdout[-2000:] + stderr[-2000:])
