@@ -11,12 +11,14 @@ import numpy as np
 import pytest
 from mcap.reader import make_reader
 from rosbags.typesys import Stores, get_types_from_msg, get_typestore
+from scipy.linalg import expm
 
 from fairsep_common.bag.definitions import MessageDefinitionSource
 from fairsep_common.bag.metadata import TopicSpec
 from fairsep_common.bag.reader import COMMAND_TYPE, DISTURBANCE_TYPE, GAIN_SET_TYPE, STATE_TYPE
 from fairsep_common.bag.writer import BagWriter
 from fairsep_common.design import Design, gain_set_message_fields
+from fairsep_common.plant import load_plant
 from fairsep_common.ros.topics import (
     AERO_DISTURBANCE_TOPIC,
     ELEVATOR_COMMAND_TOPIC,
@@ -155,6 +157,54 @@ class SyntheticBag:
     def close(self) -> None:
         """Finish the bag."""
         self._writer.close()
+
+    def fly(
+        self,
+        design: Design,
+        x0: np.ndarray,
+        *,
+        dt_s: float,
+        end_s: float,
+        switch_s: float,
+        window_s: float,
+        disturbance: Callable[[Any, int, float], Any],
+        input_rate: Callable[[float], np.ndarray] | None = None,
+    ) -> None:
+        """Write a switching flight and finish the bag: the gain set, then per step the state,
+        the command u = K_mode x and ``disturbance(header, step, t_s)``.
+
+        Gains K_1 until ``switch_s``, K_2 from then; plant configuration 1 until
+        ``switch_s + window_s`` (the mismatch window), 2 from then. x advances by the exact step
+        of x' = L x (``input_rate`` None) or x' = L x + g with g = ``input_rate`` held at its
+        mid-period value.
+        """
+        types = self._typestore.types
+        plant = load_plant(design.plant)
+        self.write(GAIN_SET_TYPE, 0.0, synthetic_gain_set(types, design))
+        x = np.asarray(x0, dtype=float)
+        for step in range(round(end_s / dt_s) + 1):
+            t_s = step * dt_s
+            mode = 1 if t_s < switch_s - 1e-9 else 2
+            configuration = 1 if t_s < switch_s + window_s - 1e-9 else 2
+            K = design.gain(mode)
+            header = synthetic_header(types, t_s)
+            state, command = synthetic_step(
+                types, header, step, x, u=float((K @ x)[0]), mode=mode, configuration=configuration
+            )
+            self.write(STATE_TYPE, t_s, state)
+            self.write(COMMAND_TYPE, t_s, command)
+            self.write(DISTURBANCE_TYPE, t_s, disturbance(header, step, t_s))
+            plant_mode = plant.modes[configuration - 1]
+            L = plant_mode.A + plant_mode.B @ K
+            if input_rate is None:
+                x = expm(L * dt_s) @ x
+                continue
+            block = np.zeros((3, 3))
+            block[:2, :2] = L * dt_s
+            block[:2, 2] = input_rate(t_s + 0.5 * dt_s) * dt_s
+            block = expm(block)
+            x = block[:2, :2] @ x + block[:2, 2]
+        self.close()
 
 
 def synthetic_header(types: Any, t_s: float) -> Any:

@@ -21,7 +21,6 @@ from typing import Any
 import numpy as np
 import pytest
 from rosbags.typesys import Stores, get_types_from_msg, get_typestore
-from scipy.linalg import expm
 
 from fairsep_analysis.analysis import Analysis, analyze_flight
 from fairsep_analysis.iss import EPS_GRID_1_S
@@ -35,9 +34,8 @@ from fairsep_common.bag.reader import (
     read_flight,
 )
 from fairsep_common.design import Design
-from fairsep_common.plant import load_plant
 
-from .conftest import SyntheticBag, synthetic_gain_set, synthetic_header, synthetic_step
+from .conftest import SyntheticBag
 
 DT_S = 0.001
 SWITCH_S = 0.3
@@ -81,7 +79,6 @@ def write_flight(  # noqa: PLR0917 - one synthetic flight, start to end
         old = _without_rate_fields(definitions.msg_text(DISTURBANCE_TYPE))
         typestore.register(get_types_from_msg(old, DISTURBANCE_TYPE))
     types = typestore.types
-    plant = load_plant(design.plant)
     bag = SyntheticBag(
         bag_dir,
         definitions,
@@ -90,22 +87,8 @@ def write_flight(  # noqa: PLR0917 - one synthetic flight, start to end
         if older_definition
         else None,
     )
-    write = bag.write
 
-    write(GAIN_SET_TYPE, 0.0, synthetic_gain_set(types, design))
-    x = np.array([math.radians(0.5), 0.0])
-    for step in range(round(END_S / DT_S) + 1):
-        t_s = step * DT_S
-        mode = 1 if t_s < SWITCH_S - 1e-9 else 2
-        configuration = 1 if t_s < SWITCH_S + WINDOW_S - 1e-9 else 2
-        K = design.gain(mode)
-        u = float((K @ x)[0])
-        header = synthetic_header(types, t_s)
-        state, command = synthetic_step(
-            types, header, step, x, u=u, mode=mode, configuration=configuration
-        )
-        write(STATE_TYPE, t_s, state)
-        write(COMMAND_TYPE, t_s, command)
+    def load(header: Any, step: int, t_s: float) -> Any:
         g = pulse(t_s)
         loaded = float(g[0] != 0.0)
         recorded = recorded_fraction * g
@@ -114,24 +97,22 @@ def write_flight(  # noqa: PLR0917 - one synthetic flight, start to end
             if older_definition
             else {"state_rate_omega_z": float(recorded[0]), "state_rate_alpha": float(recorded[1])}
         )
-        write(
-            DISTURBANCE_TYPE,
-            t_s,
-            types[DISTURBANCE_TYPE](
-                header=header, step=step, delta_c_l=0.0, delta_c_d=0.0, delta_c_y=0.0,
-                delta_c_mz=0.01 * loaded, moment_z=100.0 * loaded, bolt_torque=0.0,
-                uncertainty_factor=np.zeros(1), uncertainty_rows=1, uncertainty_cols=1, **rates,
-            ),
+        return types[DISTURBANCE_TYPE](
+            header=header, step=step, delta_c_l=0.0, delta_c_d=0.0, delta_c_y=0.0,
+            delta_c_mz=0.01 * loaded, moment_z=100.0 * loaded, bolt_torque=0.0,
+            uncertainty_factor=np.zeros(1), uncertainty_rows=1, uncertainty_cols=1, **rates,
         )  # fmt: skip
-        # Exact step of x' = L x + g with the input held at its mid-period value.
-        plant_mode = plant.modes[configuration - 1]
-        L = plant_mode.A + plant_mode.B @ K
-        block = np.zeros((3, 3))
-        block[:2, :2] = L * DT_S
-        block[:2, 2] = pulse(t_s + 0.5 * DT_S) * DT_S
-        block = expm(block)
-        x = block[:2, :2] @ x + block[:2, 2]
-    bag.close()
+
+    bag.fly(
+        design,
+        np.array([math.radians(0.5), 0.0]),
+        dt_s=DT_S,
+        end_s=END_S,
+        switch_s=SWITCH_S,
+        window_s=WINDOW_S,
+        disturbance=load,
+        input_rate=pulse,
+    )
     return bag_dir
 
 

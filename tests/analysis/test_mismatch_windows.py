@@ -16,22 +16,17 @@ from typing import Any
 
 import numpy as np
 import pytest
-from scipy.linalg import expm
 
 from fairsep_analysis.analysis import analyze_flight
 from fairsep_analysis.report import render_markdown
 from fairsep_common.bag.definitions import MessageDefinitionSource
 from fairsep_common.bag.reader import (
-    COMMAND_TYPE,
     DISTURBANCE_TYPE,
-    GAIN_SET_TYPE,
-    STATE_TYPE,
     read_flight,
 )
 from fairsep_common.design import Design
-from fairsep_common.plant import load_plant
 
-from .conftest import SyntheticBag, synthetic_gain_set, synthetic_header, synthetic_step
+from .conftest import SyntheticBag
 
 DT_S = 0.002
 SWITCH_S = 0.5
@@ -47,37 +42,24 @@ def write_flight(  # noqa: PLR0917 - one synthetic flight, start to end
 ) -> Path:
     """Mode 1 until SWITCH_S, gains K_2 from then, plant configuration 2 from SWITCH_S + window."""
     types = typestore.types
-    plant = load_plant(design.plant)
-    bag = SyntheticBag(bag_dir, definitions, typestore)
-    write = bag.write
 
-    write(GAIN_SET_TYPE, 0.0, synthetic_gain_set(types, design))
-    x = np.array([math.radians(1.0), 0.0])
-    for step in range(round(end_s / DT_S) + 1):
-        t_s = step * DT_S
-        mode = 1 if t_s < SWITCH_S - 1e-9 else 2
-        configuration = 1 if t_s < SWITCH_S + window_s - 1e-9 else 2
-        K = design.gain(mode)
-        u = float((K @ x)[0])
-        header = synthetic_header(types, t_s)
-        state, command = synthetic_step(
-            types, header, step, x, u=u, mode=mode, configuration=configuration
-        )
-        write(STATE_TYPE, t_s, state)
-        write(COMMAND_TYPE, t_s, command)
-        write(
-            DISTURBANCE_TYPE,
-            t_s,
-            types[DISTURBANCE_TYPE](
-                header=header, step=step, delta_c_l=0.0, delta_c_d=0.0, delta_c_y=0.0,
-                delta_c_mz=0.0, moment_z=0.0, bolt_torque=0.0, uncertainty_factor=np.zeros(1),
-                uncertainty_rows=1, uncertainty_cols=1, state_rate_omega_z=0.0,
-                state_rate_alpha=0.0,
-            ),
+    def quiet(header: Any, step: int, _t_s: float) -> Any:
+        return types[DISTURBANCE_TYPE](
+            header=header, step=step, delta_c_l=0.0, delta_c_d=0.0, delta_c_y=0.0,
+            delta_c_mz=0.0, moment_z=0.0, bolt_torque=0.0, uncertainty_factor=np.zeros(1),
+            uncertainty_rows=1, uncertainty_cols=1, state_rate_omega_z=0.0,
+            state_rate_alpha=0.0,
         )  # fmt: skip
-        plant_mode = plant.modes[configuration - 1]
-        x = expm((plant_mode.A + plant_mode.B @ K) * DT_S) @ x
-    bag.close()
+
+    SyntheticBag(bag_dir, definitions, typestore).fly(
+        design,
+        np.array([math.radians(1.0), 0.0]),
+        dt_s=DT_S,
+        end_s=end_s,
+        switch_s=SWITCH_S,
+        window_s=window_s,
+        disturbance=quiet,
+    )
     return bag_dir
 
 
