@@ -5,6 +5,7 @@ from __future__ import annotations
 import importlib.resources
 import math
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pytest
@@ -237,6 +238,12 @@ def _dispersed_values(scenario: str, n: int) -> dict[str, np.ndarray]:
     return values
 
 
+def assert_equal_to_rounding(actual: Any, desired: Any, err_msg: str = "") -> None:
+    """Equal up to rounding (a few ulp): numpy's SIMD kernels for a batch and for one run may round
+    differently (1 ulp, seen on an AVX-512 host, 2026-12-21); a wrong run differs by far more."""
+    np.testing.assert_allclose(actual, desired, rtol=1e-12, atol=1e-15, err_msg=err_msg)
+
+
 @COMPILES
 @pytest.mark.parametrize("scenario", [NONLINEAR, LINEAR])
 def test_the_batch_equals_the_reference_run_by_run(scenario: str) -> None:
@@ -250,7 +257,7 @@ def test_the_batch_equals_the_reference_run_by_run(scenario: str) -> None:
     assert batch.errors == reference.errors
     assert batch.errors[2] is not None
     for name in METRICS:
-        np.testing.assert_array_equal(batch.metrics[name], reference.metrics[name], err_msg=name)
+        assert_equal_to_rounding(batch.metrics[name], reference.metrics[name], err_msg=name)
     flown = [i for i, error in enumerate(batch.errors) if error is None]
     assert np.all(np.isfinite(batch.metrics["peak_omega_z_rad_s"][flown]))
     assert len(set(batch.metrics["peak_omega_z_rad_s"][flown])) == len(flown)  # all different

@@ -214,6 +214,12 @@ def test_closed_loop_rejects_bad_laws() -> None:
         )
 
 
+def assert_equal_to_rounding(actual: Any, desired: Any, err_msg: str = "") -> None:
+    """Equal up to rounding (a few ulp): numpy's SIMD kernels for a batch and for one run may round
+    differently (1 ulp, seen on an AVX-512 host, 2026-12-21); a wrong run differs by far more."""
+    np.testing.assert_allclose(actual, desired, rtol=1e-12, atol=1e-15, err_msg=err_msg)
+
+
 def test_batched_linear_runs_equal_single_runs() -> None:
     scenario = load_scenario("paper-3.2-linear-uncertain")
     seeds = (11, 12, 13)
@@ -230,10 +236,10 @@ def test_batched_linear_runs_equal_single_runs() -> None:
             scenario, uncertainty=UncertaintySpec(profile="random", seed=seed, hold_time_s=0.05)
         )
         single = simulate_closed_loop(single_scenario, GAINS, **options)
-        np.testing.assert_array_equal(batch.omega_z_rad_s[n], single.omega_z_rad_s)
-        np.testing.assert_array_equal(batch.alpha_rad[n], single.alpha_rad)
-        np.testing.assert_array_equal(batch.delta_e_rad[n], single.delta_e_rad)
-        np.testing.assert_array_equal(batch.delta_e_command_rad[n], single.delta_e_command_rad)
+        assert_equal_to_rounding(batch.omega_z_rad_s[n], single.omega_z_rad_s)
+        assert_equal_to_rounding(batch.alpha_rad[n], single.alpha_rad)
+        assert_equal_to_rounding(batch.delta_e_rad[n], single.delta_e_rad)
+        assert_equal_to_rounding(batch.delta_e_command_rad[n], single.delta_e_command_rad)
     # The seeds matter (the test would pass vacuously otherwise).
     assert not np.array_equal(batch.omega_z_rad_s[0], batch.omega_z_rad_s[1])
 
@@ -258,8 +264,8 @@ def test_batched_runs_saturate_and_hold_as_single_runs() -> None:
             initial_alpha_rad=float(initial[n, 1]),
         )
         single = simulate_closed_loop(start, design, **options)
-        np.testing.assert_array_equal(batch.omega_z_rad_s[n], single.omega_z_rad_s)
-        np.testing.assert_array_equal(batch.delta_e_command_rad[n], single.delta_e_command_rad)
+        assert_equal_to_rounding(batch.omega_z_rad_s[n], single.omega_z_rad_s)
+        assert_equal_to_rounding(batch.delta_e_command_rad[n], single.delta_e_command_rad)
     assert np.max(np.abs(batch.delta_e_command_rad[:2])) == math.radians(20.0)
     held = batch.delta_e_command_rad[2] == 0.0
     assert held[0] and not held[-1]
