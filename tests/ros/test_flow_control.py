@@ -51,10 +51,12 @@ def recorder_of(scenario_pid: int) -> int:
     raise AssertionError("scenario started no recorder")
 
 
-def flight_argv(runs: Path, gains_file: Path, *extra: str) -> list[str]:
+def flight_argv(
+    runs: Path, gains_file: Path, *extra: str, duration_s: float = DURATION_S
+) -> list[str]:
     """``scenario``'s command line for a composed lockstep run of the linear scenario."""
     return [
-        str(SCENARIO), "--scenario", LINEAR, "--duration-s", str(DURATION_S),
+        str(SCENARIO), "--scenario", LINEAR, "--duration-s", str(duration_s),
         "--separation-time-s", "5", "--runs-dir", str(runs), "--gains", str(gains_file),
         "--progress-period-s", "0.2", "--layout", "composed", *extra,
     ]  # fmt: skip
@@ -124,9 +126,13 @@ def test_a_recorder_that_leaves_mid_run_releases_the_loop_at_once(
     tmp_path: Path, gains_file: Path
 ) -> None:
     """Stopped cleanly (SIGINT) mid-run, the recorder leaves the graph: the loop's next wait
-    gives up on it at once instead of after ``recorder_timeout_s`` (5 s)."""
+    gives up on it at once instead of after ``recorder_timeout_s`` (5 s).
+
+    40 s of flight: the loop must still be flying when the recorder, which goes on taking (and
+    announcing) while it finishes its bag, has left (a 10 s run once ended first on a fast host).
+    """
     _, stdout, stderr = interrupt_when_flying(
-        flight_argv(tmp_path, gains_file),
+        flight_argv(tmp_path, gains_file, duration_s=40.0),
         lambda process: os.kill(recorder_of(process.pid), signal.SIGINT),
     )
     (run,) = tmp_path.iterdir()
