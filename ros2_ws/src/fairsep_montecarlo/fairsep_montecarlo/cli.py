@@ -11,7 +11,8 @@ Subcommands::
 ``run`` flies the campaign (a dispersion campaign or a ``switching_stress`` one) and writes
 ``DIR`` (default ``campaigns/<UTC>-<name>/``): runs.parquet, summary.json, report.md + PNGs.
 ``rerun`` flies one run again from its saved seed and prints its metrics (``--json``: as JSON,
-the same keys and values as its row in runs.parquet); exit 1 if they differ from the row.
+the same keys and values as its row in runs.parquet); exit 1 if they differ from the row by more
+than rounding (``RERUN_REL_TOL``).
 ``refly`` flies the K worst runs through the real simulator, controller and recorder
 processes and compares ``analyze``'s metrics with the table. Exit codes: 0 ok, 1 failed
 (a rerun that does not match, a refly outside tolerance), 2 bad input (a bad campaign file: one
@@ -31,12 +32,6 @@ from fairsep_common.errors import FairsepError
 from fairsep_common.exit_codes import EXIT_FAILED, EXIT_INTERRUPTED, EXIT_INVALID_INPUT, EXIT_OK
 
 __all__ = ["main", "parser"]
-
-
-def _same(a: Any, b: Any) -> bool:
-    if isinstance(a, float) and isinstance(b, float):
-        return (math.isnan(a) and math.isnan(b)) or a == b
-    return bool(a == b)
 
 
 def _json_value(value: Any) -> Any:
@@ -86,12 +81,12 @@ def command_run(args: argparse.Namespace) -> int:
 
 def command_rerun(args: argparse.Namespace) -> int:
     """``montecarlo rerun``."""
-    from fairsep_montecarlo.engine import load_output, rerun  # noqa: PLC0415
+    from fairsep_montecarlo.engine import load_output, rerun, same_to_rounding  # noqa: PLC0415
 
     _, table = load_output(args.dir)
     result = rerun(args.dir, args.run)
     row = table.row(args.run)
-    differs = sorted(k for k in row if k in result and not _same(row[k], result[k]))
+    differs = sorted(k for k in row if k in result and not same_to_rounding(row[k], result[k]))
     if args.json:
         print(json.dumps({k: _json_value(v) for k, v in result.items()}, indent=2))
     else:

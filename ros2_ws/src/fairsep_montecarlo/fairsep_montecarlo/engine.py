@@ -13,6 +13,7 @@ Output directory (``campaigns/<UTC>-<name>/`` by default)::
 from __future__ import annotations
 
 import datetime as dt
+import math
 import time
 from collections.abc import Mapping
 from dataclasses import dataclass
@@ -256,6 +257,21 @@ def load_output(out_dir: Path) -> tuple[Campaign, CampaignTable]:
     data = yaml.safe_load(campaign_file.read_text(encoding="utf-8"))
     campaign = parse_campaign(data, str(campaign_file), source_dir=out_dir)
     return campaign, read_table(table_file)
+
+
+#: How far a rerun's metric may lie from its row: rounding only. The row comes from the compiled
+#: batch kernel, the rerun from the one-run reference path; numpy's SIMD kernels round the two
+#: differently by an ulp on some hosts (seen on AVX-512, 2026-12-21), a different run by far more.
+RERUN_REL_TOL = 1e-12
+
+
+def same_to_rounding(row_value: Any, rerun_value: Any) -> bool:
+    """Whether a rerun's value is its row's (floats: within ``RERUN_REL_TOL``, NaN = NaN)."""
+    if isinstance(row_value, float) and isinstance(rerun_value, float):
+        if math.isnan(row_value) or math.isnan(rerun_value):
+            return math.isnan(row_value) and math.isnan(rerun_value)
+        return math.isclose(row_value, rerun_value, rel_tol=RERUN_REL_TOL, abs_tol=1e-15)
+    return bool(row_value == rerun_value)
 
 
 def rerun(out_dir: Path, run: int) -> dict[str, Any]:

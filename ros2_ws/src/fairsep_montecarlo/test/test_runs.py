@@ -15,7 +15,7 @@ import pyarrow.parquet as pq
 import pytest
 
 from fairsep_montecarlo.campaign import Campaign, parse_campaign
-from fairsep_montecarlo.engine import batch_case, rerun, run_campaign
+from fairsep_montecarlo.engine import batch_case, rerun, run_campaign, same_to_rounding
 from fairsep_montecarlo.results import CampaignTable, clopper_pearson_lower, read_table
 from fairsep_montecarlo.runner import BatchOutcome, fly_dispersed_batch, merge_outcomes, run_batches
 from fairsep_montecarlo.sampling import run_seeds
@@ -111,11 +111,8 @@ def test_a_run_reflown_from_its_seed_matches_its_row(tmp_path: Path, in_process:
         again = rerun(tmp_path, run)
         row = output.table.row(run)
         assert again.keys() >= row.keys()
-        for name, value in row.items():
-            if isinstance(value, float) and math.isnan(value):
-                assert math.isnan(again[name]), name
-            else:
-                assert again[name] == value, name
+        for name, value in row.items():  # up to rounding: the kernel and fly_one, an ulp apart
+            assert same_to_rounding(value, again[name]), (name, value, again[name])
 
 
 @pytest.mark.slow

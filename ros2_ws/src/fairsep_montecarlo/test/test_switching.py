@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import math
 from pathlib import Path
 from typing import Any
 
@@ -12,7 +11,7 @@ import pytest
 
 from fairsep_common.gains_file import load_gains_yaml
 from fairsep_montecarlo.campaign import CampaignError, parse_campaign
-from fairsep_montecarlo.engine import rerun, run_campaign
+from fairsep_montecarlo.engine import rerun, run_campaign, same_to_rounding
 from fairsep_montecarlo.switching import comparator_gains, make_case
 
 DASK: Any = distributed  # partly typed: its calls are untyped
@@ -80,6 +79,4 @@ def test_the_flight_design_stays_bounded_and_the_comparator_does_not(tmp_path: P
     for run in (0, 11):
         again, row = rerun(tmp_path, run), table.row(run)
         for name, value in row.items():
-            assert again[name] == value or (
-                isinstance(value, float) and math.isnan(value) and math.isnan(again[name])
-            ), name
+            assert same_to_rounding(value, again[name]), (name, value, again[name])
