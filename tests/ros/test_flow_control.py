@@ -20,6 +20,7 @@ import pytest
 import yaml
 
 from fairsep_common.bag.reader import read_flight
+from fairsep_common.exit_codes import EXIT_INCOMPLETE
 from ros_harness import (
     SCENARIO,
     descendants,
@@ -62,8 +63,11 @@ def flight_argv(
     ]  # fmt: skip
 
 
-def fly_with_a_stalled_recorder(runs: Path, gains_file: Path, *extra: str) -> Path:
-    """A composed lockstep run whose recorder stops for STALL_S once the run is flying."""
+def fly_with_a_stalled_recorder(
+    runs: Path, gains_file: Path, *extra: str, exit_code: int = 0
+) -> Path:
+    """A composed lockstep run whose recorder stops for STALL_S once the run is flying;
+    ``scenario`` must exit with ``exit_code``."""
 
     def stall(process: subprocess.Popen[str]) -> None:
         recorder = recorder_of(process.pid)
@@ -72,7 +76,7 @@ def fly_with_a_stalled_recorder(runs: Path, gains_file: Path, *extra: str) -> Pa
         os.kill(recorder, signal.SIGCONT)
 
     code, stdout, stderr = interrupt_when_flying(flight_argv(runs, gains_file, *extra), stall)
-    assert code == 0, stdout[-2000:] + stderr[-2000:]
+    assert code == exit_code, stdout[-2000:] + stderr[-2000:]
     (run,) = runs.iterdir()
     return run
 
@@ -112,14 +116,19 @@ def test_a_stalled_recorder_holds_the_loop_back_and_misses_nothing(
 def test_without_flow_control_the_same_stall_loses_samples(
     tmp_path: Path, gains_file: Path
 ) -> None:
+    # scenario says the bag is incomplete (exit 4) and by how much.
     run = fly_with_a_stalled_recorder(
-        tmp_path, gains_file, "--simulator-param", "recorder_window_steps:=0"
-    )
+        tmp_path, gains_file, "--simulator-param", "recorder_window_steps:=0",
+        exit_code=EXIT_INCOMPLETE,
+    )  # fmt: skip
     loop = loop_of(run)
     assert loop["flow_control"] is False and loop["recorder_waits"] == 0
     totals = recorder_totals(run)
     assert totals["unseen"] > 0, totals
-    assert read_flight(run / "bag").state_step.size < STEPS + 1
+    states = read_flight(run / "bag").state_step.size
+    assert states < STEPS + 1
+    summary = yaml.safe_load((run / "summary.json").read_text())
+    assert summary["states_not_recorded"] == STEPS + 1 - states
 
 
 def test_a_recorder_that_leaves_mid_run_releases_the_loop_at_once(
@@ -131,10 +140,13 @@ def test_a_recorder_that_leaves_mid_run_releases_the_loop_at_once(
     40 s of flight: the loop must still be flying when the recorder, which goes on taking (and
     announcing) while it finishes its bag, has left (a 10 s run once ended first on a fast host).
     """
-    _, stdout, stderr = interrupt_when_flying(
+    code, stdout, stderr = interrupt_when_flying(
         flight_argv(tmp_path, gains_file, duration_s=40.0),
         lambda process: os.kill(recorder_of(process.pid), signal.SIGINT),
     )
+    # The bag ends where the recorder left: scenario says so, exit 4.
+    assert code == EXIT_INCOMPLETE, stdout[-2000:] + stderr[-2000:]
+    assert "states flown" in stderr
     (run,) = tmp_path.iterdir()
     loop = loop_of(run)
     assert loop["recorder_timeouts"] == 1, (loop, stdout[-2000:] + stderr[-2000:])

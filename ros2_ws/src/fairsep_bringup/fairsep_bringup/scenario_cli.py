@@ -594,6 +594,18 @@ def run_scenario(args: argparse.Namespace) -> int:
     # What `analyze` judges a cut-short flight by: the steps planned and whether all were flown.
     summary["planned_steps"] = int(probe.n_steps)
     summary["completed"] = not interrupted and sim_code == 0 and math.isfinite(final_rtf)
+    # A completed flight whose bag lacks states (a recorder that stopped or fell behind) is not
+    # a complete record: say so and exit as for a cut-short run (analyze judges it the same way).
+    summary["states_not_recorded"] = (
+        max(int(probe.n_steps) + 1 - summary["states"], 0) if summary["completed"] else None
+    )
+    if summary["states_not_recorded"]:
+        print(
+            f"scenario: the bag holds {summary['states']} of the {int(probe.n_steps) + 1} states"
+            f" flown (log: {log_dir}/recorder.log)",
+            file=sys.stderr,
+        )
+        code = code or EXIT_INCOMPLETE
     (run_dir / "summary.json").write_text(json.dumps(summary, indent=2, allow_nan=True) + "\n")
     loop = summary["loop"]
     latency = summary["state_to_command_latency_ms"]
