@@ -318,8 +318,8 @@ class RecorderNode(Node):
             f"{flush_period_s} s, {'sim' if self._use_sim_time else 'system'} time)"
         )
         # Flow control of a lockstep loop (before the subscriptions, so that the simulator,
-        # which waits for those, finds this publisher too): after every round that took states,
-        # the stamp of the newest one. Published from the writer thread (publish is thread-safe).
+        # which waits for those, finds this publisher too): after every round of takes, the stamp
+        # of the newest state taken. Published from the writer thread (publish is thread-safe).
         # Only a recorder of the state announces: a simulator that sees the publisher waits for it.
         self._progress_pub = (
             self.create_publisher(

@@ -596,13 +596,14 @@ def run_scenario(args: argparse.Namespace) -> int:
     summary["completed"] = not interrupted and sim_code == 0 and math.isfinite(final_rtf)
     # A completed flight whose bag lacks states (a recorder that stopped or fell behind) is not
     # a complete record: say so and exit as for a cut-short run (analyze judges it the same way).
+    flown_states = int(probe.n_steps) + 1  # steps 0..n
     summary["states_not_recorded"] = (
-        max(int(probe.n_steps) + 1 - summary["states"], 0) if summary["completed"] else None
+        max(flown_states - summary["states"], 0) if summary["completed"] else None
     )
     if summary["states_not_recorded"]:
         print(
-            f"scenario: the bag holds {summary['states']} of the {int(probe.n_steps) + 1} states"
-            f" flown (log: {log_dir}/recorder.log)",
+            f"scenario: the bag holds {summary['states']} of the {flown_states} states flown"
+            f" (log: {log_dir}/recorder.log)",
             file=sys.stderr,
         )
         code = code or EXIT_INCOMPLETE
