@@ -185,6 +185,8 @@ def read_with_mcap(bag: Path) -> dict[str, list[Any]]:
 
 
 def test_records_known_latched_and_discovered_topics(ros: RosTestEnv, tmp_path: Path) -> None:
+    """Every message of every topic, read back by two readers. Reliable streams, so the exact
+    counts do not rest on best-effort timing (``wait_acked`` below then means received)."""
     node = ros.node("recorder_test_publisher")
     # Latched history that exists before the recorder starts.
     separation = node.create_publisher(SeparationEvent, SEPARATION_TOPIC, separation_qos())
@@ -203,7 +205,7 @@ def test_records_known_latched_and_discovered_topics(ros: RosTestEnv, tmp_path: 
     diagnostics = node.create_publisher(DiagnosticArray, DIAGNOSTICS_TOPIC, stream_qos(DEEP))
 
     bag = tmp_path / "bag"
-    with peer_process(recorder_argv(bag), "recorder") as recorder:
+    with peer_process(recorder_argv(bag, "stream_reliability:=reliable"), "recorder") as recorder:
         recorder.wait_for_line("recording to", timeout_s=20.0)
         for publisher in (state, clock, diagnostics, separation, gain_set):
             ros.wait_for_publisher_match(publisher, timeout_s=20.0)
@@ -293,7 +295,6 @@ def test_sigkilled_recorder_leaves_a_recoverable_bag(ros: RosTestEnv, tmp_path: 
         wait_matched(recorder, [STATE_TOPIC])
         for message in states[:1000]:
             state.publish(message)
-        wait_acked([state])
         mcap_path = bag / f"{bag.name}_0.mcap"
         ros.spin_until(
             lambda: len(stream_payloads(mcap_path, STATE_TOPIC)) >= 1000,
@@ -339,19 +340,26 @@ def test_refuses_an_existing_non_empty_output_dir(tmp_path: Path) -> None:
 
 
 def test_sim_time_stamps_messages_with_the_latest_clock(ros: RosTestEnv, tmp_path: Path) -> None:
-    """With use_sim_time, log_time is the sim time of the last /clock received before."""
+    """With use_sim_time, log_time is the sim time of the last /clock received before.
+
+    Reliable streams: an acknowledged sample is in the recorder's reader, so each /clock is
+    there before the states published after it, and everything is there before SIGTERM. With
+    best-effort readers (the default) ``wait_acked`` returns at once and orders nothing: in CI
+    (fresh clone of 98806cf) the second /clock was missing from the bag.
+    """
     node = ros.node("recorder_sim_time_publisher")
     clock = node.create_publisher(Clock, CLOCK_TOPIC, clock_qos())
     state = node.create_publisher(VehicleState, STATE_TOPIC, stream_qos(DEEP))
     bag = tmp_path / "bag"
-    with peer_process(recorder_argv(bag, "use_sim_time:=true"), "recorder") as recorder:
+    argv = recorder_argv(bag, "use_sim_time:=true", "stream_reliability:=reliable")
+    with peer_process(argv, "recorder") as recorder:
         recorder.wait_for_line("recording to", timeout_s=20.0)
         for publisher in (clock, state):
             ros.wait_for_publisher_match(publisher, timeout_s=20.0)
-        wait_matched(recorder, [CLOCK_TOPIC, STATE_TOPIC])  # best-effort streams (the default)
+        wait_matched(recorder, [CLOCK_TOPIC, STATE_TOPIC])
         for seconds in (5, 7):
             clock.publish(Clock(clock=Time(sec=seconds, nanosec=250)))
-            wait_acked([clock])
+            wait_acked([clock])  # reliable: acknowledged = in the recorder's reader
             for k in range(10):
                 state.publish(VehicleState(step=k))
             wait_acked([state])
