@@ -18,11 +18,23 @@ from typing import Any
 
 import pytest
 import yaml
+from rclpy.parameter import Parameter
+from rosgraph_msgs.msg import Clock
 
 from fairsep_common.bag.reader import read_flight
 from fairsep_common.exit_codes import EXIT_INCOMPLETE
+from fairsep_common.ros.topics import (
+    RECORDER_PROGRESS_TOPIC,
+    STATE_TOPIC,
+    recorder_progress_qos,
+    stream_qos,
+)
+from fairsep_control.controller_node import ControllerNode
+from fairsep_msgs.msg import VehicleState
+from fairsep_sim.simulator_node import Phase, SimulatorNode
 from ros_harness import (
     SCENARIO,
+    RosTestEnv,
     descendants,
     interrupt_when_flying,
 )
@@ -150,5 +162,56 @@ def test_a_recorder_that_leaves_mid_run_releases_the_loop_at_once(
     (run,) = tmp_path.iterdir()
     loop = loop_of(run)
     assert loop["recorder_timeouts"] == 1, (loop, stdout[-2000:] + stderr[-2000:])
-    assert loop["recorder_wait_ms"] < 2.5e3, loop  # the timeout is 5 s
+    # All the run's waits together: the old code waited out the 5 s timeout alone here.
+    assert loop["recorder_wait_ms"] < 4.5e3, loop
     assert "the recorder left the graph" in (run / "logs" / "flight.log").read_text()
+
+
+def test_the_run_ends_only_once_the_recorder_has_the_last_state(
+    ros: RosTestEnv, gains_file: Path
+) -> None:
+    """After the last step the loop waits for the recorder to announce the last state (so
+    ``scenario`` never stops a recorder that still has states in flight), then ends.
+
+    In one process: the controller, the simulator, and a stand-in recorder that announces every
+    state it receives but the last, until the test lets it.
+    """
+    controller = ControllerNode(
+        context=ros.context,
+        parameter_overrides=[
+            Parameter("gains_file", value=str(gains_file)),
+            Parameter("use_sim_time", value=True),
+        ],
+    )
+    simulator = SimulatorNode(
+        context=ros.context,
+        parameter_overrides=[
+            Parameter("scenario", value=LINEAR),
+            Parameter("duration_s", value=0.3),
+            Parameter("separation_time_s", value=0.15),
+            Parameter("min_state_subscribers", value=2),  # the controller and the stand-in
+        ],
+    )
+    recorder = ros.node("stand_in_recorder")
+    progress = recorder.create_publisher(Clock, RECORDER_PROGRESS_TOPIC, recorder_progress_qos())
+    last_step = simulator.sim.n_steps
+    held: list[VehicleState] = []
+
+    def announce(state: VehicleState) -> None:
+        if state.step == last_step:
+            held.append(state)
+        else:
+            progress.publish(Clock(clock=state.header.stamp))
+
+    recorder.create_subscription(VehicleState, STATE_TOPIC, announce, stream_qos(1000))
+    ros.wait_for_publisher_match(progress)  # flow control is on only if seen at the start
+    for node in (controller, simulator):
+        ros.adopt(node)
+    ros.spin_until(lambda: bool(held), timeout_s=120.0, what="the last state")
+    ros.spin_for(0.5)  # the last command has long come back: only the recorder is awaited
+    assert simulator.flow_control is True
+    assert simulator.sim.done and simulator.phase is Phase.AWAITING_RECORDER
+    progress.publish(Clock(clock=held[0].header.stamp))
+    ros.spin_until(lambda: simulator.phase is Phase.DONE, timeout_s=10.0, what="the run's end")
+    assert simulator.exit_code == 0 and simulator.recorder_timeouts == 0
+    assert simulator.recorder_wait_s >= 0.5

@@ -328,6 +328,8 @@ class SimulatorNode(Node):
         )
         #: Flow control: the window in sim time [s] (half a step less, against rounding).
         self._recorder_window_s = (self.recorder_window_steps - 0.5) / control_rate_hz
+        #: ... and after the last step: the recorder must have taken the last state itself.
+        self._recorder_final_window_s = 0.5 / control_rate_hz
         #: Sim time of the newest state the recorder announced it has taken [s].
         self.recorder_progress_s = -math.inf
         #: Active once a recorder's progress publisher is seen at the start (lockstep only).
@@ -528,10 +530,11 @@ class SimulatorNode(Node):
                     else f"the recorder's progress did not come within the window for"
                     f" {self.recorder_timeout_s:g} s"
                 )
+                going_on = "ending the run" if self.sim.done else "flying on without flow control"
                 self.get_logger().warning(
                     f"{why} at step {self.current.step if self.current else -1} (its newest"
-                    f" state: sim {self.recorder_progress_s:.3f} s); flying on without flow"
-                    " control: the bag may miss samples"
+                    f" state: sim {self.recorder_progress_s:.3f} s); {going_on}: the bag may"
+                    " miss samples"
                 )
                 self._advance()
             return
@@ -686,9 +689,9 @@ class SimulatorNode(Node):
         self._publish(self.sim.reset())
 
     def _advance(self) -> None:
-        if self.sim.done:
-            self._finish()
-            return
+        """Fly the next step, or finish after the last one; with flow control, first wait
+        while the recorder is a window behind (after the last step: until it has the last
+        state, so the run ends with every state in the bag; bounded by recorder_timeout_s)."""
         if self.flow_control and self._recorder_behind():
             if self.phase is not Phase.AWAITING_RECORDER:
                 self.phase = Phase.AWAITING_RECORDER
@@ -697,22 +700,31 @@ class SimulatorNode(Node):
             return  # run_once waits for the recorder's progress; _on_recorder_progress goes on
         if self.phase is Phase.AWAITING_RECORDER:
             self.recorder_wait_s += time.monotonic() - self._recorder_wait_since
+        if self.sim.done:
+            self._finish()
+            return
         self._publish(self.sim.step(self.last_command_rad))
 
+    def _allowed_lead_s(self) -> float:
+        """How far [s sim] the step last published may be ahead of the recorder's progress."""
+        return self._recorder_final_window_s if self.sim.done else self._recorder_window_s
+
     def _recorder_behind(self) -> bool:
-        """True if the step last published is a window or more ahead of the recorder's progress.
+        """True if the step last published is a window or more ahead of the recorder's progress
+        (after the last step: if the recorder has not announced the last state).
 
         The progress is taken only when the last one heard is a window behind (a recorder
         announces it every poll, ~10 ms wall): one take per window in steady state.
         """
         current = self.current
-        if current is None or current.t_s - self.recorder_progress_s < self._recorder_window_s:
+        allowed_s = self._allowed_lead_s()
+        if current is None or current.t_s - self.recorder_progress_s < allowed_s:
             return False
         with self.recorder_progress_sub.handle:
             taken = self.recorder_progress_sub.handle.take_message(Clock, False)
         if taken is not None:
             self.recorder_progress_s = max(self.recorder_progress_s, stamp_seconds(taken[0].clock))
-        return current.t_s - self.recorder_progress_s >= self._recorder_window_s
+        return current.t_s - self.recorder_progress_s >= allowed_s
 
     def _on_recorder_progress(self, progress: Clock) -> None:
         self.recorder_progress_s = max(self.recorder_progress_s, stamp_seconds(progress.clock))
@@ -720,7 +732,7 @@ class SimulatorNode(Node):
         if (
             self.phase is Phase.AWAITING_RECORDER
             and current is not None
-            and current.t_s - self.recorder_progress_s < self._recorder_window_s
+            and current.t_s - self.recorder_progress_s < self._allowed_lead_s()
         ):
             self._advance()
 
