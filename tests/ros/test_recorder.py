@@ -37,10 +37,12 @@ from fairsep_common.ros.topics import (
     CLOCK_TOPIC,
     DIAGNOSTICS_TOPIC,
     GAIN_SET_TOPIC,
+    RECORDER_PROGRESS_TOPIC,
     SEPARATION_TOPIC,
     STATE_TOPIC,
     clock_qos,
     latched_qos,
+    recorder_progress_qos,
     separation_qos,
     stream_qos,
 )
@@ -236,7 +238,7 @@ def test_records_known_latched_and_discovered_topics(ros: RosTestEnv, tmp_path: 
         ]
         for message in arrays:
             diagnostics.publish(message)
-        wait_acked([state, clock, diagnostics, late])
+        wait_acked([state, clock, diagnostics, late, separation, gain_set])
         lines = finish(recorder)
         assert recorder.process.returncode == 0, "\n".join(lines)
 
@@ -285,7 +287,11 @@ def test_sigkilled_recorder_leaves_a_recoverable_bag(ros: RosTestEnv, tmp_path: 
     node = ros.node("recorder_kill_publisher")
     state = node.create_publisher(VehicleState, STATE_TOPIC, stream_qos(DEEP))
     bag = tmp_path / "bag"
-    argv = recorder_argv(bag, "chunk_size_bytes:=8192", "flush_period_s:=0.2")
+    # Reliable streams: the bursts below (1,000 states at once) would overrun a best-effort
+    # reader's shared-memory queue (512 samples), and the test is about the recovered prefix.
+    argv = recorder_argv(
+        bag, "chunk_size_bytes:=8192", "flush_period_s:=0.2", "stream_reliability:=reliable"
+    )
     states = [sample(VehicleState, salt=k) for k in range(2000)]
     for k, message in enumerate(states):
         message.step = k
@@ -405,7 +411,20 @@ def test_streams_are_recorded_best_effort_and_what_was_never_received_is_counted
             state.publish(message)
             if k % 50 == 0:
                 ros.spin_for(0.02)  # a reader that keeps up (its shared-memory queue is finite)
-        ros.spin_for(0.3)
+        # Stopped only once it announces the last state (its flow-control progress): a fixed
+        # wait before SIGTERM would race the best-effort delivery on a busy host.
+        announced: list[int] = []
+        node.create_subscription(
+            Clock,
+            RECORDER_PROGRESS_TOPIC,
+            lambda m: announced.append(m.clock.sec * 1_000_000_000 + m.clock.nanosec),
+            recorder_progress_qos(),
+        )
+        ros.spin_until(
+            lambda: bool(announced) and announced[-1] == 306_000_000,
+            timeout_s=20.0,
+            what="the recorder's progress at the last state",
+        )
         lines = finish(recorder)
         assert recorder.process.returncode == 0, "\n".join(lines)
     assert qos[STATE_TOPIC] == [("_recorder_subscriptions", "BEST_EFFORT")]
