@@ -24,8 +24,12 @@ from mcap.reader import make_reader
 from rclpy.context import Context
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
+from rclpy.parameter import Parameter
 from rclpy.publisher import Publisher
 from rclpy.subscription import Subscription
+
+from fairsep_control.controller_node import ControllerNode
+from fairsep_sim.simulator_node import SimulatorNode
 
 DEFAULT_TIMEOUT_S = 10.0
 REPO_ROOT = Path(__file__).resolve().parents[1]
@@ -204,6 +208,29 @@ class RosTestEnv:
     def node(self, name: str) -> Node:
         """Create a node in this test's context and add it to the executor."""
         return self.adopt(Node(name, context=self.context))
+
+    def loop_nodes(
+        self, gains_file: Path, scenario: str, duration_s: float, separation_s: float
+    ) -> tuple[ControllerNode, SimulatorNode]:
+        """A controller (sim time) and a simulator in this context, not spun yet (``adopt``
+        them); the simulator waits for one more state subscriber than the controller."""
+        controller = ControllerNode(
+            context=self.context,
+            parameter_overrides=[
+                Parameter("gains_file", value=str(gains_file)),
+                Parameter("use_sim_time", value=True),
+            ],
+        )
+        simulator = SimulatorNode(
+            context=self.context,
+            parameter_overrides=[
+                Parameter("scenario", value=scenario),
+                Parameter("duration_s", value=duration_s),
+                Parameter("separation_time_s", value=separation_s),
+                Parameter("min_state_subscribers", value=2),
+            ],
+        )
+        return controller, simulator
 
     def adopt(self, node: NodeT) -> NodeT:
         """Spin a node made elsewhere (in this context) with this test's executor; torn down."""

@@ -72,22 +72,7 @@ def stamp_s(msg: Any) -> float:
 
 
 def test_loop_in_one_process_switches_at_separation(ros: RosTestEnv, gains_file: Path) -> None:
-    controller = ControllerNode(
-        context=ros.context,
-        parameter_overrides=[
-            Parameter("gains_file", value=str(gains_file)),
-            Parameter("use_sim_time", value=True),
-        ],
-    )
-    simulator = SimulatorNode(
-        context=ros.context,
-        parameter_overrides=[
-            Parameter("scenario", value=LINEAR),
-            Parameter("duration_s", value=0.6),
-            Parameter("separation_time_s", value=0.3),
-            Parameter("min_state_subscribers", value=2),
-        ],
-    )
+    controller, simulator = ros.loop_nodes(gains_file, LINEAR, 0.6, 0.3)  # and the probe below
     for node in (controller, simulator):
         ros.adopt(node)
     probe = ros.node("probe")

@@ -18,7 +18,6 @@ from typing import Any
 
 import pytest
 import yaml
-from rclpy.parameter import Parameter
 from rosgraph_msgs.msg import Clock
 
 from fairsep_common.bag.reader import read_flight
@@ -29,9 +28,8 @@ from fairsep_common.ros.topics import (
     recorder_progress_qos,
     stream_qos,
 )
-from fairsep_control.controller_node import ControllerNode
 from fairsep_msgs.msg import VehicleState
-from fairsep_sim.simulator_node import Phase, SimulatorNode
+from fairsep_sim.simulator_node import Phase
 from ros_harness import (
     SCENARIO,
     RosTestEnv,
@@ -176,22 +174,7 @@ def test_the_run_ends_only_once_the_recorder_has_the_last_state(
     In one process: the controller, the simulator, and a stand-in recorder that announces every
     state it receives but the last, until the test lets it.
     """
-    controller = ControllerNode(
-        context=ros.context,
-        parameter_overrides=[
-            Parameter("gains_file", value=str(gains_file)),
-            Parameter("use_sim_time", value=True),
-        ],
-    )
-    simulator = SimulatorNode(
-        context=ros.context,
-        parameter_overrides=[
-            Parameter("scenario", value=LINEAR),
-            Parameter("duration_s", value=0.3),
-            Parameter("separation_time_s", value=0.15),
-            Parameter("min_state_subscribers", value=2),  # the controller and the stand-in
-        ],
-    )
+    controller, simulator = ros.loop_nodes(gains_file, LINEAR, 0.3, 0.15)  # and the stand-in
     recorder = ros.node("stand_in_recorder")
     progress = recorder.create_publisher(Clock, RECORDER_PROGRESS_TOPIC, recorder_progress_qos())
     last_step = simulator.sim.n_steps
