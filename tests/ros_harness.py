@@ -210,10 +210,17 @@ class RosTestEnv:
         return self.adopt(Node(name, context=self.context))
 
     def loop_nodes(
-        self, gains_file: Path, scenario: str, duration_s: float, separation_s: float
+        self,
+        gains_file: Path,
+        scenario: str,
+        duration_s: float,
+        separation_s: float,
+        *simulator_parameters: Parameter,
+        state_subscribers: int = 2,
     ) -> tuple[ControllerNode, SimulatorNode]:
         """A controller (sim time) and a simulator in this context, not spun yet (``adopt``
-        them); the simulator waits for one more state subscriber than the controller."""
+        them); by default the simulator waits for one more state subscriber than the
+        controller."""
         controller = ControllerNode(
             context=self.context,
             parameter_overrides=[
@@ -227,7 +234,8 @@ class RosTestEnv:
                 Parameter("scenario", value=scenario),
                 Parameter("duration_s", value=duration_s),
                 Parameter("separation_time_s", value=separation_s),
-                Parameter("min_state_subscribers", value=2),
+                Parameter("min_state_subscribers", value=state_subscribers),
+                *simulator_parameters,
             ],
         )
         return controller, simulator

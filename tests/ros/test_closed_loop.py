@@ -26,8 +26,10 @@ from fairsep_common.ros.topics import (
     ELEVATOR_COMMAND_TOPIC,
     GAIN_SET_TOPIC,
     SEPARATION_TOPIC,
+    SIMULATOR_STATUS_TOPIC,
     STATE_TOPIC,
     latched_qos,
+    run_status_qos,
     stream_qos,
 )
 from fairsep_control.controller_node import ControllerNode
@@ -322,6 +324,32 @@ def test_scenario_cli_refuses_missing_gains_file(tmp_path: Path) -> None:
     )
     assert result.returncode == 2
     assert "missing.yaml" in result.stderr
+
+
+def test_the_simulator_waits_for_its_status_subscriber_when_asked(
+    ros: RosTestEnv, gains_file: Path
+) -> None:
+    """``min_status_subscribers`` (``scenario`` sets 1, its monitor): no step before it is met."""
+    controller, simulator = ros.loop_nodes(
+        gains_file, LINEAR, 0.2, 0.1, Parameter("min_status_subscribers", value=1),
+        state_subscribers=1,
+    )  # fmt: skip
+    for node in (controller, simulator):
+        ros.adopt(node)
+    ros.spin_for(1.0)
+    assert simulator.phase is Phase.WAITING_FOR_PEERS and simulator.current is None
+    statuses: list[DiagnosticArray] = []
+    ros.node("monitor").create_subscription(
+        DiagnosticArray, SIMULATOR_STATUS_TOPIC, statuses.append, run_status_qos()
+    )
+    ros.spin_until(lambda: simulator.phase is Phase.DONE, timeout_s=60.0, what="the run")
+    assert simulator.exit_code == 0
+
+    def done_heard() -> bool:
+        values = {kv.key: kv.value for m in statuses for st in m.status for kv in st.values}
+        return values.get("done") == "true"
+
+    ros.spin_until(done_heard, timeout_s=10.0, what="the final status")
 
 
 def test_simulator_refuses_to_share_its_domain_with_another_simulation(ros: RosTestEnv) -> None:

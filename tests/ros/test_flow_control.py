@@ -111,7 +111,8 @@ def test_a_stalled_recorder_holds_the_loop_back_and_misses_nothing(
     run = fly_with_a_stalled_recorder(tmp_path, gains_file)
     loop = loop_of(run)
     assert loop["flow_control"] is True
-    # One wait at the start (no progress heard yet) and at least one for the stall.
+    # Waits: at the start (no progress heard yet), for the stall, and (usually) after the last
+    # step; the wall-time bound below is what shows the stall was waited out.
     assert loop["recorder_waits"] >= 2 and loop["recorder_timeouts"] == 0
     # The loop stood still for (nearly) the whole stall, not for one poll period.
     assert loop["recorder_wait_ms"] >= 0.6e3 * STALL_S, loop
@@ -160,8 +161,7 @@ def test_a_recorder_that_leaves_mid_run_releases_the_loop_at_once(
     (run,) = tmp_path.iterdir()
     loop = loop_of(run)
     assert loop["recorder_timeouts"] == 1, (loop, stdout[-2000:] + stderr[-2000:])
-    # All the run's waits together: the old code waited out the 5 s timeout alone here.
-    assert loop["recorder_wait_ms"] < 4.5e3, loop
+    assert loop["recorder_wait_ms"] < 2.5e3, loop  # the timeout is 5 s
     assert "the recorder left the graph" in (run / "logs" / "flight.log").read_text()
 
 
@@ -190,11 +190,18 @@ def test_the_run_ends_only_once_the_recorder_has_the_last_state(
     ros.wait_for_publisher_match(progress)  # flow control is on only if seen at the start
     for node in (controller, simulator):
         ros.adopt(node)
-    ros.spin_until(lambda: bool(held), timeout_s=120.0, what="the last state")
-    ros.spin_for(0.5)  # the last command has long come back: only the recorder is awaited
-    assert simulator.flow_control is True
-    assert simulator.sim.done and simulator.phase is Phase.AWAITING_RECORDER
+    ros.spin_until(
+        lambda: simulator.sim.done and simulator.phase is Phase.AWAITING_RECORDER,
+        timeout_s=120.0,
+        what="the last command, and the loop waiting for the recorder",
+    )
+    assert simulator.flow_control is True and held
+    waited_from = time.monotonic()
+    ros.spin_for(0.5)
+    assert simulator.phase is Phase.AWAITING_RECORDER  # still: nothing else ends the wait
+    released_at = time.monotonic()
     progress.publish(Clock(clock=held[0].header.stamp))
     ros.spin_until(lambda: simulator.phase is Phase.DONE, timeout_s=10.0, what="the run's end")
     assert simulator.exit_code == 0 and simulator.recorder_timeouts == 0
-    assert simulator.recorder_wait_s >= 0.5
+    # The final wait began before waited_from and ended after released_at: it is counted.
+    assert simulator.recorder_wait_s >= released_at - waited_from

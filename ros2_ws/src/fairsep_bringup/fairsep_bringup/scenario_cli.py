@@ -327,9 +327,9 @@ def loop_figures(status: dict[str, str]) -> dict[str, object]:
     that step's command; ``fresh_share``: share of the steps flown with the command computed
     from their own state; ``late_steps`` (realtime: flown with the previous command) and
     ``missed_steps`` (lockstep: command timed out) as the simulator counted them;
-    ``recorder_waits`` / ``recorder_wait_ms`` / ``recorder_timeouts``: steps the lockstep loop
-    held back for a recorder that fell a window behind (``flow_control``), the wall time that
-    cost, and waits given up.
+    ``recorder_waits`` / ``recorder_wait_ms`` / ``recorder_timeouts``: how often the lockstep
+    loop waited for a recorder a window behind (``flow_control``; after the last step, for the
+    last state), the wall time that cost, and waits given up.
     """
 
     def number(key: str) -> float:
@@ -490,6 +490,9 @@ def run_scenario(args: argparse.Namespace) -> int:
         "duration_s": float(probe.duration_s),
         "separation_time_s": float(probe.separation_time_s),
         "min_state_subscribers": 1 if args.no_record else 2,
+        # The monitor (follow_simulator) must be matched before step 0: a short fast run once
+        # ended before it had discovered the simulator, and scenario saw no status at all.
+        "min_status_subscribers": 1,
         "wait_for_subscriber_node": "" if args.no_record else RECORDER_SUBSCRIBER_NODE,
         "start_delay_s": 0.0 if args.no_record else 0.5,
         "progress_period_s": float(args.progress_period_s),

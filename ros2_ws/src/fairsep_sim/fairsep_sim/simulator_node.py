@@ -156,6 +156,11 @@ MIN_STATE_SUBSCRIBERS = descriptor(
     "subscribers of the state topic needed before the run starts (2 with a recorder)",
     integer_range=(0, 1000),
 )
+MIN_STATUS_SUBSCRIBERS = descriptor(
+    "subscribers of the run status topic (/fairsep/run/simulator_status) needed before the run"
+    " starts (1 under scenario: its progress monitor, which must see the run's end)",
+    integer_range=(0, 1000),
+)
 WAIT_FOR_SUBSCRIBER_NODE = descriptor(
     "node that must subscribe to every loop topic before the run starts (the recorder's"
     " subscriber node); '' = none"
@@ -184,12 +189,13 @@ REALTIME_PRIORITY = descriptor(
 RECORDER_WINDOW = descriptor(
     "lockstep with a recorder that announces its progress (/fairsep/run/recorder_progress):"
     " fly at most this many steps ahead of the newest state it has taken, so that a recorder"
-    " that falls behind slows the loop down instead of losing samples; 0 = no flow control",
+    " that falls behind slows the loop down instead of losing samples; after the last step,"
+    " the run ends once it has the last state; 0 = no flow control",
     integer_range=(0, 1_000_000),
 )
 RECORDER_TIMEOUT = descriptor(
     "wall time the loop waits for a lagging recorder's progress before it flies on without"
-    " flow control (warned once) [s]",
+    " flow control (warned once; after the last step: before it ends the run) [s]",
     constraints="> 0",
 )
 DISTURBANCE_KEEP_ALIVE = descriptor(
@@ -229,6 +235,9 @@ class SimulatorNode(Node):
         )
         self.min_state_subscribers = int(
             declare(self, "min_state_subscribers", 1, MIN_STATE_SUBSCRIBERS)
+        )
+        self.min_status_subscribers = int(
+            declare(self, "min_status_subscribers", 0, MIN_STATUS_SUBSCRIBERS)
         )
         self.wait_for_subscriber_node = str(
             declare(self, "wait_for_subscriber_node", "", WAIT_FOR_SUBSCRIBER_NODE)
@@ -395,6 +404,7 @@ class SimulatorNode(Node):
         ready = (
             self.state_pub.get_subscription_count() >= self.min_state_subscribers
             and self.count_publishers(ELEVATOR_COMMAND_TOPIC) >= 1
+            and self.status_pub.get_subscription_count() >= self.min_status_subscribers
         )
         if ready and self.wait_for_subscriber_node:
             # The recorder (or another listener) must subscribe to every loop topic, and our own
@@ -506,6 +516,13 @@ class SimulatorNode(Node):
                     f" {STATE_TOPIC} (have {self.state_pub.get_subscription_count()},"
                     f" need {self.min_state_subscribers}) and a publisher on"
                     f" {ELEVATOR_COMMAND_TOPIC}"
+                    + (
+                        f"; and {self.min_status_subscribers} subscriber(s) on"
+                        f" {SIMULATOR_STATUS_TOPIC} (have"
+                        f" {self.status_pub.get_subscription_count()})"
+                        if self.min_status_subscribers
+                        else ""
+                    )
                 )
                 self.exit_code = EXIT_REFUSED
                 self.phase = Phase.DONE
@@ -823,7 +840,7 @@ class SimulatorNode(Node):
             f" {self.disturbances_published} disturbance messages; process CPU"
             f" {time.process_time() - self._cpu_start_s:.2f} s"
             + (
-                f"; flow control held {self.recorder_waits} step(s) for the recorder,"
+                f"; flow control waited {self.recorder_waits} time(s) for the recorder,"
                 f" {self.recorder_wait_s:.3f} s wall, {self.recorder_timeouts} timeout(s)"
                 if self.flow_control or self.recorder_timeouts
                 else ""
