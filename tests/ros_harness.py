@@ -215,7 +215,7 @@ class RosTestEnv:
         scenario: str,
         duration_s: float,
         separation_s: float,
-        *simulator_parameters: Parameter,
+        *simulator_parameters: Parameter[Any],
         state_subscribers: int = 2,
     ) -> tuple[ControllerNode, SimulatorNode]:
         """A controller (sim time) and a simulator in this context, not spun yet (``adopt``
