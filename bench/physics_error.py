@@ -8,7 +8,7 @@ trigger at BOLT_FIRED), once per candidate -- classical RK4 with 1, 2, 4 and 8 s
 control period -- and once with 64 substeps as the reference. For each candidate it prints the
 largest deviation from the reference over the whole run in omega_z (rad/s) and alpha (rad), the
 deviation of the separation pitch-rate peak, and the cost of one physics step (all substeps, the
-compiled kernel, median of timed repeats of the step at the separation). No timed assertions.
+compiled plant, median of timed repeats of the step at the separation). No timed assertions.
 
 Run: ``source tools/env.sh && .venv/bin/python bench/physics_error.py``.
 """
@@ -31,19 +31,17 @@ REFERENCE_SUBSTEPS = 64
 
 
 def step_cost_us(scenario: Scenario, substeps: int, repeats: int) -> float:
-    """Median µs of one physics step (kernel advance, all substeps) across the separation."""
+    """Median µs of one physics step (the plant's advance, all substeps) across the separation."""
     sim = Simulation(scenario, substeps=substeps)
-    kernel = sim._kernel
-    if kernel is None:
-        raise SystemExit("physics_error: the scenario does not fly the compiled kernel")
-    z = sim._x0.copy()
+    plant = sim.plant
+    z = sim.initial_state
     command = float(z[6])
     t0 = scenario.separation_time_s
     samples = []
     for _ in range(repeats):
         started = time.perf_counter()
         for k in range(300):  # t0 - 0.05 s .. t0 + 0.25 s: loads, bolt pulse, switch
-            kernel.advance(z, t0 - 0.05 + k * 1e-3, command)
+            plant.advance(z, t0 - 0.05 + k * 1e-3, command)
         samples.append((time.perf_counter() - started) / 300 * 1e6)
     return statistics.median(samples)
 

@@ -2,8 +2,7 @@
 
 1. In-process (no DDS), median of timed repeats on the default scenario (``separation-nonlinear``,
    1 kHz, the default 4 RK4 substeps), across the separation window:
-   * physics: one nonlinear step, all substeps (``Simulation``'s compiled kernel), and for
-     comparison the reference path (``compiled=False``);
+   * physics: one nonlinear step, all substeps (``Simulation``'s compiled plant);
    * the rest of ``Simulation.step`` (state, disturbance and event records);
    * message building: VehicleState (raw CDR, the simulator node's own encoder) and
      AeroDisturbance (its builder), the ElevatorCommand (the controller node's ``_on_state`` on
@@ -76,17 +75,12 @@ def in_process(scenario_name: str, repeats: int) -> None:
     t0 = scenario.separation_time_s
     first = round((t0 - 0.1) * 1000.0)
     sim = Simulation(scenario)
-    reference = Simulation(scenario, compiled=False)
-    kernel = sim._kernel
-    assert kernel is not None
-    z = sim._x0.copy()
+    plant = sim.plant
+    z = sim.initial_state
     command = float(z[6])
 
     def physics(k: int) -> object:
-        return kernel.advance(z, (first + k) * sim.control_period_s, command)
-
-    def physics_reference(k: int) -> object:
-        return reference._advance_nonlinear(z, (first + k) * sim.control_period_s, command)
+        return plant.advance(z, (first + k) * sim.control_period_s, command)
 
     def whole_step(k: int) -> object:
         sim._step = first + k
@@ -94,7 +88,6 @@ def in_process(scenario_name: str, repeats: int) -> None:
         return sim.step(command)
 
     physics_us = median_us(physics, repeats)
-    reference_us = median_us(physics_reference, max(3, repeats // 5))
     step_us = median_us(whole_step, repeats)
 
     # Outputs across the window, for message building and the control law.
@@ -147,8 +140,7 @@ def in_process(scenario_name: str, repeats: int) -> None:
 
     print(f"in-process, {scenario_name}, 1 kHz, {sim.substeps} RK4 substeps, median of {repeats}")
     rows = [
-        ("physics: nonlinear step, all substeps (compiled kernel)", physics_us),
-        ("  the same on the reference path (numpy per stage)", reference_us),
+        ("physics: nonlinear step, all substeps (compiled plant)", physics_us),
         ("Simulation.step besides physics (records, events)", step_us - physics_us),
         ("message: VehicleState raw CDR (simulator node encoder)", state_us),
         ("message: AeroDisturbance (simulator node builder)", disturbance_us),
@@ -158,7 +150,6 @@ def in_process(scenario_name: str, repeats: int) -> None:
     ]
     for name, value in rows:
         print(f"  {name:<58} {value:8.1f} us")
-    print(f"  physics speed-up over the reference path: {reference_us / physics_us:.1f}x")
 
 
 class _NullPublisher:

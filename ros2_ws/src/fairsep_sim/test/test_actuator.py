@@ -4,8 +4,6 @@ from __future__ import annotations
 
 import math
 
-import numpy as np
-
 from fairsep_sim.core.actuator import ElevatorActuator
 from fairsep_sim.core.scenario import load_scenario
 from fairsep_sim.core.simulation import Simulation
@@ -30,10 +28,6 @@ def test_lag_rate_and_limits() -> None:
     assert ACTUATOR.rate(0.0, -0.3) == -math.radians(300.0)
     # Command beyond the position limit: the target is the limit.
     assert ACTUATOR.rate(math.radians(20.0), 1.0) == 0.0
-    batch = ACTUATOR.rate_batch(np.array([0.0, 0.0, 0.0]), np.array([0.001, 0.3, -0.3]))
-    np.testing.assert_array_equal(
-        batch, [ACTUATOR.rate(0.0, 0.001), ACTUATOR.rate(0.0, 0.3), ACTUATOR.rate(0.0, -0.3)]
-    )
 
 
 def test_actuator_inside_simulation_step_response() -> None:

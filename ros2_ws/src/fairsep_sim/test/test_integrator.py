@@ -1,4 +1,4 @@
-"""RK4: fourth-order convergence, determinism."""
+"""The plant's RK4 step: fourth-order convergence, determinism (through Simulation)."""
 
 from __future__ import annotations
 
@@ -8,32 +8,12 @@ import math
 import numpy as np
 
 from fairsep_common.phases import SeparationPhase
-from fairsep_sim.core.integrator import rk4_integrate
 from fairsep_sim.core.scenario import load_scenario
 from fairsep_sim.core.simulation import Simulation
 
 
 def _orders(errors: list[float]) -> list[float]:
     return [math.log2(a / b) for a, b in itertools.pairwise(errors)]
-
-
-def test_rk4_fourth_order_on_a_known_solution() -> None:
-    # Forced oscillator x'' + x = cos 2t, x(0) = 1, x'(0) = 0: x = 4/3 cos t - 1/3 cos 2t.
-    def f(t: float, x: np.ndarray) -> np.ndarray:
-        return np.array([x[1], -x[0] + math.cos(2.0 * t)])
-
-    t_end = 3.0
-    exact = np.array(
-        [
-            4 / 3 * math.cos(t_end) - 1 / 3 * math.cos(2 * t_end),
-            -4 / 3 * math.sin(t_end) + 2 / 3 * math.sin(2 * t_end),
-        ]
-    )
-    errors = [
-        float(np.max(np.abs(rk4_integrate(f, 0.0, np.array([1.0, 0.0]), t_end, n) - exact)))
-        for n in (16, 32, 64, 128)
-    ]
-    assert all(3.9 < order < 4.1 for order in _orders(errors)), errors
 
 
 def _linear_final_state(substeps: int) -> np.ndarray:

@@ -1,4 +1,7 @@
-"""Linear switched plant as the simulator flies it: fairsep_common's presets, Delta A = D F E."""
+"""Linear switched plant as the simulator flies it: fairsep_common's presets, Delta A = D F E.
+
+The compiled plant against this model: test_compiled_plant.py.
+"""
 
 from __future__ import annotations
 
@@ -7,7 +10,6 @@ import pytest
 
 from fairsep_common.errors import PlantError
 from fairsep_common.plant import load_plant
-from fairsep_sim.core.linear_dynamics import batch_derivative, derivative
 from fairsep_sim.core.uncertainty import RandomPiecewiseConstantFactor, spectral_norm
 
 
@@ -30,19 +32,6 @@ def test_uncertain_state_matrix_is_a_plus_d_f_e() -> None:
     nominal = mode.state_matrix(None)
     np.testing.assert_array_equal(nominal, mode.A)
     assert nominal is not mode.A
-
-
-def test_derivative_and_batch_agree() -> None:
-    plant = load_plant("paper-3.2")
-    rng = np.random.default_rng(7)
-    x = rng.normal(size=(5, 2))
-    u = rng.normal(size=(5, 1))
-    f = rng.uniform(-1, 1, size=(5, 1, 1))
-    w = np.array([0.1, -0.2])
-    batch = batch_derivative(plant, 2, x, u, factor=f, disturbance=w)
-    for n in range(5):
-        single = derivative(plant, 2, x[n], u[n], factor=f[n], disturbance=w)
-        np.testing.assert_allclose(batch[n], single, rtol=1e-14, atol=1e-14)
 
 
 def test_random_factor_is_bounded_seeded_and_piecewise_constant() -> None:

@@ -1,8 +1,7 @@
-"""Simulation step/run API, linear state fill, batched linear runs, closed-loop helper."""
+"""Simulation step/run API, linear state fill, closed-loop helper."""
 
 from __future__ import annotations
 
-import dataclasses
 import math
 from typing import Any
 
@@ -14,8 +13,7 @@ from fairsep_common.feedback import SwitchingStateFeedback
 from fairsep_common.phases import DEFAULT_TRIGGER_PHASE, SeparationPhase
 from fairsep_common.supervisor import SwitchingSupervisor
 from fairsep_common.trim_schedule import load_trim_schedule
-from fairsep_sim.core.linear_batch import FactorTable, LinearBatchSimulation
-from fairsep_sim.core.scenario import UncertaintySpec, load_scenario
+from fairsep_sim.core.scenario import load_scenario
 from fairsep_sim.core.simulation import Simulation, SimulationError, simulate_closed_loop
 
 GAINS = (np.array([[0.2, -1.5]]), np.array([[0.08, -0.4]]))
@@ -212,63 +210,6 @@ def test_closed_loop_rejects_bad_laws() -> None:
         simulate_closed_loop(
             scenario, _node_supervisor(_design(), sim), SeparationPhase.BOLT_FIRED, duration_s=0.01
         )
-
-
-def assert_equal_to_rounding(actual: Any, desired: Any, err_msg: str = "") -> None:
-    """Equal up to rounding (a few ulp): numpy's SIMD kernels for a batch and for one run may round
-    differently (1 ulp, seen on an AVX-512 host, 2026-12-21); a wrong run differs by far more."""
-    np.testing.assert_allclose(actual, desired, rtol=1e-12, atol=1e-15, err_msg=err_msg)
-
-
-def test_batched_linear_runs_equal_single_runs() -> None:
-    scenario = load_scenario("paper-3.2-linear-uncertain")
-    seeds = (11, 12, 13)
-    options: dict[str, Any] = {
-        "duration_s": 1.3,
-        "control_rate_hz": 500.0,
-        "separation_time_s": 1.0,
-    }
-    batch = LinearBatchSimulation(
-        scenario, FactorTable.random((1, 1), seeds, 0.05, 1.3), **options
-    ).run(GAINS)
-    for n, seed in enumerate(seeds):
-        single_scenario = dataclasses.replace(
-            scenario, uncertainty=UncertaintySpec(profile="random", seed=seed, hold_time_s=0.05)
-        )
-        single = simulate_closed_loop(single_scenario, GAINS, **options)
-        assert_equal_to_rounding(batch.omega_z_rad_s[n], single.omega_z_rad_s)
-        assert_equal_to_rounding(batch.alpha_rad[n], single.alpha_rad)
-        assert_equal_to_rounding(batch.delta_e_rad[n], single.delta_e_rad)
-        assert_equal_to_rounding(batch.delta_e_command_rad[n], single.delta_e_command_rad)
-    # The seeds matter (the test would pass vacuously otherwise).
-    assert not np.array_equal(batch.omega_z_rad_s[0], batch.omega_z_rad_s[1])
-
-
-def test_batched_runs_saturate_and_hold_as_single_runs() -> None:
-    # Gains strong enough to saturate; run 3 starts out of the watchdog's range (held at u0 = 0
-    # until it is back in range).
-    scenario = load_scenario("paper-3.2-linear-uncertain")  # F = I
-    options: dict[str, Any] = {
-        "duration_s": 1.2,
-        "control_rate_hz": 500.0,
-        "separation_time_s": 1.0,
-    }
-    design = _design(((-4.0, 30.0), (-1.0, 12.0)))
-    initial = np.array([[0.05, 0.01], [-0.2, 0.1], [3.5, 0.0]])
-    identity = FactorTable.constant(np.ones((3, 1, 1)))
-    batch = LinearBatchSimulation(scenario, identity, **options).run(design, initial_state=initial)
-    for n in range(3):
-        start = dataclasses.replace(
-            scenario,
-            initial_omega_z_rad_s=float(initial[n, 0]),
-            initial_alpha_rad=float(initial[n, 1]),
-        )
-        single = simulate_closed_loop(start, design, **options)
-        assert_equal_to_rounding(batch.omega_z_rad_s[n], single.omega_z_rad_s)
-        assert_equal_to_rounding(batch.delta_e_command_rad[n], single.delta_e_command_rad)
-    assert np.max(np.abs(batch.delta_e_command_rad[:2])) == math.radians(20.0)
-    held = batch.delta_e_command_rad[2] == 0.0
-    assert held[0] and not held[-1]
 
 
 def test_nonlinear_scenario_starts_in_trim_and_separates() -> None:

@@ -7,19 +7,15 @@ The paper gives no actuator model. We use
 with time constant tau, position limit |delta| <= delta_max and rate limit |delta_dot| <=
 rate_max. The defaults (20 ms, 20 deg, 300 deg/s) live in ``data/actuators/default.yaml``.
 The commanded position is clipped first, so the lag never drives the output past the limit; the
-integrator additionally clamps the output after each substep.
+plant's RK4 step additionally clamps the output after each substep
+(:mod:`fairsep_sim.core.compiled_plant` compiles these same rules).
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
 
-import numpy as np
-import numpy.typing as npt
-
 __all__ = ["ElevatorActuator"]
-
-FloatArray = npt.NDArray[np.float64]
 
 
 @dataclass(frozen=True)
@@ -46,13 +42,3 @@ class ElevatorActuator:
         rate = (self.clip_position(command_rad) - delta_rad) / self.time_constant_s
         limit = self.rate_limit_rad_s
         return -limit if rate < -limit else min(rate, limit)
-
-    def rate_batch(self, delta_rad: FloatArray, command_rad: FloatArray) -> FloatArray:
-        """Vectorised :meth:`rate` for N actuators."""
-        target = np.clip(command_rad, -self.position_limit_rad, self.position_limit_rad)
-        rate: FloatArray = np.clip(
-            (target - delta_rad) / self.time_constant_s,
-            -self.rate_limit_rad_s,
-            self.rate_limit_rad_s,
-        )
-        return rate

@@ -55,7 +55,9 @@ from fairsep_common.trim_schedule import OperatingPoints
 from fairsep_sim.core import batch_kernel
 from fairsep_sim.core.actuator import ElevatorActuator
 from fairsep_sim.core.batch_kernel import sensor_noise
+from fairsep_sim.core.compiled_plant import MAX_KNOTS, ROW_WIDTH
 from fairsep_sim.core.errors import FairsepSimError
+from fairsep_sim.core.plants import NonlinearPlant
 from fairsep_sim.core.scenario import Scenario, UncertaintySpec, _read_yaml, load_scenario
 from fairsep_sim.core.separation import (
     TIME_TOLERANCE_S,
@@ -1094,51 +1096,6 @@ class _BatchArrays:
     simulations: list[Simulation] = field(default_factory=list)
 
 
-def _linear_inputs(
-    simulation: Simulation,
-) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray, npt.NDArray[np.int64], FloatArray]:
-    """Per-run constants of the linear kernel (batch_kernel.LINEAR_SCALARS)."""
-    backend = simulation._linear
-    assert backend is not None
-    sequence = simulation.sequence
-    disturbance = sequence.disturbance
-    actuator = simulation.actuator
-    factor = backend.factor(0.0)
-    coefficients = np.zeros((2, batch_kernel.ROW_WIDTH), dtype=np.float64)
-    for j in (1, 2):
-        row = backend.coefficients(j, factor)
-        coefficients[j - 1, : len(row)] = row
-    scalars = np.array(
-        (
-            simulation.substep_s,
-            actuator.time_constant_s,
-            actuator.position_limit_rad,
-            actuator.rate_limit_rad_s,
-            sequence.switch_time_s,
-            sequence.bolt_time_s,
-            sequence.bolt_time_s + (disturbance.end_offset_s if disturbance is not None else 0.0),
-            1.0 if disturbance is not None else 0.0,
-            disturbance.bolt_torque_peak_nm if disturbance is not None else 0.0,
-            disturbance.bolt_pulse_duration_s if disturbance is not None else 1.0,
-            TIME_TOLERANCE_S,
-        ),
-        dtype=np.float64,
-    )
-    # Rows as the nonlinear kernel's: C_L, C_D, C_mz (the linear model uses C_L and C_mz).
-    histories = () if disturbance is None else (disturbance.c_l, disturbance.c_d, disturbance.c_mz)
-    knots = np.zeros((3, batch_kernel.MAX_KNOTS))
-    shapes = np.zeros((3, batch_kernel.MAX_KNOTS))
-    counts = np.full(3, 2, dtype=np.int64)
-    peaks = np.zeros(3)
-    for row_index, history in enumerate(histories):
-        count = len(history.knot_offsets_s)
-        knots[row_index, :count] = history.knot_offsets_s
-        shapes[row_index, :count] = history.shape
-        counts[row_index] = count
-        peaks[row_index] = history.peak
-    return coefficients, scalars, knots, shapes, counts, peaks
-
-
 def _batch_supported(prepared: _Prepared, names: Sequence[str]) -> bool:
     """True if the compiled path covers the case (else fly_batch loops over fly_one)."""
     scenario = prepared.scenario
@@ -1152,8 +1109,7 @@ def _batch_supported(prepared: _Prepared, names: Sequence[str]) -> bool:
     if simulation is None:
         simulation = _simulation(prepared, {})
         prepared.cache[("simulation", ())] = simulation
-    kernel = simulation._kernel
-    return kernel is not None and kernel.knots.shape[1] <= batch_kernel.MAX_KNOTS
+    return simulation.plant.knots.shape[1] <= MAX_KNOTS
 
 
 def _set_up(prepared: _Prepared, dispersed: dict[str, float], arrays: _BatchArrays) -> None:
@@ -1170,20 +1126,14 @@ def _set_up(prepared: _Prepared, dispersed: dict[str, float], arrays: _BatchArra
         prepared.cache[key] = simulation
     controller = _controller(prepared.case, dispersed)
     _supervisor(prepared, controller.trigger_phase)  # validates as fly_one does
-    if simulation.scenario.model == "linear":
-        coefficients, scalars, knots, shapes, counts, peaks = _linear_inputs(simulation)
-    else:
-        kernel = simulation._kernel
-        assert kernel is not None
-        coefficients, scalars = kernel.configurations, kernel.scalars
-        knots, shapes, counts, peaks = kernel.knots, kernel.shapes, kernel.counts, kernel.peaks
-    arrays.x0.append(simulation._x0)
-    arrays.configurations.append(coefficients)
-    arrays.scalars.append(scalars)
-    arrays.knots.append(knots)
-    arrays.shapes.append(shapes)
-    arrays.counts.append(counts)
-    arrays.peaks.append(peaks)
+    plant = simulation.plant
+    arrays.x0.append(simulation.initial_state)
+    arrays.configurations.append(plant.configurations)
+    arrays.scalars.append(plant.scalars)
+    arrays.knots.append(plant.knots)
+    arrays.shapes.append(plant.shapes)
+    arrays.counts.append(plant.counts)
+    arrays.peaks.append(plant.peaks)
     arrays.trigger.append(
         trigger_step(
             simulation.sequence.phase_start_times_s(),
@@ -1215,15 +1165,9 @@ def _stack(parts: list[FloatArray], width: int) -> FloatArray:
 
 
 def _failure_message(simulation: Simulation, code: int, value: float, step: int) -> str:
-    kernel = simulation._kernel
-    assert kernel is not None
-    try:
-        kernel._raise(code, value)
-    except FairsepError as error:
-        message = str(error)
-    else:  # pragma: no cover - _raise always raises
-        message = f"model error {code}"
-    return f"at t = {step * simulation.control_period_s:.6g} s: {message}"
+    plant = simulation.plant
+    assert isinstance(plant, NonlinearPlant)
+    return f"at t = {step * simulation.control_period_s:.6g} s: {plant.error(code, value)}"
 
 
 def fly_batch(
@@ -1288,10 +1232,10 @@ def fly_batch(
     )
     flyer(
         x0=np.ascontiguousarray(np.array(arrays.x0, dtype=np.float64)),
-        configurations=_stack(arrays.configurations, batch_kernel.ROW_WIDTH),
+        configurations=_stack(arrays.configurations, ROW_WIDTH),
         scalars=np.array(arrays.scalars, dtype=np.float64),
-        knots=_stack(arrays.knots, batch_kernel.MAX_KNOTS),
-        shapes=_stack(arrays.shapes, batch_kernel.MAX_KNOTS),
+        knots=_stack(arrays.knots, MAX_KNOTS),
+        shapes=_stack(arrays.shapes, MAX_KNOTS),
         counts=np.array(arrays.counts, dtype=np.int64),
         peaks=np.array(arrays.peaks, dtype=np.float64),
         substeps=int(first.substeps),

@@ -6,17 +6,16 @@ through the first-order actuator and the augmented state [plant state, delta_e] 
 with ``substeps`` classical RK4 steps. Piecewise-constant inputs (configuration, F(t)) are sampled
 at each substep start; the continuous disturbance histories at every RK4 stage.
 
-Two models:
+Two models, both the compiled plant of :mod:`fairsep_sim.core.compiled_plant` (the one the batch
+over many runs flies too):
     * ``linear``: x = [omega_z, alpha], x_dot = (A_j + D_j F E_j) x + B_j delta_e + w(t)
       (paper eqs. 10-13, section 2.4), with the separation loads mapped into
-      w = [(q S L dC_mz + M_bolt) / J_z, -q S dC_L / (m V)] at the trim condition.
-      Speed, altitude, Mach and q are the trim condition's; theta stays at its trim value
-      (level flight, 0) and pitch = theta + alpha.
-    * ``nonlinear``: fairsep_sim.core.longitudinal (eq. 8-9 corrected) from trim, the increments
-      added to its coefficients and the bolt torque as an extra moment. A step runs in the
-      compiled kernel (fairsep_sim.core.kernel: the same operations in the same order, bit for
-      bit) when it covers the vehicle's atmosphere, else on the reference path (rk4_step over
-      LongitudinalModel.derivatives).
+      w = [(q S L dC_mz + M_bolt) / J_z, -q S dC_L / (m V)] at the trim condition
+      (:func:`load_state_rates`). Speed, altitude, Mach and q are the trim condition's; theta
+      stays at its trim value (level flight, 0) and pitch = theta + alpha.
+    * ``nonlinear``: eq. 8-9 corrected (readable form:
+      :class:`fairsep_sim.core.longitudinal.LongitudinalModel`) from trim, the increments added to
+      its coefficients and the bolt torque as an extra moment, on the exponential atmosphere.
 
 :func:`simulate_closed_loop` flies a run ROS-free under the controller node's own law, a
 :class:`fairsep_common.supervisor.SwitchingSupervisor` (gains and trim switched on the separation
@@ -43,15 +42,12 @@ from fairsep_common.phases import (
     DEFAULT_TRIGGER_PHASE,
     SeparationPhase,
 )
-from fairsep_common.plant import SwitchedPlant
 from fairsep_common.supervisor import DEFAULT_U_LIMIT_RAD, SwitchingSupervisor
 from fairsep_common.trim_schedule import OperatingPoints, load_trim_schedule
 from fairsep_sim.core.errors import FairsepSimError
-from fairsep_sim.core.integrator import rk4_step
-from fairsep_sim.core.kernel import NonlinearStepKernel, kernel_supports
+from fairsep_sim.core.plants import LinearPlant, NonlinearPlant, plant_supports
 from fairsep_sim.core.scenario import MAX_DURATION_S, Scenario
 from fairsep_sim.core.separation import SeparationSequence
-from fairsep_sim.core.uncertainty import UncertaintyProfile
 from fairsep_sim.core.vehicle import ConfigurationData, VehicleData, load_vehicle
 
 __all__ = [
@@ -126,7 +122,7 @@ def load_state_rates(
     J_z d omega_z/dt through q S L delta_c_mz + M_bolt, and d alpha/dt = omega_z - d theta/dt
     through -q S delta_c_l / (m V) (the lift increment bends the path). delta_c_d acts on the
     speed only, which is not a state of the linear model. The same mapping is the linear plant's
-    w(t) (:class:`_LinearBackend`, at its operating V and q).
+    w(t) (:class:`fairsep_sim.core.compiled_plant.LinearPlant`, at its operating V and q).
 
     Returns:
         (d omega_z/dt [rad/s^2], d alpha/dt [rad/s]) added by the loads.
@@ -205,68 +201,6 @@ class RunResult:
     operating_point: OperatingPoint
 
 
-class _LinearBackend:
-    """Linear switched plant in plain floats (fast for n = 2)."""
-
-    def __init__(
-        self,
-        plant: SwitchedPlant,
-        vehicle: VehicleData,
-        operating: OperatingPoint,
-        profile: UncertaintyProfile | None,
-    ) -> None:
-        if plant.n_states != 2 or plant.n_inputs != 1:
-            raise SimulationError("the simulator supports 2-state, 1-input linear plants")
-        self.plant = plant
-        self.profile = profile
-        self.operating = operating
-        names = vehicle.configuration_names
-        if len(names) < len(plant.modes):
-            raise SimulationError(
-                f"vehicle {vehicle.name!r} has {len(names)} configurations, plant "
-                f"{plant.name!r} {len(plant.modes)} modes"
-            )
-        q_s = operating.dynamic_pressure_pa
-        self.moment_scale: dict[int, float] = {}
-        self.lift_scale: dict[int, float] = {}
-        self.q_s_l: dict[int, float] = {}
-        for j in range(1, len(plant.modes) + 1):
-            config = vehicle.configuration(names[j - 1])
-            area, length = config.reference_area_m2, config.reference_length_m
-            self.q_s_l[j] = q_s * area * length
-            # omega_z_dot += (q S L dC_mz + M_bolt) / J_z ; alpha_dot += -q S dC_L / (m V)
-            self.moment_scale[j] = 1.0 / config.inertia_zz_kg_m2
-            self.lift_scale[j] = -q_s * area / (config.mass_kg * operating.speed_m_s)
-        self._matrix_cache: dict[tuple[int, bytes], tuple[float, ...]] = {}
-
-    def factor(self, t_s: float) -> FloatArray | None:
-        return None if self.profile is None else self.profile.factor(t_s)
-
-    def coefficients(self, mode_index: int, factor: FloatArray | None) -> tuple[float, ...]:
-        """A_j + D_j F E_j, B_j and the load scales of mode j, cached per (j, F).
-
-        Returns (a11, a12, a21, a22, b1, b2, 1/J_z, -q S/(m V), q S L).
-        """
-        key = (mode_index, b"" if factor is None else factor.tobytes())
-        cached = self._matrix_cache.get(key)
-        if cached is None:
-            mode = self.plant.mode(mode_index)
-            A = mode.state_matrix(factor)
-            cached = (
-                float(A[0, 0]),
-                float(A[0, 1]),
-                float(A[1, 0]),
-                float(A[1, 1]),
-                float(mode.B[0, 0]),
-                float(mode.B[1, 0]),
-                self.moment_scale[mode_index],
-                self.lift_scale[mode_index],
-                self.q_s_l[mode_index],
-            )
-            self._matrix_cache[key] = cached
-        return cached
-
-
 class Simulation:
     """One run of a scenario, stepped by the caller (see docs/CONTRACTS.md, fairsep_sim.core)."""
 
@@ -278,7 +212,6 @@ class Simulation:
         separation_time_s: float | None = None,
         duration_s: float | None = None,
         *,
-        compiled: bool = True,
         vehicle: VehicleData | None = None,
     ) -> None:
         """Set up a run.
@@ -289,13 +222,13 @@ class Simulation:
             substeps: RK4 steps per control period (>= 1).
             separation_time_s: t0, bolt time; None = the scenario's (20 s in the shipped ones).
             duration_s: run length; None = the scenario's (40 s in the shipped ones).
-            compiled: nonlinear model only: step in the compiled kernel where it covers the
-                atmosphere (False: always the reference path; both give the same bits).
             vehicle: vehicle data to fly instead of loading ``scenario.vehicle`` (a dispersed
                 copy, fairsep_sim.core.dispersion); None = load the scenario's.
 
         Raises:
-            SimulationError: for a non-positive rate, substeps < 1, or times out of range.
+            SimulationError: for a non-positive rate, substeps < 1, times out of range, or a
+                plant the compiled plant does not fly (a nonlinear vehicle on another than the
+                exponential atmosphere; a linear plant of other than 2 states, 1 input, 2 modes).
         """
         if not (math.isfinite(control_rate_hz) and control_rate_hz > 0.0):
             raise SimulationError(f"control_rate_hz must be > 0, got {control_rate_hz}")
@@ -329,9 +262,9 @@ class Simulation:
             except FairsepSimError as error:
                 raise SimulationError(f"{scenario.source}: vehicle: {error}") from None
         self._configuration_names = self.vehicle.configuration_names
-        self._linear: _LinearBackend | None = None
+        self.plant: NonlinearPlant | LinearPlant
+        """The compiled plant a step flies (its arrays are what the batch path flies)."""
         self._model: Any = None
-        self._kernel: NonlinearStepKernel | None = None
         self._x0: FloatArray
         if scenario.model == "linear":
             assert scenario.plant is not None
@@ -340,16 +273,27 @@ class Simulation:
             profile = scenario.uncertainty.build(
                 scenario.plant.uncertainty_shape, self.sequence, duration
             )
-            self._linear = _LinearBackend(
-                scenario.plant, self.vehicle, self.operating_point, profile
-            )
+            try:
+                self.plant = LinearPlant(
+                    scenario.plant,
+                    self.vehicle,
+                    self.sequence,
+                    profile,
+                    speed_m_s=self.operating_point.speed_m_s,
+                    dynamic_pressure_pa=self.operating_point.dynamic_pressure_pa,
+                    actuator=self.actuator,
+                    substep_s=self.substep_s,
+                    substeps=self.substeps,
+                )
+            except FairsepSimError as error:
+                raise SimulationError(f"{scenario.source}: {error}") from None
             self.uncertainty_shape = scenario.plant.uncertainty_shape
             self._x0 = np.array(
                 (scenario.initial_omega_z_rad_s, scenario.initial_alpha_rad, 0.0),
                 dtype=np.float64,
             )
         else:
-            self._setup_nonlinear(compiled)
+            self._setup_nonlinear()
             self.uncertainty_shape = (0, 0)
         self._step = 0
         self._z = self._x0.copy()
@@ -370,7 +314,7 @@ class Simulation:
             dynamic_pressure_pa=0.5 * air.density_kg_m3 * speed * speed,
         )
 
-    def _setup_nonlinear(self, compiled: bool) -> None:
+    def _setup_nonlinear(self) -> None:
         from fairsep_sim.core import trim as trim_module  # noqa: PLC0415 (part A's module)
         from fairsep_sim.core.longitudinal import (  # noqa: PLC0415
             IDX_OMEGA_Z,
@@ -379,6 +323,11 @@ class Simulation:
         )
 
         model = LongitudinalModel(self.vehicle, self.vehicle.atmosphere())
+        if not plant_supports(model.atmosphere):
+            raise SimulationError(
+                f"{self.scenario.source}: vehicle {self.vehicle.name!r}: the simulator flies the "
+                f"exponential atmosphere (eq. 9), not {type(model.atmosphere).__name__}"
+            )
         condition = self.scenario.flight_condition
         points = []
         for name in self._configuration_names:
@@ -408,21 +357,25 @@ class Simulation:
         x[IDX_OMEGA_Z] += self.scenario.initial_omega_z_rad_s
         x[IDX_PITCH] += self.scenario.initial_alpha_rad
         self._x0 = np.append(x, float(point.delta_e_rad))
-        if compiled and kernel_supports(model.atmosphere):
-            self._kernel = NonlinearStepKernel(
-                model,
-                self._configuration_names,
-                self.sequence,
-                actuator=self.actuator,
-                substep_s=self.substep_s,
-                substeps=self.substeps,
-            )
+        self.plant = NonlinearPlant(
+            model,
+            self._configuration_names,
+            self.sequence,
+            actuator=self.actuator,
+            substep_s=self.substep_s,
+            substeps=self.substeps,
+        )
 
     # --- public API ---------------------------------------------------------------------------
     @property
     def step_index(self) -> int:
         """Index k of the current state (0 after reset)."""
         return self._step
+
+    @property
+    def initial_state(self) -> FloatArray:
+        """The state z at step 0 (a copy): [omega_z, alpha, delta_e] or the nonlinear (7,)."""
+        return self._x0.copy()
 
     @property
     def t_s(self) -> float:
@@ -506,12 +459,7 @@ class Simulation:
             raise SimulationError(f"delta_e_command_rad must be finite, got {command}")
         t_k = self.t_s
         self._last_command = command
-        if self._linear is not None:
-            self._z = self._advance_linear(self._z, t_k, command)
-        elif self._kernel is not None:
-            self._z = self._kernel.advance(self._z, t_k, command)
-        else:
-            self._z = self._advance_nonlinear(self._z, t_k, command)
+        self._z = self.plant.advance(self._z, t_k, command)
         self._step += 1
         changes = self.phase_changes_at_step(self._step)
         return self._output(tuple(self._event(phase, start) for phase, start in changes))
@@ -533,92 +481,6 @@ class Simulation:
             outputs.append(self.step(command))
         return self._collect(outputs, commands)
 
-    # --- integration --------------------------------------------------------------------------
-    def _advance_linear(self, z: FloatArray, t_k: float, command: float) -> FloatArray:
-        backend = self._linear
-        assert backend is not None
-        sequence = self.sequence
-        disturbance = sequence.disturbance
-        bolt_s = sequence.bolt_time_s
-        window_end_s = bolt_s + (disturbance.end_offset_s if disturbance is not None else 0.0)
-        actuator = self.actuator
-        tau = actuator.time_constant_s
-        limit = actuator.position_limit_rad
-        rate_limit = actuator.rate_limit_rad_s
-        target = -limit if command < -limit else min(command, limit)
-        omega, alpha, delta = float(z[0]), float(z[1]), float(z[2])
-        h = self.substep_s
-        half = 0.5 * h
-        sixth = h / 6.0
-
-        def rates(
-            t: float, w: float, a: float, d: float, c: tuple[float, ...]
-        ) -> tuple[float, float, float]:
-            # c = (a11, a12, a21, a22, b1, b2, 1/J_z, -q S/(m V), q S L) of the active mode.
-            w1 = w2 = 0.0
-            if disturbance is not None and bolt_s < t < window_end_s:
-                tau_s = t - bolt_s
-                moment = c[8] * disturbance.c_mz.value(tau_s) + disturbance.bolt_torque_nm(tau_s)
-                w1 = c[6] * moment
-                w2 = c[7] * disturbance.c_l.value(tau_s)
-            rate = (target - d) / tau
-            rate = -rate_limit if rate < -rate_limit else min(rate, rate_limit)
-            return (c[0] * w + c[1] * a + c[4] * d + w1, c[2] * w + c[3] * a + c[5] * d + w2, rate)
-
-        for i in range(self.substeps):
-            t_a = t_k + i * h
-            j = sequence.configuration_at(t_a)
-            c = backend.coefficients(j, backend.factor(t_a))
-            k1 = rates(t_a, omega, alpha, delta, c)
-            k2 = rates(
-                t_a + half, omega + half * k1[0], alpha + half * k1[1], delta + half * k1[2], c
-            )
-            k3 = rates(
-                t_a + half, omega + half * k2[0], alpha + half * k2[1], delta + half * k2[2], c
-            )
-            k4 = rates(t_a + h, omega + h * k3[0], alpha + h * k3[1], delta + h * k3[2], c)
-            omega += sixth * (k1[0] + 2.0 * k2[0] + 2.0 * k3[0] + k4[0])
-            alpha += sixth * (k1[1] + 2.0 * k2[1] + 2.0 * k3[1] + k4[1])
-            delta += sixth * (k1[2] + 2.0 * k2[2] + 2.0 * k3[2] + k4[2])
-            delta = -limit if delta < -limit else min(delta, limit)
-        return np.array((omega, alpha, delta), dtype=np.float64)
-
-    def _advance_nonlinear(self, z: FloatArray, t_k: float, command: float) -> FloatArray:
-        """The reference path: rk4_step over LongitudinalModel.derivatives (numpy per stage)."""
-        from fairsep_sim.core.longitudinal import NO_INCREMENTS, AeroIncrements  # noqa: PLC0415
-
-        model = self._model
-        sequence = self.sequence
-        disturbance = sequence.disturbance
-        bolt_s = sequence.bolt_time_s
-        window_end_s = bolt_s + (disturbance.end_offset_s if disturbance is not None else 0.0)
-        actuator = self.actuator
-        h = self.substep_s
-        for i in range(self.substeps):
-            t_a = t_k + i * h
-            name = self._configuration_names[sequence.configuration_at(t_a) - 1]
-
-            def f(t: float, state: FloatArray, _name: str = name) -> FloatArray:
-                increments = NO_INCREMENTS
-                bolt_torque_nm = 0.0
-                if disturbance is not None and bolt_s < t < window_end_s:
-                    loads = disturbance.values(t - bolt_s)
-                    increments = AeroIncrements(
-                        delta_c_l=loads.delta_c_l,
-                        delta_c_d=loads.delta_c_d,
-                        delta_c_mz=loads.delta_c_mz,
-                    )
-                    bolt_torque_nm = loads.bolt_torque_nm
-                delta = float(state[6])
-                out: FloatArray = np.empty(7, dtype=np.float64)
-                out[:6] = model.derivatives(state[:6], delta, _name, increments, bolt_torque_nm)
-                out[6] = actuator.rate(delta, command)
-                return out
-
-            z = rk4_step(f, t_a, z, h)
-            z[6] = actuator.clip_position(float(z[6]))
-        return z
-
     # --- outputs ------------------------------------------------------------------------------
     def _event(self, phase: SeparationPhase, t_s: float) -> SeparationPhaseChange:
         since = t_s - self.sequence.bolt_time_s
@@ -637,7 +499,7 @@ class Simulation:
         loads = self.sequence.increments(t_s)
         z = self._z
         config = self.vehicle.configuration(self._configuration_names[configuration - 1])
-        if self._linear is not None:
+        if isinstance(self.plant, LinearPlant):
             op = self.operating_point
             alpha = float(z[1])
             state = VehicleStateData(
@@ -653,7 +515,7 @@ class Simulation:
                 delta_e_rad=float(z[2]),
                 configuration=configuration,
             )
-            factor = self._linear.factor(t_s)
+            factor = self.plant.factor(t_s)
             flat = (
                 tuple(float(v) for v in factor.ravel())
                 if factor is not None
