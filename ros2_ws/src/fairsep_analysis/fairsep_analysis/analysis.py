@@ -60,6 +60,7 @@ from fairsep_analysis.iss import EPS_GRID_1_S, interval_inputs, iss_bound
 from fairsep_common.bag.reader import FlightLog
 from fairsep_common.errors import FairsepError
 from fairsep_common.phases import PHASE_NAMES, SeparationPhase
+from fairsep_common.settling import SETTLING_BAND, settling_time
 from fairsep_common.trim_schedule import OperatingPoints
 
 __all__ = [
@@ -96,7 +97,7 @@ class AnalysisOptions:
         max_listed_violations: violation intervals listed in full (the count is always exact).
     """
 
-    settling_band: float = 0.02
+    settling_band: float = SETTLING_BAND
     decay_rel_tol: float = 1e-9
     decay_v_floor: float = 1e-20
     uncertainty_as_disturbance: bool = False
@@ -171,25 +172,15 @@ def _max_or_none(values: FloatArray) -> float | None:
 def _settling_time(
     t: FloatArray, deviation: FloatArray, t_from: float, band: float
 ) -> tuple[float | None, float | None]:
-    """(settling time after t_from, peak |deviation|) with the band relative to the peak.
+    """(settling time after t_from, peak |deviation|) by fairsep_common.settling (None: undefined).
 
     None when nothing is recorded after t_from or the last sample is still outside the band.
     """
-    after = t >= t_from
-    if not np.any(after):
-        return None, None
-    values = np.abs(deviation[after])
-    times = t[after]
-    finite = np.isfinite(values)
-    if not np.all(finite):
-        return None, None
-    peak = float(np.max(values))
-    if peak == 0.0:
-        return 0.0, 0.0
-    outside = np.nonzero(values > band * peak)[0]
-    if outside[-1] == values.size - 1:
-        return None, peak
-    return float(times[outside[-1] + 1] - t_from), peak
+    settled, peak = settling_time(t, deviation, t_from, band)
+    return (
+        None if math.isnan(settled) else float(settled),
+        None if math.isnan(peak) else float(peak),
+    )
 
 
 def _gain_set_arrays(gain_set: Any) -> dict[str, Any]:

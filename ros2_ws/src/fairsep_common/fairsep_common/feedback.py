@@ -1,9 +1,11 @@
-"""The switching state-feedback law u = K_j x with elevator saturation (paper eq. 15).
+"""The switching state-feedback gains K_j and their law u = sat(K_j x) (paper eq. 15).
 
-The same object runs, under :class:`fairsep_common.supervisor.SwitchingSupervisor`, in the
-controller node (and so in replay), in the ROS-free closed-loop simulation and in the batch
-simulator. It holds no state: the active mode j is an input, so the caller decides when to switch
-(at separation).
+The gains and the common Lyapunov function of a design, flown by
+:class:`fairsep_common.supervisor.SwitchingSupervisor` in the controller node (and so in replay),
+in the ROS-free closed-loop simulation and (its gains as arrays) in the batch simulator. The law
+itself is :mod:`fairsep_common.control_law`'s (:meth:`SwitchingStateFeedback.command` calls it).
+It holds no state: the active mode j is an input, so the caller decides when to switch (at
+separation).
 """
 
 from __future__ import annotations
@@ -14,6 +16,7 @@ from dataclasses import dataclass
 import numpy as np
 import numpy.typing as npt
 
+from fairsep_common.control_law import feedback, saturate
 from fairsep_common.design import Design
 from fairsep_common.errors import FairsepError
 
@@ -118,8 +121,20 @@ class SwitchingStateFeedback:
             raise FairsepError(f"state must have {self._n} entries, got {state.shape}")
         return state
 
+    def gain(self, mode_index: int) -> FloatArray:
+        """K_j of the 1-based mode j, shape (m, n) (read-only).
+
+        Raises:
+            FairsepError: unknown mode index.
+        """
+        if not 1 <= mode_index <= len(self._gains):
+            raise FairsepError(f"mode index {mode_index} outside 1..{len(self._gains)}")
+        gain = self._gains[mode_index - 1].view()
+        gain.setflags(write=False)
+        return gain
+
     def command(self, x: npt.ArrayLike, mode_index: int) -> ControlOutput:
-        """u = K_j x saturated at the limit.
+        """u = K_j x saturated at the limit (control_law.feedback and saturate per input).
 
         Args:
             x: state [omega_z (rad/s), alpha (rad)] (or the plant's state order).
@@ -131,41 +146,14 @@ class SwitchingStateFeedback:
         Raises:
             FairsepError: unknown mode index or wrong state size.
         """
-        if not 1 <= mode_index <= len(self._gains):
-            raise FairsepError(f"mode index {mode_index} outside 1..{len(self._gains)}")
-        raw = self._gains[mode_index - 1] @ self._state(x)
+        gain = self.gain(mode_index)
+        state = self._state(x)
+        raw = np.array([feedback(row, state) for row in gain], dtype=np.float64)
         if self.u_limit_rad is None:
             return ControlOutput(raw, raw.copy(), False)
-        clipped = np.clip(raw, -self.u_limit_rad, self.u_limit_rad)
+        limit = self.u_limit_rad
+        clipped = np.array([saturate(float(u), limit) for u in raw], dtype=np.float64)
         return ControlOutput(clipped, raw, bool(np.any(clipped != raw)))
-
-    def unsaturated_commands(self, x: npt.ArrayLike, mode_index: int) -> FloatArray:
-        """u = K_j x for N states at once (the rows of x), before saturation (vectorised command).
-
-        Each row's K_j x is evaluated as the sum K_j1 x_1 + K_j2 x_2 + ... in that order, the
-        sum :meth:`command` evaluates for one state and one input (numpy's dot of a gain row and
-        a state); tests check the two agree to the last bit.
-
-        Args:
-            x: states (N, n), each in the plant's state order [rad/s, rad].
-            mode_index: 1-based mode j.
-
-        Returns:
-            The commands (N, m) [rad].
-
-        Raises:
-            FairsepError: unknown mode index or wrong state size.
-        """
-        if not 1 <= mode_index <= len(self._gains):
-            raise FairsepError(f"mode index {mode_index} outside 1..{len(self._gains)}")
-        states = np.asarray(x, dtype=np.float64)
-        if states.ndim != 2 or states.shape[1] != self._n:
-            raise FairsepError(f"states must be N x {self._n}, got shape {states.shape}")
-        gain = self._gains[mode_index - 1]
-        raw: FloatArray = states[:, :1] * gain[:, 0]
-        for i in range(1, self._n):
-            raw = raw + states[:, i : i + 1] * gain[:, i]
-        return raw
 
     def lyapunov(self, x: npt.ArrayLike) -> float:
         """V = x^T P x of the common Lyapunov function [-] (nan for a law without P)."""

@@ -1,23 +1,23 @@
 """ROS-free switching supervisor: mode selection from separation phases, watchdog, trim offset.
 
-The controller node (and so the replay), the ROS-free closed-loop and batch simulations
-(``fairsep_sim.core.simulation.simulate_closed_loop``, ``fairsep_sim.core.linear_batch``), the
-disturbance calibration and the tests all use this one object, so the law that is flown is the
-law that is analysed. Per state it decides
+The controller node (and so the replay), the ROS-free closed-loop simulation
+(``fairsep_sim.core.simulation.simulate_closed_loop``, and so the Monte Carlo reference path), the
+disturbance calibration and the tests all use this one object. Per state it decides
 
     u = sat(u0_j + K_j (x - x0_j)),   j = 1 before the trigger phase, 2 from it on,
 
-where (x0_j, u0_j) is mode j's operating point the linear design is flown about
-(:class:`fairsep_common.trim_schedule.OperatingPoints`: fixed, zero for the linear scenarios and
-the paper's trim point per configuration; or scheduled, interpolated bilinearly at the state's
-Mach number and dynamic pressure from the nonlinear model's trim tables; gains and trim switch
-together, since the fairing's removal moves the trim) and sat clips to +/- u_limit. A state that is
-non-finite, out of range or stale is not fed to the law: the supervisor returns a *hold* (the last
-good command, or u0 if there was none) and says why.
+by :func:`fairsep_common.control_law.decide`, the law's one home (the batch simulator runs the
+same function compiled), where (x0_j, u0_j) is mode j's operating point the linear design is
+flown about (:class:`fairsep_common.trim_schedule.OperatingPoints`: fixed, zero for the linear
+scenarios and the paper's trim point per configuration; or scheduled, interpolated bilinearly at
+the state's Mach number and dynamic pressure from the nonlinear model's trim tables; gains and
+trim switch together, since the fairing's removal moves the trim) and sat clips to +/- u_limit.
+A state that is non-finite, out of range or stale (:func:`fairsep_common.control_law.state_fault`)
+is not fed to the law: the supervisor returns a *hold* (the last good command, or u0 if there was
+none) and says why.
 
 :meth:`SwitchingSupervisor.decide_batch` is the same decision for N runs that share one separation
-history (the batch simulator): the same mode, operating points, saturation and watchdog range
-checks, vectorised over the runs.
+history: the same mode, operating points, law and watchdog per run.
 """
 
 from __future__ import annotations
@@ -29,6 +29,15 @@ from typing import Protocol
 import numpy as np
 from numpy.typing import NDArray
 
+from fairsep_common.control_law import (
+    ALPHA_OUT_OF_RANGE,
+    NON_FINITE_CONDITION,
+    NON_FINITE_STATE,
+    OMEGA_OUT_OF_RANGE,
+    STALE_STATE,
+    decide,
+    state_fault,
+)
 from fairsep_common.phases import (
     DEFAULT_TRIGGER_PHASE,
     MODE_WITH_FAIRING,
@@ -45,27 +54,10 @@ LATERAL_PUSH_DONE = SeparationPhase.LATERAL_PUSH_DONE
 DEFAULT_U_LIMIT_RAD = math.radians(20.0)
 
 
-class ControlOutputLike(Protocol):
-    """What a feedback law returns for one state."""
-
-    @property
-    def u(self) -> NDArray[np.float64]: ...
-
-    @property
-    def u_unsaturated(self) -> NDArray[np.float64]: ...
-
-    @property
-    def saturated(self) -> bool: ...
-
-
 class FeedbackLaw(Protocol):
-    """u = sat(K_j x) and V = x^T P x (fairsep_common.feedback)."""
+    """The gains K_j and V = x^T P x of a switching law (fairsep_common.feedback)."""
 
-    def command(self, x: NDArray[np.float64], mode_index: int) -> ControlOutputLike: ...
-
-    def unsaturated_commands(
-        self, x: NDArray[np.float64], mode_index: int
-    ) -> NDArray[np.float64]: ...
+    def gain(self, mode_index: int) -> NDArray[np.float64]: ...
 
     def lyapunov(self, x: NDArray[np.float64]) -> float: ...
 
@@ -155,7 +147,7 @@ class SwitchingSupervisor:
     late_steps: int = 0
     _pending_switch: bool = False
     _last_step: int | None = None
-    _last_good_u: float | None = None
+    _last_good_u: float = math.nan
 
     def __post_init__(self) -> None:
         if not ARMED < self.trigger_phase <= LATERAL_PUSH_DONE:
@@ -235,21 +227,40 @@ class SwitchingSupervisor:
             return True
         return False
 
-    def _check(self, x: NDArray[np.float64], age_s: float | None, mach: float, q_pa: float) -> str:
-        if not all(map(math.isfinite, x.tolist())):  # np.all(np.isfinite(x)), without numpy
+    def _reason(self, fault: int, x: NDArray[np.float64], age_s: float | None) -> str:
+        """Why the watchdog rejected a state (``fault`` of control_law.state_fault), for humans."""
+        limits = self.limits
+        if fault == NON_FINITE_STATE:
             return "non-finite state"
-        if self._points.scheduled and not (math.isfinite(mach) and math.isfinite(q_pa)):
+        if fault == NON_FINITE_CONDITION:
             return "non-finite flight condition (mach, dynamic_pressure) for the trim schedule"
-        if abs(x[0]) > self.limits.max_abs_omega_z_rad_s:
+        if fault == OMEGA_OUT_OF_RANGE:
             return (
                 f"|omega_z| = {abs(x[0]):.3g} rad/s exceeds"
-                f" {self.limits.max_abs_omega_z_rad_s:.3g} rad/s"
+                f" {limits.max_abs_omega_z_rad_s:.3g} rad/s"
             )
-        if abs(x[1]) > self.limits.max_abs_alpha_rad:
-            return f"|alpha| = {abs(x[1]):.3g} rad exceeds {self.limits.max_abs_alpha_rad:.3g} rad"
-        if age_s is not None and age_s > self.limits.stale_limit_s:
-            return f"stale state: {age_s:.3g} s old (limit {self.limits.stale_limit_s:.3g} s)"
+        if fault == ALPHA_OUT_OF_RANGE:
+            return f"|alpha| = {abs(x[1]):.3g} rad exceeds {limits.max_abs_alpha_rad:.3g} rad"
+        if fault == STALE_STATE:
+            return f"stale state: {age_s:.3g} s old (limit {limits.stale_limit_s:.3g} s)"
         return ""
+
+    def _fault(self, x: NDArray[np.float64], age_s: float | None, mach: float, q_pa: float) -> int:
+        """control_law.state_fault of one state under this supervisor's watchdog."""
+        if x.shape != (2,):
+            raise SupervisorError(f"a state is [omega_z, alpha], got shape {x.shape}")
+        limits = self.limits
+        return state_fault(
+            float(x[0]),
+            float(x[1]),
+            mach,
+            q_pa,
+            self._points.scheduled,
+            limits.max_abs_omega_z_rad_s,
+            limits.max_abs_alpha_rad,
+            math.nan if age_s is None else age_s,
+            limits.stale_limit_s,
+        )
 
     def _count_step(self, step: int, stamp_s: float, age_s: float | None) -> bool:
         """Bookkeeping of one answered step (missed, late, pending switch); True if it switched."""
@@ -288,17 +299,13 @@ class SwitchingSupervisor:
         """
         x = np.asarray(x, dtype=float).reshape(-1)
         switched = self._count_step(step, stamp_s, age_s)
-        reason = self._check(x, age_s, mach, dynamic_pressure_pa)
+        fault = self._fault(x, age_s, mach, dynamic_pressure_pa)
         x0, u0 = self.operating_point(self.mode, mach, dynamic_pressure_pa)
-        if reason:
+        u, u_unsat = self._decide(x, x0, u0, fault, self._last_good_u)
+        if fault:
             self.rejected_states += 1
-            held = u0 if self._last_good_u is None else self._last_good_u
-            return Decision(held, held, self.mode, False, True, reason, math.nan, switched)
-        dx = x - x0
-        u_unsat = float(self.law.command(dx, self.mode).u_unsaturated[0]) + u0
-        u = u_unsat
-        if self.u_limit_rad is not None:
-            u = min(max(u_unsat, -self.u_limit_rad), self.u_limit_rad)
+            reason = self._reason(fault, x, age_s)
+            return Decision(u, u_unsat, self.mode, False, True, reason, math.nan, switched)
         self._last_good_u = u
         return Decision(
             u,
@@ -307,9 +314,31 @@ class SwitchingSupervisor:
             u != u_unsat,
             False,
             "",
-            self.law.lyapunov(dx),
+            self.law.lyapunov(x - x0),
             switched,
         )
+
+    def _decide(
+        self,
+        x: NDArray[np.float64],
+        x0: NDArray[np.float64],
+        u0: float,
+        fault: int,
+        last_good_u_rad: float,
+    ) -> tuple[float, float]:
+        """control_law.decide of one state in the current mode: (u, u unsaturated) [rad]."""
+        u, u_unsat = decide(
+            float(x[0]),
+            float(x[1]),
+            float(x0[0]),
+            float(x0[1]),
+            u0,
+            self.law.gain(self.mode)[0],
+            math.inf if self.u_limit_rad is None else self.u_limit_rad,
+            fault,
+            last_good_u_rad,
+        )
+        return float(u), float(u_unsat)
 
     def decide_batch(
         self,
@@ -343,46 +372,38 @@ class SwitchingSupervisor:
         """
         states = np.asarray(x, dtype=float)
         switched = self._count_step(step, stamp_s, None)
-        x0: NDArray[np.float64] | float
-        u0: NDArray[np.float64] | float
-        if self._points.scheduled:
-            if mach is None or dynamic_pressure_pa is None:
-                raise SupervisorError("a trim schedule needs the states' mach and dynamic pressure")
-            rows = [
-                self.operating_point(self.mode, float(m), float(q))
-                for m, q in zip(mach, dynamic_pressure_pa, strict=True)
-            ]
-            x0 = np.array([row[0] for row in rows], dtype=float)
-            u0 = np.array([row[1] for row in rows], dtype=float)
-        else:
-            x0, u0 = self.operating_point(self.mode)
-        limits = self.limits
-        with np.errstate(invalid="ignore", over="ignore"):
-            good = (
-                np.all(np.isfinite(states), axis=1)
-                & (np.abs(states[:, 0]) <= limits.max_abs_omega_z_rad_s)
-                & (np.abs(states[:, 1]) <= limits.max_abs_alpha_rad)
-            )
-            u_unsat = self.law.unsaturated_commands(states - x0, self.mode)[:, 0] + u0
-            if self._points.scheduled:
-                assert mach is not None and dynamic_pressure_pa is not None
-                good &= np.isfinite(mach) & np.isfinite(dynamic_pressure_pa)
-        u = u_unsat
-        if self.u_limit_rad is not None:
-            u = np.clip(u_unsat, -self.u_limit_rad, self.u_limit_rad)
-        last = (
-            np.full(len(states), math.nan)
-            if last_good_u_rad is None
-            else np.asarray(last_good_u_rad, dtype=float)
+        n_runs = len(states)
+        if self._points.scheduled and (mach is None or dynamic_pressure_pa is None):
+            raise SupervisorError("a trim schedule needs the states' mach and dynamic pressure")
+        machs = np.full(n_runs, math.nan) if mach is None else np.asarray(mach, dtype=float)
+        pressures = (
+            np.full(n_runs, math.nan)
+            if dynamic_pressure_pa is None
+            else np.asarray(dynamic_pressure_pa, dtype=float)
         )
-        held = np.where(np.isnan(last), u0, last)
-        self.rejected_states += int(np.count_nonzero(~good))
+        last = (
+            np.full(n_runs, math.nan)
+            if last_good_u_rad is None
+            else np.array(last_good_u_rad, dtype=float)
+        )
+        u = np.empty(n_runs)
+        u_unsat = np.empty(n_runs)
+        hold = np.zeros(n_runs, dtype=bool)
+        for run in range(n_runs):
+            m, q = float(machs[run]), float(pressures[run])
+            fault = self._fault(states[run], None, m, q)
+            x0, u0 = self.operating_point(self.mode, m, q)
+            u[run], u_unsat[run] = self._decide(states[run], x0, u0, fault, float(last[run]))
+            hold[run] = fault != 0
+            if not fault:
+                last[run] = u[run]
+        self.rejected_states += int(np.count_nonzero(hold))
         return BatchDecision(
-            delta_e_rad=np.where(good, u, held),
-            delta_e_unsaturated_rad=np.where(good, u_unsat, held),
+            delta_e_rad=u,
+            delta_e_unsaturated_rad=u_unsat,
             mode=self.mode,
-            saturated=good & (u != u_unsat),
-            hold=~good,
+            saturated=~hold & (u != u_unsat),
+            hold=hold,
             switched=switched,
-            last_good_u_rad=np.where(good, u, last),
+            last_good_u_rad=last,
         )

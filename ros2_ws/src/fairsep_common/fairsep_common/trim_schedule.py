@@ -16,8 +16,9 @@ Interpolation (:func:`interpolate`) is bilinear in (Mach, q) and clamped at the 
 flight condition outside the grid flies the nearest edge value (no extrapolation). At a grid
 node it returns the node's value to the last bit; a NaN coordinate flies the lowest edge (a
 non-finite state is refused by the supervisor's watchdog before the law is used). The formula,
-written in scalar floating-point operations that the compiled batch kernel repeats in the same
-order (fairsep_sim.core.batch_kernel, tested bit-equal), is::
+:func:`bracket` and :func:`bilinear`, is written once in scalar floating-point operations; the
+batch kernel (fairsep_sim.core.batch_kernel) compiles these two functions with numba, so both
+paths interpolate alike::
 
     v = (1 - s) ((1 - t) v[i, k] + t v[i+1, k]) + s ((1 - t) v[i, k+1] + t v[i+1, k+1])
 
@@ -96,7 +97,10 @@ def interpolate(
 def bilinear(
     table: FloatArray, mach_at: tuple[int, int, float], q_at: tuple[int, int, float]
 ) -> float:
-    """``table`` (n_mach x n_q) at the brackets (i0, i1, t) in Mach and (k0, k1, s) in q."""
+    """``table`` (n_mach x n_q) at the brackets (i0, i1, t) in Mach and (k0, k1, s) in q.
+
+    Plain scalar Python over an indexable table, so numba can compile it (the batch kernel does).
+    """
     i0, i1, t = mach_at
     k0, k1, s = q_at
     low = (1.0 - t) * table[i0, k0] + t * table[i1, k0]

@@ -1,4 +1,4 @@
-"""Switching state feedback u = sat(K_j x), V = x^T P x, and its vectorised forms."""
+"""The law u = sat(u0_j + K_j (x - x0_j)) with its hold, the gains K_j and V = x^T P x."""
 
 from __future__ import annotations
 
@@ -7,6 +7,7 @@ import math
 import numpy as np
 import pytest
 
+from fairsep_common import control_law
 from fairsep_common.design import Check, Design, SolverInfo
 from fairsep_common.errors import FairsepError
 from fairsep_common.feedback import SwitchingStateFeedback
@@ -77,17 +78,81 @@ def test_from_gains_flies_bare_gains_without_a_lyapunov_function() -> None:
         SwitchingStateFeedback.from_gains([[[math.nan, 1.0]]])
 
 
-def test_vectorised_commands_equal_single_commands_to_the_bit() -> None:
-    rng = np.random.default_rng(3)
+def test_gain_is_k_j_read_only() -> None:
     law = SwitchingStateFeedback(_design(), None)
-    states = rng.normal(size=(2000, 2)) * rng.uniform(1e-6, 1.0, size=(2000, 1))
-    for mode in (1, 2):
-        batch = law.unsaturated_commands(states, mode)
-        assert batch.shape == (2000, 1)
-        single = np.array([law.command(x, mode).u_unsaturated for x in states])
-        np.testing.assert_array_equal(batch, single)
-    with pytest.raises(FairsepError, match="N x 2"):
-        law.unsaturated_commands(states[:, :1], 1)
+    np.testing.assert_array_equal(law.gain(1), [[2.0, -1.0]])
+    np.testing.assert_array_equal(law.gain(2), [[0.5, 0.0]])
+    with pytest.raises(ValueError, match="read-only"):
+        law.gain(1)[0, 0] = 1.0
+    with pytest.raises(FairsepError, match="mode index"):
+        law.gain(3)
+
+
+def test_the_law_is_u0_plus_k_times_the_deviation_saturated() -> None:
+    gain = (2.0, -1.0)
+    u, u_unsat = control_law.decide(0.3, 0.25, 0.1, 0.05, 0.01, gain, 0.349, 0, math.nan)
+    assert u_unsat == (2.0 * (0.3 - 0.1) + -1.0 * (0.25 - 0.05)) + 0.01
+    assert u == u_unsat  # inside the limit
+    u, u_unsat = control_law.decide(1.0, 0.0, 0.0, 0.0, 0.0, gain, 0.349, 0, math.nan)
+    assert (u, u_unsat) == (0.349, 2.0)
+    u, u_unsat = control_law.decide(-1.0, 0.0, 0.0, 0.0, 0.0, gain, 0.349, 0, math.nan)
+    assert (u, u_unsat) == (-0.349, -2.0)
+    assert control_law.decide(1.0, 0.0, 0.0, 0.0, 0.0, gain, math.inf, 0, math.nan) == (2.0, 2.0)
+    # The sum runs in state order, as the node has always flown it (numpy's dot of a row).
+    rng = np.random.default_rng(3)
+    for row, x in zip(rng.normal(size=(500, 2)), rng.normal(size=(500, 2)), strict=True):
+        assert control_law.feedback(row, x) == float(row @ x)
+
+
+def test_a_rejected_state_holds_the_last_good_command_or_u0() -> None:
+    gain = (2.0, -1.0)
+    for fault in range(1, 6):
+        assert control_law.decide(0.1, 0.0, 0.0, 0.0, 0.02, gain, 0.3, fault, math.nan) == (
+            0.02,
+            0.02,
+        )
+        held = control_law.decide(0.1, 0.0, 0.0, 0.0, 0.02, gain, 0.3, fault, -0.07)
+        assert held == (-0.07, -0.07)
+
+
+def test_the_watchdog_names_the_first_fault() -> None:
+    def fault(
+        omega: float,
+        alpha: float,
+        mach: float = 5.6,
+        scheduled: bool = True,
+        age_s: float = math.nan,
+    ) -> int:
+        return control_law.state_fault(omega, alpha, mach, 1e5, scheduled, 3.0, 0.6, age_s, 0.05)
+
+    assert fault(0.1, 0.1) == control_law.ACCEPTED
+    assert fault(3.0, 0.6) == control_law.ACCEPTED  # the limits themselves are inside
+    assert fault(math.nan, 0.1) == control_law.NON_FINITE_STATE
+    assert fault(0.1, math.inf, mach=math.nan) == control_law.NON_FINITE_STATE
+    assert fault(0.1, 0.1, mach=math.nan) == control_law.NON_FINITE_CONDITION
+    assert fault(0.1, 0.1, mach=math.nan, scheduled=False) == control_law.ACCEPTED
+    assert fault(-3.5, 0.1) == control_law.OMEGA_OUT_OF_RANGE
+    assert fault(-3.5, 0.7) == control_law.OMEGA_OUT_OF_RANGE
+    assert fault(0.1, -0.7, age_s=1.0) == control_law.ALPHA_OUT_OF_RANGE
+    assert fault(0.1, 0.1, age_s=0.06) == control_law.STALE_STATE
+    assert fault(0.1, 0.1, age_s=0.05) == control_law.ACCEPTED
+
+
+def test_the_supervisor_flies_the_law_to_the_bit() -> None:
+    rng = np.random.default_rng(7)
+    supervisor = SwitchingSupervisor(
+        law=SwitchingStateFeedback(_design(), None),
+        x_trim=np.array([[0.0, 0.06], [0.0, 0.03]]),
+        u_trim_rad=np.array([-0.05, -0.004]),
+        u_limit_rad=0.1,
+    )
+    for step, x in enumerate(rng.normal(size=(300, 2)) * [0.05, 0.02]):
+        decision = supervisor.decide(x, step, 0.001 * step)
+        u, u_unsat = control_law.decide(x[0], x[1], 0.0, 0.06, -0.05, (2.0, -1.0), 0.1, 0, math.nan)
+        assert (decision.delta_e_rad, decision.delta_e_unsaturated_rad) == (u, u_unsat)
+        assert decision.saturated == (u != u_unsat)
+    with pytest.raises(SupervisorError, match="omega_z, alpha"):
+        supervisor.decide(np.zeros(3), 400, 0.4)
 
 
 def test_decide_batch_is_decide_per_row() -> None:

@@ -146,19 +146,8 @@ def test_at_is_interpolate_of_every_table_to_the_bit() -> None:
 class _Law:
     """u = K x with K = [1, 2] in every mode; V = |x|^2 (a stand-in for the certified law)."""
 
-    def command(self, x: np.ndarray, mode_index: int) -> object:
-        u = np.array([x[0] + 2.0 * x[1]])
-
-        class Output:
-            pass
-
-        out = Output()
-        out.u = out.u_unsaturated = u  # type: ignore[attr-defined]
-        out.saturated = False  # type: ignore[attr-defined]
-        return out
-
-    def unsaturated_commands(self, x: np.ndarray, mode_index: int) -> np.ndarray:
-        return (x[:, 0] + 2.0 * x[:, 1]).reshape(-1, 1)
+    def gain(self, mode_index: int) -> np.ndarray:
+        return np.array([[1.0, 2.0]])
 
     def lyapunov(self, x: np.ndarray) -> float:
         return float(x @ x)

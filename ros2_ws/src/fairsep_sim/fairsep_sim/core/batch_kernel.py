@@ -15,9 +15,10 @@ from typing import Any, Final, TypeVar, cast
 import numba
 import numpy as np
 import numpy.typing as npt
+from numba.extending import register_jitable
 from numba.np.unsafe.ndarray import to_fixed_tuple
 
-from fairsep_common import trim_schedule
+from fairsep_common import control_law, settling, trim_schedule
 from fairsep_sim.core.atmosphere import EARTH_RADIUS_M, STANDARD_GRAVITY_M_S2
 from fairsep_sim.core.kernel import (
     _BAD_ALTITUDE,
@@ -170,49 +171,28 @@ def sensor_noise(seed: int, step: int, channel: int) -> float:
     return value
 
 
-@_compiled
-def _settling(
-    values: FloatArray, n_states: int, first: int, period_s: float, t_from_s: float
-) -> float:
-    """fairsep_analysis's 2 % settling time of |values[first:n_states]| after t_from_s (NaN: None).
-
-    The same decisions as fairsep_sim.core.dispersion.settling_time_s on the same samples.
-    """
-    if first >= n_states:
-        return math.nan
-    peak = 0.0
-    for k in range(first, n_states):
-        v = values[k]
-        if not math.isfinite(v):
-            return math.nan
-        peak = max(peak, v)
-    if peak == 0.0:
-        return 0.0
-    band = 0.02 * peak
-    last = -1
-    for k in range(n_states - 1, first - 1, -1):
-        if values[k] > band:
-            last = k
-            break
-    if last == n_states - 1:
-        return math.nan
-    t_next: float = (last + 1) * period_s
-    return t_next - t_from_s
-
-
+# The law, the trim interpolation and the settling rule are fairsep_common's own source, compiled
+# here and inlined into the cached callers (no disk cache of their own): the batch path decides,
+# interpolates and measures exactly as the supervisor and analyze do.
 _bracket = numba.njit(inline="always")(trim_schedule.bracket)
-"""fairsep_common.trim_schedule.bracket: its own source compiled, inlined into the cached callers
-(no disk cache of its own), so the batch path brackets exactly as the supervisor does."""
+"""fairsep_common.trim_schedule.bracket, compiled."""
 
+_bilinear = numba.njit(inline="always")(trim_schedule.bilinear)
+"""fairsep_common.trim_schedule.bilinear, compiled."""
 
-@_inlined
-def _interpolate(  # noqa: PLR0917 (numba calls are positional)
-    table: FloatArray, i0: int, i1: int, t: float, k0: int, k1: int, s: float
-) -> float:
-    """fairsep_common.trim_schedule.interpolate's bilinear blend of one table."""
-    low: float = (1.0 - t) * table[i0, k0] + t * table[i1, k0]
-    high: float = (1.0 - t) * table[i0, k1] + t * table[i1, k1]
-    return (1.0 - s) * low + s * high
+for _helper in (control_law.feedback, control_law.saturate, control_law.held_command):
+    register_jitable(inline="always")(_helper)  # callable from compiled decide
+
+_state_fault = numba.njit(inline="always")(control_law.state_fault)
+"""fairsep_common.control_law.state_fault, compiled."""
+
+_law = numba.njit(inline="always")(control_law.decide)
+"""fairsep_common.control_law.decide, compiled."""
+
+_settling_time = numba.njit(inline="always")(settling.settling_time)
+"""fairsep_common.settling.settling_time, compiled."""
+
+_SETTLING_BAND: Final = settling.SETTLING_BAND
 
 
 @_inlined
@@ -233,32 +213,22 @@ def _decide(  # noqa: PLR0917 (numba calls are positional)
 ) -> tuple[float, int, int]:
     """SwitchingSupervisor.decide for one state: (command, saturated, hold).
 
-    The operating point (x0_j, u0_j) at (Mach, q) from the trim tables (a fixed point: 1 x 1
-    tables, empty grids, the node's value to the bit). Range checks (non-finite, |omega_z|,
-    |alpha|; a non-finite Mach or q when scheduled) reject the state: a hold of the last good
-    command (u0_j if none, ``last_good`` NaN); else u = sat(u0_j + K_j (x - x0_j)).
+    The operating point (x0_j, u0_j) at (Mach, q) from the trim tables as OperatingPoints.at
+    finds it (a fixed point: 1 x 1 tables, empty grids), the watchdog's range checks (a batch has
+    no clock: never stale) and the law, all by fairsep_common's functions.
     """
     j = mode - 1
-    i0, i1, t = _bracket(trim_mach, mach)
-    k0, k1, s = _bracket(trim_q, q_pa)
-    u0 = _interpolate(trim_u0[j], i0, i1, t, k0, k1, s)
-    x00 = _interpolate(trim_x0[j, :, :, 0], i0, i1, t, k0, k1, s)
-    x01 = _interpolate(trim_x0[j, :, :, 1], i0, i1, t, k0, k1, s)
-    condition_ok = trim_mach.shape[0] == 0 or (math.isfinite(mach) and math.isfinite(q_pa))
-    if not (
-        math.isfinite(omega)
-        and math.isfinite(alpha)
-        and abs(omega) <= limits[0]
-        and abs(alpha) <= limits[1]
-        and condition_ok
-    ):
-        held = u0 if math.isnan(last_good) else last_good
-        return held, 0, 1
-    dx0 = omega - x00
-    dx1 = alpha - x01
-    u_unsat = (gains[j, 0] * dx0 + gains[j, 1] * dx1) + u0
-    u = min(max(u_unsat, -u_limit), u_limit)
-    return u, 1 if u != u_unsat else 0, 0
+    mach_at = _bracket(trim_mach, mach)
+    q_at = _bracket(trim_q, q_pa)
+    u0 = _bilinear(trim_u0[j], mach_at, q_at)
+    x00 = _bilinear(trim_x0[j, :, :, 0], mach_at, q_at)
+    x01 = _bilinear(trim_x0[j, :, :, 1], mach_at, q_at)
+    scheduled = trim_mach.shape[0] != 0
+    fault = _state_fault(
+        omega, alpha, mach, q_pa, scheduled, limits[0], limits[1], math.nan, math.inf
+    )
+    u, u_unsat = _law(omega, alpha, x00, x01, u0, gains[j], u_limit, fault, last_good)
+    return u, 1 if u != u_unsat else 0, 0 if fault == control_law.ACCEPTED else 1
 
 
 @_compiled
@@ -655,6 +625,7 @@ def _fly_batch(  # noqa: PLR0917 (numba calls are positional; one loop)
     """
     n_runs = x0.shape[0]
     size = x0.shape[1]
+    times = np.empty(n_steps + 1)
     omega_buffer = np.empty(n_steps + 1)
     alpha_buffer = np.empty(n_steps + 1)
     x = np.empty(size)
@@ -732,9 +703,11 @@ def _fly_batch(  # noqa: PLR0917 (numba calls are positional; one loop)
                 density = air[0] * math.exp(-(x[4] - air[1]) / air[2])
                 q_pa = 0.5 * density * x[0] * x[0]
             # the flown point's alpha (OperatingPoints.at, as _decide interpolates it)
-            i0, i1, tm = _bracket(trim_mach, mach)
-            k0, k1, sq = _bracket(trim_q, q_pa)
-            alpha_dev = alpha - _interpolate(trim_x0[mode - 1, :, :, 1], i0, i1, tm, k0, k1, sq)
+            alpha0 = _bilinear(
+                trim_x0[mode - 1, :, :, 1], _bracket(trim_mach, mach), _bracket(trim_q, q_pa)
+            )
+            alpha_dev = alpha - alpha0
+            times[k] = t_k
             omega_buffer[k] = abs(omega)
             alpha_buffer[k] = alpha_dev
             if t_k >= t0:
@@ -821,12 +794,11 @@ def _fly_batch(  # noqa: PLR0917 (numba calls are positional; one loop)
         if switch_k < n_steps:
             switch_time = switch_k * period_s
             row[_M_SWITCH] = switch_time
-            row[_M_SETTLING] = _settling(omega_buffer, n_steps + 1, switch_k, period_s, switch_time)
-            for k in range(n_steps + 1):  # from switch_k on: the final mode's deviation
-                alpha_buffer[k] = abs(alpha_buffer[k])
-            row[_M_SETTLING_ALPHA] = _settling(
-                alpha_buffer, n_steps + 1, switch_k, period_s, switch_time
-            )
+            row[_M_SETTLING] = _settling_time(times, omega_buffer, switch_time, _SETTLING_BAND)[0]
+            # from switch_k on, alpha_buffer holds the final mode's deviation
+            row[_M_SETTLING_ALPHA] = _settling_time(
+                times, alpha_buffer, switch_time, _SETTLING_BAND
+            )[0]
         else:
             row[_M_SWITCH] = nan
             row[_M_SETTLING] = nan

@@ -50,13 +50,14 @@ from fairsep_common.errors import FairsepError
 from fairsep_common.feedback import SwitchingStateFeedback
 from fairsep_common.gains_file import load_gains_yaml
 from fairsep_common.phases import DEFAULT_TRIGGER_PHASE, MODE_WITHOUT_FAIRING, SeparationPhase
+from fairsep_common.settling import SETTLING_BAND, settling_time
 from fairsep_common.supervisor import DEFAULT_U_LIMIT_RAD, SwitchingSupervisor
 from fairsep_common.trim_schedule import OperatingPoints
 from fairsep_sim.core import batch_kernel
 from fairsep_sim.core.actuator import ElevatorActuator
 from fairsep_sim.core.batch_kernel import sensor_noise
 from fairsep_sim.core.errors import FairsepSimError
-from fairsep_sim.core.scenario import Scenario, UncertaintySpec, _read_yaml, load_scenario
+from fairsep_sim.core.scenario import Scenario, UncertaintySpec, load_scenario, read_data_file
 from fairsep_sim.core.separation import (
     TIME_TOLERANCE_S,
     DisturbanceProfile,
@@ -104,9 +105,6 @@ MODELS: Final = ("nonlinear", "linear")
 BOTH: Final = MODELS
 NONLINEAR: Final = ("nonlinear",)
 LINEAR: Final = ("linear",)
-
-#: The 2 % settling band of fairsep_analysis (``AnalysisOptions.settling_band``).
-SETTLING_BAND: Final = 0.02
 
 
 class DispersionError(FairsepSimError):
@@ -855,21 +853,8 @@ def _supervisor(prepared: _Prepared, trigger_phase: int) -> SwitchingSupervisor:
 
 # --- metrics -----------------------------------------------------------------------------------
 def settling_time_s(t_s: FloatArray, deviation: FloatArray, t_from_s: float) -> float:
-    """fairsep_analysis's 2 % settling time after t_from_s (NaN where it reports None)."""
-    after = t_s >= t_from_s
-    if not np.any(after):
-        return math.nan
-    values = np.abs(deviation[after])
-    times = t_s[after]
-    if not np.all(np.isfinite(values)):
-        return math.nan
-    peak = float(np.max(values))
-    if peak == 0.0:
-        return 0.0
-    outside = np.nonzero(values > SETTLING_BAND * peak)[0]
-    if outside[-1] == values.size - 1:
-        return math.nan
-    return float(times[outside[-1] + 1] - t_from_s)
+    """fairsep_common.settling's 2 % settling time after t_from_s (NaN where it is undefined)."""
+    return float(settling_time(t_s, deviation, t_from_s, SETTLING_BAND)[0])
 
 
 def _metrics(  # noqa: PLR0917 (the aligned arrays of one run)
@@ -1276,10 +1261,7 @@ def fly_batch(
     fail_value = np.zeros(n_good)
     fail_step = np.zeros(n_good, dtype=np.int64)
     law = SwitchingStateFeedback(prepared.design, None)
-    gains = np.array(
-        [np.asarray(law.unsaturated_commands(np.eye(2), j)).reshape(-1) for j in (1, 2)],
-        dtype=np.float64,
-    )
+    gains = np.array([law.gain(j)[0] for j in (1, 2)], dtype=np.float64)
     limits = _supervisor(prepared, case.trigger_phase).limits
     flyer = (
         batch_kernel.fly_linear_batch
@@ -1513,7 +1495,7 @@ def refly_parameters(
     scenario_path.write_text(
         yaml.safe_dump(
             scenario_document(
-                _read_yaml(case.scenario, "scenarios")[0],
+                read_data_file(case.scenario, "scenarios")[0],
                 scenario,
                 vehicle_spec,
                 prepared.duration_s,
