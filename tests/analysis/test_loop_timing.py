@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from rclpy.serialization import serialize_message
 
-from fairsep_analysis.analysis import _align_held
+from fairsep_analysis.alignment import align_held
 from fairsep_common.bag.latency import header_step
 from fairsep_msgs.msg import ElevatorCommand, VehicleState
 
@@ -24,7 +24,7 @@ def test_header_step_reads_the_step_after_any_frame_id(frame_id: str, step: int)
 def test_disturbance_in_force_is_the_newest_at_or_before_the_step() -> None:
     published = np.array([0, 100, 101, 150], dtype=np.int64)  # on change + keep-alive
     states = np.arange(-1, 160, dtype=np.int64)
-    index, found = _align_held(states, published)
+    index, found = align_held(states, published)
     assert not found[0]  # step -1: nothing published yet
     expected = np.searchsorted(published, states[1:], side="right") - 1
     assert np.array_equal(index[1:], expected)
