@@ -50,7 +50,7 @@ from fairsep_control.controller_node import ControllerNode
 from fairsep_control.core.synthesis import load_design_request, synthesize_request
 from fairsep_sim.core.scenario import load_scenario
 from fairsep_sim.core.simulation import Simulation, StepOutput, closed_loop_supervisor
-from fairsep_sim.simulator_node import SimulatorNode
+from fairsep_sim.simulator_messages import disturbance_msg, state_cdr
 
 HERE = Path(__file__).resolve().parent
 SCENARIO_EXE = (
@@ -108,12 +108,8 @@ def in_process(scenario_name: str, repeats: int) -> None:
     stamps = [time_msg(o.t_s) for o in outputs]
     parts = [stamp_parts(o.t_s) for o in outputs]
     phases = [int(sim.sequence.phase_at(o.t_s)) for o in outputs]
-    state_us = median_us(
-        lambda k: SimulatorNode._state_cdr(outputs[k], *parts[k], phases[k]), repeats
-    )
-    disturbance_us = median_us(
-        lambda k: SimulatorNode._disturbance_msg(outputs[k], stamps[k]), repeats
-    )
+    state_us = median_us(lambda k: state_cdr(outputs[k], *parts[k], phases[k]), repeats)
+    disturbance_us = median_us(lambda k: disturbance_msg(outputs[k], stamps[k]), repeats)
     design = synthesize_request(load_design_request("default"))
     supervisor = closed_loop_supervisor(sim, design)
     for event in (e for o in outputs for e in o.events):
@@ -130,10 +126,7 @@ def in_process(scenario_name: str, repeats: int) -> None:
         repeats,
     )
     node = stand_in_controller(supervisor, design.id)
-    messages = [
-        SimulatorNode._state_cdr(o, *p, phase)
-        for o, p, phase in zip(outputs, parts, phases, strict=True)
-    ]
+    messages = [state_cdr(o, *p, phase) for o, p, phase in zip(outputs, parts, phases, strict=True)]
     # One publisher, no sequence numbers (the same state is answered repeatedly): the guards'
     # identity and phase checks run, the sequence check does not.
     info = {"publisher_gid": {"data": b"\x01" * 16}, "publication_sequence_number": None}

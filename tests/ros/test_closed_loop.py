@@ -98,7 +98,7 @@ def test_loop_in_one_process_switches_at_separation(ros: RosTestEnv, gains_file:
 
     n_steps = simulator.sim.n_steps
     assert sorted(states) == list(range(n_steps + 1))
-    assert simulator.missed_commands == 0 and simulator.handshake_timeouts == 0
+    assert simulator.stats.missed_commands == 0 and simulator.stats.handshake_timeouts == 0
     assert gain_sets and gain_sets[-1].id == controller.design.id
     bolt = [e for e in events if e.phase == SeparationEvent.BOLT_FIRED]
     assert len(bolt) == 1

@@ -197,7 +197,7 @@ def test_the_raw_state_the_simulator_publishes_is_the_vehicle_state_of_its_step(
     from fairsep_msgs.msg import VehicleState  # noqa: PLC0415
     from fairsep_sim.core.scenario import load_scenario  # noqa: PLC0415
     from fairsep_sim.core.simulation import Simulation  # noqa: PLC0415
-    from fairsep_sim.simulator_node import SimulatorNode  # noqa: PLC0415
+    from fairsep_sim.simulator_messages import state_cdr  # noqa: PLC0415
 
     sim = Simulation(load_scenario("separation-nonlinear"), separation_time_s=0.05)
     outputs = [sim.reset()]
@@ -205,7 +205,7 @@ def test_the_raw_state_the_simulator_publishes_is_the_vehicle_state_of_its_step(
     assert {o.state.configuration for o in outputs} == {1, 2}
     for output in outputs:
         phase = output.step % 6
-        raw = SimulatorNode._state_cdr(output, *stamp_parts(output.t_s), phase)
+        raw = state_cdr(output, *stamp_parts(output.t_s), phase)
         state = output.state
         fresh = VehicleState()
         fresh.header.stamp = time_msg(output.t_s)
@@ -224,4 +224,4 @@ def test_the_raw_state_the_simulator_publishes_is_the_vehicle_state_of_its_step(
         fresh.configuration = state.configuration
         fresh.separation_phase = phase
         assert deserialize_message(raw, VehicleState) == fresh
-        assert SimulatorNode._state_cdr(output, *stamp_parts(output.t_s), phase) == raw
+        assert state_cdr(output, *stamp_parts(output.t_s), phase) == raw

@@ -52,7 +52,7 @@ def test_controller_that_leaves_the_graph_ends_the_run_at_once(
     assert time.monotonic() - left < 5.0
     assert simulator.exit_code == EXIT_INCOMPLETE
     assert simulator.current is not None and simulator.current.step < simulator.sim.n_steps
-    assert simulator.missed_commands == 0  # ended at the first overdue command, not per step
+    assert simulator.stats.missed_commands == 0  # ended at the first overdue command, not per step
 
 
 def test_silent_controller_ends_the_run_within_departure_timeout_with_one_warning(

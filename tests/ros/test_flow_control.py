@@ -195,13 +195,13 @@ def test_the_run_ends_only_once_the_recorder_has_the_last_state(
         timeout_s=120.0,
         what="the last command, and the loop waiting for the recorder",
     )
-    assert simulator.flow_control is True and held
+    assert simulator.flow.active is True and held
     waited_from = time.monotonic()
     ros.spin_for(0.5)
     assert simulator.phase is Phase.AWAITING_RECORDER  # still: nothing else ends the wait
     released_at = time.monotonic()
     progress.publish(Clock(clock=held[0].header.stamp))
     ros.spin_until(lambda: simulator.phase is Phase.DONE, timeout_s=10.0, what="the run's end")
-    assert simulator.exit_code == 0 and simulator.recorder_timeouts == 0
+    assert simulator.exit_code == 0 and simulator.flow.timeouts == 0
     # The final wait began before waited_from and ended after released_at: it is counted.
-    assert simulator.recorder_wait_s >= released_at - waited_from
+    assert simulator.flow.wait_s >= released_at - waited_from

@@ -1,0 +1,57 @@
+"""Who the simulator waits for before the first step: the loop's topics a recorder must hear.
+
+The run starts once the controller is discovered (a subscriber of the state, a publisher of the
+command) and, with ``wait_for_subscriber_node``, once that node (the recorder's subscriber node)
+subscribes to every topic of the loop, so the bag holds the run from its first step.
+"""
+
+from __future__ import annotations
+
+from rclpy.node import Node, NodeNameNonExistentError
+
+from fairsep_common.ros.topics import (
+    AERO_DISTURBANCE_TOPIC,
+    CLOCK_TOPIC,
+    CONTROLLER_STATUS_TOPIC,
+    DIAGNOSTICS_TOPIC,
+    ELEVATOR_COMMAND_TOPIC,
+    GAIN_SET_TOPIC,
+    SEPARATION_TOPIC,
+    STATE_TOPIC,
+)
+
+__all__ = ["LOOP_TOPICS", "subscribes_to_loop"]
+
+#: Topics a recorder must subscribe to before the run starts (``wait_for_subscriber_node``).
+LOOP_TOPICS = frozenset(
+    {
+        STATE_TOPIC,
+        AERO_DISTURBANCE_TOPIC,
+        SEPARATION_TOPIC,
+        CLOCK_TOPIC,
+        ELEVATOR_COMMAND_TOPIC,
+        CONTROLLER_STATUS_TOPIC,
+        GAIN_SET_TOPIC,
+        DIAGNOSTICS_TOPIC,
+    }
+)
+
+
+def subscribes_to_loop(node: Node, node_name: str) -> bool:
+    """True once ``node_name`` (``[namespace/]name``) subscribes to every topic of the loop.
+
+    Seen through ``node``'s view of the ROS graph; False while ``node_name`` is undiscovered.
+    """
+    namespace = "/"
+    if "/" in node_name.strip("/"):
+        namespace, node_name = node_name.rsplit("/", 1)
+    try:
+        topics = {
+            name
+            for name, _types in node.get_subscriber_names_and_types_by_node(
+                node_name.strip("/"), namespace or "/"
+            )
+        }
+    except NodeNameNonExistentError:  # the node has not been discovered yet
+        return False
+    return topics >= LOOP_TOPICS
