@@ -311,7 +311,7 @@ def _recorded_trim_parameters(gain_set: Any) -> dict[str, object]:
 
 def start_controller(log: FlightLog, gains: str) -> subprocess.Popen[str]:
     """Start the installed controller with the recorded operating points and ``gains``."""
-    from fairsep_bringup.scenario_cli import executable, ros_args  # noqa: PLC0415 - ament index
+    from fairsep_bringup.node_processes import executable, ros_args  # noqa: PLC0415 - ament index
 
     gain_set = log.gain_sets[-1] if log.gain_sets else None
     # The replay node stands in for the simulator: the controller trusts its publishers.

@@ -7,7 +7,8 @@ import argparse
 
 import pytest
 
-from fairsep_bringup.scenario_cli import node_parameter, parser, ros_args
+from fairsep_bringup.node_processes import ros_args
+from fairsep_bringup.scenario_cli import node_parameter, parser
 
 
 def test_node_parameters_are_parsed_as_yaml() -> None:

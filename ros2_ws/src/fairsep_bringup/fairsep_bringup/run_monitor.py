@@ -1,0 +1,135 @@
+"""Following a run over ROS: the recorder's and the simulator's latched run status topics."""
+
+from __future__ import annotations
+
+import math
+import threading
+import time
+
+import rclpy
+from diagnostic_msgs.msg import DiagnosticArray
+from rclpy._rclpy_pybind11 import RCLError
+from rclpy.context import Context
+from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
+from rclpy.node import Node
+from rclpy.signals import SignalHandlerOptions
+
+from fairsep_bringup.deferred_interrupts import interrupt_pending, interrupts_deferred
+from fairsep_bringup.node_processes import Child
+from fairsep_common.ros.topics import RECORDER_STATUS_TOPIC, SIMULATOR_STATUS_TOPIC, run_status_qos
+
+__all__ = ["RunMonitor", "follow_simulator", "progress_bar"]
+
+
+class RunMonitor:
+    """Follows the run over ROS: the recorder's and the simulator's latched status topics.
+
+    A node of its own (own Context, spun in a daemon thread) subscribes to
+    ``RECORDER_STATUS_TOPIC`` (which topics the recorder has matched) and
+    ``SIMULATOR_STATUS_TOPIC`` (step, sim time, real-time factor, done).
+    """
+
+    def __init__(self) -> None:
+        self._context = Context()
+        rclpy.init(context=self._context, signal_handler_options=SignalHandlerOptions.NO)
+        self._node = Node("_scenario_monitor", context=self._context, enable_rosout=False)
+        self._changed = threading.Condition()
+        self.matched: set[str] = set()
+        self.simulator: dict[str, str] = {}
+        self._node.create_subscription(
+            DiagnosticArray, RECORDER_STATUS_TOPIC, self._on_recorder, run_status_qos()
+        )
+        self._node.create_subscription(
+            DiagnosticArray, SIMULATOR_STATUS_TOPIC, self._on_simulator, run_status_qos()
+        )
+        self._executor = SingleThreadedExecutor(context=self._context)
+        self._executor.add_node(self._node)
+        self._thread = threading.Thread(target=self._spin, name="scenario-monitor", daemon=True)
+        self._thread.start()
+
+    def _spin(self) -> None:
+        try:
+            while self._context.ok():
+                self._executor.spin_once(timeout_sec=0.1)
+        except (ExternalShutdownException, RCLError):
+            pass
+
+    @staticmethod
+    def _values(message: DiagnosticArray) -> dict[str, str]:
+        return {kv.key: kv.value for status in message.status for kv in status.values}
+
+    def _on_recorder(self, message: DiagnosticArray) -> None:
+        matched = self._values(message).get("matched", "")
+        with self._changed:
+            self.matched = {topic for topic in matched.split(",") if topic}
+            self._changed.notify_all()
+
+    def _on_simulator(self, message: DiagnosticArray) -> None:
+        with self._changed:
+            self.simulator = self._values(message)
+            self._changed.notify_all()
+
+    def wait_for_matches(self, topics: set[str], timeout_s: float, child: Child) -> set[str]:
+        """Wait until the recorder reports every topic matched (or timeout / its exit)."""
+        deadline = time.monotonic() + timeout_s
+        with interrupts_deferred(), self._changed:
+            while not topics <= self.matched and not interrupt_pending():
+                remaining = deadline - time.monotonic()
+                if remaining <= 0.0 or child.process.poll() is not None:
+                    break
+                self._changed.wait(min(remaining, 0.1))
+            return topics - self.matched
+
+    def wait_for_status(self, timeout_s: float, after: dict[str, str] | None) -> dict[str, str]:
+        """The simulator's newest status, waiting up to ``timeout_s`` for one newer than after."""
+        deadline = time.monotonic() + timeout_s
+        with interrupts_deferred(), self._changed:
+            while (
+                self.simulator == (after or {})
+                and time.monotonic() < deadline
+                and not interrupt_pending()
+            ):
+                self._changed.wait(max(0.0, min(deadline - time.monotonic(), 0.1)))
+            return dict(self.simulator)
+
+    def close(self) -> None:
+        """Stop spinning and shut the monitor's context down."""
+        if self._context.ok():
+            self._context.try_shutdown()
+        self._thread.join(2.0)
+        self._executor.shutdown()
+        self._node.destroy_node()
+
+
+def progress_bar(fraction: float, width: int = 30) -> str:
+    """A text progress bar."""
+    filled = max(0, min(width, round(fraction * width)))
+    return "[" + "#" * filled + "-" * (width - filled) + "]"
+
+
+def follow_simulator(
+    child: Child, monitor: RunMonitor, interactive: bool
+) -> tuple[float, dict[str, str]]:
+    """Draw progress from the simulator's status until it exits.
+
+    Returns its final real-time factor (NaN when it ended without reporting ``done``) and its
+    last status values (with ``done``: the loop figures, see :func:`loop_figures`).
+    """
+    status: dict[str, str] = {}
+    while True:
+        exited = child.process.poll() is not None
+        newer = monitor.wait_for_status(2.0 if exited else 0.5, status)
+        if newer != status and newer:
+            status = newer
+            fraction = int(status["step"]) / max(int(status["n_steps"]), 1)
+            text = (
+                f"{progress_bar(fraction)} sim t = {float(status['sim_time_s']):7.3f} s"
+                f"  real-time factor {float(status['real_time_factor']):.2f}"
+            )
+            print("\r" + text if interactive else text, end="" if interactive else "\n", flush=True)
+        if exited and (status.get("done") == "true" or newer == status):
+            break
+    if interactive:
+        print()
+    done = status.get("done") == "true"
+    return (float(status["real_time_factor"]) if done else math.nan), status
