@@ -1,4 +1,4 @@
-"""The composed layout (fairsep_bringup.flight) over real DDS, against the processes layout.
+"""The composed layout (fairsep_bringup.composed_flight) on real DDS, against the processes one.
 
 Simulator and controller in one ``flight`` process, stepped by one fused hot loop; the recorder a
 process of its own. The lockstep flight must be the processes layout's flight, byte for byte;

@@ -22,7 +22,7 @@ setup(
     license="Apache-2.0",
     entry_points={
         "console_scripts": [
-            "flight = fairsep_bringup.flight:main",
+            "flight = fairsep_bringup.composed_flight:main",
             "recorder = fairsep_bringup.recorder_node:main",
             "recover-bag = fairsep_bringup.recover_bag:main",
             "replay = fairsep_bringup.replay_node:main",

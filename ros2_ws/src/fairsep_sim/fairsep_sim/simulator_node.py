@@ -405,10 +405,11 @@ class SimulatorNode(Node):
         Args:
             loop: the hot loop of this node (its executor serves the housekeeping).
             peers: hot subscriptions of nodes hosted in the same process (the composed layout,
-                fairsep_bringup.flight: the controller's separation and state). They are pumped
-                before this node's own in the same take / wait: the state this node publishes is
-                delivered to them inside ``publish`` (same DDS participant), their callbacks run
-                here and publish the command, which this node then takes without a wake-up.
+                fairsep_bringup.composed_flight: the controller's separation and state). They are
+                pumped before this node's own in the same take / wait: the state this node
+                publishes is delivered to them inside ``publish`` (same DDS participant), their
+                callbacks run here and publish the command, which this node then takes without a
+                wake-up.
         """
         if self.phase is Phase.WAITING_FOR_PEERS:
             loop.executor.spin_once(timeout_sec=0.01)  # the 10 ms timer starts the run
