@@ -23,12 +23,12 @@ RTPS writer GUIDs, tampered payloads). Those need DDS Security (authentication, 
 signed/encrypted payloads), which the pinned Fast DDS wheel is built without.
 
 Per message the guards cost a bytes comparison and a few integer comparisons; the ROS graph is
-consulted only for a publisher not seen before.
+consulted only for a publisher not seen before (and, while its node is not named yet, at most
+every DISCOVERY_POLL_S for it).
 """
 
 from __future__ import annotations
 
-import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from enum import Enum
@@ -43,6 +43,7 @@ from fairsep_common.phases import (
 __all__ = [
     "DEFAULT_DISCOVERY_GRACE_S",
     "DEFAULT_HANDOVER_SILENCE_S",
+    "UNNAMED",
     "PhaseGuard",
     "SequenceTracker",
     "SourceCheck",
@@ -58,17 +59,20 @@ MAX_CACHED_OWNERS = 1024
 #: (a restart whose old endpoint has not left the graph yet, e.g. after SIGKILL) [s].
 DEFAULT_HANDOVER_SILENCE_S = 1.0
 
-#: A publisher the ROS graph does not list yet may be a peer whose endpoint information has not
-#: arrived: DDS matches endpoints and delivers data before the node-name mapping (the
-#: ``ros_discovery_info`` topic) reaches the graph cache, a race seen under load (a lockstep run
-#: ended "a second source of /fairsep/elevator_cmd" on its first command). While the guard may pair,
-#: such a publisher's owner is looked up again for up to this long before it is judged [s].
+#: A publisher whose node the ROS graph has not named yet (not listed, or listed under rclpy's
+#: placeholder name) may be a peer whose endpoint information has not arrived: DDS matches
+#: endpoints and delivers data before the node-name mapping (the ``ros_discovery_info`` topic)
+#: reaches the graph cache, a race seen whenever peers start as separate processes. While the
+#: guard may pair, such a publisher's messages are *pending* (judgement held, the graph asked
+#: again on its later messages) for up to this long after its first one; then it is judged [s].
 DEFAULT_DISCOVERY_GRACE_S = 2.0
-#: Time between two graph lookups during the discovery grace [s].
+#: Least time between two graph lookups of one pending publisher [s].
 DISCOVERY_POLL_S = 0.005
-#: Distinct publishers granted the discovery grace per guard (bounds the stall a flood of
-#: unlisted endpoints can cause to a few grace periods).
+#: Distinct publishers granted the discovery grace per guard (a flood of unnamed endpoints is
+#: judged foreign beyond these).
 MAX_GRACED_PUBLISHERS = 4
+#: What an owner lookup returns for an endpoint the graph lists but whose node it has not named.
+UNNAMED = ""
 
 ARMED = int(SeparationPhase.ARMED)
 LATERAL_PUSH_DONE = int(SeparationPhase.LATERAL_PUSH_DONE)
@@ -80,6 +84,8 @@ class Verdict(Enum):
     ACCEPTED = "accepted"
     FOREIGN = "foreign"
     OUT_OF_ORDER = "out of order"
+    #: Not judged yet: the publisher's node is not named by the graph yet (discovery grace).
+    PENDING = "pending"
 
 
 def format_gid(gid: bytes | None) -> str:
@@ -92,7 +98,8 @@ class SourceCheck:
     """A guard's answer: the verdict, why, and whether to log it (first time for this source).
 
     Attributes:
-        verdict: accepted, foreign or out of order.
+        verdict: accepted, foreign, out of order, or pending (ask again with a later message:
+            keep the message and pass it again, or drop it).
         reason: empty when accepted (and not a new pairing); else one line naming the source.
         first: first message with this verdict from this publisher (log it once, not per step).
         paired: the message (re)paired the guard with a new endpoint of the peer.
@@ -115,7 +122,8 @@ _ACCEPTED = SourceCheck(Verdict.ACCEPTED)
 
 
 #: Looks a publisher GID up in the ROS graph: the owning node's fully qualified name
-#: (``/simulator``), or None if the graph does not (or no longer) list that endpoint.
+#: (``/simulator``), UNNAMED if the graph lists the endpoint without its node's name yet, or None
+#: if the graph does not (or no longer) list that endpoint.
 OwnerLookup = Callable[[bytes], str | None]
 
 
@@ -134,14 +142,14 @@ class SourceGuard:
         owner_of: graph lookup GID -> owning node's fully qualified name (None: not listed).
         handover_silence_s: a pinned publisher silent this long may be replaced by a new
             endpoint of the peer node [s].
-        discovery_grace_s: how long a publisher the graph does not list yet is looked up again
-            before it is judged, while the guard may (re)pair [s]; 0 = judge at once.
-        clock / sleep: the monotonic clock and the sleep of the discovery grace (injectable for
-            tests).
+        discovery_grace_s: how long the messages of a publisher whose node the graph has not
+            named yet are pending (not judged; the graph asked again on later ones), while the
+            guard may (re)pair [s]; 0 = judge at once. Never a wait: ``check`` returns at once.
 
     Attributes:
         foreign: messages refused from a publisher other than the peer's.
         out_of_order: messages refused because their sequence number did not increase.
+        pending: messages answered PENDING (the discovery grace).
         gaps: messages of the peer skipped (sequence gaps: sent, never received).
         pairings: how often a (new) peer publisher was adopted (1 after the first message).
     """
@@ -151,10 +159,9 @@ class SourceGuard:
     owner_of: OwnerLookup
     handover_silence_s: float = DEFAULT_HANDOVER_SILENCE_S
     discovery_grace_s: float = DEFAULT_DISCOVERY_GRACE_S
-    clock: Callable[[], float] = time.monotonic
-    sleep: Callable[[float], None] = time.sleep
     foreign: int = 0
     out_of_order: int = 0
+    pending: int = 0
     gaps: int = 0
     pairings: int = 0
     _pinned: bytes | None = None
@@ -162,7 +169,8 @@ class SourceGuard:
     _last_accepted_s: float = 0.0
     _reported: set[tuple[bytes | None, Verdict]] = field(default_factory=set)
     _owners: dict[bytes, str] = field(default_factory=dict)
-    _graced: set[bytes] = field(default_factory=set)
+    _grace_until: dict[bytes, float] = field(default_factory=dict)
+    _next_lookup: dict[bytes, float] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
         self.peer_node = _qualified(self.peer_node) if self.peer_node else ""
@@ -211,10 +219,24 @@ class SourceGuard:
         if gid is None:
             self.foreign += 1
             return self._refuse(gid, Verdict.FOREIGN, "no publisher identity in the message info")
-        owner = self._owner(gid, may_pair=self._may_pair(now_s))
+        owner = self._owner(gid, now_s)
+        if self.peer_node and not owner and self._in_grace(gid, now_s):
+            self.pending += 1
+            return self._refuse(
+                gid,
+                Verdict.PENDING,
+                f"{format_gid(gid)}: its node is not named by the ROS graph yet; its messages"
+                f" are not judged for up to {self.discovery_grace_s:g} s",
+            )
         if self.peer_node and owner != self.peer_node:
             self.foreign += 1
-            who = f"node {owner}" if owner else "a publisher not (yet) in the ROS graph"
+            who = (
+                f"node {owner}"
+                if owner
+                else "a publisher whose node the ROS graph does not name"
+                if owner == UNNAMED
+                else "a publisher not (yet) in the ROS graph"
+            )
             return self._refuse(
                 gid, Verdict.FOREIGN, f"from {who}, not {self.peer_node} ({format_gid(gid)})"
             )
@@ -244,38 +266,45 @@ class SourceGuard:
 
     def _may_pair(self, now_s: float) -> bool:
         """True when a new endpoint of the peer would be adopted (none pinned, or it left or
-        fell silent): only then is an unlisted publisher worth the discovery grace."""
+        fell silent): only then is an unnamed publisher worth the discovery grace."""
         if self._pinned is None:
             return True
         if now_s - self._last_accepted_s >= self.handover_silence_s:
             return True
         return self.owner_of(self._pinned) is None
 
-    def _owner(self, gid: bytes, may_pair: bool = False) -> str | None:
-        """The graph's owner of ``gid``, cached once known (an endpoint never changes owner).
+    def _in_grace(self, gid: bytes, now_s: float) -> bool:
+        """True while ``gid``'s messages are pending: its grace began (at its first message, if
+        the guard could pair then and fewer than MAX_GRACED_PUBLISHERS had one) and has not
+        run out."""
+        deadline = self._grace_until.get(gid)
+        if deadline is None:
+            if (
+                self.discovery_grace_s <= 0.0
+                or len(self._grace_until) >= MAX_GRACED_PUBLISHERS
+                or not self._may_pair(now_s)
+            ):
+                return False
+            deadline = self._grace_until[gid] = now_s + self.discovery_grace_s
+        return now_s < deadline
 
-        With a peer named and ``may_pair``, a publisher the graph does not list yet is looked
-        up again for up to ``discovery_grace_s`` (once per publisher, for at most
-        MAX_GRACED_PUBLISHERS publishers): its node-name mapping may still be on its way.
+    def _owner(self, gid: bytes, now_s: float) -> str | None:
+        """The graph's owner of ``gid``, cached once named (an endpoint never changes owner).
+
+        A pending publisher's owner is looked up at most every DISCOVERY_POLL_S (a pending
+        message costs no graph query in between).
         """
         owner = self._owners.get(gid)
-        if owner is None:
-            owner = self.owner_of(gid)
-            if (
-                owner is None
-                and may_pair
-                and self.peer_node
-                and self.discovery_grace_s > 0.0
-                and gid not in self._graced
-                and len(self._graced) < MAX_GRACED_PUBLISHERS
-            ):
-                self._graced.add(gid)
-                deadline = self.clock() + self.discovery_grace_s
-                while owner is None and self.clock() < deadline:
-                    self.sleep(DISCOVERY_POLL_S)
-                    owner = self.owner_of(gid)
-            if owner is not None and len(self._owners) < MAX_CACHED_OWNERS:
+        if owner is not None:
+            return owner
+        if gid in self._grace_until and now_s < self._next_lookup.get(gid, 0.0):
+            return None
+        owner = self.owner_of(gid)
+        if owner:
+            if len(self._owners) < MAX_CACHED_OWNERS:
                 self._owners[gid] = owner
+        elif gid in self._grace_until:
+            self._next_lookup[gid] = now_s + DISCOVERY_POLL_S
         return owner
 
     def _refuse(self, gid: bytes | None, verdict: Verdict, why: str) -> SourceCheck:
@@ -283,7 +312,8 @@ class SourceGuard:
         first = key not in self._reported
         if first:
             self._reported.add(key)
-        reason = f"{self.topic}: refused {verdict.value}: {why}"
+        done = "holding" if verdict is Verdict.PENDING else f"refused {verdict.value}"
+        reason = f"{self.topic}: {done}: {why}"
         return SourceCheck(verdict, reason=reason, first=first)
 
 

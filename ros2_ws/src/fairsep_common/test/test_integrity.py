@@ -7,7 +7,9 @@ from collections.abc import Callable
 
 from fairsep_common.integrity import (
     DEFAULT_DISCOVERY_GRACE_S,
+    DISCOVERY_POLL_S,
     MAX_GRACED_PUBLISHERS,
+    UNNAMED,
     PhaseGuard,
     SequenceTracker,
     SourceGuard,
@@ -25,27 +27,9 @@ SIM_RESTARTED = b"\x01" * 15 + b"\x04"
 ATTACKER = b"\x02" * 15 + b"\x03"
 
 
-class FakeTime:
-    """A monotonic clock that only the guard's sleeps advance (no real waiting in tests)."""
-
-    def __init__(self) -> None:
-        self.now_s = 0.0
-        self.slept_s = 0.0
-
-    def clock(self) -> float:
-        return self.now_s
-
-    def sleep(self, seconds: float) -> None:
-        self.now_s += seconds
-        self.slept_s += seconds
-
-
-def _guard(
-    graph: dict[bytes, str] | Callable[[bytes], str | None], fake: FakeTime | None = None
-) -> SourceGuard:
-    fake = fake or FakeTime()
+def _guard(graph: dict[bytes, str] | Callable[[bytes], str | None]) -> SourceGuard:
     owner_of = graph.get if isinstance(graph, dict) else graph
-    return SourceGuard("/fairsep/state", "simulator", owner_of, clock=fake.clock, sleep=fake.sleep)
+    return SourceGuard("/fairsep/state", "simulator", owner_of)
 
 
 def test_pairs_with_the_peer_and_refuses_a_foreign_publisher_counting_and_reporting_once() -> None:
@@ -61,52 +45,74 @@ def test_pairs_with_the_peer_and_refuses_a_foreign_publisher_counting_and_report
     assert guard.check(SIM, 2, 0.0).accepted  # the peer is unaffected
 
 
-def test_refuses_a_publisher_the_graph_does_not_list_and_a_missing_identity() -> None:
+def test_refuses_a_missing_identity_and_an_unlisted_publisher_after_the_grace() -> None:
     guard = _guard({})
-    assert guard.check(SIM, 1, 0.0).verdict is Verdict.FOREIGN
     assert guard.check(None, 1, 0.0).verdict is Verdict.FOREIGN
-    assert guard.foreign == 2 and guard.pinned is None
+    assert guard.check(SIM, 1, 0.0).verdict is Verdict.PENDING
+    assert guard.check(SIM, 2, DEFAULT_DISCOVERY_GRACE_S).verdict is Verdict.FOREIGN
+    assert guard.foreign == 2 and guard.pending == 1 and guard.pinned is None
 
 
-def test_a_peer_the_graph_lists_late_is_paired_within_the_discovery_grace() -> None:
-    """DDS delivers before the node-name mapping reaches the graph (a race seen under load)."""
-    lookups: list[bytes] = []
+def test_a_peer_the_graph_names_late_is_pending_then_paired_without_waiting() -> None:
+    """DDS delivers before the node-name mapping reaches the graph: the endpoint is listed
+    without its node's name (UNNAMED) or not at all; its messages wait for no one."""
+    answers = iter([None, UNNAMED, UNNAMED])
 
     def late_graph(gid: bytes) -> str | None:
+        return next(answers, "/simulator")
+
+    guard = _guard(late_graph)
+    checks = [guard.check(SIM, k + 1, k * 0.01) for k in range(4)]
+    assert [c.verdict for c in checks] == [Verdict.PENDING] * 3 + [Verdict.ACCEPTED]
+    assert [c.first for c in checks[:3]] == [True, False, False]  # "holding" logged once
+    assert "not named" in checks[0].reason
+    assert checks[3].paired and guard.pinned == SIM and guard.foreign == 0
+
+
+def test_a_pending_publisher_is_looked_up_at_most_every_poll_period() -> None:
+    lookups: list[bytes] = []
+
+    def unnamed(gid: bytes) -> str | None:
         lookups.append(gid)
-        return "/simulator" if len(lookups) > 3 else None
+        return None
 
-    fake = FakeTime()
-    guard = _guard(late_graph, fake)
-    first = guard.check(SIM, 1, 0.0)
-    assert first.accepted and first.paired and guard.pinned == SIM
-    assert 0.0 < fake.slept_s < DEFAULT_DISCOVERY_GRACE_S
-    assert guard.foreign == 0
+    guard = _guard(unnamed)
+    for k in range(100):  # a burst of 100 messages within 1 ms
+        assert guard.check(SIM, k + 1, k * 1e-5).verdict is Verdict.PENDING
+    assert len(lookups) <= 2
+    guard.check(SIM, 101, DISCOVERY_POLL_S + 0.001)
+    assert len(lookups) <= 3
 
 
-def test_an_unlisted_publisher_is_foreign_after_one_grace_and_none_once_paired() -> None:
-    fake = FakeTime()
-    guard = _guard({SIM: "/simulator"}, fake)
-    # Before pairing: an unlisted publisher is looked up for the grace once, then refused.
-    assert guard.check(ATTACKER, 1, 0.0).verdict is Verdict.FOREIGN
-    assert fake.slept_s >= DEFAULT_DISCOVERY_GRACE_S
-    waited = fake.slept_s
-    assert guard.check(ATTACKER, 2, 0.0).verdict is Verdict.FOREIGN
-    assert fake.slept_s == waited  # no second grace for the same publisher
-    # Paired with a live peer: an unlisted newcomer is refused at once.
-    assert guard.check(SIM, 1, 0.0).accepted
+def test_an_unnamed_publisher_is_foreign_after_one_grace_and_at_once_when_paired() -> None:
+    guard = _guard({SIM: "/simulator", ATTACKER: UNNAMED})
+    assert guard.check(ATTACKER, 1, 0.0).verdict is Verdict.PENDING
+    late = guard.check(ATTACKER, 2, DEFAULT_DISCOVERY_GRACE_S + 0.01)
+    assert late.verdict is Verdict.FOREIGN and "does not name" in late.reason
+    # Paired with a live peer: an unnamed newcomer is refused at once (no grace).
+    assert guard.check(SIM, 1, 3.0).accepted
     other = b"\x05" * 16
-    assert guard.check(other, 1, 0.1).verdict is Verdict.FOREIGN
-    assert fake.slept_s == waited
-    assert guard.foreign == 3
+    assert guard.check(other, 1, 3.1).verdict is Verdict.FOREIGN
+    assert guard.foreign == 2 and guard.pending == 1
 
 
 def test_the_discovery_grace_is_bounded_to_a_few_publishers() -> None:
-    fake = FakeTime()
-    guard = _guard({}, fake)
-    for k in range(MAX_GRACED_PUBLISHERS + 3):
-        assert guard.check(bytes([k]) * 16, 1, 0.0).verdict is Verdict.FOREIGN
-    assert fake.slept_s < (MAX_GRACED_PUBLISHERS + 1) * DEFAULT_DISCOVERY_GRACE_S
+    guard = _guard({})
+    verdicts = [
+        guard.check(bytes([k]) * 16, 1, 0.0).verdict for k in range(MAX_GRACED_PUBLISHERS + 3)
+    ]
+    assert verdicts == [Verdict.PENDING] * MAX_GRACED_PUBLISHERS + [Verdict.FOREIGN] * 3
+
+
+def test_a_second_genuine_looking_source_is_refused_once_the_graph_names_it() -> None:
+    """Pending is not pairing: a newcomer named like the peer, while the peer talks, is foreign."""
+    graph = {SIM: "/simulator", SIM_RESTARTED: UNNAMED}
+    guard = _guard(graph)
+    assert guard.check(SIM, 1, 0.0).accepted
+    graph[SIM_RESTARTED] = "/simulator"
+    second = guard.check(SIM_RESTARTED, 1, 0.1)
+    assert second.verdict is Verdict.FOREIGN and "second publisher" in second.reason
+    assert guard.pinned == SIM
 
 
 def test_sequence_numbers_must_increase_and_gaps_are_counted() -> None:

@@ -60,7 +60,7 @@ from fairsep_common.ros.parameters import (
     unknown_parameter_message,
 )
 from fairsep_common.ros.parameters import params_files as params_files_in
-from fairsep_common.ros.provenance import guard_message, source_guard
+from fairsep_common.ros.provenance import HeldMessages, guard_message, source_guard
 from fairsep_common.ros.stamps import parts_seconds, stamp_seconds, time_msg
 from fairsep_common.ros.topics import (
     CONTROLLER_STATUS_TOPIC,
@@ -280,6 +280,9 @@ class ControllerNode(Node):
         # in what order, and whether phase and configuration agree.
         self.state_guard = source_guard(self, STATE_TOPIC, simulator_node)
         self.separation_guard = source_guard(self, SEPARATION_TOPIC, simulator_node)
+        # Messages of a simulator the graph has not named yet: judged again, never waited for.
+        self.state_held = HeldMessages(self, self._on_state)
+        self.separation_held = HeldMessages(self, self._on_separation)
         self.phases = PhaseGuard()
         # Separation first: with both ready, the hot loop (and the executor) serves them in
         # this order.
@@ -401,7 +404,14 @@ class ControllerNode(Node):
 
     def _on_separation(self, event: SeparationEvent, info: MessageInfo) -> None:
         logger = self.get_logger()
-        check = guard_message(self.separation_guard, info, logger.info, logger.warning)
+        check = guard_message(
+            self.separation_guard,
+            info,
+            logger.info,
+            logger.warning,
+            held=self.separation_held,
+            message=event,
+        )
         if not check.accepted:
             return self._refused() if check.first else None
         if reason := self.phases.event(int(event.phase)):
@@ -415,7 +425,9 @@ class ControllerNode(Node):
 
     def _on_state(self, data: bytes, info: MessageInfo) -> None:
         logger = self.get_logger()
-        check = guard_message(self.state_guard, info, logger.info, logger.warning)
+        check = guard_message(
+            self.state_guard, info, logger.info, logger.warning, held=self.state_held, message=data
+        )
         if not check.accepted:
             return self._refused() if check.first else None
         state = STATE_CDR.decode(data)  # a read-only VehicleState view

@@ -59,7 +59,7 @@ from fairsep_common.ros.parameters import (
     init_or_refuse,
     refuse_unknown_parameters,
 )
-from fairsep_common.ros.provenance import guard_message, source_guard
+from fairsep_common.ros.provenance import HeldMessages, guard_message, source_guard
 from fairsep_common.ros.stamps import stamp_parts, stamp_seconds, time_msg
 from fairsep_common.ros.topics import (
     AERO_DISTURBANCE_TOPIC,
@@ -321,6 +321,8 @@ class SimulatorNode(Node):
         # the controller, in sequence.
         self.command_guard = source_guard(self, ELEVATOR_COMMAND_TOPIC, controller_node)
         self.status_guard = source_guard(self, CONTROLLER_STATUS_TOPIC, controller_node)
+        self.command_held = HeldMessages(self, self._on_command)
+        self.status_held = HeldMessages(self, self._on_status)
         self.separation_phase = 0  # the phase announced last, carried by every state
         # Raw: the callback reads the CDR bytes through a view (COMMAND_CDR), no message built.
         self.command_sub = self.create_subscription(
@@ -443,7 +445,14 @@ class SimulatorNode(Node):
 
     def _on_command(self, data: bytes, info: MessageInfo) -> None:
         logger = self.get_logger()
-        check = guard_message(self.command_guard, info, logger.info, logger.warning)
+        check = guard_message(
+            self.command_guard,
+            info,
+            logger.info,
+            logger.warning,
+            held=self.command_held,
+            message=data,
+        )
         if not check.accepted:
             return self._foreign_command(check.verdict)
         command = COMMAND_CDR.decode(data)  # a read-only ElevatorCommand view
@@ -490,7 +499,15 @@ class SimulatorNode(Node):
 
     def _on_status(self, status: ControllerStatus, info: MessageInfo) -> None:
         logger = self.get_logger()
-        if not guard_message(self.status_guard, info, logger.info, logger.warning).accepted:
+        check = guard_message(
+            self.status_guard,
+            info,
+            logger.info,
+            logger.warning,
+            held=self.status_held,
+            message=status,
+        )
+        if not check.accepted:
             return
         self.acknowledged_phase = max(self.acknowledged_phase, int(status.separation_phase))
         if self.phase is Phase.AWAITING_EVENT_ACK and self.acknowledged_phase >= self.pending_phase:
