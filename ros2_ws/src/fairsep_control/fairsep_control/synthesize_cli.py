@@ -8,6 +8,15 @@ Examples::
     synthesize --design default --out gains.yaml
     synthesize --plant paper-3.2 --theorem 4-corrected --disk 0.5 2 --sweep-radius 1 3 5
     synthesize --design default --mismatch-window 0.12 --json
+    synthesize --design envelope-robust --json
+
+``--design envelope-robust`` (and any design YAML with ``formulation: envelope-robust``) runs
+the envelope-robust synthesis (docs/synthesis.md): a common W over the vertex linearisations of
+an envelope file, a decay + damping-sector LMI region, integral action on alpha, the mismatch
+window and the elevator limit; its ``--json`` adds ``region`` (decay, sector), ``envelope``
+(the certificate's figures) and ``margins`` (gain and phase margin at the elevator per vertex
+and actuator lag, with the 1 ms sample-and-hold). Only --mismatch-window, --out, --node-name
+and --json apply to it.
 
 Every certified design reports its mismatch certificate (docs/mismatch.md): the growth rate
 beta_ij [1/s] of V for each plant mode i flown with the gains of mode j != i, and tau_max [s],
@@ -22,6 +31,7 @@ or refused input (reason on stderr, one line).
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 import math
 import sys
@@ -36,6 +46,7 @@ from fairsep_common.errors import FairsepError
 from fairsep_common.gains_file import NODE_NAME, write_gains_yaml
 from fairsep_common.plant import load_plant
 from fairsep_control.core.errors import FairsepControlError
+from fairsep_control.core.requests import EnvelopeDesignRequest, load_named_request
 from fairsep_control.core.synthesis import (
     OBJECTIVES,
     SOLVERS,
@@ -287,10 +298,91 @@ def _sweep(
     return EXIT_CERTIFIED if any(d.status == "certified" for d in designs) else EXIT_REFUSED
 
 
+_PAPER_ONLY_OPTIONS = (
+    "plant",
+    "theorem",
+    "disk",
+    "objective",
+    "u_max",
+    "x0",
+    "max_gain_norm",
+    "solver",
+    "sweep_radius",
+)
+
+
+def envelope_design_to_json(result: Any) -> dict[str, Any]:
+    """The ``--json`` object of an envelope-robust design (module docstring)."""
+    request: EnvelopeDesignRequest = result.request
+    output = design_to_json(result.design)
+    output["region"] = {
+        "kind": "decay+sector",
+        "decay": request.decay,
+        "sector_half_angle_deg": request.sector_half_angle_deg,
+    }
+    certificate = result.certificate
+    output["envelope"] = {
+        "name": result.envelope.name,
+        "source": result.envelope.source,
+        "origin": result.envelope.origin,
+        "integral_action": request.integral_action,
+        "figures": {} if certificate is None else certificate.figures,
+    }
+    output["margins"] = [] if certificate is None else list(certificate.margins)
+    return output
+
+
+def _envelope_main(args: argparse.Namespace, request: EnvelopeDesignRequest) -> int:
+    """``--design`` of the envelope-robust formulation: synthesise, certify, report, write."""
+    given = [name for name in _PAPER_ONLY_OPTIONS if getattr(args, name) not in (None, False)]
+    if args.nominal:
+        given.append("nominal")
+    if given:
+        options = ", ".join("--" + name.replace("_", "-") for name in given)
+        raise FairsepControlError(f"{options}: not options of an envelope-robust design")
+    if args.mismatch_window is not None:
+        request = dataclasses.replace(request, mismatch_window_s=args.mismatch_window)
+    # Lazy: cvxpy only on this path.
+    from fairsep_control.core.envelope_synthesis import synthesize_envelope  # noqa: PLC0415
+
+    result = synthesize_envelope(request)
+    design = result.design
+    if design.status == "certified" and args.out:
+        write_gains_yaml(design, args.out, args.node_name)
+    if args.json:
+        print(json.dumps(envelope_design_to_json(result)))
+    else:
+        figures = {} if result.certificate is None else result.certificate.figures
+        lines = [
+            f"{PROGRAM}: {design.status.upper()}: envelope-robust on {design.plant}, state"
+            f" [{', '.join(design.state_order)}], region Re < -{request.decay:g}, sector"
+            f" {request.sector_half_angle_deg:g} deg"
+        ]
+        for name, K in design.gains.items():
+            lines.append(f"  K[{name}] = [{', '.join(f'{v:.6g}' for v in K.ravel())}]")
+        for key, value in figures.items():
+            if key.startswith(("tau_max_s", "worst_")):
+                lines.append(f"  {key} = {value}")
+        passed = sum(check.passed for check in design.checks)
+        lines.append(f"  {passed}/{len(design.checks)} independent checks passed; {design.message}")
+        print("\n".join(lines))
+    if design.status == "certified":
+        return EXIT_CERTIFIED
+    if design.status == "infeasible":
+        print(f"{PROGRAM}: {design.message}", file=sys.stderr)
+        return EXIT_REFUSED
+    print(f"{PROGRAM}: uncertified, nothing written: {design.message}", file=sys.stderr)
+    return EXIT_UNCERTIFIED
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of ``synthesize`` (console script and ``python -m``)."""
     args = _parser().parse_args(argv)
     try:
+        if args.design:
+            named = load_named_request(args.design)
+            if isinstance(named, EnvelopeDesignRequest):
+                return _envelope_main(args, named)
         request = _request(args)
         plant = load_plant(request.plant)
         label = request.plant

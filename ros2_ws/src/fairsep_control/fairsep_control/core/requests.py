@@ -31,11 +31,17 @@ from fairsep_common.yaml_files import parse_yaml, read_yaml
 from fairsep_control.core.errors import SynthesisError
 
 __all__ = [
+    "ENVELOPE_FORMULATION",
     "DesignRequest",
+    "EnvelopeDesignRequest",
     "default_design_request",
     "design_request_from_mapping",
     "load_design_request",
+    "load_named_request",
 ]
+
+#: The ``formulation`` key of an envelope-robust design YAML (docs/synthesis.md).
+ENVELOPE_FORMULATION = "envelope-robust"
 
 
 @dataclass(frozen=True)
@@ -65,21 +71,147 @@ class DesignRequest:
     name: str = ""
 
 
-def load_design_request(spec: str) -> DesignRequest:
-    """Load a named design (``default``: package data ``data/designs/default.yaml``) or a file.
+@dataclass(frozen=True)
+class EnvelopeDesignRequest:
+    """An envelope-robust design (docs/synthesis.md, "Envelope-robust design").
+
+    Design YAML::
+
+        name: envelope-robust
+        formulation: envelope-robust
+        envelope: example             # data/envelopes/<name>.yaml or a vertex file
+        integral_action: true         # augment with alpha_integral = int (alpha - alpha0) dt
+        region: {decay: 1.0, sector_half_angle_deg: 45.0}   # Re < -decay [1/s], zeta >= cos
+        mismatch_window_s: 0.15       # both mismatched directions certified for tau
+        objective: min-gain
+        u_max_rad: 0.30
+        x0_set: [[omega_z, alpha], ...]   # the integrator starts at 0
+
+    Attributes:
+        envelope: shipped envelope name or vertex file.
+        integral_action: augment the state with the integral of alpha.
+        decay: a [1/s]: every pole has Re < -a, V decays like exp(-2 a t).
+        sector_half_angle_deg: theta [deg]: damping ratio >= cos(theta).
+        mismatch_window_s: tau [s] or None.
+        objective: ``min-gain``.
+        u_max: elevator limit [rad] or None; x0_set: its initial states (SI).
+        name: the design's name.
+    """
+
+    envelope: str
+    integral_action: bool
+    decay: float
+    sector_half_angle_deg: float
+    mismatch_window_s: float | None = None
+    objective: str = "min-gain"
+    u_max: float | None = None
+    x0_set: tuple[tuple[float, ...], ...] = field(default_factory=tuple)
+    name: str = ""
+
+    @property
+    def plant(self) -> str:
+        """What the design is made for (the envelope, not a plant preset)."""
+        return f"envelope:{self.envelope}"
+
+
+def _named_mapping(spec: str) -> tuple[Any, str]:
+    """The parsed YAML of a named design or a design file, and where it came from."""
+    path = Path(spec)
+    if path.is_file():
+        return read_yaml(path, SynthesisError, "design YAML"), str(path)
+    resource = resources.files("fairsep_control").joinpath("data", "designs", f"{spec}.yaml")
+    if not resource.is_file():
+        raise SynthesisError(f"design {spec!r} is neither a named design nor a readable file")
+    origin = f"design {spec}"
+    return parse_yaml(resource.read_text(encoding="utf-8"), origin, SynthesisError), origin
+
+
+def load_named_request(spec: str) -> DesignRequest | EnvelopeDesignRequest:
+    """A named design or design file of either formulation (paper theorems or envelope-robust).
 
     Raises:
         SynthesisError: unknown name, unreadable file or malformed keys.
     """
-    path = Path(spec)
-    if path.is_file():
-        data, origin = read_yaml(path, SynthesisError, "design YAML"), str(path)
-    else:
-        resource = resources.files("fairsep_control").joinpath("data", "designs", f"{spec}.yaml")
-        if not resource.is_file():
-            raise SynthesisError(f"design {spec!r} is neither a named design nor a readable file")
-        origin = f"design {spec}"
-        data = parse_yaml(resource.read_text(encoding="utf-8"), origin, SynthesisError)
+    data, origin = _named_mapping(spec)
+    if isinstance(data, dict) and data.get("formulation") == ENVELOPE_FORMULATION:
+        return envelope_request_from_mapping(data, origin, spec)
+    return design_request_from_mapping(data, origin, spec)
+
+
+def envelope_request_from_mapping(data: Any, origin: str, spec: str = "") -> EnvelopeDesignRequest:
+    """The request of a parsed envelope-robust design YAML (keys: :class:`EnvelopeDesignRequest`).
+
+    Raises:
+        SynthesisError: unknown or missing keys, or malformed values (named).
+    """
+    if not isinstance(data, dict):
+        raise SynthesisError(f"{origin}: expected a mapping")
+    allowed = {
+        "name",
+        "formulation",
+        "description",
+        "envelope",
+        "integral_action",
+        "region",
+        "mismatch_window_s",
+        "objective",
+        "u_max_rad",
+        "x0_set",
+    }
+    unknown = set(data) - allowed
+    if unknown:
+        raise SynthesisError(f"{origin}: unknown keys {sorted(unknown)}")
+    try:
+        region = data["region"]
+        if not isinstance(region, dict):
+            raise SynthesisError(
+                f"{origin}: region must be a mapping {{decay, sector_half_angle_deg}}"
+            )
+        decay = _positive(region, "decay", origin)
+        theta = _positive(region, "sector_half_angle_deg", origin)
+        if decay is None or theta is None or not theta < 90.0:
+            raise SynthesisError(
+                f"{origin}: region needs decay > 0 and 0 < sector_half_angle_deg < 90"
+            )
+        integral = data.get("integral_action", False)
+        if not isinstance(integral, bool):
+            raise SynthesisError(f"{origin}: integral_action must be true or false")
+        objective = str(data.get("objective", "min-gain"))
+        if objective != "min-gain":
+            raise SynthesisError(f"{origin}: objective must be min-gain, got {objective!r}")
+        x0_set = tuple(tuple(float(v) for v in x0) for x0 in data.get("x0_set") or [])
+        if not all(math.isfinite(v) for x0 in x0_set for v in x0):
+            raise SynthesisError(f"{origin}: x0_set must hold finite numbers")
+        u_max = _positive(data, "u_max_rad", origin)
+        if u_max is not None and (not x0_set or not all(any(x0) for x0 in x0_set)):
+            raise SynthesisError(f"{origin}: u_max_rad needs a non-empty x0_set of non-zero states")
+        return EnvelopeDesignRequest(
+            envelope=str(data["envelope"]),
+            integral_action=integral,
+            decay=decay,
+            sector_half_angle_deg=theta,
+            mismatch_window_s=_positive(data, "mismatch_window_s", origin),
+            objective=objective,
+            u_max=u_max,
+            x0_set=x0_set,
+            name=str(data.get("name", spec)),
+        )
+    except KeyError as error:
+        raise SynthesisError(f"{origin}: missing key {error}") from None
+    except (TypeError, ValueError, OverflowError, AttributeError) as error:
+        raise SynthesisError(f"{origin}: malformed design ({error})") from None
+
+
+def load_design_request(spec: str) -> DesignRequest:
+    """Load a named design (``default``: package data ``data/designs/default.yaml``) or a file.
+
+    Only the paper-theorem formulation (what the controller node flies today); an
+    envelope-robust design is refused with a message (:func:`load_named_request` reads both).
+
+    Raises:
+        SynthesisError: unknown name, unreadable file or malformed keys.
+    """
+    data, origin = _named_mapping(spec)
     return design_request_from_mapping(data, origin, spec)
 
 
@@ -102,6 +234,11 @@ def design_request_from_mapping(data: Any, origin: str, spec: str = "") -> Desig
     """
     if not isinstance(data, dict):
         raise SynthesisError(f"{origin}: expected a mapping")
+    if data.get("formulation") == ENVELOPE_FORMULATION:
+        raise SynthesisError(
+            f"{origin}: an envelope-robust design (formulation {ENVELOPE_FORMULATION}); the"
+            " controller does not fly it yet: synthesise it with 'synthesize --design NAME'"
+        )
     allowed = {
         "name",
         "plant",

@@ -1,0 +1,232 @@
+"""Envelope-robust switched synthesis: one common W over every vertex of both configurations.
+
+A formulation beside the paper's theorems (docs/synthesis.md, "Envelope-robust design"). The
+plant is the set of linearisations of an envelope file (:mod:`fairsep_control.core.envelope`),
+optionally augmented with int alpha dt. Decision variables: W = P^-1 > 0 (common to every vertex
+of every configuration) and Z_j = K_j W (one per configuration). With M = A_v W + B_v Z_j for
+every vertex v of configuration j, and eps = :data:`fairsep_control.core.lmis.MARGIN`:
+
+- decay rate a (Chilali and Gahinet 1996, the half-plane Re s < -a):
+  M + M^T + 2 a W <= -eps W;
+- damping sector of half-angle theta (Chilali and Gahinet 1996, the conic sector):
+  [[sin t (M + M^T), cos t (M - M^T)], [cos t (M^T - M), sin t (M + M^T)]] <= -eps diag(W, W);
+- mismatched pairs (vertex v of configuration i flown with Z_j, j != i): with
+  M_ij = A_v W + B_v Z_j, M_ij + M_ij^T - beta W <= -eps W, beta = ln(e) / tau = 1 / tau;
+- the elevator limit on the invariant ellipsoid {x^T W^-1 x <= 1} (lmis.ellipsoid_lmis):
+  W >= W_FLOOR s I, [[1, x0^T], [x0, W]] >= 0 for every x0, [[u_max^2, Z_j], [Z_j^T, W]] >= 0;
+- objective min-gain: minimise sum kappa_j with [[kappa_j, Z_j], [Z_j^T, W]] >= 0.
+
+Every constraint is affine in (W, Z_j), so the common W certifies the intersection region (the
+LMI region of Chilali and Gahinet is the intersection of the half-plane and the sector) and the
+decay of V = x^T W^-1 x for arbitrary switching among all the vertices of a configuration. The
+result is certified by :func:`fairsep_control.core.envelope_certificate.certify_envelope`, which
+re-checks the vertices and the interior points with numpy and computes the loop margins.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import time
+from dataclasses import dataclass
+from typing import Any
+
+import cvxpy as cp
+import numpy as np
+import numpy.typing as npt
+
+from fairsep_common.design import MISMATCH_WINDOW_FACTOR, Design, SolverInfo, design_id
+from fairsep_control.core.envelope import INTEGRAL_STATE, Envelope, augment, load_envelope
+from fairsep_control.core.envelope_certificate import (
+    EnvelopeCertificate,
+    Region,
+    certify_envelope,
+)
+from fairsep_control.core.errors import SynthesisError
+from fairsep_control.core.lmis import MARGIN, ellipsoid_lmis, min_gain_lmis, symmetric
+from fairsep_control.core.requests import EnvelopeDesignRequest
+
+__all__ = ["ENVELOPE_THEOREM", "EnvelopeDesign", "synthesize_envelope"]
+
+FloatArray = npt.NDArray[np.float64]
+
+# cvxpy's star-exported atoms (bmat) are invisible to mypy; call them untyped.
+_cp: Any = cp
+
+#: The ``theorem`` field of an envelope-robust design.
+ENVELOPE_THEOREM = "envelope-robust"
+
+
+@dataclass(frozen=True)
+class EnvelopeDesign:
+    """A synthesised envelope-robust design and its independent certificate.
+
+    Attributes:
+        design: the design (gains, P, W, checks, mismatch certificate, id).
+        certificate: the envelope certificate (checks, per-vertex margins, figures).
+        request: what was asked for.
+        envelope: the vertex file used.
+    """
+
+    design: Design
+    certificate: EnvelopeCertificate | None
+    request: EnvelopeDesignRequest
+    envelope: Envelope
+
+
+def _formulation(request: EnvelopeDesignRequest, envelope: Envelope) -> str:
+    counts = ", ".join(f"{len(mode.vertex_a)} vertices of {mode.name}" for mode in envelope.modes)
+    text = (
+        f"envelope-robust (docs/synthesis.md): common W over {counts} (envelope {envelope.name});"
+        f" LMI region Re < -{request.decay:g} and damping sector {request.sector_half_angle_deg:g}"
+        " deg (Chilali-Gahinet 1996)"
+    )
+    if request.integral_action:
+        text += "; integral action on alpha (state alpha_integral)"
+    if request.mismatch_window_s is not None:
+        text += (
+            f"; mismatched pairs beta <= 1/tau = {1.0 / request.mismatch_window_s:.6g} 1/s "
+            f"(tau = {request.mismatch_window_s:g} s)"
+        )
+    text += f"; margin eps={MARGIN}*W; objective {request.objective}"
+    if request.u_max is not None:
+        text += f"; |u| <= u_max on the invariant ellipsoid containing {len(request.x0_set)} x0"
+    return text
+
+
+def _x0_points(request: EnvelopeDesignRequest, n_full: int) -> list[FloatArray]:
+    points = []
+    for x0 in request.x0_set:
+        point = np.zeros(n_full)
+        if not len(x0) <= n_full:
+            raise SynthesisError(f"x0 {list(x0)} has more than {n_full} entries")
+        point[: len(x0)] = x0
+        points.append(point)
+    return points
+
+
+def synthesize_envelope(request: EnvelopeDesignRequest) -> EnvelopeDesign:
+    """Solve the envelope-robust LMIs (module docstring), certify, return the design.
+
+    Raises:
+        SynthesisError: the envelope cannot be read or the request is impossible.
+    """
+    envelope = load_envelope(request.envelope)
+    region = Region(request.decay, request.sector_half_angle_deg)
+    stacks = []
+    for mode in envelope.modes:
+        A, B = mode.vertex_a, mode.vertex_b
+        if request.integral_action:
+            A, B = augment(A, B)
+        stacks.append((A, B))
+    n_full = stacks[0][0].shape[-1]
+    m = stacks[0][1].shape[-1]
+    state_order = envelope.state_order + ((INTEGRAL_STATE,) if request.integral_action else ())
+    W = cp.Variable((n_full, n_full), symmetric=True, name="W")
+    Z = [cp.Variable((m, n_full), name=f"Z{j}") for j in range(len(envelope.modes))]
+    eps = MARGIN
+    s, c = math.sin(region.theta_rad), math.cos(region.theta_rad)
+    zeros = np.zeros((n_full, n_full))
+    W_pair = _cp.bmat([[W, zeros], [zeros, W]])
+    beta = (
+        None
+        if request.mismatch_window_s is None
+        else math.log(MISMATCH_WINDOW_FACTOR) / request.mismatch_window_s
+    )
+    constraints: list[Any] = []
+    for j, (A_set, B_set) in enumerate(stacks):
+        for A, B in zip(A_set, B_set, strict=True):
+            M = A @ W + B @ Z[j]
+            constraints.append(symmetric(M + M.T + 2.0 * request.decay * W + eps * W) << 0)
+            sector = _cp.bmat([[s * (M + M.T), c * (M - M.T)], [c * (M.T - M), s * (M + M.T)]])
+            constraints.append(symmetric(sector + eps * W_pair) << 0)
+            if beta is not None:
+                for k in range(len(stacks)):
+                    if k != j:
+                        M_mis = A @ W + B @ Z[k]
+                        constraints.append(symmetric(M_mis + M_mis.T - beta * W + eps * W) << 0)
+    x0 = _x0_points(request, n_full)
+    if request.u_max is not None:
+        scale = max(float(point @ point) for point in x0)
+        x0_scaled = [point / math.sqrt(scale) for point in x0]
+        constraints += ellipsoid_lmis(W, Z, x0_scaled, request.u_max**2 / scale)
+    else:
+        scale = 1.0
+        constraints.append(symmetric(W - np.eye(n_full)) >> 0)
+    kappa = cp.Variable(len(Z), name="kappa")
+    constraints += min_gain_lmis(W, Z, kappa)
+    problem = cp.Problem(cp.Minimize(_cp.sum(kappa)), constraints)
+    start = time.perf_counter()
+    try:
+        _cp.Problem.solve(problem, solver=cp.CLARABEL)
+        status = str(problem.status)
+    except cp.error.SolverError:
+        status = "solver_error"
+    wall = time.perf_counter() - start
+    stats = problem.solver_stats
+    solve_time = float(stats.solve_time) if stats is not None and stats.solve_time else wall
+    solver = SolverInfo("CLARABEL", status, solve_time)
+    base = Design(
+        status="infeasible",
+        mode_names=envelope.mode_names,
+        gains={},
+        P=None,
+        W=None,
+        region=None,
+        decay_rate=2.0 * request.decay,
+        u_max=request.u_max,
+        theorem=ENVELOPE_THEOREM,
+        formulation=_formulation(request, envelope),
+        plant=f"envelope:{envelope.name}",
+        state_order=state_order,
+        solver=solver,
+        checks=(),
+        id="",
+    )
+    if status not in ("optimal", "optimal_inaccurate") or W.value is None:
+        message = f"envelope-robust LMIs are {status} for envelope {envelope.name}"
+        status_name = "infeasible" if status.startswith("infeasible") else "uncertified"
+        design = dataclasses.replace(base, status=status_name, message=message)
+        return EnvelopeDesign(design, None, request, envelope)
+    W_value = scale * np.asarray(W.value, dtype=np.float64)
+    W_value = 0.5 * (W_value + W_value.T)
+    P = np.linalg.inv(W_value)
+    P = 0.5 * (P + P.T)
+    gains = {
+        mode.name: np.asarray(
+            np.linalg.solve(W_value, (scale * np.asarray(z.value)).T).T, dtype=np.float64
+        )
+        for mode, z in zip(envelope.modes, Z, strict=True)
+    }
+    certificate = certify_envelope(
+        envelope,
+        gains,
+        P,
+        W_value,
+        region,
+        request.mismatch_window_s,
+        request.u_max,
+        x0 or None,
+    )
+    failed = [check for check in certificate.checks if not check.passed]
+    if failed:
+        worst = min(failed, key=lambda check: check.margin)
+        status_name = "uncertified"
+        message = (
+            f"{len(failed)} independent check(s) failed; worst {worst.name} by {-worst.margin:.3g}"
+        )
+    else:
+        status_name = "certified"
+        message = f"certified: {len(certificate.checks)} independent checks passed"
+    design = dataclasses.replace(
+        base,
+        status=status_name,
+        gains=gains,
+        P=P,
+        W=W_value,
+        checks=certificate.checks,
+        message=message,
+        mismatch=certificate.mismatch,
+    )
+    design = dataclasses.replace(design, id=design_id(design))
+    return EnvelopeDesign(design, certificate, request, envelope)
