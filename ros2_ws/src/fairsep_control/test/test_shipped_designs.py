@@ -6,7 +6,9 @@ from importlib import resources
 
 import pytest
 
-from fairsep_control.core.synthesis import load_design_request, synthesize_request
+from fairsep_control.core.envelope_synthesis import synthesize_envelope
+from fairsep_control.core.requests import EnvelopeDesignRequest, load_named_request
+from fairsep_control.core.synthesis import synthesize_request
 
 DESIGNS = sorted(
     entry.name.removesuffix(".yaml")
@@ -16,11 +18,15 @@ DESIGNS = sorted(
 
 
 def test_designs_are_shipped() -> None:
-    assert {"default", "paper-3.1"} <= set(DESIGNS)
+    assert {"default", "paper-3.1", "envelope-robust"} <= set(DESIGNS)
 
 
 @pytest.mark.parametrize("name", DESIGNS)
 def test_shipped_design_is_certified(name: str) -> None:
-    design = synthesize_request(load_design_request(name))
+    request = load_named_request(name)
+    if isinstance(request, EnvelopeDesignRequest):
+        design = synthesize_envelope(request).design
+    else:
+        design = synthesize_request(request)
     assert design.status == "certified", design.message
     assert all(check.passed for check in design.checks)

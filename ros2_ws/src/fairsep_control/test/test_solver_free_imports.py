@@ -19,6 +19,9 @@ import pytest
         "fairsep_bringup.scenario_cli",
         "fairsep_control.core.design_source",
         "fairsep_control.core.requests",
+        "fairsep_control.core.envelope",
+        "fairsep_control.core.envelope_certificate",
+        "fairsep_control.core.loop_margins",
     ],
 )
 def test_import_does_not_load_cvxpy(module: str) -> None:

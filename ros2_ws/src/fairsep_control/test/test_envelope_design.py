@@ -1,0 +1,194 @@
+"""The envelope-robust design: certified over the shipped vertex file, re-checked with numpy.
+
+docs/synthesis.md, "Envelope-robust design". The synthesis runs once per module (about 20 s);
+the checks recompute every figure from the design's P, K and the stored linearisations.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+from scipy.optimize import brentq
+
+from fairsep_common.gains_file import load_gains_yaml, write_gains_yaml
+from fairsep_control.core.envelope import INTEGRAL_STATE, augment, load_envelope
+from fairsep_control.core.envelope_certificate import (
+    GAIN_MARGIN_FLOOR_DB,
+    PHASE_MARGIN_FLOOR_DEG,
+    Region,
+    certify_envelope,
+    decay_margins,
+    sector_margins,
+)
+from fairsep_control.core.envelope_synthesis import EnvelopeDesign, synthesize_envelope
+from fairsep_control.core.errors import SynthesisError
+from fairsep_control.core.loop_margins import loop_margins
+from fairsep_control.core.requests import (
+    EnvelopeDesignRequest,
+    load_design_request,
+    load_named_request,
+)
+from fairsep_control.core.synthesis import default_design_request, synthesize_request
+from fairsep_control.synthesize_cli import main
+
+WINDOW_S = 0.15
+
+
+@pytest.fixture(scope="module")
+def robust() -> EnvelopeDesign:
+    request = load_named_request("envelope-robust")
+    assert isinstance(request, EnvelopeDesignRequest)
+    return synthesize_envelope(request)
+
+
+def test_shipped_envelope_holds_vertices_and_interior_points() -> None:
+    envelope = load_envelope("example")
+    assert envelope.mode_names == ("with_fairing", "without_fairing")
+    assert envelope.state_order == ("omega_z", "alpha")
+    counts = {mode.name: len(mode.vertex_a) for mode in envelope.modes}
+    # with_fairing: cm_alpha, Mach, altitude; without_fairing: 5 vehicle parameters + the two.
+    assert counts == {"with_fairing": 8, "without_fairing": 128}
+    for mode in envelope.modes:
+        assert len(mode.interior_a) >= 1000
+        low = np.array([envelope.box[name][0] for name in mode.parameters])
+        high = np.array([envelope.box[name][1] for name in mode.parameters])
+        assert np.all(mode.interior_values >= low) and np.all(mode.interior_values <= high)
+        corners = {tuple(row) for row in mode.vertex_values}
+        assert len(corners) == 2 ** len(mode.parameters)
+    assert envelope.actuator_time_constant_s == (0.015, 0.025)
+    assert envelope.control_period_s == pytest.approx(1e-3)
+
+
+def test_robust_design_is_certified_over_every_vertex_and_the_interior(
+    robust: EnvelopeDesign,
+) -> None:
+    design = robust.design
+    assert design.status == "certified", design.message
+    assert design.state_order == ("omega_z", "alpha", INTEGRAL_STATE)
+    assert design.P is not None
+    envelope = robust.envelope
+    region = Region(robust.request.decay, robust.request.sector_half_angle_deg)
+    W = np.linalg.inv(design.P)
+    for mode in envelope.modes:
+        K = design.gains[mode.name]
+        assert K.shape == (1, 3)
+        for A, B in ((mode.vertex_a, mode.vertex_b), (mode.interior_a, mode.interior_b)):
+            A_a, B_a = augment(A, B)
+            loops = A_a + B_a @ K
+            assert np.all(decay_margins(loops, W, region.decay) > 0.0)
+            assert np.all(sector_margins(loops, W, region.theta_rad) > 0.0)
+            eigenvalues = np.linalg.eigvals(loops)
+            assert np.all(eigenvalues.real < -region.decay)
+            damping = -eigenvalues.real / np.abs(eigenvalues)
+            assert np.all(damping >= math.cos(region.theta_rad) - 1e-12)
+
+
+def test_robust_design_certifies_both_mismatch_directions(robust: EnvelopeDesign) -> None:
+    design = robust.design
+    assert design.mismatch is not None
+    assert {(p.plant_mode, p.gain_mode) for p in design.mismatch.pairs} == {(1, 2), (2, 1)}
+    assert design.mismatch.tau_max_s >= WINDOW_S * (1 - 1e-9)
+    assert robust.certificate is not None
+    for pair in ("1|2", "2|1"):
+        assert robust.certificate.figures[f"tau_max_s:{pair}"] >= WINDOW_S * (1 - 1e-9)
+
+
+def test_robust_design_margins_at_the_elevator(robust: EnvelopeDesign) -> None:
+    assert robust.certificate is not None
+    margins = robust.certificate.margins
+    envelope = robust.envelope
+    vertices = sum(len(mode.vertex_a) for mode in envelope.modes)
+    assert len(margins) == 2 * vertices  # both ends of the actuator lag range
+    assert {entry["actuator_time_constant_s"] for entry in margins} == {0.015, 0.025}
+    for entry in margins:
+        assert entry["gain_margin_db"] >= GAIN_MARGIN_FLOOR_DB
+        assert entry["phase_margin_deg"] >= PHASE_MARGIN_FLOOR_DEG
+        assert entry["closed_loop_radius"] < 1.0
+
+
+def test_vertex_recheck_fails_for_a_gain_certified_on_the_nominal_plant_only() -> None:
+    nominal = synthesize_request(default_design_request())
+    assert nominal.status == "certified"  # certified for its own (paper-3.2) plant
+    assert nominal.P is not None and nominal.W is not None
+    envelope = load_envelope("example")
+    # Its own certified decay and the loosest sector: the envelope, not the region, fails it.
+    region = Region(0.5 * nominal.decay_rate, 89.0)
+    certificate = certify_envelope(
+        envelope, nominal.gains, nominal.P, nominal.W, region, with_margins=False
+    )
+    failed = {check.name for check in certificate.checks if not check.passed}
+    assert "decay_vertices:without_fairing" in failed
+    assert "poles_in_region_vertices:without_fairing" in failed
+    # and at some vertex the closed loop is not even stable (the aft-CG corners)
+    mode = envelope.modes[1]
+    loops = mode.vertex_a + mode.vertex_b @ nominal.gains["without_fairing"]
+    assert np.max(np.linalg.eigvals(loops).real) > 0.0
+
+
+def test_three_state_gain_set_round_trips_through_the_gains_file(
+    robust: EnvelopeDesign, tmp_path: Path
+) -> None:
+    path = tmp_path / "gains.yaml"
+    write_gains_yaml(robust.design, path)
+    loaded = load_gains_yaml(path)
+    assert loaded.id == robust.design.id
+    assert loaded.state_order == ("omega_z", "alpha", INTEGRAL_STATE)
+    for name, K in robust.design.gains.items():
+        np.testing.assert_array_equal(loaded.gains[name], K)
+
+
+def test_loop_margins_match_an_integrator_with_lag_and_hold() -> None:
+    k, lag, period = 5.0, 0.02, 1e-3
+    result = loop_margins(np.zeros((1, 1)), np.ones((1, 1)), [[-k]], lag, period)
+    # L(s) = k / (s (lag s + 1)) with the hold's exact phase lag w T / 2 (and its sinc droop).
+
+    def magnitude(w: float) -> float:
+        droop = abs(math.sin(w * period / 2) / (w * period / 2))
+        return k * droop / (w * math.hypot(1.0, w * lag)) - 1.0
+
+    def phase(w: float) -> float:
+        return math.pi / 2 + math.atan(w * lag) + w * period / 2
+
+    crossover = brentq(magnitude, 0.1, 100.0)
+    expected_pm = math.degrees(math.pi - phase(crossover))
+    # the discretised integrator's phase differs from 1/s by a term of order (w T)^2
+    assert result.phase_margin_deg == pytest.approx(expected_pm, abs=0.2)
+    assert result.crossover_rad_s == pytest.approx(crossover, rel=1e-3)
+    w180 = brentq(lambda w: phase(w) - math.pi, 1.0, 3000.0)
+    expected_gm = -20 * math.log10(magnitude(w180) + 1.0)
+    assert result.upper_gain_margin_db == pytest.approx(expected_gm, abs=0.3)
+    assert result.closed_loop_radius < 1.0
+
+
+def test_cli_json_reports_margins_and_region(capsys: pytest.CaptureFixture[str]) -> None:
+    status = main(["--design", "envelope-robust-proportional", "--json"])
+    output = json.loads(capsys.readouterr().out)
+    assert status == 0
+    assert output["status"] == "certified"
+    assert output["theorem"] == "envelope-robust"
+    assert output["region"]["kind"] == "decay+sector"
+    assert output["margins"] and all(
+        entry["gain_margin_db"] >= GAIN_MARGIN_FLOOR_DB for entry in output["margins"]
+    )
+    assert {check["name"] for check in output["checks"]} >= {
+        "gain_margin:without_fairing",
+        "phase_margin:without_fairing",
+        "mismatch_window:1|2",
+        "mismatch_window:2|1",
+    }
+
+
+def test_cli_refuses_paper_options_on_an_envelope_design(
+    capsys: pytest.CaptureFixture[str],
+) -> None:
+    assert main(["--design", "envelope-robust", "--theorem", "2"]) == 2
+    assert "--theorem" in capsys.readouterr().err
+
+
+def test_controller_path_refuses_an_envelope_design_by_name() -> None:
+    with pytest.raises(SynthesisError, match="envelope-robust"):
+        load_design_request("envelope-robust")
