@@ -107,20 +107,20 @@ def closed_loops(A: FloatArray, B: FloatArray, K: FloatArray) -> FloatArray:
     return np.asarray(A + B @ K, dtype=np.float64)
 
 
-def _weighted(loops: FloatArray, W: FloatArray) -> FloatArray:
-    root, inverse_root = _root(W)
+def _weighted(loops: FloatArray, W: npt.ArrayLike) -> FloatArray:
+    root, inverse_root = _root(np.asarray(W, dtype=np.float64))
     return np.asarray(inverse_root @ loops @ root, dtype=np.float64)
 
 
-def decay_margins(loops: FloatArray, W: FloatArray, decay: float) -> FloatArray:
+def decay_margins(loops: FloatArray, W: npt.ArrayLike, decay: float) -> FloatArray:
     """-lambda_max(L~ + L~^T + 2 a I) per closed loop of the stack [1/s]."""
     scaled = _weighted(loops, W)
-    n = W.shape[0]
+    n = scaled.shape[-1]
     symmetric = scaled + np.swapaxes(scaled, -1, -2) + 2.0 * decay * np.eye(n)
     return np.asarray(-np.linalg.eigvalsh(symmetric)[..., -1], dtype=np.float64)
 
 
-def sector_margins(loops: FloatArray, W: FloatArray, theta_rad: float) -> FloatArray:
+def sector_margins(loops: FloatArray, W: npt.ArrayLike, theta_rad: float) -> FloatArray:
     """-lambda_max of the sector LMI in W-weighted coordinates, per closed loop [1/s]."""
     scaled = _weighted(loops, W)
     transposed = np.swapaxes(scaled, -1, -2)
