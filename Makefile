@@ -1,11 +1,12 @@
 # fairsep: two commands set everything up on a fresh machine.
 #   make run   - the default separation scenario end to end
 #   make test  - the full test suite (ruff, mypy, pytest)
+#   make bench - the benches under bench/, written to docs/benchmarks.md (about 10 min)
 SHELL := /bin/bash
 VENV := .venv
 ENV := source ros2_ws/install/setup.bash && export PATH="$(CURDIR)/$(VENV)/bin:$$PATH"
 
-.PHONY: setup run test lint typecheck pytest colcon-test lock clean
+.PHONY: setup run test lint typecheck pytest bench colcon-test lock clean
 
 setup:
 	@bash tools/setup.sh
@@ -24,6 +25,9 @@ typecheck: setup
 
 pytest: setup
 	@$(ENV) && $(VENV)/bin/python tools/run_pytest.py $(PYTEST_ARGS)
+
+bench: setup
+	@$(ENV) && $(VENV)/bin/python tools/bench_report.py $(BENCH_ARGS)
 
 colcon-test: setup
 	@$(ENV) && cd ros2_ws && colcon --log-base log test --event-handlers console_cohesion- summary+ && colcon test-result --verbose
