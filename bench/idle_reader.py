@@ -4,8 +4,7 @@ Subscribes /fairsep/state, /fairsep/elevator_cmd and /clock (raw, best-effort, k
 a process of its own and never takes a message, so all it costs the publishers is the
 middleware's delivery of every sample to one more process. Start it, then a run without the
 recorder in the same ROS domain, and compare that run's wall time with one without it
-(docs/loop-history.md, 2026-12-17: the idle reader slowed the composed loop about as much as the
-recorder)::
+(an idle reader slows the composed loop about as much as the recorder does)::
 
     python bench/idle_reader.py 60 &
     scenario --layout composed --no-record --duration-s 20 --gains runs/gains/default.yaml

@@ -22,7 +22,7 @@ topics is added per candidate:
 ``--work-us W`` spins W us of wall time after each take (the controller's law, the simulator's
 physics): with 0 the samples come back to back and a remote reader's listener thread never
 sleeps; the real loop spaces them by tens of microseconds, and then every isolated sample wakes
-it (README, "Where the recording cost is").
+it (docs/recording.md).
 
 Every reader counts what it received and what its publishers' sequence numbers say it never
 received (``unseen``; ``at start``: of those, the ones before its first sample from a publisher,

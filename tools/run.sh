@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The main job (make run): synthesise the project's default gains, then fly the default
 # separation scenario end to end (simulator and switching controller composed in one `flight`
-# process, the MCAP recorder in another: the faster layout, README "Loop speed"). Extra
+# process, the MCAP recorder in another: the faster layout, docs/ros.md "Layouts"). Extra
 # arguments go to the scenario executable (see its --help); `--layout processes` runs simulator
 # and controller as two processes.
 set -euo pipefail

@@ -1,4 +1,4 @@
-"""Measure the controller's trigger phase: gains switched at t0 (BOLT_FIRED) or later (issue 12).
+"""Measure the controller's trigger phase: gains switched at t0 (BOLT_FIRED) or later.
 
 The airframe changes configuration at CLEAR_OF_BODY (t2) while the controller switches gains
 and trim at its ``trigger_phase``. Switching at t0 flies the pair A_1 + B_1 K_2 for t2 - t0;

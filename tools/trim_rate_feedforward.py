@@ -1,9 +1,9 @@
-"""STUDY (not shipped): trim-rate feedforward omega_z0 = d alpha0/dt + d gamma/dt (issue 12, 4).
+"""STUDY (not shipped): trim-rate feedforward omega_z0 = d alpha0/dt + d gamma/dt.
 
 The supervisor flies u = sat(u0_j + K_j (x - x0_j)) about the trim schedule's operating point,
 a level trim with omega_z0 = 0 (docs/trim-schedule.md). On ``separation-nonlinear`` the
 vehicle decelerates and its scheduled alpha0 rises, so the proportional law lags the moving
-point (docs/mismatch.md, last section). This script flies the scenario ROS-free twice, with the
+point (docs/mismatch.md, "Decay-bound violations"). This script flies the scenario ROS-free twice, with the
 shipped supervisor and with a study subclass whose operating point carries the pitch rate of
 the moving trim,
 
