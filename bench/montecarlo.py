@@ -1,7 +1,7 @@
 """Monte Carlo physics throughput: dispersed nonlinear 40 s runs per minute (issue 11, item 3).
 
 Flies dispersed ``separation-nonlinear`` runs (40 s at 1 kHz, the certified ``default`` design
-flown as the controller node flies it) through ``fairsep_sim.core.dispersion.fly_batch`` (the
+flown as the controller node flies it) through ``fairsep_montecarlo.batch_flight.fly_batch`` (the
 compiled batch kernel, metrics online), timed
 
 1. in this process (one core);
@@ -33,7 +33,8 @@ import numpy as np
 
 from fairsep_common.design import Design
 from fairsep_control.core.synthesis import load_design_request, synthesize_request
-from fairsep_sim.core.dispersion import BatchCase, BatchResult, fly_batch
+from fairsep_montecarlo.batch_case import BatchCase, BatchResult
+from fairsep_montecarlo.batch_flight import fly_batch
 
 SCENARIO = "separation-nonlinear"
 COMPARED_METRICS = ("peak_omega_z_rad_s", "peak_alpha_dev_rad", "time_saturated_s")

@@ -25,11 +25,18 @@ from typing import Any
 import numpy as np
 import numpy.typing as npt
 
+from fairsep_common.settling import SETTLING_BAND, settling_time
+from fairsep_montecarlo.batch_case import (
+    BatchCase,
+    case_supervisor,
+    dispersed_simulation,
+    prepare_case,
+)
 from fairsep_montecarlo.campaign import load_campaign
+from fairsep_montecarlo.dispersions import controller_dispersion
 from fairsep_montecarlo.engine import resolve_design
 from fairsep_montecarlo.runner import noise_seeds
 from fairsep_montecarlo.sampling import run_seeds, sample_runs
-from fairsep_sim.core import dispersion
 from fairsep_sim.core.batch_kernel import sensor_noise
 
 NOISE_SEED = "sensor.noise_seed"
@@ -37,17 +44,17 @@ NOISE_SEED = "sensor.noise_seed"
 
 def trace(case: Any, values: dict[str, float], fixed: bool) -> dict[str, npt.NDArray[Any]]:
     """One run on fly_one's loop (no sensor model, no switch delay: the example has none)."""
-    prepared = dispersion._prepare(case)
+    prepared = prepare_case(case)
     if fixed:
         x_trim, u_trim = prepared.x_trim, prepared.u_trim
         points = type(prepared.points).fixed(
             x_trim, u_trim, len(x_trim), mode_names=prepared.points.mode_names
         )
         prepared = dataclasses.replace(prepared, points=points)
-    scheduled = dispersion._prepare(case).points
-    controller = dispersion._controller(case, values)
-    simulation = dispersion._simulation(prepared, values)
-    supervisor = dispersion._supervisor(prepared, controller.trigger_phase)
+    scheduled = prepare_case(case).points
+    controller = controller_dispersion(values, case.trigger_phase)
+    simulation = dispersed_simulation(prepared, values)
+    supervisor = case_supervisor(prepared, controller.trigger_phase)
     n = simulation.n_steps
     columns: dict[str, npt.NDArray[Any]] = {
         name: np.empty(n + 1) for name in ("t", "omega", "alpha", "mach", "q", "a0s")
@@ -108,7 +115,7 @@ def summary(columns: dict[str, npt.NDArray[Any]]) -> dict[str, float]:
         "peak_dev_fixed_ref": float(np.max(np.abs(dev_fixed[after]))),
         "peak_dev_sched_ref": float(np.max(np.abs(dev_sched[after]))),
         "peak_alpha_minus_pre_t0": float(np.max(np.abs(alpha[after] - np.mean(alpha[before])))),
-        "settling_s": dispersion.settling_time_s(t, omega, t_switch),
+        "settling_s": float(settling_time(t, omega, t_switch, SETTLING_BAND)[0]),
         "peak_omega": float(np.max(np.abs(omega[after]))),
         "alpha_before_t0": float(alpha[k0 - 1]),
         "alpha0_sched_before_t0": float(columns["a0s"][k0 - 1]),
@@ -129,7 +136,7 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
     campaign = load_campaign(args.campaign)
     design = resolve_design(campaign)
-    case = dispersion.BatchCase(
+    case = BatchCase(
         scenario=campaign.case.scenario,
         design=design,
         duration_s=campaign.case.duration_s,

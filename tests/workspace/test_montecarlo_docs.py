@@ -4,7 +4,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from fairsep_sim.core.dispersion import metrics_markdown, parameters_markdown
+from fairsep_montecarlo.dispersion_parameters import parameters_markdown
+from fairsep_montecarlo.run_metrics import metrics_markdown
 
 DOC = Path(__file__).resolve().parents[2] / "docs" / "montecarlo-physics.md"
 
@@ -18,7 +19,8 @@ def _generated(text: str, source: str) -> str:
 def test_the_parameter_and_metric_tables_are_current() -> None:
     text = DOC.read_text(encoding="utf-8")
     assert (
-        _generated(text, "fairsep_sim.core.dispersion.parameters_markdown()")
+        _generated(text, "fairsep_montecarlo.dispersion_parameters.parameters_markdown()")
         == parameters_markdown()
     )
-    assert _generated(text, "fairsep_sim.core.dispersion.metrics_markdown()") == metrics_markdown()
+    metrics = _generated(text, "fairsep_montecarlo.run_metrics.metrics_markdown()")
+    assert metrics == metrics_markdown()

@@ -2,7 +2,7 @@
 
 A campaign names how many runs to fly, the master seed, what every run shares (scenario, gains,
 model, step, substeps) and what varies: one dispersion per parameter of
-``fairsep_sim.core.dispersion.PARAMETERS`` (uniform, normal or truncated normal, in the
+``fairsep_montecarlo.dispersion_parameters.PARAMETERS`` (uniform, normal or truncated normal, in the
 parameter's SI unit), and the requirements each run passes or fails (a maximum per metric of
 ``METRICS``). A second mode, ``switching_stress``, flies random switching sequences between the
 linear configurations (docs/montecarlo.md). Every key is checked: an unknown key, a missing key,
@@ -92,7 +92,7 @@ class Requirement:
 
 @dataclass(frozen=True)
 class CaseSpec:
-    """What every run shares (becomes ``fairsep_sim.core.dispersion.BatchCase``).
+    """What every run shares (becomes ``fairsep_montecarlo.batch_case.BatchCase``).
 
     Attributes:
         scenario: scenario name or YAML path.
@@ -276,13 +276,13 @@ class _Section:
 
 
 def _known_parameters() -> Mapping[str, Any]:
-    from fairsep_sim.core.dispersion import PARAMETERS  # noqa: PLC0415
+    from fairsep_montecarlo.dispersion_parameters import PARAMETERS  # noqa: PLC0415
 
     return PARAMETERS
 
 
 def _known_metrics() -> Mapping[str, Any]:
-    from fairsep_sim.core.dispersion import METRICS  # noqa: PLC0415
+    from fairsep_montecarlo.run_metrics import METRICS  # noqa: PLC0415
 
     return METRICS
 
@@ -459,8 +459,9 @@ def parse_campaign(
     Args:
         data: the parsed YAML.
         source: what to name in error messages (the file).
-        parameters: the dispersable parameters (default ``fairsep_sim.core.dispersion.PARAMETERS``).
-        metrics: the per-run metrics (default ``fairsep_sim.core.dispersion.METRICS``).
+        parameters: the dispersable parameters (default
+            ``fairsep_montecarlo.dispersion_parameters.PARAMETERS``).
+        metrics: the per-run metrics (default ``fairsep_montecarlo.run_metrics.METRICS``).
         source_dir: folder relative gains paths are read from (the campaign file's).
 
     Raises:

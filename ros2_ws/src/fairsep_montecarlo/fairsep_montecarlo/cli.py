@@ -116,7 +116,8 @@ def command_list(args: argparse.Namespace) -> int:
     """``montecarlo list``: shipped campaigns, parameters and metrics."""
     del args
     from fairsep_montecarlo.campaign import campaign_names  # noqa: PLC0415
-    from fairsep_sim.core.dispersion import METRICS, PARAMETERS  # noqa: PLC0415
+    from fairsep_montecarlo.dispersion_parameters import PARAMETERS  # noqa: PLC0415
+    from fairsep_montecarlo.run_metrics import METRICS  # noqa: PLC0415
 
     print("campaigns: " + ", ".join(campaign_names()))
     print("parameters:")

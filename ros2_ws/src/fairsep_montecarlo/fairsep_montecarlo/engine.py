@@ -98,8 +98,8 @@ def resolve_design(campaign: Campaign) -> Design:
 
 
 def batch_case(campaign: Campaign, gains_path: Path) -> Any:
-    """The ``fairsep_sim.core.dispersion.BatchCase`` of a campaign flying the given gains file."""
-    from fairsep_sim.core.dispersion import BatchCase  # noqa: PLC0415
+    """The ``fairsep_montecarlo.batch_case.BatchCase`` of a campaign flying the given gains file."""
+    from fairsep_montecarlo.batch_case import BatchCase  # noqa: PLC0415
 
     case = campaign.case
     options: dict[str, Any] = {}
@@ -118,14 +118,14 @@ def batch_case(campaign: Campaign, gains_path: Path) -> Any:
 
 def metric_units() -> dict[str, str]:
     """Unit of every metric (from mcphys's METRICS table)."""
-    from fairsep_sim.core.dispersion import METRICS  # noqa: PLC0415
+    from fairsep_montecarlo.run_metrics import METRICS  # noqa: PLC0415
 
     return {name: spec.unit for name, spec in METRICS.items()}
 
 
 def parameter_units() -> dict[str, str]:
     """Unit of every dispersable parameter (from mcphys's PARAMETERS table)."""
-    from fairsep_sim.core.dispersion import PARAMETERS  # noqa: PLC0415
+    from fairsep_montecarlo.dispersion_parameters import PARAMETERS  # noqa: PLC0415
 
     return {name: spec.unit for name, spec in PARAMETERS.items()}
 
@@ -292,7 +292,7 @@ def rerun(out_dir: Path, run: int) -> dict[str, Any]:
         from fairsep_montecarlo.switching import rerun_switching  # noqa: PLC0415
 
         return rerun_switching(campaign, out_dir / GAINS_FILE, run, seed)
-    from fairsep_sim.core.dispersion import fly_one  # noqa: PLC0415
+    from fairsep_montecarlo.reference_flight import fly_one  # noqa: PLC0415
 
     values = sample_run(campaign.dispersions, seed)
     case = batch_case(campaign, out_dir / GAINS_FILE)

@@ -1,6 +1,6 @@
 """Re-fly a campaign's worst runs through the real ROS processes and compare with the batch.
 
-For each of the K worst runs: ``fairsep_sim.core.dispersion.refly_parameters`` writes the
+For each of the K worst runs: ``fairsep_montecarlo.refly_files.refly_parameters`` writes the
 dispersed scenario (and vehicle) files and gives the simulator's and controller's parameters;
 the ``scenario`` executable of fairsep_bringup flies them as separate recorder, controller and
 simulator processes (lockstep, recorded to an MCAP bag); ``analyze`` measures the bag; the peak
@@ -96,7 +96,7 @@ def refly(
     campaign, table = load_output(out_dir)
     if campaign.mode != "dispersion":
         raise CampaignError(f"{out_dir}: refly needs a dispersion campaign, not {campaign.mode}")
-    from fairsep_sim.core.dispersion import refly_parameters  # noqa: PLC0415
+    from fairsep_montecarlo.refly_files import refly_parameters  # noqa: PLC0415
 
     scenario_exe = _executable("fairsep_bringup", "scenario")
     analyze_exe = _executable("fairsep_analysis", "analyze")

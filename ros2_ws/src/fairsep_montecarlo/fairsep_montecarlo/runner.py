@@ -2,7 +2,7 @@
 
 The driver sends each task a batch's run indices and seeds plus what all runs share; the worker
 samples the batch's dispersed values from the seeds (``sampling.sample_runs``), flies them with
-``fairsep_sim.core.dispersion.fly_batch`` and returns one array per metric and one error (or
+``fairsep_montecarlo.batch_flight.fly_batch`` and returns one array per metric and one error (or
 None) per run — never trajectories, so a task's payload is a few kB. A batch whose worker dies
 is re-run elsewhere (``retries``); a run that raises is recorded failed with its message: if
 ``fly_batch`` itself raises, the batch is flown run by run with ``fly_one`` so only the failing
@@ -38,7 +38,8 @@ __all__ = [
 ]
 
 FloatArray = npt.NDArray[np.float64]
-#: The sensor-noise seed parameter of fairsep_sim.core.dispersion: set from each run's seed.
+#: The sensor-noise seed parameter (fairsep_montecarlo.dispersion_parameters): set from each run's
+#: seed.
 NOISE_SEED = "sensor.noise_seed"
 #: How often Dask re-runs a batch whose task raised or whose worker died.
 TASK_RETRIES = 2
@@ -74,7 +75,7 @@ def noise_seeds(seeds: Sequence[int] | npt.NDArray[np.uint64]) -> FloatArray:
 
 def error_text(error: BaseException) -> str:
     """How a failed run's error is recorded: fly_batch's message for a RunError, else typed."""
-    from fairsep_sim.core.dispersion import RunError  # noqa: PLC0415
+    from fairsep_montecarlo.dispersion_errors import RunError  # noqa: PLC0415
 
     if isinstance(error, RunError):
         return str(error)
@@ -92,7 +93,8 @@ def fly_dispersed_batch(
         indices: run indices of the batch.
         seeds: their 64-bit run seeds.
     """
-    from fairsep_sim.core.dispersion import fly_batch, fly_one  # noqa: PLC0415
+    from fairsep_montecarlo.batch_flight import fly_batch  # noqa: PLC0415
+    from fairsep_montecarlo.reference_flight import fly_one  # noqa: PLC0415
 
     values = sample_runs(dispersions, seeds)
     flown = dict(values)

@@ -1,7 +1,7 @@
 """Compiled batch kernels for dispersion campaigns: many closed-loop runs in one call.
 
-The campaign path of :mod:`fairsep_sim.core.dispersion`. Besides the sensor-noise generator that
-both the reference path (:func:`fairsep_sim.core.dispersion.fly_one`) and the batch path use, so
+The campaign path of :mod:`fairsep_sim.core.batch_simulation`. Besides the sensor-noise generator
+that both the reference path (fairsep_montecarlo.reference_flight) and the batch path use, so
 that a run's noise is a pure function of (seed, step, channel), it holds the compiled loops over
 runs and steps (see :func:`fly_nonlinear_batch` and :func:`fly_linear_batch`).
 """
@@ -74,7 +74,7 @@ BATCH_METRICS: Final = (
     "final_alpha_dev_rad",
     "diverged",
 )
-"""Column order of the kernels' metrics output (names of fairsep_sim.core.dispersion.METRICS)."""
+"""Column order of the kernels' metrics output (names of fairsep_montecarlo.run_metrics.METRICS)."""
 
 (
     _M_PEAK_OMEGA,
@@ -806,12 +806,12 @@ def _fly_batch(  # noqa: PLR0917 (numba calls are positional; one loop)
 
 
 def fly_nonlinear_batch(**arrays: Any) -> None:
-    """_fly_batch for the nonlinear model (keyword arrays, see fairsep_sim.core.dispersion)."""
+    """_fly_batch for the nonlinear model (keyword arrays: fairsep_sim.core.batch_simulation)."""
     _fly_batch(False, *_ordered(arrays))
 
 
 def fly_linear_batch(**arrays: Any) -> None:
-    """_fly_batch for the linear model (keyword arrays, see fairsep_sim.core.dispersion)."""
+    """_fly_batch for the linear model (keyword arrays: fairsep_sim.core.batch_simulation)."""
     _fly_batch(True, *_ordered(arrays))
 
 

@@ -292,7 +292,7 @@ class Simulation:
             compiled: nonlinear model only: step in the compiled kernel where it covers the
                 atmosphere (False: always the reference path; both give the same bits).
             vehicle: vehicle data to fly instead of loading ``scenario.vehicle`` (a dispersed
-                copy, fairsep_sim.core.dispersion); None = load the scenario's.
+                copy, fairsep_montecarlo.dispersions); None = load the scenario's.
 
         Raises:
             SimulationError: for a non-positive rate, substeps < 1, or times out of range.

@@ -1,4 +1,4 @@
-"""Dispersed runs (fairsep_sim.core.dispersion): tables, the reference path, the refly files."""
+"""Dispersed runs: the tables, the reference path, the batch path, the refly files."""
 
 from __future__ import annotations
 
@@ -13,20 +13,16 @@ import pytest
 from fairsep_common.feedback import SwitchingStateFeedback
 from fairsep_common.gains_file import load_gains_yaml
 from fairsep_common.phases import MODE_WITHOUT_FAIRING
+from fairsep_common.settling import SETTLING_BAND, settling_time
 from fairsep_common.supervisor import DEFAULT_U_LIMIT_RAD, SwitchingSupervisor
 from fairsep_common.trim_schedule import OperatingPoints, load_trim_schedule
-from fairsep_sim.core.dispersion import (
-    METRICS,
-    PARAMETERS,
-    BatchCase,
-    DispersionError,
-    RunError,
-    fly_batch_reference,
-    fly_one,
-    nominal_values,
-    refly_parameters,
-    settling_time_s,
-)
+from fairsep_montecarlo.batch_case import BatchCase, nominal_values
+from fairsep_montecarlo.batch_flight import fly_batch
+from fairsep_montecarlo.dispersion_errors import DispersionError, RunError
+from fairsep_montecarlo.dispersion_parameters import PARAMETERS
+from fairsep_montecarlo.reference_flight import fly_batch_reference, fly_one
+from fairsep_montecarlo.refly_files import refly_parameters
+from fairsep_montecarlo.run_metrics import METRICS
 from fairsep_sim.core.scenario import load_scenario
 from fairsep_sim.core.simulation import RunResult, simulate_closed_loop
 from fairsep_sim.core.vehicle import load_vehicle
@@ -62,7 +58,7 @@ def _metrics_of(result: RunResult, t0_s: float, points: OperatingPoints) -> dict
         "peak_alpha_dev_rad": float(np.max(np.abs(result.alpha_rad - alpha0)[after])),
         "final_alpha_dev_rad": float(result.alpha_rad[-1] - alpha0[-1]),
         "final_omega_z_rad_s": float(result.omega_z_rad_s[-1]),
-        "settling_time_s": settling_time_s(result.t_s, result.omega_z_rad_s, t0_s),
+        "settling_time_s": settling_time(result.t_s, result.omega_z_rad_s, t0_s, SETTLING_BAND)[0],
     }
 
 
@@ -247,7 +243,6 @@ def assert_equal_to_rounding(actual: Any, desired: Any, err_msg: str = "") -> No
 @COMPILES
 @pytest.mark.parametrize("scenario", [NONLINEAR, LINEAR])
 def test_the_batch_equals_the_reference_run_by_run(scenario: str) -> None:
-    from fairsep_sim.core.dispersion import fly_batch  # noqa: PLC0415
 
     case = _case(scenario)
     values = _dispersed_values(scenario, 4)
@@ -265,7 +260,6 @@ def test_the_batch_equals_the_reference_run_by_run(scenario: str) -> None:
 
 @COMPILES
 def test_the_undispersed_batch_run_is_the_closed_loop_the_node_flies() -> None:
-    from fairsep_sim.core.dispersion import fly_batch  # noqa: PLC0415
     from fairsep_sim.core.simulation import Simulation  # noqa: PLC0415
 
     # The nominal scenario (separation at 20 s), flown to 20.5 s: the separation and its peak.
@@ -330,7 +324,6 @@ def test_the_alpha_metrics_are_about_the_point_flown(tmp_path: Path) -> None:
 
 @COMPILES
 def test_the_batch_dispersions_change_the_physics() -> None:
-    from fairsep_sim.core.dispersion import fly_batch  # noqa: PLC0415
 
     case = _case()
     result = fly_batch(
@@ -351,7 +344,6 @@ def test_the_batch_dispersions_change_the_physics() -> None:
 
 @COMPILES
 def test_a_run_that_leaves_the_model_fails_alike_on_both_paths() -> None:
-    from fairsep_sim.core.dispersion import fly_batch  # noqa: PLC0415
 
     case = BatchCase(NONLINEAR, GAINS, duration_s=0.05)
     values = {"aero.with_fairing.cd_factor": np.array([1.0, 1e9])}  # absurd drag: V < 0 at once
