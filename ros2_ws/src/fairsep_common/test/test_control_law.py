@@ -216,3 +216,16 @@ def test_retune_changes_saturation_and_watchdog_from_the_next_state() -> None:
     with pytest.raises(SupervisorError, match="finite and > 0"):
         supervisor.check_u_limit(math.inf)
     assert supervisor.u_limit_rad == 0.08  # a refused retune changes nothing
+
+
+def test_the_law_loads_no_compiler() -> None:
+    # The controller node flies these modules uncompiled: only the batch side imports numba.
+    import subprocess  # noqa: PLC0415
+    import sys  # noqa: PLC0415
+
+    code = (
+        "import sys, fairsep_common.supervisor, fairsep_common.control_law,"
+        " fairsep_common.settling, fairsep_common.trim_schedule;"
+        " assert 'numba' not in sys.modules, 'numba loaded'"
+    )
+    subprocess.run([sys.executable, "-c", code], check=True)

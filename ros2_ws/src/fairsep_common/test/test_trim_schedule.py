@@ -155,7 +155,7 @@ class _Law:
 
 def test_the_supervisor_flies_the_scheduled_point_of_the_state() -> None:
     schedule = _schedule()
-    supervisor = SwitchingSupervisor(law=_Law(), operating_points=schedule)  # type: ignore[arg-type]
+    supervisor = SwitchingSupervisor(law=_Law(), operating_points=schedule)
     mach, q = 5.3, 9.2e4
     x0, u0 = schedule.at(1, mach, q)
     assert x0[1] == pytest.approx(0.01 * (2 * mach + 1e-5 * q))

@@ -43,8 +43,8 @@ def test_the_compiled_law_decides_to_the_bit() -> None:
 
 
 def test_the_compiled_interpolation_is_the_schedules_to_the_bit() -> None:
-    bracket = numba.njit(trim_schedule.bracket)
-    bilinear = numba.njit(trim_schedule.bilinear)
+    bracket = _compiled(trim_schedule.bracket)
+    bilinear = _compiled(trim_schedule.bilinear)
     rng = np.random.default_rng(19)
     mach_grid = np.array([5.0, 5.4, 5.8, 6.2])
     q_grid = np.array([6e4, 9e4, 1.3e5])
@@ -58,7 +58,7 @@ def test_the_compiled_interpolation_is_the_schedules_to_the_bit() -> None:
 
 
 def test_the_compiled_settling_rule_is_analyzes_to_the_bit() -> None:
-    rule = numba.njit(settling.settling_time)
+    rule = _compiled(settling.settling_time)
     rng = np.random.default_rng(23)
     times = np.arange(2001) * 1e-3
     for _ in range(50):
