@@ -173,7 +173,10 @@ def sensor_noise(seed: int, step: int, channel: int) -> float:
 
 # The law, the trim interpolation and the settling rule are fairsep_common's own source, compiled
 # here and inlined into the cached callers (no disk cache of their own): the batch path decides,
-# interpolates and measures exactly as the supervisor and analyze do.
+# interpolates and measures exactly as the supervisor and analyze do. numba's disk cache of the
+# callers is keyed on this file, not on fairsep_common's: after editing one of these functions,
+# clear the cache (this package's __pycache__/batch_kernel.*.nbi and .nbc) or the batch flies the
+# old one (fairsep_montecarlo's batch-equals-reference test then fails).
 _bracket = numba.njit(inline="always")(trim_schedule.bracket)
 """fairsep_common.trim_schedule.bracket, compiled."""
 
