@@ -223,7 +223,7 @@ class Simulation:
             separation_time_s: t0, bolt time; None = the scenario's (20 s in the shipped ones).
             duration_s: run length; None = the scenario's (40 s in the shipped ones).
             vehicle: vehicle data to fly instead of loading ``scenario.vehicle`` (a dispersed
-                copy, fairsep_sim.core.dispersion); None = load the scenario's.
+                copy, fairsep_montecarlo.dispersions); None = load the scenario's.
 
         Raises:
             SimulationError: for a non-positive rate, substeps < 1, times out of range, or a
