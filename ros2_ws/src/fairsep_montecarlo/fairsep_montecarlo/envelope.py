@@ -42,7 +42,7 @@ import yaml
 
 from fairsep_common.errors import FairsepError
 from fairsep_montecarlo.campaign import Campaign, load_campaign
-from fairsep_sim.core.dispersion import dispersed_vehicle
+from fairsep_montecarlo.dispersions import dispersed_vehicle
 from fairsep_sim.core.linearize import INPUT_ORDER, SHORT_PERIOD_STATE, linearize
 from fairsep_sim.core.longitudinal import LongitudinalModel
 from fairsep_sim.core.scenario import load_scenario

@@ -19,8 +19,8 @@ from fairsep_control.core.envelope_synthesis import synthesize_envelope
 from fairsep_control.core.requests import EnvelopeDesignRequest, load_named_request
 from fairsep_control.core.synthesis import default_design_request, synthesize_request
 from fairsep_montecarlo.campaign import load_campaign
+from fairsep_montecarlo.dispersions import dispersed_vehicle
 from fairsep_montecarlo.envelope import airframe_box, build_envelope, main
-from fairsep_sim.core.dispersion import dispersed_vehicle
 from fairsep_sim.core.linearize import linearize
 from fairsep_sim.core.longitudinal import LongitudinalModel
 from fairsep_sim.core.vehicle import load_vehicle

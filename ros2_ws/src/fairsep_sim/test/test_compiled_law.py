@@ -15,7 +15,7 @@ import numpy as np
 from fairsep_common import control_law, settling, trim_schedule
 from fairsep_sim.core import batch_kernel
 
-assert batch_kernel.MAX_KNOTS  # importing the kernel registers the law's helpers with numba
+assert batch_kernel.BATCH_METRICS  # importing the kernel registers the law's helpers with numba
 
 
 def _compiled(function: Any) -> Any:
