@@ -55,6 +55,7 @@ __all__ = [
     "EnvelopeBuildError",
     "airframe_box",
     "build_envelope",
+    "linearise_dispersed",
     "main",
 ]
 
@@ -112,13 +113,26 @@ def _matrix(array: np.ndarray[Any, Any]) -> list[list[float]]:
     return [[_round(float(v)) for v in row] for row in np.atleast_2d(array)]
 
 
-def _linearised(
+def linearise_dispersed(
     vehicle: VehicleData,
     configuration: str,
     values: Mapping[str, float],
     nominal_flight: tuple[float, float],
 ) -> dict[str, Any]:
-    """A, B and trim of the dispersed vehicle at its own trim for the given parameter values."""
+    """A, B and trim of the dispersed vehicle at its own trim for the given parameter values.
+
+    Args:
+        vehicle: the undispersed vehicle.
+        configuration: configuration name.
+        values: airframe parameter -> value (SI; absent = nominal).
+        nominal_flight: (Mach, altitude [m]) used when ``values`` has no flight condition.
+
+    Returns:
+        ``{values, trim, A, B}`` as written to the envelope file (A, B as nested lists).
+
+    Raises:
+        EnvelopeBuildError: no trim at this point.
+    """
     mach = float(values.get("flight.mach", nominal_flight[0]))
     altitude = float(values.get("flight.altitude_m", nominal_flight[1]))
     dispersed = dispersed_vehicle(vehicle, dict(values))
@@ -187,16 +201,16 @@ def build_envelope(  # noqa: PLR0917 - the envelope's inputs, as the CLI gives t
         ranges = [airframe[key] for key in names]
         corners = list(itertools.product(*ranges)) if names else [()]
         vertices = [
-            _linearised(
+            linearise_dispersed(
                 vehicle, configuration, dict(zip(names, corner, strict=True)), nominal_flight
             )
             for corner in corners
         ]
-        nominal = _linearised(vehicle, configuration, {}, nominal_flight)
+        nominal = linearise_dispersed(vehicle, configuration, {}, nominal_flight)
         lows = np.array([r[0] for r in ranges])
         highs = np.array([r[1] for r in ranges])
         samples = [
-            _linearised(
+            linearise_dispersed(
                 vehicle,
                 configuration,
                 dict(

@@ -19,10 +19,7 @@ from fairsep_control.core.envelope_synthesis import synthesize_envelope
 from fairsep_control.core.requests import EnvelopeDesignRequest, load_named_request
 from fairsep_control.core.synthesis import default_design_request, synthesize_request
 from fairsep_montecarlo.campaign import load_campaign
-from fairsep_montecarlo.envelope import airframe_box, build_envelope, main
-from fairsep_sim.core.dispersion import dispersed_vehicle
-from fairsep_sim.core.linearize import linearize
-from fairsep_sim.core.longitudinal import LongitudinalModel
+from fairsep_montecarlo.envelope import airframe_box, build_envelope, linearise_dispersed, main
 from fairsep_sim.core.vehicle import load_vehicle
 
 #: Twice the example campaign's +-3 cm fairing-less CG range, aft.
@@ -64,11 +61,17 @@ def test_each_vertex_is_linearised_at_its_own_trim() -> None:
 
 def _fairingless_loop(K: np.ndarray, shift_m: float, mach: float, altitude_m: float) -> float:
     """Largest real part of the closed loop of the CG-shifted fairing-less vehicle at trim."""
-    vehicle = dispersed_vehicle(load_vehicle("default"), {"cg.without_fairing.shift_m": shift_m})
-    result = linearize(
-        LongitudinalModel(vehicle, vehicle.atmosphere()), "without_fairing", mach, altitude_m
+    point = linearise_dispersed(
+        load_vehicle("default"),
+        "without_fairing",
+        {
+            "cg.without_fairing.shift_m": shift_m,
+            "flight.mach": mach,
+            "flight.altitude_m": altitude_m,
+        },
+        (mach, altitude_m),
     )
-    A, B = result.A, result.B
+    A, B = np.array(point["A"]), np.array(point["B"])
     if K.shape[1] == 3:
         A, B = augment(A, B)
     return float(np.max(np.linalg.eigvals(A + B @ K).real))

@@ -222,8 +222,8 @@ def certify_envelope(  # noqa: PLR0917 - the certificate's inputs, as the docstr
                 for A, B in sets[plant_mode.name].values()
             )
             pairs.append(MismatchPair(i, j, rate))
-            figures[f"tau_max_s:{i}|{j}"] = (
-                math.log(MISMATCH_WINDOW_FACTOR) / rate if rate > 0.0 else math.inf
+            figures[f"tau_max_s:{i}|{j}"] = (  # None: V never grows (unbounded window)
+                math.log(MISMATCH_WINDOW_FACTOR) / rate if rate > 0.0 else None
             )
             if allowed is not None:
                 add(f"mismatch_window:{i}|{j}", allowed - rate)
