@@ -26,7 +26,7 @@ from fairsep_control.core.envelope_certificate import (
 )
 from fairsep_control.core.envelope_synthesis import EnvelopeDesign, synthesize_envelope
 from fairsep_control.core.errors import SynthesisError
-from fairsep_control.core.loop_margins import loop_margins
+from fairsep_control.core.loop_margins import loop_margins, sampled_loop
 from fairsep_control.core.requests import (
     EnvelopeDesignRequest,
     load_design_request,
@@ -108,6 +108,37 @@ def test_robust_design_margins_at_the_elevator(robust: EnvelopeDesign) -> None:
         assert entry["gain_margin_db"] >= GAIN_MARGIN_FLOOR_DB
         assert entry["phase_margin_deg"] >= PHASE_MARGIN_FLOOR_DEG
         assert entry["closed_loop_radius"] < 1.0
+
+
+def _sampled_radius(A: np.ndarray, B: np.ndarray, K: np.ndarray, lag: float) -> float:
+    Phi, Gamma = sampled_loop(A, B, lag, 1e-3)
+    K_row = np.zeros((1, Phi.shape[0]))
+    K_row[0, : K.size] = K.ravel()
+    return float(np.max(np.abs(np.linalg.eigvals(Phi + Gamma @ K_row))))
+
+
+def test_gain_margins_are_where_the_sampled_loop_loses_stability(robust: EnvelopeDesign) -> None:
+    assert robust.certificate is not None
+    checked = 0
+    for mode in robust.envelope.modes:
+        mode_name = mode.name
+        entries = [e for e in robust.certificate.margins if e["mode"] == mode_name]
+        worst = min(
+            entries,
+            key=lambda e: math.inf if e["gain_margin_db"] is None else e["gain_margin_db"],
+        )
+        A, B = augment(mode.vertex_a[worst["vertex"]], mode.vertex_b[worst["vertex"]])
+        K = robust.design.gains[mode_name]
+        lag = worst["actuator_time_constant_s"]
+        for key, sign in (("upper_gain_margin_db", 1.0), ("lower_gain_margin_db", -1.0)):
+            if worst[key] is None:
+                continue
+            factor = 10.0 ** (sign * worst[key] / 20.0)
+            inside, outside = factor ** (1 - 1e-3), factor ** (1 + 1e-3)
+            assert _sampled_radius(A, B, inside * K, lag) < 1.0
+            assert _sampled_radius(A, B, outside * K, lag) > 1.0
+            checked += 1
+    assert checked >= 2
 
 
 def test_vertex_recheck_fails_for_a_gain_certified_on_the_nominal_plant_only() -> None:

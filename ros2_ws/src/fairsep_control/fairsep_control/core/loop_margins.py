@@ -10,7 +10,8 @@ delay approximation of the hold). The actuator's rate and position limits are no
 
 Margins (the usual definitions, for an open loop that may be unstable):
 
-- gain margin: every crossing of the negative real axis at -c gives a critical gain 1 / c; the
+- gain margin: every crossing of the negative real axis at -c (the grid's ends z = 1 and z = -1
+  included) gives a critical gain 1 / c; the
   upper margin is the smallest critical gain above 1, the lower margin the largest below 1
   (present when the open loop needs a minimum gain, e.g. a statically unstable airframe);
   ``gain_margin_db`` = min(20 log10 upper, -20 log10 lower) (inf when there is none);
@@ -114,6 +115,14 @@ def loop_margins(
         if real < 0.0:
             critical = -1.0 / real
             (upper if critical > 1.0 else lower).append(critical)
+    # The grid's ends are on the real axis too: z = 1 (w = 0; infinite with an integrator) and
+    # z = -1 (the Nyquist frequency).
+    for end in (1.0, -1.0):
+        if np.min(np.abs(eigenvalues - end)) > 1e-12:
+            value = -(K_row @ np.linalg.solve(end * np.eye(n) - Phi, Gamma))[0, 0]
+            if value.real < 0.0:
+                critical = -1.0 / float(value.real)
+                (upper if critical > 1.0 else lower).append(critical)
     upper_db = 20.0 * math.log10(min(upper)) if upper else math.inf
     lower_db = -20.0 * math.log10(max(lower)) if lower else math.inf
     magnitude = np.abs(L) - 1.0
