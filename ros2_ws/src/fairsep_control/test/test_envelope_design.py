@@ -195,6 +195,14 @@ def test_loop_margins_match_an_integrator_with_lag_and_hold() -> None:
     assert result.closed_loop_radius < 1.0
 
 
+def test_loop_margins_see_a_static_divergence_at_zero_frequency() -> None:
+    # x' = -x + u under u = 0.5 x: stable (pole -0.5) until the gain doubles (pole at 0), where
+    # L(z = 1) = -0.5 sits on the negative real axis without crossing it.
+    result = loop_margins(-np.ones((1, 1)), np.ones((1, 1)), [[0.5]], 0.02, 1e-3)
+    assert result.upper_gain_margin_db == pytest.approx(20 * math.log10(2.0), abs=1e-6)
+    assert result.closed_loop_radius < 1.0
+
+
 def test_cli_json_reports_margins_and_region(capsys: pytest.CaptureFixture[str]) -> None:
     status = main(["--design", "envelope-robust-proportional", "--json"])
     output = json.loads(capsys.readouterr().out)

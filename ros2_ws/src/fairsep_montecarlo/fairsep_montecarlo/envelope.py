@@ -41,6 +41,7 @@ import numpy as np
 import yaml
 
 from fairsep_common.errors import FairsepError
+from fairsep_common.exit_codes import EXIT_INVALID_INPUT, EXIT_OK
 from fairsep_montecarlo.campaign import Campaign, load_campaign
 from fairsep_sim.core.dispersion import dispersed_vehicle
 from fairsep_sim.core.linearize import INPUT_ORDER, SHORT_PERIOD_STATE, linearize
@@ -321,7 +322,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         )
     except (FairsepError, ValueError) as error:
         print(f"envelope: error: {error}", file=sys.stderr)
-        return 2
+        return EXIT_INVALID_INPUT
     header = (
         "# Airframe envelope (docs/synthesis.md, 'Envelope-robust design'), written by\n"
         f"# python -m fairsep_montecarlo.envelope {' '.join(argv or sys.argv[1:])}\n"
@@ -337,7 +338,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         for key, value in document["configurations"].items()
     )
     print(f"envelope: wrote {out} ({counts})")
-    return 0
+    return EXIT_OK
 
 
 if __name__ == "__main__":

@@ -93,3 +93,13 @@ def test_nominal_plant_default_design_loses_the_aft_cg_vehicle() -> None:
     K = synthesize_request(default_design_request()).gains["without_fairing"]
     worst = max(_fairingless_loop(K, AFT_CG_M, mach, altitude) for mach, altitude in CORNERS)
     assert worst > 0.0
+
+
+def test_builder_refuses_a_parameter_that_does_not_change_the_airframe(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    out = tmp_path / "envelope.yaml"
+    arguments = ["--scenario", "separation-nonlinear", "--name", "probe", "--out", str(out)]
+    assert main([*arguments, "--box", "separation_time_s", "19", "21"]) == 2
+    assert "separation_time_s" in capsys.readouterr().err
+    assert not out.exists()
