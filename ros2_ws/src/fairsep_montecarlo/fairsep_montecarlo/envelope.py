@@ -41,6 +41,7 @@ import numpy as np
 import yaml
 
 from fairsep_common.errors import FairsepError
+from fairsep_common.exit_codes import EXIT_INVALID_INPUT, EXIT_OK
 from fairsep_montecarlo.campaign import Campaign, load_campaign
 from fairsep_montecarlo.dispersions import dispersed_vehicle
 from fairsep_sim.core.linearize import INPUT_ORDER, SHORT_PERIOD_STATE, linearize
@@ -55,6 +56,7 @@ __all__ = [
     "EnvelopeBuildError",
     "airframe_box",
     "build_envelope",
+    "linearise_dispersed",
     "main",
 ]
 
@@ -112,13 +114,26 @@ def _matrix(array: np.ndarray[Any, Any]) -> list[list[float]]:
     return [[_round(float(v)) for v in row] for row in np.atleast_2d(array)]
 
 
-def _linearised(
+def linearise_dispersed(
     vehicle: VehicleData,
     configuration: str,
     values: Mapping[str, float],
     nominal_flight: tuple[float, float],
 ) -> dict[str, Any]:
-    """A, B and trim of the dispersed vehicle at its own trim for the given parameter values."""
+    """A, B and trim of the dispersed vehicle at its own trim for the given parameter values.
+
+    Args:
+        vehicle: the undispersed vehicle.
+        configuration: configuration name.
+        values: airframe parameter -> value (SI; absent = nominal).
+        nominal_flight: (Mach, altitude [m]) used when ``values`` has no flight condition.
+
+    Returns:
+        ``{values, trim, A, B}`` as written to the envelope file (A, B as nested lists).
+
+    Raises:
+        EnvelopeBuildError: no trim at this point.
+    """
     mach = float(values.get("flight.mach", nominal_flight[0]))
     altitude = float(values.get("flight.altitude_m", nominal_flight[1]))
     dispersed = dispersed_vehicle(vehicle, dict(values))
@@ -187,16 +202,16 @@ def build_envelope(  # noqa: PLR0917 - the envelope's inputs, as the CLI gives t
         ranges = [airframe[key] for key in names]
         corners = list(itertools.product(*ranges)) if names else [()]
         vertices = [
-            _linearised(
+            linearise_dispersed(
                 vehicle, configuration, dict(zip(names, corner, strict=True)), nominal_flight
             )
             for corner in corners
         ]
-        nominal = _linearised(vehicle, configuration, {}, nominal_flight)
+        nominal = linearise_dispersed(vehicle, configuration, {}, nominal_flight)
         lows = np.array([r[0] for r in ranges])
         highs = np.array([r[1] for r in ranges])
         samples = [
-            _linearised(
+            linearise_dispersed(
                 vehicle,
                 configuration,
                 dict(
@@ -307,7 +322,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         )
     except (FairsepError, ValueError) as error:
         print(f"envelope: error: {error}", file=sys.stderr)
-        return 2
+        return EXIT_INVALID_INPUT
     header = (
         "# Airframe envelope (docs/synthesis.md, 'Envelope-robust design'), written by\n"
         f"# python -m fairsep_montecarlo.envelope {' '.join(argv or sys.argv[1:])}\n"
@@ -323,7 +338,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         for key, value in document["configurations"].items()
     )
     print(f"envelope: wrote {out} ({counts})")
-    return 0
+    return EXIT_OK
 
 
 if __name__ == "__main__":
