@@ -25,9 +25,9 @@ from typing import Any
 import numpy as np
 import numpy.typing as npt
 
+from fairsep_montecarlo.batch_execution import noise_seeds
 from fairsep_montecarlo.campaign import load_campaign
-from fairsep_montecarlo.engine import resolve_design
-from fairsep_montecarlo.runner import noise_seeds
+from fairsep_montecarlo.campaign_output import resolve_design
 from fairsep_montecarlo.sampling import run_seeds, sample_runs
 from fairsep_sim.core import dispersion
 from fairsep_sim.core.batch_kernel import sensor_noise

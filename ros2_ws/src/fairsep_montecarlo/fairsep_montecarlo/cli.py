@@ -43,7 +43,8 @@ def _json_value(value: Any) -> Any:
 def command_run(args: argparse.Namespace) -> int:
     """``montecarlo run``."""
     from fairsep_montecarlo.campaign import load_campaign  # noqa: PLC0415
-    from fairsep_montecarlo.engine import default_out_dir, run_campaign  # noqa: PLC0415
+    from fairsep_montecarlo.campaign_output import default_out_dir  # noqa: PLC0415
+    from fairsep_montecarlo.campaign_run import run_campaign  # noqa: PLC0415
 
     campaign = load_campaign(args.campaign)
     if args.runs is not None:
@@ -81,7 +82,8 @@ def command_run(args: argparse.Namespace) -> int:
 
 def command_rerun(args: argparse.Namespace) -> int:
     """``montecarlo rerun``."""
-    from fairsep_montecarlo.engine import load_output, rerun, same_to_rounding  # noqa: PLC0415
+    from fairsep_montecarlo.campaign_output import load_output  # noqa: PLC0415
+    from fairsep_montecarlo.campaign_run import rerun, same_to_rounding  # noqa: PLC0415
 
     _, table = load_output(args.dir)
     result = rerun(args.dir, args.run)

@@ -21,10 +21,11 @@ import sys
 from pathlib import Path
 from typing import Any
 
+from fairsep_montecarlo.batch_execution import NOISE_SEED, noise_seeds
 from fairsep_montecarlo.campaign import CampaignError
-from fairsep_montecarlo.engine import GAINS_FILE, batch_case, load_output
+from fairsep_montecarlo.campaign_output import GAINS_FILE, load_output
+from fairsep_montecarlo.campaign_run import batch_case
 from fairsep_montecarlo.results import worst_runs
-from fairsep_montecarlo.runner import NOISE_SEED, noise_seeds
 from fairsep_montecarlo.sampling import sample_run
 
 __all__ = ["PEAK_RELATIVE_TOLERANCE", "SETTLING_TOLERANCE_S", "refly"]

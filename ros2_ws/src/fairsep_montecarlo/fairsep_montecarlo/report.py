@@ -24,7 +24,7 @@ FloatArray = npt.NDArray[np.float64]
 WORST_LISTED = 10
 
 
-def _pyplot() -> Any:
+def pyplot() -> Any:
     import matplotlib  # noqa: PLC0415
 
     matplotlib.use("Agg")
@@ -71,7 +71,7 @@ def _metric_figure(
     finite = column[np.isfinite(column)]
     if finite.size == 0:
         return None
-    plt = _pyplot()
+    plt = pyplot()
     figure, (hist, ecdf) = plt.subplots(1, 2, figsize=(9.0, 3.4))
     hist.hist(finite, bins=min(60, max(10, int(math.sqrt(finite.size)))), color="#4477aa")
     hist.set_xlabel(f"{name} [{unit}]")
@@ -106,7 +106,7 @@ def _scatter_figure(out_dir: Path, table: CampaignTable, units: dict[str, str]) 
     names = list(table.values)
     columns = min(4, len(names))
     rows = math.ceil(len(names) / columns)
-    plt = _pyplot()
+    plt = pyplot()
     figure, axes = plt.subplots(rows, columns, figsize=(3.2 * columns, 2.6 * rows), squeeze=False)
     finite = np.isfinite(y)
     for axis, name in zip(axes.flat, names, strict=False):
@@ -143,7 +143,7 @@ def _sensitivity_figure(out_dir: Path, ranking: list[dict[str, Any]]) -> str | N
     shown = [row for row in ranking if math.isfinite(row["max_abs_rho"])]
     if not shown:
         return None
-    plt = _pyplot()
+    plt = pyplot()
     metrics = list(shown[0]["rho"])
     figure, axis = plt.subplots(figsize=(8.0, 0.35 * len(shown) * len(metrics) ** 0.5 + 1.5))
     height = 0.8 / len(metrics)

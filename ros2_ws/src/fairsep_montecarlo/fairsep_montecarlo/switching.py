@@ -193,7 +193,11 @@ def fly_switching_batch(
     case: SwitchingCase, indices: tuple[int, ...], seeds: tuple[int, ...]
 ) -> Any:
     """The Dask task of a switching-stress campaign (seeds in, metrics out)."""
-    from fairsep_montecarlo.runner import BatchOutcome, _worker_name, error_text  # noqa: PLC0415
+    from fairsep_montecarlo.batch_execution import (  # noqa: PLC0415
+        BatchOutcome,
+        error_text,
+        worker_name,
+    )
 
     try:
         values, metrics, _ = fly_switching(case, list(seeds))
@@ -201,7 +205,7 @@ def fly_switching_batch(
     except Exception as error:
         values, metrics = {}, {}
         errors = tuple(error_text(error) for _ in indices)
-    return BatchOutcome(tuple(indices), tuple(seeds), values, metrics, errors, _worker_name())
+    return BatchOutcome(tuple(indices), tuple(seeds), values, metrics, errors, worker_name())
 
 
 def requirements(spec: SwitchingStressSpec) -> tuple[Requirement, ...]:
@@ -220,20 +224,20 @@ def run_switching_campaign(
     report: bool,
 ) -> Any:
     """Fly a switching-stress campaign on Dask and write table, summary and report."""
-    from fairsep_montecarlo import engine  # noqa: PLC0415
+    from fairsep_montecarlo import campaign_output  # noqa: PLC0415
+    from fairsep_montecarlo.batch_execution import execute, merge_outcomes  # noqa: PLC0415
     from fairsep_montecarlo.results import (  # noqa: PLC0415
         summarise,
         worst_runs,
         write_summary,
         write_table,
     )
-    from fairsep_montecarlo.runner import execute, merge_outcomes  # noqa: PLC0415
     from fairsep_montecarlo.sampling import run_seeds  # noqa: PLC0415
 
     spec = campaign.switching
     assert spec is not None
-    design = engine.resolve_design(campaign)
-    engine._prepare_dir(campaign, out_dir, design)
+    design = campaign_output.resolve_design(campaign)
+    campaign_output.prepare_output_dir(campaign, out_dir, design)
     case = make_case(campaign, design)
     seeds = run_seeds(campaign.master_seed, campaign.runs)
     started = time.perf_counter()
@@ -258,7 +262,7 @@ def run_switching_campaign(
         errors=merged.errors,
         requirements=requirements(spec),
     )
-    write_table(table, out_dir / engine.TABLE_FILE)
+    write_table(table, out_dir / campaign_output.TABLE_FILE)
     bounded = {design: _bounded_summary(table, design, spec.bounded_growth) for design in DESIGNS}
     gains = {
         design: {
@@ -286,7 +290,7 @@ def run_switching_campaign(
             "worst_runs": worst_runs(table, 10),
         },
     )
-    write_summary(summary, out_dir / engine.SUMMARY_FILE)
+    write_summary(summary, out_dir / campaign_output.SUMMARY_FILE)
     if report:
         from fairsep_montecarlo.report import write_report  # noqa: PLC0415
 
@@ -294,7 +298,7 @@ def run_switching_campaign(
             out_dir, campaign, table, summary, metric_units=SWITCHING_UNITS, parameter_units={}
         )
         _append_switching_section(path, out_dir, case, table, summary)
-    return engine.CampaignOutput(out_dir, table, summary)
+    return campaign_output.CampaignOutput(out_dir, table, summary)
 
 
 def _bounded_summary(table: CampaignTable, design: str, limit: float) -> dict[str, Any]:
@@ -317,7 +321,7 @@ def _append_switching_section(
     path: Path, out_dir: Path, case: SwitchingCase, table: CampaignTable, summary: dict[str, Any]
 ) -> None:
     """The verdict (which design stays bounded) and ||x(t)|| of the comparator's worst runs."""
-    from fairsep_montecarlo.report import _pyplot  # noqa: PLC0415
+    from fairsep_montecarlo.report import pyplot  # noqa: PLC0415
 
     spec = case.spec
     growth = table.metrics["comparator.max_growth"]
@@ -325,7 +329,7 @@ def _append_switching_section(
     seeds = [int(table.seeds[i]) for i in worst]
     every = max(1, round(0.01 / spec.step_s))
     _, _, traces = fly_switching(case, seeds, trace_every=every)
-    plt = _pyplot()
+    plt = pyplot()
     figure, axis = plt.subplots(figsize=(8.0, 3.6))
     t = np.arange(len(traces["flight"][0])) * every * spec.step_s
     for j, run in enumerate(worst):

@@ -14,10 +14,15 @@ import numpy as np
 import pyarrow.parquet as pq
 import pytest
 
+from fairsep_montecarlo.batch_execution import (
+    BatchOutcome,
+    fly_dispersed_batch,
+    merge_outcomes,
+    run_batches,
+)
 from fairsep_montecarlo.campaign import Campaign, parse_campaign
-from fairsep_montecarlo.engine import batch_case, rerun, run_campaign, same_to_rounding
+from fairsep_montecarlo.campaign_run import batch_case, rerun, run_campaign, same_to_rounding
 from fairsep_montecarlo.results import CampaignTable, clopper_pearson_lower, read_table
-from fairsep_montecarlo.runner import BatchOutcome, fly_dispersed_batch, merge_outcomes, run_batches
 from fairsep_montecarlo.sampling import run_seeds
 
 DASK: Any = distributed  # partly typed: its calls are untyped

@@ -11,7 +11,7 @@ import pytest
 
 from fairsep_common.gains_file import load_gains_yaml
 from fairsep_montecarlo.campaign import CampaignError, parse_campaign
-from fairsep_montecarlo.engine import rerun, run_campaign, same_to_rounding
+from fairsep_montecarlo.campaign_run import rerun, run_campaign, same_to_rounding
 from fairsep_montecarlo.switching import comparator_gains, make_case
 
 DASK: Any = distributed  # partly typed: its calls are untyped

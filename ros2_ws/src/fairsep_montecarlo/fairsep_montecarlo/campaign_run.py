@@ -1,39 +1,18 @@
 """A campaign from start to end: resolve the design, fly every run on Dask, write the results.
 
-Output directory (``campaigns/<UTC>-<name>/`` by default)::
-
-    campaign.yaml   the campaign as flown (``runs`` as overridden by --runs)
-    gains.yaml      the design every run flies (a ``synthesize`` gains file: refly feeds it to
-                    the controller node)
-    runs.parquet    one row per run (results.py)
-    summary.json    pass rate + Clopper-Pearson bound, P50/P95/P99/max per metric
-    report.md       + PNGs (report.py)
+The output directory's layout is :mod:`fairsep_montecarlo.campaign_output`'s; the runs are flown
+in batches by :mod:`fairsep_montecarlo.batch_execution`.
 """
 
 from __future__ import annotations
 
-import datetime as dt
 import math
 import time
 from collections.abc import Mapping
-from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-import yaml
-
-from fairsep_common.design import Design
-from fairsep_common.gains_file import write_gains_yaml
-from fairsep_montecarlo.campaign import Campaign, CampaignError, parse_campaign
-from fairsep_montecarlo.results import (
-    CampaignTable,
-    read_table,
-    summarise,
-    worst_runs,
-    write_summary,
-    write_table,
-)
-from fairsep_montecarlo.runner import (
+from fairsep_montecarlo.batch_execution import (
     NOISE_SEED,
     error_text,
     execute,
@@ -41,60 +20,35 @@ from fairsep_montecarlo.runner import (
     merge_outcomes,
     noise_seeds,
 )
+from fairsep_montecarlo.campaign import Campaign, CampaignError
+from fairsep_montecarlo.campaign_output import (
+    GAINS_FILE,
+    SUMMARY_FILE,
+    TABLE_FILE,
+    CampaignOutput,
+    load_output,
+    prepare_output_dir,
+    resolve_design,
+)
+from fairsep_montecarlo.results import (
+    CampaignTable,
+    summarise,
+    worst_runs,
+    write_summary,
+    write_table,
+)
 from fairsep_montecarlo.sampling import run_seeds, sample_run, sample_runs
 
 __all__ = [
-    "CAMPAIGN_FILE",
-    "GAINS_FILE",
-    "CampaignOutput",
     "batch_case",
-    "default_out_dir",
-    "load_output",
+    "check_seed",
     "rerun",
-    "resolve_design",
     "run_campaign",
+    "same_to_rounding",
 ]
 
-CAMPAIGN_FILE = "campaign.yaml"
-GAINS_FILE = "gains.yaml"
-TABLE_FILE = "runs.parquet"
-SUMMARY_FILE = "summary.json"
-REPORT_FILE = "report.md"
 #: Runs listed in the report's worst-runs table.
 WORST_LISTED = 10
-
-
-@dataclass(frozen=True)
-class CampaignOutput:
-    """What a finished campaign wrote."""
-
-    out_dir: Path
-    table: CampaignTable
-    summary: dict[str, Any]
-
-
-def default_out_dir(campaign: Campaign, root: Path = Path("campaigns")) -> Path:
-    """``campaigns/<UTC stamp>-<name>``."""
-    stamp = dt.datetime.now(dt.UTC).strftime("%Y%m%dT%H%M%SZ")
-    return root / f"{stamp}-{campaign.name}"
-
-
-def resolve_design(campaign: Campaign) -> Design:
-    """The certified design the campaign flies, re-checked as the controller node does.
-
-    Raises:
-        CampaignError: the gains file or the named design cannot be used (names the key).
-    """
-    from fairsep_common.errors import FairsepError  # noqa: PLC0415
-    from fairsep_control.core.design_source import resolve_design as node_design  # noqa: PLC0415
-
-    case = campaign.case
-    try:
-        design, _ = node_design({}, case.gains or "", case.design or "default")
-    except FairsepError as error:
-        key = "case.gains" if case.gains else "case.design"
-        raise CampaignError(f"{campaign.source}: {key}: {error}") from None
-    return design
 
 
 def batch_case(campaign: Campaign, gains_path: Path) -> Any:
@@ -128,28 +82,6 @@ def parameter_units() -> dict[str, str]:
     from fairsep_sim.core.dispersion import PARAMETERS  # noqa: PLC0415
 
     return {name: spec.unit for name, spec in PARAMETERS.items()}
-
-
-def _prepare_dir(campaign: Campaign, out_dir: Path, design: Design) -> Path:
-    try:
-        out_dir.mkdir(parents=True, exist_ok=True)
-    except OSError as error:
-        raise CampaignError(f"--out {out_dir}: cannot create it: {error}") from None
-    if (out_dir / TABLE_FILE).exists():
-        raise CampaignError(f"--out {out_dir}: holds a campaign already ({TABLE_FILE})")
-    raw = dict(campaign.raw)
-    case = dict(raw.get("case") or {})
-    if campaign.case.gains is not None:
-        case["gains"] = campaign.case.gains  # absolute: the copy is read from out_dir
-    scenario = Path(campaign.case.scenario).expanduser()
-    if scenario.suffix in (".yaml", ".yml") and scenario.is_file():
-        case["scenario"] = str(scenario.resolve())
-    if case:
-        raw["case"] = case
-    (out_dir / CAMPAIGN_FILE).write_text(yaml.safe_dump(raw, sort_keys=False), encoding="utf-8")
-    gains = out_dir / GAINS_FILE
-    write_gains_yaml(design, gains)
-    return gains
 
 
 def run_campaign(
@@ -188,7 +120,7 @@ def run_campaign(
         )
         return output
     design = resolve_design(campaign)
-    gains = _prepare_dir(campaign, out_dir, design)
+    gains = prepare_output_dir(campaign, out_dir, design)
     case = batch_case(campaign, gains)
     seeds = run_seeds(campaign.master_seed, campaign.runs)
     started = time.perf_counter()
@@ -241,22 +173,6 @@ def run_campaign(
             parameter_units=parameter_units(),
         )
     return CampaignOutput(out_dir, table, summary)
-
-
-def load_output(out_dir: Path) -> tuple[Campaign, CampaignTable]:
-    """The campaign and table a finished campaign directory holds.
-
-    Raises:
-        CampaignError: the directory is not a finished campaign.
-    """
-    campaign_file, table_file = out_dir / CAMPAIGN_FILE, out_dir / TABLE_FILE
-    if not campaign_file.is_file() or not table_file.is_file():
-        raise CampaignError(
-            f"{out_dir}: not a campaign directory (no {CAMPAIGN_FILE} / {TABLE_FILE})"
-        )
-    data = yaml.safe_load(campaign_file.read_text(encoding="utf-8"))
-    campaign = parse_campaign(data, str(campaign_file), source_dir=out_dir)
-    return campaign, read_table(table_file)
 
 
 #: How far a rerun's metric may lie from its row: rounding only. The row comes from the compiled

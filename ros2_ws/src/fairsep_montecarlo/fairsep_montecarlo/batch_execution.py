@@ -119,10 +119,10 @@ def fly_dispersed_batch(
             for name in names
         }
         errors = tuple(run_errors)
-    return BatchOutcome(tuple(indices), tuple(seeds), values, metrics, errors, _worker_name())
+    return BatchOutcome(tuple(indices), tuple(seeds), values, metrics, errors, worker_name())
 
 
-def _worker_name() -> str:
+def worker_name() -> str:
     try:
         from distributed import get_worker  # noqa: PLC0415
 
