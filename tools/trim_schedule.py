@@ -1,7 +1,7 @@
 """Regenerate (or check) the shipped trim schedule, fairsep_common/data/trim_schedules/default.yaml.
 
 Development tool, not shipped: trims every configuration of the default vehicle at every node
-of :func:`fairsep_sim.core.trim_schedule.default_grid` (Mach x dynamic pressure) with the
+of :func:`fairsep_sim.core.trim_grid.default_grid` (Mach x dynamic pressure) with the
 nonlinear model's trim routine and writes the schedule the controller flies
 (docs/trim-schedule.md).
 
@@ -20,7 +20,7 @@ import sys
 from pathlib import Path
 
 from fairsep_common.trim_schedule import schedule_file_text
-from fairsep_sim.core.trim_schedule import compute_trim_schedule, default_grid
+from fairsep_sim.core.trim_grid import compute_trim_schedule, default_grid
 from fairsep_sim.core.vehicle import load_vehicle
 
 REPO = Path(__file__).resolve().parents[1]

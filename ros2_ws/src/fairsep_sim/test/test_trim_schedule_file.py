@@ -11,7 +11,7 @@ from fairsep_sim.core.longitudinal import LongitudinalModel
 from fairsep_sim.core.scenario import load_scenario
 from fairsep_sim.core.simulation import Simulation
 from fairsep_sim.core.trim import trim
-from fairsep_sim.core.trim_schedule import (
+from fairsep_sim.core.trim_grid import (
     altitude_for_dynamic_pressure,
     compute_trim_schedule,
     default_grid,

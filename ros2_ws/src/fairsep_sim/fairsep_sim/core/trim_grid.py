@@ -1,4 +1,4 @@
-"""The trim schedule: the nonlinear model's trim points over a grid of Mach and dynamic pressure.
+"""Computing the trim schedule: the nonlinear model's trim points over a (Mach, q) grid.
 
 Each grid node (M, q) is flown at the altitude H where the vehicle's atmosphere gives that q at
 that Mach number, q = rho(H) (M a(H))^2 / 2 (monotone in H, solved by bisection to 1e-9 m), and
