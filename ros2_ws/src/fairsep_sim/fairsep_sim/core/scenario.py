@@ -54,6 +54,7 @@ __all__ = [
     "UncertaintySpec",
     "list_scenarios",
     "load_scenario",
+    "read_data_yaml",
 ]
 
 FloatArray = npt.NDArray[np.float64]
@@ -321,8 +322,14 @@ def list_scenarios() -> tuple[str, ...]:
     )
 
 
-def _read_yaml(spec: str, kind: str, referrer: str | None = None) -> tuple[Any, str]:
-    """Read a packaged ``data/<kind>/<spec>.yaml`` or a path; return (data, file label)."""
+def read_data_yaml(spec: str, kind: str, referrer: str | None = None) -> tuple[Any, str]:
+    """Read a packaged ``data/<kind>/<spec>.yaml`` or a path; return (data, file label).
+
+    A relative path that is not a file is taken relative to ``referrer`` (the file naming it).
+
+    Raises:
+        ScenarioError: no such file or packaged name, or not a readable YAML file.
+    """
     path = Path(spec)
     if spec.endswith((".yaml", ".yml")) or path.is_file():
         if not path.is_absolute() and referrer is not None and not path.is_file():
@@ -357,9 +364,13 @@ def _degrees_or_radians(section: _Section, stem: str, unit_rad: str, unit_deg: s
     raise section.error(key_rad, f"missing (or give {key_deg})")
 
 
+#: The former private name, still imported by fairsep_sim.core.dispersion.
+_read_yaml = read_data_yaml
+
+
 def _load_actuator(spec: Any, referrer: str) -> ElevatorActuator:
     if isinstance(spec, str):
-        data, label = _read_yaml(spec, "actuators", referrer)
+        data, label = read_data_yaml(spec, "actuators", referrer)
         section = _Section(data, "", label)
     else:
         section = _Section(spec, "actuator", referrer)
@@ -392,7 +403,7 @@ def _load_separation(
     spec: Any, referrer: str
 ) -> tuple[SeparationTimeline, DisturbanceProfile, str]:
     if isinstance(spec, str):
-        data, label = _read_yaml(spec, "separation", referrer)
+        data, label = read_data_yaml(spec, "separation", referrer)
         top = _Section(data, "", label)
     else:
         top = _Section(spec, "separation.sequence", referrer)
@@ -515,7 +526,7 @@ def load_scenario(spec: str = DEFAULT_SCENARIO) -> Scenario:
     Raises:
         ScenarioError: naming the file and the key for any invalid, unknown or missing entry.
     """
-    data, label = _read_yaml(spec, "scenarios")
+    data, label = read_data_yaml(spec, "scenarios")
     top = _Section(data, "", label)
     name = top.string("name")
     description = top.string("description", default="")
