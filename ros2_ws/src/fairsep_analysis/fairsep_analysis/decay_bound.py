@@ -81,17 +81,7 @@ def decay_bound_check(  # noqa: PLR0917 - the aligned streams of one flight
     t, step, n_steps = states.t, states.step, states.n_steps
     mode, has_command = commands.mode, commands.has_command
     configuration = states.configuration
-    x_trim = gains["x_trim"]
-    mode_index = np.clip(np.where(has_command, mode, 1), 1, None)
-    x0 = x_trim[np.minimum(mode_index, len(x_trim)) - 1]
-    points = gains.get("points")
-    if points is not None:  # the scheduled operating point at each state's (Mach, q)
-        x0 = np.array(
-            [
-                points.at(int(j), float(m), float(q))[0]
-                for j, m, q in zip(mode_index, states.mach, states.dynamic_pressure_pa, strict=True)
-            ]
-        ).reshape(-1, x_trim.shape[1])
+    x0 = _flown_operating_points(states, commands, gains)
     dx = np.stack([states.omega, states.alpha], axis=1) - x0
     P = gains["P"]
     series_v = np.einsum("ki,ij,kj->k", dx, P, dx)
@@ -172,15 +162,9 @@ def decay_bound_check(  # noqa: PLR0917 - the aligned streams of one flight
         if disturbances.rates_recorded
         else "not recorded (an older bag): steps under loads are not ISS-checked"
     )
-    # The same ISS form on exactly the decay check's stretches (same t_s; loads are zero there,
-    # so the input is the drift alone): what the moving operating point explains of V.
-    drift_series, drift_violation, drift_certificate = iss_check(
-        states, mode, iss, free, start, -rate, options
+    drift_series, iss_certificate["on_decay_stretches"] = _iss_on_decay_stretches(
+        states, mode, iss, (free, start), -rate, violations, options
     )
-    drift_certificate["on_decay_violations"] = [
-        iss_on_interval(t, v, series_v, drift_series, drift_violation, v_floor) for v in violations
-    ][: options.max_listed_violations]
-    iss_certificate["on_decay_stretches"] = drift_certificate
     certificate["iss"] = iss_certificate
     windows = mismatch_windows(
         states, commands, mismatched, undisturbed, gains, options, iss, iss_series, iss_violation
@@ -195,6 +179,49 @@ def decay_bound_check(  # noqa: PLR0917 - the aligned streams of one flight
         iss_violation=iss_violation,
         iss_drift_bound=drift_series,
     )
+
+
+def _flown_operating_points(
+    states: AlignedStates, commands: AlignedCommands, gains: dict[str, Any]
+) -> FloatArray:
+    """x0 per state: the operating point of the answering command's mode (scheduled: at the
+    state's Mach and dynamic pressure)."""
+    x_trim = gains["x_trim"]
+    mode_index = np.clip(np.where(commands.has_command, commands.mode, 1), 1, None)
+    x0: FloatArray = x_trim[np.minimum(mode_index, len(x_trim)) - 1]
+    points = gains.get("points")
+    if points is not None:  # the scheduled operating point at each state's (Mach, q)
+        x0 = np.array(
+            [
+                points.at(int(j), float(m), float(q))[0]
+                for j, m, q in zip(mode_index, states.mach, states.dynamic_pressure_pa, strict=True)
+            ]
+        ).reshape(-1, x_trim.shape[1])
+    return x0
+
+
+def _iss_on_decay_stretches(  # noqa: PLR0917 - the decay check's stretches and violations
+    states: AlignedStates,
+    mode: NDArray[np.int64],
+    iss: IssInputs,
+    stretches: tuple[BoolArray, BoolArray],
+    rate_1_s: float,
+    violations: list[dict[str, Any]],
+    options: AnalysisOptions,
+) -> tuple[FloatArray, dict[str, Any]]:
+    """The ISS form on exactly the decay check's stretches (``(free, start)``, the same t_s).
+
+    Loads are zero there, so the input is the drift alone: what the moving operating point
+    explains of V. Returns the bound's series and its certificate, with the ISS verdict over
+    each of the decay check's violating intervals.
+    """
+    free, start = stretches
+    series, violation, certificate = iss_check(states, mode, iss, free, start, rate_1_s, options)
+    certificate["on_decay_violations"] = [
+        iss_on_interval(states.t, v, iss.v, series, violation, options.decay_v_floor)
+        for v in violations
+    ][: options.max_listed_violations]
+    return series, certificate
 
 
 def _stretch_summaries(  # noqa: PLR0917 - the decay-bound arrays of one flight
