@@ -88,6 +88,22 @@ class LoopStatistics:
             "max_s": float(answered.max()) if answered.size else nan,
         }
 
+    def status_values(
+        self, step: int, sim_time_s: float, rtf: float, refused: tuple[int, int]
+    ) -> dict[str, str]:
+        """The run status of a run not done (yet) at ``step`` (``refused``: foreign, out of
+        order commands); :meth:`final_values` adds the loop figures at its end."""
+        foreign, out_of_order = refused
+        return {
+            "step": str(step),
+            "n_steps": str(self.n_steps),
+            "sim_time_s": repr(float(sim_time_s)),
+            "real_time_factor": repr(float(rtf)),
+            "done": "false",
+            "refused_foreign_commands": str(foreign),
+            "refused_out_of_order_commands": str(out_of_order),
+        }
+
     def final_values(self, mode: str, flow: RecorderFlowControl) -> dict[str, str]:
         """The run's loop figures of the final run status (DiagnosticStatus key/values)."""
         latency = self.latency_stats()

@@ -17,10 +17,12 @@ from fairsep_common.ros.topics import (
     ELEVATOR_COMMAND_TOPIC,
     GAIN_SET_TOPIC,
     SEPARATION_TOPIC,
+    SIMULATOR_STATUS_TOPIC,
     STATE_TOPIC,
 )
+from fairsep_sim.simulator_parameters import SimulatorParameters
 
-__all__ = ["LOOP_TOPICS", "subscribes_to_loop"]
+__all__ = ["LOOP_TOPICS", "missing_controller_message", "subscribes_to_loop"]
 
 #: Topics a recorder must subscribe to before the run starts (``wait_for_subscriber_node``).
 LOOP_TOPICS = frozenset(
@@ -55,3 +57,21 @@ def subscribes_to_loop(node: Node, node_name: str) -> bool:
     except NodeNameNonExistentError:  # the node has not been discovered yet
         return False
     return topics >= LOOP_TOPICS
+
+
+def missing_controller_message(
+    parameters: SimulatorParameters, state_subscribers: int, status_subscribers: int
+) -> str:
+    """Why the run gave up waiting for its peers after ``discovery_timeout_s`` (one line)."""
+    return (
+        f"no controller after {parameters.discovery_timeout_s:g} s: need a subscriber on"
+        f" {STATE_TOPIC} (have {state_subscribers},"
+        f" need {parameters.min_state_subscribers}) and a publisher on"
+        f" {ELEVATOR_COMMAND_TOPIC}"
+        + (
+            f"; and {parameters.min_status_subscribers} subscriber(s) on"
+            f" {SIMULATOR_STATUS_TOPIC} (have {status_subscribers})"
+            if parameters.min_status_subscribers
+            else ""
+        )
+    )

@@ -81,7 +81,7 @@ from fairsep_sim.core.simulation import StepOutput
 from fairsep_sim.departure import DepartureWatch
 from fairsep_sim.flow_control import RecorderFlowControl
 from fairsep_sim.loop_statistics import LoopStatistics
-from fairsep_sim.peer_discovery import subscribes_to_loop
+from fairsep_sim.peer_discovery import missing_controller_message, subscribes_to_loop
 from fairsep_sim.simulator_messages import (
     CLOCK_CDR,
     COMMAND_CDR,
@@ -318,16 +318,10 @@ class SimulatorNode(Node):
             self._start()
         elif now - self._started_at > parameters.discovery_timeout_s:
             self.get_logger().error(
-                f"no controller after {parameters.discovery_timeout_s:g} s: need a subscriber on"
-                f" {STATE_TOPIC} (have {self.state_pub.get_subscription_count()},"
-                f" need {parameters.min_state_subscribers}) and a publisher on"
-                f" {ELEVATOR_COMMAND_TOPIC}"
-                + (
-                    f"; and {parameters.min_status_subscribers} subscriber(s) on"
-                    f" {SIMULATOR_STATUS_TOPIC} (have"
-                    f" {self.status_pub.get_subscription_count()})"
-                    if parameters.min_status_subscribers
-                    else ""
+                missing_controller_message(
+                    parameters,
+                    self.state_pub.get_subscription_count(),
+                    self.status_pub.get_subscription_count(),
                 )
             )
             self.exit_code = EXIT_REFUSED
@@ -638,17 +632,10 @@ class SimulatorNode(Node):
 
     def _publish_status(self, step: int, sim_time_s: float, rtf: float, done: bool) -> None:
         """Latch the run's progress on SIMULATOR_STATUS_TOPIC (what ``scenario`` draws)."""
-        values = {
-            "step": str(step),
-            "n_steps": str(self.sim.n_steps),
-            "sim_time_s": repr(float(sim_time_s)),
-            "real_time_factor": repr(float(rtf)),
-            "done": "true" if done else "false",
-            "refused_foreign_commands": str(self.command_guard.foreign),
-            "refused_out_of_order_commands": str(self.command_guard.out_of_order),
-        }
+        refused = (self.command_guard.foreign, self.command_guard.out_of_order)
+        values = self.stats.status_values(step, sim_time_s, rtf, refused)
         if done:  # the run's loop figures (scenario writes them into summary.json)
-            values |= self.stats.final_values(self.mode, self.flow)
+            values |= {"done": "true"} | self.stats.final_values(self.mode, self.flow)
         message = "done" if done else self.phase.value
         self.status_pub.publish(run_status_msg("simulator", message, values))
 
