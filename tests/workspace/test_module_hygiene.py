@@ -19,45 +19,9 @@ import pytest
 REPO = Path(__file__).resolve().parents[2]
 SRC = REPO / "ros2_ws" / "src"
 
-#: Hits in modules other branches are reworking, allowed until those land (the lead removes an
-#: entry with its fix; an entry that no longer occurs fails the test, so the list only shrinks).
-#: (importing module, "module:name" imported)
-KNOWN_PRIVATE_IMPORTS: frozenset[tuple[str, str]] = frozenset(
-    {
-        *(
-            ("fairsep_sim.core.batch_kernel", f"fairsep_sim.core.kernel:{name}")
-            for name in (
-                "_BAD_ALTITUDE",
-                "_BAD_SPEED",
-                "_BOLT",
-                "_BOLT_DURATION",
-                "_BOLT_PEAK",
-                "_C_D",
-                "_C_L",
-                "_C_MZ",
-                "_H",
-                "_H0",
-                "_HAS_DISTURBANCE",
-                "_HIGH",
-                "_HS",
-                "_LIMIT",
-                "_LOW",
-                "_OK",
-                "_RATE_LIMIT",
-                "_RHO0",
-                "_ROW",
-                "_SOUND",
-                "_SWITCH",
-                "_TAU",
-                "_TOLERANCE",
-                "_WINDOW_END",
-                "_history",
-            )
-        ),
-        # scenario.read_data_yaml is the public name; dispersion still imports the old one.
-        ("fairsep_sim.core.dispersion", "fairsep_sim.core.scenario:_read_yaml"),
-    }
-)
+#: Allowed cross-module private imports (importing module, "module:name"): none. An entry that
+#: no longer occurs fails the test, so the list can only shrink.
+KNOWN_PRIVATE_IMPORTS: frozenset[tuple[str, str]] = frozenset()
 #: Import cycles allowed the same way: each as the sorted tuple of its modules.
 KNOWN_CYCLES: frozenset[tuple[str, ...]] = frozenset()
 
