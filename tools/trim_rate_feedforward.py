@@ -3,9 +3,9 @@
 The supervisor flies u = sat(u0_j + K_j (x - x0_j)) about the trim schedule's operating point,
 a level trim with omega_z0 = 0 (docs/trim-schedule.md). On ``separation-nonlinear`` the
 vehicle decelerates and its scheduled alpha0 rises, so the proportional law lags the moving
-point (docs/mismatch.md, "Decay-bound violations"). This script flies the scenario ROS-free twice, with the
-shipped supervisor and with a study subclass whose operating point carries the pitch rate of
-the moving trim,
+point (docs/mismatch.md, "Decay-bound violations"). This script flies the scenario ROS-free
+twice, with the shipped supervisor and with a study subclass whose operating point carries the
+pitch rate of the moving trim,
 
     omega_z0(t_k) = (alpha0_j(M_k, q_k) - alpha0_j(M_k-1, q_k-1)) / T + (gamma_k - gamma_k-1) / T,
 
