@@ -208,7 +208,8 @@ def render(outcomes: list[Outcome], host: dict[str, str], command: str, total_s:
             "",
             f"## {bench.name}",
             "",
-            f"{bench.what}. `python bench/{bench.name}.py {' '.join(bench.args)}`:",
+            f"{bench.what[0].upper()}{bench.what[1:]}. `python bench/{bench.name}.py"
+            f" {' '.join(bench.args)}`:",
             "",
             "```",
             *outcome.lines,
