@@ -1,4 +1,4 @@
-"""Monte Carlo physics throughput: dispersed nonlinear 40 s runs per minute (issue 11, item 3).
+"""Monte Carlo physics throughput: dispersed nonlinear 40 s runs per minute.
 
 Flies dispersed ``separation-nonlinear`` runs (40 s at 1 kHz, the certified ``default`` design
 flown as the controller node flies it) through ``fairsep_sim.core.dispersion.fly_batch`` (the
@@ -181,7 +181,7 @@ def main() -> int:
     two_workers, two_cpu = time_cluster(case, 2, args.runs, args.batch_size)
     speedup = two_workers / one_worker
     load = os.getloadavg()
-    print(f"2 workers vs 1 worker: {speedup:.2f}x (issue 11 target 1.7x); load {load[0]:.2f}")
+    print(f"2 workers vs 1 worker: {speedup:.2f}x (target 1.7x); load {load[0]:.2f}")
     print(
         f"CPU-bound estimate for 2 idle cores: {2.0 * two_cpu:.0f} runs/min (2 x the workers'"
         " runs per CPU-minute)"

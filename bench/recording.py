@@ -72,7 +72,7 @@ NO_CLOCK = ("/rb/state", "/rb/cmd", "/rb/status")
 #: name -> (where, transport, reliability, depth (0 = KEEP_ALL), topics)
 CANDIDATES: dict[str, tuple[str, str, str, int, tuple[str, ...]]] = {
     "none": ("none", "shm", "", 0, ()),
-    # main before issue 10 item 4: reliable streams plus two never-taken /clock readers (the
+    # the former recorder: reliable streams plus two never-taken /clock readers (the
     # recorder's helper nodes' time sources under the process-wide use_sim_time:=true)
     "main-recorder": ("remote", "shm", "reliable+2clock", 0, TOPICS),
     "remote-reliable-keepall": ("remote", "shm", "reliable", 0, TOPICS),

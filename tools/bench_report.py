@@ -87,7 +87,7 @@ BENCHES: tuple[Bench, ...] = (
     ),
     Bench(
         "loop",
-        ("--duration-s", "5", "--repeats", "1"),
+        ("--duration-s", "4", "--repeats", "2"),
         "lockstep steps/s of both layouts with and without the recorder, against a ping-pong "
         "ceiling measured in the same run (target: ratio >= 0.85, recording cost <= 10 %)",
     ),
@@ -163,7 +163,23 @@ def run_bench(bench: Bench, timeout_s: float) -> Outcome:
     return outcome
 
 
-def render(outcomes: list[Outcome], host: dict[str, str], command: str, total_s: float) -> str:
+def load_note(start: tuple[float, float, float], end: tuple[float, float, float]) -> str:
+    """One sentence on how busy the machine was, from the load averages at the start and end."""
+    cores = os.cpu_count() or 1
+    worst = max(*start, *end)
+    if worst <= 0.5 * cores:
+        return f"The machine was quiet (load average at most {worst:.1f} on {cores} cores)."
+    return (
+        f"**The machine was busy**: load average up to {worst:.1f} on {cores} cores, i.e. other "
+        "work ran beside the benches and took CPU from them. Absolute figures (steps/s, runs/min, "
+        "wall times) are low and noisy, single-repeat ratios too; regenerate the page on a quiet "
+        "machine for reference figures."
+    )
+
+
+def render(
+    outcomes: list[Outcome], host: dict[str, str], note: str, command: str, total_s: float
+) -> str:
     """The benchmarks page."""
     out = [
         "# Benchmarks",
@@ -182,6 +198,8 @@ def render(outcomes: list[Outcome], host: dict[str, str], command: str, total_s:
         "|---|---|",
         *(f"| {key} | {value} |" for key, value in host.items()),
         f"| command | `{command}` ({total_s / 60:.1f} min) |",
+        "",
+        note,
         "",
         "The load average counts runnable tasks (above the core count: others waited for a CPU).",
         "The vCPU share is CPU time / wall time of a busy loop (below 1: the hypervisor ran",
@@ -263,7 +281,9 @@ def main() -> int:
     command = "make bench" + (
         " BENCH_ARGS='" + " ".join(sys.argv[1:]) + "'" if sys.argv[1:] else ""
     )
-    args.out.write_text(render(outcomes, host, command, total_s), encoding="utf-8")
+    args.out.write_text(
+        render(outcomes, host, load_note(load, load_end), command, total_s), encoding="utf-8"
+    )
     print(f"bench: {len(outcomes)} benches in {total_s / 60:.1f} min -> {args.out}")
     return 0 if all(outcome.returncode == 0 for outcome in outcomes) else 1
 
