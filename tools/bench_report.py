@@ -166,14 +166,14 @@ def run_bench(bench: Bench, timeout_s: float) -> Outcome:
 def load_note(start: tuple[float, float, float], end: tuple[float, float, float]) -> str:
     """One sentence on how busy the machine was, from the load averages at the start and end."""
     cores = os.cpu_count() or 1
-    worst = max(*start, *end)
+    worst = max(start[0], end[0])
     if worst <= 0.5 * cores:
-        return f"The machine was quiet (load average at most {worst:.1f} on {cores} cores)."
+        return f"The machine was quiet (1-min load average at most {worst:.1f} on {cores} cores)."
     return (
-        f"**The machine was busy**: load average up to {worst:.1f} on {cores} cores, i.e. other "
-        "work ran beside the benches and took CPU from them. Absolute figures (steps/s, runs/min, "
-        "wall times) are low and noisy, single-repeat ratios too; regenerate the page on a quiet "
-        "machine for reference figures."
+        f"**The machine was busy**: 1-min load average up to {worst:.1f} on {cores} cores,"
+        " i.e. other work ran beside the benches and took CPU from them. Absolute figures"
+        " (steps/s, runs/min, wall times) are low and noisy, single-repeat ratios too;"
+        " regenerate the page on a quiet machine for reference figures."
     )
 
 
