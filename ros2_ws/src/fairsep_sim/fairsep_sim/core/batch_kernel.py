@@ -1,9 +1,12 @@
-"""Compiled batch kernels for dispersion campaigns: many closed-loop runs in one call.
+"""Compiled batch loop for dispersion campaigns: many closed-loop runs in one call.
 
-The campaign path of :mod:`fairsep_sim.core.dispersion`. Besides the sensor-noise generator that
-both the reference path (:func:`fairsep_sim.core.dispersion.fly_one`) and the batch path use, so
-that a run's noise is a pure function of (seed, step, channel), it holds the compiled loops over
-runs and steps (see :func:`fly_nonlinear_batch` and :func:`fly_linear_batch`).
+The campaign path of :mod:`fairsep_sim.core.dispersion`: :func:`fly_nonlinear_batch` and
+:func:`fly_linear_batch` fly every run to the end under the supervisor's law, metrics computed
+online, each run stepped by the very compiled plant a single :class:`fairsep_sim.core.
+simulation.Simulation` steps (:func:`fairsep_sim.core.compiled_plant.advance_state`, on the
+arrays of that run's ``Simulation.plant``). Also the sensor-noise generator that both the
+reference path (:func:`fairsep_sim.core.dispersion.fly_one`) and the batch path use, so that a
+run's noise is a pure function of (seed, step, channel).
 """
 
 from __future__ import annotations
@@ -19,13 +22,11 @@ import numpy.typing as npt
 from fairsep_common import trim_schedule
 from fairsep_sim.core.compiled_plant import (
     OK,
-    actuator_of,
     advance_state,
     air_of,
     batch_loads,
-    configuration_rows,
     flight_condition,
-    timing_of,
+    run_constants,
 )
 
 __all__ = [
@@ -256,12 +257,11 @@ def _fly_batch(  # noqa: PLR0917 (numba calls are positional; one loop)
         alpha_bias = sensor[r, 2]
         alpha_sigma = sensor[r, 3]
         seed = seeds[r]
-        c1, c2 = configuration_rows(configurations[r])
         sc = scalars[r]
         air = air_of(sc)
-        actuator = actuator_of(sc)
-        h, tolerance, switch_s = timing_of(sc)
-        loads = batch_loads(knots[r], shapes[r], counts[r], peaks[r], sc)
+        run = run_constants(
+            configurations[r], sc, batch_loads(knots[r], shapes[r], counts[r], peaks[r], sc)
+        )
         last_good = math.nan
         holds = 0
         saturated = 0
@@ -323,9 +323,7 @@ def _fly_batch(  # noqa: PLR0917 (numba calls are positional; one loop)
             else:
                 last_good = u
             saturated += clipped
-            code, value = advance_state(
-                linear, x, t_k, u, substeps, c1, c2, air, actuator, loads, h, tolerance, switch_s
-            )
+            code, value = advance_state(linear, x, t_k, u, substeps, run)
             if code != OK:
                 status[r] = code
                 fail_value[r] = value

@@ -56,14 +56,13 @@ __all__ = [
     "advance_state",
     "air_of",
     "batch_loads",
-    "configuration_rows",
     "flight_condition",
     "linear_rates",
     "linear_step",
     "nonlinear_rates",
     "nonlinear_step",
+    "run_constants",
     "separation_loads",
-    "timing_of",
 ]
 
 FloatArray = npt.NDArray[np.float64]
@@ -170,21 +169,6 @@ def actuator_of(scalars: FloatArray) -> tuple[float, float, float]:
 
 
 @_inlined
-def timing_of(scalars: FloatArray) -> tuple[float, float, float]:
-    """(RK4 step h, time tolerance, configuration switch time) of a run."""
-    return scalars[_H], scalars[_TOLERANCE], scalars[_SWITCH]
-
-
-@_inlined
-def configuration_rows(configurations: FloatArray) -> tuple[Any, Any]:
-    """The rows of modes 1 and 2 as tuples of ROW_WIDTH."""
-    return (
-        _fixed_tuple(configurations[0], ROW_WIDTH),
-        _fixed_tuple(configurations[1], ROW_WIDTH),
-    )
-
-
-@_inlined
 def _loads_tuple(  # noqa: PLR0917 (numba calls are positional)
     k0: Any,
     k1: Any,
@@ -229,6 +213,25 @@ def batch_loads(
         counts,
         peaks,
         scalars,
+    )
+
+
+@_inlined
+def run_constants(configurations: FloatArray, scalars: FloatArray, loads: Any) -> Any:
+    """What a step reads of a run: (c1, c2, air, actuator, loads, h, tolerance, switch time).
+
+    ``configurations``: the (2, ROW_WIDTH) rows of modes 1 and 2; ``loads``: the run's
+    :func:`batch_loads` (or the same from array rows).
+    """
+    return (
+        _fixed_tuple(configurations[0], ROW_WIDTH),
+        _fixed_tuple(configurations[1], ROW_WIDTH),
+        air_of(scalars),
+        actuator_of(scalars),
+        loads,
+        scalars[_H],
+        scalars[_TOLERANCE],
+        scalars[_SWITCH],
     )
 
 
@@ -431,29 +434,24 @@ def _stage_rates(  # noqa: PLR0917 (numba calls are positional)
 
 
 @_inlined
-def nonlinear_step(  # noqa: PLR0917 (numba calls are positional)
+def nonlinear_step(
     x: Tuple7,
     t_k_s: float,
     command_rad: float,
     substeps: int,
-    c1: tuple[float, ...],
-    c2: tuple[float, ...],
-    air: tuple[float, ...],
-    actuator: tuple[float, ...],
-    loads: Any,
-    h: float,
-    tolerance: float,
-    switch_s: float,
+    run: Any,
 ) -> tuple[int, float, Tuple7]:
     """One control period of the nonlinear plant: ``substeps`` RK4 steps of h from t_k_s.
 
     Substep i starts at t_k_s + i h (multiplied, never accumulated) in configuration 1 (row
-    ``c1``) before the switch time, 2 (``c2``) from it on (SeparationSequence.configuration_at).
+    ``c1``) before the switch time, 2 (``c2``) from it on (SeparationSequence.configuration_at);
+    ``run`` is the run's :func:`run_constants`.
 
     Returns:
         (status, failing value, x): OK and the state one period later, or the status of the
         first stage that failed, its offending value and the state it started from.
     """
+    c1, c2, air, actuator, loads, h, tolerance, switch_s = run
     half = 0.5 * h
     sixth = h / 6.0
     limit = actuator[1]
@@ -530,23 +528,18 @@ def linear_rates(  # noqa: PLR0917 (numba calls are positional)
 
 
 @_inlined
-def linear_step(  # noqa: PLR0917 (numba calls are positional)
+def linear_step(
     x: Tuple3,
     t_k_s: float,
     command_rad: float,
     substeps: int,
-    c1: tuple[float, ...],
-    c2: tuple[float, ...],
-    actuator: tuple[float, ...],
-    loads: Any,
-    h: float,
-    tolerance: float,
-    switch_s: float,
+    run: Any,
 ) -> Tuple3:
     """One control period of the linear plant on x = (omega_z, alpha, delta_e).
 
     The same schedule as :func:`nonlinear_step` (substep starts, configuration switch, clamp).
     """
+    c1, c2, _, actuator, loads, h, tolerance, switch_s = run
     limit = actuator[1]
     target = -limit if command_rad < -limit else min(command_rad, limit)
     half = 0.5 * h
@@ -582,19 +575,7 @@ def _single_loads(
 
 @_inlined
 def advance_state(  # noqa: PLR0917 (numba calls are positional)
-    linear: bool,
-    z: FloatArray,
-    t_k_s: float,
-    command_rad: float,
-    substeps: int,
-    c1: tuple[float, ...],
-    c2: tuple[float, ...],
-    air: tuple[float, ...],
-    actuator: tuple[float, ...],
-    loads: Any,
-    h: float,
-    tolerance: float,
-    switch_s: float,
+    linear: bool, z: FloatArray, t_k_s: float, command_rad: float, substeps: int, run: Any
 ) -> tuple[int, float]:
     """One control period of either plant on the state array z, in place.
 
@@ -603,33 +584,10 @@ def advance_state(  # noqa: PLR0917 (numba calls are positional)
         left as it was).
     """
     if linear:
-        z[0], z[1], z[2] = linear_step(
-            (z[0], z[1], z[2]),
-            t_k_s,
-            command_rad,
-            substeps,
-            c1,
-            c2,
-            actuator,
-            loads,
-            h,
-            tolerance,
-            switch_s,
-        )
+        z[0], z[1], z[2] = linear_step((z[0], z[1], z[2]), t_k_s, command_rad, substeps, run)
         return OK, 0.0
     code, value, x = nonlinear_step(
-        (z[0], z[1], z[2], z[3], z[4], z[5], z[6]),
-        t_k_s,
-        command_rad,
-        substeps,
-        c1,
-        c2,
-        air,
-        actuator,
-        loads,
-        h,
-        tolerance,
-        switch_s,
+        (z[0], z[1], z[2], z[3], z[4], z[5], z[6]), t_k_s, command_rad, substeps, run
     )
     if code != OK:
         return code, value
@@ -658,24 +616,10 @@ def advance_run(  # noqa: PLR0917 (numba calls are positional)
     Returns:
         The status (OK, or that of the first failed stage, its offending value in out[0]).
     """
-    h, tolerance, switch_s = timing_of(scalars)
-    c1, c2 = configuration_rows(configurations)
     loads = _single_loads(knots, shapes, counts, peaks, scalars)
     out[:] = z
     code, value = advance_state(
-        linear,
-        out,
-        t_k_s,
-        command_rad,
-        substeps,
-        c1,
-        c2,
-        air_of(scalars),
-        actuator_of(scalars),
-        loads,
-        h,
-        tolerance,
-        switch_s,
+        linear, out, t_k_s, command_rad, substeps, run_constants(configurations, scalars, loads)
     )
     if code != OK:
         out[0] = value

@@ -122,7 +122,7 @@ def load_state_rates(
     J_z d omega_z/dt through q S L delta_c_mz + M_bolt, and d alpha/dt = omega_z - d theta/dt
     through -q S delta_c_l / (m V) (the lift increment bends the path). delta_c_d acts on the
     speed only, which is not a state of the linear model. The same mapping is the linear plant's
-    w(t) (:class:`fairsep_sim.core.compiled_plant.LinearPlant`, at its operating V and q).
+    w(t) (:class:`fairsep_sim.core.plants.LinearPlant`, at its operating V and q).
 
     Returns:
         (d omega_z/dt [rad/s^2], d alpha/dt [rad/s]) added by the loads.

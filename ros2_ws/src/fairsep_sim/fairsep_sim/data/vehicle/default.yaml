@@ -16,7 +16,7 @@ geometry:
 atmosphere:
   model: exponential
   h0_m: 21000.0
-  scale_height_m: 6438.0      # within 2 % of US76 density over 15-40 km (tests/sim/test_atmosphere.py)
+  scale_height_m: 6438.0      # within 2 % of US76 density over 15-40 km (fairsep_sim/test/test_atmosphere.py)
 
 # The paper's section-3 flight condition: trim, calibration and `linearize` defaults.
 trim_point:
