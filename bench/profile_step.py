@@ -215,7 +215,7 @@ def classify(frames: list[str], wait_lines: set[int]) -> str | None:
         return WRITER[1] if frames[-1].startswith("Condition.wait") else WRITER[0]
     if not re.search(r"spin_once|HotLoop\.|run_once", text):
         return None
-    if "fairsep_sim/core/kernel.py" in text or "Simulation._advance" in text:
+    if "fairsep_sim/core/plants.py" in text or "fairsep_sim/core/compiled_plant.py" in text:
         return "physics"
     if "Simulation." in text:
         return "simulator records"

@@ -129,9 +129,14 @@ def _compiled_rates(
         *(float(plant.scalars[SCALARS.index(name)]) for name in LOAD_SCALARS),
     )
     dcl, dcd, dcmz, bolt_nm = separation_loads(t_s, loads)
+    speed, gamma, pitch, omega, altitude, _, delta = (float(v) for v in z)
     status, *rates = nonlinear_rates(
-        *(float(v) for v in z[:5]),
-        float(z[6]),
+        speed,
+        gamma,
+        pitch,
+        omega,
+        altitude,
+        delta,
         command,
         dcl,
         dcd,

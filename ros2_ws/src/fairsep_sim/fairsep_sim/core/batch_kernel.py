@@ -20,21 +20,9 @@ import numpy as np
 import numpy.typing as npt
 
 from fairsep_common import trim_schedule
-from fairsep_sim.core.compiled_plant import (
-    OK,
-    advance_state,
-    air_of,
-    batch_loads,
-    flight_condition,
-    run_constants,
-)
+from fairsep_sim.core import compiled_plant as plant
 
-__all__ = [
-    "BATCH_METRICS",
-    "fly_linear_batch",
-    "fly_nonlinear_batch",
-    "sensor_noise",
-]
+__all__ = ["BATCH_METRICS", "fly_linear_batch", "fly_nonlinear_batch", "sensor_noise"]
 
 FloatArray = npt.NDArray[np.float64]
 IntArray = npt.NDArray[np.int64]
@@ -258,9 +246,9 @@ def _fly_batch(  # noqa: PLR0917 (numba calls are positional; one loop)
         alpha_sigma = sensor[r, 3]
         seed = seeds[r]
         sc = scalars[r]
-        air = air_of(sc)
-        run = run_constants(
-            configurations[r], sc, batch_loads(knots[r], shapes[r], counts[r], peaks[r], sc)
+        air = plant.air_of(sc)
+        run = plant.run_constants(
+            configurations[r], sc, plant.run_loads(knots[r], shapes[r], counts[r], peaks[r], sc)
         )
         last_good = math.nan
         holds = 0
@@ -269,7 +257,7 @@ def _fly_batch(  # noqa: PLR0917 (numba calls are positional; one loop)
         peak_alpha = 0.0
         peak_delta = 0.0
         any_after = False
-        status[r] = OK
+        status[r] = plant.OK
         for k in range(n_steps + 1):
             t_k = k * period_s
             if linear:
@@ -285,7 +273,7 @@ def _fly_batch(  # noqa: PLR0917 (numba calls are positional; one loop)
                 mach = math.nan  # fixed operating points only (a schedule needs the model)
                 q_pa = math.nan
             else:  # VehicleState.mach / dynamic_pressure: LongitudinalModel.flight_condition
-                mach, q_pa = flight_condition(x[0], x[4], air)
+                mach, q_pa = plant.flight_condition(x[0], x[4], air)
             # the flown point's alpha (OperatingPoints.at, as _decide interpolates it)
             i0, i1, tm = _bracket(trim_mach, mach)
             k0, k1, sq = _bracket(trim_q, q_pa)
@@ -323,14 +311,14 @@ def _fly_batch(  # noqa: PLR0917 (numba calls are positional; one loop)
             else:
                 last_good = u
             saturated += clipped
-            code, value = advance_state(linear, x, t_k, u, substeps, run)
-            if code != OK:
+            code, value = plant.advance_state(linear, x, t_k, u, substeps, run)
+            if code != plant.OK:
                 status[r] = code
                 fail_value[r] = value
                 fail_step[r] = k
                 break
         row = metrics[r]
-        if status[r] != OK:
+        if status[r] != plant.OK:
             for m in range(row.size):
                 row[m] = math.nan
             continue

@@ -55,13 +55,13 @@ __all__ = [
     "advance_run",
     "advance_state",
     "air_of",
-    "batch_loads",
     "flight_condition",
     "linear_rates",
     "linear_step",
     "nonlinear_rates",
     "nonlinear_step",
     "run_constants",
+    "run_loads",
     "separation_loads",
 ]
 
@@ -87,7 +87,8 @@ ROW_WIDTH: Final = _C_MZ + _N_TERMS
 """Width of a configuration row (the nonlinear one; linear rows are zero-padded to it)."""
 
 MAX_KNOTS: Final = 16
-"""Most knots an increment history may have on the batch path (the shipped ones have 13)."""
+"""Most knots an increment history may have (the shipped ones have 13): the compiled plant holds
+each history as a tuple of this length."""
 
 SCALARS: Final = (
     "substep_s",
@@ -169,25 +170,21 @@ def actuator_of(scalars: FloatArray) -> tuple[float, float, float]:
 
 
 @_inlined
-def _loads_tuple(  # noqa: PLR0917 (numba calls are positional)
-    k0: Any,
-    k1: Any,
-    k2: Any,
-    s0: Any,
-    s1: Any,
-    s2: Any,
-    counts: IntArray,
-    peaks: FloatArray,
-    scalars: FloatArray,
+def run_loads(
+    knots: FloatArray, shapes: FloatArray, counts: IntArray, peaks: FloatArray, scalars: FloatArray
 ) -> Any:
-    """The ``loads`` tuple of :func:`separation_loads`: knot and shape rows C_L, C_D, C_mz."""
+    """A run's ``loads`` tuple (:func:`separation_loads`), the histories as tuples of MAX_KNOTS.
+
+    ``knots``, ``shapes``: (3, MAX_KNOTS) rows C_L, C_D, C_mz (zero-padded); ``counts``,
+    ``peaks``: (3,).
+    """
     return (
-        k0,
-        k1,
-        k2,
-        s0,
-        s1,
-        s2,
+        _fixed_tuple(knots[0], MAX_KNOTS),
+        _fixed_tuple(knots[1], MAX_KNOTS),
+        _fixed_tuple(knots[2], MAX_KNOTS),
+        _fixed_tuple(shapes[0], MAX_KNOTS),
+        _fixed_tuple(shapes[1], MAX_KNOTS),
+        _fixed_tuple(shapes[2], MAX_KNOTS),
         (counts[0], counts[1], counts[2]),
         (peaks[0], peaks[1], peaks[2]),
         scalars[_BOLT],
@@ -199,29 +196,11 @@ def _loads_tuple(  # noqa: PLR0917 (numba calls are positional)
 
 
 @_inlined
-def batch_loads(
-    knots: FloatArray, shapes: FloatArray, counts: IntArray, peaks: FloatArray, scalars: FloatArray
-) -> Any:
-    """A run's ``loads`` tuple with its histories as tuples of MAX_KNOTS (rows padded to it)."""
-    return _loads_tuple(
-        _fixed_tuple(knots[0], MAX_KNOTS),
-        _fixed_tuple(knots[1], MAX_KNOTS),
-        _fixed_tuple(knots[2], MAX_KNOTS),
-        _fixed_tuple(shapes[0], MAX_KNOTS),
-        _fixed_tuple(shapes[1], MAX_KNOTS),
-        _fixed_tuple(shapes[2], MAX_KNOTS),
-        counts,
-        peaks,
-        scalars,
-    )
-
-
-@_inlined
 def run_constants(configurations: FloatArray, scalars: FloatArray, loads: Any) -> Any:
     """What a step reads of a run: (c1, c2, air, actuator, loads, h, tolerance, switch time).
 
     ``configurations``: the (2, ROW_WIDTH) rows of modes 1 and 2; ``loads``: the run's
-    :func:`batch_loads` (or the same from array rows).
+    :func:`run_loads`.
     """
     return (
         _fixed_tuple(configurations[0], ROW_WIDTH),
@@ -564,16 +543,6 @@ def linear_step(
 
 
 @_inlined
-def _single_loads(
-    knots: FloatArray, shapes: FloatArray, counts: IntArray, peaks: FloatArray, scalars: FloatArray
-) -> Any:
-    """A run's ``loads`` tuple with its histories as array rows (any number of knots)."""
-    return _loads_tuple(
-        knots[0], knots[1], knots[2], shapes[0], shapes[1], shapes[2], counts, peaks, scalars
-    )
-
-
-@_inlined
 def advance_state(  # noqa: PLR0917 (numba calls are positional)
     linear: bool, z: FloatArray, t_k_s: float, command_rad: float, substeps: int, run: Any
 ) -> tuple[int, float]:
@@ -616,7 +585,7 @@ def advance_run(  # noqa: PLR0917 (numba calls are positional)
     Returns:
         The status (OK, or that of the first failed stage, its offending value in out[0]).
     """
-    loads = _single_loads(knots, shapes, counts, peaks, scalars)
+    loads = run_loads(knots, shapes, counts, peaks, scalars)
     out[:] = z
     code, value = advance_state(
         linear, out, t_k_s, command_rad, substeps, run_constants(configurations, scalars, loads)

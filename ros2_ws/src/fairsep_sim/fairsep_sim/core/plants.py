@@ -20,6 +20,7 @@ from fairsep_sim.core.actuator import ElevatorActuator
 from fairsep_sim.core.atmosphere import Atmosphere, ExponentialAtmosphere
 from fairsep_sim.core.compiled_plant import (
     BAD_SPEED,
+    MAX_KNOTS,
     OK,
     ROW_WIDTH,
     SCALARS,
@@ -79,11 +80,17 @@ class _PlantArrays:
             scalars["bolt_duration_s"] = disturbance.bolt_pulse_duration_s
             histories = (disturbance.c_l, disturbance.c_d, disturbance.c_mz)
         self._named = scalars
-        width = max((len(h.knot_offsets_s) for h in histories), default=2)
+        longest = max((len(h.knot_offsets_s) for h in histories), default=2)
+        if longest > MAX_KNOTS:
+            raise ModelError(
+                f"an increment history has {longest} knots; the compiled plant takes at most "
+                f"{MAX_KNOTS}"
+            )
+        width = MAX_KNOTS
         self.knots = np.zeros((3, width), dtype=np.float64)
-        """(3, n_knots): knot offsets of the C_L, C_D, C_mz histories."""
+        """(3, MAX_KNOTS): knot offsets of the C_L, C_D, C_mz histories, zero-padded."""
         self.shapes = np.zeros((3, width), dtype=np.float64)
-        """(3, n_knots): their normalised shapes."""
+        """(3, MAX_KNOTS): their normalised shapes."""
         self.counts = np.full(3, 2, dtype=np.int64)
         """(3,): their numbers of knots."""
         self.peaks = np.zeros(3, dtype=np.float64)
@@ -97,35 +104,8 @@ class _PlantArrays:
         self.scalars = np.zeros(len(SCALARS), dtype=np.float64)
         """(len(SCALARS),): the run's scalars in SCALARS order."""
         self._set_scalars()
-
-    def _step(
-        self,
-        linear: bool,
-        z: FloatArray,
-        t_k_s: float,
-        command_rad: float,
-        *,
-        rows: FloatArray,
-        substeps: int,
-        out: FloatArray,
-    ) -> int:
-        """compiled_plant.advance_run on this run's arrays; the status."""
-        return int(
-            advance_run(
-                linear,
-                z,
-                t_k_s,
-                command_rad,
-                substeps,
-                rows,
-                self.scalars,
-                self.knots,
-                self.shapes,
-                self.counts,
-                self.peaks,
-                out,
-            )
-        )
+        self._arrays = (self.scalars, self.knots, self.shapes, self.counts, self.peaks)
+        """What compiled_plant.advance_run takes after the configuration rows."""
 
     def _set_scalars(self, **values: float) -> None:
         """Write the named scalars (and any given here) into :attr:`scalars`."""
@@ -209,8 +189,8 @@ class NonlinearPlant(_PlantArrays):
             ModelError: if a stage leaves the model's domain, with the readable model's message.
         """
         out = np.empty(len(LONGITUDINAL_STATE) + 1, dtype=np.float64)
-        status = self._step(
-            False, z, t_k_s, command_rad, rows=self.configurations, substeps=self.substeps, out=out
+        status = advance_run(
+            False, z, t_k_s, command_rad, self.substeps, self.configurations, *self._arrays, out
         )
         if status != OK:
             raise self.error(status, float(out[0]))
@@ -350,7 +330,7 @@ class LinearPlant(_PlantArrays):
         self, z: FloatArray, t_k_s: float, command_rad: float, rows: FloatArray, substeps: int
     ) -> FloatArray:
         out = np.empty(3, dtype=np.float64)
-        self._step(True, z, t_k_s, command_rad, rows=rows, substeps=substeps, out=out)
+        advance_run(True, z, t_k_s, command_rad, substeps, rows, *self._arrays, out)
         return out
 
     def advance(self, z: FloatArray, t_k_s: float, command_rad: float) -> FloatArray:
