@@ -1,9 +1,12 @@
-"""Compiled batch kernels for dispersion campaigns: many closed-loop runs in one call.
+"""Compiled batch loop for dispersion campaigns: many closed-loop runs in one call.
 
-The campaign path of :mod:`fairsep_sim.core.batch_simulation`. Besides the sensor-noise generator
-that both the reference path (fairsep_montecarlo.reference_flight) and the batch path use, so
-that a run's noise is a pure function of (seed, step, channel), it holds the compiled loops over
-runs and steps (see :func:`fly_nonlinear_batch` and :func:`fly_linear_batch`).
+The campaign path of :mod:`fairsep_sim.core.batch_simulation`: :func:`fly_nonlinear_batch` and
+:func:`fly_linear_batch` fly every run to the end under the supervisor's law, metrics computed
+online, each run stepped by the very compiled plant a single :class:`fairsep_sim.core.
+simulation.Simulation` steps (:func:`fairsep_sim.core.compiled_plant.advance_state`, on the
+arrays of that run's ``Simulation.plant``). Also the sensor-noise generator that both the
+reference path (fairsep_montecarlo.reference_flight) and the batch path use, so that a
+run's noise is a pure function of (seed, step, channel).
 """
 
 from __future__ import annotations
@@ -18,23 +21,9 @@ import numpy.typing as npt
 from numba.extending import register_jitable
 
 from fairsep_common import control_law, settling, trim_schedule
-from fairsep_sim.core.compiled_plant import (
-    OK,
-    actuator_of,
-    advance_state,
-    air_of,
-    batch_loads,
-    configuration_rows,
-    flight_condition,
-    timing_of,
-)
+from fairsep_sim.core import compiled_plant as plant
 
-__all__ = [
-    "BATCH_METRICS",
-    "fly_linear_batch",
-    "fly_nonlinear_batch",
-    "sensor_noise",
-]
+__all__ = ["BATCH_METRICS", "fly_linear_batch", "fly_nonlinear_batch", "sensor_noise"]
 
 FloatArray = npt.NDArray[np.float64]
 IntArray = npt.NDArray[np.int64]
@@ -230,12 +219,11 @@ def _fly_batch(  # noqa: PLR0917 (numba calls are positional; one loop)
         alpha_bias = sensor[r, 2]
         alpha_sigma = sensor[r, 3]
         seed = seeds[r]
-        c1, c2 = configuration_rows(configurations[r])
         sc = scalars[r]
-        air = air_of(sc)
-        actuator = actuator_of(sc)
-        h, tolerance, switch_s = timing_of(sc)
-        loads = batch_loads(knots[r], shapes[r], counts[r], peaks[r], sc)
+        air = plant.air_of(sc)
+        run = plant.run_constants(
+            configurations[r], sc, plant.run_loads(knots[r], shapes[r], counts[r], peaks[r], sc)
+        )
         last_good = math.nan
         holds = 0
         saturated = 0
@@ -243,7 +231,7 @@ def _fly_batch(  # noqa: PLR0917 (numba calls are positional; one loop)
         peak_alpha = 0.0
         peak_delta = 0.0
         any_after = False
-        status[r] = OK
+        status[r] = plant.OK
         for k in range(n_steps + 1):
             t_k = k * period_s
             if linear:
@@ -259,7 +247,7 @@ def _fly_batch(  # noqa: PLR0917 (numba calls are positional; one loop)
                 mach = math.nan  # fixed operating points only (a schedule needs the model)
                 q_pa = math.nan
             else:  # VehicleState.mach / dynamic_pressure: LongitudinalModel.flight_condition
-                mach, q_pa = flight_condition(x[0], x[4], air)
+                mach, q_pa = plant.flight_condition(x[0], x[4], air)
             # the flown point's alpha (OperatingPoints.at, as _decide interpolates it)
             alpha0 = _bilinear(
                 trim_x0[mode - 1, :, :, 1], _bracket(trim_mach, mach), _bracket(trim_q, q_pa)
@@ -299,16 +287,14 @@ def _fly_batch(  # noqa: PLR0917 (numba calls are positional; one loop)
             else:
                 last_good = u
             saturated += clipped
-            code, value = advance_state(
-                linear, x, t_k, u, substeps, c1, c2, air, actuator, loads, h, tolerance, switch_s
-            )
-            if code != OK:
+            code, value = plant.advance_state(linear, x, t_k, u, substeps, run)
+            if code != plant.OK:
                 status[r] = code
                 fail_value[r] = value
                 fail_step[r] = k
                 break
         row = metrics[r]
-        if status[r] != OK:
+        if status[r] != plant.OK:
             for m in range(row.size):
                 row[m] = math.nan
             continue
