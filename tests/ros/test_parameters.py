@@ -15,6 +15,7 @@ from pathlib import Path
 from typing import Any
 
 import pytest
+import yaml
 from rcl_interfaces.msg import ParameterType
 from rclpy.parameter import Parameter
 from rclpy.parameter_client import AsyncParameterClient
@@ -327,3 +328,32 @@ def test_current_separation_phase_is_readable_at_once(
     ros.spin_for(0.2)
     assert [event.phase for event in current] == [SeparationEvent.LATERAL_PUSH_DONE]
     assert history[0].phase == SeparationEvent.ARMED  # why the history topic is not enough
+
+
+def test_use_sim_time_cannot_be_switched_in_flight(ros: RosTestEnv, gains_file: Path) -> None:
+    controller = ros.adopt(
+        ControllerNode(
+            context=ros.context,
+            parameter_overrides=[
+                Parameter("gains_file", value=str(gains_file)),
+                Parameter("use_sim_time", value=True),
+            ],
+        )
+    )
+    result = set_one(ros, client(ros, "controller"), "use_sim_time", False)
+    assert not result.successful
+    assert "use_sim_time" in result.reason
+    assert controller.get_parameter("use_sim_time").value is True
+    assert getattr(controller.get_clock(), "ros_time_is_active", False)  # still sim time
+
+
+def test_the_gain_set_carries_the_gains_files_design_id_beside_the_flown_id(
+    ros: RosTestEnv, controller: ControllerNode, gains_file: Path
+) -> None:
+    file_id = yaml.safe_load(gains_file.read_text())["/**"]["ros__parameters"]["gain_set"]["id"]
+    gain_sets: list[GainSet] = []
+    listener = ros.node("gain_set_listener")
+    listener.create_subscription(GainSet, GAIN_SET_TOPIC, gain_sets.append, latched_qos())
+    ros.spin_until(lambda: bool(gain_sets), what="the latched GainSet")
+    assert gain_sets[-1].design_id == file_id == controller.design_id
+    assert gain_sets[-1].id == controller.design.id != file_id  # the flown id covers the trims

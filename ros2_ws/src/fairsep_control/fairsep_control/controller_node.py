@@ -255,6 +255,8 @@ class ControllerNode(Node):
             _refuse_unknown_gain_set_names(self.design, overrides)
         self.law = SwitchingStateFeedback(self.design, None)  # saturation: the supervisor's
         points = self._operating_points(trim_schedule, trim_id, x_trim, u_trim)
+        #: The design's own id (its gains file's gain_set.id), logged and on the GainSet.
+        self.design_id = self.design.id
         # The design as flown: its id covers the operating points too (published on the
         # GainSet, every ControllerStatus and the run summary).
         self.design = flown_about(self.design, points, self._points_source)
@@ -306,10 +308,12 @@ class ControllerNode(Node):
         self._limits_changed = False
         # Validation before a `ros2 param set` is accepted, the change applied after it: no
         # work is added to the per-state path (the law reads the supervisor's attributes).
+        self._use_sim_time = bool(self.get_parameter("use_sim_time").value)
         self.add_on_set_parameters_callback(self._validate_parameters)
         self.add_post_set_parameters_callback(self._apply_parameters)
         self.get_logger().info(
-            f"flying gain set {self.design.id} ({self.design_source}; theorem"
+            f"flying gain set {self.design.id} (design {self.design_id}, {self.design_source};"
+            " theorem"
             f" {self.design.theorem}, {self.design.status}; operating points"
             f" {self._points_source}); trigger phase {self.trigger_phase}"
         )
@@ -369,7 +373,17 @@ class ControllerNode(Node):
         return u_limit, limits
 
     def _validate_parameters(self, parameters: list[Parameter[Any]]) -> SetParametersResult:
-        """Accept a ``ros2 param set`` only if the law can fly the new values (before setting)."""
+        """Accept a ``ros2 param set`` only if the law can fly the new values (before setting).
+
+        ``use_sim_time`` is fixed for the node's life: switched in flight, "now" would jump
+        between sim and wall time and every state would be judged stale (or never).
+        """
+        for parameter in parameters:
+            if parameter.name == "use_sim_time" and parameter.value != self._use_sim_time:
+                return SetParametersResult(
+                    successful=False,
+                    reason="use_sim_time cannot be changed in flight; restart the controller",
+                )
         try:
             self._tuning(parameters)
         except SupervisorError as error:
@@ -586,6 +600,7 @@ class ControllerNode(Node):
         for name, value in self.design.operating_points.message_fields().items():
             setattr(msg, name, value)
         msg.u_limit = float(u_limit)
+        msg.design_id = self.design_id
         return msg
 
 

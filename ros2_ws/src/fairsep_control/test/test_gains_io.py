@@ -184,6 +184,7 @@ def test_gain_set_message_fields_are_the_mapping_renamed(design: Design) -> None
         "trim_mach",
         "trim_dynamic_pressure",
         "u_limit",
+        "design_id",  # set by the controller too: the design's id before the operating points
     }
     assert set(GAIN_SET_MESSAGE_FIELDS) == set(_message_fields()) - operating_point
     fields = gain_set_message_fields(design)

@@ -43,3 +43,5 @@ uint32[] mismatch_gain_modes    # j of each mismatched pair (1-based)
 float64[] mismatch_growth_rates # beta_ij: V = x^T P x grows at most like exp(beta_ij t) [1/s]
 float64 mismatch_window_factor  # V grows by at most this factor over tau_max [-] (e; 0 = none)
 float64 mismatch_required_window_s  # window certified by --mismatch-window [s] (0 = none)
+string design_id              # id of the design alone, as in its gains file (gain_set.id):
+                              # matches the bag to the file; id above covers the points too

@@ -598,6 +598,8 @@ def summarise(log: FlightLog) -> dict[str, Any]:
         "missed_steps": int(status.missed_steps) if status is not None else None,
         "rejected_states": int(status.rejected_states) if status is not None else None,
         "gain_set_id": log.gain_sets[-1].id if log.gain_sets else None,
+        # The gains file's own id (GainSet.design_id; absent from bags recorded before it).
+        "design_id": getattr(log.gain_sets[-1], "design_id", "") or None if log.gain_sets else None,
         # Samples the recorder never received (its publishers' sequence numbers), per topic:
         # with best-effort recording (the default) this is where any recording loss shows.
         "recorder_unseen": dict(log.recorder_unseen),
