@@ -2,6 +2,8 @@
 
 ``analyze RUN`` where RUN is a run directory (``runs/<stamp>-<scenario>/``, holding ``bag/``) or
 a bag directory. Writes ``RUN/report/{report.md, metrics.json, *.png}`` (``--out`` elsewhere).
+Symlinks: a ``RUN/report`` that is a symlink, or holds one, is refused (exit 2, nothing written):
+the run's report stays inside the run; an explicit ``--out`` is the user's and is followed.
 Exit status (the table in docs/ros.md): 0 = analysed, the flight complete; 4 = analysed, but the
 flight is incomplete: the bag is partial (unfinished or damaged), the flight was cut short (the
 run's ``summary.json`` says the simulator did not fly every planned step), or states lack
@@ -22,6 +24,7 @@ from fairsep_analysis.report import render_markdown, write_metrics
 from fairsep_common.bag.latency import state_command_latency
 from fairsep_common.bag.metadata import METADATA_FILE
 from fairsep_common.bag.reader import read_flight
+from fairsep_common.bounded import no_symlinks
 from fairsep_common.errors import FairsepError
 from fairsep_common.exit_codes import (
     EXIT_INCOMPLETE,
@@ -121,6 +124,8 @@ def analyse_paths(
     for analysis, (path, _) in zip(analyses, runs, strict=True):
         analysis.metrics["timing"] = loop_timing(path)
     target = out_dir or default_out
+    if out_dir is None:  # the run's own report: written inside the run, through no link
+        no_symlinks(target, "the report directory", FairsepError)
     try:
         target.mkdir(parents=True, exist_ok=True)
     except OSError as error:

@@ -5,6 +5,9 @@ kept as ``<file>.damaged``); with ``--output`` a new bag is written and BAG_DIR 
 Exit code 0 when messages were recovered (the bag is then marked partial in its metadata,
 with what is missing, and ``analyze`` reports ``partial: true``) or the bag was already complete;
 2 when nothing is recoverable: no readable MCAP, or not one message (e.g. a 100-byte stub).
+Refused with exit 2 and nothing changed: a ``.mcap`` that is a symlink (recovery renames and
+rewrites the bag's own file, never a link's target), not a regular file (a FIFO, a device), or
+without the MCAP magic. The bag directory itself may be a symlink.
 """
 
 from __future__ import annotations

@@ -47,6 +47,7 @@ from rclpy.signals import SignalHandlerOptions
 from fairsep_bringup.recorder_node import subscriber_node_name
 from fairsep_common.bag.latency import state_command_latency
 from fairsep_common.bag.reader import FlightLogError, format_summary, read_flight, summarise
+from fairsep_common.bounded import BoundedInputError, regular_file, ros_domain_id
 from fairsep_common.cli_args import MAX_WAIT_S, integer, positive, real
 from fairsep_common.errors import FairsepError, GainFileError
 from fairsep_common.exit_codes import (
@@ -775,8 +776,12 @@ def main(argv: list[str] | None = None) -> None:
             print(f"scenario: --domain-id {args.domain_id}: must be 0..232", file=sys.stderr)
             sys.exit(EXIT_INVALID_INPUT)
         os.environ["ROS_DOMAIN_ID"] = str(args.domain_id)  # inherited by the node processes
-    if args.gains and not Path(args.gains).is_file():
-        print(f"scenario: --gains {args.gains}: no such file", file=sys.stderr)
+    try:  # before any run directory: a domain the middleware cannot open, a FIFO as gains
+        ros_domain_id()
+        if args.gains:
+            regular_file(args.gains, "--gains")
+    except BoundedInputError as error:
+        print(f"scenario: {error}", file=sys.stderr)
         sys.exit(EXIT_INVALID_INPUT)
     # Ctrl-C reaches only us (children run in their own sessions); we stop them in order.
     signal.signal(signal.SIGTERM, _raise_interrupt)

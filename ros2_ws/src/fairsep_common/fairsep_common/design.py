@@ -38,6 +38,7 @@ from typing import Any
 import numpy as np
 import numpy.typing as npt
 
+from fairsep_common.bounded import quote
 from fairsep_common.errors import DesignError
 from fairsep_common.trim_schedule import OperatingPoints
 
@@ -364,18 +365,18 @@ def _matrix(values: Any, rows: int, cols: int, where: str) -> FloatArray:
 def _count(value: Any, where: str) -> int:
     """A positive integer field (bool and non-integral numbers refused)."""
     if isinstance(value, bool) or not isinstance(value, int | float) or value != int(value):
-        raise DesignError(f"{where} must be a positive integer, got {value!r}")
+        raise DesignError(f"{where} must be a positive integer, got {quote(value)}")
     if not 1 <= int(value) <= 1000:
-        raise DesignError(f"{where} must be a positive integer up to 1000, got {value!r}")
+        raise DesignError(f"{where} must be a positive integer up to 1000, got {quote(value)}")
     return int(value)
 
 
 def _non_negative(value: Any, where: str) -> float:
     """A finite, non-negative real field."""
     if isinstance(value, bool) or not isinstance(value, int | float):
-        raise DesignError(f"{where} must be a number, got {value!r}")
+        raise DesignError(f"{where} must be a number, got {quote(value)}")
     if not (math.isfinite(value) and value >= 0.0):
-        raise DesignError(f"{where} must be finite and >= 0, got {value!r}")
+        raise DesignError(f"{where} must be finite and >= 0, got {quote(value)}")
     return float(value)
 
 

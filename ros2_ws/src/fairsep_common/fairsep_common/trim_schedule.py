@@ -44,6 +44,7 @@ import numpy.typing as npt
 import yaml
 
 from fairsep_common.errors import FairsepError
+from fairsep_common.yaml_files import parse_yaml, read_text
 
 __all__ = [
     "SCHEDULE_PRESETS",
@@ -447,8 +448,8 @@ def load_trim_schedule(spec: str) -> OperatingPoints:
             )
             text = resource.read_text(encoding="utf-8")
         else:
-            text = Path(spec).read_text(encoding="utf-8")
-        data = yaml.safe_load(text)
+            text = read_text(Path(spec), "trim schedule", TrimScheduleError)
+        data = parse_yaml(text, where, TrimScheduleError)
     except (OSError, UnicodeDecodeError, yaml.YAMLError) as error:
         reason = " ".join(str(error).split())  # one line (YAML errors span several)
         raise TrimScheduleError(f"{where}: cannot read the trim schedule ({reason})") from None

@@ -3,7 +3,12 @@
 Every fairsep YAML loader (plant, scenario, design request, gains file, bag metadata) reads
 through :func:`read_yaml` / :func:`parse_yaml`, so a binary file, a file that is not UTF-8, a
 YAML syntax error or a pathologically nested document is reported as one line naming the file,
-never as a ``UnicodeDecodeError`` or ``RecursionError`` traceback (issue 14, finding 5).
+never as a ``UnicodeDecodeError`` or ``RecursionError`` traceback (issue 14, finding 5). Inputs
+are bounded (:mod:`fairsep_common.bounded`): a path must be a regular file (a FIFO or a device
+is refused by its kind, never opened) of at most :data:`MAX_YAML_BYTES`, and the composed
+document may expand (aliases counted at every use) to at most
+:data:`~fairsep_common.bounded.MAX_YAML_NODES` nodes with no list longer than
+:data:`~fairsep_common.bounded.MAX_YAML_SEQUENCE`, judged before any value is built.
 """
 
 from __future__ import annotations
@@ -14,19 +19,40 @@ from typing import Any
 
 import yaml
 
+from fairsep_common.bounded import check_yaml_tree, regular_file
 from fairsep_common.errors import FairsepError
 
-__all__ = ["MAX_YAML_BYTES", "parse_yaml", "read_yaml"]
+__all__ = [
+    "MAX_PARAMS_FILE_BYTES",
+    "MAX_PARAMS_FILE_ITEMS",
+    "MAX_YAML_BYTES",
+    "check_params_file",
+    "parse_yaml",
+    "read_text",
+    "read_yaml",
+]
 
-#: Largest YAML file any loader reads [bytes]: the shipped files are a few kB, a gains file of a
-#: large plant a few hundred; more is not a fairsep file.
-MAX_YAML_BYTES = 16 * 1024 * 1024
+#: Largest YAML file any loader reads [bytes]: the shipped files are at most a few tens of kB
+#: (the law flies two states and one input); more is not a fairsep file.
+MAX_YAML_BYTES = 4 * 1024 * 1024
+#: Largest ROS params file (``--params-file``) a node accepts [bytes]: a gains file is ~3 kB.
+MAX_PARAMS_FILE_BYTES = 256 * 1024
+#: Most list items a params file may hold, judged on its raw text (item separators counted)
+#: before any parser runs: rcl's own parser would otherwise take minutes over a K of 10^6.
+MAX_PARAMS_FILE_ITEMS = 20_000
 
 
 def parse_yaml(text: str, where: str, error_type: type[FairsepError]) -> Any:
-    """``yaml.safe_load(text)``, raising ``error_type`` (naming ``where``) on any failure."""
+    """``yaml.safe_load(text)`` of a bounded document, raising ``error_type`` (naming ``where``)
+    on any failure (:func:`~fairsep_common.bounded.check_yaml_tree` before construction)."""
     try:
-        return yaml.safe_load(text)
+        loader = yaml.SafeLoader(text)
+        try:
+            node = loader.get_single_node()
+            check_yaml_tree(node, where, error_type)
+            return None if node is None else loader.construct_document(node)
+        finally:
+            loader.dispose()
     except yaml.YAMLError as error:
         detail = " ".join(str(error).split())
         raise error_type(f"{where}: not valid YAML ({detail})") from None
@@ -34,6 +60,42 @@ def parse_yaml(text: str, where: str, error_type: type[FairsepError]) -> Any:
         raise error_type(f"{where}: YAML nested too deeply") from None
     except (ValueError, TypeError, OverflowError) as error:  # e.g. a bad timestamp scalar
         raise error_type(f"{where}: not valid YAML ({error})") from None
+
+
+def read_text(path: str | os.PathLike[str], what: str, error_type: type[FairsepError]) -> str:
+    """The UTF-8 text of a bounded regular file (see :func:`read_yaml`), one line on failure."""
+    source = regular_file(path, what, MAX_YAML_BYTES, error_type)
+    try:
+        raw = source.read_bytes()
+    except OSError as error:
+        raise error_type(f"cannot read {what} {source}: {error.strerror or error}") from None
+    if b"\0" in raw:
+        raise error_type(f"{source}: {what} is binary, not YAML text")
+    try:
+        return raw.decode("utf-8")
+    except UnicodeDecodeError as error:
+        raise error_type(
+            f"{source}: {what} is not UTF-8 text (byte {error.start}); not a YAML file"
+        ) from None
+
+
+def check_params_file(path: str | os.PathLike[str], error_type: type[FairsepError]) -> None:
+    """Refuse a ``--params-file`` before rcl parses it: not a regular file, larger than
+    :data:`MAX_PARAMS_FILE_BYTES`, more than :data:`MAX_PARAMS_FILE_ITEMS` list items (a
+    cheap count of ``,`` and ``- `` first), or not a bounded YAML document.
+
+    Raises:
+        error_type: naming the file and what is wrong with it.
+    """
+    what = "params file"
+    text = read_text(regular_file(path, what, MAX_PARAMS_FILE_BYTES, error_type), what, error_type)
+    items = text.count(",") + text.count("- ")
+    if items > MAX_PARAMS_FILE_ITEMS:
+        raise error_type(
+            f"{what} {path}: about {items} list items; a fairsep params file has fewer than"
+            f" {MAX_PARAMS_FILE_ITEMS} (the law flies two states and one input per mode)"
+        )
+    parse_yaml(text, f"{what} {path}", error_type)
 
 
 def read_yaml(
@@ -47,23 +109,8 @@ def read_yaml(
         what: what the file is, for the message (``plant YAML``, ``gains file``, ...).
 
     Raises:
-        error_type: unreadable, larger than :data:`MAX_YAML_BYTES`, not UTF-8 text (e.g. a
-            binary file), or not valid YAML.
+        error_type: missing, unreadable, not a regular file (a FIFO, a device), larger than
+            :data:`MAX_YAML_BYTES`, not UTF-8 text (e.g. a binary file), not valid YAML, or
+            beyond the bounds of :func:`~fairsep_common.bounded.check_yaml_tree`.
     """
-    source = Path(path)
-    try:
-        size = source.stat().st_size
-        if size > MAX_YAML_BYTES:
-            raise error_type(f"{source}: {what} of {size} bytes exceeds {MAX_YAML_BYTES} bytes")
-        raw = source.read_bytes()
-    except OSError as error:
-        raise error_type(f"cannot read {what} {source}: {error.strerror or error}") from None
-    if b"\0" in raw:
-        raise error_type(f"{source}: {what} is binary, not YAML text")
-    try:
-        text = raw.decode("utf-8")
-    except UnicodeDecodeError as error:
-        raise error_type(
-            f"{source}: {what} is not UTF-8 text (byte {error.start}); not a YAML file"
-        ) from None
-    return parse_yaml(text, str(source), error_type)
+    return parse_yaml(read_text(path, what, error_type), str(Path(path)), error_type)

@@ -19,9 +19,9 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-import yaml
-
+from fairsep_common.bounded import quote
 from fairsep_common.errors import FairsepError
+from fairsep_common.yaml_files import parse_yaml, read_text
 
 __all__ = [
     "DISTRIBUTIONS",
@@ -41,6 +41,9 @@ PACKAGE = "fairsep_montecarlo"
 DISTRIBUTIONS = ("uniform", "normal", "truncated_normal")
 MODES = ("dispersion", "switching_stress")
 MODELS = ("nonlinear", "linear")
+#: Most runs of a campaign: a day of one batch process (720 runs/min); a larger study is
+#: several campaigns with their own master seeds.
+MAX_RUNS = 1_000_000
 #: Default runs per Dask task (a batch: seeds in, metrics out).
 DEFAULT_BATCH_SIZE = 50
 _MISSING: Any = object()
@@ -161,8 +164,8 @@ class Campaign:
 
     def with_runs(self, runs: int) -> Campaign:
         """The same campaign with another number of runs (``--runs``)."""
-        if runs < 1:
-            raise CampaignError(f"{self.source}: --runs {runs}: must be at least 1")
+        if not 1 <= runs <= MAX_RUNS:
+            raise CampaignError(f"{self.source}: --runs {runs}: must be 1..{MAX_RUNS}")
         raw = dict(self.raw)
         raw["runs"] = runs
         return Campaign(
@@ -215,10 +218,10 @@ class _Section:
         if value is default and default is not _MISSING:
             return value
         if not isinstance(value, str) or not value:
-            raise self.error(name, f"must be a non-empty string, got {value!r}")
+            raise self.error(name, f"must be a non-empty string, got {quote(value)}")
         options = tuple(choices) if choices is not None else None
         if options is not None and value not in options:
-            raise self.error(name, f"{value!r} is not one of {', '.join(options)}")
+            raise self.error(name, f"{quote(value)} is not one of {', '.join(options)}")
         return value
 
     def number(
@@ -232,30 +235,38 @@ class _Section:
         if value is default and default is not _MISSING:
             return value
         if isinstance(value, bool) or not isinstance(value, int | float):
-            raise self.error(name, f"must be a number, got {value!r}")
+            raise self.error(name, f"must be a number, got {quote(value)}")
         number = float(value)
         if not math.isfinite(number):
-            raise self.error(name, f"must be finite, got {value!r}")
+            raise self.error(name, f"must be finite, got {quote(value)}")
         if positive and number <= 0.0:
-            raise self.error(name, f"must be > 0, got {value!r}")
+            raise self.error(name, f"must be > 0, got {quote(value)}")
         if minimum is not None and number < minimum:
-            raise self.error(name, f"must be >= {minimum:g}, got {value!r}")
+            raise self.error(name, f"must be >= {minimum:g}, got {quote(value)}")
         return number
 
-    def integer(self, name: str, default: Any = _MISSING, minimum: int | None = None) -> Any:
+    def integer(
+        self,
+        name: str,
+        default: Any = _MISSING,
+        minimum: int | None = None,
+        maximum: int | None = None,
+    ) -> Any:
         value = self.raw(name, default)
         if value is default and default is not _MISSING:
             return value
         if isinstance(value, bool) or not isinstance(value, int):
-            raise self.error(name, f"must be an integer, got {value!r}")
+            raise self.error(name, f"must be an integer, got {quote(value)}")
         if minimum is not None and value < minimum:
-            raise self.error(name, f"must be >= {minimum}, got {value!r}")
+            raise self.error(name, f"must be >= {minimum}, got {quote(value)}")
+        if maximum is not None and value > maximum:
+            raise self.error(name, f"must be <= {maximum}, got {quote(value)}")
         return int(value)
 
     def boolean(self, name: str, default: Any = _MISSING) -> Any:
         value = self.raw(name, default)
         if not isinstance(value, bool):
-            raise self.error(name, f"must be true or false, got {value!r}")
+            raise self.error(name, f"must be true or false, got {quote(value)}")
         return value
 
     def section(self, name: str, default: Any = _MISSING) -> _Section | None:
@@ -396,7 +407,8 @@ def _poles(section: _Section, mode: str, values: Any, n_states: int) -> tuple[co
             ]
         else:
             raise section.error(
-                mode, f"each pole is a real number or [re, im] (a conjugate pair), got {entry!r}"
+                mode,
+                f"each pole is a real number or [re, im] (a conjugate pair), got {quote(entry)}",
             )
     if len(poles) != n_states:
         raise section.error(mode, f"needs {n_states} poles (one per state), got {len(poles)}")
@@ -470,7 +482,7 @@ def parse_campaign(
     name = top.string("name")
     description = top.string("description", default="")
     mode = top.string("mode", MODES, default="dispersion")
-    runs = top.integer("runs", minimum=1)
+    runs = top.integer("runs", minimum=1, maximum=MAX_RUNS)
     master_seed = top.integer("master_seed", minimum=0)
     batch_size = top.integer("batch_size", default=DEFAULT_BATCH_SIZE, minimum=1)
     case_section = top.section("case", default={})
@@ -567,9 +579,9 @@ def load_campaign(spec: str) -> Campaign:
     """
     path = Path(spec).expanduser()
     if path.suffix in (".yaml", ".yml") or path.exists():
-        if not path.is_file():
+        if not path.exists():
             raise CampaignError(f"{spec}: no such campaign file")
-        text, source = path.read_text(encoding="utf-8"), str(path)
+        text, source = read_text(path, "campaign file", CampaignError), str(path)
     else:
         resource = importlib.resources.files(PACKAGE) / "data" / "campaigns" / f"{spec}.yaml"
         if not resource.is_file():
@@ -578,8 +590,5 @@ def load_campaign(spec: str) -> Campaign:
                 " or give a YAML path)"
             )
         text, source = resource.read_text(encoding="utf-8"), f"campaign {spec}"
-    try:
-        data = yaml.safe_load(text)
-    except yaml.YAMLError as error:
-        raise CampaignError(f"{source}: not valid YAML: {error}") from None
+    data = parse_yaml(text, source, CampaignError)
     return parse_campaign(data, source, source_dir=path.parent if path.is_file() else None)

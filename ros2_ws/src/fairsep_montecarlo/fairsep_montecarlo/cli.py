@@ -29,7 +29,14 @@ from pathlib import Path
 from typing import Any
 
 from fairsep_common.errors import FairsepError
-from fairsep_common.exit_codes import EXIT_FAILED, EXIT_INTERRUPTED, EXIT_INVALID_INPUT, EXIT_OK
+from fairsep_common.exit_codes import (
+    EXIT_FAILED,
+    EXIT_INTERRUPTED,
+    EXIT_INVALID_INPUT,
+    EXIT_OK,
+    EXIT_REFUSED,
+)
+from fairsep_montecarlo.scheduler import SchedulerUnreachableError, check_scheduler
 
 __all__ = ["main", "parser"]
 
@@ -48,6 +55,8 @@ def command_run(args: argparse.Namespace) -> int:
     campaign = load_campaign(args.campaign)
     if args.runs is not None:
         campaign = campaign.with_runs(args.runs)
+    if args.scheduler:
+        check_scheduler(args.scheduler)
     out_dir = args.out or default_out_dir(campaign)
     where = f"scheduler {args.scheduler}" if args.scheduler else "a local Dask cluster"
     print(
@@ -166,6 +175,9 @@ def main(argv: list[str] | None = None) -> None:
         sys.exit(EXIT_INVALID_INPUT)
     try:
         code = args.handler(args)
+    except SchedulerUnreachableError as error:
+        print(f"montecarlo: {error}", file=sys.stderr)
+        sys.exit(EXIT_REFUSED)
     except FairsepError as error:
         print(f"montecarlo: {error}", file=sys.stderr)
         sys.exit(EXIT_INVALID_INPUT)

@@ -26,6 +26,7 @@ from rosbags.interfaces import (
 )
 from rosbags.rosbag2.metadata import dump_qos_v9, parse_qos
 
+from fairsep_common.bounded import regular_file
 from fairsep_common.errors import FairsepError
 from fairsep_common.yaml_files import read_yaml
 
@@ -246,7 +247,7 @@ def find_mcap_file(bag_dir: Path) -> Path:
     An unreadable ``metadata.yaml`` (a damaged bag) is passed over for the directory listing.
 
     Raises:
-        BagError: none or several candidates.
+        BagError: none or several candidates, or it is not a regular file (a FIFO, a device).
     """
     bag_dir = Path(bag_dir)
     if (bag_dir / METADATA_FILE).is_file():
@@ -256,12 +257,12 @@ def find_mcap_file(bag_dir: Path) -> Path:
             files = []
         if not isinstance(files, list) or not all(isinstance(f, str) for f in files):
             files = []
-        if len(files) == 1 and _inside(bag_dir, files[0]) and (bag_dir / files[0]).is_file():
-            return bag_dir / str(files[0])
+        if len(files) == 1 and _inside(bag_dir, files[0]) and (bag_dir / files[0]).exists():
+            return regular_file(bag_dir / str(files[0]), "bag file", error_type=BagError)
     candidates = sorted(bag_dir.glob("*.mcap"))
     if len(candidates) != 1:
         raise BagError(
             f"{bag_dir}: not a rosbag2 bag: expected exactly one .mcap file, found"
             f" {[c.name for c in candidates] or 'none'}"
         )
-    return candidates[0]
+    return regular_file(candidates[0], "bag file", error_type=BagError)  # a FIFO would block

@@ -28,6 +28,9 @@ from fairsep_common.bag.metadata import (
 )
 from fairsep_common.bag.writer import BagWriter
 
+#: The first bytes of every MCAP file (its magic and major version).
+MCAP_MAGIC = b"\x89MCAP0\r\n"
+
 __all__ = [
     "MISSING_KEY",
     "PARTIAL_KEY",
@@ -137,6 +140,24 @@ class RecoveryReport:
         return sum(self.message_counts.values())
 
 
+def _refuse_before_any_change(source: Path) -> None:
+    """Refuse a ``.mcap`` that is a symlink or does not start with the MCAP magic, before any
+    file is renamed or written: recovery renames and rewrites the bag's own file, and through a
+    link it would act on a file elsewhere (or on a device such as /dev/zero)."""
+    if source.is_symlink():
+        raise BagError(
+            f"{source} is a symlink: recover-bag rewrites only a regular file inside the bag"
+            " (copy the target into the bag first)"
+        )
+    try:
+        with source.open("rb") as stream:
+            head = stream.read(len(MCAP_MAGIC))
+    except OSError as error:
+        raise BagError(f"cannot read {source}: {error.strerror or error}") from None
+    if head != MCAP_MAGIC:
+        raise BagError(f"{source}: not an MCAP file (no MCAP magic); nothing changed")
+
+
 def recover_bag(bag_dir: Path | str, output_dir: Path | str | None = None) -> RecoveryReport:
     """Make a killed or unfinished recording readable again.
 
@@ -157,12 +178,14 @@ def recover_bag(bag_dir: Path | str, output_dir: Path | str | None = None) -> Re
             ``<file>.damaged`` next to the rewritten ``.mcap`` and the new ``metadata.yaml``.
 
     Raises:
-        BagError: no ``.mcap`` file, or not even the file's header is readable.
+        BagError: no ``.mcap`` file, a ``.mcap`` that is a symlink or not a regular file, or not
+            even the file's header is readable; nothing in the bag is changed then.
     """
     bag_dir = Path(bag_dir)
     if not bag_dir.is_dir():
         raise BagError(f"{bag_dir}: not a bag directory")
     source = find_mcap_file(bag_dir)
+    _refuse_before_any_change(source)
     metadata_problem = _metadata_problem(bag_dir, source)
     if output_dir is None and not metadata_problem and _has_footer(source):
         counts = _metadata_counts(bag_dir)

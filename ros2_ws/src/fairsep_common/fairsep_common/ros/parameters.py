@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import difflib
 import re
+import sys
 from collections.abc import Iterable, Mapping, Sequence
 from typing import Any
 
@@ -17,6 +18,7 @@ from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescri
 from rclpy.node import Node
 
 from fairsep_common.errors import FairsepError
+from fairsep_common.yaml_files import check_params_file
 
 __all__ = [
     "READ_ONLY_NOTE",
@@ -117,12 +119,20 @@ def init_or_refuse(args: Sequence[str] | None, **init_options: Any) -> None:
     (a string among the numbers of ``K``, a typo in the YAML) raises ``RCLError`` from
     ``rclpy.init``, before any node exists (issue 14, finding 5: a traceback).
 
+    Every ``--params-file`` is judged first (:func:`~fairsep_common.yaml_files.check_params_file`):
+    a FIFO would block rcl's parser forever, a huge list keep it busy for minutes.
+
     Raises:
-        ParameterError: rcl refused the arguments; the message keeps rcl's reason, without its
-            source locations.
+        ParameterError: a params file was refused, or rcl refused the arguments; the message
+            keeps rcl's reason, without its source locations.
     """
     import rclpy  # noqa: PLC0415 - this module's other helpers need only a Node
 
+    for path in params_files(sys.argv if args is None else args):
+        try:
+            check_params_file(path, ParameterError)
+        except ParameterError as error:
+            raise ParameterError(f"the ROS arguments were refused: {error}") from None
     try:
         rclpy.init(args=None if args is None else list(args), **init_options)
     except Exception as error:  # rclpy._rclpy_pybind11.RCLError has no public name

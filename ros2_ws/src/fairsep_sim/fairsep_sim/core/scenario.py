@@ -24,6 +24,7 @@ from typing import Any, Literal
 import numpy as np
 import numpy.typing as npt
 
+from fairsep_common.bounded import quote
 from fairsep_common.errors import PlantError
 from fairsep_common.phases import SeparationPhase
 from fairsep_common.plant import SwitchedPlant, load_plant
@@ -227,7 +228,7 @@ class _Section:
     ) -> float:
         value = self.raw(key, default)
         if isinstance(value, bool) or not isinstance(value, int | float):
-            raise self.error(key, f"must be a number, got {value!r}")
+            raise self.error(key, f"must be a number, got {quote(value)}")
         number = float(value)
         if not math.isfinite(number):
             raise self.error(key, f"must be finite, got {number}")
@@ -242,7 +243,7 @@ class _Section:
     def integer(self, key: str, *, minimum: int = 0, default: Any = _MISSING) -> int:
         value = self.raw(key, default)
         if isinstance(value, bool) or not isinstance(value, int):
-            raise self.error(key, f"must be an integer, got {value!r}")
+            raise self.error(key, f"must be an integer, got {quote(value)}")
         if value < minimum:
             raise self.error(key, f"must be >= {minimum}, got {value}")
         return value
@@ -255,27 +256,27 @@ class _Section:
             return str(default)
         value = self.raw(key)
         if not isinstance(value, str) or not value:
-            raise self.error(key, f"must be a non-empty string, got {value!r}")
+            raise self.error(key, f"must be a non-empty string, got {quote(value)}")
         if choices is not None and value not in choices:
-            raise self.error(key, f"must be one of {', '.join(choices)}; got {value!r}")
+            raise self.error(key, f"must be one of {', '.join(choices)}; got {quote(value)}")
         return value
 
     def boolean(self, key: str, default: Any = _MISSING) -> bool:
         value = self.raw(key, default)
         if not isinstance(value, bool):
-            raise self.error(key, f"must be true or false, got {value!r}")
+            raise self.error(key, f"must be true or false, got {quote(value)}")
         return value
 
     def numbers(self, key: str, length: int | None = None) -> tuple[float, ...]:
         value = self.raw(key)
         if not isinstance(value, list) or not value:
-            raise self.error(key, f"must be a non-empty list of numbers, got {value!r}")
+            raise self.error(key, f"must be a non-empty list of numbers, got {quote(value)}")
         out: list[float] = []
         for item in value:
             if isinstance(item, bool) or not isinstance(item, int | float):
-                raise self.error(key, f"must contain numbers only, got {item!r}")
+                raise self.error(key, f"must contain numbers only, got {quote(item)}")
             if not math.isfinite(float(item)):
-                raise self.error(key, f"must contain finite numbers, got {item!r}")
+                raise self.error(key, f"must contain finite numbers, got {quote(item)}")
             out.append(float(item))
         if length is not None and len(out) != length:
             raise self.error(key, f"must have {length} entries, got {len(out)}")
@@ -286,9 +287,9 @@ class _Section:
         try:
             matrix = np.asarray(value, dtype=np.float64)
         except (TypeError, ValueError) as exc:
-            raise self.error(key, f"must be a matrix (list of rows), got {value!r}") from exc
+            raise self.error(key, f"must be a matrix (list of rows), got {quote(value)}") from exc
         if matrix.ndim != 2 or not np.all(np.isfinite(matrix)):
-            raise self.error(key, f"must be a finite 2-D matrix (list of rows), got {value!r}")
+            raise self.error(key, f"must be a finite 2-D matrix (list of rows), got {quote(value)}")
         if shape is not None and matrix.shape != shape:
             raise self.error(key, f"must have shape {shape}, got {matrix.shape}")
         if spectral_norm(matrix) > 1.0 + 1e-12:

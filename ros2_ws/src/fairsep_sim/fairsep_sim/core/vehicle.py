@@ -31,8 +31,8 @@ from importlib import resources
 from pathlib import Path
 from typing import Any
 
-import yaml
-
+from fairsep_common.bounded import quote
+from fairsep_common.yaml_files import parse_yaml, read_text
 from fairsep_sim.core.atmosphere import (
     Atmosphere,
     ExponentialAtmosphere,
@@ -273,10 +273,12 @@ class VehicleData:
 
 def _finite(value: Any, where: str, positive: bool = False) -> float:
     if isinstance(value, bool) or not isinstance(value, int | float):
-        raise VehicleError(f"{where} = {value!r} must be a number")
+        raise VehicleError(f"{where} = {quote(value)} must be a number")
     number = float(value)
     if not math.isfinite(number) or (positive and number <= 0.0):
-        raise VehicleError(f"{where} = {value!r} must be finite{' and > 0' if positive else ''}")
+        raise VehicleError(
+            f"{where} = {quote(value)} must be finite{' and > 0' if positive else ''}"
+        )
     return number
 
 
@@ -297,7 +299,7 @@ def _range(value: Any, where: str) -> tuple[float, float]:
         raise VehicleError(f"{where} must be [low, high]")
     low, high = _finite(value[0], f"{where}[0]"), _finite(value[1], f"{where}[1]")
     if not low < high:
-        raise VehicleError(f"{where} = {value!r} must have low < high")
+        raise VehicleError(f"{where} = {quote(value)} must have low < high")
     return low, high
 
 
@@ -308,8 +310,8 @@ def _resolve(spec: str) -> tuple[str, Path | None]:
         if resource.is_file():
             return resource.read_text(encoding="utf-8"), None
     path = Path(spec)
-    if path.is_file():
-        return path.read_text(encoding="utf-8"), path
+    if path.exists():
+        return read_text(path, "vehicle YAML", VehicleError), path
     raise VehicleError(f"vehicle {spec!r} is neither a packaged vehicle name nor a YAML file")
 
 
@@ -324,10 +326,7 @@ def load_vehicle(spec: str = "default") -> VehicleData:
     """
     text, path = _resolve(spec)
     where = str(path) if path is not None else f"vehicle '{spec}'"
-    try:
-        data = yaml.safe_load(text)
-    except yaml.YAMLError as error:
-        raise VehicleError(f"{where}: not valid YAML ({error})") from None
+    data = parse_yaml(text, where, VehicleError)
     try:
         return _parse(_mapping(data, where), where)
     except VehicleError as error:
