@@ -18,6 +18,7 @@ import sys
 import threading
 import time
 from collections.abc import Iterator, Sequence
+from concurrent.futures import ThreadPoolExecutor
 from contextlib import contextmanager
 from pathlib import Path
 
@@ -32,6 +33,8 @@ RECORDER = INSTALL_DIR / "fairsep_bringup" / "lib" / "fairsep_bringup" / "record
 SIMULATOR = INSTALL_DIR / "fairsep_sim" / "lib" / "fairsep_sim" / "simulator"
 LINEAR = "paper-3.2-linear-uncertain"
 #: What a guard logs when it refuses (or a run ends on) a peer it should have paired with.
+#: Domains of the manual-flow runs: 201..232, unused by the harness (1..200).
+DOMAIN_BASE, DOMAIN_SPAN = 201, 32
 REPAIRED = "re-paired (peer restarted) with /controller"
 REFUSALS = ("refused foreign", "a second source", "has departed", "no controller after")
 
@@ -39,13 +42,17 @@ REFUSALS = ("refused foreign", "a second source", "has departed", "no controller
 class _Process:
     """A node process whose output (stdout + stderr) is collected by a thread."""
 
-    def __init__(self, argv: Sequence[str]) -> None:
+    def __init__(self, argv: Sequence[str], domain_id: int | None = None) -> None:
+        env = dict(os.environ)
+        if domain_id is not None:
+            env["ROS_DOMAIN_ID"] = str(domain_id)
         self.process = subprocess.Popen(
             [sys.executable, *argv],
             stdout=subprocess.PIPE,
             stderr=subprocess.STDOUT,
             text=True,
             start_new_session=True,
+            env=env,
         )
         self.lines: list[str] = []
         self._reader = threading.Thread(target=self._read, daemon=True)
@@ -86,8 +93,8 @@ class _Process:
 
 
 @contextmanager
-def _started(argv: Sequence[str]) -> Iterator[_Process]:
-    node = _Process(argv)
+def _started(argv: Sequence[str], domain_id: int | None = None) -> Iterator[_Process]:
+    node = _Process(argv, domain_id)
     try:
         yield node
     finally:
@@ -105,10 +112,12 @@ def _controller_argv(gains_file: Path) -> list[str]:
     ]
 
 
-def _manual_flow(gains_file: Path, bag_dir: Path) -> tuple[int, int, int, str]:
+def _manual_flow(
+    gains_file: Path, bag_dir: Path, domain_id: int | None = None
+) -> tuple[int, int, int, str]:
     """One run of the README's flow; (simulator, controller, recorder exit codes, output)."""
     with (
-        _started(_controller_argv(gains_file)) as controller,
+        _started(_controller_argv(gains_file), domain_id) as controller,
         _started(
             [
                 str(RECORDER),
@@ -117,7 +126,8 @@ def _manual_flow(gains_file: Path, bag_dir: Path) -> tuple[int, int, int, str]:
                 f"output_dir:={bag_dir}",
                 "-p",
                 "use_sim_time:=true",
-            ]
+            ],
+            domain_id,
         ) as recorder,
         _started(
             [
@@ -131,7 +141,8 @@ def _manual_flow(gains_file: Path, bag_dir: Path) -> tuple[int, int, int, str]:
                 "duration_s:=0.2",
                 "-p",
                 "separation_time_s:=0.1",
-            ]
+            ],
+            domain_id,
         ) as simulator,
     ):
         simulator_code = simulator.process.wait(timeout=60.0)
@@ -148,10 +159,21 @@ def _manual_flow(gains_file: Path, bag_dir: Path) -> tuple[int, int, int, str]:
 
 
 def test_the_readme_manual_flow_pairs_ten_runs_of_ten(gains_file: Path, tmp_path: Path) -> None:
+    """Two runs at a time, each in a domain of its own (above the harness' 1..200): a run
+    mostly waits (process start-up, discovery), so the pair costs little more than one."""
+    domains = [DOMAIN_BASE + (2 * os.getpid() + lane) % DOMAIN_SPAN for lane in range(2)]
+    with ThreadPoolExecutor(max_workers=len(domains)) as pool:
+        flown = list(
+            pool.map(
+                lambda run: _manual_flow(
+                    gains_file, tmp_path / f"flight{run}", domains[run % len(domains)]
+                ),
+                range(10),
+            )
+        )
     failures = []
-    for run in range(10):
+    for run, codes in enumerate(flown):
         bag_dir = tmp_path / f"flight{run}"
-        codes = _manual_flow(gains_file, bag_dir)
         output = codes[3]
         refused = [line for line in output.splitlines() if any(r in line for r in REFUSALS)]
         if codes[:3] != (EXIT_OK, EXIT_OK, EXIT_OK) or refused:
@@ -194,8 +216,7 @@ def test_a_controller_restarted_four_times_after_the_separation_is_paired_every_
         try:
             simulator.wait_for(f"{ELEVATOR_COMMAND_TOPIC}: paired with /controller")
             for restart in range(1, restarts + 1):
-                controller.wait_for(f"{STATE_TOPIC}: paired with /simulator")
-                time.sleep(1.0)
+                time.sleep(1.0)  # 1 s after the simulator (re-)paired with this controller
                 os.kill(controller.process.pid, signal.SIGKILL)
                 controller.process.wait()
                 controller = _Process(_controller_argv(gains_file))

@@ -65,7 +65,9 @@ DEFAULT_HANDOVER_SILENCE_S = 1.0
 #: reaches the graph cache, a race seen whenever peers start as separate processes. While the
 #: guard may pair, such a publisher's messages are *pending* (judgement held, the graph asked
 #: again on its later messages) for up to this long after its first one; then it is judged [s].
-DEFAULT_DISCOVERY_GRACE_S = 2.0
+#: A controller restarted into a loaded loop (real-time factor 0.2) was named 2.5 s after its
+#: first message; pending costs nothing but the held messages, so the margin is generous.
+DEFAULT_DISCOVERY_GRACE_S = 5.0
 #: Least time between two graph lookups of one pending publisher [s].
 DISCOVERY_POLL_S = 0.005
 #: Distinct publishers granted the discovery grace per guard (a flood of unnamed endpoints is
@@ -180,7 +182,9 @@ class SourceGuard:
         """GID of the publisher accepted at present (None before pairing)."""
         return self._pinned
 
-    def check(self, gid: bytes | None, sequence: int | None, now_s: float) -> SourceCheck:
+    def check(
+        self, gid: bytes | None, sequence: int | None, now_s: float, sent_s: float | None = None
+    ) -> SourceCheck:
         """Judge one message by its publisher GID and publication sequence number.
 
         Args:
@@ -188,6 +192,9 @@ class SourceGuard:
                 refused, since the source cannot be told).
             sequence: its publication sequence number (None: not provided; not checked).
             now_s: a monotonic time [s] (judges a pinned publisher's silence).
+            sent_s: when the message was sent, on the same clock as ``now_s`` (None: now). A
+                publisher is live while it *sent* within ``handover_silence_s``: messages of a
+                dead peer taken late from the reader's queue do not keep it live.
 
         Returns:
             The verdict; counters are updated.
@@ -203,17 +210,17 @@ class SourceGuard:
                     )
                 gap = sequence - self._last_sequence - 1
                 self._last_sequence = sequence
-                self._last_accepted_s = now_s
+                self._last_accepted_s = now_s if sent_s is None else sent_s
                 if gap > 0:
                     self.gaps += gap
                     return SourceCheck(Verdict.ACCEPTED, gap=gap)
                 return _ACCEPTED
-            self._last_accepted_s = now_s
+            self._last_accepted_s = now_s if sent_s is None else sent_s
             return _ACCEPTED
-        return self._unknown_publisher(gid, sequence, now_s)
+        return self._unknown_publisher(gid, sequence, now_s, sent_s)
 
     def _unknown_publisher(
-        self, gid: bytes | None, sequence: int | None, now_s: float
+        self, gid: bytes | None, sequence: int | None, now_s: float, sent_s: float | None
     ) -> SourceCheck:
         """A publisher other than the pinned one: pair with it, or refuse it as foreign."""
         if gid is None:
@@ -254,7 +261,7 @@ class SourceGuard:
         previous = self._pinned
         self._pinned = gid
         self._last_sequence = sequence if sequence is not None else 0
-        self._last_accepted_s = now_s
+        self._last_accepted_s = now_s if sent_s is None else sent_s
         self.pairings += 1
         what = "paired with" if previous is None else "re-paired (peer restarted) with"
         return SourceCheck(

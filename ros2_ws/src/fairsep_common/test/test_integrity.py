@@ -221,3 +221,12 @@ def test_sequence_tracker_counts_what_a_subscriber_never_received() -> None:
     )  # older than the newest: no new gap (not subtracted)
     assert tracker.observe(None, 7) == 0
     assert tracker.unseen == 103 and tracker.publishers == 2
+
+
+def test_a_dead_peers_messages_taken_late_do_not_keep_it_live() -> None:
+    """Liveness is judged on when the pinned publisher sent, not when its queue was drained."""
+    guard = _guard({SIM: "/simulator", SIM_RESTARTED: "/simulator"})
+    assert guard.check(SIM, 1, 10.0, sent_s=10.0).accepted
+    assert guard.check(SIM, 2, 12.0, sent_s=10.1).accepted  # sent before the crash, taken late
+    restarted = guard.check(SIM_RESTARTED, 1, 12.1, sent_s=12.1)
+    assert restarted.accepted and restarted.paired

@@ -138,6 +138,15 @@ class HeldMessages:
             self._timer.cancel()
 
 
+def _sent_s(info: Any, now_s: float) -> float | None:
+    """When the message was sent (its source time stamp, system clock) on the monotonic clock
+    of ``now_s``; never later than now (a publisher's clock ahead of ours counts as now)."""
+    stamp_ns = info.get("source_timestamp") or 0
+    if stamp_ns <= 0:
+        return None
+    return now_s - max(time.time_ns() - stamp_ns, 0) * 1e-9
+
+
 def guard_message(
     guard: SourceGuard,
     info: Any,
@@ -156,7 +165,8 @@ def guard_message(
     if held is not None and len(held) and not held.replaying:
         held.replay()
     gid, sequence = message_source(info)
-    check = guard.check(gid, sequence, time.monotonic())
+    now_s = time.monotonic()
+    check = guard.check(gid, sequence, now_s, _sent_s(info, now_s))
     if check.verdict is Verdict.PENDING and held is not None:
         held.hold(message, info)
     if check.first and check.reason:
