@@ -262,5 +262,6 @@ def synthetic_gain_set(types: Any, design: Design) -> Any:
         trim_mach=np.zeros(0),
         trim_dynamic_pressure=np.zeros(0),
         u_limit=0.349,
+        design_id=design.id,
         **fields,
     )
