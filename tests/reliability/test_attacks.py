@@ -1,7 +1,7 @@
-"""Attacks on the loop over real DDS (issue 14, "Why" 2-4): each is refused, survived or recorded.
+"""Attacks on the loop over real DDS: each is refused, survived or recorded.
 
-Each test reproduces one finding of the hostile probe and asserts the behaviour the fix gives;
-on the code before issue 14 each of them fails (checked once against main's build).
+Each test reproduces one attack and asserts the behaviour the fix gives;
+each of them fails on code without the defence it tests.
 
 - 2: a forged SeparationEvent does not switch the controller; forged states are not answered; a
   second command source ends a lockstep run with a clear error.
@@ -82,8 +82,8 @@ class _Loop:
 
 def _state(step: int, alpha_rad: float = 0.01, configuration: int = 1, phase: int = 0) -> Any:
     state = VehicleState(step=step, alpha=alpha_rad, configuration=configuration)
-    # The field issue 14 added; set only where it exists, so that a run against the code before
-    # it (done once) fails on the attack itself, not on the missing field.
+    # Set only where the field exists, so that a run against code without it fails on the
+    # attack itself, not on the missing field.
     if "separation_phase" in VehicleState.get_fields_and_field_types():
         state.separation_phase = phase
     return state

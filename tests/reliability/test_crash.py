@@ -1,7 +1,6 @@
-"""A crashed controller ends a recorded lockstep run (issue 14, "Why" 4, second half).
+"""A crashed controller ends a recorded lockstep run.
 
-Before issue 13 the lockstep simulator held at 0.5 s per step forever once its controller was
-gone. Now: within the configurable ``--departure-timeout-s`` the run ends with one message, exit
+Within the configurable ``--departure-timeout-s`` the run ends with one message, exit
 code 4 (incomplete), and the recorder still finishes the bag (readable, not partial).
 """
 

@@ -1,4 +1,4 @@
-"""Property-based fuzzing of the bag reader and recover-bag on damaged bags (issue 14, 6).
+"""Property-based fuzzing of the bag reader and recover-bag on damaged bags.
 
 A real recorded flight is damaged at random (bytes overwritten, cut out or inserted, the file
 truncated, metadata.yaml replaced); ``read_flight`` either reads it (partial where it must be)

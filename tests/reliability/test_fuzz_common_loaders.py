@@ -1,4 +1,4 @@
-"""Property-based fuzzing of fairsep_common's loaders (issue 14, deliverable 6).
+"""Property-based fuzzing of fairsep_common's loaders.
 
 Every input either loads or raises a FairsepError subclass with one line naming the file or
 the key: never another exception. Plant files (mapping and bytes), the gains-file and design

@@ -1,4 +1,4 @@
-"""Property-based fuzzing of the design-request loader and of a real gains file (issue 14, 6).
+"""Property-based fuzzing of the design-request loader and of a real gains file.
 
 Mutated design requests, and mutations of a certified design's gains file, either load or raise
 a FairsepError naming the file, never another exception; a mutated gains file that loads is

@@ -1,4 +1,4 @@
-"""Property-based fuzzing of the scenario loader (issue 14, deliverable 6).
+"""Property-based fuzzing of the scenario loader.
 
 Mutations of every shipped scenario (and of their YAML bytes) either load or raise a
 FairsepError naming the file (or the file it refers to) and the key, never another exception.

@@ -1,6 +1,6 @@
-"""Issue 14, "Why" 1: tampered gains are refused before the controller flies anything.
+"""Tampered gains are refused before the controller flies anything.
 
-The exact attacks of the finding, against the installed controller executable (real rcl
+The attacks, against the installed controller executable (real rcl
 argument parsing, the params file read by ROS): a gains file with ``mode_names`` swapped (gains
 matched by name, flown by index), ``decay_rate`` weakened, ``u_max`` removed or zeroed, an empty
 params file, a missing design and ``u_limit_rad:=-1``. Each is refused with exit code 2 and one

@@ -1,4 +1,4 @@
-"""Issue 14, "Why" 4 (first half) and 5: a recovered bag is partial, and bad bags are refused.
+"""A recovered bag is partial, and bad bags are refused.
 
 A real flight is recorded once; its bag is then damaged the way a killed recorder leaves it (the
 ``.mcap`` cut mid-chunk, no ``metadata.yaml``), or given a garbage ``metadata.yaml``, or cut to

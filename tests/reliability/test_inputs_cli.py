@@ -1,4 +1,4 @@
-"""Issue 14, "Why" 5: bad command-line values and bad files are refused in one line, exit 2.
+"""Bad command-line values and bad files are refused in one line, exit 2.
 
 Against the installed executables: a binary plant file in ``synthesize``, ``--duration-s 1e9``
 (a recording without bound), ``--separation-time-s`` beyond the duration (no separation flown),

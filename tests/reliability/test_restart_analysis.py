@@ -1,9 +1,9 @@
-"""What ``analyze`` makes of a controller restart (issue 14, "Why" 3), on a synthetic flight.
+"""What ``analyze`` makes of a controller restart, on a synthetic flight.
 
 The record of a restart: the controller's counters start again from zero, commands of the new
 controller are missing from the bag (the recorder's ``unseen``), and the first recorded command
-in the new mode comes late. Before issue 14 the analysis reported ``missed_steps`` of the last
-status only and placed the switch at the first recorded command in the new mode.
+in the new mode comes late. An analysis that ignores this reports ``missed_steps`` of the last
+status only and places the switch at the first recorded command in the new mode.
 """
 
 from __future__ import annotations

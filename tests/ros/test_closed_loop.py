@@ -250,7 +250,7 @@ def test_status_reports_a_mode_that_disagrees_with_the_configuration(
     ros: RosTestEnv, gains_file: Path
 ) -> None:
     # Trigger phase LATERAL_PUSH_DONE: mode 1 while the states are in BOLT_FIRED, where either
-    # configuration agrees with the phase (issue 14: the phase travels with the state).
+    # configuration agrees with the phase (the phase travels with the state).
     _controller, probe, statuses, commands, state_pub = _controller_and_probe(
         ros, gains_file, Parameter("trigger_phase", value=SeparationEvent.LATERAL_PUSH_DONE)
     )

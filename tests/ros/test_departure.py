@@ -1,4 +1,4 @@
-"""A departed controller ends the run (issue 13, "Why" 5): clear error, exit code 4, one warning.
+"""A departed controller ends the run: clear error, exit code 4, one warning.
 
 Two ways a controller leaves: its node goes away (no publisher on the command topic: noticed at
 the first overdue command), or it stays on the graph but stops answering (noticed after

@@ -1,6 +1,6 @@
 """Parameters as `ros2 param` users see them, over real DDS with rclpy's own parameter client.
 
-Issue 13, "Why" 1-4 and 6: a set that reports success must take effect (or be refused with a
+A set that reports success must take effect (or be refused with a
 reason), descriptors carry text and range, a typo is refused at start-up naming the nearest
 name, a renamed controller still flies its gains file, and every visible node answers
 ``list_parameters`` at once.

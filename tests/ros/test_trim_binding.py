@@ -1,4 +1,4 @@
-"""Trim schedule and fixed trims bound by the gain set id (issue 12 item 4, issue 14 item 1).
+"""Trim schedule and fixed trims bound by the gain set id.
 
 Over real DDS: a controller flying the shipped schedule publishes a GainSet that carries the
 schedule and whose id covers it, and answers a state about the scheduled operating point of the

@@ -3,7 +3,7 @@
 Every fairsep command line uses these for its numeric flags, so ``--discovery-timeout-s -1``,
 ``--duration-s nan`` or ``--substeps 0`` are refused by argparse itself (``error: argument
 --discovery-timeout-s: must be > 0, got -1``; exit code 2 = EXIT_INVALID_INPUT) instead of being
-flown (issue 14, finding 5).
+flown.
 """
 
 from __future__ import annotations

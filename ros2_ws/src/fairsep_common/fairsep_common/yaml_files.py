@@ -3,7 +3,7 @@
 Every fairsep YAML loader (plant, scenario, design request, gains file, bag metadata) reads
 through :func:`read_yaml` / :func:`parse_yaml`, so a binary file, a file that is not UTF-8, a
 YAML syntax error or a pathologically nested document is reported as one line naming the file,
-never as a ``UnicodeDecodeError`` or ``RecursionError`` traceback (issue 14, finding 5). Inputs
+never as a ``UnicodeDecodeError`` or ``RecursionError`` traceback. Inputs
 are bounded (:mod:`fairsep_common.bounded`): a path must be a regular file (a FIFO or a device
 is refused by its kind, never opened) of at most :data:`MAX_YAML_BYTES`, and the composed
 document may expand (aliases counted at every use) to at most

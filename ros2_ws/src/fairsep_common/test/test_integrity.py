@@ -1,5 +1,5 @@
 """fairsep_common.integrity: per-publisher identity and sequence checks, phase order and
-phase-vs-configuration agreement (issue 14, item 2), without ROS."""
+phase-vs-configuration agreement, without ROS."""
 
 from __future__ import annotations
 

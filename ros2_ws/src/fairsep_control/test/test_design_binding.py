@@ -1,5 +1,5 @@
 """The design id covers every field the law and its certificate read; the pre-flight re-check
-certifies the exact index mapping the law flies (issue 14, "Why" 1)."""
+certifies the exact index mapping the law flies."""
 
 from __future__ import annotations
 

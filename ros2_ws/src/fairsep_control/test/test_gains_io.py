@@ -31,7 +31,7 @@ from fairsep_common.gains_file import (
 from fairsep_control.core.synthesis import synthesize
 
 #: Written by the code before the serialisation was unified (paper-3.1, theorem 2, C(1, 2)); its
-#: id regenerated when the id came to cover every law field (issue 14), the numbers unchanged.
+#: id regenerated when the id came to cover every law field, the numbers unchanged.
 GAINS_WRITTEN_BEFORE = Path(__file__).parent / "data" / "gains_paper-3.1_theorem-2.yaml"
 #: The same file with the id of the old scheme (gains, P, region and theorem only).
 GAINS_OLD_ID = Path(__file__).parent / "data" / "gains_paper-3.1_theorem-2_old-id.yaml"

@@ -94,7 +94,7 @@ def test_mismatch_is_optional_and_covered_by_the_id(default_design: Design) -> N
         "window_factor",
         "required_window_s",
     }
-    # The analysis bounds V growth with the stored rates: dropping them is an edit (issue 14).
+    # The analysis bounds V growth with the stored rates: dropping them is an edit.
     without = {key: value for key, value in mapping.items() if key != "mismatch"}
     with pytest.raises(DesignError, match=r"field id \w+ does not match the contents"):
         design_from_dict(without)

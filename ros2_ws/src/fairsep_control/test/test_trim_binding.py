@@ -1,4 +1,4 @@
-"""The gain set id covers the operating points the design is flown about (issue 14 item 1)."""
+"""The gain set id covers the operating points the design is flown about."""
 
 from __future__ import annotations
 

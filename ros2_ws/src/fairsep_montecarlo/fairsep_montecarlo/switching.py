@@ -1,4 +1,4 @@
-"""Switching stress (issue 11 item 6): random switching sequences on the linear plants.
+"""Switching stress: random switching sequences on the linear plants.
 
 No separation physics: each run is a random sequence of configurations (the first drawn at
 random, then alternating) with dwell times drawn uniformly from ``dwell_s``, flown on the linear

@@ -93,7 +93,7 @@ STATUS_FIELDS = {
     "switch_count": "uint64",
     "separation_phase": "uint8",
 }
-#: Status fields read when the bag's definition has them (added by issue 14; zeros otherwise).
+#: Status fields read when the bag's definition has them (zeros otherwise).
 STATUS_OPTIONAL_FIELDS = {
     "states_answered": "uint64",
     "refused_foreign": "uint64",
@@ -194,7 +194,7 @@ class FlightLog:
     status_rejected_states: IntArray = field(default_factory=_empty_int)
     status_switch_count: IntArray = field(default_factory=_empty_int)
     status_separation_phase: IntArray = field(default_factory=_empty_int)
-    #: States answered per ControllerStatus (all zero for bags from before issue 14).
+    #: States answered per ControllerStatus (all zero in bags whose definition lacks it).
     status_states_answered: IntArray = field(default_factory=_empty_int)
     #: Messages the controller refused (foreign + out of order + phase), per ControllerStatus.
     status_refused: IntArray = field(default_factory=_empty_int)

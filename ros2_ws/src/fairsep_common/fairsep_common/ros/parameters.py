@@ -117,7 +117,7 @@ def init_or_refuse(args: Sequence[str] | None, **init_options: Any) -> None:
 
     rcl parses ``--params-file`` and ``-p`` while initialising, so a params file it cannot read
     (a string among the numbers of ``K``, a typo in the YAML) raises ``RCLError`` from
-    ``rclpy.init``, before any node exists (issue 14, finding 5: a traceback).
+    ``rclpy.init``, before any node exists (not a traceback).
 
     Every ``--params-file`` is judged first (:func:`~fairsep_common.yaml_files.check_params_file`):
     a FIFO would block rcl's parser forever, a huge list keep it busy for minutes.
@@ -153,7 +153,7 @@ def params_files(arguments: Iterable[str] | None) -> tuple[str, ...]:
 
     Only arguments inside ``--ros-args`` ... (``--`` ends them) count, as for rcl. A node cannot
     ask rclpy which files it was given, so the controller reads them from its own command line to
-    refuse a params file that carries no gain set (issue 14, finding 1).
+    refuse a params file that carries no gain set.
     """
     files: list[str] = []
     inside = False

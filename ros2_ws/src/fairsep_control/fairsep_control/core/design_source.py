@@ -44,8 +44,8 @@ def flown_gains(design: Design, plant: SwitchedPlant) -> dict[str, FloatArray]:
 
     The law flies ``K[mode_names[j - 1]]`` on mode index j (fairsep_common.feedback), and the
     simulator's configuration j is the plant's mode j; so the certificate must be computed for
-    exactly that index mapping, not for the gains matched by name (issue 14, finding 1: swapped
-    ``mode_names`` kept the names right and flew the gains the wrong way round).
+    exactly that index mapping, not for the gains matched by name (swapped ``mode_names`` would keep
+    the names right and fly the gains the wrong way round).
 
     Raises:
         DesignSourceError: the mode order, the state order or the sizes differ from the plant.

@@ -1,4 +1,4 @@
-# Switching stress (issue 11 item 6): random switching between the two linear configurations of
+# Switching stress: random switching between the two linear configurations of
 # paper-3.2, dwell times uniform in [0.05, 1] s, no separation physics; the flight design (one
 # common Lyapunov function) against per-configuration pole placement whose every configuration
 # alone is stable (lightly damped poles: -0.2 +- 2.0j with the fairing, -1.0 +- 9.95j without).
