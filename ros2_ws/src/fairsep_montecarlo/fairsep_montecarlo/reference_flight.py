@@ -61,8 +61,9 @@ def fly_one(case: BatchCase, values: Mapping[str, float]) -> dict[str, float]:
     omega = np.empty(n + 1)
     alpha = np.empty(n + 1)
     delta_e = np.empty(n + 1)
-    alpha0 = np.empty(n + 1)
+    alpha0 = np.empty((n + 1, 2))
     mode = np.empty(n + 1, dtype=np.int64)
+    configuration = np.empty(n + 1, dtype=np.int64)
     saturated = np.zeros(n, dtype=bool)
     hold = np.zeros(n, dtype=bool)
     pending: list[tuple[float, int]] = []
@@ -84,9 +85,11 @@ def fly_one(case: BatchCase, values: Mapping[str, float]) -> dict[str, float]:
             alpha[k] = state.alpha_rad
             delta_e[k] = state.delta_e_rad
             mode[k] = supervisor.mode
-            alpha0[k] = supervisor.operating_point(
-                supervisor.mode, state.mach, state.dynamic_pressure_pa
-            )[0][1]
+            configuration[k] = state.configuration
+            for c in (1, 2):  # each configuration's point (modes and configurations share 1, 2)
+                alpha0[k, c - 1] = supervisor.operating_point(
+                    c, state.mach, state.dynamic_pressure_pa
+                )[0][1]
             if simulation.done:
                 break
             measured = np.array(
@@ -118,6 +121,7 @@ def fly_one(case: BatchCase, values: Mapping[str, float]) -> dict[str, float]:
         alpha,
         delta_e,
         mode,
+        configuration,
         saturated,
         hold,
         alpha0,

@@ -3,9 +3,9 @@
 :data:`METRICS` names every per-run metric (SI units, NaN where undefined); :func:`run_metrics`
 computes them from one run's states and decisions (the reference path,
 fairsep_montecarlo.reference_flight); the batch kernel computes the same online
-(fairsep_sim.core.batch_kernel.BATCH_METRICS, the same names). The settling times are
-fairsep_common.settling's rule, as ``analyze`` reports it. docs/montecarlo-physics.md holds
-:func:`metrics_markdown`'s table (tested).
+(fairsep_sim.core.batch_kernel.BATCH_METRICS, the same names). The settling time is
+fairsep_common.settling.band_settling_time (an absolute band on omega_z and alpha from t0).
+docs/montecarlo-physics.md holds :func:`metrics_markdown`'s table (tested).
 """
 
 from __future__ import annotations
@@ -19,7 +19,7 @@ import numpy as np
 import numpy.typing as npt
 
 from fairsep_common.phases import MODE_WITHOUT_FAIRING
-from fairsep_common.settling import SETTLING_BAND, settling_time
+from fairsep_common.settling import ALPHA_BAND_RAD, OMEGA_BAND_RAD_S, band_settling_time
 
 __all__ = ["METRICS", "MetricSpec", "metrics_markdown", "run_metrics"]
 
@@ -48,16 +48,22 @@ METRICS: Final[Mapping[str, MetricSpec]] = {
         MetricSpec(
             "peak_alpha_dev_rad",
             "rad",
-            "max |alpha - alpha0_j(M, q)| over the states at t >= t0, alpha0_j(M, q) the alpha"
-            " of the operating point the controller flies about at that state: the mode answering"
-            " it, at the state's own Mach and q (the nominal trim schedule interpolated; fixed"
-            " points: the nominal fixed trim)",
+            "max over the states at t >= t0 of alpha's deviation about alpha0_c(M, q), the alpha"
+            " of the operating point of the configuration c the airframe is in at that state"
+            " (with fairing before the configuration switch, without from it on), at the state's"
+            " own Mach and q (the nominal trim schedule interpolated; fixed points: the nominal"
+            " fixed trim), the step between the two configurations' points not counted: the"
+            " distance of alpha from the interval between alpha0_1(M, q) and alpha0_2(M, q)"
+            " (|alpha - alpha0_c| when alpha is beyond alpha0_c, |alpha - alpha0_c| less the"
+            " step when it lags beyond the other point, 0 in transit between them)",
         ),
         MetricSpec("peak_delta_e_rad", "rad", "max |delta_e| (elevator position) over t >= t0"),
         MetricSpec(
             "time_saturated_s",
             "s",
-            "control period times the number of commands of the run clipped at u_limit",
+            "control period times the number of commands of the run that were not the law's"
+            " linear command: clipped at u_limit, or a watchdog hold (a hold counts, so the"
+            " watchdog cannot hide a run that leaves the law's authority)",
         ),
         MetricSpec(
             "hold_steps",
@@ -72,23 +78,16 @@ METRICS: Final[Mapping[str, MetricSpec]] = {
         MetricSpec(
             "settling_time_s",
             "s",
-            "2 % settling of omega_z after the switch, as fairsep_analysis (metrics.json"
-            " phases.post.settling_time_s): the time after switch_time_s of the first state"
-            " after the last one with |omega_z| > 0.02 max |omega_z| (max over t >= switch"
-            " time); NaN if the last state is outside or the run never switched",
-        ),
-        MetricSpec(
-            "settling_time_alpha_s",
-            "s",
-            "the same rule for alpha - alpha0_j(M, q) (states from the switch on, all answered in"
-            " the final mode); fairsep_analysis's settling_time_alpha_s uses one reference alpha"
-            " instead",
+            "the time after t0 from which |omega_z| <= 0.5 deg/s and |alpha - alpha0_c(M, q)| <="
+            " 0.5 deg hold together to the last state (fairsep_common.settling"
+            ".band_settling_time; an absolute band); +inf if the last state is outside",
         ),
         MetricSpec("final_omega_z_rad_s", "rad/s", "omega_z at the last state"),
         MetricSpec(
             "final_alpha_dev_rad",
             "rad",
-            "alpha - alpha0_j(M, q) at the last state (the final mode's point at its Mach and q)",
+            "alpha - alpha0_c(M, q) at the last state (the airframe's configuration's point at"
+            " its Mach and q)",
         ),
         MetricSpec(
             "diverged",
@@ -107,19 +106,13 @@ def metrics_markdown() -> str:
     return "\n".join(lines) + "\n"
 
 
-def _settled(t_s: FloatArray, deviation: FloatArray, switch_time_s: float) -> float:
-    """The 2 % settling time after the switch (NaN: never switched or never settled)."""
-    if math.isnan(switch_time_s):
-        return math.nan
-    return float(settling_time(t_s, deviation, switch_time_s, SETTLING_BAND)[0])
-
-
 def run_metrics(  # noqa: PLR0917 (the aligned arrays of one run)
     t_s: FloatArray,
     omega: FloatArray,
     alpha: FloatArray,
     delta_e: FloatArray,
     mode: npt.NDArray[np.int64],
+    configuration: npt.NDArray[np.int64],
     saturated: npt.NDArray[np.bool_],
     hold: npt.NDArray[np.bool_],
     alpha0: FloatArray,
@@ -128,26 +121,28 @@ def run_metrics(  # noqa: PLR0917 (the aligned arrays of one run)
 ) -> dict[str, float]:
     """The METRICS of one run from its states (k = 0..n) and decisions (k = 0..n-1).
 
-    ``alpha0[k]`` is the alpha of the operating point flown about at state k (the answering
-    mode's, at the state's Mach and q). The mode only rises, so from the switch on every state
-    is answered in the final mode: ``alpha - alpha0`` there is the final mode's deviation.
+    ``alpha0[k, c - 1]`` is the alpha of configuration c's operating point at state k's Mach and
+    q, ``configuration[k]`` the configuration the airframe is in at state k; ``saturated`` and
+    ``hold`` are the supervisor's flags of each command.
     """
     after = t_s >= t0_s
-    alpha_dev = alpha - alpha0
+    alpha_dev = alpha - alpha0[np.arange(alpha.size), configuration - 1]
+    low = np.min(alpha0, axis=1)
+    high = np.max(alpha0, axis=1)
+    excursion = np.maximum(np.maximum(alpha - high, low - alpha), 0.0)
     switched = np.nonzero(mode[:-1] == MODE_WITHOUT_FAIRING)[0]
     switch_time = float(t_s[switched[0]]) if switched.size else math.nan
-    final_dev = alpha_dev
     holds = int(np.count_nonzero(hold))
+    settling = band_settling_time(t_s, omega, alpha_dev, t0_s, OMEGA_BAND_RAD_S, ALPHA_BAND_RAD)
     return {
         "peak_omega_z_rad_s": float(np.max(np.abs(omega[after]))) if after.any() else math.nan,
-        "peak_alpha_dev_rad": float(np.max(np.abs(alpha_dev[after]))) if after.any() else math.nan,
+        "peak_alpha_dev_rad": float(np.max(excursion[after])) if after.any() else math.nan,
         "peak_delta_e_rad": float(np.max(np.abs(delta_e[after]))) if after.any() else math.nan,
-        "time_saturated_s": int(np.count_nonzero(saturated)) * period_s,
+        "time_saturated_s": int(np.count_nonzero(saturated | hold)) * period_s,
         "hold_steps": float(holds),
         "switch_time_s": switch_time,
-        "settling_time_s": _settled(t_s, omega, switch_time),
-        "settling_time_alpha_s": _settled(t_s, final_dev, switch_time),
+        "settling_time_s": float(settling),
         "final_omega_z_rad_s": float(omega[-1]),
-        "final_alpha_dev_rad": float(final_dev[-1]),
+        "final_alpha_dev_rad": float(alpha_dev[-1]),
         "diverged": 1.0 if holds else 0.0,
     }

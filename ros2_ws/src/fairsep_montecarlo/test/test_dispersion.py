@@ -13,7 +13,6 @@ import pytest
 from fairsep_common.feedback import SwitchingStateFeedback
 from fairsep_common.gains_file import load_gains_yaml
 from fairsep_common.phases import MODE_WITHOUT_FAIRING
-from fairsep_common.settling import SETTLING_BAND, settling_time
 from fairsep_common.supervisor import DEFAULT_U_LIMIT_RAD, SwitchingSupervisor
 from fairsep_common.trim_schedule import OperatingPoints, load_trim_schedule
 from fairsep_montecarlo.batch_case import BatchCase, nominal_values
@@ -39,26 +38,44 @@ def _case(scenario: str = NONLINEAR, **options: object) -> BatchCase:
     return BatchCase(scenario, GAINS, duration_s=SHORT_S, **options)  # type: ignore[arg-type]
 
 
+def _band_settling(t_s: Any, omega: Any, alpha_dev: Any, t0_s: float) -> float:
+    """The settling time into 0.5 deg/s and 0.5 deg after t0, computed here with numpy."""
+    after = t_s >= t0_s
+    inside = (np.abs(omega) <= math.radians(0.5)) & (np.abs(alpha_dev) <= math.radians(0.5))
+    outside = np.nonzero(after & ~inside)[0]
+    if outside.size and outside[-1] == t_s.size - 1:
+        return math.inf
+    start = outside[-1] + 1 if outside.size else int(np.nonzero(after)[0][0])
+    return float(t_s[start] - t0_s)
+
+
+def _span_distance(alpha: Any, alpha0_1: Any, alpha0_2: Any, after: Any) -> float:
+    """max over the states after t0 of alpha's distance from [min, max] of the two points."""
+    low, high = np.minimum(alpha0_1, alpha0_2), np.maximum(alpha0_1, alpha0_2)
+    return float(np.max(np.clip(np.maximum(alpha - high, low - alpha), 0.0, None)[after]))
+
+
 def _metrics_of(result: RunResult, t0_s: float, points: OperatingPoints) -> dict[str, float]:
     """The peak metrics of a simulate_closed_loop run, computed here independently.
 
-    alpha is measured about the operating point flown at each state: the answering mode's, at
-    the state's Mach and q (the trim schedule of the scenario).
+    alpha is measured about the operating point of the configuration the airframe is in at each
+    state, at the state's Mach and q (the trim schedule of the scenario); its peak is the
+    distance from the span of the two configurations' points.
     """
     after = result.t_s >= t0_s
-    mode = np.where(result.t_s >= t0_s, 2, 1)  # trigger BOLT_FIRED, reported at t0's step
-    alpha0 = np.array(
+    both = np.array(
         [
-            points.at(int(j), float(m), float(q))[0][1]
-            for j, m, q in zip(mode, result.mach, result.dynamic_pressure_pa, strict=True)
+            [points.at(c, float(m), float(q))[0][1] for c in (1, 2)]
+            for m, q in zip(result.mach, result.dynamic_pressure_pa, strict=True)
         ]
     )
+    alpha_dev = result.alpha_rad - both[np.arange(result.t_s.size), result.configuration - 1]
     return {
         "peak_omega_z_rad_s": float(np.max(np.abs(result.omega_z_rad_s[after]))),
-        "peak_alpha_dev_rad": float(np.max(np.abs(result.alpha_rad - alpha0)[after])),
-        "final_alpha_dev_rad": float(result.alpha_rad[-1] - alpha0[-1]),
+        "peak_alpha_dev_rad": _span_distance(result.alpha_rad, both[:, 0], both[:, 1], after),
+        "final_alpha_dev_rad": float(alpha_dev[-1]),
         "final_omega_z_rad_s": float(result.omega_z_rad_s[-1]),
-        "settling_time_s": settling_time(result.t_s, result.omega_z_rad_s, t0_s, SETTLING_BAND)[0],
+        "settling_time_s": _band_settling(result.t_s, result.omega_z_rad_s, alpha_dev, t0_s),
     }
 
 
@@ -288,8 +305,8 @@ def test_the_undispersed_batch_run_is_the_closed_loop_the_node_flies() -> None:
     assert peak_fixed == pytest.approx(14.0, abs=5e-3)
 
 
-def test_the_alpha_metrics_are_about_the_point_flown(tmp_path: Path) -> None:
-    """Scheduled: alpha about alpha0_j(M, q) at each state; fixed points: the old definition."""
+def test_the_alpha_metrics_are_about_the_airframes_configuration(tmp_path: Path) -> None:
+    """alpha about alpha0_c of the configuration c the airframe is in (scheduled: at (M, q))."""
     scenario = load_scenario(NONLINEAR)
     design = load_gains_yaml(GAINS)
     from fairsep_sim.core.simulation import Simulation  # noqa: PLC0415
@@ -305,13 +322,29 @@ def test_the_alpha_metrics_are_about_the_point_flown(tmp_path: Path) -> None:
     fixed_run = simulate_closed_loop(
         scenario, design, separation_time_s=1.0, duration_s=SHORT_S, operating_points=fixed_points
     )
-    # Fixed points: alpha about the nominal fixed trim of the answering mode (unchanged).
+    # Fixed points: alpha about the nominal fixed trim of the airframe's configuration, which
+    # changes at t2 (clear of body), 0.12 s after the controller's switch at t0.
+    # Its peak leaves out the step between the two points.
     x_trim, _ = simulation.controller_operating_points()
-    mode = np.where(fixed_run.t_s >= 1.0, 2, 1)
     after = fixed_run.t_s >= 1.0
-    old = float(np.max(np.abs(fixed_run.alpha_rad - x_trim[mode - 1, 1])[after]))
-    assert fixed_metrics["peak_alpha_dev_rad"] == old
-    assert fixed_metrics["final_alpha_dev_rad"] == fixed_run.alpha_rad[-1] - x_trim[1, 1]
+    ones = np.ones_like(fixed_run.alpha_rad)
+    peak = _span_distance(fixed_run.alpha_rad, x_trim[0, 1] * ones, x_trim[1, 1] * ones, after)
+    assert fixed_metrics["peak_alpha_dev_rad"] == peak
+    # Flown to 1.2 s, alpha is in transit from the first point to the second after t2: about the
+    # controller's mode's point (2 from t0) the whole trim step (1.85 deg) counted, about the
+    # airframe's point most of it; the span leaves it out (the overshoot before t2 is left).
+    transit = fly_one(BatchCase(str(fixed_file), GAINS, duration_s=1.2), SHORT)
+    in_transit = after & (fixed_run.t_s <= 1.2 + 1e-9)
+    step = abs(x_trim[1, 1] - x_trim[0, 1])
+    mode = np.where(fixed_run.t_s >= 1.0, 2, 1)
+    by_mode = float(np.max(np.abs(fixed_run.alpha_rad - x_trim[mode - 1, 1])[in_transit]))
+    configuration = fixed_run.configuration
+    about = np.abs(fixed_run.alpha_rad - x_trim[configuration - 1, 1])
+    assert by_mode > float(np.max(about[in_transit])) > 0.7 * step
+    assert transit["peak_alpha_dev_rad"] < 0.1 * step
+    assert transit["peak_alpha_dev_rad"] == _span_distance(
+        fixed_run.alpha_rad, x_trim[0, 1] * ones, x_trim[1, 1] * ones, in_transit
+    )
     # Scheduled: the flown point moves with (M, q), so the fixed trim is not the reference.
     scheduled = fly_one(_case(), SHORT)
     run = simulate_closed_loop(scenario, design, separation_time_s=1.0, duration_s=SHORT_S)

@@ -69,3 +69,20 @@ def test_the_compiled_settling_rule_is_analyzes_to_the_bit() -> None:
         expected = settling.settling_time(times, deviation, t_from, settling.SETTLING_BAND)
         actual = rule(times, deviation, t_from, settling.SETTLING_BAND)
         assert np.array_equal(actual, expected, equal_nan=True)
+
+
+def test_the_compiled_band_settling_rule_is_the_campaigns_to_the_bit() -> None:
+    rule = _compiled(settling.band_settling_time)
+    rng = np.random.default_rng(29)
+    times = np.arange(2001) * 1e-3
+    for _ in range(50):
+        decay = rng.uniform(1.0, 30.0)
+        omega = rng.uniform(0.0, 0.2) * np.exp(-decay * times) * np.cos(rng.uniform(5, 40) * times)
+        alpha = rng.uniform(0.0, 0.05) * np.exp(-decay * times)
+        alpha[-rng.integers(1, 50) :] *= rng.uniform(0.0, 3.0)
+        t_from = float(times[rng.integers(0, 1500)])
+        bands = (settling.OMEGA_BAND_RAD_S, settling.ALPHA_BAND_RAD)
+        expected = settling.band_settling_time(times, omega, alpha, t_from, *bands)
+        assert rule(times, omega, alpha, t_from, *bands) == expected or (
+            math.isnan(expected) and math.isnan(rule(times, omega, alpha, t_from, *bands))
+        )

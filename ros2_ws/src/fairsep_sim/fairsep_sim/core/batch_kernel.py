@@ -36,7 +36,6 @@ BATCH_METRICS: Final = (
     "hold_steps",
     "switch_time_s",
     "settling_time_s",
-    "settling_time_alpha_s",
     "final_omega_z_rad_s",
     "final_alpha_dev_rad",
     "diverged",
@@ -51,11 +50,10 @@ BATCH_METRICS: Final = (
     _M_HOLDS,
     _M_SWITCH,
     _M_SETTLING,
-    _M_SETTLING_ALPHA,
     _M_FINAL_OMEGA,
     _M_FINAL_ALPHA,
     _M_DIVERGED,
-) = range(11)
+) = range(10)
 
 _F = TypeVar("_F", bound=Callable[..., Any])
 
@@ -127,10 +125,11 @@ _state_fault = numba.njit(inline="always")(control_law.state_fault)
 _law = numba.njit(inline="always")(control_law.decide)
 """fairsep_common.control_law.decide, compiled."""
 
-_settling_time = numba.njit(inline="always")(settling.settling_time)
-"""fairsep_common.settling.settling_time, compiled."""
+_band_settling_time = numba.njit(inline="always")(settling.band_settling_time)
+"""fairsep_common.settling.band_settling_time, compiled."""
 
-_SETTLING_BAND: Final = settling.SETTLING_BAND
+_OMEGA_BAND_RAD_S: Final = settling.OMEGA_BAND_RAD_S
+_ALPHA_BAND_RAD: Final = settling.ALPHA_BAND_RAD
 
 
 @_inlined
@@ -200,8 +199,11 @@ def _fly_batch(  # noqa: PLR0917 (numba calls are positional; one loop)
 ) -> None:
     """Fly every run (row) to the end under the supervisor; metrics online, no trajectories.
 
-    The alpha metrics are about the operating point flown at each state: alpha0 of the
-    answering mode at the state's Mach and q (``alpha_buffer`` holds alpha - alpha0).
+    The alpha metrics are about the operating point of the configuration the airframe is in at
+    each state (SeparationSequence.configuration_at: the switch time ``switch_s``), at the
+    state's Mach and q (``alpha_buffer`` holds alpha - alpha0; the peak leaves out the step
+    between the two configurations' points); a watchdog hold counts as a saturated command
+    (fairsep_montecarlo.run_metrics.METRICS).
     """
     n_runs = x0.shape[0]
     size = x0.shape[1]
@@ -232,6 +234,7 @@ def _fly_batch(  # noqa: PLR0917 (numba calls are positional; one loop)
         peak_delta = 0.0
         any_after = False
         status[r] = plant.OK
+        tolerance, switch_s = run[6], run[7]  # run_constants: time tolerance, switch time
         for k in range(n_steps + 1):
             t_k = k * period_s
             if linear:
@@ -243,23 +246,32 @@ def _fly_batch(  # noqa: PLR0917 (numba calls are positional; one loop)
                 alpha = x[2] - x[1]
                 delta = x[6]
             mode = 2 if k >= switch_k else 1
+            # the airframe's configuration (SeparationSequence.configuration_at, as the step)
+            configuration = 2 if t_k + tolerance >= switch_s else 1
             if linear:
                 mach = math.nan  # fixed operating points only (a schedule needs the model)
                 q_pa = math.nan
             else:  # VehicleState.mach / dynamic_pressure: LongitudinalModel.flight_condition
                 mach, q_pa = plant.flight_condition(x[0], x[4], air)
-            # the flown point's alpha (OperatingPoints.at, as _decide interpolates it)
-            alpha0 = _bilinear(
-                trim_x0[mode - 1, :, :, 1], _bracket(trim_mach, mach), _bracket(trim_q, q_pa)
+            # each configuration's alpha0 (OperatingPoints.at, as _decide interpolates it)
+            mach_at = _bracket(trim_mach, mach)
+            q_at = _bracket(trim_q, q_pa)
+            alpha0_with = _bilinear(trim_x0[0, :, :, 1], mach_at, q_at)
+            alpha0_without = _bilinear(trim_x0[1, :, :, 1], mach_at, q_at)
+            alpha_dev = alpha - (alpha0_without if configuration == 2 else alpha0_with)
+            # the distance from the span of the two points (the step between them not counted)
+            excursion = max(
+                alpha - max(alpha0_with, alpha0_without),
+                min(alpha0_with, alpha0_without) - alpha,
+                0.0,
             )
-            alpha_dev = alpha - alpha0
             times[k] = t_k
-            omega_buffer[k] = abs(omega)
+            omega_buffer[k] = omega
             alpha_buffer[k] = alpha_dev
             if t_k >= t0:
                 any_after = True
                 peak_omega = max(peak_omega, abs(omega))
-                peak_alpha = max(peak_alpha, abs(alpha_dev))
+                peak_alpha = max(peak_alpha, excursion)
                 peak_delta = max(peak_delta, abs(delta))
             if k == n_steps:
                 break
@@ -284,9 +296,10 @@ def _fly_batch(  # noqa: PLR0917 (numba calls are positional; one loop)
             )
             if hold:
                 holds += 1
+                saturated += 1  # a hold is a command outside the law's authority
             else:
                 last_good = u
-            saturated += clipped
+                saturated += clipped
             code, value = plant.advance_state(linear, x, t_k, u, substeps, run)
             if code != plant.OK:
                 status[r] = code
@@ -307,18 +320,10 @@ def _fly_batch(  # noqa: PLR0917 (numba calls are positional; one loop)
         row[_M_FINAL_OMEGA] = x[0] if linear else x[3]
         row[_M_FINAL_ALPHA] = alpha_buffer[n_steps]
         row[_M_DIVERGED] = 1.0 if holds else 0.0
-        if switch_k < n_steps:
-            switch_time = switch_k * period_s
-            row[_M_SWITCH] = switch_time
-            row[_M_SETTLING] = _settling_time(times, omega_buffer, switch_time, _SETTLING_BAND)[0]
-            # from switch_k on, alpha_buffer holds the final mode's deviation
-            row[_M_SETTLING_ALPHA] = _settling_time(
-                times, alpha_buffer, switch_time, _SETTLING_BAND
-            )[0]
-        else:
-            row[_M_SWITCH] = nan
-            row[_M_SETTLING] = nan
-            row[_M_SETTLING_ALPHA] = nan
+        row[_M_SWITCH] = switch_k * period_s if switch_k < n_steps else nan
+        row[_M_SETTLING] = _band_settling_time(
+            times, omega_buffer, alpha_buffer, t0, _OMEGA_BAND_RAD_S, _ALPHA_BAND_RAD
+        )
 
 
 def fly_nonlinear_batch(**arrays: Any) -> None:

@@ -33,6 +33,6 @@ dispersions:
   actuator.rate_limit_rad_s: {distribution: uniform, low: 4.5, high: 6.0}
 requirements:                         # each run passes or fails each (a NaN metric fails)
   peak_omega_z_rad_s: {max: 0.3491}     # 20 deg/s after t0 (nominal: ~14 deg/s)
-  peak_alpha_dev_rad: {max: 0.0873}     # 5 deg from the alpha flown about (scheduled, own M and q)
-  time_saturated_s: {max: 0.5}
-  settling_time_s: {max: 5.0}           # 2 % omega_z settling after the switch
+  peak_alpha_dev_rad: {max: 0.0873}     # 5 deg from the airframe's configuration's alpha0 (own M, q)
+  time_saturated_s: {max: 0.5}          # clipped commands and watchdog holds
+  settling_time_s: {max: 5.0}           # into |omega_z| <= 0.5 deg/s and |alpha - alpha0| <= 0.5 deg after t0
