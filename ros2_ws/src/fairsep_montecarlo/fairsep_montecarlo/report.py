@@ -3,7 +3,8 @@
 Per metric: histogram and empirical CDF with the requirement line; the worst requirement ratio
 (metric / limit, > 1 fails) against each dispersed parameter; a sensitivity ranking (Spearman
 rank correlation of each dispersed parameter with each required metric, ranked by its largest
-|rho|); the list of worst runs (failed first).
+|rho|; a failed run or a non-finite metric, e.g. never settled, ranks as the worst value,
++inf, never dropped); the list of worst runs (failed first).
 """
 
 from __future__ import annotations
@@ -16,7 +17,7 @@ import numpy as np
 import numpy.typing as npt
 
 from fairsep_montecarlo.campaign import Campaign
-from fairsep_montecarlo.results import CampaignTable, worst_runs
+from fairsep_montecarlo.results import CampaignTable, worst_case_values, worst_runs
 
 __all__ = ["sensitivity", "write_report"]
 
@@ -37,7 +38,8 @@ def sensitivity(table: CampaignTable) -> list[dict[str, Any]]:
     """Spearman rho of every dispersed parameter with every required metric (and worst ratio).
 
     Returns rows ``{parameter, rho: {metric: rho}, max_abs_rho}`` ranked by ``max_abs_rho``.
-    Runs that failed or have a non-finite metric are left out of that metric's correlation.
+    A run that failed or has a non-finite metric counts as +inf in that metric's ranks (tied
+    last), as :func:`fairsep_montecarlo.results.worst_case_values` gives it.
     """
     from scipy import stats  # noqa: PLC0415
 
@@ -52,11 +54,12 @@ def sensitivity(table: CampaignTable) -> list[dict[str, Any]]:
     for name, values in table.values.items():
         rho: dict[str, float] = {}
         for metric, column in targets.items():
-            keep = np.isfinite(column) & np.isfinite(values) & ~table.failed
-            if np.count_nonzero(keep) < 3 or np.ptp(values[keep]) == 0 or np.ptp(column[keep]) == 0:
+            keep = np.isfinite(values)
+            ranks = stats.rankdata(worst_case_values(table, column)[keep])  # inf: tied last
+            if np.count_nonzero(keep) < 3 or np.ptp(values[keep]) == 0 or np.ptp(ranks) == 0:
                 rho[metric] = math.nan
                 continue
-            rho[metric] = float(stats.spearmanr(values[keep], column[keep]).statistic)
+            rho[metric] = float(stats.spearmanr(values[keep], ranks).statistic)
         finite = [abs(v) for v in rho.values() if math.isfinite(v)]
         rows.append({"parameter": name, "rho": rho, "max_abs_rho": max(finite, default=math.nan)})
     rows.sort(
@@ -202,13 +205,14 @@ def write_report(
         "",
         "## Requirements",
         "",
-        "| metric | limit | unit | passed | pass rate |",
-        "|---|---|---|---|---|",
+        "| metric | limit | unit | passed | pass rate | 95 % lower bound |",
+        "|---|---|---|---|---|---|",
     ]
     for requirement in summary["requirements"]:
         lines.append(
             f"| {requirement['metric']} | {requirement['max']:g} | {requirement['unit']} |"
             f" {requirement['passed']} | {requirement['pass_rate']:.4f} |"
+            f" {requirement['pass_rate_lower_bound_95']:.4f} |"
         )
     lines += [
         "",
@@ -226,13 +230,17 @@ def write_report(
         "",
         "## Metrics",
         "",
-        "| metric | unit | P50 | P95 | P99 | max | max in run |",
-        "|---|---|---|---|---|---|---|",
+        "Quantiles over all runs; a failed run or an undefined value (e.g. never settled)"
+        " counts as inf (the last column says how many).",
+        "",
+        "| metric | unit | P50 | P95 | P99 | max | max in run | inf runs |",
+        "|---|---|---|---|---|---|---|---|",
     ]
     for name, entry in summary["metrics"].items():
         lines.append(
             f"| {name} | {entry['unit']} | {_fmt(entry['p50'])} | {_fmt(entry['p95'])} |"
             f" {_fmt(entry['p99'])} | {_fmt(entry['max'])} | {_fmt(entry['max_run'])} |"
+            f" {entry.get('infinite_runs', 0)} |"
         )
     lines.append("")
     flown = ~table.failed

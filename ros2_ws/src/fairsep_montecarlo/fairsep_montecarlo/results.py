@@ -9,7 +9,11 @@ failed run or a non-finite metric).
 
 Summary: pass rate with the one-sided 95 % Clopper–Pearson lower bound (the exact binomial bound
 ``Beta(0.05; k, n - k + 1)``: with 95 % confidence the true pass probability is at least it),
-P50/P95/P99/max of every metric over the runs that flew.
+the same per requirement, and P50/P95/P99/max of every metric over all runs, a failed run or an
+undefined or infinite value (e.g. never settled) counted as +inf (:func:`worst_case_values`), so
+such runs move the quantiles up instead of vanishing; ``infinite_runs`` counts them. The
+quantiles are empirical (numpy's ``inverted_cdf``: always a value some run had). Infinite
+values are written ``"inf"`` in ``summary.json``, undefined ones null.
 """
 
 from __future__ import annotations
@@ -31,6 +35,7 @@ __all__ = [
     "clopper_pearson_lower",
     "read_table",
     "summarise",
+    "worst_case_values",
     "worst_runs",
     "write_summary",
     "write_table",
@@ -175,8 +180,18 @@ def clopper_pearson_lower(successes: int, trials: int, confidence: float = CONFI
     return float(stats.beta.ppf(1.0 - confidence, successes, trials - successes + 1))
 
 
-def _finite(value: float) -> float | None:
-    return float(value) if math.isfinite(value) else None
+def worst_case_values(table: CampaignTable, column: FloatArray) -> FloatArray:
+    """A metric column with failed runs and non-finite values as +inf (worst, never dropped)."""
+    bad = table.failed | ~np.isfinite(column)
+    return np.where(bad, np.inf, column)
+
+
+def _json_number(value: float) -> float | str | None:
+    if math.isnan(value):
+        return None
+    if math.isinf(value):
+        return "inf" if value > 0 else "-inf"
+    return float(value)
 
 
 def summarise(
@@ -193,26 +208,32 @@ def summarise(
     n_passed = int(np.count_nonzero(passed))
     metrics: dict[str, Any] = {}
     for name, column in table.metrics.items():
-        flown = column[~failed & np.isfinite(column)]
-        entry: dict[str, Any] = {"unit": metric_units.get(name, ""), "runs": int(flown.size)}
-        if flown.size:
+        worst = worst_case_values(table, column)
+        entry: dict[str, Any] = {
+            "unit": metric_units.get(name, ""),
+            "runs": n,
+            "infinite_runs": int(np.count_nonzero(np.isinf(worst))),
+        }
+        if n:
             for p in PERCENTILES:
-                entry[f"p{p:g}"] = float(np.percentile(flown, p))
-            entry["max"] = float(np.max(flown))
-            entry["max_run"] = int(table.runs[~failed & np.isfinite(column)][np.argmax(flown)])
+                entry[f"p{p:g}"] = float(np.percentile(worst, p, method="inverted_cdf"))
+            entry["max"] = float(np.max(worst))
+            entry["max_run"] = int(table.runs[np.argmax(worst)])
         else:
             entry.update({f"p{p:g}": None for p in PERCENTILES} | {"max": None, "max_run": None})
         metrics[name] = entry
     requirements = []
     for requirement in table.requirements:
         ok = table.passes(requirement)
+        k = int(np.count_nonzero(ok))
         requirements.append(
             {
                 "metric": requirement.metric,
                 "max": requirement.max,
                 "unit": metric_units.get(requirement.metric, ""),
-                "passed": int(np.count_nonzero(ok)),
-                "pass_rate": float(np.count_nonzero(ok)) / n if n else math.nan,
+                "passed": k,
+                "pass_rate": k / n if n else math.nan,
+                "pass_rate_lower_bound_95": clopper_pearson_lower(k, n),
             }
         )
     summary: dict[str, Any] = {
@@ -241,11 +262,11 @@ def summarise(
 
 
 def write_summary(summary: dict[str, Any], path: Path) -> None:
-    """Write ``summary.json`` (NaN/inf written as null)."""
+    """Write ``summary.json`` (NaN written as null, +-inf as the strings "inf" and "-inf")."""
 
     def clean(value: Any) -> Any:
         if isinstance(value, float):
-            return _finite(value)
+            return _json_number(value)
         if isinstance(value, dict):
             return {k: clean(v) for k, v in value.items()}
         if isinstance(value, list | tuple):
