@@ -4,9 +4,10 @@ For each of the K worst runs: ``fairsep_montecarlo.refly_files.refly_parameters`
 dispersed scenario (and vehicle) files and gives the simulator's and controller's parameters;
 the ``scenario`` executable of fairsep_bringup flies them as separate recorder, controller and
 simulator processes (lockstep, recorded to an MCAP bag); ``analyze`` measures the bag; the peak
-|omega_z| after the switch and the 2 % settling time are compared with the run's row of the
-table within a stated tolerance (:data:`PEAK_RELATIVE_TOLERANCE`,
-:data:`SETTLING_TOLERANCE_S`). Parameters the nodes cannot fly (sensor noise/bias, switch delay:
+|omega_z| after the switch and analyze's 2 % settling time (the row's
+``settling_time_relative_s``, the same rule) are compared with the run's row of the table
+within a stated tolerance (:data:`PEAK_RELATIVE_TOLERANCE`, :data:`SETTLING_TOLERANCE_S`).
+Parameters the nodes cannot fly (sensor noise/bias, switch delay:
 ``ParameterSpec.reflyable = False``) are flown at nominal and reported; such a run is compared
 anyway, marked ``partial`` (its difference is expected).
 """
@@ -169,7 +170,7 @@ def refly(
             PEAK_RELATIVE_TOLERANCE * abs(peak_batch) + PEAK_ABSOLUTE_TOLERANCE,
         )
         entry["settling_time_s"] = _compare(
-            float(row["settling_time_s"]), settle_ros, SETTLING_TOLERANCE_S
+            float(row["settling_time_relative_s"]), settle_ros, SETTLING_TOLERANCE_S
         )
         entry["partial"] = bool(entry["not_reflown"])
         entry["within_tolerance"] = bool(
@@ -212,7 +213,7 @@ def format_refly(report: dict[str, Any]) -> str:
         lines.append(
             f"  run {entry['run']}: peak |omega_z| batch {text(peak['batch'], 57.29577951308232)}"
             f" / ROS {text(peak['ros'], 57.29577951308232)} deg/s;"
-            f" settling batch {text(settle['batch'])} / ROS {text(settle['ros'])} s;"
+            f" 2 % settling batch {text(settle['batch'])} / ROS {text(settle['ros'])} s;"
             f" {'within' if entry['within_tolerance'] else 'OUTSIDE'} tolerance"
             + (f" (not reflown: {', '.join(entry['not_reflown'])})" if entry["not_reflown"] else "")
         )

@@ -19,7 +19,13 @@ import numpy as np
 import numpy.typing as npt
 
 from fairsep_common.phases import MODE_WITHOUT_FAIRING
-from fairsep_common.settling import ALPHA_BAND_RAD, OMEGA_BAND_RAD_S, band_settling_time
+from fairsep_common.settling import (
+    ALPHA_BAND_RAD,
+    OMEGA_BAND_RAD_S,
+    SETTLING_BAND,
+    band_settling_time,
+    settling_time,
+)
 
 __all__ = ["METRICS", "MetricSpec", "metrics_markdown", "run_metrics"]
 
@@ -82,6 +88,16 @@ METRICS: Final[Mapping[str, MetricSpec]] = {
             " 0.5 deg hold together to the last state (fairsep_common.settling"
             ".band_settling_time; an absolute band); +inf if the last state is outside",
         ),
+        MetricSpec(
+            "settling_time_relative_s",
+            "s",
+            "analyze's 2 % settling of omega_z after the switch (metrics.json"
+            " phases.post.settling_time_s; fairsep_common.settling.settling_time): the time after"
+            " switch_time_s of the first state after the last one with |omega_z| > 0.02 max"
+            " |omega_z| (max over t >= switch time); NaN if the last state is outside or the run"
+            " never switched. What ``montecarlo refly`` compares with the ROS flight; judged by"
+            " no requirement (a smaller disturbance has a tighter band)",
+        ),
         MetricSpec("final_omega_z_rad_s", "rad/s", "omega_z at the last state"),
         MetricSpec(
             "final_alpha_dev_rad",
@@ -104,6 +120,13 @@ def metrics_markdown() -> str:
     lines = ["| metric | unit | definition |", "|---|---|---|"]
     lines += [f"| `{m.name}` | {m.unit} | {m.description} |" for m in METRICS.values()]
     return "\n".join(lines) + "\n"
+
+
+def _relative_settling(t_s: FloatArray, omega: FloatArray, switch_time_s: float) -> float:
+    """analyze's 2 % settling of omega_z after the switch (NaN: never switched or settled)."""
+    if math.isnan(switch_time_s):
+        return math.nan
+    return float(settling_time(t_s, omega, switch_time_s, SETTLING_BAND)[0])
 
 
 def run_metrics(  # noqa: PLR0917 (the aligned arrays of one run)
@@ -142,6 +165,7 @@ def run_metrics(  # noqa: PLR0917 (the aligned arrays of one run)
         "hold_steps": float(holds),
         "switch_time_s": switch_time,
         "settling_time_s": float(settling),
+        "settling_time_relative_s": _relative_settling(t_s, omega, switch_time),
         "final_omega_z_rad_s": float(omega[-1]),
         "final_alpha_dev_rad": float(alpha_dev[-1]),
         "diverged": 1.0 if holds else 0.0,

@@ -13,6 +13,7 @@ import pytest
 from fairsep_common.feedback import SwitchingStateFeedback
 from fairsep_common.gains_file import load_gains_yaml
 from fairsep_common.phases import MODE_WITHOUT_FAIRING
+from fairsep_common.settling import SETTLING_BAND, settling_time
 from fairsep_common.supervisor import DEFAULT_U_LIMIT_RAD, SwitchingSupervisor
 from fairsep_common.trim_schedule import OperatingPoints, load_trim_schedule
 from fairsep_montecarlo.batch_case import BatchCase, nominal_values
@@ -76,6 +77,9 @@ def _metrics_of(result: RunResult, t0_s: float, points: OperatingPoints) -> dict
         "final_alpha_dev_rad": float(alpha_dev[-1]),
         "final_omega_z_rad_s": float(result.omega_z_rad_s[-1]),
         "settling_time_s": _band_settling(result.t_s, result.omega_z_rad_s, alpha_dev, t0_s),
+        "settling_time_relative_s": settling_time(
+            result.t_s, result.omega_z_rad_s, t0_s, SETTLING_BAND
+        )[0],
     }
 
 

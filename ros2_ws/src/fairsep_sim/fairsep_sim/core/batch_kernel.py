@@ -36,6 +36,7 @@ BATCH_METRICS: Final = (
     "hold_steps",
     "switch_time_s",
     "settling_time_s",
+    "settling_time_relative_s",
     "final_omega_z_rad_s",
     "final_alpha_dev_rad",
     "diverged",
@@ -50,10 +51,11 @@ BATCH_METRICS: Final = (
     _M_HOLDS,
     _M_SWITCH,
     _M_SETTLING,
+    _M_SETTLING_RELATIVE,
     _M_FINAL_OMEGA,
     _M_FINAL_ALPHA,
     _M_DIVERGED,
-) = range(10)
+) = range(11)
 
 _F = TypeVar("_F", bound=Callable[..., Any])
 
@@ -128,6 +130,10 @@ _law = numba.njit(inline="always")(control_law.decide)
 _band_settling_time = numba.njit(inline="always")(settling.band_settling_time)
 """fairsep_common.settling.band_settling_time, compiled."""
 
+_settling_time = numba.njit(inline="always")(settling.settling_time)
+"""fairsep_common.settling.settling_time, compiled."""
+
+_SETTLING_BAND: Final = settling.SETTLING_BAND
 _OMEGA_BAND_RAD_S: Final = settling.OMEGA_BAND_RAD_S
 _ALPHA_BAND_RAD: Final = settling.ALPHA_BAND_RAD
 
@@ -320,7 +326,15 @@ def _fly_batch(  # noqa: PLR0917 (numba calls are positional; one loop)
         row[_M_FINAL_OMEGA] = x[0] if linear else x[3]
         row[_M_FINAL_ALPHA] = alpha_buffer[n_steps]
         row[_M_DIVERGED] = 1.0 if holds else 0.0
-        row[_M_SWITCH] = switch_k * period_s if switch_k < n_steps else nan
+        if switch_k < n_steps:
+            switch_time = switch_k * period_s
+            row[_M_SWITCH] = switch_time
+            row[_M_SETTLING_RELATIVE] = _settling_time(
+                times, omega_buffer, switch_time, _SETTLING_BAND
+            )[0]
+        else:
+            row[_M_SWITCH] = nan
+            row[_M_SETTLING_RELATIVE] = nan
         row[_M_SETTLING] = _band_settling_time(
             times, omega_buffer, alpha_buffer, t0, _OMEGA_BAND_RAD_S, _ALPHA_BAND_RAD
         )
