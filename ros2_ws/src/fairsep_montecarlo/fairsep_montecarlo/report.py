@@ -80,7 +80,8 @@ def _metric_figure(
     hist.set_xlabel(f"{name} [{unit}]")
     hist.set_ylabel("runs")
     ordered = np.sort(finite)
-    ecdf.step(ordered, np.arange(1, ordered.size + 1) / ordered.size, where="post", color="#4477aa")
+    # over all the runs given: the inf / undefined ones keep the curve below 1
+    ecdf.step(ordered, np.arange(1, ordered.size + 1) / column.size, where="post", color="#4477aa")
     ecdf.set_xlabel(f"{name} [{unit}]")
     ecdf.set_ylabel("fraction of runs <= x")
     ecdf.set_ylim(0.0, 1.02)
@@ -90,7 +91,11 @@ def _metric_figure(
         ecdf.legend(loc="lower right", fontsize=8)
     for axis in (hist, ecdf):
         axis.grid(alpha=0.3)
-    figure.suptitle(f"{name}: {finite.size} runs", fontsize=10)
+    infinite = column.size - finite.size
+    shown = f"{finite.size} runs" + (
+        f", {infinite} more inf or undefined (not drawn)" if infinite else ""
+    )
+    figure.suptitle(f"{name}: {shown}", fontsize=10)
     figure.tight_layout()
     file = f"metric_{name}.png"
     figure.savefig(out_dir / file, dpi=90)

@@ -104,7 +104,9 @@ def test_in_process_and_two_worker_clusters_give_the_same_table(
     assert summary["pass_rate_lower_bound_95"] == pytest.approx(clopper_pearson_lower(passed, 6))
     peak = local.table.metrics["peak_omega_z_rad_s"]
     assert summary["metrics"]["peak_omega_z_rad_s"]["max"] == pytest.approx(float(np.max(peak)))
-    assert summary["metrics"]["peak_omega_z_rad_s"]["p50"] == pytest.approx(float(np.median(peak)))
+    # empirical quantiles (a value some run had; an inf run would count as inf)
+    p50 = float(np.percentile(peak, 50, method="inverted_cdf"))
+    assert summary["metrics"]["peak_omega_z_rad_s"]["p50"] == p50
 
 
 @pytest.mark.slow
