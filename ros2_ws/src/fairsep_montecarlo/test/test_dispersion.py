@@ -391,3 +391,18 @@ def test_a_run_that_leaves_the_model_fails_alike_on_both_paths() -> None:
     assert batch.errors == reference.errors
     assert math.isnan(batch.metrics["final_omega_z_rad_s"][1])
     assert batch.metrics["final_omega_z_rad_s"][0] == reference.metrics["final_omega_z_rad_s"][0]
+
+
+@COMPILES
+def test_a_watchdog_hold_counts_as_saturated() -> None:
+    """A run the watchdog holds is not a run that never left the law's authority."""
+    case = _case()
+    values = {**SHORT, "sensor.alpha.bias_rad": 0.7}  # |alpha| fed > 0.6 rad: every state held
+    held = fly_one(case, values)
+    period_s = 1.0 / case.control_rate_hz
+    assert held["hold_steps"] == round(SHORT_S / period_s)
+    assert held["time_saturated_s"] == pytest.approx(held["hold_steps"] * period_s)
+    assert held["time_saturated_s"] > 0.5  # fails the example campaign's requirement
+    batch = fly_batch(case, {name: np.array([value]) for name, value in values.items()})
+    assert batch.metrics["time_saturated_s"][0] == held["time_saturated_s"]
+    assert batch.metrics["hold_steps"][0] == held["hold_steps"]
