@@ -28,7 +28,6 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable, Mapping, Sequence
-from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -48,6 +47,14 @@ from fairsep_sim.core.errors import FairsepSimError
 from fairsep_sim.core.plants import LinearPlant, NonlinearPlant, plant_supports
 from fairsep_sim.core.scenario import MAX_DURATION_S, Scenario
 from fairsep_sim.core.separation import SeparationSequence
+from fairsep_sim.core.simulation_records import (
+    DisturbanceData,
+    OperatingPoint,
+    RunResult,
+    SeparationPhaseChange,
+    StepOutput,
+    VehicleStateData,
+)
 from fairsep_sim.core.vehicle import ConfigurationData, VehicleData, load_vehicle
 
 __all__ = [
@@ -69,42 +76,6 @@ FloatArray = npt.NDArray[np.float64]
 
 class SimulationError(FairsepSimError):
     """A simulation was constructed with bad arguments or used wrongly."""
-
-
-@dataclass(frozen=True)
-class VehicleStateData:
-    """Vehicle state at one step (fields of fairsep_msgs/VehicleState, SI and radians)."""
-
-    omega_z_rad_s: float
-    alpha_rad: float
-    pitch_rad: float
-    flight_path_angle_rad: float
-    speed_m_s: float
-    altitude_m: float
-    downrange_m: float
-    mach: float
-    dynamic_pressure_pa: float
-    delta_e_rad: float
-    configuration: int
-
-
-@dataclass(frozen=True)
-class DisturbanceData:
-    """Separation disturbance acting at one step (fields of fairsep_msgs/AeroDisturbance)."""
-
-    delta_c_l: float
-    delta_c_d: float
-    delta_c_y: float
-    delta_c_mz: float
-    moment_z_nm: float
-    bolt_torque_nm: float
-    uncertainty_factor: tuple[float, ...]
-    uncertainty_shape: tuple[int, int]
-    #: The loads' direct contribution to d omega_z / dt at this state [rad/s^2]
-    #: (:func:`load_state_rates`).
-    state_rate_omega_z_rad_s2: float = 0.0
-    #: The loads' direct contribution to d alpha / dt at this state [rad/s].
-    state_rate_alpha_rad_s: float = 0.0
 
 
 def load_state_rates(
@@ -132,73 +103,6 @@ def load_state_rates(
     omega_rate = (moment_nm + bolt_torque_nm) / config.inertia_zz_kg_m2
     alpha_rate = -dynamic_pressure_pa * area * delta_c_l / (config.mass_kg * speed_m_s)
     return omega_rate, alpha_rate
-
-
-@dataclass(frozen=True)
-class SeparationPhaseChange:
-    """A separation phase began (fields of fairsep_msgs/SeparationEvent)."""
-
-    phase: int
-    t_s: float
-    time_since_bolt_s: float
-    relative_position_x_m: float
-    relative_position_y_m: float
-
-
-@dataclass(frozen=True)
-class StepOutput:
-    """What one reset/step returns: the state at step k, its disturbance, the phase changes."""
-
-    step: int
-    t_s: float
-    state: VehicleStateData
-    disturbance: DisturbanceData
-    events: tuple[SeparationPhaseChange, ...]
-
-
-@dataclass(frozen=True)
-class OperatingPoint:
-    """A trim point; a controller feeds back x - x_trim and adds the trim elevator.
-
-    For linear scenarios alpha and delta_e are perturbations already, so both are 0.
-    """
-
-    alpha_rad: float
-    delta_e_rad: float
-    flight_path_angle_rad: float
-    speed_m_s: float
-    altitude_m: float
-    mach: float
-    dynamic_pressure_pa: float
-
-
-@dataclass(frozen=True)
-class RunResult:
-    """A whole run as arrays over steps k = 0..n_steps (commands: k = 0..n_steps-1)."""
-
-    scenario: str
-    t_s: FloatArray
-    omega_z_rad_s: FloatArray
-    alpha_rad: FloatArray
-    pitch_rad: FloatArray
-    flight_path_angle_rad: FloatArray
-    speed_m_s: FloatArray
-    altitude_m: FloatArray
-    downrange_m: FloatArray
-    mach: FloatArray
-    dynamic_pressure_pa: FloatArray
-    delta_e_rad: FloatArray
-    delta_e_command_rad: FloatArray
-    configuration: npt.NDArray[np.int64]
-    phase: npt.NDArray[np.int64]
-    delta_c_l: FloatArray
-    delta_c_d: FloatArray
-    delta_c_y: FloatArray
-    delta_c_mz: FloatArray
-    moment_z_nm: FloatArray
-    bolt_torque_nm: FloatArray
-    events: tuple[SeparationPhaseChange, ...]
-    operating_point: OperatingPoint
 
 
 class Simulation:
