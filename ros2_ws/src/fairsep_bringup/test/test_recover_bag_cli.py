@@ -12,7 +12,7 @@ def test_recover_cli(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None
     bag.mkdir()
     (bag / "bag_0.mcap").write_bytes(b"not an mcap file at all")
     assert recover_main([str(bag)]) == 2
-    assert "not a readable MCAP file" in capsys.readouterr().err
+    assert "not an MCAP file" in capsys.readouterr().err
     empty = tmp_path / "empty"
     empty.mkdir()
     assert recover_main([str(empty)]) == 2
