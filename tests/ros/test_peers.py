@@ -159,15 +159,15 @@ def _manual_flow(
 
 
 def test_the_readme_manual_flow_pairs_ten_runs_of_ten(gains_file: Path, tmp_path: Path) -> None:
-    """Two runs at a time, each in a domain of its own (above the harness' 1..200): a run
-    mostly waits (process start-up, discovery), so the pair costs little more than one."""
-    domains = [DOMAIN_BASE + (2 * os.getpid() + lane) % DOMAIN_SPAN for lane in range(2)]
-    with ThreadPoolExecutor(max_workers=len(domains)) as pool:
+    """Two runs at a time, each run in a domain of its own (above the harness' 1..200): a run
+    mostly waits (process start-up, discovery), so the pair costs little more than one. (A
+    domain per lane is not enough: whichever worker is free takes the next run.)"""
+    first = DOMAIN_BASE + (2 * os.getpid()) % DOMAIN_SPAN
+    domains = [DOMAIN_BASE + (first - DOMAIN_BASE + run) % DOMAIN_SPAN for run in range(10)]
+    with ThreadPoolExecutor(max_workers=2) as pool:
         flown = list(
             pool.map(
-                lambda run: _manual_flow(
-                    gains_file, tmp_path / f"flight{run}", domains[run % len(domains)]
-                ),
+                lambda run: _manual_flow(gains_file, tmp_path / f"flight{run}", domains[run]),
                 range(10),
             )
         )
