@@ -44,6 +44,7 @@ import numpy as np
 import rclpy.executors
 
 from fairsep_common.integrity import PhaseGuard, SourceGuard
+from fairsep_common.ros.provenance import HeldMessages
 from fairsep_common.ros.topics import SEPARATION_TOPIC, STATE_TOPIC
 from fairsep_control.controller_node import ControllerNode
 from fairsep_control.core.synthesis import load_design_request, synthesize_request
@@ -171,6 +172,9 @@ def stand_in_controller(supervisor: Any, design_id: str) -> SimpleNamespace:
         separation_guard=SourceGuard(SEPARATION_TOPIC, "", lambda _gid: None),
         phases=PhaseGuard(),
     )
+    # Nothing is held (the first publisher is trusted at once): no retry timer is ever made.
+    node.state_held = HeldMessages(node, lambda *a: None)  # type: ignore[arg-type]
+    node.separation_held = HeldMessages(node, lambda *a: None)  # type: ignore[arg-type]
     node._publish_status = lambda *a: ControllerNode._publish_status(node, *a)  # type: ignore[arg-type]
     node._publish_diagnostics = lambda *a: ControllerNode._publish_diagnostics(node, *a)  # type: ignore[arg-type]
     node._refused = lambda *a: ControllerNode._refused(node, *a)  # type: ignore[arg-type]
