@@ -24,6 +24,8 @@ import tempfile
 import time
 from pathlib import Path
 
+from hostcheck import cpu_model
+
 HERE = Path(__file__).resolve().parent
 INSTALL = HERE.parent / "ros2_ws" / "install"
 SCENARIO = INSTALL / "fairsep_bringup" / "lib" / "fairsep_bringup" / "scenario"
@@ -64,17 +66,6 @@ def wall(argv: list[str]) -> tuple[float, str]:
     if result.returncode != 0:
         raise RuntimeError(f"{argv[0]} failed ({result.returncode}): {result.stderr[-2000:]}")
     return elapsed, result.stdout
-
-
-def cpu_model() -> str:
-    """CPU model name from /proc/cpuinfo (Linux), else platform.processor()."""
-    try:
-        for line in Path("/proc/cpuinfo").read_text().splitlines():
-            if line.startswith("model name"):
-                return line.split(":", 1)[1].strip()
-    except OSError:
-        pass
-    return platform.processor() or platform.machine()
 
 
 def main() -> None:

@@ -13,7 +13,9 @@ told from a slow host:
 
 from __future__ import annotations
 
+import platform
 import time
+from pathlib import Path
 
 
 def cpu_share(duration_s: float = 0.5) -> float:
@@ -35,3 +37,14 @@ def work_ms(repeats: int = 3) -> float:
             total += i * i
         best = min(best, time.process_time() - start)
     return 1e3 * best
+
+
+def cpu_model() -> str:
+    """The CPU's model name from /proc/cpuinfo (Linux), else platform.processor()."""
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or platform.machine()

@@ -24,10 +24,10 @@ import statistics
 import time
 from dataclasses import replace
 from importlib import metadata
-from pathlib import Path
 from typing import Any, cast
 
 import numpy as np
+from hostcheck import cpu_model
 
 from fairsep_common.design import Disk
 from fairsep_common.plant import SwitchedPlant, load_plant
@@ -92,17 +92,6 @@ def run_case(theorem: str, plant_name: str, disk: Disk | None, solves: int) -> d
         "cvxpy": statistics.median(cvxpy_times),
         "feasible": float(feasible),
     }
-
-
-def cpu_model() -> str:
-    """CPU model name from /proc/cpuinfo (Linux), else platform.processor()."""
-    try:
-        for line in Path("/proc/cpuinfo").read_text().splitlines():
-            if line.startswith("model name"):
-                return line.split(":", 1)[1].strip()
-    except OSError:
-        pass
-    return platform.processor() or platform.machine()
 
 
 def main() -> None:

@@ -27,7 +27,7 @@ ROOT = Path(__file__).resolve().parent.parent
 BENCH = ROOT / "bench"
 sys.path.insert(0, str(BENCH))
 
-from hostcheck import cpu_share, work_ms  # noqa: E402
+from hostcheck import cpu_model, cpu_share, work_ms  # noqa: E402
 
 RESULT = re.compile(r"^RESULT (\S+)(.*)$")
 PROGRESS = re.compile(r"\r|\x1b\[")  # progress bars and terminal control
@@ -120,17 +120,6 @@ def _version(package: str) -> str:
         return metadata.version(package)
     except metadata.PackageNotFoundError:
         return "not installed"
-
-
-def cpu_model() -> str:
-    """The CPU's model name from /proc/cpuinfo (the platform's processor string otherwise)."""
-    try:
-        for line in Path("/proc/cpuinfo").read_text().splitlines():
-            if line.startswith("model name"):
-                return line.split(":", 1)[1].strip()
-    except OSError:
-        pass
-    return platform.processor() or "unknown"
 
 
 def run_bench(bench: Bench, timeout_s: float) -> Outcome:
