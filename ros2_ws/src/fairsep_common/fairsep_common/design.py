@@ -19,6 +19,16 @@ derived from P, K_j and the plant; it is serialised as the optional ``mismatch``
 file written before it existed has none) and tau_max is recomputed from the stored growth rates
 on load. When present it is covered by the id, like every field the law or its certificate reads.
 
+Integral action and the envelope certificate (docs/synthesis.md, "Envelope-robust design"). A
+design whose state ends in the integral of alpha carries :class:`Integrator` (the state's name,
+the period T of xi_{k+1} = xi_k + T (alpha_k - alpha0) and the anti-windup/reset rule of
+:mod:`fairsep_common.control_law`); an envelope-robust design carries its LMI region
+(:class:`LmiRegion`: decay and damping sector) and the envelope it is certified over
+(:class:`EnvelopeReference`: name and sha256 of the vertex file), so it can be flown and
+re-checked from the gains file alone. They are serialised as the optional ``integrator``,
+``lmi_region`` and ``envelope`` mappings (absent for the paper's designs, whose ids they leave
+unchanged) and covered by the id.
+
 Design id (docs/synthesis.md, "Design id"). :func:`design_id` hashes the canonical mapping of
 :func:`design_to_dict` minus the documented non-law fields :data:`NON_LAW_FIELDS` (the id itself,
 the solver's report and the check results, which the controller recomputes): gains by mode, the
@@ -39,6 +49,7 @@ import numpy as np
 import numpy.typing as npt
 
 from fairsep_common.bounded import quote
+from fairsep_common.control_law import INTEGRATOR_RULE
 from fairsep_common.errors import DesignError
 from fairsep_common.trim_schedule import OperatingPoints
 
@@ -49,6 +60,9 @@ __all__ = [
     "Check",
     "Design",
     "Disk",
+    "EnvelopeReference",
+    "Integrator",
+    "LmiRegion",
     "Mismatch",
     "MismatchPair",
     "SolverInfo",
@@ -97,6 +111,47 @@ class Disk:
     def centre(self) -> float:
         """Real part of the centre, -d - r [1/s]."""
         return -(self.d + self.r)
+
+
+@dataclass(frozen=True)
+class Integrator:
+    """The integral state a design flies (fairsep_common.control_law).
+
+    Attributes:
+        state: its name in ``state_order`` (the last state), e.g. ``alpha_integral``.
+        period_s: T of xi_{k+1} = xi_k + T (alpha_k - alpha0_c) [s] (the certified period).
+        rule: the anti-windup and reset rule (:data:`fairsep_common.control_law.INTEGRATOR_RULE`).
+    """
+
+    state: str
+    period_s: float
+    rule: str = INTEGRATOR_RULE
+
+
+@dataclass(frozen=True)
+class LmiRegion:
+    """The LMI pole region of an envelope-robust design (Chilali and Gahinet 1996).
+
+    Attributes:
+        decay: every closed-loop pole has Re < -decay [1/s].
+        sector_half_angle_deg: damping sector half angle theta: damping >= cos(theta) [deg].
+    """
+
+    decay: float
+    sector_half_angle_deg: float
+
+
+@dataclass(frozen=True)
+class EnvelopeReference:
+    """The envelope (vertex file) a design is certified over.
+
+    Attributes:
+        name: the envelope's name (a shipped ``data/envelopes/<name>.yaml`` or a file).
+        sha256: SHA-256 of the file's bytes (hex): the re-check refuses any other file.
+    """
+
+    name: str
+    sha256: str
 
 
 @dataclass(frozen=True)
@@ -194,6 +249,9 @@ class Design:
         operating_points: the operating points the controller flies the gains about (fixed or
             a trim schedule, fairsep_common.trim_schedule), attached by :func:`flown_about`;
             None for a synthesised design (its gains file carries none).
+        integrator: the integral state (None: the state has no integrator).
+        lmi_region: the decay + damping-sector region (None: the paper's disk or none).
+        envelope: the envelope it is certified over (None: a plant preset or file).
     """
 
     status: str
@@ -215,6 +273,9 @@ class Design:
     message: str = ""
     mismatch: Mismatch | None = None
     operating_points: OperatingPoints | None = None
+    integrator: Integrator | None = None
+    lmi_region: LmiRegion | None = None
+    envelope: EnvelopeReference | None = None
 
     @property
     def failed_checks(self) -> tuple[Check, ...]:
@@ -327,6 +388,19 @@ def _mapping(design: Design) -> dict[str, Any]:
             "window_factor": float(mismatch.window_factor),
             "required_window_s": float(mismatch.required_window_s or 0.0),
         }
+    if design.integrator is not None:
+        mapping["integrator"] = {
+            "state": design.integrator.state,
+            "period_s": float(design.integrator.period_s),
+            "rule": design.integrator.rule,
+        }
+    if design.lmi_region is not None:
+        mapping["lmi_region"] = {
+            "decay": float(design.lmi_region.decay),
+            "sector_half_angle_deg": float(design.lmi_region.sector_half_angle_deg),
+        }
+    if design.envelope is not None:
+        mapping["envelope"] = {"name": design.envelope.name, "sha256": design.envelope.sha256}
     if design.operating_points is not None:
         mapping["operating_points"] = design.operating_points.law_mapping()
     return mapping
@@ -411,6 +485,52 @@ def _mismatch(mapping: Mapping[str, Any], where: str) -> Mismatch | None:
     )
 
 
+def _integrator(
+    mapping: Mapping[str, Any], state_order: tuple[str, ...], where: str
+) -> Integrator | None:
+    """The optional ``integrator`` mapping: the last state's name, T > 0 and the law's rule."""
+    if "integrator" not in mapping:
+        return None
+    block = mapping["integrator"]
+    here = f"{where} integrator"
+    state = str(_get(block, "state", here))
+    if not state_order or state != state_order[-1]:
+        raise DesignError(f"{here}: state {state!r} is not the last of state_order")
+    period = _get(block, "period_s", here)
+    if isinstance(period, bool) or not isinstance(period, int | float) or not period > 0.0:
+        raise DesignError(f"{here}: period_s must be a number > 0, got {quote(period)}")
+    if not math.isfinite(period):
+        raise DesignError(f"{here}: period_s must be finite, got {quote(period)}")
+    rule = str(_get(block, "rule", here))
+    if rule != INTEGRATOR_RULE:
+        raise DesignError(
+            f"{here}: rule {rule!r} is not the law's ({INTEGRATOR_RULE!r}); refusing to fly it"
+        )
+    return Integrator(state, float(period), rule)
+
+
+def _lmi_region(mapping: Mapping[str, Any], where: str) -> LmiRegion | None:
+    """The optional ``lmi_region`` mapping (decay > 0, 0 < sector half angle < 90 deg)."""
+    if "lmi_region" not in mapping:
+        return None
+    block = mapping["lmi_region"]
+    here = f"{where} lmi_region"
+    decay = _non_negative(_get(block, "decay", here), f"{here} decay")
+    theta = _non_negative(_get(block, "sector_half_angle_deg", here), f"{here} sector")
+    if not (decay > 0.0 and 0.0 < theta < 90.0):
+        raise DesignError(f"{here}: needs decay > 0 and 0 < sector_half_angle_deg < 90")
+    return LmiRegion(decay, theta)
+
+
+def _envelope(mapping: Mapping[str, Any], where: str) -> EnvelopeReference | None:
+    """The optional ``envelope`` mapping (name and sha256 of the vertex file)."""
+    if "envelope" not in mapping:
+        return None
+    block = mapping["envelope"]
+    here = f"{where} envelope"
+    return EnvelopeReference(str(_get(block, "name", here)), str(_get(block, "sha256", here)))
+
+
 def _parse(mapping: Mapping[str, Any], where: str) -> Design:
     """The design of a mapping written by :func:`design_to_dict` (no content checks)."""
     n = _count(_get(mapping, "n_states", where), f"{where} n_states")
@@ -437,6 +557,7 @@ def _parse(mapping: Mapping[str, Any], where: str) -> Design:
     margins = list(_get(checks_map, "margins", where))
     if not len(names) == len(passed) == len(margins):
         raise DesignError(f"{where}: checks names/passed/margins differ in length")
+    state_order = tuple(str(s) for s in _get(mapping, "state_order", where))
     return Design(
         status=str(_get(mapping, "status", where)),
         mode_names=mode_names,
@@ -449,7 +570,7 @@ def _parse(mapping: Mapping[str, Any], where: str) -> Design:
         theorem=str(_get(mapping, "theorem", where)),
         formulation=str(_get(mapping, "formulation", where)),
         plant=str(_get(mapping, "plant", where)),
-        state_order=tuple(str(s) for s in _get(mapping, "state_order", where)),
+        state_order=state_order,
         solver=SolverInfo(
             str(_get(solver_map, "name", where)),
             str(_get(solver_map, "status", where)),
@@ -462,6 +583,9 @@ def _parse(mapping: Mapping[str, Any], where: str) -> Design:
         id=str(_get(mapping, "id", where)),
         message="loaded from " + where,
         mismatch=_mismatch(mapping, where),
+        integrator=_integrator(mapping, state_order, where),
+        lmi_region=_lmi_region(mapping, where),
+        envelope=_envelope(mapping, where),
     )
 
 
@@ -535,6 +659,14 @@ GAIN_SET_MESSAGE_FIELDS: dict[str, tuple[str, ...]] = {
     "mismatch_growth_rates": ("mismatch", "growth_rates"),
     "mismatch_window_factor": ("mismatch", "window_factor"),
     "mismatch_required_window_s": ("mismatch", "required_window_s"),
+    "integrator_state": ("integrator", "state"),
+    "integrator_period": ("integrator", "period_s"),
+    "integrator_rule": ("integrator", "rule"),
+    "has_lmi_region": ("lmi_region", "has_region"),
+    "region_decay": ("lmi_region", "decay"),
+    "region_sector_half_angle_deg": ("lmi_region", "sector_half_angle_deg"),
+    "envelope_id": ("envelope", "name"),
+    "envelope_sha256": ("envelope", "sha256"),
 }
 
 #: The message's values of the optional ``mismatch`` leaves when a design has none.
@@ -546,6 +678,13 @@ _ABSENT_MISMATCH: dict[str, Any] = {
     "required_window_s": 0.0,
 }
 
+#: The message's values of the optional integrator, LMI region and envelope leaves when absent.
+_ABSENT_OPTIONAL: dict[str, dict[str, Any]] = {
+    "integrator": {"state": "", "period_s": 0.0, "rule": ""},
+    "lmi_region": {"decay": 0.0, "sector_half_angle_deg": 0.0},
+    "envelope": {"name": "", "sha256": ""},
+}
+
 
 def gain_set_message_fields(design: Design) -> dict[str, Any]:
     """The fairsep_msgs/GainSet fields (all but header and operating point) of a certified design.
@@ -555,6 +694,8 @@ def gain_set_message_fields(design: Design) -> dict[str, Any]:
     """
     mapping = design_to_dict(design)
     mapping.setdefault("mismatch", _ABSENT_MISMATCH)
+    for key, absent in _ABSENT_OPTIONAL.items():
+        mapping[key] = {"has_region": key in mapping, **mapping.get(key, absent)}
     fields: dict[str, Any] = {}
     for field_name, path in GAIN_SET_MESSAGE_FIELDS.items():
         value: Any = mapping

@@ -5,7 +5,10 @@ The gains and the common Lyapunov function of a design, flown by
 in the ROS-free closed-loop simulation and (its gains as arrays) in the batch simulator. The law
 itself is :mod:`fairsep_common.control_law`'s (:meth:`SwitchingStateFeedback.command` calls it).
 It holds no state: the active mode j is an input, so the caller decides when to switch (at
-separation).
+separation), and the integrator xi of a design with integral action (three states) is the
+caller's (:class:`fairsep_common.supervisor.SwitchingSupervisor`); this object only carries what
+the law needs for it: T (:attr:`SwitchingStateFeedback.integrator_period_s`) and the integral's
+row of P (:attr:`SwitchingStateFeedback.p_integral_row`).
 """
 
 from __future__ import annotations
@@ -65,9 +68,18 @@ class SwitchingStateFeedback:
         if design.P is None or not design.gains:
             raise FairsepError(f"design {design.id or '(unnamed)'} has no gains to fly")
         gains = tuple(np.array(design.gains[name], dtype=np.float64) for name in design.mode_names)
-        self._setup(gains, np.array(design.P, dtype=np.float64), u_limit_rad)
+        P = np.array(design.P, dtype=np.float64)
+        self._setup(gains, P, u_limit_rad)
         self.mode_names = design.mode_names
         self.design_id = design.id
+        if self._n > 2:
+            if design.integrator is None or self._n != 3:
+                raise FairsepError(
+                    f"design {design.id or '(unnamed)'} has {self._n} states but no integrator"
+                    " (the law flies [omega_z, alpha] or [omega_z, alpha, alpha_integral])"
+                )
+            self.integrator_period_s = design.integrator.period_s
+            self.p_integral_row = np.ascontiguousarray(P[2], dtype=np.float64)
 
     @classmethod
     def from_gains(
@@ -92,6 +104,11 @@ class SwitchingStateFeedback:
         if any(k.shape != rows[0].shape for k in rows):
             shapes = [k.shape for k in rows]
             raise FairsepError(f"every gain K_j must have the same shape, got {shapes}")
+        if rows[0].shape[1] != 2:
+            raise FairsepError(
+                f"bare gains K_j act on [omega_z, alpha] (2 columns), got {rows[0].shape[1]};"
+                " a design with integral action needs its P and period (a Design)"
+            )
         if not all(np.all(np.isfinite(k)) for k in rows):
             raise FairsepError("gains K_j must be finite")
         law = cls.__new__(cls)
@@ -109,6 +126,15 @@ class SwitchingStateFeedback:
         self._P = P
         self._n = int(gains[0].shape[1]) if P is None else int(P.shape[0])
         self.u_limit_rad = u_limit_rad
+        #: T of the integrator [s] (nan: no integrator).
+        self.integrator_period_s = float("nan")
+        #: The integral's row of P, [P_xi,omega, P_xi,alpha, P_xixi] (zeros: no integrator).
+        self.p_integral_row: FloatArray = np.zeros(3)
+
+    @property
+    def has_integrator(self) -> bool:
+        """True when the state is [omega_z, alpha, alpha_integral] (xi flown by the law)."""
+        return self._n == 3
 
     @property
     def n_modes(self) -> int:
@@ -137,7 +163,8 @@ class SwitchingStateFeedback:
         """u = K_j x saturated at the limit (control_law.feedback and saturate per input).
 
         Args:
-            x: state [omega_z (rad/s), alpha (rad)] (or the plant's state order).
+            x: state [omega_z (rad/s), alpha (rad)] (or the plant's state order, e.g. with the
+                integral state last).
             mode_index: 1-based mode j (1 = with fairing, 2 = without for the paper plants).
 
         Returns:
@@ -156,7 +183,7 @@ class SwitchingStateFeedback:
         return ControlOutput(clipped, raw, bool(np.any(clipped != raw)))
 
     def lyapunov(self, x: npt.ArrayLike) -> float:
-        """V = x^T P x of the common Lyapunov function [-] (nan for a law without P)."""
+        """V = z^T P z of the common Lyapunov function over the full state z [-] (nan: no P)."""
         state = self._state(x)
         if self._P is None:
             return float("nan")

@@ -4,14 +4,17 @@ The controller node (and so the replay), the ROS-free closed-loop simulation
 (``fairsep_sim.core.simulation.simulate_closed_loop``, and so the Monte Carlo reference path), the
 disturbance calibration and the tests all use this one object. Per state it decides
 
-    u = sat(u0_j + K_j (x - x0_j)),   j = 1 before the trigger phase, 2 from it on,
+    u = sat(u0_c + K_j z),   z = [x - x0_c, xi],   j = 1 before the trigger phase, 2 from it on,
 
 by :func:`fairsep_common.control_law.decide`, the law's one home (the batch simulator runs the
-same function compiled), where (x0_j, u0_j) is mode j's operating point the linear design is
-flown about (:class:`fairsep_common.trim_schedule.OperatingPoints`: fixed, zero for the linear
-scenarios and the paper's trim point per configuration; or scheduled, interpolated bilinearly at
-the state's Mach number and dynamic pressure from the nonlinear model's trim tables; gains and
-trim switch together, since the fairing's removal moves the trim) and sat clips to +/- u_limit.
+same function compiled), where (x0_c, u0_c) is the operating point of the configuration c the
+airframe is in (the state's ``configuration``; the mode when a caller gives none), the point the
+linear design is flown about (:class:`fairsep_common.trim_schedule.OperatingPoints`: fixed, zero
+for the linear scenarios and the paper's trim point per configuration; or scheduled,
+interpolated bilinearly at the state's Mach number and dynamic pressure from the nonlinear
+model's trim tables), sat clips to +/- u_limit, and xi is the integral of alpha - alpha0_c of a
+design with integral action (none for two states), kept here between states with the law's
+anti-windup and bumpless reset (fairsep_common.control_law).
 A state that is non-finite, out of range or stale (:func:`fairsep_common.control_law.state_fault`)
 is not fed to the law: the supervisor returns a *hold* (the last good command, or u0 if there was
 none) and says why.
@@ -30,12 +33,15 @@ import numpy as np
 from numpy.typing import NDArray
 
 from fairsep_common.control_law import (
+    ACCEPTED,
     ALPHA_OUT_OF_RANGE,
     NON_FINITE_CONDITION,
     NON_FINITE_STATE,
     OMEGA_OUT_OF_RANGE,
     STALE_STATE,
+    command,
     decide,
+    saturate,
     state_fault,
 )
 from fairsep_common.phases import (
@@ -55,7 +61,13 @@ DEFAULT_U_LIMIT_RAD = math.radians(20.0)
 
 
 class FeedbackLaw(Protocol):
-    """The gains K_j and V = x^T P x of a switching law (fairsep_common.feedback)."""
+    """The gains K_j, V = z^T P z and the integrator data of a law (fairsep_common.feedback)."""
+
+    integrator_period_s: float
+    p_integral_row: NDArray[np.float64]
+
+    @property
+    def has_integrator(self) -> bool: ...
 
     def gain(self, mode_index: int) -> NDArray[np.float64]: ...
 
@@ -99,6 +111,8 @@ class Decision:
     reason: str
     lyapunov_value: float
     switched: bool
+    integrator_state: tuple[float, ...] = ()
+    """xi used for this command [rad s] (before this step's update); empty without one."""
 
 
 @dataclass(frozen=True, eq=False)
@@ -113,6 +127,10 @@ class BatchDecision:
     switched: bool
     last_good_u_rad: NDArray[np.float64]
     """Each run's last command from an accepted state (nan: none yet); pass it to the next step."""
+    integrator: NDArray[np.float64]
+    """Each run's xi for the next step [rad s] (zeros without one); pass it to the next step."""
+    flown: NDArray[np.int64]
+    """Each run's (mode, configuration) last flown (N x 2; 0: none); pass it to the next step."""
 
 
 @dataclass
@@ -148,6 +166,8 @@ class SwitchingSupervisor:
     _pending_switch: bool = False
     _last_step: int | None = None
     _last_good_u: float = math.nan
+    _integrator: float = 0.0
+    _flown: tuple[int, int] = (0, 0)
 
     def __post_init__(self) -> None:
         if not ARMED < self.trigger_phase <= LATERAL_PUSH_DONE:
@@ -277,6 +297,15 @@ class SwitchingSupervisor:
             return True
         return False
 
+    @property
+    def integrator(self) -> float:
+        """xi for the next state [rad s] (0 without an integrator)."""
+        return self._integrator
+
+    def _configuration(self, configuration: int) -> int:
+        """The configuration whose operating point is flown: the state's, or the mode's (0)."""
+        return configuration if 1 <= configuration <= self._points.n_modes else self.mode
+
     def decide(
         self,
         x: NDArray[np.float64],
@@ -286,6 +315,7 @@ class SwitchingSupervisor:
         *,
         mach: float = math.nan,
         dynamic_pressure_pa: float = math.nan,
+        configuration: int = 0,
     ) -> Decision:
         """Answer one state.
 
@@ -296,17 +326,28 @@ class SwitchingSupervisor:
             age_s: current time minus the stamp [s], or None if no clock is known.
             mach: the state's Mach number (read by a trim schedule only).
             dynamic_pressure_pa: the state's dynamic pressure [Pa] (read by a schedule only).
+            configuration: the airframe's configuration (VehicleState.configuration, 1-based)
+                whose operating point is flown; 0: unknown, the mode's.
         """
         x = np.asarray(x, dtype=float).reshape(-1)
         switched = self._count_step(step, stamp_s, age_s)
         fault = self._fault(x, age_s, mach, dynamic_pressure_pa)
-        x0, u0 = self.operating_point(self.mode, mach, dynamic_pressure_pa)
-        u, u_unsat = self._decide(x, x0, u0, fault, self._last_good_u)
+        c = self._configuration(configuration)
+        x0 = self.operating_point(c, mach, dynamic_pressure_pa)[0]
+        u, u_unsat, xi, xi_next = self._decide(
+            x, c, mach, dynamic_pressure_pa, fault, self._last_good_u, self._integrator, self._flown
+        )
+        integrator_state = (xi,) if self.law.has_integrator else ()
         if fault:
             self.rejected_states += 1
             reason = self._reason(fault, x, age_s)
-            return Decision(u, u_unsat, self.mode, False, True, reason, math.nan, switched)
+            return Decision(
+                u, u_unsat, self.mode, False, True, reason, math.nan, switched, integrator_state
+            )
         self._last_good_u = u
+        self._integrator = xi_next
+        self._flown = (self.mode, c)
+        z = np.append(x - x0, xi) if self.law.has_integrator else x - x0
         return Decision(
             u,
             u_unsat,
@@ -314,31 +355,71 @@ class SwitchingSupervisor:
             u != u_unsat,
             False,
             "",
-            self.law.lyapunov(x - x0),
+            self.law.lyapunov(z),
             switched,
+            integrator_state,
         )
 
-    def _decide(
+    def _decide(  # noqa: PLR0917 (the law's inputs)
         self,
         x: NDArray[np.float64],
-        x0: NDArray[np.float64],
-        u0: float,
+        configuration: int,
+        mach: float,
+        q_pa: float,
         fault: int,
         last_good_u_rad: float,
-    ) -> tuple[float, float]:
-        """control_law.decide of one state in the current mode: (u, u unsaturated) [rad]."""
-        u, u_unsat = decide(
-            float(x[0]),
-            float(x[1]),
+        integrator: float,
+        flown: tuple[int, int],
+    ) -> tuple[float, float, float, float]:
+        """control_law.decide of one state in the current mode about ``configuration``'s point.
+
+        With an integrator, the first accepted state after the (mode, configuration) pair last
+        flown (``flown``; 0: none) changed hands the old law's saturated command at this state to
+        the law's bumpless reset.
+
+        Returns:
+            (u, u unsaturated) [rad], xi used and xi next [rad s].
+        """
+        law = self.law
+        limit = math.inf if self.u_limit_rad is None else self.u_limit_rad
+        x0, u0 = self.operating_point(configuration, mach, q_pa)
+        omega, alpha = float(x[0]), float(x[1])
+        transfer = math.nan
+        if (
+            law.has_integrator
+            and fault == ACCEPTED
+            and flown[0] != 0
+            and flown != (self.mode, configuration)
+        ):
+            x0_before, u0_before = self.operating_point(flown[1], mach, q_pa)
+            transfer = saturate(
+                command(
+                    omega,
+                    alpha,
+                    float(x0_before[0]),
+                    float(x0_before[1]),
+                    u0_before,
+                    law.gain(flown[0])[0],
+                    integrator,
+                ),
+                limit,
+            )
+        u, u_unsat, xi, xi_next = decide(
+            omega,
+            alpha,
             float(x0[0]),
             float(x0[1]),
             u0,
-            self.law.gain(self.mode)[0],
-            math.inf if self.u_limit_rad is None else self.u_limit_rad,
+            law.gain(self.mode)[0],
+            limit,
             fault,
             last_good_u_rad,
+            integrator,
+            transfer,
+            law.p_integral_row,
+            law.integrator_period_s,
         )
-        return float(u), float(u_unsat)
+        return float(u), float(u_unsat), float(xi), float(xi_next)
 
     def decide_batch(
         self,
@@ -349,11 +430,13 @@ class SwitchingSupervisor:
         *,
         mach: NDArray[np.float64] | None = None,
         dynamic_pressure_pa: NDArray[np.float64] | None = None,
+        configuration: NDArray[np.int64] | None = None,
+        previous: BatchDecision | None = None,
     ) -> BatchDecision:
         """Answer the states of N runs that share this supervisor's separation history.
 
-        :meth:`decide` for every row at once: the same mode, u = sat(u0_j + K_j (x - x0_j)) by
-        the law's vectorised form (equal to the per-state value to the last bit), the same range
+        :meth:`decide` for every row at once: the same mode, u = sat(u0_c + K_j z) by the law
+        per row (equal to the per-state value to the last bit), the same range
         checks (a batch has no clock, so no staleness), and a rejected row holds its run's last
         good command (u0_j if it has none). Step bookkeeping counts the step once;
         ``rejected_states`` counts rows.
@@ -366,6 +449,8 @@ class SwitchingSupervisor:
                 first step.
             mach: the states' Mach numbers (N,) (a trim schedule needs them; fixed points not).
             dynamic_pressure_pa: the states' dynamic pressures (N,) [Pa] (likewise).
+            configuration: the airframes' configurations (N,) (None: the mode's, as decide).
+            previous: the previous answer (its integrators and pairs flown); None: the first.
 
         Returns:
             The per-run commands and flags.
@@ -386,17 +471,29 @@ class SwitchingSupervisor:
             if last_good_u_rad is None
             else np.array(last_good_u_rad, dtype=float)
         )
+        configurations = (
+            np.zeros(n_runs, dtype=np.int64)
+            if configuration is None
+            else np.asarray(configuration, dtype=np.int64)
+        )
+        integrator = np.zeros(n_runs) if previous is None else previous.integrator.copy()
+        flown = np.zeros((n_runs, 2), dtype=np.int64) if previous is None else previous.flown.copy()
         u = np.empty(n_runs)
         u_unsat = np.empty(n_runs)
         hold = np.zeros(n_runs, dtype=bool)
         for run in range(n_runs):
             m, q = float(machs[run]), float(pressures[run])
             fault = self._fault(states[run], None, m, q)
-            x0, u0 = self.operating_point(self.mode, m, q)
-            u[run], u_unsat[run] = self._decide(states[run], x0, u0, fault, float(last[run]))
+            c = self._configuration(int(configurations[run]))
+            pair = (int(flown[run, 0]), int(flown[run, 1]))
+            u[run], u_unsat[run], _, xi_next = self._decide(
+                states[run], c, m, q, fault, float(last[run]), float(integrator[run]), pair
+            )
             hold[run] = fault != 0
             if not fault:
                 last[run] = u[run]
+                integrator[run] = xi_next
+                flown[run] = (self.mode, c)
         self.rejected_states += int(np.count_nonzero(hold))
         return BatchDecision(
             delta_e_rad=u,
@@ -406,4 +503,6 @@ class SwitchingSupervisor:
             hold=hold,
             switched=switched,
             last_good_u_rad=last,
+            integrator=integrator,
+            flown=flown,
         )

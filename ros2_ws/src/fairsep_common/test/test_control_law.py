@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from fairsep_common import control_law
-from fairsep_common.design import Check, Design, SolverInfo
+from fairsep_common.design import Check, Design, Integrator, SolverInfo
 from fairsep_common.errors import FairsepError
 from fairsep_common.feedback import SwitchingStateFeedback
 from fairsep_common.supervisor import SupervisorError, SwitchingSupervisor, WatchdogLimits
@@ -88,16 +88,25 @@ def test_gain_is_k_j_read_only() -> None:
         law.gain(3)
 
 
+def _two_state(*arguments: object) -> tuple[float, float]:
+    """(u, u_unsat) of control_law.decide for a two-state design (no integrator, no transfer)."""
+    u, u_unsat, xi, xi_next = control_law.decide(  # type: ignore[arg-type]
+        *arguments, 0.0, math.nan, (0.0, 0.0, 1.0), 1e-3
+    )
+    assert xi == xi_next == 0.0
+    return u, u_unsat
+
+
 def test_the_law_is_u0_plus_k_times_the_deviation_saturated() -> None:
     gain = (2.0, -1.0)
-    u, u_unsat = control_law.decide(0.3, 0.25, 0.1, 0.05, 0.01, gain, 0.349, 0, math.nan)
+    u, u_unsat = _two_state(0.3, 0.25, 0.1, 0.05, 0.01, gain, 0.349, 0, math.nan)
     assert u_unsat == (2.0 * (0.3 - 0.1) + -1.0 * (0.25 - 0.05)) + 0.01
     assert u == u_unsat  # inside the limit
-    u, u_unsat = control_law.decide(1.0, 0.0, 0.0, 0.0, 0.0, gain, 0.349, 0, math.nan)
+    u, u_unsat = _two_state(1.0, 0.0, 0.0, 0.0, 0.0, gain, 0.349, 0, math.nan)
     assert (u, u_unsat) == (0.349, 2.0)
-    u, u_unsat = control_law.decide(-1.0, 0.0, 0.0, 0.0, 0.0, gain, 0.349, 0, math.nan)
+    u, u_unsat = _two_state(-1.0, 0.0, 0.0, 0.0, 0.0, gain, 0.349, 0, math.nan)
     assert (u, u_unsat) == (-0.349, -2.0)
-    assert control_law.decide(1.0, 0.0, 0.0, 0.0, 0.0, gain, math.inf, 0, math.nan) == (2.0, 2.0)
+    assert _two_state(1.0, 0.0, 0.0, 0.0, 0.0, gain, math.inf, 0, math.nan) == (2.0, 2.0)
     # The sum runs in state order, as the node has always flown it (numpy's dot of a row).
     rng = np.random.default_rng(3)
     for row, x in zip(rng.normal(size=(500, 2)), rng.normal(size=(500, 2)), strict=True):
@@ -107,11 +116,8 @@ def test_the_law_is_u0_plus_k_times_the_deviation_saturated() -> None:
 def test_a_rejected_state_holds_the_last_good_command_or_u0() -> None:
     gain = (2.0, -1.0)
     for fault in range(1, 6):
-        assert control_law.decide(0.1, 0.0, 0.0, 0.0, 0.02, gain, 0.3, fault, math.nan) == (
-            0.02,
-            0.02,
-        )
-        held = control_law.decide(0.1, 0.0, 0.0, 0.0, 0.02, gain, 0.3, fault, -0.07)
+        assert _two_state(0.1, 0.0, 0.0, 0.0, 0.02, gain, 0.3, fault, math.nan) == (0.02, 0.02)
+        held = _two_state(0.1, 0.0, 0.0, 0.0, 0.02, gain, 0.3, fault, -0.07)
         assert held == (-0.07, -0.07)
 
 
@@ -148,7 +154,7 @@ def test_the_supervisor_flies_the_law_to_the_bit() -> None:
     )
     for step, x in enumerate(rng.normal(size=(300, 2)) * [0.05, 0.02]):
         decision = supervisor.decide(x, step, 0.001 * step)
-        u, u_unsat = control_law.decide(x[0], x[1], 0.0, 0.06, -0.05, (2.0, -1.0), 0.1, 0, math.nan)
+        u, u_unsat = _two_state(x[0], x[1], 0.0, 0.06, -0.05, (2.0, -1.0), 0.1, 0, math.nan)
         assert (decision.delta_e_rad, decision.delta_e_unsaturated_rad) == (u, u_unsat)
         assert decision.saturated == (u != u_unsat)
     with pytest.raises(SupervisorError, match="omega_z, alpha"):
@@ -229,3 +235,139 @@ def test_the_law_loads_no_compiler() -> None:
         " assert 'numba' not in sys.modules, 'numba loaded'"
     )
     subprocess.run([sys.executable, "-c", code], check=True)
+
+
+def _integral_design() -> Design:
+    """A three-state design [omega_z, alpha, alpha_integral] (values for the tests only)."""
+    P = np.array([[2.0, 0.3, 0.5], [0.3, 4.0, -1.2], [0.5, -1.2, 3.0]])
+    return Design(
+        status="certified",
+        mode_names=("with_fairing", "without_fairing"),
+        gains={
+            "with_fairing": np.array([[0.05, -0.4, -2.0]]),
+            "without_fairing": np.array([[0.04, -0.6, -3.0]]),
+        },
+        P=P,
+        W=np.linalg.inv(P),
+        region=None,
+        decay_rate=2.0,
+        u_max=None,
+        theorem="envelope-robust",
+        formulation="test",
+        plant="test",
+        state_order=("omega_z", "alpha", "alpha_integral"),
+        solver=SolverInfo("CLARABEL", "optimal", 0.0),
+        checks=(Check("P_positive_definite", True, 1.0),),
+        id="test3",
+        integrator=Integrator("alpha_integral", 1e-3),
+    )
+
+
+def _v(P: np.ndarray, d_omega: float, d_alpha: float, xi: float) -> float:
+    z = np.array([d_omega, d_alpha, xi])
+    return float(z @ P @ z)
+
+
+def test_the_integrator_reset_never_raises_v_and_is_bumpless_inside_its_interval() -> None:
+    rng = np.random.default_rng(41)
+    clamped = bumpless = 0
+    for _ in range(2000):
+        root = rng.normal(size=(3, 3))
+        P = root @ root.T + 0.1 * np.eye(3)
+        gain = rng.normal(size=3) * [0.1, 1.0, 3.0]
+        d_omega, d_alpha = rng.normal(size=2) * [0.2, 0.05]
+        xi_before = float(rng.normal() * 0.05)
+        u_target = float(rng.normal() * 0.2)
+        xi = control_law.reset_integrator(
+            u_target, d_omega, d_alpha, 0.0, 0.0, 0.0, gain, xi_before, P[2]
+        )
+        before = _v(P, d_omega, d_alpha, xi_before)
+        assert _v(P, d_omega, d_alpha, xi) <= before * (1 + 1e-12) + 1e-15
+        low, high = control_law.lyapunov_interval(xi_before, d_omega, d_alpha, P[2])
+        assert low <= xi <= high
+        u = control_law.command(d_omega, d_alpha, 0.0, 0.0, 0.0, gain, xi)
+        if math.isclose(u, u_target, rel_tol=1e-9, abs_tol=1e-12):
+            bumpless += 1
+        else:  # the continuing xi would raise V: clamped to an end of the interval
+            clamped += 1
+            assert xi in (low, high)
+    assert bumpless > 100 and clamped > 100
+    # without an integral gain nothing is reset
+    assert control_law.reset_integrator(0.1, 0.0, 0.0, 0.0, 0.0, 0.0, (1.0, 1.0), 0.3, P[2]) == 0.3
+
+
+def test_conditional_integration_stops_on_a_hold_and_into_saturation() -> None:
+    gain = (0.0, 0.0, -2.0)  # u = -2 xi
+    row = (0.0, 0.0, 1.0)
+    step = control_law.decide(
+        0.0, 0.05, 0.0, 0.01, 0.0, gain, 0.3, 0, math.nan, 0.1, math.nan, row, 1e-3
+    )
+    assert step == (-0.2, -0.2, 0.1, 0.1 + 1e-3 * (0.05 - 0.01))
+    # saturated low (u_unsat = -0.4 < -0.3): alpha above alpha0 would push it lower: kept
+    assert (
+        control_law.decide(
+            0.0, 0.05, 0.0, 0.0, 0.0, gain, 0.3, 0, math.nan, 0.2, math.nan, row, 1e-3
+        )[3]
+        == 0.2
+    )
+    # ... but the error that pulls it back out of saturation is integrated
+    assert (
+        control_law.decide(
+            0.0, -0.05, 0.0, 0.0, 0.0, gain, 0.3, 0, math.nan, 0.2, math.nan, row, 1e-3
+        )[3]
+        == 0.2 - 5e-5
+    )
+    # a hold keeps xi
+    held = control_law.decide(
+        0.0, 0.05, 0.0, 0.0, 0.0, gain, 0.3, 1, -0.1, 0.2, math.nan, row, 1e-3
+    )
+    assert held == (-0.1, -0.1, 0.2, 0.2)
+
+
+def test_the_supervisor_flies_the_integrator_about_the_airframes_point() -> None:
+    design = _integral_design()
+    law = SwitchingStateFeedback(design, None)
+    x_trim = np.array([[0.0, 0.06], [0.0, 0.03]])
+    u_trim = np.array([-0.05, -0.004])
+    supervisor = SwitchingSupervisor(law=law, x_trim=x_trim, u_trim_rad=u_trim, u_limit_rad=0.3)
+    x = np.array([0.01, 0.07])
+    first = supervisor.decide(x, 0, 0.0, configuration=1)
+    assert first.integrator_state == (0.0,)
+    assert first.delta_e_rad == pytest.approx(-0.05 + 0.05 * 0.01 - 0.4 * 0.01)
+    assert supervisor.integrator == pytest.approx(1e-3 * 0.01)
+    for step in range(1, 50):
+        supervisor.decide(x, step, 1e-3 * step, configuration=1)
+    xi = supervisor.integrator
+    assert xi == pytest.approx(50 * 1e-3 * 0.01)
+    before = supervisor.decide(x, 50, 0.05, configuration=1)
+    # the gains switch on the event; the airframe is still with its fairing: point 1 flown
+    supervisor.on_separation_phase(1)
+    switched = supervisor.decide(x, 51, 0.051, configuration=1)
+    assert switched.mode == 2 and switched.switched
+    z_before = np.array([*(x - x_trim[0]), before.integrator_state[0] + 1e-3 * 0.01])
+    assert switched.lyapunov_value <= law.lyapunov(z_before) + 1e-15
+    # bumpless where the V interval allows it; the airframe's point, not the mode's
+    reset = switched.integrator_state[0]
+    expected = control_law.command(x[0], x[1], 0.0, 0.06, -0.05, law.gain(2)[0], reset)
+    assert switched.delta_e_unsaturated_rad == expected
+    # the configuration changes: the point moves to configuration 2, V does not rise
+    xi_next = supervisor.integrator
+    moved = supervisor.decide(x, 52, 0.052, configuration=2)
+    z = np.array([*(x - x_trim[1]), xi_next])
+    assert moved.lyapunov_value <= law.lyapunov(z) + 1e-15
+    expected = control_law.command(
+        x[0], x[1], 0.0, 0.03, -0.004, law.gain(2)[0], moved.integrator_state[0]
+    )
+    assert moved.delta_e_unsaturated_rad == expected
+    # a hold neither integrates nor transfers
+    held = supervisor.decide(np.array([5.0, 0.0]), 53, 0.053, configuration=2)
+    assert held.hold and supervisor.integrator == moved.integrator_state[0] + 1e-3 * (0.07 - 0.03)
+
+
+def test_a_three_state_design_needs_its_integrator() -> None:
+    from dataclasses import replace  # noqa: PLC0415
+
+    with pytest.raises(FairsepError, match="no integrator"):
+        SwitchingStateFeedback(replace(_integral_design(), integrator=None), None)
+    with pytest.raises(FairsepError, match="2 columns"):
+        SwitchingStateFeedback.from_gains([[1.0, 2.0, 3.0]])

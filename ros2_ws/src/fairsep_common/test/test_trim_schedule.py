@@ -146,6 +146,10 @@ def test_at_is_interpolate_of_every_table_to_the_bit() -> None:
 class _Law:
     """u = K x with K = [1, 2] in every mode; V = |x|^2 (a stand-in for the certified law)."""
 
+    has_integrator = False
+    integrator_period_s = math.nan
+    p_integral_row = np.zeros(3)
+
     def gain(self, mode_index: int) -> np.ndarray:
         return np.array([[1.0, 2.0]])
 
