@@ -10,7 +10,7 @@ from fairsep_bringup.node_processes import ScenarioRunError
 from fairsep_common.errors import FairsepError, GainFileError
 from fairsep_common.gains_file import load_gains_yaml
 from fairsep_common.yaml_files import read_yaml
-from fairsep_control.core.requests import load_design_request
+from fairsep_control.core.requests import load_named_request
 from fairsep_sim.core.simulation import Simulation
 
 __all__ = [
@@ -86,7 +86,7 @@ def design_plant_mismatch(args: argparse.Namespace, scenario_plant: str | None) 
         if args.gains:
             design_plant, source = load_gains_yaml(args.gains).plant, f"gains {args.gains}"
         else:
-            design_plant = load_design_request(args.design).plant
+            design_plant = load_named_request(args.design).plant
             source = f"design {args.design!r}"
     except FairsepError as error:
         return str(error)

@@ -6,6 +6,7 @@ the checks recompute every figure from the design's P, K and the stored linearis
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import math
 from pathlib import Path
@@ -14,7 +15,17 @@ import numpy as np
 import pytest
 from scipy.optimize import brentq
 
+from fairsep_common.control_law import INTEGRATOR_RULE
+from fairsep_common.design import (
+    EnvelopeReference,
+    Integrator,
+    LmiRegion,
+    design_id,
+    gain_set_message_fields,
+)
+from fairsep_common.errors import GainFileError
 from fairsep_common.gains_file import load_gains_yaml, write_gains_yaml
+from fairsep_control.core.design_source import DesignSourceError, recheck, resolve_design
 from fairsep_control.core.envelope import INTEGRAL_STATE, augment, load_envelope
 from fairsep_control.core.envelope_certificate import (
     GAIN_MARGIN_FLOOR_DB,
@@ -228,6 +239,66 @@ def test_cli_refuses_paper_options_on_an_envelope_design(
     assert "--theorem" in capsys.readouterr().err
 
 
-def test_controller_path_refuses_an_envelope_design_by_name() -> None:
+def test_the_paper_theorem_loader_refuses_an_envelope_design_by_name() -> None:
     with pytest.raises(SynthesisError, match="envelope-robust"):
         load_design_request("envelope-robust")
+
+
+def test_the_gains_file_carries_what_the_law_and_its_recheck_need(
+    robust: EnvelopeDesign, tmp_path: Path
+) -> None:
+    path = tmp_path / "gains.yaml"
+    write_gains_yaml(robust.design, path)
+    loaded = load_gains_yaml(path)
+    assert loaded.integrator == Integrator(INTEGRAL_STATE, robust.envelope.control_period_s)
+    assert loaded.integrator.rule == INTEGRATOR_RULE
+    assert loaded.lmi_region == LmiRegion(1.0, 45.0)
+    assert loaded.envelope == EnvelopeReference("example", robust.envelope.sha256)
+    assert len(robust.envelope.sha256) == 64
+    # the controller's source: the file, re-checked against the envelope with numpy alone
+    flown, source = resolve_design({}, str(path), "default")
+    assert flown.id == robust.design.id and str(path) in source
+    fields = gain_set_message_fields(loaded)
+    assert fields["integrator_state"] == INTEGRAL_STATE
+    assert fields["integrator_period"] == robust.envelope.control_period_s
+    assert fields["integrator_rule"] == INTEGRATOR_RULE
+    assert fields["has_lmi_region"] and fields["region_decay"] == 1.0
+    assert fields["region_sector_half_angle_deg"] == 45.0
+    assert fields["envelope_id"] == "example"
+    assert fields["envelope_sha256"] == robust.envelope.sha256
+
+
+@pytest.mark.parametrize(
+    ("old", "new", "message"),
+    [
+        ("period_s: 0.001", "period_s: 0.002", "was edited"),
+        ("decay: 1.0", "decay: 1.5", "was edited"),
+        ("sector_half_angle_deg: 45.0", "sector_half_angle_deg: 60.0", "was edited"),
+        ("name: example", "name: other", "was edited"),
+        ("rule: conditional-integration", "rule: clamping", "not the law's"),
+    ],
+)
+def test_edited_integrator_region_or_envelope_fields_are_refused(
+    robust: EnvelopeDesign, tmp_path: Path, old: str, new: str, message: str
+) -> None:
+    path = tmp_path / "gains.yaml"
+    write_gains_yaml(robust.design, path)
+    text = path.read_text(encoding="utf-8")
+    assert old in text
+    path.write_text(text.replace(old, new, 1), encoding="utf-8")
+    with pytest.raises(GainFileError, match=message):
+        load_gains_yaml(path)
+
+
+def test_the_recheck_refuses_another_envelope_file(robust: EnvelopeDesign) -> None:
+    other = dataclasses.replace(
+        robust.design, envelope=EnvelopeReference("example", "0" * 64), id=""
+    )
+    other = dataclasses.replace(other, id=design_id(other))
+    with pytest.raises(DesignSourceError, match="vertex file changed"):
+        recheck(other)
+    detuned = dict(robust.design.gains)
+    detuned["without_fairing"] = -detuned["without_fairing"]
+    bad = dataclasses.replace(robust.design, gains=detuned, id="")
+    with pytest.raises(DesignSourceError, match="independent check"):
+        recheck(dataclasses.replace(bad, id=design_id(bad)))

@@ -4,7 +4,10 @@ ROS-free and solver-free (cvxpy is imported only when a design has to be synthes
 controller node hands over its ``gain_set.*`` parameters (from a gains file passed with
 ``--params-file``), a ``gains_file`` path and a design name; :func:`resolve_design` returns the
 first source that is given, re-verified with :func:`fairsep_control.core.certificates.certify`
-against the plant it names. Nothing uncertified leaves this module.
+against the plant it names, or for an envelope-robust design (``plant: envelope:<name>``) with
+:func:`fairsep_control.core.envelope_certificate.certify_envelope` against the stored envelope
+file, numpy alone (the loop margins, recorded as passed checks in the gains file, are not
+recomputed before flight). Nothing uncertified leaves this module.
 """
 
 from __future__ import annotations
@@ -21,8 +24,10 @@ from fairsep_common.errors import FairsepError
 from fairsep_common.gains_file import PARAMETER_PREFIX, design_from_parameters, load_gains_yaml
 from fairsep_common.plant import SwitchedPlant, load_plant
 from fairsep_control.core.certificates import certify, mismatch_certificate
+from fairsep_control.core.envelope import INTEGRAL_STATE, load_envelope
+from fairsep_control.core.envelope_certificate import Region, certify_envelope
 from fairsep_control.core.errors import FairsepControlError
-from fairsep_control.core.requests import load_design_request
+from fairsep_control.core.requests import EnvelopeDesignRequest, load_named_request
 
 __all__ = [
     "DesignSourceError",
@@ -85,6 +90,13 @@ def recheck(design: Design) -> Design:
     """
     if design.status != "certified" or design.P is None or design.W is None:
         raise DesignSourceError(f"gain set {design.id}: status {design.status!r}, not certified")
+    if design.envelope is not None:
+        return _recheck_envelope(design)
+    if design.integrator is not None or design.lmi_region is not None:
+        raise DesignSourceError(
+            f"gain set {design.id}: field integrator or lmi_region without field envelope: only"
+            " an envelope-robust design flies them; refusing it"
+        )
     plant = load_plant(design.plant)
     gains = flown_gains(design, plant)
     region = None if design.region is None else (design.region.d, design.region.r)
@@ -114,6 +126,67 @@ def recheck(design: Design) -> Design:
     return design
 
 
+def _recheck_envelope(design: Design) -> Design:
+    """:func:`recheck` of an envelope-robust design: certify_envelope on its envelope file.
+
+    Raises:
+        DesignSourceError: the envelope cannot be read or is not the file the design was
+            certified over (sha256), the modes, states or region do not fit, a check fails, or
+            the stored mismatch rates are not the ones recomputed.
+    """
+    assert design.envelope is not None and design.P is not None and design.W is not None
+    where = f"gain set {design.id}"
+    reference = design.envelope
+    envelope = load_envelope(reference.name)
+    if envelope.sha256 != reference.sha256:
+        raise DesignSourceError(
+            f"{where}: field envelope.sha256 {reference.sha256} is not the sha256 of envelope"
+            f" {reference.name} ({envelope.sha256}): the vertex file changed since synthesis;"
+            " re-synthesise the design; refusing it"
+        )
+    if tuple(design.mode_names) != envelope.mode_names:
+        raise DesignSourceError(
+            f"{where}: field mode_names {list(design.mode_names)} is not envelope"
+            f" {envelope.name}'s mode order {list(envelope.mode_names)}; refusing it"
+        )
+    integral = (INTEGRAL_STATE,) if design.integrator is not None else ()
+    if tuple(design.state_order) != envelope.state_order + integral:
+        raise DesignSourceError(
+            f"{where}: field state_order {list(design.state_order)} is not envelope"
+            f" {envelope.name}'s {list(envelope.state_order + integral)}; refusing it"
+        )
+    if design.lmi_region is None:
+        raise DesignSourceError(f"{where}: field lmi_region missing; refusing it")
+    if design.integrator is not None and design.integrator.period_s != envelope.control_period_s:
+        raise DesignSourceError(
+            f"{where}: field integrator.period_s {design.integrator.period_s} s is not envelope"
+            f" {envelope.name}'s control period {envelope.control_period_s} s; refusing it"
+        )
+    region = Region(design.lmi_region.decay, design.lmi_region.sector_half_angle_deg)
+    window = None if design.mismatch is None else design.mismatch.required_window_s
+    certificate = certify_envelope(
+        envelope,
+        {name: design.gains[name] for name in design.mode_names},
+        design.P,
+        design.W,
+        region,
+        window,
+        design.u_max,
+        None,  # the x0 set is not stored: its containment is not re-checked
+        with_margins=False,
+    )
+    failed = [check for check in certificate.checks if not check.passed]
+    if failed:
+        worst = min(failed, key=lambda check: check.margin)
+        raise DesignSourceError(
+            f"{where}: independent check {worst.name} fails (margin {worst.margin:.3g}) on"
+            f" envelope {envelope.name}; {len(failed)} check(s) failed; refusing to fly it"
+        )
+    if design.mismatch is not None:
+        _recheck_mismatch(design, design.mismatch, certificate.mismatch)
+    return design
+
+
 def _recheck_mismatch(design: Design, stored: Mismatch, recomputed: Mismatch) -> None:
     """Raise unless the stored growth rates are the ones recomputed (the analysis trusts them)."""
     pairs = {(pair.plant_mode, pair.gain_mode): pair.growth_rate for pair in stored.pairs}
@@ -132,17 +205,23 @@ def _recheck_mismatch(design: Design, stored: Mismatch, recomputed: Mismatch) ->
 
 
 def synthesise_named_design(design_name: str) -> Design:
-    """Synthesise a named design (or design YAML) at start-up; the only path that loads cvxpy.
+    """Synthesise a named design (or design YAML) of either formulation at start-up; the only
+    path that loads cvxpy.
 
     Raises:
         DesignSourceError: the design is not certified.
         FairsepError: the request is malformed or cannot be posed.
     """
-    request = load_design_request(design_name)
+    request = load_named_request(design_name)
     # Lazy: only a controller started without gains needs the solver.
-    from fairsep_control.core.synthesizer import synthesize_request  # noqa: PLC0415
+    if isinstance(request, EnvelopeDesignRequest):
+        from fairsep_control.core.envelope_synthesis import synthesize_envelope  # noqa: PLC0415
 
-    design = synthesize_request(request)
+        design = synthesize_envelope(request).design
+    else:
+        from fairsep_control.core.synthesizer import synthesize_request  # noqa: PLC0415
+
+        design = synthesize_request(request)
     if design.status != "certified":
         raise DesignSourceError(f"design {design_name!r} is {design.status}: {design.message}")
     return design

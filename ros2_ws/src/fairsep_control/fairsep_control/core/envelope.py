@@ -14,7 +14,8 @@ B a zero: x_a = [omega_z, alpha, alpha_integral].
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+import hashlib
+from dataclasses import dataclass, replace
 from importlib import resources
 from pathlib import Path
 from typing import Any, Final
@@ -22,7 +23,7 @@ from typing import Any, Final
 import numpy as np
 import numpy.typing as npt
 
-from fairsep_common.yaml_files import parse_yaml, read_yaml
+from fairsep_common.yaml_files import parse_yaml, read_text
 from fairsep_control.core.errors import SynthesisError
 
 __all__ = [
@@ -77,8 +78,9 @@ class Envelope:
         modes: the configurations, in the vehicle's (= plant's) mode order.
         box: parameter -> (low, high) [SI].
         actuator_time_constant_s: (min, max) elevator lag [s].
-        control_period_s: sample-and-hold period [s].
+        control_period_s: sample-and-hold period [s] (the period of the law's integrator).
         origin: the file or package resource read.
+        sha256: SHA-256 of the file's bytes (hex; "" when not read from a file).
     """
 
     name: str
@@ -89,6 +91,7 @@ class Envelope:
     actuator_time_constant_s: tuple[float, float]
     control_period_s: float
     origin: str
+    sha256: str = ""
 
     @property
     def mode_names(self) -> tuple[str, ...]:
@@ -224,11 +227,14 @@ def load_envelope(spec: str) -> Envelope:
     """
     path = Path(spec)
     if path.is_file():
-        return envelope_from_mapping(read_yaml(path, SynthesisError, "envelope YAML"), str(path))
-    resource = resources.files("fairsep_control").joinpath("data", "envelopes", f"{spec}.yaml")
-    if not resource.is_file():
-        raise SynthesisError(f"envelope {spec!r} is neither a shipped envelope nor a readable file")
-    origin = f"envelope {spec}"
-    return envelope_from_mapping(
-        parse_yaml(resource.read_text(encoding="utf-8"), origin, SynthesisError), origin
-    )
+        text, origin = read_text(path, "envelope YAML", SynthesisError), str(path)
+    else:
+        resource = resources.files("fairsep_control").joinpath("data", "envelopes", f"{spec}.yaml")
+        if not resource.is_file():
+            raise SynthesisError(
+                f"envelope {spec!r} is neither a shipped envelope nor a readable file"
+            )
+        text, origin = resource.read_bytes().decode("utf-8"), f"envelope {spec}"
+    envelope = envelope_from_mapping(parse_yaml(text, origin, SynthesisError), origin)
+    # the file's bytes: read_text decodes them unchanged (no newline translation)
+    return replace(envelope, sha256=hashlib.sha256(text.encode("utf-8")).hexdigest())

@@ -42,7 +42,6 @@ import numpy.typing as npt
 
 from fairsep_common.design import MISMATCH_WINDOW_FACTOR, Check, Mismatch, MismatchPair
 from fairsep_control.core.envelope import Envelope, ModeEnvelope, augment
-from fairsep_control.core.loop_margins import loop_margins
 
 __all__ = [
     "GAIN_MARGIN_FLOOR_DB",
@@ -177,7 +176,8 @@ def certify_envelope(  # noqa: PLR0917 - the certificate's inputs, as the docstr
         mismatch_window_s: the window tau both mismatched directions must certify [s], or None.
         u_max: elevator limit on the ellipsoid {x^T P x <= 1} [rad], or None.
         x0_set: states the ellipsoid must contain (full state, with u_max).
-        with_margins: compute the loop margins at the elevator (the slow part).
+        with_margins: compute the loop margins at the elevator (the slow part, and the only
+            one that needs scipy).
     """
     checks: list[Check] = []
 
@@ -250,6 +250,9 @@ def _margin_checks(
     figures: dict[str, Any],
 ) -> list[dict[str, Any]]:
     """Loop margins at every vertex and both ends of the actuator lag range (module docstring)."""
+    # Lazy: scipy only for the margins; the controller's pre-flight re-check is numpy alone.
+    from fairsep_control.core.loop_margins import loop_margins  # noqa: PLC0415
+
     margins: list[dict[str, Any]] = []
     lags = sorted(set(envelope.actuator_time_constant_s))
     for mode in envelope.modes:

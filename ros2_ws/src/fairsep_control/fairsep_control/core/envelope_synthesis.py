@@ -21,6 +21,10 @@ LMI region of Chilali and Gahinet is the intersection of the half-plane and the 
 decay of V = x^T W^-1 x for arbitrary switching among all the vertices of a configuration. The
 result is certified by :func:`fairsep_control.core.envelope_certificate.certify_envelope`, which
 re-checks the vertices and the interior points with numpy and computes the loop margins.
+
+The design records what the law and its re-check need beyond K_j and P: the integrator (its
+state, the envelope's control period as T and the law's anti-windup/reset rule), the LMI region
+and the envelope (name and sha256 of the vertex file), all covered by its id.
 """
 
 from __future__ import annotations
@@ -35,7 +39,15 @@ import cvxpy as cp
 import numpy as np
 import numpy.typing as npt
 
-from fairsep_common.design import MISMATCH_WINDOW_FACTOR, Design, SolverInfo, design_id
+from fairsep_common.design import (
+    MISMATCH_WINDOW_FACTOR,
+    Design,
+    EnvelopeReference,
+    Integrator,
+    LmiRegion,
+    SolverInfo,
+    design_id,
+)
 from fairsep_control.core.envelope import INTEGRAL_STATE, Envelope, augment, load_envelope
 from fairsep_control.core.envelope_certificate import (
     EnvelopeCertificate,
@@ -182,6 +194,13 @@ def synthesize_envelope(request: EnvelopeDesignRequest) -> EnvelopeDesign:
         solver=solver,
         checks=(),
         id="",
+        integrator=(
+            Integrator(INTEGRAL_STATE, envelope.control_period_s)
+            if request.integral_action
+            else None
+        ),
+        lmi_region=LmiRegion(request.decay, request.sector_half_angle_deg),
+        envelope=EnvelopeReference(request.envelope, envelope.sha256),
     )
     if status not in ("optimal", "optimal_inaccurate") or W.value is None:
         message = f"envelope-robust LMIs are {status} for envelope {envelope.name}"

@@ -205,8 +205,8 @@ def envelope_request_from_mapping(data: Any, origin: str, spec: str = "") -> Env
 def load_design_request(spec: str) -> DesignRequest:
     """Load a named design (``default``: package data ``data/designs/default.yaml``) or a file.
 
-    Only the paper-theorem formulation (what the controller node flies today); an
-    envelope-robust design is refused with a message (:func:`load_named_request` reads both).
+    Only the paper-theorem formulation; an envelope-robust design is refused with a message
+    (:func:`load_named_request` reads both, as the controller and ``synthesize`` do).
 
     Raises:
         SynthesisError: unknown name, unreadable file or malformed keys.
@@ -236,8 +236,9 @@ def design_request_from_mapping(data: Any, origin: str, spec: str = "") -> Desig
         raise SynthesisError(f"{origin}: expected a mapping")
     if data.get("formulation") == ENVELOPE_FORMULATION:
         raise SynthesisError(
-            f"{origin}: an envelope-robust design (formulation {ENVELOPE_FORMULATION}); the"
-            " controller does not fly it yet: synthesise it with 'synthesize --design NAME'"
+            f"{origin}: an envelope-robust design (formulation {ENVELOPE_FORMULATION}), not a"
+            " paper-theorem request: give it with --design NAME (synthesize, the controller's"
+            " design parameter, a campaign's case.design), not theorem options"
         )
     allowed = {
         "name",
