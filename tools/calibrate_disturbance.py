@@ -8,9 +8,10 @@ sizes (our assumption) and find one common scale factor s such that the closed-l
 target, flying the project's certified default design (fairsep_control ``default`` design request
 -> ``synthesis.synthesize_request``) under the controller node's own law: a
 ``fairsep_common.supervisor.SwitchingSupervisor`` built as the node builds it (per-configuration
-trim, saturation at the node's default limit) switching gains and trim at the node's default
-trigger phase (``fairsep_common.phases.DEFAULT_TRIGGER_PHASE``: BOLT_FIRED, t0), i.e. as
-``make run`` flies it (``fairsep_sim.core.simulation.simulate_closed_loop``).
+trim, saturation at the node's default limit) switching gains at the node's default trigger
+phase (``fairsep_common.phases.DEFAULT_TRIGGER_PHASE``: BOLT_FIRED, t0) and flying the trim of the
+configuration the airframe is in, i.e. as ``make run`` flies it
+(``fairsep_sim.core.simulation.simulate_closed_loop``).
 
 Usage (from the repository root)::
 

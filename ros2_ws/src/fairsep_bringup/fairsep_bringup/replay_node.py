@@ -301,7 +301,8 @@ def _recorded_trim_parameters(gain_set: Any) -> dict[str, object]:
         mach,
         q,
         n_modes=len(gain_set.mode_names),
-        n_states=int(gain_set.n_states),
+        # the points are in the airframe's states: the integrator (if any) has none
+        n_states=int(gain_set.n_states) - (1 if getattr(gain_set, "integrator_state", "") else 0),
         where="recorded GainSet",
     ).with_mode_names(tuple(gain_set.mode_names), "recorded GainSet")
     path = Path(tempfile.mkdtemp(prefix="fairsep-replay-")) / "trim_schedule.yaml"

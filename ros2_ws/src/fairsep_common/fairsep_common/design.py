@@ -278,6 +278,11 @@ class Design:
     envelope: EnvelopeReference | None = None
 
     @property
+    def physical_states(self) -> int:
+        """States of the airframe the operating points are given in (state_order minus xi)."""
+        return len(self.state_order) - (0 if self.integrator is None else 1)
+
+    @property
     def failed_checks(self) -> tuple[Check, ...]:
         """The checks that did not pass."""
         return tuple(check for check in self.checks if not check.passed)

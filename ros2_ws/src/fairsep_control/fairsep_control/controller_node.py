@@ -1,4 +1,8 @@
-"""The switching controller node: u = sat(u0 + K_j (x - x0)), j switched on /fairsep/separation.
+"""The switching controller node: u = sat(u0_c + K_j z), j switched on /fairsep/separation.
+
+z = [x - x0_c, xi]: the deviation from the operating point of the configuration c the airframe
+is in (VehicleState.configuration) and, for a design with integral action, the integrator xi
+(fairsep_common.control_law, the law's one home; published in ControllerStatus.integrator_state).
 
 Gains come from, in order: ``gain_set.*`` parameters (a gains file written by ``synthesize``,
 passed with ``--ros-args --params-file gains.yaml``), the file named by the ``gains_file``
@@ -186,7 +190,7 @@ def _refuse_unknown_gain_set_names(design: Design, overrides: dict[str, Any]) ->
 
 def _check_operating_points(x_trim: list[float], u_trim: list[float], design: Design) -> None:
     """Raise ParameterError unless x_trim / u_trim hold finite values, one set or one per mode."""
-    n_states, n_modes = len(design.state_order), len(design.mode_names)
+    n_states, n_modes = design.physical_states, len(design.mode_names)
     for name, values, size in (("x_trim", x_trim, n_states), ("u_trim_rad", u_trim, 1)):
         if not all(math.isfinite(value) for value in values):
             raise ParameterError(f"controller: parameter {name!r} must be finite, got {values}")
@@ -340,7 +344,7 @@ class ControllerNode(Node):
         _check_operating_points(x_trim, u_trim, self.design)
         try:
             points = OperatingPoints.fixed(
-                x_trim, u_trim, len(names), len(self.design.state_order), names
+                x_trim, u_trim, len(names), self.design.physical_states, names
             )
         except TrimScheduleError as error:
             raise ParameterError(f"controller: {error}") from None
@@ -473,6 +477,7 @@ class ControllerNode(Node):
             age_s,
             mach=state.mach,
             dynamic_pressure_pa=state.dynamic_pressure,
+            configuration=int(state.configuration),
         )
 
         # The command echoes the state's header and step (COMMAND_CDR.leaf_names order).
@@ -501,7 +506,10 @@ class ControllerNode(Node):
             or state.step % self.status_period_steps == 0
         ):
             self._publish_status(
-                Time(sec=sec, nanosec=nanosec), decision.saturated, decision.lyapunov_value
+                Time(sec=sec, nanosec=nanosec),
+                decision.saturated,
+                decision.lyapunov_value,
+                decision.integrator_state,
             )
 
         if decision.hold and decision.reason != self._last_reason:
@@ -528,13 +536,20 @@ class ControllerNode(Node):
         return acked
 
     # --- outputs ------------------------------------------------------------------------------
-    def _publish_status(self, stamp: Time, saturated: bool, lyapunov: float) -> None:
+    def _publish_status(
+        self,
+        stamp: Time,
+        saturated: bool,
+        lyapunov: float,
+        integrator_state: tuple[float, ...] = (),
+    ) -> None:
         supervisor = self.supervisor
         status = ControllerStatus()
         status.header.stamp = stamp
         status.active_mode = supervisor.mode
         status.gain_set_id = self.design.id
         status.lyapunov_value = lyapunov
+        status.integrator_state = list(integrator_state)
         status.saturated = saturated
         status.mode_mismatch = self.configuration not in (0, supervisor.mode)
         status.late_steps = supervisor.late_steps

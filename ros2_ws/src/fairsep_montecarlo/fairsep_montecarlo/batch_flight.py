@@ -132,6 +132,8 @@ def fly_batch(
         points=prepared.points,
         u_limit_rad=float(case.u_limit_rad),
         limits=case_supervisor(prepared, case.trigger_phase).limits,
+        p_integral_row=law.p_integral_row,
+        integrator_period_s=law.integrator_period_s,
     )
     flown, run_errors = fly_simulations(runs, batch_law)
     for good, i in enumerate(rows):

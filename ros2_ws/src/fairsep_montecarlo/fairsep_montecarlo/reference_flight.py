@@ -109,6 +109,7 @@ def fly_one(case: BatchCase, values: Mapping[str, float]) -> dict[str, float]:
                 output.t_s,
                 mach=state.mach,
                 dynamic_pressure_pa=state.dynamic_pressure_pa,
+                configuration=state.configuration,
             )
             saturated[k] = decision.saturated
             hold[k] = decision.hold

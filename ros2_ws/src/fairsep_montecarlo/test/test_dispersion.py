@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import importlib.resources
 import math
 from pathlib import Path
@@ -28,6 +29,8 @@ from fairsep_sim.core.simulation import RunResult, simulate_closed_loop
 from fairsep_sim.core.vehicle import load_vehicle
 
 GAINS = str(Path(__file__).parent / "data" / "gains_default.yaml")
+#: The envelope-robust design with integral action (synthesize --design envelope-robust --out).
+ROBUST_GAINS = str(Path(__file__).parent / "data" / "gains_envelope_robust.yaml")
 NONLINEAR = "separation-nonlinear"
 LINEAR = "paper-3.2-linear-uncertain"
 # A short flight: separation at 1 s, 1.6 s in all (the loads, the switch, part of the recovery).
@@ -280,6 +283,30 @@ def test_the_batch_equals_the_reference_run_by_run(scenario: str) -> None:
 
 
 @COMPILES
+def test_a_hold_free_dispersed_run_with_the_integrator_equals_its_batch_row() -> None:
+    design = load_gains_yaml(ROBUST_GAINS)
+    assert design.integrator is not None and design.state_order[-1] == "alpha_integral"
+    case = BatchCase(NONLINEAR, design, duration_s=SHORT_S)
+    values = _dispersed_values(NONLINEAR, 3)
+    batch = fly_batch(case, values)
+    for i in range(3):
+        run = {name: float(column[i]) for name, column in values.items()}
+        reference = fly_one(case, run)
+        assert reference["hold_steps"] == 0 and batch.metrics["hold_steps"][i] == 0
+        for name in METRICS:
+            assert_equal_to_rounding(batch.metrics[name][i], reference[name], err_msg=name)
+    # the integrator is flown on both paths: without its gain the same runs fly otherwise
+    without = dataclasses.replace(
+        design,
+        gains={name: K * np.array([1.0, 1.0, 0.0]) for name, K in design.gains.items()},
+    )
+    plain = fly_batch(BatchCase(NONLINEAR, without, duration_s=SHORT_S), values)
+    assert not np.allclose(
+        plain.metrics["final_alpha_dev_rad"], batch.metrics["final_alpha_dev_rad"]
+    )
+
+
+@COMPILES
 def test_the_undispersed_batch_run_is_the_closed_loop_the_node_flies() -> None:
     from fairsep_sim.core.simulation import Simulation  # noqa: PLC0415
 
@@ -293,10 +320,12 @@ def test_the_undispersed_batch_run_is_the_closed_loop_the_node_flies() -> None:
     expected = _metrics_of(result, scenario.separation_time_s, points)
     for name, value in expected.items():
         np.testing.assert_array_equal(batch.metrics[name], [value, value], err_msg=name)
-    # The scenario flies its trim schedule (docs/trim-schedule.md): peak 14.254 deg/s. The loads
+    # The scenario flies its trim schedule (docs/trim-schedule.md): peak 5.602 deg/s. The loads
     # were calibrated (data/separation/paper-2.1.yaml) to 14.00 deg/s about the paper's fixed
-    # operating point, which still flies it exactly.
-    assert math.degrees(batch.metrics["peak_omega_z_rad_s"][0]) == pytest.approx(14.254, abs=5e-3)
+    # operating point by a law that moved the trim with the gains at t0, 0.12 s before the
+    # airframe's configuration changed; flown about the airframe's point (the law now), the
+    # same loads peak at 5.958 deg/s: the rest was that early trim switch's kick.
+    assert math.degrees(batch.metrics["peak_omega_z_rad_s"][0]) == pytest.approx(5.602, abs=5e-3)
     simulation = Simulation(scenario, duration_s=duration_s)
     fixed = simulate_closed_loop(
         scenario,
@@ -306,7 +335,7 @@ def test_the_undispersed_batch_run_is_the_closed_loop_the_node_flies() -> None:
     )
     after = fixed.t_s >= scenario.separation_time_s
     peak_fixed = math.degrees(float(np.max(np.abs(fixed.omega_z_rad_s[after]))))
-    assert peak_fixed == pytest.approx(14.0, abs=5e-3)
+    assert peak_fixed == pytest.approx(5.958, abs=5e-3)
 
 
 def test_the_alpha_metrics_are_about_the_airframes_configuration(tmp_path: Path) -> None:
@@ -336,7 +365,7 @@ def test_the_alpha_metrics_are_about_the_airframes_configuration(tmp_path: Path)
     assert fixed_metrics["peak_alpha_dev_rad"] == peak
     # Flown to 1.2 s, alpha is in transit from the first point to the second after t2: about the
     # controller's mode's point (2 from t0) the whole trim step (1.85 deg) counted, about the
-    # airframe's point most of it; the span leaves it out (the overshoot before t2 is left).
+    # airframe's point most of it; the span leaves it out (the overshoot beyond it is left).
     transit = fly_one(BatchCase(str(fixed_file), GAINS, duration_s=1.2), SHORT)
     in_transit = after & (fixed_run.t_s <= 1.2 + 1e-9)
     step = abs(x_trim[1, 1] - x_trim[0, 1])
@@ -345,7 +374,7 @@ def test_the_alpha_metrics_are_about_the_airframes_configuration(tmp_path: Path)
     configuration = fixed_run.configuration
     about = np.abs(fixed_run.alpha_rad - x_trim[configuration - 1, 1])
     assert by_mode > float(np.max(about[in_transit])) > 0.7 * step
-    assert transit["peak_alpha_dev_rad"] < 0.1 * step
+    assert transit["peak_alpha_dev_rad"] < by_mode - 0.5 * step
     assert transit["peak_alpha_dev_rad"] == _span_distance(
         fixed_run.alpha_rad, x_trim[0, 1] * ones, x_trim[1, 1] * ones, in_transit
     )

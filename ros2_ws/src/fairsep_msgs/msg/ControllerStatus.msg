@@ -4,7 +4,9 @@
 std_msgs/Header header                  # stamp: time of the state last answered
 uint8 active_mode                       # ElevatorCommand.MODE_*
 string gain_set_id                      # GainSet.id of the certificate in use
-float64 lyapunov_value                  # V = x^T P x with x = [omega_z, alpha] in SI [-]
+float64 lyapunov_value                  # V = z^T P z over the full state z = [omega_z - omega0_c,
+                                        # alpha - alpha0_c (, xi)] in SI [-] (about the point of
+                                        # the airframe's configuration c; xi: integrator_state)
 bool saturated                          # elevator command was clipped at the limit
 bool mode_mismatch                      # active_mode differs from the configuration of the
                                         # state last answered (VehicleState.configuration): the
@@ -21,3 +23,6 @@ uint64 refused_foreign                  # state/separation messages refused: not
 uint64 refused_out_of_order             # ... refused: publication sequence number not increasing
 uint64 refused_phase                    # ... refused: phase out of order, or disagreeing with the
                                         # state's configuration (fairsep_common.integrity)
+float64[] integrator_state              # xi [rad s] used for this step's command (before this
+                                        # step's update); empty for a design without integrator
+                                        # and in a status of a separation event (no command)

@@ -1,6 +1,7 @@
 # The certificate a run flies with: LMI state-feedback gains u = K_j x for every mode, the
 # common Lyapunov matrices and the independent verification results. Transient-local.
-# Matrices are row-major; x = [omega_z, alpha] unless state_order says otherwise.
+# Matrices are row-major; x = [omega_z, alpha] unless state_order says otherwise (with integral
+# action [omega_z, alpha, alpha_integral]: see integrator_* below).
 
 std_msgs/Header header        # stamp: sim time at which the controller adopted this gain set
 string id                     # content hash of the gain set as flown: the design and the
@@ -17,10 +18,12 @@ float64 region_d              # d: disk C(d, r) has centre -d - r [1/s]
 float64 region_r              # r: radius of the disk [1/s]
 float64 decay_rate            # certified V decay rate 2d: V(t) <= V(0) exp(-decay_rate t) [1/s]
 float64[] x_trim              # operating points x0_j [rad/s, rad], n per mode (fixed), or with
-                              # a trim schedule n per (mode, Mach node, q node), mode-major
+                              # a trim schedule n per (mode, Mach node, q node), mode-major;
+                              # n = n_states without the integrator (omega_z, alpha)
 float64[] u_trim              # operating points u0_j (trim elevator) [rad], m per mode, or m per
                               # (mode, Mach node, q node) with a schedule
-                              # the law flown: u = sat(u0_j + K_j (x - x0_j)), (x0_j, u0_j)
+                              # the law flown: u = sat(u0_c + K_j z), z = [x - x0_c, xi], with
+                              # (x0_c, u0_c) the point of the airframe's configuration c,
                               # bilinear in the state's (mach, dynamic_pressure) when scheduled
 float64[] trim_mach           # Mach nodes of the trim schedule (empty: fixed operating points)
 float64[] trim_dynamic_pressure  # dynamic-pressure nodes of the trim schedule [Pa] (empty: fixed)
@@ -45,3 +48,13 @@ float64 mismatch_window_factor  # V grows by at most this factor over tau_max [-
 float64 mismatch_required_window_s  # window certified by --mismatch-window [s] (0 = none)
 string design_id              # id of the design alone, as in its gains file (gain_set.id):
                               # matches the bag to the file; id above covers the points too
+# Integral action and the envelope-robust certificate (docs/synthesis.md). Empty strings and
+# zeros: none (the paper's designs; bags recorded before these fields existed).
+string integrator_state       # name of the integral state xi in state_order, "" = no integrator
+float64 integrator_period     # T of xi_{k+1} = xi_k + T (alpha_k - alpha0_c) [s]; 0 = none
+string integrator_rule        # anti-windup and reset rule flown (fairsep_common.control_law)
+bool has_lmi_region           # an LMI region (decay + damping sector) was certified
+float64 region_decay          # every closed-loop pole has Re < -region_decay [1/s]
+float64 region_sector_half_angle_deg  # damping sector half angle theta: zeta >= cos(theta) [deg]
+string envelope_id            # envelope (vertex file) the design is certified over, "" = a plant
+string envelope_sha256        # SHA-256 of that file (hex): the re-check refuses another file

@@ -26,19 +26,40 @@ def test_the_compiled_law_decides_to_the_bit() -> None:
     decide = _compiled(control_law.decide)
     fault = _compiled(control_law.state_fault)
     rng = np.random.default_rng(17)
-    gains = rng.normal(size=(400, 2))
+    gains = rng.normal(size=(400, 3))
     states = rng.normal(size=(400, 2)) * [1.5, 0.4]
     states[::37, 1] = math.nan
     points = rng.normal(size=(400, 3)) * [0.01, 0.05, 0.03]
     last = np.where(rng.uniform(size=400) < 0.5, math.nan, rng.normal(size=400) * 0.1)
-    for gain, (omega, alpha), (x00, x01, u0), held in zip(gains, states, points, last, strict=True):
+    integrators = rng.normal(size=400) * 0.05
+    transfers = np.where(rng.uniform(size=400) < 0.5, math.nan, rng.normal(size=400) * 0.2)
+    root = rng.normal(size=(3, 3))
+    p_row = (root @ root.T + 0.1 * np.eye(3))[2]
+    rows = zip(gains, states, points, last, integrators, transfers, strict=True)
+    for gain, (omega, alpha), (x00, x01, u0), held, xi, transfer in rows:
         arguments = (omega, alpha, 5.6, 1e5, True, 3.0, 0.6, math.nan, 0.05)
         code = control_law.state_fault(*arguments)
         assert fault(*arguments) == code
         for limit in (0.2, math.inf):
-            expected = control_law.decide(omega, alpha, x00, x01, u0, gain, limit, code, held)
-            actual = decide(omega, alpha, x00, x01, u0, gain, limit, code, held)
-            assert actual == expected
+            for row in (gain, np.ascontiguousarray(gain[:2])):  # with and without integrator
+                law = (
+                    omega,
+                    alpha,
+                    x00,
+                    x01,
+                    u0,
+                    row,
+                    limit,
+                    code,
+                    held,
+                    xi,
+                    transfer,
+                    p_row,
+                    1e-3,
+                )
+                expected = control_law.decide(*law)
+                actual = decide(*law)
+                assert np.array_equal(actual, expected, equal_nan=True)
     assert any(control_law.state_fault(o, a, 5.6, 1e5, True, 3.0, 0.6, 0.0, 1.0) for o, a in states)
 
 

@@ -22,6 +22,12 @@ from numba.extending import register_jitable
 
 from fairsep_common import control_law, settling, trim_schedule
 from fairsep_sim.core import compiled_plant as plant
+from fairsep_sim.core.numba_cache import key_cache_on
+
+# The cached functions below compile fairsep_common's law, trim interpolation and settling rule
+# and the compiled plant: their disk cache is keyed on those sources too, so an edit of any of
+# them recompiles the kernel (a stale law is never flown).
+key_cache_on(__file__, (control_law, settling, trim_schedule, plant))
 
 __all__ = ["BATCH_METRICS", "fly_linear_batch", "fly_nonlinear_batch", "sensor_noise"]
 
@@ -108,18 +114,30 @@ def sensor_noise(seed: int, step: int, channel: int) -> float:
 
 # The law, the trim interpolation and the settling rule are fairsep_common's own source, compiled
 # here and inlined into the cached callers (no disk cache of their own): the batch path decides,
-# interpolates and measures exactly as the supervisor and analyze do. numba's disk cache of the
-# callers is keyed on this file, not on fairsep_common's: after editing one of these functions,
-# clear the cache (this package's __pycache__/batch_kernel.*.nbi and .nbc) or the batch flies the
-# old one (fairsep_montecarlo's batch-equals-reference test then fails).
+# interpolates and measures exactly as the supervisor and analyze do (the callers' cache is keyed
+# on those sources: key_cache_on above).
 _bracket = numba.njit(inline="always")(trim_schedule.bracket)
 """fairsep_common.trim_schedule.bracket, compiled."""
 
 _bilinear = numba.njit(inline="always")(trim_schedule.bilinear)
 """fairsep_common.trim_schedule.bilinear, compiled."""
 
-for _helper in (control_law.feedback, control_law.saturate, control_law.held_command):
+for _helper in (
+    control_law.feedback,
+    control_law.saturate,
+    control_law.held_command,
+    control_law.command,
+    control_law.lyapunov_interval,
+    control_law.reset_integrator,
+    control_law.integrate,
+):
     register_jitable(inline="always")(_helper)  # callable from compiled decide
+
+_command = numba.njit(inline="always")(control_law.command)
+"""fairsep_common.control_law.command, compiled."""
+
+_saturate = numba.njit(inline="always")(control_law.saturate)
+"""fairsep_common.control_law.saturate, compiled."""
 
 _state_fault = numba.njit(inline="always")(control_law.state_fault)
 """fairsep_common.control_law.state_fault, compiled."""
@@ -139,12 +157,29 @@ _ALPHA_BAND_RAD: Final = settling.ALPHA_BAND_RAD
 
 
 @_inlined
+def _point(
+    configuration: int,
+    mach_at: Any,
+    q_at: Any,
+    trim_x0: FloatArray,
+    trim_u0: FloatArray,
+) -> tuple[float, float, float]:
+    """(omega0, alpha0, u0) of a configuration at the bracketed (Mach, q), as OperatingPoints.at."""
+    c = configuration - 1
+    u0 = _bilinear(trim_u0[c], mach_at, q_at)
+    x00 = _bilinear(trim_x0[c, :, :, 0], mach_at, q_at)
+    x01 = _bilinear(trim_x0[c, :, :, 1], mach_at, q_at)
+    return x00, x01, u0
+
+
+@_inlined
 def _decide(  # noqa: PLR0917 (numba calls are positional)
     omega: float,
     alpha: float,
     mach: float,
     q_pa: float,
     mode: int,
+    configuration: int,
     gains: FloatArray,
     trim_mach: FloatArray,
     trim_q: FloatArray,
@@ -153,25 +188,54 @@ def _decide(  # noqa: PLR0917 (numba calls are positional)
     u_limit: float,
     limits: FloatArray,
     last_good: float,
-) -> tuple[float, int, int]:
-    """SwitchingSupervisor.decide for one state: (command, saturated, hold).
+    integrator: float,
+    flown_mode: int,
+    flown_configuration: int,
+    p_integral: FloatArray,
+    integrator_period_s: float,
+) -> tuple[float, int, int, float]:
+    """SwitchingSupervisor.decide for one state: (command, saturated, hold, xi next).
 
-    The operating point (x0_j, u0_j) at (Mach, q) from the trim tables as OperatingPoints.at
-    finds it (a fixed point: 1 x 1 tables, empty grids), the watchdog's range checks (a batch has
-    no clock: never stale) and the law, all by fairsep_common's functions.
+    The operating point (x0_c, u0_c) of the airframe's configuration at (Mach, q) from the trim
+    tables as OperatingPoints.at finds it (a fixed point: 1 x 1 tables, empty grids), the
+    watchdog's range checks (a batch has no clock: never stale), the bumpless transfer's old
+    command after a change of the (mode, configuration) pair flown, and the law, all by
+    fairsep_common's functions in the supervisor's order.
     """
-    j = mode - 1
     mach_at = _bracket(trim_mach, mach)
     q_at = _bracket(trim_q, q_pa)
-    u0 = _bilinear(trim_u0[j], mach_at, q_at)
-    x00 = _bilinear(trim_x0[j, :, :, 0], mach_at, q_at)
-    x01 = _bilinear(trim_x0[j, :, :, 1], mach_at, q_at)
+    x00, x01, u0 = _point(configuration, mach_at, q_at, trim_x0, trim_u0)
     scheduled = trim_mach.shape[0] != 0
     fault = _state_fault(
         omega, alpha, mach, q_pa, scheduled, limits[0], limits[1], math.nan, math.inf
     )
-    u, u_unsat = _law(omega, alpha, x00, x01, u0, gains[j], u_limit, fault, last_good)
-    return u, 1 if u != u_unsat else 0, 0 if fault == control_law.ACCEPTED else 1
+    transfer = math.nan
+    if (
+        gains.shape[1] > 2
+        and fault == control_law.ACCEPTED
+        and flown_mode != 0
+        and (flown_mode != mode or flown_configuration != configuration)
+    ):
+        b00, b01, b0 = _point(flown_configuration, mach_at, q_at, trim_x0, trim_u0)
+        transfer = _saturate(
+            _command(omega, alpha, b00, b01, b0, gains[flown_mode - 1], integrator), u_limit
+        )
+    u, u_unsat, _, xi_next = _law(
+        omega,
+        alpha,
+        x00,
+        x01,
+        u0,
+        gains[mode - 1],
+        u_limit,
+        fault,
+        last_good,
+        integrator,
+        transfer,
+        p_integral,
+        integrator_period_s,
+    )
+    return u, 1 if u != u_unsat else 0, 0 if fault == control_law.ACCEPTED else 1, xi_next
 
 
 @_compiled
@@ -192,6 +256,8 @@ def _fly_batch(  # noqa: PLR0917 (numba calls are positional; one loop)
     sensor: FloatArray,
     seeds: IntArray,
     gains: FloatArray,
+    p_integral: FloatArray,
+    integrator_period_s: float,
     trim_mach: FloatArray,
     trim_q: FloatArray,
     trim_x0: FloatArray,
@@ -233,6 +299,9 @@ def _fly_batch(  # noqa: PLR0917 (numba calls are positional; one loop)
             configurations[r], sc, plant.run_loads(knots[r], shapes[r], counts[r], peaks[r], sc)
         )
         last_good = math.nan
+        integrator = 0.0
+        flown_mode = 0  # the (mode, configuration) last flown (0: none yet)
+        flown_configuration = 0
         holds = 0
         saturated = 0
         peak_omega = 0.0
@@ -285,12 +354,13 @@ def _fly_batch(  # noqa: PLR0917 (numba calls are positional; one loop)
             noise_alpha = sensor_noise(seed, k, 1) if alpha_sigma != 0.0 else 0.0
             measured_omega = omega + omega_bias + omega_sigma * noise_omega
             measured_alpha = alpha + alpha_bias + alpha_sigma * noise_alpha
-            u, clipped, hold = _decide(
+            u, clipped, hold, xi_next = _decide(
                 measured_omega,
                 measured_alpha,
                 mach,
                 q_pa,
                 mode,
+                configuration,
                 gains,
                 trim_mach,
                 trim_q,
@@ -299,12 +369,20 @@ def _fly_batch(  # noqa: PLR0917 (numba calls are positional; one loop)
                 u_limit,
                 limits,
                 last_good,
+                integrator,
+                flown_mode,
+                flown_configuration,
+                p_integral,
+                integrator_period_s,
             )
             if hold:
                 holds += 1
                 saturated += 1  # a hold is a command outside the law's authority
             else:
                 last_good = u
+                integrator = xi_next
+                flown_mode = mode
+                flown_configuration = configuration
                 saturated += clipped
             code, value = plant.advance_state(linear, x, t_k, u, substeps, run)
             if code != plant.OK:
@@ -366,6 +444,8 @@ _ARGUMENTS: Final = (
     "sensor",
     "seeds",
     "gains",
+    "p_integral",
+    "integrator_period_s",
     "trim_mach",
     "trim_q",
     "trim_x0",

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 import numpy.typing as npt
@@ -60,16 +60,22 @@ class BatchLaw:
     """The supervisor every run of a batch flies (one design, nominal operating points).
 
     Attributes:
-        gains: K_1 and K_2 as rows (2 x 2: omega_z and alpha gain per mode).
+        gains: K_1 and K_2 as rows (2 x n: omega_z and alpha gain per mode, and the integral's
+            for a design with integral action, n = 3).
         points: the operating points the controller flies about.
         u_limit_rad: saturation of the absolute command [rad].
         limits: the watchdog's limits (range checks; a batch has no clock).
+        p_integral_row: the integral's row of P (SwitchingStateFeedback.p_integral_row; zeros
+            without an integrator).
+        integrator_period_s: T of the integrator [s] (nan without one).
     """
 
     gains: FloatArray
     points: OperatingPoints
     u_limit_rad: float
     limits: WatchdogLimits
+    p_integral_row: FloatArray = field(default_factory=lambda: np.zeros(3))
+    integrator_period_s: float = math.nan
 
 
 def covers(simulation: Simulation) -> bool:
@@ -213,6 +219,8 @@ def fly_simulations(
         ).reshape(n, 4),
         seeds=np.array([run.noise_seed for run in runs], dtype=np.int64),
         gains=np.ascontiguousarray(law.gains, dtype=np.float64),
+        p_integral=np.ascontiguousarray(law.p_integral_row, dtype=np.float64),
+        integrator_period_s=float(law.integrator_period_s),
         trim_mach=np.ascontiguousarray(points.mach_grid, dtype=np.float64),
         trim_q=np.ascontiguousarray(points.dynamic_pressure_grid_pa, dtype=np.float64),
         trim_x0=np.ascontiguousarray(points.x0, dtype=np.float64),

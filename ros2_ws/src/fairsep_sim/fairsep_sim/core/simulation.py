@@ -584,9 +584,10 @@ def simulate_closed_loop(
 
     Per step, as the controller node is fed: the step's separation events go to
     ``supervisor.on_separation_phase`` first, then the state x = [omega_z, alpha] to
-    ``supervisor.decide`` (step counter, time stamp, no clock), whose delta_e is the command:
-    u = sat(u0_j + K_j (x - x0_j)), j = 1 before the trigger phase and 2 from it on, with
-    (x0_j, u0_j) at the state's Mach number and dynamic pressure when a trim schedule is flown.
+    ``supervisor.decide`` (step counter, time stamp, no clock, the state's configuration), whose
+    delta_e is the command: u = sat(u0_c + K_j z), z = [x - x0_c, xi], j = 1 before the trigger
+    phase and 2 from it on, (x0_c, u0_c) the point of the airframe's configuration c, at the
+    state's Mach number and dynamic pressure when a trim schedule is flown.
 
     Args:
         scenario: the scenario.
@@ -618,6 +619,7 @@ def simulate_closed_loop(
             output.t_s,
             mach=state.mach,
             dynamic_pressure_pa=state.dynamic_pressure_pa,
+            configuration=state.configuration,
         ).delta_e_rad
 
     return simulation.run(controller)
