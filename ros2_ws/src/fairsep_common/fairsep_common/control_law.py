@@ -219,9 +219,8 @@ def reset_integrator(  # noqa: PLR0917 (numba calls are positional)
         return integrator_before
     d_omega = omega_z_rad_s - x0_omega_z_rad_s
     d_alpha = alpha_rad - x0_alpha_rad
-    bumpless = (u_target_rad - u0_rad - (gain_row[0] * d_omega + gain_row[1] * d_alpha)) / gain_row[
-        2
-    ]
+    proportional: float = gain_row[0] * d_omega + gain_row[1] * d_alpha
+    bumpless: float = (u_target_rad - u0_rad - proportional) / gain_row[2]
     low, high = lyapunov_interval(integrator_before, d_omega, d_alpha, p_integral_row)
     return min(max(bumpless, low), high)
 

@@ -129,7 +129,7 @@ class SwitchingStateFeedback:
         #: T of the integrator [s] (nan: no integrator).
         self.integrator_period_s = float("nan")
         #: The integral's row of P, [P_xi,omega, P_xi,alpha, P_xixi] (zeros: no integrator).
-        self.p_integral_row: FloatArray = np.zeros(3)
+        self.p_integral_row = np.zeros(3)
 
     @property
     def has_integrator(self) -> bool:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from typing import Any
 
 import numpy as np
 import pytest
@@ -88,10 +89,32 @@ def test_gain_is_k_j_read_only() -> None:
         law.gain(3)
 
 
-def _two_state(*arguments: object) -> tuple[float, float]:
+def _two_state(  # noqa: PLR0917 (the law's arguments)
+    omega: float,
+    alpha: float,
+    x0_omega: float,
+    x0_alpha: float,
+    u0: float,
+    gain: Any,
+    limit: float,
+    fault: int,
+    last_good: float,
+) -> tuple[float, float]:
     """(u, u_unsat) of control_law.decide for a two-state design (no integrator, no transfer)."""
-    u, u_unsat, xi, xi_next = control_law.decide(  # type: ignore[arg-type]
-        *arguments, 0.0, math.nan, (0.0, 0.0, 1.0), 1e-3
+    u, u_unsat, xi, xi_next = control_law.decide(
+        omega,
+        alpha,
+        x0_omega,
+        x0_alpha,
+        u0,
+        gain,
+        limit,
+        fault,
+        last_good,
+        0.0,
+        math.nan,
+        (0.0, 0.0, 1.0),
+        1e-3,
     )
     assert xi == xi_next == 0.0
     return u, u_unsat

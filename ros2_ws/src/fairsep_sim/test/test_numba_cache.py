@@ -7,6 +7,7 @@ import subprocess
 import sys
 import textwrap
 from pathlib import Path
+from typing import Any, cast
 
 import pytest
 
@@ -62,7 +63,8 @@ def test_the_batch_kernel_is_keyed_on_the_law_and_the_plant() -> None:
     from fairsep_common import control_law  # noqa: PLC0415
     from fairsep_sim.core import compiled_plant  # noqa: PLC0415
 
-    locator = FunctionCache(batch_kernel._fly_batch.py_func)._impl.locator
+    py_func = cast(Any, batch_kernel._fly_batch).py_func
+    locator = FunctionCache(py_func)._impl.locator  # type: ignore[no-untyped-call]
     stamp = locator.get_source_stamp()
     assert type(locator).__name__.startswith("SourceKeyed")
     sources = [control_law.__file__, compiled_plant.__file__]

@@ -49,7 +49,7 @@ def key_cache_on(module_file: str | os.PathLike[str], sources: Sequence[Any]) ->
     )
 
     def keyed(base: Any) -> Any:
-        class Keyed(base):  # type: ignore[misc, valid-type]
+        class Keyed(base):  # type: ignore[misc]
             """numba's locator of ``base`` for ``target``, with the sources in its stamp."""
 
             @classmethod
