@@ -30,8 +30,8 @@ from fairsep_msgs.msg import (
     VehicleState,
 )
 
-#: The hot path's types, their parts, and one with strings after other fields.
-TYPES = (VehicleState, ElevatorCommand, Clock, SeparationEvent, Header, Time, ControllerStatus)
+#: The hot path's types and their parts.
+TYPES = (VehicleState, ElevatorCommand, Clock, SeparationEvent, Header, Time)
 
 _INTEGERS = {
     "B": (0, 2**8 - 1),
@@ -151,7 +151,11 @@ def test_a_state_is_the_118_bytes_rclpy_writes_with_zeroed_padding() -> None:
 
 @pytest.mark.parametrize(
     ("message_type", "field"),
-    [(AeroDisturbance, "uncertainty_factor"), (GainSet, "mode_names")],
+    [
+        (AeroDisturbance, "uncertainty_factor"),
+        (GainSet, "mode_names"),
+        (ControllerStatus, "integrator_state"),
+    ],
 )
 def test_types_without_a_fixed_layout_are_refused_naming_the_field(
     message_type: Any, field: str
