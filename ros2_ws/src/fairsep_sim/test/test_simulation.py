@@ -140,6 +140,19 @@ def _node_supervisor(
     )
 
 
+class _ModePointSupervisor(SwitchingSupervisor):
+    """The supervisor told no configuration: it flies the point of its gain mode."""
+
+    @classmethod
+    def of(cls, supervisor: SwitchingSupervisor) -> _ModePointSupervisor:
+        supervisor.__class__ = cls
+        return supervisor  # type: ignore[return-value]
+
+    def decide(self, *arguments: Any, **options: Any) -> Any:
+        options.pop("configuration", None)
+        return super().decide(*arguments, **options)
+
+
 def test_closed_loop_flies_the_node_supervisor_with_trim_and_saturation() -> None:
     design = _design(((-4.0, 30.0), (-1.0, 12.0)))  # saturates after the separation
     scenario = load_scenario("separation-nonlinear")
@@ -161,6 +174,7 @@ def test_closed_loop_flies_the_node_supervisor_with_trim_and_saturation() -> Non
                 output.t_s,
                 mach=output.state.mach,
                 dynamic_pressure_pa=output.state.dynamic_pressure_pa,
+                configuration=output.state.configuration,
             )
         )
         return decisions[-1].delta_e_rad
@@ -168,11 +182,20 @@ def test_closed_loop_flies_the_node_supervisor_with_trim_and_saturation() -> Non
     flown = sim.run(node)
     np.testing.assert_array_equal(result.delta_e_command_rad, flown.delta_e_command_rad)
     np.testing.assert_array_equal(result.omega_z_rad_s, flown.omega_z_rad_s)
-    # Trim flown about, switched with the gains at BOLT_FIRED (t0), and saturation applied. The
-    # scenario flies its trim schedule: at the initial condition it is the trim to 1e-15 rad.
+    # Gains switched at BOLT_FIRED (t0), the trim of the airframe's configuration flown about
+    # (it changes at t2), and saturation applied. The scenario flies its trim schedule: at the
+    # initial condition it is the trim to 1e-15 rad.
     assert supervisor.scheduled
     k0 = int(np.argmax(result.t_s >= 0.2))
     assert [d.mode for d in decisions[k0 - 1 : k0 + 1]] == [1, 2]
+    assert result.configuration[k0] == 1 and result.configuration[-1] == 2
+    blind = simulate_closed_loop(  # the mode's point instead: the early trim switch at t0
+        scenario,
+        _ModePointSupervisor.of(_node_supervisor(design, Simulation(scenario, **options))),
+        **options,
+    )
+    np.testing.assert_array_equal(blind.delta_e_command_rad[:k0], result.delta_e_command_rad[:k0])
+    assert blind.delta_e_command_rad[k0] != result.delta_e_command_rad[k0]
     assert result.delta_e_command_rad[0] == pytest.approx(
         sim.operating_points[0].delta_e_rad, abs=1e-13
     )
