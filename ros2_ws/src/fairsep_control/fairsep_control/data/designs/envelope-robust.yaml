@@ -1,6 +1,6 @@
 # Envelope-robust switched design with integral action (docs/synthesis.md, "Envelope-robust
 # design"): certified over every vertex (and the seeded interior points) of the example
-# campaign's airframe envelope. Not yet the default: the law does not fly the integrator.
+# campaign's airframe envelope. Not the default design (default.yaml); flown by name.
 # SI units and radians. Checked certified by test/test_envelope_design.py.
 name: envelope-robust
 formulation: envelope-robust
