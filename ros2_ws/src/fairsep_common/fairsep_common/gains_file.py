@@ -135,8 +135,7 @@ def write_gains_yaml(
     target = Path(path)
     header = (
         f"# fairsep gain set {design.id}: theorem {design.theorem}, plant {design.plant}.\n"
-        "# ROS 2 parameter file of the controller node; u = u0_c + K_j z, z = [x - x0_c(, xi)],"
-        " matrices row-major.\n"
+        "# ROS 2 parameter file of the controller node; u = K_j x, matrices row-major.\n"
     )
     text = header + yaml.safe_dump(document, sort_keys=False, default_flow_style=None, width=100)
     try:
