@@ -6,6 +6,7 @@ import math
 import signal
 import subprocess
 import sys
+from functools import partial
 from pathlib import Path
 from typing import Any
 
@@ -436,3 +437,66 @@ def test_scenario_refuses_gains_made_for_another_plant(tmp_path: Path) -> None:
     assert result.returncode == 2
     assert "made for paper-3.2" in result.stderr and "--design paper-3.1" in result.stderr
     assert not any(tmp_path.iterdir())  # nothing was started
+
+
+#: The envelope-robust design with integral action (fairsep_montecarlo's test data).
+ROBUST_GAINS = (
+    Path(__file__).resolve().parents[2]
+    / "ros2_ws/src/fairsep_montecarlo/test/data/gains_envelope_robust.yaml"
+)
+
+
+def _at_least(received: list[Any], count: int) -> bool:
+    return len(received) >= count
+
+
+def test_the_controller_flies_the_integrator_as_the_supervisor_does(ros: RosTestEnv) -> None:
+    from fairsep_common.feedback import SwitchingStateFeedback  # noqa: PLC0415
+    from fairsep_common.gains_file import load_gains_yaml  # noqa: PLC0415
+    from fairsep_common.supervisor import SwitchingSupervisor  # noqa: PLC0415
+
+    x_trim, u_trim = [0.0, 0.06, 0.0, 0.03], [-0.05, -0.004]
+    _controller, probe, statuses, commands, state_pub = _controller_and_probe(
+        ros,
+        ROBUST_GAINS,
+        Parameter("x_trim", value=x_trim),
+        Parameter("u_trim_rad", value=u_trim),
+        Parameter("status_period_steps", value=1),
+    )
+    gain_sets: list[GainSet] = []
+    probe.create_subscription(GainSet, GAIN_SET_TOPIC, gain_sets.append, latched_qos())
+    ros.spin_until(lambda: bool(gain_sets), what="the latched GainSet")
+    gain_set = gain_sets[-1]
+    assert gain_set.n_states == 3 and gain_set.integrator_state == "alpha_integral"
+    assert gain_set.integrator_period == 1e-3 and gain_set.integrator_rule
+    assert gain_set.has_lmi_region and gain_set.region_decay == 1.0
+    assert gain_set.envelope_id == "example" and len(gain_set.envelope_sha256) == 64
+    # the same states through the supervisor the replay's controller would build
+    design = load_gains_yaml(ROBUST_GAINS)
+    offline = SwitchingSupervisor(
+        law=SwitchingStateFeedback(design, None),
+        x_trim=np.reshape(x_trim, (2, 2)),
+        u_trim_rad=np.array(u_trim),
+        u_limit_rad=math.radians(20.0),
+    )
+    ros.wait_for_publisher_match(state_pub)
+    expected = []
+    for step in range(1, 31):
+        configuration = 1 if step <= 20 else 2  # the airframe changes; the gains do not
+        state = VehicleState(step=step, omega_z=0.01, alpha=0.07, configuration=configuration)
+        state.separation_phase = 0 if configuration == 1 else SeparationEvent.CLEAR_OF_BODY
+        if configuration == 2:
+            offline.on_separation_phase(SeparationEvent.CLEAR_OF_BODY)
+        expected.append(
+            offline.decide(np.array([0.01, 0.07]), step, 0.0, configuration=configuration)
+        )
+        state_pub.publish(state)
+        ros.spin_until(partial(_at_least, commands, step), what=f"the command of step {step}")
+    ros.spin_until(lambda: len(statuses) >= 30, what="a status per state")
+    by_step = [s for s in statuses if len(s.integrator_state) == 1]
+    assert len(by_step) == 30
+    assert [c.delta_e for c in commands] == [d.delta_e_rad for d in expected]
+    assert [s.integrator_state[0] for s in by_step] == [d.integrator_state[0] for d in expected]
+    assert [s.lyapunov_value for s in by_step] == [d.lyapunov_value for d in expected]
+    assert by_step[0].integrator_state[0] == 0.0
+    assert by_step[19].integrator_state[0] == pytest.approx(19 * 1e-3 * (0.07 - 0.06))
