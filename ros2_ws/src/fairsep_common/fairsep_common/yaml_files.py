@@ -40,13 +40,16 @@ MAX_PARAMS_FILE_BYTES = 256 * 1024
 #: Most list items a params file may hold, judged on its raw text (item separators counted)
 #: before any parser runs: rcl's own parser would otherwise take minutes over a K of 10^6.
 MAX_PARAMS_FILE_ITEMS = 20_000
+#: libyaml's parser when PyYAML was built with it (the same nodes and safe construction, about 4x
+#: faster on the envelope files' ~50,000 nodes), else the pure-Python one.
+_SAFE_LOADER: Any = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 
 
 def parse_yaml(text: str, where: str, error_type: type[FairsepError]) -> Any:
     """``yaml.safe_load(text)`` of a bounded document, raising ``error_type`` (naming ``where``)
     on any failure (:func:`~fairsep_common.bounded.check_yaml_tree` before construction)."""
     try:
-        loader = yaml.SafeLoader(text)
+        loader = _SAFE_LOADER(text)
         try:
             node = loader.get_single_node()
             check_yaml_tree(node, where, error_type)
