@@ -105,6 +105,74 @@ def _x0_points(request: EnvelopeDesignRequest, n_full: int) -> list[FloatArray]:
     return points
 
 
+def _vertex_lmis(
+    A: FloatArray,
+    B: FloatArray,
+    W: FloatArray,
+    Z_own: FloatArray,
+    Z_other: list[FloatArray],
+    *,
+    decay: float,
+    theta_rad: float,
+    beta: float | None,
+) -> list[FloatArray]:
+    """The vertex LMIs of the module docstring for numeric (W, Z), batched over vertices.
+
+    A: v x n x n, B: v x n x m, W: n x n, Z_own (the vertex's configuration) and each of
+    Z_other (the other configurations, for the mismatched pairs): m x n. Returns the decay
+    (v x n x n), sector (v x 2n x 2n) and mismatch (v x n x n each) matrices, each <= 0.
+    """
+    eps = MARGIN
+    s, c = math.sin(theta_rad), math.cos(theta_rad)
+    M = A @ W + B @ Z_own
+    Mt = np.swapaxes(M, 1, 2)
+    out = [M + Mt + (2.0 * decay + eps) * W]
+    upper = np.concatenate([s * (M + Mt) + eps * W, c * (M - Mt)], axis=2)
+    lower = np.concatenate([c * (Mt - M), s * (M + Mt) + eps * W], axis=2)
+    out.append(np.concatenate([upper, lower], axis=1))
+    if beta is not None:
+        for Z_k in Z_other:
+            M_mis = A @ W + B @ Z_k
+            out.append(M_mis + np.swapaxes(M_mis, 1, 2) + (eps - beta) * W)
+    return out
+
+
+def _vertex_lmi_coefficients(
+    A: FloatArray,
+    B: FloatArray,
+    mode: int,
+    n_modes: int,
+    *,
+    decay: float,
+    theta_rad: float,
+    beta: float | None,
+) -> list[FloatArray]:
+    """Per LMI kind, the v x (k k) x (n n + n_modes m n) coefficients of y (W, Z_1, ...).
+
+    The LMIs are linear and homogeneous in (W, Z), so column i is the map at the i-th unit
+    vector of y (W's entries row-major, then each Z_j's), flattened row-major.
+    """
+    n, m = A.shape[1], B.shape[2]
+    n_y = n * n + n_modes * m * n
+    columns: list[list[FloatArray]] = []
+    for i in range(n_y):
+        unit = np.zeros(n_y)
+        unit[i] = 1.0
+        W = unit[: n * n].reshape(n, n)
+        Zs = [
+            unit[n * n + j * m * n : n * n + (j + 1) * m * n].reshape(m, n) for j in range(n_modes)
+        ]
+        others = [Zs[k] for k in range(n_modes) if k != mode]
+        columns.append(
+            _vertex_lmis(A, B, W, Zs[mode], others, decay=decay, theta_rad=theta_rad, beta=beta)
+        )
+    kinds = len(columns[0])
+    return [
+        np.stack([columns[i][kind].reshape(len(A), -1) for i in range(n_y)], axis=2)
+        for kind in range(kinds)
+    ]
+
+
 def synthesize_envelope(request: EnvelopeDesignRequest) -> EnvelopeDesign:
     """Solve the envelope-robust LMIs (module docstring), certify, return the design.
 
@@ -124,27 +192,33 @@ def synthesize_envelope(request: EnvelopeDesignRequest) -> EnvelopeDesign:
     state_order = envelope.state_order + ((INTEGRAL_STATE,) if request.integral_action else ())
     W = cp.Variable((n_full, n_full), symmetric=True, name="W")
     Z = [cp.Variable((m, n_full), name=f"Z{j}") for j in range(len(envelope.modes))]
-    eps = MARGIN
-    s, c = math.sin(region.theta_rad), math.cos(region.theta_rad)
-    zeros = np.zeros((n_full, n_full))
-    W_pair = _cp.bmat([[W, zeros], [zeros, W]])
     beta = (
         None
         if request.mismatch_window_s is None
         else math.log(MISMATCH_WINDOW_FACTOR) / request.mismatch_window_s
     )
-    constraints: list[Any] = []
+    # The vertex LMIs are linear in y = (W, Z_1, Z_2, ...) entry by entry, y a variable tied to
+    # W and Z_j by equalities: each LMI is one coefficient matrix times y (exact: the map
+    # evaluated on the unit basis), a few nodes for cvxpy to compile instead of a product tree.
+    n_y = n_full * n_full + len(Z) * m * n_full
+    y = cp.Variable(n_y, name="y")
+    constraints: list[Any] = [_cp.reshape(y[: n_full * n_full], (n_full, n_full), order="C") == W]
+    for j, z in enumerate(Z):
+        start = n_full * n_full + j * m * n_full
+        constraints.append(_cp.reshape(y[start : start + m * n_full], (m, n_full), order="C") == z)
     for j, (A_set, B_set) in enumerate(stacks):
-        for A, B in zip(A_set, B_set, strict=True):
-            M = A @ W + B @ Z[j]
-            constraints.append(symmetric(M + M.T + 2.0 * request.decay * W + eps * W) << 0)
-            sector = _cp.bmat([[s * (M + M.T), c * (M - M.T)], [c * (M.T - M), s * (M + M.T)]])
-            constraints.append(symmetric(sector + eps * W_pair) << 0)
-            if beta is not None:
-                for k in range(len(stacks)):
-                    if k != j:
-                        M_mis = A @ W + B @ Z[k]
-                        constraints.append(symmetric(M_mis + M_mis.T - beta * W + eps * W) << 0)
+        for coefficients in _vertex_lmi_coefficients(
+            A_set,
+            B_set,
+            j,
+            len(stacks),
+            decay=request.decay,
+            theta_rad=region.theta_rad,
+            beta=beta,
+        ):
+            size = math.isqrt(coefficients.shape[1])
+            for row in coefficients:
+                constraints.append(symmetric(_cp.reshape(row @ y, (size, size), order="C")) << 0)
     x0 = _x0_points(request, n_full)
     if request.u_max is not None:
         scale = max(float(point @ point) for point in x0)
