@@ -47,11 +47,27 @@ def _with(path: tuple[str, ...], value: Any) -> dict[str, Any]:
 
 
 def test_the_shipped_campaigns_load_and_the_example_is_large_enough() -> None:
-    assert {"example", "switching-stress"} <= set(campaign_names())
+    assert {"example", "envelope-3000", "switching-stress"} <= set(campaign_names())
     example = load_campaign("example")
     assert example.mode == "dispersion" and example.case.model == "nonlinear"
     assert example.runs >= 1000
     assert len(example.dispersions) >= 10 and example.requirements
+    envelope = load_campaign("envelope-3000")
+    assert envelope.runs == 3000 and envelope.master_seed == example.master_seed
+    assert envelope.requirements == example.requirements
+    # the example's dispersions unchanged, plus the with-fairing CG, mass and inertia, the pitch
+    # damping of both configurations and the sensor noise
+    ours = {d.parameter: d for d in envelope.dispersions}
+    assert all(ours[d.parameter] == d for d in example.dispersions)
+    assert ours.keys() - {d.parameter for d in example.dispersions} == {
+        "cg.with_fairing.shift_m",
+        "mass.with_fairing.mass_factor",
+        "inertia.with_fairing.inertia_zz_factor",
+        "aero.with_fairing.cm_damping_factor",
+        "aero.without_fairing.cm_damping_factor",
+        "sensor.omega_z.noise_rad_s",
+        "sensor.alpha.noise_rad",
+    }
     stress = load_campaign("switching-stress")
     assert stress.mode == "switching_stress" and stress.switching is not None
 

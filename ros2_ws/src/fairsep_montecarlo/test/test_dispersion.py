@@ -152,6 +152,20 @@ def test_dispersions_change_the_physics() -> None:
     assert noisy["peak_omega_z_rad_s"] != nominal["peak_omega_z_rad_s"]
     again = fly_one(case, {**SHORT, "sensor.omega_z.noise_rad_s": 0.01, "sensor.noise_seed": 5})
     assert again == noisy
+    # the envelope-3000 campaign's further dispersions each reach the plant or the sensor
+    for name, value in (
+        ("aero.with_fairing.cm_damping_factor", 0.7),
+        ("aero.without_fairing.cm_damping_factor", 0.7),
+        ("cg.with_fairing.shift_m", 0.03),
+        ("mass.with_fairing.mass_factor", 1.03),
+        ("inertia.with_fairing.inertia_zz_factor", 1.05),
+    ):
+        moved = fly_one(case, {**SHORT, name: value})
+        assert moved["peak_omega_z_rad_s"] != nominal["peak_omega_z_rad_s"], name
+    weak = fly_one(case, {**SHORT, "aero.without_fairing.cm_damping_factor": 0.7})
+    assert weak["peak_omega_z_rad_s"] > nominal["peak_omega_z_rad_s"]  # less damping, larger peak
+    alpha_noise = fly_one(case, {**SHORT, "sensor.alpha.noise_rad": 1e-3, "sensor.noise_seed": 5})
+    assert alpha_noise["peak_omega_z_rad_s"] != nominal["peak_omega_z_rad_s"]
 
 
 def test_a_failing_run_is_reported_and_the_others_fly() -> None:
@@ -252,6 +266,11 @@ def _dispersed_values(scenario: str, n: int) -> dict[str, np.ndarray]:
     else:
         values["aero.without_fairing.cm_alpha_factor"] = rng.uniform(0.8, 1.2, n)
         values["cg.with_fairing.shift_m"] = rng.uniform(-0.02, 0.02, n)
+        # the envelope-3000 campaign's further airframe and sensor dispersions
+        values["aero.with_fairing.cm_damping_factor"] = rng.uniform(0.7, 1.3, n)
+        values["aero.without_fairing.cm_damping_factor"] = rng.uniform(0.7, 1.3, n)
+        values["inertia.with_fairing.inertia_zz_factor"] = rng.uniform(0.95, 1.05, n)
+        values["sensor.alpha.noise_rad"] = rng.uniform(0.0, 1e-3, n)
     return values
 
 
