@@ -46,12 +46,13 @@ def robust() -> EnvelopeDesign:
 
 
 def test_shipped_envelope_holds_vertices_and_interior_points() -> None:
-    envelope = load_envelope("example")
+    envelope = load_envelope("envelope-3000")
     assert envelope.mode_names == ("with_fairing", "without_fairing")
     assert envelope.state_order == ("omega_z", "alpha")
     counts = {mode.name: len(mode.vertex_a) for mode in envelope.modes}
-    # with_fairing: cm_alpha, Mach, altitude; without_fairing: 5 vehicle parameters + the two.
-    assert counts == {"with_fairing": 8, "without_fairing": 128}
+    # with_fairing: CG, mass, inertia, cm_alpha, pitch damping, Mach, altitude; without_fairing
+    # also cm_delta.
+    assert counts == {"with_fairing": 128, "without_fairing": 256}
     for mode in envelope.modes:
         assert len(mode.interior_a) >= 1000
         low = np.array([envelope.box[name][0] for name in mode.parameters])
@@ -145,7 +146,7 @@ def test_vertex_recheck_fails_for_a_gain_certified_on_the_nominal_plant_only() -
     nominal = synthesize_request(default_design_request())
     assert nominal.status == "certified"  # certified for its own (paper-3.2) plant
     assert nominal.P is not None and nominal.W is not None
-    envelope = load_envelope("example")
+    envelope = load_envelope("envelope-3000")
     # Its own certified decay and the loosest sector: the envelope, not the region, fails it.
     region = Region(0.5 * nominal.decay_rate, 89.0)
     certificate = certify_envelope(

@@ -1,8 +1,9 @@
 """The airframe envelope of a campaign, and the envelope-robust gain on the nonlinear model.
 
-The shipped vertex file (fairsep_control data/envelopes/example.yaml) is what the builder
-writes for the example campaign; the fairing-less vehicle under the robust gain stays stable
-far beyond the campaign's CG range, where the nominal-plant default design does not.
+The shipped vertex file (fairsep_control data/envelopes/envelope-3000.yaml) is what the builder
+writes for the envelope-3000 campaign, whose airframe box contains the example campaign's; the
+fairing-less vehicle under the robust gain stays stable far beyond the campaigns' CG range,
+where the nominal-plant default design does not.
 """
 
 from __future__ import annotations
@@ -19,10 +20,11 @@ from fairsep_control.core.envelope_synthesis import synthesize_envelope
 from fairsep_control.core.requests import EnvelopeDesignRequest, load_named_request
 from fairsep_control.core.synthesis import default_design_request, synthesize_request
 from fairsep_montecarlo.campaign import load_campaign
+from fairsep_montecarlo.dispersion_parameters import PARAMETERS
 from fairsep_montecarlo.envelope import airframe_box, build_envelope, linearise_dispersed, main
 from fairsep_sim.core.vehicle import load_vehicle
 
-#: Twice the example campaign's +-3 cm fairing-less CG range, aft.
+#: Twice the campaigns' +-3 cm fairing-less CG range, aft.
 AFT_CG_M = 0.06
 CORNERS = tuple(itertools.product((5.4, 5.8), (20000.0, 22000.0)))
 
@@ -36,17 +38,38 @@ def test_airframe_box_of_the_example_campaign() -> None:
     assert len(box) == 8
 
 
+def test_envelope_campaign_box_contains_the_example_campaigns() -> None:
+    example = airframe_box(load_campaign("example"))
+    envelope = airframe_box(load_campaign("envelope-3000"))
+    for name, (low, high) in example.items():
+        assert envelope[name][0] <= low and high <= envelope[name][1], name
+    # what the example leaves nominal (a factor 1, a shift 0) is inside the wider box too
+    for name in envelope.keys() - example.keys():
+        nominal = float(PARAMETERS[name].nominal)
+        assert envelope[name][0] <= nominal <= envelope[name][1], name
+    added = {
+        "cg.with_fairing.shift_m",
+        "mass.with_fairing.mass_factor",
+        "inertia.with_fairing.inertia_zz_factor",
+        "aero.with_fairing.cm_damping_factor",
+        "aero.without_fairing.cm_damping_factor",
+    }
+    assert envelope.keys() - example.keys() == added
+
+
 def test_shipped_vertex_file_is_what_the_builder_writes(tmp_path: Path) -> None:
-    out = tmp_path / "example.yaml"
-    assert main(["--campaign", "example", "--interior-samples", "1000", "--out", str(out)]) == 0
+    out = tmp_path / "envelope-3000.yaml"
+    arguments = ["--campaign", "envelope-3000", "--interior-samples", "1000", "--out", str(out)]
+    assert main(arguments) == 0
     written = yaml.safe_load(out.read_text(encoding="utf-8"))
-    shipped = load_envelope("example")
+    shipped = load_envelope("envelope-3000")
     rebuilt = load_envelope(str(out))
     assert written["box"] == {key: list(value) for key, value in shipped.box.items()}
     for ours, theirs in zip(rebuilt.modes, shipped.modes, strict=True):
         np.testing.assert_allclose(ours.vertex_a, theirs.vertex_a, rtol=1e-10, atol=1e-12)
         np.testing.assert_allclose(ours.vertex_b, theirs.vertex_b, rtol=1e-10, atol=1e-12)
         np.testing.assert_allclose(ours.interior_a, theirs.interior_a, rtol=1e-10, atol=1e-12)
+        np.testing.assert_allclose(ours.interior_b, theirs.interior_b, rtol=1e-10, atol=1e-12)
 
 
 def test_each_vertex_is_linearised_at_its_own_trim() -> None:

@@ -4,10 +4,11 @@
 name: envelope-robust-proportional
 formulation: envelope-robust
 description: >-
-  envelope-robust without the integrator: common W over the example campaign's 136 vertex
-  linearisations, Re < -0.8 1/s and a 60 deg damping sector (zeta >= 0.5), both mismatched
-  directions certified for 0.15 s, |u| <= 0.30 rad from the separation envelope, smallest gains.
-envelope: example
+  envelope-robust without the integrator, certified over envelope envelope-3000: common W over
+  the envelope-3000 campaign's 384 vertex linearisations (its box contains the example's),
+  Re < -0.8 1/s and a 60 deg damping sector (zeta >= 0.5), both mismatched directions certified
+  for 0.15 s, |u| <= 0.30 rad from the separation envelope, smallest gains.
+envelope: envelope-3000
 integral_action: false
 region: {decay: 0.8, sector_half_angle_deg: 60.0}
 mismatch_window_s: 0.15

@@ -1,16 +1,20 @@
 # Envelope-robust switched design with integral action (docs/synthesis.md, "Envelope-robust
-# design"): certified over every vertex (and the seeded interior points) of the example
-# campaign's airframe envelope. Not yet the default: the law does not fly the integrator.
+# design"): certified over every vertex (and the seeded interior points) of the envelope
+# envelope-3000, the airframe box of the envelope-3000 campaign, which contains the example
+# campaign's box (so the design covers both campaigns). Not yet the default: the law does not
+# fly the integrator.
 # SI units and radians. Checked certified by test/test_envelope_design.py.
 name: envelope-robust
 formulation: envelope-robust
 description: >-
-  Common W over all 136 vertex linearisations of both configurations (example campaign box:
-  fairing-less CG +-3 cm, mass, inertia, cm_alpha, cm_delta; with-fairing cm_alpha; Mach
-  5.4-5.8, 20-22 km), state [omega_z, alpha, alpha_integral], LMI region Re < -1 1/s and a 45 deg
-  damping sector, both mismatched directions certified for 0.15 s, elevator kept below
-  0.30 rad from the separation envelope, smallest gains.
-envelope: example
+  Certified over envelope envelope-3000: common W over all 384 vertex linearisations of both
+  configurations (the envelope-3000 campaign's box, containing the example campaign's: CG +-3 cm,
+  mass x0.97-1.03, inertia x0.95-1.05, cm_alpha x0.85-1.15 and pitch damping x0.7-1.3 of each
+  configuration, fairing-less cm_delta x0.85-1.15; Mach 5.4-5.8, 20-22 km), state [omega_z,
+  alpha, alpha_integral], LMI region Re < -1 1/s and a 45 deg damping sector, both mismatched
+  directions certified for 0.15 s, elevator kept below 0.30 rad from the separation envelope,
+  smallest gains.
+envelope: envelope-3000
 integral_action: true
 region: {decay: 1.0, sector_half_angle_deg: 45.0}
 mismatch_window_s: 0.15
