@@ -17,8 +17,8 @@ range and the control period, which the loop margins use.
 
 Run::
 
-    python -m fairsep_montecarlo.envelope --campaign example \\
-        --out ros2_ws/src/fairsep_control/fairsep_control/data/envelopes/example.yaml
+    python -m fairsep_montecarlo.envelope --campaign envelope-3000 \\
+        --out ros2_ws/src/fairsep_control/fairsep_control/data/envelopes/envelope-3000.yaml
 
 A box may also be given directly (``--box NAME LOW HIGH``, repeatable; with ``--scenario``),
 for a design request that has no campaign.

@@ -79,7 +79,7 @@ class EnvelopeDesignRequest:
 
         name: envelope-robust
         formulation: envelope-robust
-        envelope: example             # data/envelopes/<name>.yaml or a vertex file
+        envelope: envelope-3000       # data/envelopes/<name>.yaml or a vertex file
         integral_action: true         # augment with alpha_integral = int (alpha - alpha0) dt
         region: {decay: 1.0, sector_half_angle_deg: 45.0}   # Re < -decay [1/s], zeta >= cos
         mismatch_window_s: 0.15       # both mismatched directions certified for tau
