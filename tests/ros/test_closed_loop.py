@@ -470,7 +470,7 @@ def test_the_controller_flies_the_integrator_as_the_supervisor_does(ros: RosTest
     assert gain_set.n_states == 3 and gain_set.integrator_state == "alpha_integral"
     assert gain_set.integrator_period == 1e-3 and gain_set.integrator_rule
     assert gain_set.has_lmi_region and gain_set.region_decay == 1.0
-    assert gain_set.envelope_id == "example" and len(gain_set.envelope_sha256) == 64
+    assert gain_set.envelope_id == "envelope-3000" and len(gain_set.envelope_sha256) == 64
     # the same states through the supervisor the replay's controller would build
     design = load_gains_yaml(ROBUST_GAINS)
     offline = SwitchingSupervisor(

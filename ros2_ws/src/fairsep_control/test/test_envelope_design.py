@@ -254,7 +254,7 @@ def test_the_gains_file_carries_what_the_law_and_its_recheck_need(
     assert loaded.integrator == Integrator(INTEGRAL_STATE, robust.envelope.control_period_s)
     assert loaded.integrator.rule == INTEGRATOR_RULE
     assert loaded.lmi_region == LmiRegion(1.0, 45.0)
-    assert loaded.envelope == EnvelopeReference("example", robust.envelope.sha256)
+    assert loaded.envelope == EnvelopeReference("envelope-3000", robust.envelope.sha256)
     assert len(robust.envelope.sha256) == 64
     # the controller's source: the file, re-checked against the envelope with numpy alone
     flown, source = resolve_design({}, str(path), "default")
@@ -265,7 +265,7 @@ def test_the_gains_file_carries_what_the_law_and_its_recheck_need(
     assert fields["integrator_rule"] == INTEGRATOR_RULE
     assert fields["has_lmi_region"] and fields["region_decay"] == 1.0
     assert fields["region_sector_half_angle_deg"] == 45.0
-    assert fields["envelope_id"] == "example"
+    assert fields["envelope_id"] == "envelope-3000"
     assert fields["envelope_sha256"] == robust.envelope.sha256
 
 
@@ -293,7 +293,7 @@ def test_edited_integrator_region_or_envelope_fields_are_refused(
 
 def test_the_recheck_refuses_another_envelope_file(robust: EnvelopeDesign) -> None:
     other = dataclasses.replace(
-        robust.design, envelope=EnvelopeReference("example", "0" * 64), id=""
+        robust.design, envelope=EnvelopeReference("envelope-3000", "0" * 64), id=""
     )
     other = dataclasses.replace(other, id=design_id(other))
     with pytest.raises(DesignSourceError, match="vertex file changed"):
