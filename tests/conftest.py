@@ -16,10 +16,7 @@ from ros_harness import isolate_environment
 isolate_environment(os.environ)
 
 from fairsep_common.gains_file import write_gains_yaml  # noqa: E402
-from fairsep_control.core.synthesis import (  # noqa: E402
-    default_design_request,
-    synthesize_request,
-)
+from fairsep_control.core.design_source import synthesise_named_design  # noqa: E402
 from ros_harness import RosTestEnv, ros_test_env  # noqa: E402
 
 
@@ -36,7 +33,7 @@ def gains_file(tmp_path_factory: pytest.TempPathFactory) -> Path:
 
     Read-only for the tests that use it (a test that edits gains copies the file first).
     """
-    design = synthesize_request(default_design_request())
+    design = synthesise_named_design("default")
     assert design.status == "certified", design.message
     path = tmp_path_factory.mktemp("gains") / "default.yaml"
     write_gains_yaml(design, path)

@@ -45,11 +45,11 @@ BAND = 0.02
 def default_design() -> Design:
     """The project's certified default design (synthesised as the scenario runner does)."""
     from fairsep_control.core.synthesis import (  # noqa: PLC0415 - solver only here
-        default_design_request,
+        paper_disk_design_request,
         synthesize_request,
     )
 
-    design = synthesize_request(default_design_request())
+    design = synthesize_request(paper_disk_design_request())
     if design.status != "certified":
         raise SystemExit(f"trigger_study: default design is {design.status}")
     return design

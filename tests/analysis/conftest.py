@@ -25,7 +25,7 @@ from fairsep_common.ros.topics import (
     GAIN_SET_TOPIC,
     STATE_TOPIC,
 )
-from fairsep_control.core.synthesis import default_design_request, synthesize_request
+from fairsep_control.core.synthesis import paper_disk_design_request, synthesize_request
 from ros_harness import INSTALL_DIR, fly_scenario
 
 ANALYZE = INSTALL_DIR / "fairsep_analysis" / "lib" / "fairsep_analysis" / "analyze"
@@ -104,7 +104,7 @@ def rewrite_bag(
 @pytest.fixture(scope="module")
 def design() -> Design:
     """The default design, certified, with its mismatch rates (synthetic-bag tests)."""
-    result = synthesize_request(default_design_request())
+    result = synthesize_request(paper_disk_design_request())
     assert result.status == "certified" and result.mismatch is not None
     return result
 

@@ -21,7 +21,7 @@ import yaml
 from fairsep_common.design import Design, design_id
 from fairsep_common.exit_codes import EXIT_INVALID_INPUT
 from fairsep_common.gains_file import NODE_NAME, write_gains_yaml
-from fairsep_control.core.synthesis import default_design_request, synthesize_request
+from fairsep_control.core.synthesis import paper_disk_design_request, synthesize_request
 from inputs_harness import CONTROLLER, Verdict, run_until_verdict
 
 pytestmark = [pytest.mark.ros, pytest.mark.slow]
@@ -32,7 +32,7 @@ Edit = Callable[[dict[str, Any]], None]
 @pytest.fixture(scope="module")
 def design() -> Design:
     """The project's default design (certified)."""
-    result = synthesize_request(default_design_request())
+    result = synthesize_request(paper_disk_design_request())
     assert result.status == "certified", result.message
     return result
 

@@ -19,12 +19,12 @@ from fairsep_common.design import (
 )
 from fairsep_common.errors import DesignError
 from fairsep_control.core.design_source import DesignSourceError, recheck
-from fairsep_control.core.synthesis import default_design_request, synthesize_request
+from fairsep_control.core.synthesis import paper_disk_design_request, synthesize_request
 
 
 @pytest.fixture(scope="module")
 def design() -> Design:
-    result = synthesize_request(default_design_request())
+    result = synthesize_request(paper_disk_design_request())
     assert result.status == "certified", result.message
     return result
 

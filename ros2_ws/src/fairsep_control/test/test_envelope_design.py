@@ -43,7 +43,7 @@ from fairsep_control.core.requests import (
     load_design_request,
     load_named_request,
 )
-from fairsep_control.core.synthesis import default_design_request, synthesize_request
+from fairsep_control.core.synthesis import paper_disk_design_request, synthesize_request
 from fairsep_control.synthesize_cli import main
 
 WINDOW_S = 0.15
@@ -154,7 +154,7 @@ def test_gain_margins_are_where_the_sampled_loop_loses_stability(robust: Envelop
 
 
 def test_vertex_recheck_fails_for_a_gain_certified_on_the_nominal_plant_only() -> None:
-    nominal = synthesize_request(default_design_request())
+    nominal = synthesize_request(paper_disk_design_request())
     assert nominal.status == "certified"  # certified for its own (paper-3.2) plant
     assert nominal.P is not None and nominal.W is not None
     envelope = load_envelope("envelope-3000")

@@ -32,7 +32,7 @@ from fairsep_common.gains_file import (
 from fairsep_common.plant import SwitchedPlant, load_plant
 from fairsep_control.core.synthesis import (
     Disk,
-    default_design_request,
+    paper_disk_design_request,
     synthesize,
     synthesize_request,
 )
@@ -63,7 +63,7 @@ def numpy_growth_rate(plant: SwitchedPlant, i: int, j: int, P: Any, gains: Any) 
 
 @pytest.fixture(scope="module")
 def default_design() -> Design:
-    design = synthesize_request(default_design_request())
+    design = synthesize_request(paper_disk_design_request())
     assert design.status == "certified"
     return design
 

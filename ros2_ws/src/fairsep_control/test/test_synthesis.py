@@ -16,7 +16,7 @@ from fairsep_common.plant import SwitchedPlant, load_plant
 from fairsep_control.core.errors import SynthesisError
 from fairsep_control.core.synthesis import (
     Synthesizer,
-    default_design_request,
+    paper_disk_design_request,
     synthesize,
     synthesize_request,
 )
@@ -245,8 +245,8 @@ def test_warm_path_reuses_one_problem_for_sweeps_and_plants(random_plant: Random
         assert_properties(rescheduled, other)
 
 
-def test_default_design_is_certified() -> None:
-    request = default_design_request()
+def test_paper_disk_design_is_certified() -> None:
+    request = paper_disk_design_request()
     design = synthesize_request(request)
     plant = load_plant(request.plant)
     assert_properties(design, plant)

@@ -4,11 +4,11 @@ from __future__ import annotations
 
 from fairsep_common.design import design_id, flown_about
 from fairsep_common.trim_schedule import OperatingPoints, load_trim_schedule
-from fairsep_control.core.synthesis import default_design_request, synthesize_request
+from fairsep_control.core.synthesis import paper_disk_design_request, synthesize_request
 
 
 def test_the_design_id_covers_the_operating_points_it_is_flown_about() -> None:
-    design = synthesize_request(default_design_request())
+    design = synthesize_request(paper_disk_design_request())
     names = design.mode_names
     fixed = OperatingPoints.fixed([0.0, 0.06, 0.0, 0.03], [-0.05, -0.004], 2, mode_names=names)
     flown = flown_about(design, fixed, "test")

@@ -18,7 +18,7 @@ import yaml
 from fairsep_control.core.envelope import augment, load_envelope
 from fairsep_control.core.envelope_synthesis import synthesize_envelope
 from fairsep_control.core.requests import EnvelopeDesignRequest, load_named_request
-from fairsep_control.core.synthesis import default_design_request, synthesize_request
+from fairsep_control.core.synthesis import paper_disk_design_request, synthesize_request
 from fairsep_montecarlo.campaign import load_campaign
 from fairsep_montecarlo.dispersion_parameters import PARAMETERS
 from fairsep_montecarlo.envelope import airframe_box, build_envelope, linearise_dispersed, main
@@ -113,7 +113,7 @@ def test_fairingless_vehicle_stays_stable_to_six_cm_aft_cg(name: str) -> None:
 
 
 def test_nominal_plant_default_design_loses_the_aft_cg_vehicle() -> None:
-    K = synthesize_request(default_design_request()).gains["without_fairing"]
+    K = synthesize_request(paper_disk_design_request()).gains["without_fairing"]
     worst = max(_fairingless_loop(K, AFT_CG_M, mach, altitude) for mach, altitude in CORNERS)
     assert worst > 0.0
 

@@ -102,7 +102,7 @@ def test_calibrated_magnitudes_give_about_14_deg_s_with_the_default_design() -> 
     # The magnitudes in data/separation/paper-2.1.yaml are calibrated by
     # tools/calibrate_disturbance.py against the default design; this fails when they go stale.
     synthesis = pytest.importorskip("fairsep_control.core.synthesis")
-    design = synthesis.synthesize_request(synthesis.default_design_request())
+    design = synthesis.synthesize_request(synthesis.paper_disk_design_request())
     assert design.status == "certified"
     scenario = load_scenario("separation-nonlinear")
     # The controller node's supervisor: trim, saturation, trigger phase DEFAULT_TRIGGER_PHASE.

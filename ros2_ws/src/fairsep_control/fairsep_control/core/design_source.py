@@ -12,8 +12,14 @@ recomputed before flight). Nothing uncertified leaves this module.
 
 from __future__ import annotations
 
+import contextlib
+import hashlib
+import importlib.metadata
+import importlib.util
 import math
+import os
 from collections.abc import Mapping, Sequence
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -21,7 +27,12 @@ import numpy.typing as npt
 
 from fairsep_common.design import Design, Mismatch
 from fairsep_common.errors import FairsepError
-from fairsep_common.gains_file import PARAMETER_PREFIX, design_from_parameters, load_gains_yaml
+from fairsep_common.gains_file import (
+    PARAMETER_PREFIX,
+    design_from_parameters,
+    load_gains_yaml,
+    write_gains_yaml,
+)
 from fairsep_common.plant import SwitchedPlant, load_plant
 from fairsep_control.core.certificates import certify, mismatch_certificate
 from fairsep_control.core.envelope import INTEGRAL_STATE, load_envelope
@@ -30,7 +41,9 @@ from fairsep_control.core.errors import FairsepControlError
 from fairsep_control.core.requests import EnvelopeDesignRequest, load_named_request
 
 __all__ = [
+    "CACHE_ENV",
     "DesignSourceError",
+    "design_cache_dir",
     "flown_gains",
     "recheck",
     "resolve_design",
@@ -204,15 +217,79 @@ def _recheck_mismatch(design: Design, stored: Mismatch, recomputed: Mismatch) ->
         )
 
 
+#: Environment variable naming the design cache directory ("" turns the cache off).
+CACHE_ENV = "FAIRSEP_DESIGN_CACHE"
+
+# The modules whose source decides what a synthesis returns (found without importing cvxpy).
+_SYNTHESIS_MODULES = (
+    "fairsep_control.core.envelope_synthesis",
+    "fairsep_control.core.envelope_certificate",
+    "fairsep_control.core.envelope",
+    "fairsep_control.core.synthesizer",
+    "fairsep_control.core.problem",
+    "fairsep_control.core.lmis",
+    "fairsep_control.core.certificates",
+    "fairsep_common.design",
+    "fairsep_common.gains_file",
+)
+
+
+def design_cache_dir() -> Path | None:
+    """Where certified syntheses are kept: ``$FAIRSEP_DESIGN_CACHE``, else
+    ``$XDG_CACHE_HOME/fairsep/designs`` (``~/.cache/fairsep/designs``); None when turned off."""
+    configured = os.environ.get(CACHE_ENV)
+    if configured is not None:
+        return Path(configured) if configured else None
+    base = os.environ.get("XDG_CACHE_HOME") or str(Path.home() / ".cache")
+    return Path(base) / "fairsep" / "designs"
+
+
+def _cache_key(request: object) -> str:
+    """sha256 of the request, the envelope file it names, the synthesis sources and solvers."""
+    digest = hashlib.sha256(repr(request).encode())
+    if isinstance(request, EnvelopeDesignRequest):
+        digest.update(load_envelope(request.envelope).sha256.encode())
+    for module in _SYNTHESIS_MODULES:
+        spec = importlib.util.find_spec(module)
+        origin = None if spec is None else spec.origin
+        digest.update(Path(origin).read_bytes() if origin else module.encode())
+    for package in ("cvxpy", "clarabel", "numpy", "scipy"):
+        try:
+            digest.update(f"{package}={importlib.metadata.version(package)}".encode())
+        except importlib.metadata.PackageNotFoundError:
+            digest.update(f"{package}=absent".encode())
+    return digest.hexdigest()
+
+
+def _cached(path: Path | None) -> Design | None:
+    """The certified design a cache file holds, or None (absent or unreadable: synthesise)."""
+    if path is None or not path.is_file():
+        return None
+    try:
+        return load_gains_yaml(path)
+    except FairsepError:
+        return None
+
+
 def synthesise_named_design(design_name: str) -> Design:
     """Synthesise a named design (or design YAML) of either formulation at start-up; the only
     path that loads cvxpy.
+
+    A certified result is kept in :func:`design_cache_dir` under the sha256 of the request,
+    its envelope file, the synthesis sources and the solver versions, so the next start reads
+    it instead of solving again (the caller re-checks it with numpy before flight, as any gains
+    file; a cache that cannot be written or read is skipped).
 
     Raises:
         DesignSourceError: the design is not certified.
         FairsepError: the request is malformed or cannot be posed.
     """
     request = load_named_request(design_name)
+    directory = design_cache_dir()
+    path = None if directory is None else directory / f"{_cache_key(request)}.yaml"
+    cached = _cached(path)
+    if cached is not None:
+        return cached
     # Lazy: only a controller started without gains needs the solver.
     if isinstance(request, EnvelopeDesignRequest):
         from fairsep_control.core.envelope_synthesis import synthesize_envelope  # noqa: PLC0415
@@ -224,6 +301,10 @@ def synthesise_named_design(design_name: str) -> Design:
         design = synthesize_request(request)
     if design.status != "certified":
         raise DesignSourceError(f"design {design_name!r} is {design.status}: {design.message}")
+    if path is not None:
+        with contextlib.suppress(OSError, FairsepError):
+            path.parent.mkdir(parents=True, exist_ok=True)
+            write_gains_yaml(design, path)
     return design
 
 

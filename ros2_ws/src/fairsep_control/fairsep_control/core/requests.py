@@ -32,12 +32,15 @@ from fairsep_control.core.errors import SynthesisError
 
 __all__ = [
     "ENVELOPE_FORMULATION",
+    "PAPER_DISK_DESIGN",
+    "SAME_AS_KEY",
     "DesignRequest",
     "EnvelopeDesignRequest",
     "default_design_request",
     "design_request_from_mapping",
     "load_design_request",
     "load_named_request",
+    "paper_disk_design_request",
 ]
 
 #: The ``formulation`` key of an envelope-robust design YAML (docs/synthesis.md).
@@ -114,16 +117,39 @@ class EnvelopeDesignRequest:
         return f"envelope:{self.envelope}"
 
 
-def _named_mapping(spec: str) -> tuple[Any, str]:
-    """The parsed YAML of a named design or a design file, and where it came from."""
-    path = Path(spec)
-    if path.is_file():
-        return read_yaml(path, SynthesisError, "design YAML"), str(path)
+#: The key of a shipped design YAML that names another shipped design as its content
+#: (``default.yaml``: ``same_as: envelope-robust``), so the numbers have one home.
+SAME_AS_KEY = "same_as"
+
+
+def _shipped_mapping(spec: str) -> tuple[Any, str]:
     resource = resources.files("fairsep_control").joinpath("data", "designs", f"{spec}.yaml")
     if not resource.is_file():
         raise SynthesisError(f"design {spec!r} is neither a named design nor a readable file")
     origin = f"design {spec}"
     return parse_yaml(resource.read_text(encoding="utf-8"), origin, SynthesisError), origin
+
+
+def _named_mapping(spec: str) -> tuple[Any, str]:
+    """The parsed YAML of a named design or a design file, and where it came from.
+
+    A shipped design of the form ``{name, description, same_as: OTHER}`` is OTHER's mapping
+    under its own name (one level: OTHER must not be an alias itself).
+    """
+    path = Path(spec)
+    if path.is_file():
+        return read_yaml(path, SynthesisError, "design YAML"), str(path)
+    data, origin = _shipped_mapping(spec)
+    if isinstance(data, dict) and SAME_AS_KEY in data:
+        unknown = set(data) - {"name", "description", SAME_AS_KEY}
+        if unknown:
+            raise SynthesisError(f"{origin}: an alias takes no other keys, got {sorted(unknown)}")
+        target = str(data[SAME_AS_KEY])
+        content, _ = _shipped_mapping(target)
+        if not isinstance(content, dict) or SAME_AS_KEY in content:
+            raise SynthesisError(f"{origin}: same_as {target!r} must be a design, not an alias")
+        return {**content, "name": str(data.get("name", spec))}, f"{origin} (same as {target})"
+    return data, origin
 
 
 def load_named_request(spec: str) -> DesignRequest | EnvelopeDesignRequest:
@@ -280,6 +306,16 @@ def design_request_from_mapping(data: Any, origin: str, spec: str = "") -> Desig
         raise SynthesisError(f"{origin}: disk: {error}") from None
 
 
-def default_design_request() -> DesignRequest:
+#: The paper-theorem design the flight stack flew before the envelope-robust default: the
+#: paper-3.2 plant with corrected Theorem 4 in the disk C(0.5, 2) (``data/designs``).
+PAPER_DISK_DESIGN = "paper-3.2-disk"
+
+
+def default_design_request() -> DesignRequest | EnvelopeDesignRequest:
     """The flight stack's default design (package data ``data/designs/default.yaml``)."""
-    return load_design_request("default")
+    return load_named_request("default")
+
+
+def paper_disk_design_request() -> DesignRequest:
+    """The paper-theorem design :data:`PAPER_DISK_DESIGN` (corrected Theorem 4, disk)."""
+    return load_design_request(PAPER_DISK_DESIGN)

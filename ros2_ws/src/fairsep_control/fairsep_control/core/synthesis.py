@@ -30,7 +30,12 @@ from fairsep_control.core.lmis import (
     W_FLOOR,
 )
 from fairsep_control.core.problem import SOLVERS, SynthesisProblem
-from fairsep_control.core.requests import DesignRequest, default_design_request, load_design_request
+from fairsep_control.core.requests import (
+    DesignRequest,
+    default_design_request,
+    load_design_request,
+    paper_disk_design_request,
+)
 from fairsep_control.core.synthesizer import (
     BISECTION_TOLERANCE,
     DECAY_CAP,
@@ -60,6 +65,7 @@ __all__ = [
     "default_design_request",
     "design_id",
     "load_design_request",
+    "paper_disk_design_request",
     "synthesize",
     "synthesize_request",
 ]

@@ -1,19 +1,8 @@
 # The flight stack's default design (docs/synthesis.md): what the controller node and `make run`
-# synthesise when no gains file is given, and `synthesize --design default`.
-# SI units and radians. Checked certified by tests/control/test_synthesis.py.
+# synthesise when no gains file is given, `synthesize --design default`, and a campaign's
+# `case: design: default`. Its content is the envelope-robust design (one home for its numbers).
 name: default
 description: >-
-  Robust pole placement through the separation: the paper-3.2 plant with its uncertainty
-  D_j F E_j, corrected Theorem 4, disk C(d=0.5, r=2) (the C(2, 0.5) reading that is feasible),
-  smallest gains, elevator kept below 0.30 rad (sim saturation 0.349 rad = 20 deg) from the
-  paper's initial state and from the separation envelope |omega_z| <= 14 deg/s, |alpha| <= 2 deg.
-plant: paper-3.2
-theorem: 4-corrected
-disk: {d: 0.5, r: 2.0}
-objective: min-gain
-u_max_rad: 0.30
-x0_set:
-  - [0.017453292519943295, 0.0]                    # omega_z = 1 deg/s, alpha = 0 (section 3)
-  - [0.24434609527920614, 0.03490658503988659]      # 14 deg/s, +2 deg (box vertex)
-  - [0.24434609527920614, -0.03490658503988659]     # 14 deg/s, -2 deg (box vertex; the
-                                                    # ellipsoid is symmetric, so +-x0 are covered)
+  The envelope-robust switched design with integral action, certified over the envelope-3000
+  airframe envelope (which contains the example campaign's).
+same_as: envelope-robust
