@@ -333,8 +333,7 @@ class SwitchingSupervisor:
         switched = self._count_step(step, stamp_s, age_s)
         fault = self._fault(x, age_s, mach, dynamic_pressure_pa)
         c = self._configuration(configuration)
-        x0 = self.operating_point(c, mach, dynamic_pressure_pa)[0]
-        u, u_unsat, xi, xi_next = self._decide(
+        u, u_unsat, xi, xi_next, x0 = self._decide(
             x, c, mach, dynamic_pressure_pa, fault, self._last_good_u, self._integrator, self._flown
         )
         integrator_state = (xi,) if self.law.has_integrator else ()
@@ -370,7 +369,7 @@ class SwitchingSupervisor:
         last_good_u_rad: float,
         integrator: float,
         flown: tuple[int, int],
-    ) -> tuple[float, float, float, float]:
+    ) -> tuple[float, float, float, float, NDArray[np.float64]]:
         """control_law.decide of one state in the current mode about ``configuration``'s point.
 
         With an integrator, the first accepted state after the (mode, configuration) pair last
@@ -378,7 +377,7 @@ class SwitchingSupervisor:
         the law's bumpless reset.
 
         Returns:
-            (u, u unsaturated) [rad], xi used and xi next [rad s].
+            (u, u unsaturated) [rad], xi used and xi next [rad s], and the point x0_c flown.
         """
         law = self.law
         limit = math.inf if self.u_limit_rad is None else self.u_limit_rad
@@ -419,7 +418,7 @@ class SwitchingSupervisor:
             law.p_integral_row,
             law.integrator_period_s,
         )
-        return float(u), float(u_unsat), float(xi), float(xi_next)
+        return float(u), float(u_unsat), float(xi), float(xi_next), x0
 
     def decide_batch(
         self,
@@ -486,7 +485,7 @@ class SwitchingSupervisor:
             fault = self._fault(states[run], None, m, q)
             c = self._configuration(int(configurations[run]))
             pair = (int(flown[run, 0]), int(flown[run, 1]))
-            u[run], u_unsat[run], _, xi_next = self._decide(
+            u[run], u_unsat[run], _, xi_next, _ = self._decide(
                 states[run], c, m, q, fault, float(last[run]), float(integrator[run]), pair
             )
             hold[run] = fault != 0
