@@ -79,3 +79,29 @@ def test_replay_names_a_missing_bag(tmp_path: Path) -> None:
     result = run([str(REPLAY), str(tmp_path / "missing")])
     assert result.returncode == 2
     assert "no such bag directory" in result.stderr and "Traceback" not in result.stderr
+
+
+#: The envelope-robust design with integral action (fairsep_montecarlo's test data).
+ROBUST_GAINS = (
+    Path(__file__).resolve().parents[2]
+    / "ros2_ws/src/fairsep_montecarlo/test/data/gains_envelope_robust.yaml"
+)
+
+
+def test_the_integrator_is_flown_again_from_the_bag(tmp_path: Path) -> None:
+    """A nonlinear flight of the three-state design (trim schedule, integrator, bumpless resets
+    at the gain switch and at the configuration change) replayed: the same commands."""
+    result = run(
+        [str(SCENARIO), "--scenario", "separation-nonlinear", "--gains", str(ROBUST_GAINS),
+         "--duration-s", "1.0", "--separation-time-s", "0.5", "--runs-dir", str(tmp_path / "runs")]
+    )  # fmt: skip
+    assert result.returncode == 0, result.stdout[-3000:] + result.stderr[-3000:]
+    (line,) = [line for line in result.stdout.splitlines() if line.startswith("run: ")]
+    diff = replay_diff(
+        Path(line.split(": ", 1)[1]), tmp_path / "replay", "--controller", str(ROBUST_GAINS)
+    )
+    assert diff["states_replayed"] > 900
+    assert diff["steps_compared"] == diff["states_replayed"]
+    assert diff["max_abs_diff_rad"] == 0.0 and diff["mode_mismatches"] == 0
+    assert diff["new_gain_set_id"] == diff["recorded_gain_set_id"]
+    assert diff["identical"]
