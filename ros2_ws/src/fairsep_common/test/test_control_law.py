@@ -12,7 +12,12 @@ from fairsep_common import control_law
 from fairsep_common.design import Check, Design, Integrator, SolverInfo
 from fairsep_common.errors import FairsepError
 from fairsep_common.feedback import SwitchingStateFeedback
-from fairsep_common.supervisor import SupervisorError, SwitchingSupervisor, WatchdogLimits
+from fairsep_common.supervisor import (
+    BatchDecision,
+    SupervisorError,
+    SwitchingSupervisor,
+    WatchdogLimits,
+)
 
 
 def _design() -> Design:
@@ -394,3 +399,45 @@ def test_a_three_state_design_needs_its_integrator() -> None:
         SwitchingStateFeedback(replace(_integral_design(), integrator=None), None)
     with pytest.raises(FairsepError, match="2 columns"):
         SwitchingStateFeedback.from_gains([[1.0, 2.0, 3.0]])
+
+
+def test_decide_batch_flies_the_integrator_per_row() -> None:
+    rng = np.random.default_rng(43)
+    n = 40
+    states = rng.normal(size=(n, 2)) * [0.05, 0.02] + [0.0, 0.05]
+    states[3] = [4.0, 0.0]  # held: keeps xi and defers its transfer
+
+    def supervisor() -> SwitchingSupervisor:
+        return SwitchingSupervisor(
+            law=SwitchingStateFeedback(_integral_design(), None),
+            x_trim=np.array([[0.0, 0.06], [0.0, 0.03]]),
+            u_trim_rad=np.array([-0.05, -0.004]),
+            u_limit_rad=0.06,
+        )
+
+    singles = [supervisor() for _ in range(n)]
+    batch = supervisor()
+    previous: BatchDecision | None = None
+    for step in range(12):
+        phase = 1 if step >= 4 else 0
+        configuration = np.where(np.arange(n) % 3 == 0, 1, 2 if step >= 7 else 1)
+        for one in [*singles, batch]:
+            one.on_separation_phase(phase)
+        decided = [
+            one.decide(states[i], step, 0.1 * step, configuration=int(configuration[i]))
+            for i, one in enumerate(singles)
+        ]
+        previous = batch.decide_batch(
+            states,
+            step,
+            0.1 * step,
+            None if previous is None else previous.last_good_u_rad,
+            configuration=configuration,
+            previous=previous,
+        )
+        np.testing.assert_array_equal(previous.delta_e_rad, [d.delta_e_rad for d in decided])
+        np.testing.assert_array_equal(previous.integrator, [one.integrator for one in singles])
+        states = states + rng.normal(size=(n, 2)) * 0.002
+        states[3] = [4.0, 0.0] if step < 8 else [0.0, 0.05]
+    assert previous is not None
+    assert np.any(previous.saturated) and np.any(previous.integrator != 0.0)
