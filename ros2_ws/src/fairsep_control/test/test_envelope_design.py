@@ -275,7 +275,7 @@ def test_the_gains_file_carries_what_the_law_and_its_recheck_need(
         ("period_s: 0.001", "period_s: 0.002", "was edited"),
         ("decay: 1.0", "decay: 1.5", "was edited"),
         ("sector_half_angle_deg: 45.0", "sector_half_angle_deg: 60.0", "was edited"),
-        ("name: example", "name: other", "was edited"),
+        ("name: envelope-3000", "name: other", "was edited"),
         ("rule: conditional-integration", "rule: clamping", "not the law's"),
     ],
 )

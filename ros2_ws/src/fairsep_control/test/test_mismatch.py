@@ -121,7 +121,7 @@ def test_cli_json_agrees_with_numpy_from_the_written_gains(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
     out = tmp_path / "gains.yaml"
-    code = main(["--design", "default", "--out", str(out), "--json"])
+    code = main(["--design", "paper-3.2-disk", "--out", str(out), "--json"])
     report = json.loads(capsys.readouterr().out)
     assert code == 0
     written = load_gains_yaml(out)
