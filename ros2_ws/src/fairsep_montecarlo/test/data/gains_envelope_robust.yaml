@@ -1,32 +1,32 @@
-# fairsep gain set 8683c4a24c39154d: theorem envelope-robust, plant envelope:example.
+# fairsep gain set bf206b440fb85e6c: theorem envelope-robust, plant envelope:envelope-3000.
 # ROS 2 parameter file of the controller node; u = K_j x, matrices row-major.
 /**:
   ros__parameters:
     gain_set:
-      id: 8683c4a24c39154d
+      id: bf206b440fb85e6c
       status: certified
       theorem: envelope-robust
-      formulation: 'envelope-robust (docs/synthesis.md): common W over 8 vertices of with_fairing, 128
-        vertices of without_fairing (envelope example); LMI region Re < -1 and damping sector 45 deg (Chilali-Gahinet
-        1996); integral action on alpha (state alpha_integral); mismatched pairs beta <= 1/tau = 6.66667
-        1/s (tau = 0.15 s); margin eps=0.001*W; objective min-gain; |u| <= u_max on the invariant ellipsoid
-        containing 3 x0'
-      plant: envelope:example
+      formulation: 'envelope-robust (docs/synthesis.md): common W over 128 vertices of with_fairing, 256
+        vertices of without_fairing (envelope envelope-3000); LMI region Re < -1 and damping sector 45
+        deg (Chilali-Gahinet 1996); integral action on alpha (state alpha_integral); mismatched pairs
+        beta <= 1/tau = 6.66667 1/s (tau = 0.15 s); margin eps=0.001*W; objective min-gain; |u| <= u_max
+        on the invariant ellipsoid containing 3 x0'
+      plant: envelope:envelope-3000
       state_order: [omega_z, alpha, alpha_integral]
       mode_names: [with_fairing, without_fairing]
       n_states: 3
       n_inputs: 1
       K:
-        with_fairing: [0.4318483279956662, 0.6192321804686042, 1.39512441105633]
-        without_fairing: [0.23660270553317972, 0.7537900209015269, 0.9368509779320751]
-      P: [6.3651583876242634, 23.229040670944606, 28.088943388973433, 23.229040670944606, 182.78155446348387,
-        243.68185469073416, 28.088943388973433, 243.68185469073416, 536.1714515109486]
-      W: [0.29640008122908845, -0.04305382741342146, 0.004039512748026448, -0.04305382741342146, 0.02013657127023698,
-        -0.006896265183327778, 0.004039512748026448, -0.006896265183327778, 0.004787701840857296]
+        with_fairing: [0.49811455772280977, 0.8911398394356961, 1.7511133155709904]
+        without_fairing: [0.22206324879168388, 0.6959694093915447, 0.8636855285455627]
+      P: [6.220026897669222, 23.719128708412555, 28.059185453382067, 23.719128708412555, 183.03176769617698,
+        247.38618828571273, 28.059185453382067, 247.38618828571273, 547.8365964830488]
+      W: [0.3255928634253533, -0.05043904212677314, 0.006100453779156422, -0.05043904212677314, 0.021835096502137788,
+        -0.0072766640326333825, 0.006100453779156422, -0.0072766640326333825, 0.004798825838593144]
       region: {has_region: false, d: 0.0, r: 0.0}
       decay_rate: 2.0
       u_max: 0.3
-      solver: {name: CLARABEL, status: optimal_inaccurate, solve_time_s: 1.157599089}
+      solver: {name: CLARABEL, status: optimal_inaccurate, solve_time_s: 2.079494496}
       checks:
         names: [P_positive_definite, P_inverse_of_W, 'decay_vertices:with_fairing', 'sector_vertices:with_fairing',
           'poles_in_region_vertices:with_fairing', 'decay_interior:with_fairing', 'sector_interior:with_fairing',
@@ -38,18 +38,18 @@
           'phase_margin:without_fairing', 'sampled_loop_stable:without_fairing']
         passed: [true, true, true, true, true, true, true, true, true, true, true, true, true, true, true,
           true, true, true, true, true, true, true, true, true, true]
-        margins: [0.0049816805218309, 9.999999992027565e-07, 0.0010000029738423074, 0.001000001864150415,
-          0.06421045497254929, 0.010277215483279178, 0.10692936581845956, 0.06721083721886467, 0.0010000030784742524,
-          0.0010000045275858783, 0.11172665447203767, 0.12903541723180909, 0.3385291571898118, 0.15124303744928524,
-          2.912766398801008, 0.0010000738003261844, 0.0010000012978357287, 0.09447113150240108, 0.20550178109136719,
-          37.07574638383564, 20.43802886793908, 0.001085434269865737, 17.379170365172854, 6.746421707343444,
-          0.0011206749501863067]
+        margins: [0.004438754089474555, 9.999999977222053e-07, 0.0009999986000369385, 0.0010000250909526574,
+          0.06297497171660593, 0.08895892637180944, 0.2677962904648581, 0.08208564361404269, 0.0010000203984277618,
+          0.001000026202845598, 0.06973198084600551, 0.13592007479684942, 0.2608557636272071, 0.11015848877712164,
+          0.35529066623734096, 0.001001904934998521, 0.0009999979477173238, 0.06336993710804045, 0.20937367662390532,
+          35.2814974994201, 16.194259039914513, 0.0010810139914770867, 15.743841891006674, 7.4264176042161125,
+          0.0010781779198714148]
       mismatch:
         plant_modes: [1, 2]
         gain_modes: [2, 1]
-        growth_rates: [3.753900267865659, 6.665666592866341]
+        growth_rates: [6.311376000429326, 6.665664761731668]
         window_factor: 2.718281828459045
         required_window_s: 0.15
       integrator: {state: alpha_integral, period_s: 0.001, rule: conditional-integration/bumpless-reset-v-clamped}
       lmi_region: {decay: 1.0, sector_half_angle_deg: 45.0}
-      envelope: {name: example, sha256: b29c479f4f618a1eaa45c34876cbd83f92e29365b6cb860c7997cff8d2affbdd}
+      envelope: {name: envelope-3000, sha256: b8570a59d79c3ddbebd0817cef5de745679a39cd10075d89741a622fee4557dd}
