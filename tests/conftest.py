@@ -29,10 +29,22 @@ def ros() -> Iterator[RosTestEnv]:
 
 @pytest.fixture(scope="session")
 def gains_file(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    """The project's default design, synthesised once per session and written as a gains file.
+    """The paper-theorem design ``paper-3.2-disk`` (2 states, made for the paper-3.2 plant the
+    linear scenarios fly), synthesised once per session and written as a gains file.
 
     Read-only for the tests that use it (a test that edits gains copies the file first).
     """
+    design = synthesise_named_design("paper-3.2-disk")
+    assert design.status == "certified", design.message
+    path = tmp_path_factory.mktemp("gains") / "paper-3.2-disk.yaml"
+    write_gains_yaml(design, path)
+    return path
+
+
+@pytest.fixture(scope="session")
+def default_gains_file(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """The flight stack's default design (envelope-robust, 3 states with the integrator) as a
+    gains file, synthesised once per session (or read from the design cache)."""
     design = synthesise_named_design("default")
     assert design.status == "certified", design.message
     path = tmp_path_factory.mktemp("gains") / "default.yaml"
