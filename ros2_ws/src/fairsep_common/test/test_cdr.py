@@ -139,10 +139,10 @@ def test_view_reads_attribute_names_and_nested_messages() -> None:
         state_codec.getter("header.stamp")
 
 
-def test_a_state_is_the_118_bytes_rclpy_writes_with_zeroed_padding() -> None:
-    encoded = codec(VehicleState).encode(1, 2, "body", 3, *([0.5] * 10), 1, 0)
+def test_a_state_is_the_133_bytes_rclpy_writes_with_zeroed_padding() -> None:
+    encoded = codec(VehicleState).encode(1, 2, "body", 3, *([0.5] * 10), 1, 0, 4, True)
     fresh = VehicleState(header=Header(frame_id="body"))
-    assert len(encoded) == 118 == len(serialize_message(fresh))
+    assert len(encoded) == 133 == len(serialize_message(fresh))
     # 3 bytes of padding after "body\0" (payload 17..23), step at payload offset 24
     assert encoded[4 + 17 : 4 + 24] == bytes(7)
     assert encoded[4 + 24 : 4 + 32] == (3).to_bytes(8, "little")
@@ -162,7 +162,7 @@ def test_types_without_a_fixed_layout_are_refused_naming_the_field(
 
 def test_bad_bytes_and_bad_values_are_refused() -> None:
     state_codec = codec(VehicleState)
-    good = state_codec.encode(1, 2, "body", 3, *([0.5] * 10), 1, 0)
+    good = state_codec.encode(1, 2, "body", 3, *([0.5] * 10), 1, 0, 4, True)
     with pytest.raises(CdrError, match="not CDR little endian"):
         state_codec.decode(b"\x00\x00\x00\x00" + good[4:])
     with pytest.raises(CdrError, match="cannot be read"):

@@ -21,3 +21,5 @@ uint8 configuration           # CONFIG_WITH_FAIRING or CONFIG_WITHOUT_FAIRING
 uint8 separation_phase        # SeparationEvent phase in force at this state (ARMED = 0 before
                               # t0): a (re)started controller knows the phase from the first
                               # state, before any latched SeparationEvent has arrived
+uint64 flown_command_step     # step of the ElevatorCommand flown over the interval ending at this state
+bool flown_command_held       # that command was held: the answer to step - 1 was late or missing

@@ -32,9 +32,20 @@ COMMAND_CDR = codec(ElevatorCommand)
 STATE_FRAME_ID = "body"
 
 
-def state_cdr(output: StepOutput, sec: int, nanosec: int, separation_phase: int) -> bytes:
+def state_cdr(
+    output: StepOutput,
+    sec: int,
+    nanosec: int,
+    separation_phase: int,
+    flown_command: tuple[int, bool] = (0, False),
+) -> bytes:
     """The VehicleState of ``output`` as raw CDR (stamp ``sec``/``nanosec``), every field in
-    STATE_CDR.leaf_names order."""
+    STATE_CDR.leaf_names order.
+
+    ``flown_command``: (step, held) of the command flown over the interval that ended at this
+    state (VehicleState.flown_command_step / flown_command_held; held: not the answer to
+    ``output.step - 1``).
+    """
     state = output.state
     return STATE_CDR.encode(
         sec,
@@ -53,6 +64,7 @@ def state_cdr(output: StepOutput, sec: int, nanosec: int, separation_phase: int)
         state.delta_e_rad,
         state.configuration,
         separation_phase,
+        *flown_command,
     )
 
 

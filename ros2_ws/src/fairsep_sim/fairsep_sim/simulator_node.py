@@ -191,6 +191,11 @@ class SimulatorNode(Node):
         self.pending_phase = 0
         self.acknowledged_phase = 0
         self.last_command_rad = 0.0
+        #: Step of the command whose deflection is ``last_command_rad`` (None: none received).
+        self.last_command_step: int | None = None
+        #: (step of the command flown, held) over the interval ending at the next state
+        #: published: VehicleState.flown_command_step / flown_command_held.
+        self._flown: tuple[int, bool] = (0, False)
         self.fresh_command = False
         self.exit_code = EXIT_OK
         #: The controller's signs of life (judged when a command is overdue).
@@ -266,6 +271,7 @@ class SimulatorNode(Node):
             self.get_logger().warning(f"non-finite command at step {command.step}; holding")
         else:
             self.last_command_rad = float(command.delta_e)
+            self.last_command_step = step
         self.fresh_command = True
         if self.phase is not Phase.AWAITING_COMMAND:
             return
@@ -274,7 +280,7 @@ class SimulatorNode(Node):
         elif not self.sim.done:
             # Realtime: fly the step now, publish its state at its tick (the tick then costs
             # only the publication, and the step's physics is off the next round trip).
-            self._prepared = self.sim.step(self.last_command_rad)
+            self._prepared = self._fly()
 
     def _foreign_command(self, verdict: Verdict) -> None:
         """A refused command: a second command source ends a lockstep run (exit 3)."""
@@ -504,6 +510,7 @@ class SimulatorNode(Node):
         self._schedule_origin = self._wall_start  # realtime: wall time of step 0's tick
         self._next_progress = self._wall_start + self.parameters.progress_period_s
         self.get_logger().info("peers discovered; starting")
+        self._flown = (0, False)  # the first state ends no interval
         self._publish(self.sim.reset())
 
     def _advance(self) -> None:
@@ -520,7 +527,19 @@ class SimulatorNode(Node):
         if self.sim.done:
             self._finish()
             return
-        self._publish(self.sim.step(self.last_command_rad))
+        self._publish(self._fly())
+
+    def _fly(self) -> StepOutput:
+        """Fly the next step on the command in hand, noting which command that is: the state
+        it ends in carries that command's step, and whether it was held (the answer to the
+        step just flown from was late, missing or non-finite; or no command came yet)."""
+        flown = self.last_command_step
+        current = self.current
+        self._flown = (
+            flown if flown is not None else 0,
+            flown is None or current is None or flown != current.step,
+        )
+        return self.sim.step(self.last_command_rad)
 
     def _recorder_behind(self) -> bool:
         """True if the step last published is a window or more ahead of the recorder's progress
@@ -579,7 +598,7 @@ class SimulatorNode(Node):
         self.phase = Phase.AWAITING_COMMAND
         self._published_at = time.monotonic()
         self.stats.state_published_at[output.step] = self._published_at
-        self.state_pub.publish(state_cdr(output, sec, nanosec, self.separation_phase))
+        self.state_pub.publish(state_cdr(output, sec, nanosec, self.separation_phase, self._flown))
         # The disturbance is informational (nobody waits for it): published after the state
         # (off the critical path, it overlaps the controller's work), and only when it changes
         # or the keep-alive is due, and at the last step; `analyze` holds it between messages.
