@@ -61,6 +61,7 @@ from fairsep_common.ros.parameters import (
 )
 from fairsep_common.ros.parameters import params_files as params_files_in
 from fairsep_common.ros.provenance import HeldMessages, guard_message, source_guard
+from fairsep_common.ros.sim_time import GuardedSimTime
 from fairsep_common.ros.stamps import parts_seconds, stamp_seconds, time_msg
 from fairsep_common.ros.topics import (
     CONTROLLER_STATUS_TOPIC,
@@ -286,6 +287,15 @@ class ControllerNode(Node):
         self.state_held = HeldMessages(self, self._on_state)
         self.separation_held = HeldMessages(self, self._on_separation)
         self.phases = PhaseGuard()
+        # Sim time only from the simulator's /clock (rclpy's clock believes any publisher):
+        # what staleness is judged against, and the GainSet's stamp.
+        self._use_sim_time = bool(self.get_parameter("use_sim_time").value)
+        logger = self.get_logger()
+        self.sim_time = (
+            GuardedSimTime(self, simulator_node, logger.info, logger.warning)
+            if self._use_sim_time
+            else None
+        )
         # Separation first: with both ready, the hot loop (and the executor) serves them in
         # this order.
         self.separation_sub = self.create_subscription(
@@ -308,7 +318,6 @@ class ControllerNode(Node):
         self._limits_changed = False
         # Validation before a `ros2 param set` is accepted, the change applied after it: no
         # work is added to the per-state path (the law reads the supervisor's attributes).
-        self._use_sim_time = bool(self.get_parameter("use_sim_time").value)
         self.add_on_set_parameters_callback(self._validate_parameters)
         self.add_post_set_parameters_callback(self._apply_parameters)
         self.get_logger().info(
@@ -401,7 +410,7 @@ class ControllerNode(Node):
         self.get_logger().info(f"parameters changed in flight: {changed}")
         if "u_limit_rad" in names:
             self.gain_set_msg.u_limit = u_limit
-            self.gain_set_msg.header.stamp = self.get_clock().now().to_msg()
+            self.gain_set_msg.header.stamp = self._now_msg()
             self.gain_set_pub.publish(self.gain_set_msg)
         if names & set(WATCHDOG_PARAMETERS):
             self._limits_changed = True
@@ -455,16 +464,12 @@ class ControllerNode(Node):
         sec, nanosec, frame_id = _STATE_HEADER(state)
         stamp_s = parts_seconds(sec, nanosec)
         # Staleness is judged against sim time only: stamps are sim time, and without /clock
-        # (use_sim_time false or no clock yet) there is nothing to compare them with. The node
-        # does not wake for /clock: its time source is served by the hot loop's housekeeping
-        # (50 Hz wall), so "now" is the sim time last received, never ahead of the simulator.
-        clock = self.get_clock()
-        age_s = None
-        if getattr(clock, "ros_time_is_active", False):
-            # clock.now().nanoseconds without building an rclpy Time (~3 % of a composed step)
-            with clock.handle:
-                now_s = clock.handle.get_now().nanoseconds * 1e-9
-            age_s = now_s - stamp_s if now_s > 0.0 else None
+        # (use_sim_time false or no clock yet) there is nothing to compare them with. "Now" is
+        # the simulator's own /clock (GuardedSimTime: other publishers of /clock are refused),
+        # served by the hot loop's housekeeping (50 Hz wall): the sim time last received,
+        # never ahead of the simulator.
+        now_s = self.sim_time.now_s if self.sim_time is not None else None
+        age_s = now_s - stamp_s if now_s else None
         x = np.array([state.omega_z, state.alpha], dtype=float)
         decision = self.supervisor.decide(
             x,
@@ -544,7 +549,7 @@ class ControllerNode(Node):
         status.last_switch_time = time_msg(supervisor.last_switch_time_s)
         status.separation_phase = supervisor.separation_phase
         status.states_answered = self.states_answered
-        status.refused_foreign = self.state_guard.foreign + self.separation_guard.foreign
+        status.refused_foreign = self._refused_foreign()
         status.refused_out_of_order = (
             self.state_guard.out_of_order + self.separation_guard.out_of_order
         )
@@ -556,7 +561,7 @@ class ControllerNode(Node):
         status = DiagnosticStatus()
         status.name = DIAGNOSTIC_NAME
         status.hardware_id = "fairsep"
-        refused = self.state_guard.foreign + self.separation_guard.foreign
+        refused = self._refused_foreign()
         refused += self.state_guard.out_of_order + self.separation_guard.out_of_order
         refused += self.phases.refused
         status.level = DiagnosticStatus.ERROR if reason else DiagnosticStatus.OK
@@ -570,10 +575,7 @@ class ControllerNode(Node):
             KeyValue(key="rejected_states", value=str(supervisor.rejected_states)),
             KeyValue(key="missed_steps", value=str(supervisor.missed_steps)),
             KeyValue(key="late_steps", value=str(supervisor.late_steps)),
-            KeyValue(
-                key="refused_foreign",
-                value=str(self.state_guard.foreign + self.separation_guard.foreign),
-            ),
+            KeyValue(key="refused_foreign", value=str(self._refused_foreign())),
             KeyValue(
                 key="refused_out_of_order",
                 value=str(self.state_guard.out_of_order + self.separation_guard.out_of_order),
@@ -591,9 +593,22 @@ class ControllerNode(Node):
         array.status = [status]
         self.diagnostics_pub.publish(array)
 
+    def _refused_foreign(self) -> int:
+        """Messages refused from a publisher other than the simulator's: states, separation
+        events and /clock."""
+        refused = self.state_guard.foreign + self.separation_guard.foreign
+        return refused + (self.sim_time.guard.foreign if self.sim_time is not None else 0)
+
+    def _now_msg(self) -> Time:
+        """Now as a stamp: the simulator's sim time (use_sim_time; 0 before its first /clock),
+        else the system clock."""
+        if self.sim_time is not None:
+            return time_msg(self.sim_time.now_s or 0.0)
+        return self.get_clock().now().to_msg()
+
     def _gain_set_message(self, u_limit: float) -> GainSet:
         msg = GainSet()
-        msg.header.stamp = self.get_clock().now().to_msg()
+        msg.header.stamp = self._now_msg()
         for name, value in gain_set_message_fields(self.design).items():
             setattr(msg, name, value)
         assert self.design.operating_points is not None
