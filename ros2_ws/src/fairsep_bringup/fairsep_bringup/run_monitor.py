@@ -1,10 +1,13 @@
-"""Following a run over ROS: the recorder's and the simulator's latched run status topics."""
+"""Following a run over ROS: the recorder's and the simulator's latched run status topics, and
+the controller's status, each believed only from the processes the runner started
+(:mod:`fairsep_bringup.run_sources`)."""
 
 from __future__ import annotations
 
 import math
 import threading
 import time
+from typing import Any
 
 import rclpy
 from diagnostic_msgs.msg import DiagnosticArray
@@ -16,7 +19,16 @@ from rclpy.signals import SignalHandlerOptions
 
 from fairsep_bringup.deferred_interrupts import interrupt_pending, interrupts_deferred
 from fairsep_bringup.node_processes import Child
-from fairsep_common.ros.topics import RECORDER_STATUS_TOPIC, SIMULATOR_STATUS_TOPIC, run_status_qos
+from fairsep_bringup.run_sources import RunSources
+from fairsep_common.ros.provenance import message_source, publisher_owners
+from fairsep_common.ros.topics import (
+    CONTROLLER_STATUS_TOPIC,
+    RECORDER_STATUS_TOPIC,
+    SIMULATOR_STATUS_TOPIC,
+    run_status_qos,
+    stream_qos,
+)
+from fairsep_msgs.msg import ControllerStatus
 
 __all__ = ["RunMonitor", "follow_simulator", "progress_bar"]
 
@@ -25,8 +37,10 @@ class RunMonitor:
     """Follows the run over ROS: the recorder's and the simulator's latched status topics.
 
     A node of its own (own Context, spun in a daemon thread) subscribes to
-    ``RECORDER_STATUS_TOPIC`` (which topics the recorder has matched) and
-    ``SIMULATOR_STATUS_TOPIC`` (step, sim time, real-time factor, done).
+    ``RECORDER_STATUS_TOPIC`` (which topics the recorder has matched),
+    ``SIMULATOR_STATUS_TOPIC`` (step, sim time, real-time factor, done) and
+    ``CONTROLLER_STATUS_TOPIC`` (the controller's counters, for the summary). A message is
+    taken only from a process :meth:`trust` was told about (:attr:`sources` counts the rest).
     """
 
     def __init__(self) -> None:
@@ -36,11 +50,18 @@ class RunMonitor:
         self._changed = threading.Condition()
         self.matched: set[str] = set()
         self.simulator: dict[str, str] = {}
+        #: The controller's newest status from the run's own controller (None: none yet).
+        self.controller_status: ControllerStatus | None = None
+        self.sources = RunSources(lambda topic, gid: publisher_owners(self._node, topic).get(gid))
+        self._last_message_s = time.monotonic()
         self._node.create_subscription(
             DiagnosticArray, RECORDER_STATUS_TOPIC, self._on_recorder, run_status_qos()
         )
         self._node.create_subscription(
             DiagnosticArray, SIMULATOR_STATUS_TOPIC, self._on_simulator, run_status_qos()
+        )
+        self._node.create_subscription(
+            ControllerStatus, CONTROLLER_STATUS_TOPIC, self._on_controller, stream_qos()
         )
         self._executor = SingleThreadedExecutor(context=self._context)
         self._executor.add_node(self._node)
@@ -58,13 +79,33 @@ class RunMonitor:
     def _values(message: DiagnosticArray) -> dict[str, str]:
         return {kv.key: kv.value for status in message.status for kv in status.values}
 
-    def _on_recorder(self, message: DiagnosticArray) -> None:
+    def trust(self, child: Child, nodes: tuple[str, ...]) -> None:
+        """Believe the messages of ``child``'s process (hosting ``nodes``)."""
+        with self._changed:
+            self.sources.trust(child.process.pid, child.name, nodes)
+
+    def _believed(self, topic: str, info: Any) -> bool:
+        gid, _sequence = message_source(info)
+        with self._changed:
+            self._last_message_s = time.monotonic()
+            return self.sources.accept(topic, gid)
+
+    def _on_controller(self, message: ControllerStatus, info: Any) -> None:
+        if self._believed(CONTROLLER_STATUS_TOPIC, info):
+            with self._changed:
+                self.controller_status = message
+
+    def _on_recorder(self, message: DiagnosticArray, info: Any) -> None:
+        if not self._believed(RECORDER_STATUS_TOPIC, info):
+            return
         matched = self._values(message).get("matched", "")
         with self._changed:
             self.matched = {topic for topic in matched.split(",") if topic}
             self._changed.notify_all()
 
-    def _on_simulator(self, message: DiagnosticArray) -> None:
+    def _on_simulator(self, message: DiagnosticArray, info: Any) -> None:
+        if not self._believed(SIMULATOR_STATUS_TOPIC, info):
+            return
         with self._changed:
             self.simulator = self._values(message)
             self._changed.notify_all()
@@ -92,8 +133,16 @@ class RunMonitor:
                 self._changed.wait(max(0.0, min(deadline - time.monotonic(), 0.1)))
             return dict(self.simulator)
 
-    def close(self) -> None:
-        """Stop spinning and shut the monitor's context down."""
+    def close(self, settle_s: float = 0.2, limit_s: float = 2.0) -> None:
+        """Take what is still queued (until no message came for ``settle_s``, at most
+        ``limit_s``: the controller's last statuses), stop spinning, shut the context down."""
+        deadline = time.monotonic() + limit_s
+        while self._thread.is_alive() and time.monotonic() < deadline:
+            with self._changed:
+                quiet_s = time.monotonic() - self._last_message_s
+            if quiet_s >= settle_s:
+                break
+            time.sleep(settle_s - quiet_s)
         if self._context.ok():
             self._context.try_shutdown()
         self._thread.join(2.0)

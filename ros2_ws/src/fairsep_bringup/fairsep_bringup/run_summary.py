@@ -26,6 +26,10 @@ class FlightOutcome:
         sim_code: the simulator's (or flight's) exit code; None if it was not waited for.
         real_time_factor: the simulator's final one (NaN without its ``done`` status).
         final_status: the simulator's last run status values.
+        controller_status: the run's own controller's newest ControllerStatus (None: none
+            heard); its counters replace the bag's, which holds any publisher's statuses.
+        foreign_sources: messages the runner refused from processes outside the run, per
+            topic (``RunSources.report``).
     """
 
     code: int = 0
@@ -33,6 +37,8 @@ class FlightOutcome:
     sim_code: int | None = None
     real_time_factor: float = math.nan
     final_status: dict[str, str] = field(default_factory=dict)
+    controller_status: Any = None
+    foreign_sources: dict[str, dict[str, object]] = field(default_factory=dict)
 
 
 def loop_figures(status: dict[str, str]) -> dict[str, object]:
@@ -96,6 +102,11 @@ def summarise_run(
         print(f"scenario: {error}", file=sys.stderr)
         return code or EXIT_FAILED
     interrupted = outcome.interrupted
+    status = outcome.controller_status
+    if status is not None:  # the run's own controller's counters, not the bag's last status
+        for key in ("late_steps", "missed_steps", "rejected_states"):
+            summary[key] = int(getattr(status, key))
+    summary["foreign_sources"] = outcome.foreign_sources
     summary["scenario"] = scenario_name
     summary["real_time_factor"] = outcome.real_time_factor if not interrupted else math.nan
     summary["loop"] = loop_figures(outcome.final_status)
@@ -129,8 +140,15 @@ def summary_text(summary: dict[str, Any], mode: str) -> str:
     """The summary for people (summary.txt): the bag's, the real-time factor and latencies."""
     loop = summary["loop"]
     latency = summary["state_to_command_latency_ms"]
+    foreign = summary.get("foreign_sources") or {}
+    refused = "".join(
+        f"\nFOREIGN: {topic}: {source['messages']} message(s) refused from"
+        f" {', '.join(str(p) for p in source['publishers'])}"
+        for topic, source in foreign.items()
+    )
     return (
         format_summary(summary)
+        + refused
         + f"\nreal-time factor {summary['real_time_factor']:.2f} ({mode}),"
         + f" steps flown with their own command {100 * loop['fresh_share']:.2f} %"
         + f"\nstate->command latency (bag publish stamps) p50 {latency['p50_ms']:.3f} ms,"

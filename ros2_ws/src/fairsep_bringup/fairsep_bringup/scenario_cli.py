@@ -85,6 +85,13 @@ MAX_CONTROL_RATE_HZ = 100_000.0
 LAYOUTS = ("processes", "composed")
 #: Children whose exit code is the run's (the simulator's codes, docs/ros.md).
 SIMULATOR_CHILDREN = ("simulator", "flight")
+#: The nodes each child process hosts (the run's own publishers: fairsep_bringup.run_sources).
+CHILD_NODES = {
+    "recorder": ("recorder", RECORDER_SUBSCRIBER_NODE),
+    "controller": ("controller",),
+    "simulator": ("simulator",),
+    "flight": ("simulator", "controller"),
+}
 
 
 @dataclass(frozen=True)
@@ -196,6 +203,8 @@ def fly(args: argparse.Namespace, plan: RunPlan) -> FlightOutcome:
     finally:
         stop_nodes(children, outcome, plan.log_dir)
         monitor.close()
+    outcome.controller_status = monitor.controller_status
+    outcome.foreign_sources = monitor.sources.report()
     return outcome
 
 
@@ -238,7 +247,7 @@ def start_nodes(
             *ros_args(recorder_params | dict(args.recorder_param)),
         ]
         recorder_child = start("recorder", recorder_argv, log_dir)
-        children.append(recorder_child)
+        _adopt(recorder_child, monitor, children)
     if args.layout == "composed":
         # One process, one DDS participant: the simulator waits for the recorder's
         # subscriptions (wait_for_subscriber_node) and for its own writers to match them;
@@ -249,6 +258,7 @@ def start_nodes(
         )
         argv = [str(executables["flight"]), "--ros-args", "--params-file", str(params_path)]
         sim = start("flight", argv, log_dir)
+        monitor.trust(sim, CHILD_NODES[sim.name])
     else:
         controller_argv = [str(executables["controller"])]
         if args.gains:
@@ -256,7 +266,7 @@ def start_nodes(
             controller_argv += ros_args(plan.controller_params)[1:]
         else:
             controller_argv += ros_args(plan.controller_params)
-        children.append(start("controller", controller_argv, log_dir))
+        _adopt(start("controller", controller_argv, log_dir), monitor, children)
         if recorder_child is not None:
             # The recorder must have matched the controller's publishers before step 0: DDS
             # discovery between two processes that start together can take a few seconds.
@@ -270,8 +280,15 @@ def start_nodes(
                 )
         simulator_argv = [str(executables["simulator"]), *ros_args(plan.simulator_params)]
         sim = start("simulator", simulator_argv, log_dir)
+        monitor.trust(sim, CHILD_NODES[sim.name])
     children.append(sim)
     return sim
+
+
+def _adopt(child: Child, monitor: RunMonitor, children: list[Child]) -> None:
+    """A child started: stopped at the end, and its messages believed by the monitor."""
+    children.append(child)
+    monitor.trust(child, CHILD_NODES[child.name])
 
 
 def stop_nodes(children: list[Child], outcome: FlightOutcome, log_dir: Path) -> None:
