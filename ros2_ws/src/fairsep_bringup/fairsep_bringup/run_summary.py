@@ -4,7 +4,10 @@ from __future__ import annotations
 
 import json
 import math
+import os
 import sys
+import tempfile
+from contextlib import suppress
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -13,7 +16,7 @@ from fairsep_common.bag.latency import state_command_latency
 from fairsep_common.bag.reader import FlightLogError, format_summary, read_flight, summarise
 from fairsep_common.exit_codes import EXIT_FAILED, EXIT_INCOMPLETE
 
-__all__ = ["FlightOutcome", "loop_figures", "summarise_run", "summary_text"]
+__all__ = ["FlightOutcome", "loop_figures", "summarise_run", "summary_text", "write_atomically"]
 
 
 @dataclass
@@ -128,12 +131,54 @@ def summarise_run(
             file=sys.stderr,
         )
         code = code or EXIT_INCOMPLETE
-    (run_dir / "summary.json").write_text(json.dumps(summary, indent=2, allow_nan=True) + "\n")
     text = summary_text(summary, mode)
-    (run_dir / "summary.txt").write_text(text)
+    try:
+        write_atomically(run_dir / "summary.json", json.dumps(summary, indent=2, allow_nan=True))
+        write_atomically(run_dir / "summary.txt", text)
+    except OSError as error:
+        print(text, end="")
+        print(
+            f"scenario: cannot write the summary in {run_dir}: {error.strerror or error}"
+            " (the bag is complete; 'analyze' reads it)",
+            file=sys.stderr,
+        )
+        return code or EXIT_FAILED
     print(text, end="")
     print(f"run: {run_dir}")
     return code
+
+
+def _umask() -> int:
+    """The process's file mode creation mask."""
+    mask = os.umask(0o022)
+    os.umask(mask)
+    return mask
+
+
+def write_atomically(path: Path, text: str) -> None:
+    """Write ``text`` (plus a final newline if missing) to ``path`` all or nothing: a temporary
+    file in the same directory, flushed to disk, then ``os.replace``. On an error (a full
+    disk) the temporary file is removed and ``path`` is left as it was.
+
+    Raises:
+        OSError: the file could not be written.
+    """
+    if not text.endswith("\n"):
+        text += "\n"
+    descriptor, temporary = tempfile.mkstemp(
+        dir=path.parent, prefix=f".{path.name}.", suffix=".tmp"
+    )
+    try:
+        os.fchmod(descriptor, 0o666 & ~_umask())  # as open() would create it, not mkstemp's 0600
+        with os.fdopen(descriptor, "w", encoding="utf-8") as stream:
+            stream.write(text)
+            stream.flush()
+            os.fsync(stream.fileno())
+        os.replace(temporary, path)
+    except BaseException:
+        with suppress(OSError):
+            os.unlink(temporary)
+        raise
 
 
 def summary_text(summary: dict[str, Any], mode: str) -> str:

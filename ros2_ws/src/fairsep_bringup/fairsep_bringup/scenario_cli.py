@@ -163,7 +163,14 @@ def plan_run(args: argparse.Namespace) -> RunPlan | int:
         simulator_params=simulator_parameters(args, probe, RECORDER_SUBSCRIBER_NODE),
         controller_params=controller_parameters(args, trim_parameters),
     )
-    plan.log_dir.mkdir(parents=True, exist_ok=False)
+    try:
+        plan.log_dir.mkdir(parents=True, exist_ok=False)
+    except OSError as error:
+        print(
+            f"scenario: cannot create the run directory {plan.run_dir}: {error.strerror or error}",
+            file=sys.stderr,
+        )
+        return EXIT_INVALID_INPUT
     return plan
 
 
