@@ -175,7 +175,7 @@ def test_the_run_ends_only_once_the_recorder_has_the_last_state(
     state it receives but the last, until the test lets it.
     """
     controller, simulator = ros.loop_nodes(gains_file, LINEAR, 0.3, 0.15)  # and the stand-in
-    recorder = ros.node("stand_in_recorder")
+    recorder = ros.node("recorder")  # the node whose progress the simulator trusts
     progress = recorder.create_publisher(Clock, RECORDER_PROGRESS_TOPIC, recorder_progress_qos())
     last_step = simulator.sim.n_steps
     held: list[VehicleState] = []

@@ -165,6 +165,10 @@ class SimulatorNode(Node):
         # the controller, in sequence.
         self.command_guard = source_guard(self, ELEVATOR_COMMAND_TOPIC, controller_node)
         self.status_guard = source_guard(self, CONTROLLER_STATUS_TOPIC, controller_node)
+        # Flow control believes only the recorder's progress.
+        self.progress_guard = source_guard(
+            self, RECORDER_PROGRESS_TOPIC, self.parameters.recorder_node
+        )
         self.command_held = HeldMessages(self, self._on_command)
         self.status_held = HeldMessages(self, self._on_status)
         # Raw: the callback reads the CDR bytes through a view (COMMAND_CDR), no message built.
@@ -553,11 +557,18 @@ class SimulatorNode(Node):
             return False
         with self.recorder_progress_sub.handle:
             taken = self.recorder_progress_sub.handle.take_message(Clock, False)
-        if taken is not None:
+        if taken is not None and self._recorder_spoke(taken[1]):
             self.flow.note_progress(stamp_seconds(taken[0].clock))
         return self.flow.ahead(current.t_s, self.sim.done)
 
-    def _on_recorder_progress(self, progress: Clock) -> None:
+    def _recorder_spoke(self, info: Any) -> bool:
+        """True if a progress message comes from the recorder (others are refused, counted)."""
+        logger = self.get_logger()
+        return guard_message(self.progress_guard, info, logger.info, logger.warning).accepted
+
+    def _on_recorder_progress(self, progress: Clock, info: MessageInfo) -> None:
+        if not self._recorder_spoke(info):
+            return
         self.flow.note_progress(stamp_seconds(progress.clock))
         current = self.current
         if (

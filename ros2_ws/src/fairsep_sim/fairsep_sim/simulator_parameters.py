@@ -81,6 +81,11 @@ CONTROLLER_NODE = descriptor(
     " (publisher identity from the message info); a command from any other publisher ends a"
     " lockstep run (exit 3) and is refused in realtime; '' = the first publisher heard"
 )
+RECORDER_NODE = descriptor(
+    "node whose /fairsep/run/recorder_progress publisher is trusted for flow control (publisher"
+    " identity from the message info; other publishers are refused); '' = the first publisher"
+    " heard"
+)
 PROGRESS_PERIOD = descriptor(
     "wall time between progress log lines and run status [s]", constraints="> 0"
 )
@@ -129,6 +134,7 @@ class SimulatorParameters:
     handshake_timeout_s: float
     progress_period_s: float
     controller_node: str
+    recorder_node: str
     realtime_priority: int
     disturbance_keep_alive_s: float
     recorder_window_steps: int
@@ -223,6 +229,7 @@ def declare_simulator_parameters(node: Node) -> SimulatorParameters:
         handshake_timeout_s=float(declare(node, "handshake_timeout_s", 1.0, HANDSHAKE_TIMEOUT)),
         progress_period_s=float(declare(node, "progress_period_s", 2.0, PROGRESS_PERIOD)),
         controller_node=str(declare(node, "controller_node", "controller", CONTROLLER_NODE)),
+        recorder_node=str(declare(node, "recorder_node", "recorder", RECORDER_NODE)),
         realtime_priority=int(declare(node, "realtime_priority", 0, REALTIME_PRIORITY)),
         disturbance_keep_alive_s=float(
             declare(node, "disturbance_keep_alive_s", 0.1, DISTURBANCE_KEEP_ALIVE)
