@@ -121,6 +121,8 @@ class SourceCheck:
 
 
 _ACCEPTED = SourceCheck(Verdict.ACCEPTED)
+#: A message of a publisher refused before as another node's (logged then, not again).
+_FOREIGN_AGAIN = SourceCheck(Verdict.FOREIGN)
 
 
 #: Looks a publisher GID up in the ROS graph: the owning node's fully qualified name
@@ -172,7 +174,10 @@ class SourceGuard:
     _reported: set[tuple[bytes | None, Verdict]] = field(default_factory=set)
     _owners: dict[bytes, str] = field(default_factory=dict)
     _grace_until: dict[bytes, float] = field(default_factory=dict)
-    _next_lookup: dict[bytes, float] = field(default_factory=dict)
+    _next_lookup: dict[bytes, tuple[float, str | None]] = field(default_factory=dict)
+    #: Publishers the graph names as another node's: refused for good, at the cost of one set
+    #: lookup per message (an endpoint never changes its node), whatever their flood rate.
+    known_foreign: set[bytes] = field(default_factory=set)
 
     def __post_init__(self) -> None:
         self.peer_node = _qualified(self.peer_node) if self.peer_node else ""
@@ -199,6 +204,8 @@ class SourceGuard:
         Returns:
             The verdict; counters are updated.
         """
+        if gid in self.known_foreign:
+            return self.refuse_known()
         if gid is not None and gid == self._pinned:
             if sequence is not None:
                 if sequence <= self._last_sequence:
@@ -236,6 +243,8 @@ class SourceGuard:
                 f" are not judged for up to {self.discovery_grace_s:g} s",
             )
         if self.peer_node and owner != self.peer_node:
+            if owner and len(self.known_foreign) < MAX_CACHED_OWNERS:
+                self.known_foreign.add(gid)
             self.foreign += 1
             who = (
                 f"node {owner}"
@@ -249,7 +258,7 @@ class SourceGuard:
             )
         if self._pinned is not None:
             silent_s = now_s - self._last_accepted_s
-            old_listed = self.owner_of(self._pinned) is not None  # fresh: it may have left
+            old_listed = self._ask_graph(self._pinned, now_s) is not None  # it may have left
             if old_listed and silent_s < self.handover_silence_s:
                 self.foreign += 1
                 return self._refuse(
@@ -271,6 +280,11 @@ class SourceGuard:
             paired=True,
         )
 
+    def refuse_known(self) -> SourceCheck:
+        """Refuse a message of a publisher in :attr:`known_foreign` (counted, not logged)."""
+        self.foreign += 1
+        return _FOREIGN_AGAIN
+
     def _may_pair(self, now_s: float) -> bool:
         """True when a new endpoint of the peer would be adopted (none pinned, or it left or
         fell silent): only then is an unnamed publisher worth the discovery grace."""
@@ -278,7 +292,7 @@ class SourceGuard:
             return True
         if now_s - self._last_accepted_s >= self.handover_silence_s:
             return True
-        return self.owner_of(self._pinned) is None
+        return self._ask_graph(self._pinned, now_s) is None
 
     def _in_grace(self, gid: bytes, now_s: float) -> bool:
         """True while ``gid``'s messages are pending: its grace began (at its first message, if
@@ -298,20 +312,28 @@ class SourceGuard:
     def _owner(self, gid: bytes, now_s: float) -> str | None:
         """The graph's owner of ``gid``, cached once named (an endpoint never changes owner).
 
-        A pending publisher's owner is looked up at most every DISCOVERY_POLL_S (a pending
-        message costs no graph query in between).
+        A publisher not named yet (pending, or refused as unnamed or unlisted) is looked up
+        at most every DISCOVERY_POLL_S: its messages cost no graph query in between.
         """
         owner = self._owners.get(gid)
         if owner is not None:
             return owner
-        if gid in self._grace_until and now_s < self._next_lookup.get(gid, 0.0):
-            return None
+        owner = self._ask_graph(gid, now_s)
+        if owner and len(self._owners) < MAX_CACHED_OWNERS:
+            self._owners[gid] = owner
+        return owner
+
+    def _ask_graph(self, gid: bytes, now_s: float) -> str | None:
+        """``owner_of(gid)``, asked at most every DISCOVERY_POLL_S per publisher (the answer
+        is reused in between): a flood of messages costs a graph query per publisher and
+        period, never one per message."""
+        asked = self._next_lookup.get(gid)
+        if asked is not None and now_s < asked[0]:
+            return asked[1]
         owner = self.owner_of(gid)
-        if owner:
-            if len(self._owners) < MAX_CACHED_OWNERS:
-                self._owners[gid] = owner
-        elif gid in self._grace_until:
-            self._next_lookup[gid] = now_s + DISCOVERY_POLL_S
+        if len(self._next_lookup) >= MAX_CACHED_OWNERS:
+            self._next_lookup.clear()
+        self._next_lookup[gid] = (now_s + DISCOVERY_POLL_S, owner)
         return owner
 
     def _refuse(self, gid: bytes | None, verdict: Verdict, why: str) -> SourceCheck:

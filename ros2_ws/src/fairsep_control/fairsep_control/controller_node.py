@@ -71,9 +71,9 @@ from fairsep_common.ros.topics import (
     SEPARATION_TOPIC,
     STATE_TOPIC,
     latched_qos,
+    loop_reader_qos,
     separation_qos,
     stream_publisher_qos,
-    stream_qos,
 )
 from fairsep_common.supervisor import (
     DEFAULT_U_LIMIT_RAD,
@@ -303,7 +303,7 @@ class ControllerNode(Node):
         )
         # Raw: the callback reads the CDR bytes through a view (STATE_CDR), no message built.
         self.state_sub = self.create_subscription(
-            VehicleState, STATE_TOPIC, self._on_state, stream_qos(), raw=True
+            VehicleState, STATE_TOPIC, self._on_state, loop_reader_qos(), raw=True
         )
         #: What the per-step loop waits for (fairsep_common.ros.executors.HotLoop).
         self.hot_subscriptions = (self.separation_sub, self.state_sub)

@@ -64,11 +64,11 @@ from fairsep_common.ros.topics import (
     STATE_TOPIC,
     clock_qos,
     latched_qos,
+    loop_reader_qos,
     recorder_progress_qos,
     run_status_qos,
     separation_qos,
     stream_publisher_qos,
-    stream_qos,
 )
 from fairsep_msgs.msg import (
     AeroDisturbance,
@@ -173,10 +173,10 @@ class SimulatorNode(Node):
         self.status_held = HeldMessages(self, self._on_status)
         # Raw: the callback reads the CDR bytes through a view (COMMAND_CDR), no message built.
         self.command_sub = self.create_subscription(
-            ElevatorCommand, ELEVATOR_COMMAND_TOPIC, self._on_command, stream_qos(), raw=True
+            ElevatorCommand, ELEVATOR_COMMAND_TOPIC, self._on_command, loop_reader_qos(), raw=True
         )
         self.status_sub = self.create_subscription(
-            ControllerStatus, CONTROLLER_STATUS_TOPIC, self._on_status, stream_qos()
+            ControllerStatus, CONTROLLER_STATUS_TOPIC, self._on_status, loop_reader_qos()
         )
         # Flow control (lockstep): the recorder's progress, taken on the step path only when the
         # loop is a window ahead of what it last heard (about once per window); housekeeping

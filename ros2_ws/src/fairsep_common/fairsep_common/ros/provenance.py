@@ -165,6 +165,8 @@ def guard_message(
     if held is not None and len(held) and not held.replaying:
         held.replay()
     gid, sequence = message_source(info)
+    if gid in guard.known_foreign:  # another node's publisher: a set lookup, no clock read
+        return guard.refuse_known()
     now_s = time.monotonic()
     check = guard.check(gid, sequence, now_s, _sent_s(info, now_s))
     if check.verdict is Verdict.PENDING and held is not None:

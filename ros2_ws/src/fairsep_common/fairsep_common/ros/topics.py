@@ -61,6 +61,20 @@ def stream_qos(depth: int = STREAM_DEPTH) -> QoSProfile:
     )
 
 
+#: History depth of the loop's own stream *readers* (the controller's state, the simulator's
+#: commands and statuses). A reader's KEEP_LAST history is shared by every publisher it matched:
+#: a flood from another publisher evicts the peer's oldest sample once ``depth`` newer ones wait,
+#: so the depth is the lead a flood needs over the reader's takes before the loop loses a step.
+#: 1000 samples: about 50 ms of a 20 k/s flood (STREAM_DEPTH = 10 was lost within a scheduler
+#: tick on a loaded machine).
+LOOP_READER_DEPTH = 1000
+
+
+def loop_reader_qos() -> QoSProfile:
+    """:func:`stream_qos` for the loop's own readers: history LOOP_READER_DEPTH."""
+    return stream_qos(LOOP_READER_DEPTH)
+
+
 def stream_publisher_qos() -> QoSProfile:
     """:func:`stream_qos` for publishers: the same policies, history PUBLISHER_DEPTH."""
     return stream_qos(PUBLISHER_DEPTH)
