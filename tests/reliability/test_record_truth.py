@@ -22,7 +22,7 @@ import signal
 import subprocess
 import sys
 import time
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from pathlib import Path
 from typing import Any
 
@@ -92,6 +92,11 @@ def child_of(scenario_pid: int, executable: bytes) -> int:
     raise AssertionError(f"scenario started no {executable.decode()}")
 
 
+def answered(commands: list[ElevatorCommand], count: int) -> Callable[[], bool]:
+    """A predicate: ``count`` commands have arrived."""
+    return lambda: len(commands) >= count
+
+
 # --- time only from the simulator -----------------------------------------------------------
 
 
@@ -129,7 +134,7 @@ def test_a_forged_clock_does_not_make_the_controller_hold_stale_states(
         state = VehicleState(step=step, alpha=0.01, configuration=1)
         state.header.stamp = time_msg(t_s)
         state_pub.publish(state)
-        ros.spin_until(lambda n=step: len(commands) > n, what=f"the command of step {step}")
+        ros.spin_until(answered(commands, step + 1), what=f"the command of step {step}")
     assert [c.step for c in commands if c.hold] == []
     assert controller.sim_time is not None and controller.sim_time.guard.foreign >= 1
 
