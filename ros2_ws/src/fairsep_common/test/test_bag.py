@@ -90,6 +90,8 @@ def state_message(typestore: Any, step: int) -> Any:
         delta_e=-0.01,
         configuration=1 + step % 2,
         separation_phase=step % 6,
+        flown_command_step=max(step - 1, 0),
+        flown_command_held=step % 3 == 0,
         **values,
     )
 
@@ -290,9 +292,10 @@ def test_metadata_has_every_rosbag2_v9_field(
 def test_finished_chunks_reach_the_os_before_close(
     tmp_path: Path, definitions: MessageDefinitionSource, typestore: Any
 ) -> None:
-    writer, payloads = write_states(tmp_path / "bag", definitions, typestore, 200)
+    # 211 states: not a whole number of 4 kB chunks, so the last chunk is still open
+    writer, payloads = write_states(tmp_path / "bag", definitions, typestore, 211)
     on_disk = stream_messages(writer.mcap_path)  # read while the writer still holds the file
-    assert 0 < len(on_disk) < 200
+    assert 0 < len(on_disk) < 211
     assert on_disk == payloads[: len(on_disk)]
     writer.flush()
     assert stream_messages(writer.mcap_path) == payloads
