@@ -2,7 +2,8 @@
 
 Over real DDS where the attack is on the wire; each test fails on code without the defence:
 
-- a forged /clock jumping ahead makes the controller hold no state as stale;
+- a forged /clock jumping ahead makes the controller hold no state as stale, and a forged
+  recorder progress does not move the simulator's flow control;
 - a forged simulator status and a forged ControllerStatus change neither the summary's
   real-time factor and loop counters nor its rejected states, and the summary names them;
 - a flood of forged states costs the lockstep loop no step;
@@ -38,9 +39,11 @@ from fairsep_common.ros.topics import (
     CLOCK_TOPIC,
     CONTROLLER_STATUS_TOPIC,
     ELEVATOR_COMMAND_TOPIC,
+    RECORDER_PROGRESS_TOPIC,
     SIMULATOR_STATUS_TOPIC,
     STATE_TOPIC,
     clock_qos,
+    recorder_progress_qos,
     run_status_qos,
     stream_publisher_qos,
     stream_qos,
@@ -48,6 +51,7 @@ from fairsep_common.ros.topics import (
 from fairsep_control.controller_node import ControllerNode
 from fairsep_msgs.msg import ControllerStatus, ElevatorCommand, VehicleState
 from fairsep_sim.simulator_messages import run_status_msg
+from fairsep_sim.simulator_node import SimulatorNode
 from ros_harness import (
     SCENARIO,
     RosTestEnv,
@@ -137,6 +141,38 @@ def test_a_forged_clock_does_not_make_the_controller_hold_stale_states(
         ros.spin_until(answered(commands, step + 1), what=f"the command of step {step}")
     assert [c.step for c in commands if c.hold] == []
     assert controller.sim_time is not None and controller.sim_time.guard.foreign >= 1
+
+
+def test_flow_control_believes_only_the_recorders_progress(ros: RosTestEnv) -> None:
+    """A forged recorder progress 100 s ahead would let a lockstep loop run past the bag."""
+    simulator = ros.adopt(
+        SimulatorNode(
+            context=ros.context,
+            parameter_overrides=[
+                Parameter("scenario", value=LINEAR),
+                Parameter("duration_s", value=2.0),
+                Parameter("separation_time_s", value=1.0),
+            ],
+        )
+    )
+    honest = ros.node("recorder").create_publisher(
+        Clock, RECORDER_PROGRESS_TOPIC, recorder_progress_qos()
+    )
+    forged = ros.node("intruder").create_publisher(
+        Clock, RECORDER_PROGRESS_TOPIC, recorder_progress_qos()
+    )
+    for publisher in (honest, forged):
+        ros.wait_for_publisher_match(publisher)
+    ros.spin_until(
+        lambda: simulator.count_publishers(RECORDER_PROGRESS_TOPIC) >= 2, what="both publishers"
+    )
+    for _ in range(20):  # best effort, keep-last 1: some are superseded before they are taken
+        honest.publish(Clock(clock=time_msg(0.1)))
+        ros.spin_for(0.02)
+        forged.publish(Clock(clock=time_msg(100.0)))
+        ros.spin_for(0.02)
+    assert simulator.flow.progress_s == pytest.approx(0.1)
+    assert simulator.progress_guard.foreign >= 1
 
 
 # --- run status only from the run's own processes -------------------------------------------
