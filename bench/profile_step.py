@@ -166,7 +166,7 @@ def stand_in_controller(supervisor: Any, design_id: str) -> SimpleNamespace:
         _limits_changed=False,
         last_stamp_parts=(0, 0),
         _last_reason="",
-        get_clock=lambda: SimpleNamespace(ros_time_is_active=False),
+        sim_time=None,  # no /clock: staleness is not judged (as without use_sim_time)
         get_logger=lambda: SimpleNamespace(warning=lambda _text: None, info=lambda _text: None),
         state_guard=SourceGuard(STATE_TOPIC, "", lambda _gid: None),
         separation_guard=SourceGuard(SEPARATION_TOPIC, "", lambda _gid: None),
@@ -178,6 +178,7 @@ def stand_in_controller(supervisor: Any, design_id: str) -> SimpleNamespace:
     node._publish_status = lambda *a: ControllerNode._publish_status(node, *a)  # type: ignore[arg-type]
     node._publish_diagnostics = lambda *a: ControllerNode._publish_diagnostics(node, *a)  # type: ignore[arg-type]
     node._refused = lambda *a: ControllerNode._refused(node, *a)  # type: ignore[arg-type]
+    node._refused_foreign = lambda: ControllerNode._refused_foreign(node)  # type: ignore[arg-type]
     return node
 
 
