@@ -233,6 +233,7 @@ def synthetic_step(
         flight_path_angle=0.0, speed=1655.9, altitude=21_000.0, downrange=0.0, mach=5.6,
         dynamic_pressure=103_800.0, delta_e=u, configuration=configuration,
         separation_phase=0 if mode == 1 else 1,
+        flown_command_step=max(step - 1, 0), flown_command_held=False,
     )  # fmt: skip
     command = types[COMMAND_TYPE](
         header=header, step=step, delta_e=u, delta_e_unsaturated=u, mode=mode, hold=False
