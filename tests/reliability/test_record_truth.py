@@ -320,6 +320,7 @@ def test_the_states_say_which_steps_flew_a_held_command(stopped_controller_run: 
     topics = cdr_by_topic(stopped_controller_run, (STATE_TOPIC, ELEVATOR_COMMAND_TOPIC))
     states = [deserialize_message(data, VehicleState) for data in topics[STATE_TOPIC]]
     held = [state.flown_command_held for state in states]
+    print(f"held: {sum(held)} of {len(states)} states, longest stretch {longest_run(held)}")
     assert longest_run(held) >= 0.7 * STOP_S * RATE_HZ, longest_run(held)
     for state in states[1:]:  # the first state ends no interval
         flown = (state.step, state.flown_command_step)
