@@ -4,7 +4,10 @@ from __future__ import annotations
 
 import json
 import math
+import os
 import sys
+import tempfile
+from contextlib import suppress
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -13,7 +16,7 @@ from fairsep_common.bag.latency import state_command_latency
 from fairsep_common.bag.reader import FlightLogError, format_summary, read_flight, summarise
 from fairsep_common.exit_codes import EXIT_FAILED, EXIT_INCOMPLETE
 
-__all__ = ["FlightOutcome", "loop_figures", "summarise_run", "summary_text"]
+__all__ = ["FlightOutcome", "loop_figures", "summarise_run", "summary_text", "write_atomically"]
 
 
 @dataclass
@@ -26,6 +29,10 @@ class FlightOutcome:
         sim_code: the simulator's (or flight's) exit code; None if it was not waited for.
         real_time_factor: the simulator's final one (NaN without its ``done`` status).
         final_status: the simulator's last run status values.
+        controller_status: the run's own controller's newest ControllerStatus (None: none
+            heard); its counters replace the bag's, which holds any publisher's statuses.
+        foreign_sources: messages the runner refused from processes outside the run, per
+            topic (``RunSources.report``).
     """
 
     code: int = 0
@@ -33,6 +40,8 @@ class FlightOutcome:
     sim_code: int | None = None
     real_time_factor: float = math.nan
     final_status: dict[str, str] = field(default_factory=dict)
+    controller_status: Any = None
+    foreign_sources: dict[str, dict[str, object]] = field(default_factory=dict)
 
 
 def loop_figures(status: dict[str, str]) -> dict[str, object]:
@@ -96,6 +105,11 @@ def summarise_run(
         print(f"scenario: {error}", file=sys.stderr)
         return code or EXIT_FAILED
     interrupted = outcome.interrupted
+    status = outcome.controller_status
+    if status is not None:  # the run's own controller's counters, not the bag's last status
+        for key in ("late_steps", "missed_steps", "rejected_states"):
+            summary[key] = int(getattr(status, key))
+    summary["foreign_sources"] = outcome.foreign_sources
     summary["scenario"] = scenario_name
     summary["real_time_factor"] = outcome.real_time_factor if not interrupted else math.nan
     summary["loop"] = loop_figures(outcome.final_status)
@@ -117,20 +131,69 @@ def summarise_run(
             file=sys.stderr,
         )
         code = code or EXIT_INCOMPLETE
-    (run_dir / "summary.json").write_text(json.dumps(summary, indent=2, allow_nan=True) + "\n")
     text = summary_text(summary, mode)
-    (run_dir / "summary.txt").write_text(text)
+    try:
+        write_atomically(run_dir / "summary.json", json.dumps(summary, indent=2, allow_nan=True))
+        write_atomically(run_dir / "summary.txt", text)
+    except OSError as error:
+        print(text, end="")
+        print(
+            f"scenario: cannot write the summary in {run_dir}: {error.strerror or error}"
+            " (the bag is complete; 'analyze' reads it)",
+            file=sys.stderr,
+        )
+        return code or EXIT_FAILED
     print(text, end="")
     print(f"run: {run_dir}")
     return code
+
+
+def _umask() -> int:
+    """The process's file mode creation mask."""
+    mask = os.umask(0o022)
+    os.umask(mask)
+    return mask
+
+
+def write_atomically(path: Path, text: str) -> None:
+    """Write ``text`` (plus a final newline if missing) to ``path`` all or nothing: a temporary
+    file in the same directory, flushed to disk, then ``os.replace``. On an error (a full
+    disk) the temporary file is removed and ``path`` is left as it was.
+
+    Raises:
+        OSError: the file could not be written.
+    """
+    if not text.endswith("\n"):
+        text += "\n"
+    descriptor, temporary = tempfile.mkstemp(
+        dir=path.parent, prefix=f".{path.name}.", suffix=".tmp"
+    )
+    try:
+        os.fchmod(descriptor, 0o666 & ~_umask())  # as open() would create it, not mkstemp's 0600
+        with os.fdopen(descriptor, "w", encoding="utf-8") as stream:
+            stream.write(text)
+            stream.flush()
+            os.fsync(stream.fileno())
+        os.replace(temporary, path)
+    except BaseException:
+        with suppress(OSError):
+            os.unlink(temporary)
+        raise
 
 
 def summary_text(summary: dict[str, Any], mode: str) -> str:
     """The summary for people (summary.txt): the bag's, the real-time factor and latencies."""
     loop = summary["loop"]
     latency = summary["state_to_command_latency_ms"]
+    foreign = summary.get("foreign_sources") or {}
+    refused = "".join(
+        f"\nFOREIGN: {topic}: {source['messages']} message(s) refused from"
+        f" {', '.join(str(p) for p in source['publishers'])}"
+        for topic, source in foreign.items()
+    )
     return (
         format_summary(summary)
+        + refused
         + f"\nreal-time factor {summary['real_time_factor']:.2f} ({mode}),"
         + f" steps flown with their own command {100 * loop['fresh_share']:.2f} %"
         + f"\nstate->command latency (bag publish stamps) p50 {latency['p50_ms']:.3f} ms,"
