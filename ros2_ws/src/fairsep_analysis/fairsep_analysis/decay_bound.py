@@ -191,12 +191,9 @@ def _flown_operating_points(
     x0: FloatArray = x_trim[np.minimum(mode_index, len(x_trim)) - 1]
     points = gains.get("points")
     if points is not None:  # the scheduled operating point at each state's (Mach, q)
-        x0 = np.array(
-            [
-                points.at(int(j), float(m), float(q))[0]
-                for j, m, q in zip(mode_index, states.mach, states.dynamic_pressure_pa, strict=True)
-            ]
-        ).reshape(-1, x_trim.shape[1])
+        x0 = points.at_each(mode_index, states.mach, states.dynamic_pressure_pa)[0].reshape(
+            -1, x_trim.shape[1]
+        )
     return x0
 
 

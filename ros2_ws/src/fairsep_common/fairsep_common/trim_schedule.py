@@ -109,6 +109,38 @@ def bilinear(
     return float((1.0 - s) * low + s * high)
 
 
+_Brackets = tuple[npt.NDArray[np.int64], npt.NDArray[np.int64], FloatArray]
+
+
+def _brackets(grid: FloatArray, values: FloatArray) -> _Brackets:
+    """:func:`bracket` of every value (i, i + 1, t as arrays), with the same edge rules."""
+    n = grid.shape[0]
+    zero = np.zeros(values.size, dtype=np.int64)
+    if n <= 1:
+        return zero, zero, np.zeros(values.size)
+    below = ~(values > grid[0])  # NaN included
+    above = ~below & ~(values < grid[n - 1])
+    i = np.clip(np.searchsorted(grid, values, side="right") - 1, 0, n - 2)
+    with np.errstate(invalid="ignore"):
+        t = (values - grid[i]) / (grid[i + 1] - grid[i])
+    inside = ~below & ~above
+    i0 = np.where(inside, i, np.where(above, n - 1, 0))
+    i1 = np.where(inside, i + 1, np.where(above, n - 1, 0))
+    return i0, i1, np.where(inside, t, 0.0)
+
+
+def _bilinear_each(
+    tables: FloatArray, mode_index: npt.NDArray[np.int64], mach_at: _Brackets, q_at: _Brackets
+) -> FloatArray:
+    """:func:`bilinear` of ``tables[mode]`` (modes x n_mach x n_q) per element, same order."""
+    i0, i1, t = mach_at
+    k0, k1, s = q_at
+    low = (1.0 - t) * tables[mode_index, i0, k0] + t * tables[mode_index, i1, k0]
+    high = (1.0 - t) * tables[mode_index, i0, k1] + t * tables[mode_index, i1, k1]
+    result: FloatArray = (1.0 - s) * low + s * high
+    return result
+
+
 def _hash(content: Mapping[str, Any]) -> str:
     text = json.dumps(content, sort_keys=True, allow_nan=False, separators=(",", ":"))
     return hashlib.sha256(text.encode("utf-8")).hexdigest()[:16]
@@ -278,6 +310,30 @@ class OperatingPoints:
             dtype=np.float64,
         )
         return x0, bilinear(self.u0_rad[j], mach_at, q_at)
+
+    def at_each(
+        self, modes: npt.ArrayLike, mach: npt.ArrayLike, q_pa: npt.ArrayLike
+    ) -> tuple[FloatArray, FloatArray]:
+        """:meth:`at` for many states at once: x0 (n, n_states) and u0 (n,).
+
+        The array form of :func:`bracket` and :func:`bilinear`, the same arithmetic in the same
+        order (so the same floats, element by element), for a flight's worth of states.
+        """
+        mode_index = np.minimum(np.asarray(modes, dtype=np.int64).reshape(-1), self.n_modes) - 1
+        if not self.scheduled:
+            return np.array(self.x0[mode_index, 0, 0]), np.array(self.u0_rad[mode_index, 0, 0])
+        mach_at = _brackets(self.mach_grid, np.asarray(mach, dtype=np.float64).reshape(-1))
+        q_at = _brackets(
+            self.dynamic_pressure_grid_pa, np.asarray(q_pa, dtype=np.float64).reshape(-1)
+        )
+        x0 = np.stack(
+            [
+                _bilinear_each(self.x0[:, :, :, n], mode_index, mach_at, q_at)
+                for n in range(self.x0.shape[3])
+            ],
+            axis=1,
+        )
+        return x0, _bilinear_each(self.u0_rad, mode_index, mach_at, q_at)
 
     def fixed_rows(self) -> tuple[FloatArray, FloatArray]:
         """(x_trim rows, u_trim) of fixed points (for a scheduled one: its first node's)."""

@@ -15,6 +15,7 @@ from pathlib import Path
 from typing import Any, Literal
 
 import numpy as np
+import numpy.typing as npt
 from mcap.records import Channel, Message
 
 from fairsep_common.bag.metadata import find_mcap_file
@@ -61,6 +62,41 @@ def publish_times(bag_dir: Path | str) -> dict[str, dict[int, int]]:
     return found
 
 
+def latency_summary(
+    state_steps: npt.ArrayLike,
+    state_publish_ns: npt.ArrayLike,
+    command_steps: npt.ArrayLike,
+    command_publish_ns: npt.ArrayLike,
+) -> dict[str, Any]:
+    """p50/p99/max of the state->command latency [ms] from per-message steps and publish times.
+
+    The first message of each step counts (in the order given: recorded order). JSON-ready;
+    ``steps`` is how many steps were measured (NaN figures when none).
+    """
+    nan = math.nan
+
+    def first_of_step(steps: npt.ArrayLike, times: npt.ArrayLike) -> tuple[Any, Any]:
+        step_array = np.asarray(steps, dtype=np.int64)
+        unique, first = np.unique(step_array, return_index=True)
+        return unique, np.asarray(times, dtype=np.int64)[first]
+
+    state_step, state_ns = first_of_step(state_steps, state_publish_ns)
+    command_step, command_ns = first_of_step(command_steps, command_publish_ns)
+    _, state_at, command_at = np.intersect1d(
+        state_step, command_step, assume_unique=True, return_indices=True
+    )
+    latency_ms = (command_ns[command_at] - state_ns[state_at]).astype(np.float64) * 1e-6
+    if not latency_ms.size:
+        return {"steps": 0, "p50_ms": nan, "p99_ms": nan, "max_ms": nan}
+    return {
+        "steps": int(latency_ms.size),
+        "p50_ms": float(np.percentile(latency_ms, 50)),
+        "p99_ms": float(np.percentile(latency_ms, 99)),
+        "max_ms": float(latency_ms.max()),
+        "definition": "publish time of step k's command minus that of step k's state (bag)",
+    }
+
+
 def state_command_latency(bag_dir: Path | str) -> dict[str, Any]:
     """p50/p99/max of the state->command latency [ms] over the steps with both messages.
 
@@ -74,14 +110,6 @@ def state_command_latency(bag_dir: Path | str) -> dict[str, Any]:
         reason = f"{type(error).__name__}: {error}"
         return {"steps": 0, "p50_ms": nan, "p99_ms": nan, "max_ms": nan, "error": reason}
     states, commands = times[STATE_TOPIC], times[COMMAND_TOPIC]
-    steps = sorted(set(states) & set(commands))
-    latency_ms = np.array([(commands[k] - states[k]) * 1e-6 for k in steps], dtype=float)
-    if not latency_ms.size:
-        return {"steps": 0, "p50_ms": nan, "p99_ms": nan, "max_ms": nan}
-    return {
-        "steps": int(latency_ms.size),
-        "p50_ms": float(np.percentile(latency_ms, 50)),
-        "p99_ms": float(np.percentile(latency_ms, 99)),
-        "max_ms": float(latency_ms.max()),
-        "definition": "publish time of step k's command minus that of step k's state (bag)",
-    }
+    return latency_summary(
+        list(states), list(states.values()), list(commands), list(commands.values())
+    )
