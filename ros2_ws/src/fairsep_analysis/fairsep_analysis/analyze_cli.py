@@ -20,10 +20,11 @@ import time
 from pathlib import Path
 
 from fairsep_analysis.analysis import Analysis, AnalysisOptions, analyze_flight
+from fairsep_analysis.figure_workers import FigureWorkers
 from fairsep_analysis.report import render_markdown, write_metrics
-from fairsep_common.bag.latency import state_command_latency
+from fairsep_common.bag.latency import latency_summary, state_command_latency
 from fairsep_common.bag.metadata import METADATA_FILE
-from fairsep_common.bag.reader import read_flight
+from fairsep_common.bag.reader import FlightLog, read_flight
 from fairsep_common.bounded import no_symlinks
 from fairsep_common.errors import FairsepError
 from fairsep_common.exit_codes import (
@@ -89,14 +90,21 @@ def incomplete_reasons(metrics: dict[str, object], summary: dict[str, object]) -
     return reasons
 
 
-def loop_timing(bag_dir: Path) -> dict[str, object]:
+def loop_timing(bag_dir: Path, log: FlightLog | None = None) -> dict[str, object]:
     """State->command latency from the bag's publish stamps; the simulator's loop figures.
 
-    ``state_to_command_latency_ms`` is read from the bag (fairsep_common.bag.latency); the
+    ``state_to_command_latency_ms`` is read from the bag (fairsep_common.bag.latency; from
+    ``log``'s publish times when the reader kept them, else by reading the bag again); the
     round trip, the share of steps flown with their own command and the late steps come from
     the run's ``summary.json`` when there is one (``loop``, written by ``scenario``).
     """
-    timing: dict[str, object] = {"state_to_command_latency_ms": state_command_latency(bag_dir)}
+    if log is not None and log.state_publish_ns.size and log.command_publish_ns.size:
+        latency = latency_summary(
+            log.state_step, log.state_publish_ns, log.command_step, log.command_publish_ns
+        )
+    else:
+        latency = state_command_latency(bag_dir)
+    timing: dict[str, object] = {"state_to_command_latency_ms": latency}
     loop = run_summary(bag_dir).get("loop")
     if isinstance(loop, dict):
         timing["simulator"] = loop
@@ -115,14 +123,31 @@ def analyse_paths(
     Raises:
         FairsepError: a bag cannot be read or analysed (the message names it).
     """
+    # The figure workers import matplotlib while the bag is read (fairsep_analysis.figure_workers)
+    workers = FigureWorkers() if figures else None
+    try:
+        return _analyse_paths(run, compare, out_dir, workers, options)
+    finally:
+        if workers is not None:
+            workers.close()
+
+
+def _analyse_paths(
+    run: Path,
+    compare: Path | None,
+    out_dir: Path | None,
+    workers: FigureWorkers | None,
+    options: AnalysisOptions | None,
+) -> tuple[list[Analysis], Path]:
     bag, default_out, label = resolve_run(run)
     runs = [(bag, label)]
     if compare is not None:
         other_bag, _, other_label = resolve_run(compare)
         runs.append((other_bag, other_label if other_label != label else f"{other_label} (2)"))
-    analyses = [analyze_flight(read_flight(path), options) for path, _ in runs]
-    for analysis, (path, _) in zip(analyses, runs, strict=True):
-        analysis.metrics["timing"] = loop_timing(path)
+    logs = [read_flight(path) for path, _ in runs]
+    analyses = [analyze_flight(log, options) for log in logs]
+    for analysis, log, (path, _) in zip(analyses, logs, runs, strict=True):
+        analysis.metrics["timing"] = loop_timing(path, log)
     target = out_dir or default_out
     if out_dir is None:  # the run's own report: written inside the run, through no link
         no_symlinks(target, "the report directory", FairsepError)
@@ -131,12 +156,7 @@ def analyse_paths(
     except OSError as error:
         raise FairsepError(f"cannot create the report directory {target}: {error}") from None
     labels = [name for _, name in runs]
-    names: list[str] = []
-    if figures:
-        # matplotlib costs ~0.6 s to import: only when drawing
-        from fairsep_analysis.figures import write_figures  # noqa: PLC0415
-
-        names = write_figures(target, [a.series for a in analyses], labels)
+    names = workers.draw(target, [a.series for a in analyses], labels) if workers else []
     metrics = [a.metrics for a in analyses]
     write_metrics(
         target / "metrics.json",

@@ -59,6 +59,8 @@ _PRIMITIVES: dict[str, tuple[int, str]] = {
     "float64": (8, "<f8"),
 }
 FieldDefs = Mapping[str, Any]
+#: The dtype tag of a string column (its bytes, NUL terminator included, at a fixed offset).
+_STRING = "string"
 
 
 class FieldSpecError(BagError):
@@ -162,11 +164,13 @@ class _Walker:
         if name in ("string", "wstring"):
             if name == "wstring":
                 raise LayoutError("wstring fields are not supported")
+            if path in self.wanted and count >= 0:
+                raise LayoutError(f"string sequence '{path}' cannot be a column")
             for _ in range(max(count, 1)):
                 length = self._count()  # moves pos past the prefix first
+                if path in self.wanted:  # same prefix, same length: a fixed-width bytes column
+                    self.fields[path] = (_HEADER_BYTES + self.pos, _STRING, length)
                 self.pos += length
-            if path in self.wanted:
-                raise LayoutError(f"string field '{path}' cannot be a column")
             return
         size, dtype = _PRIMITIVES[name]
         self._align(size)
@@ -217,7 +221,22 @@ def plan_layout(
     return Layout(len(raw), walker.fields, tuple(walker.checks))
 
 
+def _strings(buf: NDArray[np.uint8], offset: int, length: int) -> NDArray[Any]:
+    """The strings of a fixed-width bytes column (decoded once per distinct value)."""
+    out = np.empty(buf.shape[0], dtype=object)
+    if length <= 1:
+        out[:] = ""
+        return out
+    block = np.ascontiguousarray(buf[:, offset : offset + length - 1])  # without the NUL
+    values, inverse = np.unique(block.view(f"V{length - 1}").reshape(-1), return_inverse=True)
+    decoded = np.array([bytes(v).decode("utf-8", "replace") for v in values], dtype=object)
+    out[:] = decoded[inverse.reshape(-1)]
+    return out
+
+
 def _column(buf: NDArray[np.uint8], offset: int, dtype: str, count: int) -> NDArray[Any]:
+    if dtype == _STRING:
+        return _strings(buf, offset, count)
     width = np.dtype(dtype).itemsize * max(count, 1)
     if count == 0:
         return np.zeros((buf.shape[0], 0))
@@ -234,8 +253,9 @@ def extract_columns(
 ) -> tuple[dict[str, NDArray[Any]], int]:
     """Columns of the wanted fields over ``raws`` (in order).
 
-    Scalars give 1-D arrays (float64 for floats, int64 for integers, bool for bools);
-    ``T[]`` fields give 2-D float64 arrays padded with zeros to the longest sequence.
+    Scalars give 1-D arrays (float64 for floats, int64 for integers, bool for bools, object
+    arrays of str for strings); ``T[]`` fields give 2-D float64 arrays padded with zeros to the
+    longest sequence.
 
     Args:
         raws: serialized messages of one type.
@@ -284,7 +304,13 @@ def extract_columns(
         is_sequence = kind.endswith("[]")
         base = kind[:-2] if is_sequence else kind
         out_type: Any = bool if base == "bool" else np.float64 if "float" in base else np.int64
-        if is_sequence:
+        if kind == _STRING:
+            out = np.full(n, "", dtype=object)
+            for index, array in pieces[path]:
+                out[index] = array
+            for row, values in zip(slow_rows, slow_values, strict=True):
+                out[row] = str(values[path])
+        elif is_sequence:
             arrays = [a for _, a in pieces[path]] + [
                 np.asarray(v[path], dtype=float).reshape(1, -1) for v in slow_values
             ]

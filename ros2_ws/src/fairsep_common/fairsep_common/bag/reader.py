@@ -12,6 +12,7 @@ recording) or whose ``.mcap`` is truncated or corrupt is read through
 
 from __future__ import annotations
 
+import json
 import math
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
@@ -25,6 +26,7 @@ from numpy.typing import NDArray
 from rosbags.highlevel import AnyReader
 from rosbags.typesys import Stores, get_types_from_msg, get_typestore
 
+from fairsep_common.bag.chunk_reader import ChunkReadError, read_messages
 from fairsep_common.bag.columns import FieldSpecError, check_fields, extract_columns
 from fairsep_common.bag.metadata import METADATA_FILE, BagError, find_mcap_file, read_metadata
 from fairsep_common.bag.recovery import SalvageStream, recovered_partial_reason
@@ -35,6 +37,7 @@ DISTURBANCE_TYPE = "fairsep_msgs/msg/AeroDisturbance"
 SEPARATION_TYPE = "fairsep_msgs/msg/SeparationEvent"
 STATUS_TYPE = "fairsep_msgs/msg/ControllerStatus"
 GAIN_SET_TYPE = "fairsep_msgs/msg/GainSet"
+CLOCK_TYPE = "rosgraph_msgs/msg/Clock"
 NEEDED_TYPES = (
     STATE_TYPE,
     COMMAND_TYPE,
@@ -42,6 +45,7 @@ NEEDED_TYPES = (
     SEPARATION_TYPE,
     STATUS_TYPE,
     GAIN_SET_TYPE,
+    CLOCK_TYPE,
 )
 _STAMP = {"header.stamp.sec": "int32", "header.stamp.nanosec": "uint32"}
 #: Fields read as columns, with the type the current fairsep_msgs definitions give them.
@@ -54,6 +58,12 @@ STATE_FIELDS = {
     "configuration": "uint8",
     "mach": "float64",
     "dynamic_pressure": "float64",
+}
+#: State fields read when the bag's definition has them: the command the simulator flew over
+#: the interval ending at the state, and whether it was a held one (late or missing answer).
+STATE_OPTIONAL_FIELDS = {
+    "flown_command_step": "uint64",
+    "flown_command_held": "bool",
 }
 COMMAND_FIELDS = {
     **_STAMP,
@@ -95,6 +105,8 @@ STATUS_FIELDS = {
 }
 #: Status fields read when the bag's definition has them (zeros otherwise).
 STATUS_OPTIONAL_FIELDS = {
+    "gain_set_id": "string",
+    "integrator_state": "float64[]",
     "states_answered": "uint64",
     "refused_foreign": "uint64",
     "refused_out_of_order": "uint64",
@@ -104,6 +116,11 @@ STATUS_OPTIONAL_FIELDS = {
 RECORDER_UNSEEN_KEY = "fairsep.recorder.unseen"
 #: ``custom_data`` key of the reliability the recorder subscribed the volatile streams with.
 RECORDER_RELIABILITY_KEY = "fairsep.recorder.stream_reliability"
+#: ``custom_data`` key under which the recorder stores the messages it kept off the loop topics
+#: (not from the expected publisher): JSON {topic: {"<node> <gid prefix>": count}}.
+RECORDER_FOREIGN_KEY = "fairsep.recorder.foreign"
+#: Clock fields read as columns (the simulator's /clock; foreign ones are flagged).
+CLOCK_FIELDS = {"clock.sec": "int32", "clock.nanosec": "uint32"}
 #: Fields of the few latched messages that the analysis uses (deserialised one by one).
 SEPARATION_FIELDS = {**_STAMP, "phase": "uint8"}
 GAIN_SET_FIELDS = {
@@ -213,6 +230,22 @@ class FlightLog:
     #: VehicleState.mach / dynamic_pressure [Pa] per state (what a trim schedule is flown at).
     state_mach: FloatArray = field(default_factory=_empty_float)
     state_dynamic_pressure_pa: FloatArray = field(default_factory=_empty_float)
+    #: VehicleState.flown_command_step / flown_command_held per state (empty: older bag).
+    state_flown_command_step: IntArray = field(default_factory=_empty_int)
+    state_flown_command_held: NDArray[np.bool_] = field(default_factory=_empty_bool)
+    #: Whether each state is byte-identical to an earlier state of the same step (a re-delivery).
+    state_repeat: NDArray[np.bool_] = field(default_factory=_empty_bool)
+    #: ControllerStatus.gain_set_id per status ("" where the bag's definition lacks it).
+    status_gain_set_id: NDArray[Any] = field(default_factory=lambda: np.zeros(0, dtype=object))
+    #: ControllerStatus.integrator_state per status (n_status, n_aug); (n, 0) for 2-state designs.
+    status_integrator_state: FloatArray = field(default_factory=lambda: np.zeros((0, 0)))
+    #: Publish times [ns] of each state / command (the publisher's stamp; empty when unknown).
+    state_publish_ns: IntArray = field(default_factory=_empty_int)
+    command_publish_ns: IntArray = field(default_factory=_empty_int)
+    #: /clock times [s] in recorded order (empty when the bag has no /clock).
+    clock_t_s: FloatArray = field(default_factory=_empty_float)
+    #: Messages the recorder kept off the loop topics, {topic: {"<node> <gid>": count}}.
+    recorder_foreign: dict[str, dict[str, int]] = field(default_factory=dict)
 
     @property
     def partial(self) -> bool:
@@ -256,6 +289,46 @@ class _RawBag:
     counts: dict[str, int]
     types_present: set[str]
     partial_reason: str = ""
+    #: Publish times [ns] per type, in the order of ``raws`` (only from the one-pass reader).
+    publish_ns: dict[str, IntArray] = field(default_factory=dict)
+
+
+def _typestore(schemas: Mapping[str, str], where: Path) -> Any:
+    """A typestore of the bag's own stored definitions (``ros2msg`` schemas)."""
+    typestore = get_typestore(Stores.EMPTY)
+    for name, text in schemas.items():
+        try:
+            typestore.register(get_types_from_msg(text, name))
+        except Exception as error:
+            raise FlightLogError(
+                f"{where}: cannot parse the stored definition of {name}: {error}"
+            ) from None
+    return typestore
+
+
+def _read_one_pass(path: Path) -> _RawBag:
+    """A complete bag in one pass (:mod:`fairsep_common.bag.chunk_reader`).
+
+    Raises:
+        ChunkReadError: anything unexpected (the caller reads the bag with rosbags instead).
+    """
+    try:
+        mcap_path = find_mcap_file(path)
+    except BagError as error:
+        raise ChunkReadError(str(error)) from None
+    found = read_messages(mcap_path, NEEDED_TYPES)
+    needed = {kind for kind in NEEDED_TYPES if kind in found.types_present}
+    if not needed <= set(found.schemas):
+        raise ChunkReadError("a needed type has no ros2msg schema")
+    typestore = _typestore(found.schemas, mcap_path)
+    return _RawBag(
+        fielddefs=typestore.fielddefs,
+        deserialize=typestore.deserialize_cdr,
+        raws=found.raws,
+        counts=found.counts,
+        types_present=found.types_present,
+        publish_ns=found.publish_times_ns,
+    )
 
 
 def _read_with_rosbags(path: Path) -> _RawBag:
@@ -337,6 +410,16 @@ def _read_raw(path: Path) -> _RawBag:
         return _read_stream(path, f"unreadable {METADATA_FILE} ({error})")
     recovered = recovered_partial_reason(custom_data if isinstance(custom_data, dict) else {})
     try:
+        raw = _read_one_pass(path)
+    except FlightLogError:
+        raise
+    except Exception:  # not complete and well-formed: rosbags (then the stream) says what is wrong
+        pass
+    else:
+        if recovered:
+            raw.partial_reason = recovered
+        return raw
+    try:
         raw = _read_with_rosbags(path)
     except FlightLogError:
         raise
@@ -370,7 +453,35 @@ _FIELDS = {
     COMMAND_TYPE: COMMAND_FIELDS,
     DISTURBANCE_TYPE: DISTURBANCE_FIELDS,
     STATUS_TYPE: STATUS_FIELDS,
+    CLOCK_TYPE: CLOCK_FIELDS,
 }
+#: Fields read where the bag's definition has them (the rest of the analysis copes without).
+_OPTIONAL_FIELDS = {
+    STATE_TYPE: STATE_OPTIONAL_FIELDS,
+    DISTURBANCE_TYPE: DISTURBANCE_OPTIONAL_FIELDS,
+    STATUS_TYPE: STATUS_OPTIONAL_FIELDS,
+}
+
+
+def _repeats(steps: IntArray, raws: list[bytes]) -> NDArray[np.bool_]:
+    """Per message: whether an earlier message of the same step has the same bytes."""
+    repeat = np.zeros(steps.size, dtype=bool)
+    if steps.size != len(raws):
+        return repeat
+    order = np.argsort(steps, kind="stable")
+    sorted_steps = steps[order]
+    same = np.nonzero(sorted_steps[1:] == sorted_steps[:-1])[0]
+    if not same.size:
+        return repeat
+    seen: dict[tuple[int, bytes], None] = {}
+    for position in np.unique(np.concatenate([same, same + 1])):
+        index = int(order[position])
+        key = (int(steps[index]), raws[index])
+        if key in seen:
+            repeat[index] = True
+        else:
+            seen[key] = None
+    return repeat
 
 
 def _present(fielddefs: Mapping[str, Any], kind: str, fields: Mapping[str, str]) -> dict[str, str]:
@@ -392,6 +503,33 @@ def _custom_data(path: Path, key: str) -> str | None:
         return str(info["rosbag2_bagfile_information"]["custom_data"][key])
     except Exception:  # no metadata (partial bag), no custom_data, an older recorder
         return None
+
+
+def recorder_foreign(path: Path) -> dict[str, dict[str, int]]:
+    """Per topic, the messages the recorder kept off it, by publisher (``custom_data``).
+
+    {topic: {"<node> <gid prefix>": count}}; {} when not recorded (an older recorder, or a bag
+    made by ``ros2 bag record``) or unreadable.
+    """
+    text = _custom_data(path, RECORDER_FOREIGN_KEY)
+    if not text:
+        return {}
+    try:
+        value = json.loads(text)
+    except ValueError:
+        return {}
+    foreign: dict[str, dict[str, int]] = {}
+    if isinstance(value, dict):
+        for topic, publishers in value.items():
+            if isinstance(publishers, dict):
+                counts = {
+                    str(who): int(count)
+                    for who, count in publishers.items()
+                    if isinstance(count, int) and not isinstance(count, bool) and count > 0
+                }
+                if counts:
+                    foreign[str(topic)] = counts
+    return foreign
 
 
 def _recorder_unseen(path: Path) -> dict[str, int]:
@@ -450,11 +588,7 @@ def read_flight(bag_dir: Path | str, keep_raw: bool = False) -> FlightLog:
                     name: np.zeros((0, 0) if t.endswith("[]") else 0) for name, t in wanted.items()
                 }
                 continue
-            fields = dict(wanted)
-            if kind == STATUS_TYPE:
-                fields |= _present(bag.fielddefs, kind, STATUS_OPTIONAL_FIELDS)
-            if kind == DISTURBANCE_TYPE:
-                fields |= _present(bag.fielddefs, kind, DISTURBANCE_OPTIONAL_FIELDS)
+            fields = dict(wanted) | _present(bag.fielddefs, kind, _OPTIONAL_FIELDS.get(kind, {}))
             columns[kind], slow = extract_columns(
                 bag.raws[kind], bag.fielddefs, kind, fields, _getter(bag.deserialize, kind, fields)
             )
@@ -493,6 +627,7 @@ def read_flight(bag_dir: Path | str, keep_raw: bool = False) -> FlightLog:
             f" {error})"
         ) from None
     state = columns[STATE_TYPE]
+    clock = columns[CLOCK_TYPE]
     if not state["step"].size:
         reason = f" ({bag.partial_reason})" if bag.partial_reason else ""
         raise FlightLogError(f"{path}: no {STATE_TYPE} message could be read{reason}")
@@ -567,6 +702,16 @@ def read_flight(bag_dir: Path | str, keep_raw: bool = False) -> FlightLog:
         separation_messages=events,
         state_mach=state["mach"],
         state_dynamic_pressure_pa=state["dynamic_pressure"],
+        state_flown_command_step=state.get("flown_command_step", _empty_int()),
+        state_flown_command_held=state.get("flown_command_held", _empty_bool()).astype(bool),
+        state_repeat=_repeats(state["step"], bag.raws[STATE_TYPE]),
+        status_gain_set_id=status.get("gain_set_id", np.full(n_status, "", dtype=object)),
+        status_integrator_state=status.get("integrator_state", np.zeros((n_status, 0))),
+        state_publish_ns=bag.publish_ns.get(STATE_TYPE, _empty_int()),
+        command_publish_ns=bag.publish_ns.get(COMMAND_TYPE, _empty_int()),
+        clock_t_s=clock["clock.sec"].astype(np.float64)
+        + 1e-9 * clock["clock.nanosec"].astype(np.float64),
+        recorder_foreign=recorder_foreign(path),
     )
 
 
