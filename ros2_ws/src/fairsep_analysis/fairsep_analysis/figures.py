@@ -9,7 +9,7 @@ makes rendering cost independent of the run length. Figures are laid out with fi
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Iterable, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -22,9 +22,13 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 from numpy.typing import NDArray
 
-__all__ = ["write_figures"]
+__all__ = ["FIGURES", "write_figures", "write_some_figures"]
 
 DPI = 100
+#: Radians to degrees (the figures' unit for angles).
+DEG = math.degrees(1.0)
+#: zlib level of the PNGs: 1 encodes several times faster than the default 6, files ~1.3 x.
+PNG_COMPRESS_LEVEL = 1
 #: Points kept per series: two per pixel column of the widest axes.
 ENVELOPE_POINTS = 1600
 _PHASE_COLOURS = ("#fde0c5", "#facba6", "#f8b58b", "#f59e72", "#f2855d")
@@ -92,21 +96,44 @@ def _figure(width: float, height: float, **margins: float) -> Any:
 
 
 def _finish(fig: Any, path: Path) -> str:
-    fig.savefig(path, dpi=DPI)
+    fig.savefig(path, dpi=DPI, pil_kwargs={"compress_level": PNG_COMPRESS_LEVEL})
     return path.name
 
 
 def write_figures(
     out_dir: Path, runs: Sequence[dict[str, Any]], labels: Sequence[str]
 ) -> list[str]:
-    """Write the PNG figures for one run (or two overlaid); return their file names."""
-    names: list[str] = []
-    base = runs[0]
-    t0 = _t0(base)
-    t_end = float(base["t_s"][-1])
-    deg = math.degrees(1.0)
+    """Write the PNG figures for one run (or two overlaid); return their file names.
 
-    # Fig. 5: coefficient increments during the separation, and alpha with interference
+    Titles sit at a fixed height above their axes (``axes.titley``): matplotlib's automatic
+    title placement measures every axis' tick labels once more per draw.
+    """
+    return write_some_figures(out_dir, runs, labels, range(len(FIGURES)))
+
+
+def write_some_figures(
+    out_dir: Path, runs: Sequence[dict[str, Any]], labels: Sequence[str], which: Iterable[int]
+) -> list[str]:
+    """Write the figures ``FIGURES[i]`` for i in ``which``; return their file names."""
+    context = _Context(runs, labels)
+    with matplotlib.rc_context({"axes.titley": 1.0}):
+        return [FIGURES[index][1](out_dir, context) for index in which]
+
+
+class _Context:
+    """What every figure draws from: the runs, their labels, the base run's t0 and end."""
+
+    def __init__(self, runs: Sequence[dict[str, Any]], labels: Sequence[str]) -> None:
+        self.runs = runs
+        self.labels = labels
+        self.base = runs[0]
+        self.t0 = _t0(self.base)
+        self.t_end = float(self.base["t_s"][-1])
+
+
+def _disturbance_figure(out_dir: Path, c: _Context) -> str:
+    """Fig. 5: coefficient increments during the separation, and alpha with interference."""
+    runs, labels, base, t0, t_end = c.runs, c.labels, c.base, c.t0, c.t_end
     fig = _figure(10, 9, bottom=0.06, top=0.96, hspace=0.45, wspace=0.2)
     axes = fig.subplots(3, 2)
     window_ms = (-20.0, 320.0)
@@ -139,7 +166,7 @@ def write_figures(
             alpha_ax,
             series,
             "alpha_rad",
-            deg,
+            DEG,
             (label, style),
             origin=_t0(series),
             window=(-0.2, 2.0),
@@ -152,9 +179,12 @@ def write_figures(
     axes.flat[5].axis("off")
     if len(runs) > 1:
         axes.flat[0].legend()
-    names.append(_finish(fig, out_dir / "fig5_disturbance.png"))
+    return _finish(fig, out_dir / "fig5_disturbance.png")
 
-    # Figs 8-10: state responses over the whole run
+
+def _response_figure(out_dir: Path, c: _Context) -> str:
+    """Figs 8-10: state responses over the whole run."""
+    runs, labels, base, t_end = c.runs, c.labels, c.base, c.t_end
     fig = _figure(10, 7, bottom=0.08, top=0.95, hspace=0.2)
     axes = fig.subplots(2, 1, sharex=True)
     for ax, key, ylabel, title in (
@@ -162,20 +192,23 @@ def write_figures(
         (axes[1], "alpha_rad", "alpha [deg]", "(b) angle of attack"),
     ):
         for series, label, style in zip(runs, labels, _RUN_STYLES, strict=False):
-            _plot(ax, series, key, deg, (label, style))
+            _plot(ax, series, key, DEG, (label, style))
         _shade(ax, base["events"], t_end)
         ax.set_ylabel(ylabel)
         ax.set_title(title)
         ax.grid(alpha=0.3)
     axes[1].set_xlabel("t [s]")
     axes[0].legend(loc="upper right")
-    names.append(_finish(fig, out_dir / "fig8_response.png"))
+    return _finish(fig, out_dir / "fig8_response.png")
 
-    # Fig. 11: the separation enlarged
+
+def _separation_figure(out_dir: Path, c: _Context) -> str:
+    """Fig. 11: the separation enlarged."""
+    runs, labels, base, t0, t_end = c.runs, c.labels, c.base, c.t0, c.t_end
     fig = _figure(10, 4.5, left=0.1)
     ax = fig.subplots()
     for series, label, style in zip(runs, labels, _RUN_STYLES, strict=False):
-        _plot(ax, series, "omega_z_rad_s", deg, (label, style), window=(t0 - 0.2, t0 + 2.0))
+        _plot(ax, series, "omega_z_rad_s", DEG, (label, style), window=(t0 - 0.2, t0 + 2.0))
     _shade(ax, base["events"], t_end)
     ax.set_xlim(t0 - 0.2, t0 + 2.0)
     ax.set_xlabel("t [s]")
@@ -183,27 +216,33 @@ def write_figures(
     ax.set_title("pitch rate through the fairing separation (enlarged)")
     ax.grid(alpha=0.3)
     ax.legend(loc="upper right")
-    names.append(_finish(fig, out_dir / "fig11_separation.png"))
+    return _finish(fig, out_dir / "fig11_separation.png")
 
-    # elevator
+
+def _elevator_figure(out_dir: Path, c: _Context) -> str:
+    """The elevator: actuator, command and the saturation limit."""
+    runs, labels, base, t_end = c.runs, c.labels, c.base, c.t_end
     fig = _figure(10, 4.5, left=0.1)
     ax = fig.subplots()
     for series, label, style in zip(runs, labels, _RUN_STYLES, strict=False):
-        _plot(ax, series, "delta_e_rad", deg, (f"{label}: actuator", style))
-        _plot(ax, series, "command_rad", deg, (f"{label}: command", {**style, "alpha": 0.5}))
+        _plot(ax, series, "delta_e_rad", DEG, (f"{label}: actuator", style))
+        _plot(ax, series, "command_rad", DEG, (f"{label}: command", {**style, "alpha": 0.5}))
     limit = base["u_limit_rad"]
     if math.isfinite(limit):
         for sign in (-1, 1):
-            ax.axhline(sign * limit * deg, color="k", linewidth=0.8, linestyle="--")
+            ax.axhline(sign * limit * DEG, color="k", linewidth=0.8, linestyle="--")
     _shade(ax, base["events"], t_end)
     ax.set_xlabel("t [s]")
     ax.set_ylabel("delta_e [deg]")
     ax.set_title("elevator deflection (dashed: saturation)")
     ax.grid(alpha=0.3)
     ax.legend(loc="upper right", fontsize="small")
-    names.append(_finish(fig, out_dir / "elevator.png"))
+    return _finish(fig, out_dir / "elevator.png")
 
-    # V(x), log scale, with the decay bound on the checked stretches and the ISS bounds
+
+def _lyapunov_figure(out_dir: Path, c: _Context) -> str:
+    """V(x), log scale, with the decay bound on the checked stretches and the ISS bounds."""
+    runs, labels, base, t_end = c.runs, c.labels, c.base, c.t_end
     fig = _figure(10, 4.5, left=0.1)
     ax = fig.subplots()
     for series, label, style in zip(runs, labels, _RUN_STYLES, strict=False):
@@ -237,5 +276,14 @@ def write_figures(
     ax.set_title("Lyapunov function along the flight")
     ax.grid(alpha=0.3, which="both")
     ax.legend(loc="lower right", fontsize="small")
-    names.append(_finish(fig, out_dir / "lyapunov.png"))
-    return names
+    return _finish(fig, out_dir / "lyapunov.png")
+
+
+#: The figures, in report order: (file name, drawing function).
+FIGURES: tuple[tuple[str, Callable[[Path, _Context], str]], ...] = (
+    ("fig5_disturbance.png", _disturbance_figure),
+    ("fig8_response.png", _response_figure),
+    ("fig11_separation.png", _separation_figure),
+    ("elevator.png", _elevator_figure),
+    ("lyapunov.png", _lyapunov_figure),
+)
