@@ -1,7 +1,9 @@
 """The recorded streams aligned on the state steps: one state, command and disturbance per step.
 
-States are taken once per step (the first record of a step), sorted by step; the command of a
-state is the one stamped with its step; the disturbance in force at a step is the newest one
+States are taken once per step (the first record of a step, of the genuine record:
+:mod:`.record_checks`), sorted by step; the command of a state is the one stamped with its
+step, and it was flown unless the next state says the simulator flew a held command instead
+(VehicleState.flown_command_held); the disturbance in force at a step is the newest one
 recorded at or before it (the simulator publishes it on change, plus a keep-alive).
 """
 
@@ -64,6 +66,11 @@ class AlignedCommands:
     unsaturated: FloatArray
     hold: BoolArray
     stamp_mismatch: int
+    #: The simulator did not fly this command over the step: the next state says it flew a held
+    #: one (VehicleState.flown_command_held; all False in bags without it).
+    held: BoolArray = field(default_factory=lambda: np.zeros(0, dtype=bool))
+    #: Whether the bag's states say which command was flown (VehicleState.flown_command_*).
+    flown_recorded: bool = False
 
 
 @dataclass(frozen=True)
@@ -162,7 +169,14 @@ def align_commands(log: FlightLog, states: AlignedStates) -> AlignedCommands:
     """Step 2: the command of each state's step; stamps that differ from the state's."""
     command_at, has_command = _align(states.step, log.command_step)
     command_t = _pick(log.command_t_s, command_at, has_command, np.nan)
+    flown_recorded = log.state_flown_command_held.size == log.state_step.size > 0
+    held = np.zeros(states.n_steps, dtype=bool)
+    if flown_recorded:  # the state of step k + 1 says whether step k's command was flown
+        next_at, has_next = _align(states.step + 1, log.state_step)
+        held = has_next & log.state_flown_command_held[next_at]
     return AlignedCommands(
+        held=held,
+        flown_recorded=flown_recorded,
         has_command=has_command,
         mode=_pick(log.command_mode, command_at, has_command, 0).astype(np.int64),
         command=_pick(log.command_delta_e_rad, command_at, has_command, np.nan),

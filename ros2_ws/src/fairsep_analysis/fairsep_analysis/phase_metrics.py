@@ -4,7 +4,8 @@ Phases (from the recorded SeparationEvents): ``pre`` = t < t0 (BOLT_FIRED), ``se
 t0 <= t <= t4 (LATERAL_PUSH_DONE), ``post`` = t > t4. The gain switch is located from the events
 (the first state at or after the event of the phase the controller's status first reports the
 without-fairing mode in), not from the first recorded command in the new mode. Per phase:
-holds, states without a recorded command, controller restarts (a drop of
+holds, steps the simulator flew on a held command (its states say so, when the bag has
+VehicleState.flown_command_held), states without a recorded command, controller restarts (a drop of
 ``ControllerStatus.states_answered``) and refused messages; the lockstep counters are
 reconstructed over restarts (each controller instance counts from zero), and the recorder's
 ``unseen`` counts (commands it never received) are reported with them.
@@ -213,6 +214,7 @@ def phase_metrics(  # noqa: PLR0917 - the aligned streams of one flight
             else 0.0,
             "saturated_steps": int(np.count_nonzero(saturated & mask)),
             "hold_steps": int(np.count_nonzero(hold & mask)),
+            "steps_flown_on_held_command": int(np.count_nonzero(commands.held & mask)),
             "states_without_command": int(np.count_nonzero(~has_command & mask)),
             "controller_restarts": counters["restarts"][name],
             "refused_messages": counters["refused"][name],

@@ -83,6 +83,11 @@ def flight_summary(  # noqa: PLR0917 - the results of every step
             ),
             "command_stamp_mismatches": commands.stamp_mismatch,
             "hold_steps": int(np.count_nonzero(commands.hold)),
+            # Steps flown on a held command (late or missing answer), from the simulator's own
+            # record (VehicleState.flown_command_held); None for a bag whose states lack it.
+            "steps_flown_on_held_command": int(np.count_nonzero(commands.held))
+            if commands.flown_recorded
+            else None,
         },
         "phases": phases,
         "certificate": certificate,
