@@ -1,11 +1,13 @@
 """The Lyapunov certificate's decay bound checked along a recorded flight.
 
-With the recorded GainSet (K_j, P, decay rate 2d, operating points x0_j), V(x) =
-(x - x0_j)^T P (x - x0_j) with j the mode of the command that answered the state. The design
+With the recorded GainSet (K_j, P, decay rate 2d, operating points x0_j), V = z^T P z along the
+flight as the controller computes it (:mod:`.lyapunov_series`: z about the operating point
+flown, with the augmented states of an integral-action design). The design
 guarantees V(t) <= V(t_s) exp(-2d (t - t_s)) while the loop is the certified linear one, so the
 bound is checked on *disturbance-free stretches*: maximal runs of steps where the recorded
 separation loads (coefficient increments, moment, bolt torque) are zero, the command is neither
-saturated nor a hold, and the mode and plant configuration do not change; t_s is the first step
+saturated nor a hold nor flown late (the simulator flew a held command over the step), and the
+mode and plant configuration do not change; t_s is the first step
 of each stretch. The uncertainty F(t) of Delta A = D F E counts as a disturbance when it is
 outside ||F||_2 <= 1 or the gain set does not certify robust decay (passed ``robust_lyapunov*``
 checks); with such checks any ||F||_2 <= 1 is covered by the certificate
@@ -30,6 +32,7 @@ from fairsep_analysis.alignment import (
     FloatArray,
 )
 from fairsep_analysis.iss_check import IssInputs, iss_check, iss_on_interval
+from fairsep_analysis.lyapunov_series import V_AGREEMENT_REL_TOL, flown_v
 from fairsep_analysis.mismatch_windows import mismatch_windows, mismatched_steps
 from fairsep_analysis.options import AnalysisOptions
 from fairsep_analysis.reductions import bound_ratio, max_or_none, violation_intervals
@@ -81,17 +84,16 @@ def decay_bound_check(  # noqa: PLR0917 - the aligned streams of one flight
     t, step, n_steps = states.t, states.step, states.n_steps
     mode, has_command = commands.mode, commands.has_command
     configuration = states.configuration
-    x0 = _flown_operating_points(states, commands, gains)
-    dx = np.stack([states.omega, states.alpha], axis=1) - x0
+    flown = flown_v(log, states, commands, gains)
+    x0, series_v = flown.x0, flown.v
     P = gains["P"]
-    series_v = np.einsum("ki,ij,kj->k", dx, P, dx)
     loads_zero = disturbances.loads_zero()
     f_norm = disturbances.f_norm
     if options.uncertainty_as_disturbance or not gains["robust_decay"]:
         f_ok = f_norm == 0
     else:
         f_ok = f_norm <= 1.0 + 1e-12
-    undisturbed = loads_zero & f_ok & has_command & ~saturated & ~commands.hold
+    undisturbed = loads_zero & f_ok & has_command & ~saturated & ~commands.hold & ~commands.held
     mismatched = mismatched_steps(commands, states)
     free = undisturbed & ~mismatched & np.isfinite(series_v)
     change = np.zeros(n_steps, dtype=bool)
@@ -112,7 +114,6 @@ def decay_bound_check(  # noqa: PLR0917 - the aligned streams of one flight
         states, mode, free, start, series_v, bound, violation_mask, v_floor
     )
     violations = violation_intervals(t, start, series_v, bound, violation_mask, v_floor=v_floor)
-    consistency = _controller_consistency(log, t, series_v)
     certificate = {
         "evaluated": True,
         "gain_set_id": str(gain_set.id),
@@ -128,7 +129,14 @@ def decay_bound_check(  # noqa: PLR0917 - the aligned streams of one flight
         "rel_tol": options.decay_rel_tol,
         "v_floor": options.decay_v_floor,
         "v_max": float(np.nanmax(series_v)) if np.isfinite(series_v).any() else None,
-        "max_rel_diff_vs_controller_lyapunov": consistency,
+        "max_rel_diff_vs_controller_lyapunov": flown.agreement["max_rel_diff"],
+        "controller_lyapunov_agreement": {
+            **flown.agreement,
+            "rel_tol": V_AGREEMENT_REL_TOL,
+            "operating_point_of": flown.basis,
+            "agrees": not flown.agreement["disagreeing"],
+        },
+        "n_states": int(gains["n"]),
         "checked_steps": int(np.count_nonzero(free)),
         "stretches": stretches,
         "violating_steps": int(np.count_nonzero(violation_mask)),
@@ -146,11 +154,15 @@ def decay_bound_check(  # noqa: PLR0917 - the aligned streams of one flight
         & has_command
         & ~saturated
         & ~commands.hold
+        & ~commands.held
         & np.isfinite(series_v)
         & np.isfinite(disturbances.rate_omega)
         & np.isfinite(disturbances.rate_alpha)
     )
-    load_rates = np.stack([disturbances.rate_omega, disturbances.rate_alpha], axis=1)
+    # the loads act on omega_z and alpha only (zero input to the augmented states)
+    load_rates = np.zeros((n_steps, int(gains["n"])))
+    load_rates[:, 0] = disturbances.rate_omega
+    load_rates[:, 1] = disturbances.rate_alpha
     iss = IssInputs(x0=x0, v=series_v, load_rates=load_rates, ok=iss_ok, loads_zero=loads_zero, P=P)
     iss_free = iss_ok & ~mismatched
     iss_start = iss_free & (~np.concatenate([[False], iss_free[:-1]]) | change)
@@ -179,22 +191,6 @@ def decay_bound_check(  # noqa: PLR0917 - the aligned streams of one flight
         iss_violation=iss_violation,
         iss_drift_bound=drift_series,
     )
-
-
-def _flown_operating_points(
-    states: AlignedStates, commands: AlignedCommands, gains: dict[str, Any]
-) -> FloatArray:
-    """x0 per state: the operating point of the answering command's mode (scheduled: at the
-    state's Mach and dynamic pressure)."""
-    x_trim = gains["x_trim"]
-    mode_index = np.clip(np.where(commands.has_command, commands.mode, 1), 1, None)
-    x0: FloatArray = x_trim[np.minimum(mode_index, len(x_trim)) - 1]
-    points = gains.get("points")
-    if points is not None:  # the scheduled operating point at each state's (Mach, q)
-        x0 = points.at_each(mode_index, states.mach, states.dynamic_pressure_pa)[0].reshape(
-            -1, x_trim.shape[1]
-        )
-    return x0
 
 
 def _iss_on_decay_stretches(  # noqa: PLR0917 - the decay check's stretches and violations
@@ -254,19 +250,3 @@ def _stretch_summaries(  # noqa: PLR0917 - the decay-bound arrays of one flight
             }
         )
     return stretches
-
-
-def _controller_consistency(log: FlightLog, t: FloatArray, v: FloatArray) -> float | None:
-    """Largest relative difference of V from the controller's recorded Lyapunov values."""
-    recorded = log.status_lyapunov
-    if not (recorded.size and log.status_t_s.size):
-        return None
-    status_at = np.searchsorted(log.status_t_s, t, side="right") - 1
-    valid = (status_at >= 0) & np.isfinite(v)
-    valid &= np.isfinite(recorded[np.maximum(status_at, 0)])
-    valid &= np.abs(log.status_t_s[np.maximum(status_at, 0)] - t) < 1e-9
-    if not np.any(valid):
-        return None
-    ours = v[valid]
-    theirs = recorded[status_at[valid]]
-    return float(np.max(np.abs(ours - theirs) / np.maximum(np.abs(theirs), 1e-300)))

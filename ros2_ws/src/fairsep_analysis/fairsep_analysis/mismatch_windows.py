@@ -4,15 +4,15 @@ docs/mismatch.md. A mismatch window is a maximal run of steps where the command'
 differs from the recorded plant configuration i (VehicleState.configuration); it ends at the
 first matched state. The GainSet's mismatch certificate gives beta_ij, the certified growth
 rate of V while plant i flies gains K_j, and the window's bound is exp(beta_ij tau) for its
-length tau. Per window: V before (first mismatched state) and after (first matched state) about
-x0_j, ``v_growth`` = V_after / V_before, ``bound``; ``within_bound`` checks
-V(t) <= V(t_s) exp(beta_ij (t - t_s)) on the window's disturbance-free steps (t_s the first of
-each run of them; the whole window when it is disturbance-free; None when no two consecutive
-steps are disturbance-free, i.e. nothing could be compared); ``disturbed`` says whether
-separation loads act during it (then v_growth includes their effect and is not compared);
-``longer_than_tau_max`` flags a window longer than the pair's tau_max = ln(factor) / beta_ij.
-Mismatched steps are not decay-checked (the certificate claims growth at most beta_ij there).
-Each window's ISS bound (r = beta_ij) is :mod:`.iss_check`'s form.
+length tau. Per window: V before (first mismatched state) and after (first matched state), V as
+flown (:mod:`.lyapunov_series`), ``v_growth`` = V_after / V_before, ``bound``; ``within_bound``
+checks V(t) <= V(t_s) exp(beta_ij (t - t_s)) on the window's disturbance-free steps (t_s the
+first of each run of them; the whole window when it is disturbance-free; None when no two
+consecutive steps are disturbance-free, i.e. nothing could be compared); ``disturbed`` says
+whether separation loads act during it (then v_growth includes their effect and is not
+compared); ``longer_than_tau_max`` flags a window longer than the pair's tau_max = ln(factor) /
+beta_ij. Mismatched steps are not decay-checked (the certificate claims growth at most beta_ij
+there). Each window's ISS bound (r = beta_ij) is :mod:`.iss_check`'s form.
 """
 
 from __future__ import annotations
@@ -59,8 +59,6 @@ def mismatch_windows(  # noqa: PLR0917 - the aligned streams of one flight
     """
     t, n_steps = states.t, states.n_steps
     mode, configuration = commands.mode, states.configuration
-    x = np.stack([states.omega, states.alpha], axis=1)
-    x_trim, P = gains["x_trim"], gains["P"]
     factor = gains["mismatch_factor"]
     windows: list[dict[str, Any]] = []
     k = 0
@@ -72,8 +70,7 @@ def mismatch_windows(  # noqa: PLR0917 - the aligned streams of one flight
         while k < n_steps and mismatched[k] and configuration[k] == i and mode[k] == j:
             k += 1
         end = min(k, n_steps - 1)  # the first matched state (or the last state recorded)
-        dx = x[first : end + 1] - x_trim[min(j, len(x_trim)) - 1]
-        v = np.einsum("ki,ij,kj->k", dx, P, dx)
+        v = iss.v[first : end + 1]
         duration = float(t[end] - t[first])
         rate = gains["mismatch_rates"].get((i, j))
         free = undisturbed[first : end + 1] & np.isfinite(v)

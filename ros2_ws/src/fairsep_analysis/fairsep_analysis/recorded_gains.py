@@ -13,24 +13,35 @@ __all__ = ["gain_set_arrays", "scheduled_settling_references"]
 
 
 def gain_set_arrays(gain_set: Any) -> dict[str, Any]:
+    """P, K, the operating points, decay and mismatch rates of a recorded GainSet (SI)."""
     n = int(gain_set.n_states)
     m = int(gain_set.n_inputs)
+    n_modes = max(len(gain_set.mode_names), 1)
     trim_mach = [float(v) for v in getattr(gain_set, "trim_mach", [])]
+    trim_q = [float(v) for v in getattr(gain_set, "trim_dynamic_pressure", [])]
+    cells = n_modes * max(len(trim_mach), 1) * max(len(trim_q), 1)
+    # operating states: n values per cell, or (omega_z, alpha) only for an augmented design
+    size = len(gain_set.x_trim)
+    width = 2 if n > 2 and size in {2, 2 * cells} else n
     points = None
     if trim_mach:  # a trim schedule was flown: V about the scheduled point (the one flown)
         points = OperatingPoints.from_message_fields(
             list(gain_set.x_trim),
             list(gain_set.u_trim),
             trim_mach,
-            [float(v) for v in getattr(gain_set, "trim_dynamic_pressure", [])],
+            trim_q,
             n_modes=len(gain_set.mode_names),
-            n_states=n,
+            n_states=width,
             where="recorded GainSet",
         )
         x_trim, u_trim = points.fixed_rows()  # first node: replaced per state below
         u_trim = u_trim.reshape(-1, m)
     else:
-        x_trim = np.asarray(gain_set.x_trim, dtype=float).reshape(-1, n) if n else np.zeros((1, 0))
+        x_trim = (
+            np.asarray(gain_set.x_trim, dtype=float).reshape(-1, width)
+            if width
+            else np.zeros((1, 0))
+        )
         u_trim = np.asarray(gain_set.u_trim, dtype=float).reshape(-1, m) if m else np.zeros((1, 0))
     P = np.asarray(gain_set.p, dtype=float).reshape(n, n)
     checks = list(getattr(gain_set, "check_names", []))
@@ -50,10 +61,12 @@ def gain_set_arrays(gain_set: Any) -> dict[str, Any]:
         "n": n,
         "m": m,
         "P": P,
-        "x_trim": x_trim if x_trim.size else np.zeros((1, n)),
+        "x_trim": x_trim if x_trim.size else np.zeros((1, width)),
         "u_trim": u_trim if u_trim.size else np.zeros((1, m)),
         "points": points,
         "decay_rate": float(gain_set.decay_rate),
+        # T of the integral state's update xi_{k+1} = xi_k + T (alpha_k - alpha0) [s] (0: none)
+        "integrator_period_s": float(getattr(gain_set, "integrator_period", 0.0)),
         "u_limit": float(gain_set.u_limit),
         "robust_decay": robust_ok,
     }

@@ -21,3 +21,6 @@ uint64 refused_foreign                  # state/separation messages refused: not
 uint64 refused_out_of_order             # ... refused: publication sequence number not increasing
 uint64 refused_phase                    # ... refused: phase out of order, or disagreeing with the
                                         # state's configuration (fairsep_common.integrity)
+float64[] integrator_state              # xi [rad s] used for this step's command (before this
+                                        # step's update); empty for a design without integrator
+                                        # and in a status of a separation event (no command)
