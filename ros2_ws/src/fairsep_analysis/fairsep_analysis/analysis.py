@@ -4,7 +4,8 @@ Input: a :class:`~fairsep_common.bag.reader.FlightLog`. Output: an :class:`Analy
 ``metrics`` mapping is JSON-ready (SI units, unit suffixes in the keys) and whose ``series``
 hold the step-aligned arrays the figures draw.
 
-The steps, one module each: the streams aligned on the state steps
+The steps, one module each: the genuine record, the loop's own messages and what else the bag
+holds (:mod:`fairsep_analysis.record_checks`); the streams aligned on the state steps
 (:mod:`fairsep_analysis.alignment`); the recorded GainSet (:mod:`~fairsep_analysis.recorded_gains`);
 the separation phases, the gain switch and the per-phase metrics, counters and settling times
 (:mod:`~fairsep_analysis.phase_metrics`); the certificate's decay bound on disturbance-free
@@ -28,6 +29,7 @@ from fairsep_analysis.alignment import (
     saturated_commands,
 )
 from fairsep_analysis.decay_bound import LyapunovCheck, decay_bound_check
+from fairsep_analysis.lyapunov_series import flown_v, v_disagreement_text
 from fairsep_analysis.options import AnalysisOptions
 from fairsep_analysis.phase_metrics import (
     phase_counters,
@@ -35,6 +37,7 @@ from fairsep_analysis.phase_metrics import (
     separation_and_switch,
     settling,
 )
+from fairsep_analysis.record_checks import Finding, genuine_record
 from fairsep_analysis.recorded_gains import gain_set_arrays, scheduled_settling_references
 from fairsep_analysis.summary import flight_summary
 from fairsep_common.bag.reader import FlightLog
@@ -65,7 +68,8 @@ class Analysis:
 def analyze_flight(log: FlightLog, options: AnalysisOptions | None = None) -> Analysis:
     """Compute the metrics of a flight and check the decay bound (the modules named above).
 
-    Steps: align the streams on the state steps (states, commands, disturbances); saturation;
+    Steps: the genuine record (foreign and duplicate messages set aside, ``metrics["record"]``);
+    align the streams on the state steps (states, commands, disturbances); saturation;
     separation times, phase windows and the gain switch; lockstep counters per phase; per-phase
     metrics and settling times; V(x) and the decay-bound check; the summary.
 
@@ -75,10 +79,12 @@ def analyze_flight(log: FlightLog, options: AnalysisOptions | None = None) -> An
     options = options or AnalysisOptions()
     if not log.state_step.size:
         raise AnalysisError(f"{log.bag_dir}: no states to analyse")
+    record = genuine_record(log, _statuses_disagreeing)
+    log = record.log
     states = align_states(log)
     commands = align_commands(log, states)
     disturbances = align_disturbances(log, states)
-    gain_set = log.gain_sets[-1] if log.gain_sets else None
+    gain_set = record.gain_set
     gains = gain_set_arrays(gain_set) if gain_set is not None else None
     if gains is not None:
         scheduled_settling_references(gains, states)
@@ -95,6 +101,12 @@ def analyze_flight(log: FlightLog, options: AnalysisOptions | None = None) -> An
         lyapunov = decay_bound_check(
             log, states, commands, disturbances, saturated, gain_set, gains, options
         )
+    agreement = lyapunov.certificate.get("controller_lyapunov_agreement") or {}
+    disagreement = v_disagreement_text(agreement)
+    if disagreement:
+        record.findings.append(
+            Finding("v_disagreement", int(agreement["disagreeing"]), disagreement, True)
+        )
     metrics = flight_summary(
         log,
         states,
@@ -106,6 +118,7 @@ def analyze_flight(log: FlightLog, options: AnalysisOptions | None = None) -> An
         lyapunov.certificate,
         lyapunov.mismatch_windows,
     )
+    metrics["record"] = record.report()
     series = {
         "t_s": states.t,
         "step": states.step,
@@ -132,3 +145,14 @@ def analyze_flight(log: FlightLog, options: AnalysisOptions | None = None) -> An
         "alpha_reference_rad": switch.alpha_ref,
     }
     return Analysis(metrics=metrics, series=series)
+
+
+def _statuses_disagreeing(log: FlightLog, gain_set: Any) -> float:
+    """Statuses whose lyapunov_value disagrees with V about ``gain_set`` (inf: unusable set)."""
+    try:
+        gains = gain_set_arrays(gain_set)
+        states = align_states(log)
+        flown = flown_v(log, states, align_commands(log, states), gains)
+    except Exception:  # a malformed (forged) GainSet: never the genuine one
+        return math.inf
+    return float(flown.agreement["disagreeing"])

@@ -6,9 +6,12 @@ Symlinks: a ``RUN/report`` that is a symlink, or holds one, is refused (exit 2, 
 the run's report stays inside the run; an explicit ``--out`` is the user's and is followed.
 Exit status (the table in docs/ros.md): 0 = analysed, the flight complete; 4 = analysed, but the
 flight is incomplete: the bag is partial (unfinished or damaged), the flight was cut short (the
-run's ``summary.json`` says the simulator did not fly every planned step), or states lack
-commands; the report says so and one line on stderr names why; 2 = cannot be analysed (one line
-on stderr naming the problem, nothing written).
+run's ``summary.json`` says the simulator did not fly every planned step), states lack
+commands, or the record is disputed (foreign messages in the loop topics the verdict depends on:
+a second GainSet, foreign states, statuses, separation events or /clock, a V that disagrees
+with the controller's; fairsep_analysis.record_checks); the report says so and one line on
+stderr names why; 2 = cannot be analysed (one line on stderr naming the problem, nothing
+written).
 """
 
 from __future__ import annotations
@@ -79,6 +82,13 @@ def incomplete_reasons(metrics: dict[str, object], summary: dict[str, object]) -
     missing = lockstep.get("states_without_command", 0) if isinstance(lockstep, dict) else 0
     if missing:
         reasons.append(f"{missing} state(s) without a command")
+    record = metrics.get("record")
+    if isinstance(record, dict):
+        reasons += [
+            f"record: {finding['text']}"
+            for finding in record.get("findings", [])
+            if finding.get("disputes_verdict")
+        ]
     for key, what in (
         ("controller_restarts", "controller restart(s)"),
         ("commands_not_recorded", "command(s) the recorder never received"),
@@ -234,6 +244,13 @@ def main(argv: list[str] | None = None) -> None:
                 f" {iss['violating_steps']} steps, max excess {iss['max_excess']:.3g})"
             )
             peak_text = "–" if peak is None else f"{peak * 57.29577951308232:.3f} deg/s"
+            lockstep = metrics["lockstep"]
+            held = lockstep.get("steps_flown_on_held_command")
+            held_text = (
+                f"; {held} step(s) flown on a held command, {lockstep.get('missed_steps')} missed"
+                if held
+                else ""
+            )
             settle = post["settling_time_s"]
             reasons = incomplete.get(metrics["bag"], [])
             print(
@@ -242,6 +259,7 @@ def main(argv: list[str] | None = None) -> None:
                 + f"; peak |omega_z| after switch {peak_text}; omega_z settling"
                 f" {'not settled' if settle is None else f'{settle:.3f} s'}; decay bound {verdict}"
                 + iss_verdict
+                + held_text
             )
         print(f"report: {target / 'report.md'} ({time.perf_counter() - started:.2f} s)")
     sys.exit(EXIT_INCOMPLETE if incomplete else EXIT_OK)

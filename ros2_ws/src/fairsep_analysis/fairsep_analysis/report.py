@@ -114,6 +114,26 @@ def _timing_lines(timing: dict[str, Any] | None) -> list[str]:
     return lines
 
 
+def _agreement(certificate: dict[str, Any]) -> dict[str, Any]:
+    agreement = certificate.get("controller_lyapunov_agreement")
+    return agreement if isinstance(agreement, dict) else {}
+
+
+def _record_lines(record: dict[str, Any] | None) -> list[str]:
+    """What the bag holds besides the loop's own messages (fairsep_analysis.record_checks)."""
+    if not record or not record.get("findings"):
+        return []
+    lines = [
+        "> **RECORD DISPUTED** — the verdict depends on messages that are not the loop's own;"
+        " the figures below are from the genuine record."
+        if record.get("disputed")
+        else "> **Record** — messages that are not the loop's own, kept out of the analysis.",
+        ">",
+    ]
+    lines += [f"> - {finding['text']}" for finding in record["findings"]]
+    return [*lines, ""]
+
+
 def _run_section(metrics: dict[str, Any], label: str, figures: Sequence[str]) -> list[str]:
     lines = [f"## {label}", "", f"Bag: `{metrics['bag']}`", ""]
     if metrics["partial"]:
@@ -122,6 +142,7 @@ def _run_section(metrics: dict[str, Any], label: str, figures: Sequence[str]) ->
             " point is analysed below.",
             "",
         ]
+    lines += _record_lines(metrics.get("record"))
     lines += [
         f"{metrics['states']} states, steps {metrics['first_step']}..{metrics['last_step']},"
         f" t = {metrics['start_s']:.4f} .. {metrics['end_s']:.4f} s, control period"
@@ -169,7 +190,13 @@ def _run_section(metrics: dict[str, Any], label: str, figures: Sequence[str]) ->
         f" {lock['states_missing_from_bag']} states missing,"
         f" {lock['commands_without_recorded_state']} commands whose state is not in the bag,"
         f" {lock['command_stamp_mismatches']}"
-        f" command stamps differing from their state, {lock['hold_steps']} hold commands.",
+        f" command stamps differing from their state, {lock['hold_steps']} hold commands."
+        + (
+            f" Steps flown on a held command (the simulator's record):"
+            f" {lock['steps_flown_on_held_command']}."
+            if lock.get("steps_flown_on_held_command") is not None
+            else ""
+        ),
     ]
     lines += _timing_lines(metrics.get("timing"))
     lines += ["", "### Certificate along the flight", ""]
@@ -186,9 +213,13 @@ def _run_section(metrics: dict[str, Any], label: str, figures: Sequence[str]) ->
         lines += [
             f"Gain set `{cert['gain_set_id']}` (theorem {cert['theorem']}, C(d ="
             f" {cert['region_d_1_s']:g}, r = {cert['region_r_1_s']:g})), decay rate 2d ="
-            f" {cert['decay_rate_1_s']:g} 1/s. V(x) = (x - x0_j)^T P (x - x0_j) with the mode of"
-            " each command; it agrees with the controller's own ControllerStatus.lyapunov_value"
-            f" to {_num(cert['max_rel_diff_vs_controller_lyapunov'], 2)} (relative).",
+            f" {cert['decay_rate_1_s']:g} 1/s. V = z^T P z, z = [x - x0, xi] about the operating"
+            f" point of the {_agreement(cert).get('operating_point_of', 'mode')}"
+            f" ({_num(cert.get('n_states'))} states); it agrees with the controller's own"
+            " ControllerStatus.lyapunov_value to"
+            f" {_num(cert['max_rel_diff_vs_controller_lyapunov'], 2)} (relative;"
+            f" {_num(_agreement(cert).get('disagreeing'))} of"
+            f" {_num(_agreement(cert).get('compared'))} statuses disagree).",
             "",
             "Bound V(t) <= V(t_s) exp(-2d (t - t_s)) on disturbance-free stretches (loads zero,"
             " no saturation, no hold, no mode/configuration change;"

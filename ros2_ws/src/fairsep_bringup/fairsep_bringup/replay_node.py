@@ -18,8 +18,13 @@ the recorded GainSet's x_trim, u_trim and u_limit.
 ``--diff`` compares the new commands with the recorded ones per step and writes
 ``diff.json`` and ``diff.md`` (default: ``RUN/replay/``).
 
+Only the loop's own messages are replayed and compared (the genuine record,
+:mod:`fairsep_analysis.record_checks`: one state per step, the simulator's separation events,
+the controller's GainSet); what else the bag holds is logged.
+
 Exit status: 0 = replayed (whatever the difference), 2 = bad input (one line on stderr),
-3 = no controller answered.
+3 = no controller answered, 4 = replayed, but the record is disputed (foreign messages the
+comparison depends on; one line on stderr names them).
 """
 
 from __future__ import annotations
@@ -45,10 +50,16 @@ from rosgraph_msgs.msg import Clock
 
 from fairsep_analysis.analyze_cli import resolve_run
 from fairsep_analysis.command_diff import NewCommand, diff_commands, format_diff
+from fairsep_analysis.record_checks import genuine_record
 from fairsep_common.bag.reader import SEPARATION_TYPE, STATE_TYPE, FlightLog, read_flight
 from fairsep_common.cli_args import MAX_WAIT_S, positive, real
 from fairsep_common.errors import FairsepError
-from fairsep_common.exit_codes import EXIT_INTERRUPTED, EXIT_INVALID_INPUT, EXIT_REFUSED
+from fairsep_common.exit_codes import (
+    EXIT_INCOMPLETE,
+    EXIT_INTERRUPTED,
+    EXIT_INVALID_INPUT,
+    EXIT_REFUSED,
+)
 from fairsep_common.ros.executors import make_executor
 from fairsep_common.ros.parameters import (
     ParameterError,
@@ -142,6 +153,13 @@ class ReplayNode(Node):
             raise ReplayError(str(error)) from None
         if self.log.partial:
             self.get_logger().warning(f"partial bag: {self.log.partial_reason}")
+        # Only the loop's own messages are replayed (fairsep_analysis.record_checks); what else
+        # the bag holds is named, and a disputed record ends the replay non-zero.
+        self.record = genuine_record(self.log)
+        self.log = self.record.log
+        for finding in self.record.findings:
+            self.get_logger().warning(f"record: {finding.text}")
+        genuine_events = set(self.log.separation_events)
         steps, first = np.unique(self.log.state_step, return_index=True)
         self.steps = steps
         raw_states = self.log.raw_messages[STATE_TYPE]
@@ -158,7 +176,7 @@ class ReplayNode(Node):
         self.events: list[tuple[float, int, bytes]] = []
         seen: set[int] = set()
         for t_s, phase, raw in stamped:  # one event per phase (the latched history repeats)
-            if phase not in seen:
+            if phase not in seen and (phase, t_s) in genuine_events:
                 seen.add(phase)
                 self.events.append((t_s, phase, raw))
 
@@ -275,6 +293,7 @@ class ReplayNode(Node):
         result["pace"] = self.pace
         result["recorded_gain_set_id"] = log.gain_sets[-1].id if log.gain_sets else None
         result["new_gain_set_id"] = self.gain_set_ids[-1] if self.gain_set_ids else None
+        result["record"] = self.record.report()
         result["answer_timeouts"] = self.answer_timeouts
         result["handshake_timeouts"] = self.handshake_timeouts
         return result
@@ -406,6 +425,13 @@ def main(argv: list[str] | None = None) -> None:
             )
             if not node.answers:
                 code = EXIT_NO_ANSWER
+            elif node.record.report()["disputed"]:
+                print(
+                    "replay: disputed record: "
+                    + "; ".join(f.text for f in node.record.findings if f.disputes_verdict),
+                    file=sys.stderr,
+                )
+                code = EXIT_INCOMPLETE
             if args.diff:
                 result = node.diff(args.tolerance_rad)
                 _, report_dir, _ = resolve_run(Path(node.bag_path))

@@ -62,6 +62,7 @@ STATE_FIELDS = {
 #: State fields read when the bag's definition has them: the command the simulator flew over
 #: the interval ending at the state, and whether it was a held one (late or missing answer).
 STATE_OPTIONAL_FIELDS = {
+    "separation_phase": "uint8",
     "flown_command_step": "uint64",
     "flown_command_held": "bool",
 }
@@ -230,11 +231,11 @@ class FlightLog:
     #: VehicleState.mach / dynamic_pressure [Pa] per state (what a trim schedule is flown at).
     state_mach: FloatArray = field(default_factory=_empty_float)
     state_dynamic_pressure_pa: FloatArray = field(default_factory=_empty_float)
+    #: VehicleState.separation_phase per state: the simulator's phase (empty: older bag).
+    state_separation_phase: IntArray = field(default_factory=_empty_int)
     #: VehicleState.flown_command_step / flown_command_held per state (empty: older bag).
     state_flown_command_step: IntArray = field(default_factory=_empty_int)
     state_flown_command_held: NDArray[np.bool_] = field(default_factory=_empty_bool)
-    #: Whether each state is byte-identical to an earlier state of the same step (a re-delivery).
-    state_repeat: NDArray[np.bool_] = field(default_factory=_empty_bool)
     #: ControllerStatus.gain_set_id per status ("" where the bag's definition lacks it).
     status_gain_set_id: NDArray[Any] = field(default_factory=lambda: np.zeros(0, dtype=object))
     #: ControllerStatus.integrator_state per status (n_status, n_aug); (n, 0) for 2-state designs.
@@ -463,27 +464,6 @@ _OPTIONAL_FIELDS = {
 }
 
 
-def _repeats(steps: IntArray, raws: list[bytes]) -> NDArray[np.bool_]:
-    """Per message: whether an earlier message of the same step has the same bytes."""
-    repeat = np.zeros(steps.size, dtype=bool)
-    if steps.size != len(raws):
-        return repeat
-    order = np.argsort(steps, kind="stable")
-    sorted_steps = steps[order]
-    same = np.nonzero(sorted_steps[1:] == sorted_steps[:-1])[0]
-    if not same.size:
-        return repeat
-    seen: dict[tuple[int, bytes], None] = {}
-    for position in np.unique(np.concatenate([same, same + 1])):
-        index = int(order[position])
-        key = (int(steps[index]), raws[index])
-        if key in seen:
-            repeat[index] = True
-        else:
-            seen[key] = None
-    return repeat
-
-
 def _present(fielddefs: Mapping[str, Any], kind: str, fields: Mapping[str, str]) -> dict[str, str]:
     """The subset of ``fields`` the bag's definition of ``kind`` has (with the expected type)."""
     present = {}
@@ -702,9 +682,9 @@ def read_flight(bag_dir: Path | str, keep_raw: bool = False) -> FlightLog:
         separation_messages=events,
         state_mach=state["mach"],
         state_dynamic_pressure_pa=state["dynamic_pressure"],
+        state_separation_phase=state.get("separation_phase", _empty_int()),
         state_flown_command_step=state.get("flown_command_step", _empty_int()),
         state_flown_command_held=state.get("flown_command_held", _empty_bool()).astype(bool),
-        state_repeat=_repeats(state["step"], bag.raws[STATE_TYPE]),
         status_gain_set_id=status.get("gain_set_id", np.full(n_status, "", dtype=object)),
         status_integrator_state=status.get("integrator_state", np.zeros((n_status, 0))),
         state_publish_ns=bag.publish_ns.get(STATE_TYPE, _empty_int()),
