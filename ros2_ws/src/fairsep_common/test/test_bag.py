@@ -8,6 +8,7 @@ import sys
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 import pytest
 import yaml
 from mcap.reader import make_reader
@@ -427,6 +428,7 @@ def test_time_series_are_read_in_stamp_order_not_arrival_order(
             refused_foreign=0,
             refused_out_of_order=0,
             refused_phase=0,
+            integrator_state=np.zeros(0),
         )
         data = bytes(typestore.serialize_cdr(status, status_type))
         writer.write(channel, 2_000_000_000 + position, data, publish_time_ns=position)
