@@ -20,6 +20,7 @@ matplotlib.use("Agg")
 import numpy as np
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
+from matplotlib.ticker import LogFormatter, NullLocator
 from numpy.typing import NDArray
 
 __all__ = ["FIGURES", "write_figures", "write_some_figures"]
@@ -271,10 +272,14 @@ def _lyapunov_figure(out_dir: Path, c: _Context) -> str:
                     label=f"{label}: ISS-bound violation")  # fmt: skip
     _shade(ax, base["events"], t_end)
     ax.set_yscale("log")
+    # decade labels as 1e-05 (no mathtext to parse) and no minor ticks: a log axis over many
+    # decades otherwise makes ~100 minor tick artists, most of the figure's drawing time
+    ax.yaxis.set_major_formatter(LogFormatter(labelOnlyBase=True))
+    ax.yaxis.set_minor_locator(NullLocator())
     ax.set_xlabel("t [s]")
-    ax.set_ylabel("V(x) = (x - x0)^T P (x - x0)")
+    ax.set_ylabel("V = z^T P z, z = [x - x0, xi]")
     ax.set_title("Lyapunov function along the flight")
-    ax.grid(alpha=0.3, which="both")
+    ax.grid(alpha=0.3)
     ax.legend(loc="lower right", fontsize="small")
     return _finish(fig, out_dir / "lyapunov.png")
 
