@@ -23,8 +23,9 @@ for a bag without that record (``ros2 bag record``, an older recorder, a bag wri
 - **Separation events**: a phase recorded with more than one stamp: the genuine one is where the
   simulator's states enter the phase (``VehicleState.separation_phase``), else the latest
   (events are latched; a forged early one is what moves t0).
-- **/clock**: the simulator's clock runs forward within the states' time span; a message that
-  goes back or outside it is foreign.
+- **/clock**: the simulator's clock stays within the states' time span (up to 1 s past the last
+  state); a message outside it is foreign (arrival order is not publication order after a
+  repaired loss, so a step back inside the span is not judged).
 - **V**: V recomputed from the genuine states disagreeing with the controller's own
   ``lyapunov_value`` (:mod:`.lyapunov_series`) is a finding of the decay check.
 
@@ -317,10 +318,9 @@ def _clock_outliers(log: FlightLog, state_t: FloatArray) -> int:
     if not clock.size or not state_t.size:
         return 0
     end = float(np.max(state_t)) + 1.0
-    outside = (clock > end) | (clock < 0)
-    running = np.maximum.accumulate(np.where(outside, -np.inf, clock))
-    backwards = ~outside & (clock < running - 1e-9)
-    return int(np.count_nonzero(outside | backwards))
+    # arrival order may differ from publication order (a reliable sample repaired after a
+    # loss), so only values outside the flight's span tell a foreign clock
+    return int(np.count_nonzero(~((clock >= 0.0) & (clock <= end))))
 
 
 def genuine_record(
@@ -432,8 +432,8 @@ def genuine_record(
             Finding(
                 "foreign_clock",
                 clock_bad,
-                f"{clock_bad} /clock message(s) off the simulator's time line (going back, or"
-                " beyond the flight); the analysis uses the states' stamps",
+                f"{clock_bad} /clock message(s) off the simulator's time line (outside the"
+                " flight); the analysis uses the states' stamps",
                 disputes_verdict=True,
             )
         )
