@@ -23,7 +23,7 @@ from rosbags.typesys import Stores, get_types_from_msg, get_typestore
 
 from fairsep_analysis.analysis import analyze_flight
 from fairsep_common.bag.metadata import TopicSpec
-from fairsep_common.bag.reader import read_flight
+from fairsep_common.bag.reader import RECORDER_FOREIGN_KEY, read_flight
 from fairsep_common.bag.writer import BagWriter
 from fairsep_common.exit_codes import EXIT_INCOMPLETE, EXIT_OK
 from fairsep_common.ros.topics import (
@@ -79,7 +79,11 @@ class Codec:
 
 
 def forge(
-    source: Path, target: Path, inject: Inject, edit_definition: dict[str, str] | None = None
+    source: Path,
+    target: Path,
+    inject: Inject,
+    edit_definition: dict[str, str] | None = None,
+    custom_data: dict[str, str] | None = None,
 ) -> Path:
     """Copy ``source`` to ``target`` with a plain writer, ``inject`` deciding what is written;
     ``edit_definition`` {type: definition} stores (and writes with) other definitions."""
@@ -89,7 +93,7 @@ def forge(
             definitions.setdefault(schema.name, schema.data.decode("utf-8"))
     edited = edit_definition or {}
     typestore = Codec(definitions, edited)
-    writer = BagWriter(target)
+    writer = BagWriter(target, custom_data=custom_data)
     channels: dict[str, int] = {}
     for schema, channel, message in _messages(source):
         if channel.topic not in channels:
@@ -341,3 +345,24 @@ def test_holds_on_the_record_are_counted(flight: Path, tmp_path: Path) -> None:
     assert f"{len(held)} step(s) flown on a held command" in output, output
     report = json.loads((tmp_path / "report" / "metrics.json").read_text())
     assert report["lockstep"]["steps_flown_on_held_command"] == len(held)
+
+
+def test_what_the_recorder_kept_off_the_loop_topics_is_reported(
+    flight: Path, clean: dict[str, Any], tmp_path: Path
+) -> None:
+    """A recorder with provenance kept 3 forged states and a GainSet out of the flight: the
+    analysis names them, the verdict does not depend on them (exit as for the clean bag)."""
+    foreign = {STATE_TOPIC: {"/intruder 01a2b3c4": 3}, GAIN_SET_TOPIC: {"unknown 0f0e0d0c": 1}}
+    bag = forge(
+        flight,
+        tmp_path / "bag",
+        lambda topic, log_time, data, _typestore: [(topic, log_time, data)],
+        custom_data={RECORDER_FOREIGN_KEY: json.dumps(foreign)},
+    )
+    metrics = analyze_flight(read_flight(bag)).metrics
+    finding = _findings(metrics)["recorder_foreign"]
+    assert finding["count"] == 4 and not finding["disputes_verdict"]
+    assert "/intruder 01a2b3c4 x3" in finding["text"]
+    assert metrics["record"]["recorder_foreign"] == foreign
+    code, output = _analyze(bag, tmp_path / "report")
+    assert code == (EXIT_INCOMPLETE if clean["record"]["disputed"] else EXIT_OK), output

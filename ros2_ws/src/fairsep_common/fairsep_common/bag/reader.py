@@ -115,11 +115,12 @@ STATUS_OPTIONAL_FIELDS = {
 }
 #: ``custom_data`` key under which the recorder stores what it never received (per topic).
 RECORDER_UNSEEN_KEY = "fairsep.recorder.unseen"
+#: ``custom_data`` key of the foreign messages the recorder counted and kept out of the flight's
+#: topics: JSON ``{topic: {"<node namespace/name or 'unknown'> <publisher GID hex prefix>":
+#: count}}``, ``{}`` when there were none; absent in bags of recorders without provenance.
+RECORDER_FOREIGN_KEY = "fairsep.recorder.foreign"
 #: ``custom_data`` key of the reliability the recorder subscribed the volatile streams with.
 RECORDER_RELIABILITY_KEY = "fairsep.recorder.stream_reliability"
-#: ``custom_data`` key under which the recorder stores the messages it kept off the loop topics
-#: (not from the expected publisher): JSON {topic: {"<node> <gid prefix>": count}}.
-RECORDER_FOREIGN_KEY = "fairsep.recorder.foreign"
 #: Clock fields read as columns (the simulator's /clock; foreign ones are flagged).
 CLOCK_FIELDS = {"clock.sec": "int32", "clock.nanosec": "uint32"}
 #: Fields of the few latched messages that the analysis uses (deserialised one by one).
@@ -485,33 +486,6 @@ def _custom_data(path: Path, key: str) -> str | None:
         return None
 
 
-def recorder_foreign(path: Path) -> dict[str, dict[str, int]]:
-    """Per topic, the messages the recorder kept off it, by publisher (``custom_data``).
-
-    {topic: {"<node> <gid prefix>": count}}; {} when not recorded (an older recorder, or a bag
-    made by ``ros2 bag record``) or unreadable.
-    """
-    text = _custom_data(path, RECORDER_FOREIGN_KEY)
-    if not text:
-        return {}
-    try:
-        value = json.loads(text)
-    except ValueError:
-        return {}
-    foreign: dict[str, dict[str, int]] = {}
-    if isinstance(value, dict):
-        for topic, publishers in value.items():
-            if isinstance(publishers, dict):
-                counts = {
-                    str(who): int(count)
-                    for who, count in publishers.items()
-                    if isinstance(count, int) and not isinstance(count, bool) and count > 0
-                }
-                if counts:
-                    foreign[str(topic)] = counts
-    return foreign
-
-
 def _recorder_unseen(path: Path) -> dict[str, int]:
     """Per topic, what the recorder never received (``custom_data``; {} if not recorded)."""
     text = _custom_data(path, RECORDER_UNSEEN_KEY) or ""
@@ -521,6 +495,30 @@ def _recorder_unseen(path: Path) -> dict[str, int]:
         if topic and count.isdigit():
             unseen[topic] = int(count)
     return unseen
+
+
+def recorder_foreign(custom_data: Mapping[str, object]) -> dict[str, dict[str, int]] | None:
+    """The foreign messages a bag's recorder counted (RECORDER_FOREIGN_KEY), from its metadata
+    ``custom_data``: {topic: {publisher: count}}; None when the bag does not say (an older
+    recorder) or the entry is malformed."""
+    text = custom_data.get(RECORDER_FOREIGN_KEY)
+    if not isinstance(text, str):
+        return None
+    try:
+        loaded = json.loads(text)
+    except ValueError:
+        return None
+    if not isinstance(loaded, dict):
+        return None
+    foreign: dict[str, dict[str, int]] = {}
+    for topic, publishers in loaded.items():
+        if not isinstance(topic, str) or not isinstance(publishers, dict):
+            return None
+        counts = {str(who): n for who, n in publishers.items() if type(n) is int and n >= 0}
+        if len(counts) != len(publishers):
+            return None
+        foreign[topic] = counts
+    return foreign
 
 
 def _stamp_order(group: dict[str, NDArray[Any]]) -> NDArray[np.int64]:
@@ -691,7 +689,10 @@ def read_flight(bag_dir: Path | str, keep_raw: bool = False) -> FlightLog:
         command_publish_ns=bag.publish_ns.get(COMMAND_TYPE, _empty_int()),
         clock_t_s=clock["clock.sec"].astype(np.float64)
         + 1e-9 * clock["clock.nanosec"].astype(np.float64),
-        recorder_foreign=recorder_foreign(path),
+        recorder_foreign=recorder_foreign(
+            {RECORDER_FOREIGN_KEY: _custom_data(path, RECORDER_FOREIGN_KEY)}
+        )
+        or {},
     )
 
 
