@@ -20,6 +20,7 @@ from rosbags.interfaces import ConnectionExtRosbag2
 from rosbags.rosbag2 import Reader as Rosbag2Reader
 from rosbags.typesys import Stores, get_types_from_msg, get_typestore
 
+from fairsep_common.bag.chunk_reader import ChunkReadError, read_messages
 from fairsep_common.bag.definitions import (
     SEPARATOR,
     MessageDefinitionError,
@@ -437,3 +438,31 @@ def test_time_series_are_read_in_stamp_order_not_arrival_order(
     assert log.status_states_answered.tolist() == [11, 21, 31, 41]
     assert log.status_lyapunov.tolist() == [10.0, 20.0, 30.0, 40.0]
     assert log.last_status is not None and int(log.last_status.states_answered) == 41
+
+
+@pytest.mark.parametrize("compression", ["zstd", "lz4", "none"])
+def test_the_one_pass_reader_gives_every_message_with_its_times(
+    tmp_path: Path, definitions: MessageDefinitionSource, typestore: Any, compression: str
+) -> None:
+    """Across many chunks and each compression: the payloads, log and publish times written."""
+    writer = BagWriter(tmp_path / "bag", chunk_size_bytes=4096, compression=compression)
+    channel = writer.add_topic(spec(definitions, "/fairsep/state", STATE))
+    other = writer.add_topic(spec(definitions, "/elsewhere/state", STATE))
+    payloads = [
+        bytes(typestore.serialize_cdr(state_message(typestore, k), STATE)) for k in range(300)
+    ]
+    for k, data in enumerate(payloads):
+        writer.write(channel, 1_000_000_000 + k * 1_000_000, data, publish_time_ns=k)
+        writer.write(other, 1_000_000_000 + k * 1_000_000, data, publish_time_ns=k)
+    writer.close()
+    (mcap_path,) = sorted((tmp_path / "bag").glob("*.mcap"))
+    found = read_messages(mcap_path, [STATE], keep_topic=lambda topic: topic == "/fairsep/state")
+    assert found.raws[STATE] == payloads
+    assert found.publish_times_ns[STATE].tolist() == list(range(300))
+    assert found.log_times_ns[STATE].tolist() == [1_000_000_000 + k * 1_000_000 for k in range(300)]
+    assert found.counts == {"/fairsep/state": 300, "/elsewhere/state": 300}
+    assert STATE in found.schemas and STATE in found.types_present
+    cut = tmp_path / "cut.mcap"
+    cut.write_bytes(mcap_path.read_bytes()[: mcap_path.stat().st_size // 2])
+    with pytest.raises(ChunkReadError):
+        read_messages(cut, [STATE])

@@ -17,7 +17,7 @@ MCAP format: https://mcap.dev/spec (records: opcode uint8, length uint64, body).
 from __future__ import annotations
 
 import struct
-from collections.abc import Collection
+from collections.abc import Callable, Collection
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -77,8 +77,9 @@ def _string(buf: bytes, pos: int) -> tuple[str, int]:
 class _Walk:
     """Collects schemas, channels and the wanted messages while records are walked."""
 
-    def __init__(self, wanted: Collection[str]) -> None:
+    def __init__(self, wanted: Collection[str], keep_topic: Callable[[str], bool]) -> None:
         self.wanted = set(wanted)
+        self.keep_topic = keep_topic
         self.schema_names: dict[int, str] = {}
         self.schemas: dict[str, str] = {}
         self.channel_type: dict[int, str] = {}
@@ -103,7 +104,7 @@ class _Walk:
         self.channel_type[channel_id] = kind
         self.channel_topic[channel_id] = topic
         self.channel_counts.setdefault(channel_id, 0)
-        if kind in self.wanted and channel_id not in self.sinks:
+        if kind in self.wanted and channel_id not in self.sinks and self.keep_topic(topic):
             self.sinks[channel_id] = ([], [], [])
 
     def records(self, buf: bytes, pos: int, end: int, top_level: bool) -> int:
@@ -165,8 +166,14 @@ class _Walk:
         self.records(data, 0, len(data), top_level=False)
 
 
-def read_messages(mcap_path: Path, wanted_types: Collection[str]) -> MessagesByType:
+def read_messages(
+    mcap_path: Path,
+    wanted_types: Collection[str],
+    keep_topic: Callable[[str], bool] | None = None,
+) -> MessagesByType:
     """The messages of ``wanted_types`` in a complete MCAP file (module docstring).
+
+    ``keep_topic``: only channels whose topic it accepts are kept (all are counted).
 
     Raises:
         ChunkReadError: not a complete, well-formed MCAP file.
@@ -177,7 +184,7 @@ def read_messages(mcap_path: Path, wanted_types: Collection[str]) -> MessagesByT
         raise ChunkReadError(f"{mcap_path}: {error}") from None
     if not (buf.startswith(MCAP_MAGIC) and buf.endswith(MCAP_MAGIC)):
         raise ChunkReadError(f"{mcap_path}: no MCAP magic at both ends")
-    walk = _Walk(wanted_types)
+    walk = _Walk(wanted_types, keep_topic or (lambda _topic: True))
     if walk.records(buf, len(MCAP_MAGIC), len(buf) - len(MCAP_MAGIC), top_level=True) < 0:
         raise ChunkReadError(f"{mcap_path}: no footer")
     result = MessagesByType(schemas=walk.schemas)
