@@ -242,6 +242,41 @@ def test_the_plant_raises_the_readable_models_errors() -> None:
             plant.advance(high, 0.0, 0.0)
 
 
+def test_a_state_of_another_layout_steps_the_same_and_a_wrong_length_is_refused() -> None:
+    # The plant steps through the compiled entry bound to float64 C-contiguous arrays: any
+    # other layout of the same numbers gives the same bits, a state of another length an error.
+    plant = _nonlinear(_simulation(duration_s=0.01))
+    z = np.array((1650.0, 0.0, 0.02, 0.0, 21e3, 0.0, 0.0))
+    expected = plant.advance(z, 20.05, 0.01)
+    strided = np.zeros((7, 2))
+    strided[:, 0] = z
+    for same in (strided[:, 0], z.astype(np.longdouble), list(z)):
+        assert np.array_equal(plant.advance(same, 20.05, 0.01), expected)  # type: ignore[arg-type]
+    assert not np.array_equal(expected, z)
+    with pytest.raises(ModelError, match=r"shape \(6,\)"):
+        plant.advance(z[:6], 20.05, 0.01)
+    linear = Simulation(load_scenario(LINEAR), duration_s=0.01).plant
+    with pytest.raises(ModelError, match=r"shape \(7,\)"):
+        linear.advance(z, 0.0, 0.0)
+
+
+def test_the_constants_vector_holds_the_histories_the_batch_reads() -> None:
+    plant = _nonlinear(_simulation(duration_s=0.01))
+    disturbance = _simulation(duration_s=0.01).sequence.disturbance
+    assert disturbance is not None
+    for row, history in enumerate((disturbance.c_l, disturbance.c_d, disturbance.c_mz)):
+        count = len(history.knot_offsets_s)
+        assert plant.counts[row] == count
+        assert tuple(plant.knots[row, :count]) == history.knot_offsets_s
+        assert tuple(plant.shapes[row, :count]) == history.shape
+        assert plant.peaks[row] == history.peak
+    assert plant.counts.dtype == np.int64
+    for view in (plant.scalars, plant.knots, plant.shapes, plant.peaks):
+        assert np.shares_memory(view, plant.constants)
+    bolt = SCALARS.index("bolt_time_s")
+    assert plant.scalars[bolt] == plant.constants[bolt] == 20.0
+
+
 def _readable_linear_rates(
     sim: Simulation, t_s: float, x: FloatArray, *, j: int, factor: FloatArray | None, command: float
 ) -> FloatArray:

@@ -26,8 +26,10 @@ One implementation of each model, compiled by numba (``cache=True``) and flown b
 
 Per-run constants travel as plain arrays: a configuration row per mode (:data:`ROW_WIDTH`), the
 scalars of :data:`SCALARS`, and the three increment histories (knots, shapes, counts, peaks in
-the rows C_L, C_D, C_mz). Inside the compiled code they become tuples, so the rates need no
-reference counting per call.
+the rows C_L, C_D, C_mz); a single run holds all but the rows in one constants vector
+(:data:`CONSTANTS_WIDTH`), the batch stacks them per run. Inside the compiled code they become
+tuples (each element one load at a constant index), so the rates need no reference counting
+per call.
 """
 
 from __future__ import annotations
@@ -39,7 +41,10 @@ from typing import Any, Final, TypeVar, cast
 import numba
 import numpy as np
 import numpy.typing as npt
-from numba.np.unsafe.ndarray import to_fixed_tuple
+from numba.core import cgutils, types
+from numba.core.errors import TypingError
+from numba.extending import intrinsic
+from numba.np.arrayobj import load_item
 
 from fairsep_sim.core.atmosphere import EARTH_RADIUS_M, STANDARD_GRAVITY_M_S2
 from fairsep_sim.core.vehicle import POLYNOMIAL_TERMS
@@ -47,6 +52,7 @@ from fairsep_sim.core.vehicle import POLYNOMIAL_TERMS
 __all__ = [
     "BAD_ALTITUDE",
     "BAD_SPEED",
+    "CONSTANTS_WIDTH",
     "MAX_KNOTS",
     "OK",
     "ROW_WIDTH",
@@ -55,6 +61,8 @@ __all__ = [
     "advance_run",
     "advance_state",
     "air_of",
+    "constants_loads",
+    "constants_views",
     "flight_condition",
     "linear_rates",
     "linear_step",
@@ -67,6 +75,7 @@ __all__ = [
 
 FloatArray = npt.NDArray[np.float64]
 IntArray = npt.NDArray[np.int64]
+FloatMatrix = np.ndarray[tuple[int, int], np.dtype[np.float64]]
 _F = TypeVar("_F", bound=Callable[..., Any])
 
 OK: Final = 0
@@ -130,8 +139,56 @@ SCALARS: Final = (
     _TOLERANCE,
 ) = range(len(SCALARS))
 
-_fixed_tuple = cast(Callable[[FloatArray, int], tuple[float, ...]], to_fixed_tuple)
-"""numba's to_fixed_tuple (an array row as a UniTuple of a compile-time length), typed."""
+_KNOTS_AT: Final = len(SCALARS)
+_SHAPES_AT: Final = _KNOTS_AT + 3 * MAX_KNOTS
+_PEAKS_AT: Final = _SHAPES_AT + 3 * MAX_KNOTS
+_COUNTS_AT: Final = _PEAKS_AT + 3
+CONSTANTS_WIDTH: Final = _COUNTS_AT + 3
+"""Length of a run's ``constants`` vector, the single run's step input besides the
+configuration rows: the SCALARS, then the C_L, C_D, C_mz histories' knots and shapes
+(3 x MAX_KNOTS each, row by row), their peaks and their knot counts (3 each, the counts as
+floats). :func:`constants_views` names the parts."""
+# The start of each history row in the constants vector (compile-time constants for _tuple_at).
+_KNOTS_0, _KNOTS_1, _KNOTS_2 = (_KNOTS_AT + row * MAX_KNOTS for row in range(3))
+_SHAPES_0, _SHAPES_1, _SHAPES_2 = (_SHAPES_AT + row * MAX_KNOTS for row in range(3))
+
+
+@intrinsic
+def _tuple_at(typingctx: Any, array: Any, start: Any, length: Any) -> Any:
+    """array[start:start + length] as a UniTuple, start and length compile-time constants.
+
+    Every element is one load at a constant index (numba's to_fixed_tuple sets the elements in
+    a loop with a run-time index, which costs a few µs per step for the ~170 constants of a run).
+    No bounds check: the caller's layout guarantees the range.
+    """
+    if not (
+        isinstance(array, types.Array)
+        and array.ndim == 1
+        and isinstance(start, types.IntegerLiteral)
+        and isinstance(length, types.IntegerLiteral)
+    ):
+        raise TypingError("_tuple_at takes a 1-d array and literal start and length")
+    first = int(start.literal_value)
+    tuple_type = types.UniTuple(array.dtype, int(length.literal_value))  # type: ignore[no-untyped-call]
+
+    def codegen(context: Any, builder: Any, signature: Any, args: Any) -> Any:
+        array_type = signature.args[0]
+        view = context.make_array(array_type)(context, builder, args[0])
+        out = context.get_constant_undef(tuple_type)
+        for i in range(tuple_type.count):
+            index = context.get_constant(types.intp, first + i)
+            pointer = cgutils.get_item_pointer(  # type: ignore[no-untyped-call]
+                context, builder, array_type, view, [index]
+            )
+            value = load_item(context, builder, array_type, pointer)  # type: ignore[no-untyped-call]
+            out = builder.insert_value(out, value, i)
+        return out
+
+    return tuple_type(array, start, length), codegen
+
+
+_fixed_tuple = cast(Callable[[FloatArray, int, int], tuple[float, ...]], _tuple_at)
+"""_tuple_at, typed for mypy."""
 
 Tuple7 = tuple[float, float, float, float, float, float, float]
 Tuple3 = tuple[float, float, float]
@@ -170,6 +227,32 @@ def actuator_of(scalars: FloatArray) -> tuple[float, float, float]:
 
 
 @_inlined
+def _loads_of(
+    knots: tuple[Any, Any, Any],
+    shapes: tuple[Any, Any, Any],
+    counts: tuple[int, int, int],
+    peaks: tuple[float, float, float],
+    scalars: FloatArray,
+) -> Any:
+    """The ``loads`` tuple of :func:`separation_loads` from the histories' tuples."""
+    return (
+        knots[0],
+        knots[1],
+        knots[2],
+        shapes[0],
+        shapes[1],
+        shapes[2],
+        counts,
+        peaks,
+        scalars[_BOLT],
+        scalars[_WINDOW_END],
+        scalars[_BOLT_PEAK],
+        scalars[_BOLT_DURATION],
+        scalars[_HAS_DISTURBANCE],
+    )
+
+
+@_inlined
 def run_loads(
     knots: FloatArray, shapes: FloatArray, counts: IntArray, peaks: FloatArray, scalars: FloatArray
 ) -> Any:
@@ -178,20 +261,60 @@ def run_loads(
     ``knots``, ``shapes``: (3, MAX_KNOTS) rows C_L, C_D, C_mz (zero-padded); ``counts``,
     ``peaks``: (3,).
     """
-    return (
-        _fixed_tuple(knots[0], MAX_KNOTS),
-        _fixed_tuple(knots[1], MAX_KNOTS),
-        _fixed_tuple(knots[2], MAX_KNOTS),
-        _fixed_tuple(shapes[0], MAX_KNOTS),
-        _fixed_tuple(shapes[1], MAX_KNOTS),
-        _fixed_tuple(shapes[2], MAX_KNOTS),
+    return _loads_of(
+        (
+            _fixed_tuple(knots[0], 0, MAX_KNOTS),
+            _fixed_tuple(knots[1], 0, MAX_KNOTS),
+            _fixed_tuple(knots[2], 0, MAX_KNOTS),
+        ),
+        (
+            _fixed_tuple(shapes[0], 0, MAX_KNOTS),
+            _fixed_tuple(shapes[1], 0, MAX_KNOTS),
+            _fixed_tuple(shapes[2], 0, MAX_KNOTS),
+        ),
         (counts[0], counts[1], counts[2]),
         (peaks[0], peaks[1], peaks[2]),
-        scalars[_BOLT],
-        scalars[_WINDOW_END],
-        scalars[_BOLT_PEAK],
-        scalars[_BOLT_DURATION],
-        scalars[_HAS_DISTURBANCE],
+        scalars,
+    )
+
+
+@_inlined
+def constants_loads(constants: FloatArray) -> Any:
+    """:func:`run_loads` of a run's ``constants`` vector (:data:`CONSTANTS_WIDTH`)."""
+    return _loads_of(
+        (
+            _fixed_tuple(constants, _KNOTS_0, MAX_KNOTS),
+            _fixed_tuple(constants, _KNOTS_1, MAX_KNOTS),
+            _fixed_tuple(constants, _KNOTS_2, MAX_KNOTS),
+        ),
+        (
+            _fixed_tuple(constants, _SHAPES_0, MAX_KNOTS),
+            _fixed_tuple(constants, _SHAPES_1, MAX_KNOTS),
+            _fixed_tuple(constants, _SHAPES_2, MAX_KNOTS),
+        ),
+        (
+            int(constants[_COUNTS_AT]),
+            int(constants[_COUNTS_AT + 1]),
+            int(constants[_COUNTS_AT + 2]),
+        ),
+        (constants[_PEAKS_AT], constants[_PEAKS_AT + 1], constants[_PEAKS_AT + 2]),
+        constants,
+    )
+
+
+def constants_views(
+    constants: FloatArray,
+) -> tuple[FloatArray, FloatMatrix, FloatMatrix, FloatArray, FloatArray]:
+    """Views of a constants vector: scalars (SCALARS order), knots and shapes (3, MAX_KNOTS),
+    peaks (3,), knot counts (3,, floats); writing a view writes the vector."""
+    if constants.shape != (CONSTANTS_WIDTH,):
+        raise ValueError(f"constants has shape {constants.shape}, not ({CONSTANTS_WIDTH},)")
+    return (
+        constants[:_KNOTS_AT],
+        constants[_KNOTS_AT:_SHAPES_AT].reshape(3, MAX_KNOTS),
+        constants[_SHAPES_AT:_PEAKS_AT].reshape(3, MAX_KNOTS),
+        constants[_PEAKS_AT:_COUNTS_AT],
+        constants[_COUNTS_AT:],
     )
 
 
@@ -203,8 +326,8 @@ def run_constants(configurations: FloatArray, scalars: FloatArray, loads: Any) -
     :func:`run_loads`.
     """
     return (
-        _fixed_tuple(configurations[0], ROW_WIDTH),
-        _fixed_tuple(configurations[1], ROW_WIDTH),
+        _fixed_tuple(configurations[0], 0, ROW_WIDTH),
+        _fixed_tuple(configurations[1], 0, ROW_WIDTH),
         air_of(scalars),
         actuator_of(scalars),
         loads,
@@ -573,23 +696,21 @@ def advance_run(  # noqa: PLR0917 (numba calls are positional)
     command_rad: float,
     substeps: int,
     configurations: FloatArray,
-    scalars: FloatArray,
-    knots: FloatArray,
-    shapes: FloatArray,
-    counts: IntArray,
-    peaks: FloatArray,
+    constants: FloatArray,
     out: FloatArray,
 ) -> int:
-    """One run's step (:func:`advance_state`) from z into ``out``, the run's arrays as given.
+    """One run's step (:func:`advance_state`) from z into ``out``.
+
+    ``configurations``: the (2, ROW_WIDTH) rows of modes 1 and 2; ``constants``: the run's
+    constants vector (:data:`CONSTANTS_WIDTH`; its SCALARS come first, so it is its own
+    ``scalars``).
 
     Returns:
         The status (OK, or that of the first failed stage, its offending value in out[0]).
     """
-    loads = run_loads(knots, shapes, counts, peaks, scalars)
     out[:] = z
-    code, value = advance_state(
-        linear, out, t_k_s, command_rad, substeps, run_constants(configurations, scalars, loads)
-    )
+    run = run_constants(configurations, constants, constants_loads(constants))
+    code, value = advance_state(linear, out, t_k_s, command_rad, substeps, run)
     if code != OK:
         out[0] = value
     return code

@@ -9,8 +9,8 @@ arrays with the same compiled step, many runs per call.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
-from typing import Final
+from collections.abc import Callable, Sequence
+from typing import Any, Final
 
 import numpy as np
 import numpy.typing as npt
@@ -20,11 +20,14 @@ from fairsep_sim.core.actuator import ElevatorActuator
 from fairsep_sim.core.atmosphere import Atmosphere, ExponentialAtmosphere
 from fairsep_sim.core.compiled_plant import (
     BAD_SPEED,
+    CONSTANTS_WIDTH,
     MAX_KNOTS,
     OK,
     ROW_WIDTH,
     SCALARS,
+    FloatMatrix,
     advance_run,
+    constants_views,
 )
 from fairsep_sim.core.errors import FairsepSimError, ModelError
 from fairsep_sim.core.longitudinal import LONGITUDINAL_STATE, LongitudinalModel
@@ -41,6 +44,10 @@ LINEAR_ROW: Final = 9
 q S L); the row is zero-padded to ROW_WIDTH."""
 
 
+_NONLINEAR_SIZE: Final = len(LONGITUDINAL_STATE) + 1
+"""Size of the nonlinear plant's augmented state [the LONGITUDINAL_STATE, delta_e]."""
+
+
 def plant_supports(atmosphere: Atmosphere) -> bool:
     """True if the compiled nonlinear plant covers this atmosphere (the exponential law, eq. 9)."""
     return isinstance(atmosphere, ExponentialAtmosphere)
@@ -51,6 +58,14 @@ class _PlantArrays:
 
     configurations: FloatArray
     """(2, ROW_WIDTH): the configuration rows of modes 1 and 2."""
+    scalars: FloatArray
+    """(len(SCALARS),): the run's scalars in SCALARS order."""
+    knots: FloatMatrix
+    """(3, MAX_KNOTS): knot offsets of the C_L, C_D, C_mz histories, zero-padded."""
+    shapes: FloatMatrix
+    """(3, MAX_KNOTS): their normalised shapes."""
+    peaks: FloatArray
+    """(3,): their peaks."""
 
     def __init__(
         self,
@@ -86,32 +101,68 @@ class _PlantArrays:
                 f"an increment history has {longest} knots; the compiled plant takes at most "
                 f"{MAX_KNOTS}"
             )
-        width = MAX_KNOTS
-        self.knots = np.zeros((3, width), dtype=np.float64)
-        """(3, MAX_KNOTS): knot offsets of the C_L, C_D, C_mz histories, zero-padded."""
-        self.shapes = np.zeros((3, width), dtype=np.float64)
-        """(3, MAX_KNOTS): their normalised shapes."""
-        self.counts = np.full(3, 2, dtype=np.int64)
-        """(3,): their numbers of knots."""
-        self.peaks = np.zeros(3, dtype=np.float64)
-        """(3,): their peaks."""
+        self.constants = np.zeros(CONSTANTS_WIDTH, dtype=np.float64)
+        """(CONSTANTS_WIDTH,): the run's constants in one vector, what a step reads besides the
+        configuration rows; :attr:`scalars`, :attr:`knots`, :attr:`shapes` and :attr:`peaks` are
+        views of it."""
+        self.scalars, self.knots, self.shapes, self.peaks, self._counts = constants_views(
+            self.constants
+        )
+        self._counts[:] = 2.0
         for row, history in enumerate(histories):
             count = len(history.knot_offsets_s)
             self.knots[row, :count] = history.knot_offsets_s
             self.shapes[row, :count] = history.shape
-            self.counts[row] = count
+            self._counts[row] = count
             self.peaks[row] = history.peak
-        self.scalars = np.zeros(len(SCALARS), dtype=np.float64)
-        """(len(SCALARS),): the run's scalars in SCALARS order."""
         self._set_scalars()
-        self._arrays = (self.scalars, self.knots, self.shapes, self.counts, self.peaks)
-        """What compiled_plant.advance_run takes after the configuration rows."""
+
+    @property
+    def counts(self) -> npt.NDArray[np.int64]:
+        """(3,): the C_L, C_D, C_mz histories' numbers of knots (a new array)."""
+        return self._counts.astype(np.int64)
 
     def _set_scalars(self, **values: float) -> None:
         """Write the named scalars (and any given here) into :attr:`scalars`."""
         self._named.update(values)
         for index, name in enumerate(SCALARS):
             self.scalars[index] = self._named.get(name, 0.0)
+
+    def _bind(self, *args: Any) -> Callable[..., int]:
+        """compiled_plant.advance_run for these arguments' types, as its machine-code entry point.
+
+        Calls it once (compiling, or loading numba's cache), then returns the compiled entry
+        itself: a step then skips the dispatcher's type resolution. Every later call passes the
+        same types (float64 C-contiguous arrays, a bool, floats, an int; :func:`_state` checks
+        the one array a caller gives).
+        """
+        dispatcher: Any = advance_run
+        dispatcher(*args)
+        key = tuple(dispatcher.typeof_pyval(value) for value in args)
+        entry: Callable[..., int] = dispatcher.overloads[key].entry_point
+        return entry
+
+
+_FLOAT64: Final = np.dtype(np.float64)
+
+
+def _state(z: FloatArray, size: int) -> FloatArray:
+    """z as the compiled step takes it: float64, 1-d, C-contiguous, ``size`` long.
+
+    Raises:
+        ModelError: for a state of another length.
+    """
+    if (
+        z.__class__ is np.ndarray
+        and z.dtype is _FLOAT64
+        and z.shape == (size,)
+        and z.flags.c_contiguous
+    ):
+        return z
+    state = np.ascontiguousarray(z, dtype=np.float64)
+    if state.shape != (size,):
+        raise ModelError(f"the state has shape {state.shape}; expected ({size},)")
+    return state
 
 
 class NonlinearPlant(_PlantArrays):
@@ -169,10 +220,13 @@ class NonlinearPlant(_PlantArrays):
             lowest_altitude_m=lowest_m,
             highest_altitude_m=highest_m,
         )
-        probe = np.zeros(len(LONGITUDINAL_STATE) + 1, dtype=np.float64)
+        probe = np.zeros(_NONLINEAR_SIZE, dtype=np.float64)
         probe[0] = 1.0  # V > 0; the rest need not be a flight condition
         probe[4] = atmosphere.h0_m
-        self.advance(probe, 0.0, 0.0)  # compile (or load the cached machine code) now
+        out = np.empty(_NONLINEAR_SIZE, dtype=np.float64)
+        self._compiled_step = self._bind(  # compile (or load the cached machine code) now
+            False, probe, 0.0, 0.0, self.substeps, self.configurations, self.constants, out
+        )
 
     def advance(self, z: FloatArray, t_k_s: float, command_rad: float) -> FloatArray:
         """The augmented state one control period after t_k_s under a held command.
@@ -188,9 +242,16 @@ class NonlinearPlant(_PlantArrays):
         Raises:
             ModelError: if a stage leaves the model's domain, with the readable model's message.
         """
-        out = np.empty(len(LONGITUDINAL_STATE) + 1, dtype=np.float64)
-        status = advance_run(
-            False, z, t_k_s, command_rad, self.substeps, self.configurations, *self._arrays, out
+        out = np.empty(_NONLINEAR_SIZE, dtype=np.float64)
+        status = self._compiled_step(
+            False,
+            _state(z, _NONLINEAR_SIZE),
+            t_k_s,
+            command_rad,
+            self.substeps,
+            self.configurations,
+            self.constants,
+            out,
         )
         if status != OK:
             raise self.error(status, float(out[0]))
@@ -290,7 +351,9 @@ class LinearPlant(_PlantArrays):
         """True if F does not change with time (whole periods per call)."""
         factor = self.factor(0.0)
         self.configurations = np.array([self._row(1, factor), self._row(2, factor)])
-        self._call(np.zeros(3), 0.0, 0.0, self.configurations, 1)  # compile now
+        self._compiled_step = self._bind(  # compile (or load the cached machine code) now
+            True, np.zeros(3), 0.0, 0.0, 1, self.configurations, self.constants, np.empty(3)
+        )
 
     def factor(self, t_s: float) -> FloatArray | None:
         """F at t_s (None: no uncertainty)."""
@@ -330,11 +393,12 @@ class LinearPlant(_PlantArrays):
         self, z: FloatArray, t_k_s: float, command_rad: float, rows: FloatArray, substeps: int
     ) -> FloatArray:
         out = np.empty(3, dtype=np.float64)
-        advance_run(True, z, t_k_s, command_rad, substeps, rows, *self._arrays, out)
+        self._compiled_step(True, z, t_k_s, command_rad, substeps, rows, self.constants, out)
         return out
 
     def advance(self, z: FloatArray, t_k_s: float, command_rad: float) -> FloatArray:
         """The state [omega_z, alpha, delta_e] one control period after t_k_s (a new array)."""
+        z = _state(z, 3)
         if self.constant_factor:
             return self._call(z, t_k_s, command_rad, self.configurations, self.substeps)
         h = self._substep_s
