@@ -293,15 +293,16 @@ def stop_nodes(children: list[Child], outcome: FlightOutcome, log_dir: Path) -> 
 
 def node_parameter(text: str) -> tuple[str, object]:
     """``NAME:=VALUE`` (VALUE as YAML: 1.5, [0.1, 0.2], true, text) -> (name, value)."""
-    import yaml  # noqa: PLC0415
+    from fairsep_common.bounded import BoundedInputError  # noqa: PLC0415
+    from fairsep_common.yaml_files import parse_yaml  # noqa: PLC0415
 
     name, sep, value = text.partition(":=")
     if not sep or not name:
         raise argparse.ArgumentTypeError(f"{text!r}: expected NAME:=VALUE")
     try:
-        parsed = yaml.safe_load(value)
-    except yaml.YAMLError:
-        raise argparse.ArgumentTypeError(f"{text!r}: VALUE is not YAML") from None
+        parsed = parse_yaml(value, f"{name}:=VALUE", BoundedInputError)
+    except BoundedInputError as error:
+        raise argparse.ArgumentTypeError(f"{text!r}: VALUE is not bounded YAML ({error})") from None
     return name, parsed if parsed is not None else ""
 
 

@@ -9,6 +9,7 @@ import pytest
 
 from fairsep_bringup.node_processes import ros_args
 from fairsep_bringup.scenario_cli import node_parameter, parser
+from fairsep_common.bounded import MAX_YAML_SEQUENCE
 
 
 def test_node_parameters_are_parsed_as_yaml() -> None:
@@ -27,6 +28,23 @@ def test_node_parameters_are_parsed_as_yaml() -> None:
 def test_a_malformed_node_parameter_is_refused(text: str) -> None:
     with pytest.raises(argparse.ArgumentTypeError):
         node_parameter(text)
+
+
+def test_a_node_parameter_is_read_through_the_bounded_loader() -> None:
+    # A list longer than any fairsep list and an alias bomb: both refused, by their size.
+    long_list = "x_trim:=[" + ", ".join(["0"] * (MAX_YAML_SEQUENCE + 1)) + "]"
+    with pytest.raises(argparse.ArgumentTypeError, match="no fairsep list is longer"):
+        node_parameter(long_list)
+    bomb = (
+        "a:={"
+        + ", ".join(
+            ["a0: &a0 [x, x, x, x, x, x, x, x, x, x]"]
+            + [f"a{i}: &a{i} [{', '.join([f'*a{i - 1}'] * 10)}]" for i in range(1, 8)]
+        )
+        + "}"
+    )
+    with pytest.raises(argparse.ArgumentTypeError, match="expands to more than"):
+        node_parameter(bomb)
 
 
 def test_recorder_parameters_reach_its_command_line() -> None:

@@ -21,6 +21,7 @@ import yaml
 
 from fairsep_common.design import Design
 from fairsep_common.gains_file import write_gains_yaml
+from fairsep_common.yaml_files import read_yaml
 from fairsep_montecarlo.campaign import Campaign, CampaignError, parse_campaign
 from fairsep_montecarlo.results import CampaignTable, read_table
 
@@ -108,13 +109,14 @@ def load_output(out_dir: Path) -> tuple[Campaign, CampaignTable]:
     """The campaign and table a finished campaign directory holds.
 
     Raises:
-        CampaignError: the directory is not a finished campaign.
+        CampaignError: the directory is not a finished campaign, or its campaign file is not
+            bounded YAML (:func:`fairsep_common.yaml_files.read_yaml`).
     """
     campaign_file, table_file = out_dir / CAMPAIGN_FILE, out_dir / TABLE_FILE
     if not campaign_file.is_file() or not table_file.is_file():
         raise CampaignError(
             f"{out_dir}: not a campaign directory (no {CAMPAIGN_FILE} / {TABLE_FILE})"
         )
-    data = yaml.safe_load(campaign_file.read_text(encoding="utf-8"))
+    data = read_yaml(campaign_file, CampaignError, "campaign file")
     campaign = parse_campaign(data, str(campaign_file), source_dir=out_dir)
     return campaign, read_table(table_file)

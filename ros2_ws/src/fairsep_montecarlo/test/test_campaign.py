@@ -12,6 +12,7 @@ import pytest
 import yaml
 
 from fairsep_montecarlo.campaign import CampaignError, campaign_names, load_campaign, parse_campaign
+from fairsep_montecarlo.campaign_output import CAMPAIGN_FILE, TABLE_FILE, load_output
 
 GAINS = str(Path(__file__).parent / "data" / "gains_default.yaml")
 GOOD: dict[str, Any] = {
@@ -144,3 +145,14 @@ def test_the_cli_prints_one_line_and_exits_2_on_a_bad_campaign(tmp_path: Path) -
 def test_an_unknown_campaign_name_lists_the_shipped_ones() -> None:
     with pytest.raises(CampaignError, match=r"shipped: .*example"):
         load_campaign("no-such-campaign")
+
+
+def test_a_campaign_directory_is_read_through_the_bounded_loader(tmp_path: Path) -> None:
+    # An alias bomb in a finished campaign's campaign.yaml: a few hundred bytes that expand
+    # to 10^8 nodes. It is refused by its expanded size before any value is built.
+    (tmp_path / TABLE_FILE).write_bytes(b"")
+    lines = ["a0: &a0 [x, x, x, x, x, x, x, x, x, x]"]
+    lines += [f"a{i}: &a{i} [{', '.join([f'*a{i - 1}'] * 10)}]" for i in range(1, 8)]
+    (tmp_path / CAMPAIGN_FILE).write_text("\n".join(lines) + "\n", encoding="utf-8")
+    with pytest.raises(CampaignError, match="expands to more than"):
+        load_output(tmp_path)
