@@ -20,7 +20,9 @@ from fairsep_control.core.synthesis import (  # noqa: E402
     default_design_request,
     synthesize_request,
 )
-from ros_harness import RosTestEnv, ros_test_env  # noqa: E402
+from ros_harness import RosTestEnv, fly_scenario, ros_test_env  # noqa: E402
+
+LINEAR_UNCERTAIN = "paper-3.2-linear-uncertain"
 
 
 @pytest.fixture
@@ -41,3 +43,19 @@ def gains_file(tmp_path_factory: pytest.TempPathFactory) -> Path:
     path = tmp_path_factory.mktemp("gains") / "default.yaml"
     write_gains_yaml(design, path)
     return path
+
+
+@pytest.fixture(scope="session")
+def linear_run(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """A real 2 s flight of the linear uncertain scenario, separation at 0.5 s, flown once per
+    session for every test that only reads it (analysis, damaged-bag and recovery tests copy
+    what they change).
+
+    Recorded in 64 KiB chunks, so that its states fill several chunks however fast the host
+    (the damaged-bag tests cut and overwrite chunks): with the default 1 MiB chunk flushed every
+    second, a run that flew in under a second of wall time left all its states in one chunk.
+    """
+    return fly_scenario(
+        tmp_path_factory.mktemp("linear"), LINEAR_UNCERTAIN, 2.0, 0.5,
+        "--recorder-param", "chunk_size_bytes:=65536",
+    )  # fmt: skip

@@ -29,27 +29,12 @@ from fairsep_control.core.synthesis import default_design_request, synthesize_re
 from ros_harness import INSTALL_DIR, fly_scenario
 
 ANALYZE = INSTALL_DIR / "fairsep_analysis" / "lib" / "fairsep_analysis" / "analyze"
-LINEAR = "paper-3.2-linear-uncertain"
 NONLINEAR = "separation-nonlinear"
 
 
 def fly(runs: Path, scenario: str, duration_s: float, separation_s: float) -> Path:
     """Fly ``scenario`` with the installed stack; return the run directory."""
     return fly_scenario(runs, scenario, duration_s, separation_s)
-
-
-@pytest.fixture(scope="session")
-def linear_run(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    """A real 2 s flight of the linear uncertain scenario, separation at 0.5 s.
-
-    Recorded in 64 KiB chunks, so that its states fill several chunks however fast the host
-    (the damaged-bag tests cut and overwrite chunks): with the default 1 MiB chunk flushed every
-    second, a run that flew in under a second of wall time left all its states in one chunk.
-    """
-    return fly_scenario(
-        tmp_path_factory.mktemp("linear"), LINEAR, 2.0, 0.5,
-        "--recorder-param", "chunk_size_bytes:=65536",
-    )  # fmt: skip
 
 
 @pytest.fixture(scope="session")

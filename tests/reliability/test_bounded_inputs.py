@@ -9,6 +9,7 @@ of them fails (hangs past its timeout, or passes the input on).
 from __future__ import annotations
 
 import os
+import shutil
 import socket
 import subprocess
 import sys
@@ -25,7 +26,7 @@ from fairsep_common.exit_codes import EXIT_INVALID_INPUT, EXIT_REFUSED
 from fairsep_common.yaml_files import check_params_file, read_yaml
 from fairsep_montecarlo.campaign import CampaignError, load_campaign
 from fairsep_montecarlo.cli import main as montecarlo_main
-from ros_harness import INSTALL_DIR, SCENARIO, fly_scenario
+from ros_harness import INSTALL_DIR, SCENARIO
 
 CONTROLLER = INSTALL_DIR / "fairsep_control" / "lib" / "fairsep_control" / "controller"
 LINEAR = "paper-3.2-linear-uncertain"
@@ -161,8 +162,11 @@ def test_recover_bag_changes_nothing_on_a_link_to_dev_zero(tmp_path: Path) -> No
         assert (bag / "flight_0.mcap").is_symlink()
 
 
-def test_analyze_does_not_write_its_report_through_a_symlink(tmp_path: Path) -> None:
-    run = fly_scenario(tmp_path / "runs", LINEAR, 0.3, 0.1)
+def test_analyze_does_not_write_its_report_through_a_symlink(
+    linear_run: Path, tmp_path: Path
+) -> None:
+    run = tmp_path / "run"  # a copy of the session's flight (tests/conftest.py), bag and summary
+    shutil.copytree(linear_run, run, ignore=shutil.ignore_patterns("report"))
     outside = tmp_path / "outside"
     outside.mkdir()
     (run / "report").symlink_to(outside, target_is_directory=True)

@@ -18,16 +18,14 @@ from hypothesis import strategies as st
 from fairsep_common.bag.reader import read_flight
 from fairsep_common.bag.recovery import recover_bag
 from fuzz_strategies import FUZZ, loads_or_refuses
-from ros_harness import fly_scenario
 
 pytestmark = [pytest.mark.ros, pytest.mark.slow]
 
 
 @pytest.fixture(scope="module")
-def flown_bag(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    """The bag of a real 1 s flight (separation at 0.5 s)."""
-    runs = tmp_path_factory.mktemp("runs")
-    return fly_scenario(runs, "paper-3.2-linear-uncertain", 1.0, 0.5) / "bag"
+def flown_bag(linear_run: Path) -> Path:
+    """The bag of the session's real 2 s flight (separation at 0.5 s); damaged as copies."""
+    return linear_run / "bag"
 
 
 @st.composite

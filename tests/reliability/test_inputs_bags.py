@@ -15,21 +15,16 @@ import pytest
 
 from fairsep_common.exit_codes import EXIT_INCOMPLETE, EXIT_INVALID_INPUT, EXIT_OK
 from inputs_harness import ANALYZE, RECOVER_BAG, run_cli
-from ros_harness import fly_scenario
 
 pytestmark = [pytest.mark.ros, pytest.mark.slow]
 
-LINEAR = "paper-3.2-linear-uncertain"
-
 
 @pytest.fixture(scope="module")
-def flown_bag(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    """The bag of a real 1.5 s flight (separation at 0.5 s), in 64 KiB chunks: a fast run
-    can fly within the 1 s flush period and leave every state in one 1 MiB chunk, which the
-    cut below would then take whole (as it did to tests/analysis' linear_run, 5274058)."""
-    runs = tmp_path_factory.mktemp("runs")
-    chunks = ("--recorder-param", "chunk_size_bytes:=65536")
-    return fly_scenario(runs, LINEAR, 1.5, 0.5, *chunks) / "bag"
+def flown_bag(linear_run: Path) -> Path:
+    """The bag of the session's real 2 s flight (tests/conftest.py: separation at 0.5 s, 64 KiB
+    chunks: a fast run can fly within the 1 s flush period and leave every state in one 1 MiB
+    chunk, which the cut below would then take whole). Read only: the tests change copies."""
+    return linear_run / "bag"
 
 
 def killed_copy(bag: Path, target: Path, fraction: float) -> Path:
