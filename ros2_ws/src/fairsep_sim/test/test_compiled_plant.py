@@ -242,6 +242,37 @@ def test_the_plant_raises_the_readable_models_errors() -> None:
             plant.advance(high, 0.0, 0.0)
 
 
+def test_the_compiled_flight_condition_is_the_readable_models_bit_for_bit() -> None:
+    plant = _nonlinear(_simulation(duration_s=0.01))
+    rng = np.random.default_rng(7)
+    for _ in range(500):
+        z = np.array(
+            (
+                rng.uniform(1200.0, 2400.0),
+                rng.uniform(-0.2, 0.2),
+                rng.uniform(-0.3, 0.3),
+                rng.uniform(-0.5, 0.5),
+                rng.uniform(15e3, 30e3),
+                rng.uniform(0.0, 1e5),
+                rng.uniform(-0.3, 0.3),
+            )
+        )
+        assert plant.flight_condition(z) == plant.model.flight_condition(z[:6])
+    z = np.array((1650.0, 0.0, 0.02, 0.0, 21e3, 0.0, 0.0))
+    for index, value, match in (
+        (0, 0.0, "speed_m_s"),
+        (4, 2e5, "altitude_m"),
+        (4, math.nan, "altitude_m"),
+    ):
+        bad = z.copy()
+        bad[index] = value
+        with pytest.raises(ModelError, match=match) as compiled:
+            plant.flight_condition(bad)
+        with pytest.raises(ModelError) as readable:
+            plant.model.flight_condition(bad[:6])
+        assert str(compiled.value) == str(readable.value)
+
+
 def test_a_state_of_another_layout_steps_the_same_and_a_wrong_length_is_refused() -> None:
     # The plant steps through the compiled entry bound to float64 C-contiguous arrays: any
     # other layout of the same numbers gives the same bits, a state of another length an error.

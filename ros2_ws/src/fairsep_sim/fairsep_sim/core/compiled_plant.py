@@ -71,6 +71,7 @@ __all__ = [
     "run_constants",
     "run_loads",
     "separation_loads",
+    "state_flight_condition",
 ]
 
 FloatArray = npt.NDArray[np.float64]
@@ -663,6 +664,25 @@ def linear_step(
 
 
 # --- single-run entry points (arrays in, arrays out) ----------------------------------------
+
+
+@_compiled
+def state_flight_condition(z: FloatArray, constants: FloatArray) -> tuple[int, float, float, float]:
+    """(status, alpha rad, Mach, q Pa) of the nonlinear augmented state z (7,): the readable
+    model's ``flight_condition`` (LongitudinalModel), the same operations in the same order.
+
+    ``constants``: the run's constants vector (its air scalars). Status BAD_SPEED or
+    BAD_ALTITUDE (with the offending value second) where the readable model raises.
+    """
+    speed_m_s = z[0]
+    altitude_m = z[4]
+    if not 0.0 < speed_m_s < math.inf:
+        return BAD_SPEED, speed_m_s, 0.0, 0.0
+    air = air_of(constants)
+    if not air[4] <= altitude_m <= air[5]:  # also refuses NaN
+        return BAD_ALTITUDE, altitude_m, 0.0, 0.0
+    mach, q_pa = flight_condition(speed_m_s, altitude_m, air)
+    return OK, z[2] - z[1], mach, q_pa
 
 
 @_inlined

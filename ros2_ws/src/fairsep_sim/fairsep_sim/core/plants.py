@@ -28,6 +28,7 @@ from fairsep_sim.core.compiled_plant import (
     FloatMatrix,
     advance_run,
     constants_views,
+    state_flight_condition,
 )
 from fairsep_sim.core.errors import FairsepSimError, ModelError
 from fairsep_sim.core.longitudinal import LONGITUDINAL_STATE, LongitudinalModel
@@ -128,19 +129,19 @@ class _PlantArrays:
         for index, name in enumerate(SCALARS):
             self.scalars[index] = self._named.get(name, 0.0)
 
-    def _bind(self, *args: Any) -> Callable[..., int]:
-        """compiled_plant.advance_run for these arguments' types, as its machine-code entry point.
 
-        Calls it once (compiling, or loading numba's cache), then returns the compiled entry
-        itself: a step then skips the dispatcher's type resolution. Every later call passes the
-        same types (float64 C-contiguous arrays, a bool, floats, an int; :func:`_state` checks
-        the one array a caller gives).
-        """
-        dispatcher: Any = advance_run
-        dispatcher(*args)
-        key = tuple(dispatcher.typeof_pyval(value) for value in args)
-        entry: Callable[..., int] = dispatcher.overloads[key].entry_point
-        return entry
+def _bind(compiled: Any, *args: Any) -> Callable[..., Any]:
+    """A compiled function for these arguments' types, as its machine-code entry point.
+
+    Calls it once (compiling, or loading numba's cache), then returns the compiled entry
+    itself: a step then skips the dispatcher's type resolution. Every later call must pass the
+    same types (float64 C-contiguous arrays, bools, floats, ints; :func:`_state` makes the one
+    array a caller gives so).
+    """
+    compiled(*args)
+    key = tuple(compiled.typeof_pyval(value) for value in args)
+    entry: Callable[..., Any] = compiled.overloads[key].entry_point
+    return entry
 
 
 _FLOAT64: Final = np.dtype(np.float64)
@@ -224,9 +225,19 @@ class NonlinearPlant(_PlantArrays):
         probe[0] = 1.0  # V > 0; the rest need not be a flight condition
         probe[4] = atmosphere.h0_m
         out = np.empty(_NONLINEAR_SIZE, dtype=np.float64)
-        self._compiled_step = self._bind(  # compile (or load the cached machine code) now
-            False, probe, 0.0, 0.0, self.substeps, self.configurations, self.constants, out
+        # Compile (or load the cached machine code) now, not on the first step.
+        self._compiled_step = _bind(
+            advance_run,
+            False,
+            probe,
+            0.0,
+            0.0,
+            self.substeps,
+            self.configurations,
+            self.constants,
+            out,
         )
+        self._compiled_condition = _bind(state_flight_condition, probe, self.constants)
 
     def advance(self, z: FloatArray, t_k_s: float, command_rad: float) -> FloatArray:
         """The augmented state one control period after t_k_s under a held command.
@@ -256,6 +267,21 @@ class NonlinearPlant(_PlantArrays):
         if status != OK:
             raise self.error(status, float(out[0]))
         return out
+
+    def flight_condition(self, z: FloatArray) -> tuple[float, float, float]:
+        """(alpha rad, Mach, q Pa) of the augmented state z (7,), compiled: the bits of
+        :meth:`LongitudinalModel.flight_condition` on ``z[:6]``.
+
+        Raises:
+            ModelError: where that raises (speed not finite and > 0, altitude outside the
+                atmosphere), with its message.
+        """
+        status, alpha_rad, mach, q_pa = self._compiled_condition(
+            _state(z, _NONLINEAR_SIZE), self.constants
+        )
+        if status != OK:
+            return self.model.flight_condition(np.asarray(z, dtype=np.float64)[:6])  # raises
+        return alpha_rad, mach, q_pa
 
     def error(self, status: int, value: float) -> ModelError:
         """The ModelError of a failed status, with :meth:`LongitudinalModel.derivatives`' text."""
@@ -351,8 +377,16 @@ class LinearPlant(_PlantArrays):
         """True if F does not change with time (whole periods per call)."""
         factor = self.factor(0.0)
         self.configurations = np.array([self._row(1, factor), self._row(2, factor)])
-        self._compiled_step = self._bind(  # compile (or load the cached machine code) now
-            True, np.zeros(3), 0.0, 0.0, 1, self.configurations, self.constants, np.empty(3)
+        self._compiled_step = _bind(  # compile (or load the cached machine code) now
+            advance_run,
+            True,
+            np.zeros(3),
+            0.0,
+            0.0,
+            1,
+            self.configurations,
+            self.constants,
+            np.empty(3),
         )
 
     def factor(self, t_s: float) -> FloatArray | None:

@@ -426,7 +426,7 @@ class Simulation:
                 else (0.0,) * (self.uncertainty_shape[0] * self.uncertainty_shape[1])
             )
         else:
-            alpha_rad, mach, dynamic_pressure_pa = self._model.flight_condition(z[:6])
+            alpha_rad, mach, dynamic_pressure_pa = self.plant.flight_condition(z)
             values = z.tolist()  # the same doubles as float(z[i]), in one call
             state = VehicleStateData(
                 omega_z_rad_s=values[3],
