@@ -13,6 +13,7 @@ rosidl_generate_interfaces(${PROJECT_NAME}
   "msg/ElevatorCommand.msg"
   "msg/ControllerStatus.msg"
   "msg/GainSet.msg"
+  "msg/RecordBatch.msg"
   DEPENDENCIES std_msgs builtin_interfaces
 )
 

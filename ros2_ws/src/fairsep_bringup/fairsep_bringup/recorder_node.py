@@ -42,6 +42,7 @@ from __future__ import annotations
 
 import bisect
 import importlib
+import json
 import re
 import signal
 import struct
@@ -66,15 +67,17 @@ from rclpy.subscription import Subscription
 from rosgraph_msgs.msg import Clock as ClockMsg
 from std_msgs.msg import Header
 
+from fairsep_common.bag.batch import BatchError, decode_batch, foreign_topic
 from fairsep_common.bag.definitions import (
     MessageDefinitionError,
     MessageDefinitionSource,
     normalize_type_name,
 )
 from fairsep_common.bag.metadata import BagError, Qos, TopicSpec, qos_profile
+from fairsep_common.bag.reader import RECORDER_FOREIGN_KEY
 from fairsep_common.bag.writer import BackgroundBagWriter, BagWriter
-from fairsep_common.exit_codes import EXIT_FAILED, EXIT_INVALID_INPUT, EXIT_OK
-from fairsep_common.integrity import SequenceTracker
+from fairsep_common.exit_codes import EXIT_FAILED, EXIT_INCOMPLETE, EXIT_INVALID_INPUT, EXIT_OK
+from fairsep_common.integrity import DEFAULT_DISCOVERY_GRACE_S, UNNAMED, SequenceTracker
 from fairsep_common.ros import topics
 from fairsep_common.ros.parameters import (
     ParameterError,
@@ -83,6 +86,8 @@ from fairsep_common.ros.parameters import (
     init_or_refuse,
     refuse_unknown_parameters,
 )
+from fairsep_common.ros.provenance import message_source, publisher_owners
+from fairsep_msgs.msg import RecordBatch
 
 __all__ = ["KNOWN_TOPICS", "RecorderNode", "main", "qos_record", "subscriber_node_name"]
 
@@ -132,6 +137,43 @@ STREAM_RELIABILITY = descriptor(
     "reliability of the recorder's subscriptions to volatile streams (latched topics: reliable)",
     constraints="best_effort or reliable",
 )
+STREAM_SOURCE = descriptor(
+    "where the per-step streams come from: the nodes' record batches, or one subscription per"
+    " topic (the per-message path)",
+    constraints="batch or messages",
+)
+STREAM_SOURCES = ("batch", "messages")
+OWNER_NODE = descriptor(
+    "node whose publishers own its loop topics (relative names resolve in the recorder's"
+    " namespace); other publishers' messages are counted as foreign, not recorded as the flight's"
+)
+#: Loop topics and the node (parameter) that owns them: only the owner's messages are recorded.
+LOOP_TOPIC_OWNERS = {
+    topics.STATE_TOPIC: "simulator_node",
+    topics.AERO_DISTURBANCE_TOPIC: "simulator_node",
+    topics.SEPARATION_TOPIC: "simulator_node",
+    topics.CLOCK_TOPIC: "simulator_node",
+    topics.ELEVATOR_COMMAND_TOPIC: "controller_node",
+    topics.CONTROLLER_STATUS_TOPIC: "controller_node",
+    topics.GAIN_SET_TOPIC: "controller_node",
+}
+#: The per-step loop topics the owners hand over in record batches (the rest: per message).
+BATCHED_TOPICS = frozenset(
+    {
+        topics.STATE_TOPIC,
+        topics.AERO_DISTURBANCE_TOPIC,
+        topics.CLOCK_TOPIC,
+        topics.ELEVATOR_COMMAND_TOPIC,
+        topics.CONTROLLER_STATUS_TOPIC,
+    }
+)
+#: Messages taken per round from each subscription that counts a foreign publisher's messages
+#: on a batched topic; the rest is dropped by the middleware (keep-last FOREIGN_COUNT_DEPTH) and
+#: still counted, from the publisher's sequence numbers. Bounds what a flood costs the recorder.
+FOREIGN_TAKES_PER_ROUND = 200
+FOREIGN_COUNT_DEPTH = 100
+#: Messages of not-yet-named publishers held for judgement (beyond: judged unknown at once).
+MAX_HELD = 4096
 STREAM_RELIABILITIES = {
     "best_effort": ReliabilityPolicy.BEST_EFFORT,
     "reliable": ReliabilityPolicy.RELIABLE,
@@ -143,6 +185,10 @@ def subscriber_node_name(recorder_name: str) -> str:
     return f"_{recorder_name}_subscriptions"
 
 
+#: ``custom_data`` key of the foreign messages counted (fairsep_common.bag.reader).
+FOREIGN_KEY = RECORDER_FOREIGN_KEY
+#: ``custom_data`` key of where the per-step streams came from (``batch`` or ``messages``).
+STREAM_SOURCE_KEY = "fairsep.recorder.stream_source"
 #: ``custom_data`` key of the per-topic unseen counts (``topic=n,...``; empty: none unseen).
 UNSEEN_KEY = "fairsep.recorder.unseen"
 #: ``custom_data`` key of the reliability the volatile streams were recorded with.
@@ -150,6 +196,15 @@ STREAM_RELIABILITY_KEY = "fairsep.recorder.stream_reliability"
 
 #: How often the writer thread serves message_lost events [s].
 EVENT_CHECK_PERIOD_S = 0.2
+
+
+#: A subscription handle's take: (CDR bytes, MessageInfo), None when nothing is pending.
+_Take = Callable[[Any, bool], "tuple[bytes, Any] | None"]
+
+
+def _qualified(node_name: str, namespace: str) -> str:
+    """A node name made fully qualified (a relative one in ``namespace``)."""
+    return node_name if node_name.startswith("/") else f"{namespace}/{node_name}"
 
 
 def _never_called(_message: bytes) -> None:
@@ -210,6 +265,17 @@ class _RecordedTopic:
     message_class: Any = None
     subscription: Subscription[Any] | None = None
     sequences: SequenceTracker = field(default_factory=SequenceTracker)
+    #: Fully qualified node whose publishers own the topic ('' = anyone's messages are recorded).
+    owner: str = ""
+    #: Taken from the record batches (no subscription of its own while no foreign publisher).
+    batched: bool = False
+    #: Channel of a foreign publisher's messages (latched loop topics; -1: none yet).
+    foreign_channel: int = -1
+
+    @property
+    def latched_loop(self) -> bool:
+        """A loop topic with an owner, subscribed per message with its latched history."""
+        return bool(self.owner) and self.qos.durability == DurabilityPolicy.TRANSIENT_LOCAL
 
 
 class RecorderNode(Node):
@@ -239,7 +305,27 @@ class RecorderNode(Node):
         reliability_name = str(
             declare(self, "stream_reliability", "best_effort", STREAM_RELIABILITY)
         )
+        self.stream_source = str(declare(self, "stream_source", "batch", STREAM_SOURCE))
+        owners = {
+            parameter: str(declare(self, parameter, default, OWNER_NODE))
+            for parameter, default in (
+                ("simulator_node", "simulator"),
+                ("controller_node", "controller"),
+            )
+        }
         refuse_unknown_parameters(self)
+        if self.stream_source not in STREAM_SOURCES:
+            raise ValueError(
+                f"stream_source {self.stream_source!r}: expected one of {', '.join(STREAM_SOURCES)}"
+            )
+        namespace = self.get_namespace().rstrip("/")
+        #: Loop topic -> fully qualified owner node (its publishers' messages are the flight's).
+        self._owner_of_topic = {
+            topic: _qualified(owners[parameter], namespace)
+            for topic, parameter in LOOP_TOPIC_OWNERS.items()
+            if owners[parameter]
+        }
+        self._batching = self.stream_source == "batch"
         if reliability_name not in STREAM_RELIABILITIES:
             raise ValueError(
                 f"stream_reliability {reliability_name!r}: expected one of"
@@ -263,6 +349,7 @@ class RecorderNode(Node):
             custom_data={
                 "fairsep.recorder": "fairsep_sim recorder",
                 STREAM_RELIABILITY_KEY: reliability_name,
+                STREAM_SOURCE_KEY: self.stream_source,
             },
         )
         self._recorded: dict[str, _RecordedTopic] = {}
@@ -270,6 +357,31 @@ class RecorderNode(Node):
         self._polled: tuple[_RecordedTopic, ...] = ()
         self._clock_marks: list[tuple[int, int]] = []  # (receive time, sim time) [ns]
         self._sim_now_ns = 0
+        # Batch path: the simulator's /clock entries as (publish time, sim time) [ns], which date
+        # the messages that still arrive one by one (latched topics, /diagnostics); those wait
+        # in _undated until a batch covers their publication.
+        self._batch_marks: list[tuple[int, int]] = []
+        self._undated: list[tuple[_RecordedTopic, int, int, bytes, bool]] = []
+        #: Foreign messages counted: topic -> "<node or 'unknown'> <gid prefix>" -> count.
+        self._foreign: dict[str, dict[str, int]] = {}
+        #: Publisher GID -> owning node as the graph named it (cached once named).
+        self._owners: dict[bytes, str] = {}
+        #: Messages of publishers the graph has not named yet: (topic, data, info, first seen).
+        self._held: list[tuple[str, bytes, Any, float]] = []
+        self._held_gids: set[bytes] = set()
+        #: Per (batch publisher, topic): messages accounted so far (topic_first bookkeeping).
+        self._batch_counts: dict[tuple[bytes, str], int] = {}
+        self._batch_sequences = SequenceTracker()
+        self._batches_received = 0
+        #: Batched topics with a foreign publisher in the graph (set by the discovery poll) and
+        #: the subscriptions that count its messages (made and taken by the writer thread).
+        self._foreign_present: frozenset[str] = frozenset()
+        self._counting: dict[str, Subscription[Any]] = {}
+        self.foreign_taken = 0
+        #: Per batched topic, per foreign publisher: the last sequence number counted.
+        self._foreign_sequences: dict[str, dict[str, int]] = {}
+        self.write_error: BaseException | None = None
+        self.stop_requested = threading.Event()
         # Subscriptions live on a node no executor spins: the writer thread takes their
         # messages directly, many per wake-up, instead of one executor callback per message.
         # Helper nodes are hidden (a leading "_"): `ros2 node list` and `ros2 param list` skip
@@ -305,6 +417,8 @@ class RecorderNode(Node):
             poll_period_s=poll_period_s,
             poll=self._take_all,
             autostart=False,
+            flush_after_poll=self._batching,
+            on_error=self._on_write_error,
         )
         self._skipped: set[str] = set()
         self._finished = False
@@ -331,11 +445,33 @@ class RecorderNode(Node):
         self._progress = ClockMsg()
         #: Stamp of the newest state taken [ns] (None: none yet), announced after every round.
         self._progress_ns: int | None = None
+        self._batch_sub: Subscription[Any] | None = None
         for name, (type_name, qos_factory) in KNOWN_TOPICS.items():
-            if self._wanted(name):
+            if not self._wanted(name):
+                continue
+            if self._batching and name in BATCHED_TOPICS:
+                self._add_batched(name, type_name, qos_factory())
+            else:
                 self._subscribe(
                     name, type_name, _recorder_qos(qos_factory(), self._stream_reliability)
                 )
+        if self._batching:
+            self._batch_sub = self._subscriber_node.create_subscription(
+                RecordBatch,
+                topics.RECORD_BATCH_TOPIC,
+                _never_called,
+                QoSProfile(
+                    history=HistoryPolicy.KEEP_ALL,
+                    depth=topics.RECORD_BATCH_DEPTH,
+                    reliability=ReliabilityPolicy.RELIABLE,
+                    durability=DurabilityPolicy.VOLATILE,
+                ),
+                raw=True,
+            )
+            self.get_logger().info(
+                f"per-step streams from {topics.RECORD_BATCH_TOPIC}: "
+                + ", ".join(sorted(n for n, r in self._recorded.items() if r.batched))
+            )
         # Wall-clock (steady) timers: with use_sim_time a ROS-time timer would not fire before
         # /clock runs, and the run starts only once the recorder has matched the publishers.
         steady = Clock(clock_type=ClockType.STEADY_TIME)
@@ -349,8 +485,8 @@ class RecorderNode(Node):
         self._bag.start()
 
     def _wanted(self, name: str) -> bool:
-        if topics.is_run_status_topic(name):
-            return False  # run orchestration chatter, not flight data
+        if topics.is_run_status_topic(name) or topics.is_record_topic(name):
+            return False  # run orchestration chatter and the recorder's own: not flight data
         return name in self._extra_topics or self._topics_regex.search(name) is not None
 
     def _publish_status(self) -> None:
@@ -371,8 +507,21 @@ class RecorderNode(Node):
             self.get_logger().warning(f"not recording {name}: type {type_name} unusable ({error})")
             return
         recorded = _RecordedTopic(
-            name=name, type_name=type_name, qos=qos, message_class=message_class
+            name=name,
+            type_name=type_name,
+            qos=qos,
+            message_class=message_class,
+            owner=self._owner_of_topic.get(name, ""),
         )
+        if recorded.latched_loop:
+            # A deeper reader than the publishers' history (depth is not matched): a flood of
+            # a foreign publisher cannot push the owner's latched messages out before a take.
+            qos = QoSProfile(
+                history=qos.history,
+                depth=max(int(qos.depth), FOREIGN_COUNT_DEPTH),
+                reliability=qos.reliability,
+                durability=qos.durability,
+            )
         subscription = self._subscriber_node.create_subscription(
             message_class,
             name,
@@ -403,32 +552,47 @@ class RecorderNode(Node):
         """Take every message the middleware holds for the recorder (writer thread).
 
         ``log_time``: the middleware's receive time (system clock), or with ``use_sim_time`` the
-        sim time of the latest /clock message received before it. ``publish_time``: the
-        publisher's source time stamp (system clock).
+        sim time of the latest /clock message received before it (batch path: the sim time the
+        batch entry carries, and for per-message topics the latest /clock the simulator
+        published before the message). ``publish_time``: the publisher's source time stamp
+        (system clock; batch entries: the publisher's clock read just before publication).
         """
         taken = 0
         put = self._bag.put
         sim_time = self._use_sim_time
-        newest_state: bytes | None = None
+        newest_state: int | None = None
+        now = time.monotonic()
+        if self._held:
+            self._judge_held(now)
+        if self._batch_sub is not None:
+            batch_taken, newest_state = self._take_batches(now)
+            taken += batch_taken
         for recorded in self._polled:
             subscription = recorded.subscription
             if subscription is None:
                 continue
-            is_clock = sim_time and recorded.name == self._time_topic
+            is_clock = sim_time and not self._batching and recorded.name == self._time_topic
             is_state = recorded.name == topics.STATE_TOPIC
+            owner = recorded.owner
+            # A flood on a latched loop topic costs at most this many takes per round (its
+            # reader keeps the newest FOREIGN_COUNT_DEPTH; the owner's few messages fit).
+            limit = FOREIGN_TAKES_PER_ROUND if recorded.latched_loop else 2**62
             with subscription.handle:
-                take = subscription.handle.take_message
+                take: _Take = subscription.handle.take_message
                 message_class = recorded.message_class
-                while (result := take(message_class, True)) is not None:
+                while limit and (result := take(message_class, True)) is not None:
+                    limit -= 1
                     data, info = result
+                    if owner and self._judge(recorded.name, data, info, now) is not True:
+                        continue  # foreign (counted) or held until its node is named
                     received_ns = info["received_timestamp"]
-                    if recorded.channel_id < 0:
-                        self._register(recorded)
-                    recorded.received += 1
-                    gid = info["publisher_gid"]
-                    recorded.sequences.observe(
-                        gid["data"] if gid else None, info["publication_sequence_number"]
-                    )
+                    self._note_received(recorded, info)
+                    taken += 1
+                    if self._batching and sim_time:
+                        self._undated.append(
+                            (recorded, info["source_timestamp"], received_ns, data, False)
+                        )
+                        continue
                     if is_clock:
                         self._sim_now_ns = _clock_ns(data)
                         self._clock_marks.append((received_ns, self._sim_now_ns))
@@ -439,17 +603,318 @@ class RecorderNode(Node):
                         log_time = received_ns
                     put((recorded.channel_id, log_time, info["source_timestamp"], data))
                     if is_state:
-                        newest_state = data
-                    taken += 1
+                        newest_state = _clock_ns(data)
+        if self._counting or self._foreign_present:
+            self._take_counting()
+        if self._undated:
+            self._date_undated(final=False)
         if len(self._clock_marks) > 1:
             del self._clock_marks[:-1]  # the latest mark dates messages of the next round
         if newest_state is not None:
-            self._progress_ns = _clock_ns(newest_state)
+            self._progress_ns = newest_state
         if self._progress_ns is not None:
             self._publish_progress(self._progress_ns)
         if time.monotonic() - self._events_checked >= EVENT_CHECK_PERIOD_S:
             self.check_events()
         return taken
+
+    def _note_received(self, recorded: _RecordedTopic, info: Any) -> None:
+        """Count one received message of ``recorded`` (registering its channel on the first)."""
+        if recorded.channel_id < 0:
+            self._register(recorded)
+        recorded.received += 1
+        gid = info["publisher_gid"]
+        recorded.sequences.observe(
+            gid["data"] if gid else None, info["publication_sequence_number"]
+        )
+
+    # --- the batch path -----------------------------------------------------------------------
+    def _add_batched(self, name: str, type_name: str, qos: QoSProfile) -> None:
+        """A per-step topic taken from the owners' record batches (no subscription of its own)."""
+        self._recorded[name] = _RecordedTopic(
+            name=name,
+            type_name=type_name,
+            qos=qos,
+            owner=self._owner_of_topic.get(name, ""),
+            batched=True,
+        )
+
+    def _take_batches(self, now: float) -> tuple[int, int | None]:
+        """Take every record batch; unpack the owners' ones into their topics' channels.
+
+        Returns the entries written and the stamp of the newest state among them [ns].
+        """
+        assert self._batch_sub is not None
+        taken = 0
+        newest_state: int | None = None
+        subscription = self._batch_sub
+        with subscription.handle:
+            take: _Take = subscription.handle.take_message
+            while (result := take(RecordBatch, True)) is not None:
+                data, info = result
+                gid, sequence = message_source(info)
+                self._batch_sequences.observe(gid, sequence)
+                self._batches_received += 1
+                owner = self._judge(topics.RECORD_BATCH_TOPIC, data, info, now)
+                if isinstance(owner, str):
+                    written, state_ns = self._unpack(data, gid or b"", owner)
+                    taken += written
+                    if state_ns is not None:
+                        newest_state = state_ns
+        return taken, newest_state
+
+    def _unpack(self, data: bytes, gid: bytes, owner: str) -> tuple[int, int | None]:
+        """Write the entries of one batch of ``owner`` (entries of topics it does not own are
+        counted as foreign). Returns the entries written and the newest state's stamp [ns]."""
+        try:
+            batch = decode_batch(data)
+        except BatchError as error:
+            self.get_logger().warning(f"{topics.RECORD_BATCH_TOPIC}: unreadable batch ({error})")
+            return 0, None
+        table: list[_RecordedTopic | None] = []
+        counts = [0] * len(batch.topics)
+        for index in batch.topic_index:
+            counts[index] += 1
+        for position, name in enumerate(batch.topics):
+            recorded = self._recorded.get(name)
+            if recorded is None or not recorded.batched or recorded.owner != owner:
+                table.append(None)
+                self._count_foreign(name, owner, gid, counts[position])
+                continue
+            table.append(recorded)
+            key = (gid, name)
+            first = batch.topic_first[position]
+            seen = self._batch_counts.get(key, 0)
+            if first > seen:
+                recorded.sequences.unseen += first - seen
+            self._batch_counts[key] = max(seen, first + counts[position])
+        put = self._bag.put
+        sim_time = self._use_sim_time
+        marks = self._batch_marks
+        newest_state: int | None = None
+        written = 0
+        for index, log_ns, publish_ns, message in zip(
+            batch.topic_index, batch.log_time_ns, batch.publish_time_ns, batch.messages, strict=True
+        ):
+            recorded = table[index]
+            if recorded is None:
+                continue
+            if recorded.channel_id < 0:
+                self._register(recorded)
+            recorded.received += 1
+            name = recorded.name
+            if name == topics.CLOCK_TOPIC:
+                marks.append((publish_ns, log_ns))
+            elif name == topics.STATE_TOPIC:
+                newest_state = log_ns
+            put((recorded.channel_id, log_ns if sim_time else publish_ns, publish_ns, message))
+            written += 1
+        return written, newest_state
+
+    def _date_undated(self, final: bool) -> None:
+        """Write the per-message topics' messages whose log time the batches now give: the sim
+        time of the latest /clock the simulator published before the message (0 before any).
+        ``final``: write all (the recording ends; no later batch will come)."""
+        marks = self._batch_marks
+        newest = marks[-1][0] if marks else -1
+        keep: list[tuple[_RecordedTopic, int, int, bytes, bool]] = []
+        for entry in self._undated:
+            recorded, source_ns, _received_ns, data, foreign = entry
+            if source_ns > newest and not final:
+                keep.append(entry)
+                continue
+            index = bisect.bisect_right(marks, (source_ns, 2**63)) - 1
+            log_time = marks[index][1] if index >= 0 else 0
+            channel = recorded.foreign_channel if foreign else recorded.channel_id
+            if final:
+                self._bag.writer.write(channel, log_time, data, source_ns)
+            else:
+                self._bag.put((channel, log_time, source_ns, data))
+        self._undated = keep
+        if keep:
+            oldest = min(entry[1] for entry in keep)
+            index = max(bisect.bisect_right(marks, (oldest, 2**63)) - 1, 0)
+        else:
+            index = len(marks) - 1
+        if index > 0:
+            del marks[:index]
+
+    # --- provenance ---------------------------------------------------------------------------
+    def _owner(self, topic: str, gid: bytes) -> str | None:
+        """The node owning publisher ``gid`` of ``topic`` (UNNAMED: listed, not named; None:
+        not listed); cached once named."""
+        owner = self._owners.get(gid)
+        if owner is not None:
+            return owner
+        owner = publisher_owners(self, topic).get(gid)
+        if owner:
+            self._owners[gid] = owner
+        return owner
+
+    def _judge(self, topic: str, data: bytes, info: Any, now: float) -> str | bool | None:
+        """Whose message this is: True if the topic's owner's (per-message topics), the owner's
+        name (batches), False if foreign (counted; latched topics: written to the foreign
+        channel), None if held until the graph names the publisher's node."""
+        gid, _sequence = message_source(info)
+        if gid is not None and gid in self._held_gids:
+            owner = None  # judged in order with its held messages (no graph query per message)
+        else:
+            owner = self._owner(topic, gid) if gid is not None else None
+        if gid is not None and not owner and len(self._held) < MAX_HELD:
+            self._held.append((topic, data, info, now))
+            self._held_gids.add(gid)
+            return None
+        return self._verdict(topic, data, info, gid, owner or "")
+
+    def _verdict(
+        self, topic: str, data: bytes, info: Any, gid: bytes | None, owner: str
+    ) -> str | bool:
+        if topic == topics.RECORD_BATCH_TOPIC:
+            if owner and owner in self._owner_of_topic.values():
+                return owner
+            try:
+                batch = decode_batch(data)
+            except BatchError:
+                return False
+            for name in batch.topics:
+                self._count_foreign(
+                    name,
+                    owner,
+                    gid or b"",
+                    sum(1 for t in batch.topic_index if batch.topics[t] == name),
+                )
+            return False
+        recorded = self._recorded[topic]
+        if owner == recorded.owner:
+            return True
+        self._count_foreign(topic, owner, gid or b"", 1)
+        if recorded.subscription is not None and not recorded.batched:
+            self._write_foreign(recorded, data, info)
+        return False
+
+    def _judge_held(self, now: float) -> None:
+        """Judge the held messages whose publisher the graph now names (or whose grace ran
+        out), oldest first; accepted ones are recorded as if they had just arrived."""
+        held, self._held = self._held, []
+        self._held_gids = set()
+        graph: dict[str, dict[bytes, str]] = {}  # one graph query per topic and round
+        for position, (topic, data, info, since) in enumerate(held):
+            gid, _sequence = message_source(info)
+            owner = self._owners.get(gid) if gid is not None else None
+            if gid is not None and owner is None:
+                if topic not in graph:
+                    graph[topic] = publisher_owners(self, topic)
+                owner = graph[topic].get(gid)
+                if owner:
+                    self._owners[gid] = owner
+            if not owner and now - since < DEFAULT_DISCOVERY_GRACE_S:
+                self._held = held[position:] + self._held
+                self._held_gids = {g for _, _, i, _ in self._held if (g := message_source(i)[0])}
+                return
+            verdict = self._verdict(topic, data, info, gid, owner or "")
+            if verdict is False:
+                continue
+            if topic == topics.RECORD_BATCH_TOPIC:
+                self._unpack(data, gid or b"", str(verdict))
+                continue
+            recorded = self._recorded[topic]
+            self._note_received(recorded, info)
+            source_ns = info["source_timestamp"]
+            if self._batching and self._use_sim_time:
+                self._undated.append((recorded, source_ns, info["received_timestamp"], data, False))
+            else:
+                log_time = (
+                    self._sim_time_at(info["received_timestamp"])
+                    if self._use_sim_time
+                    else info["received_timestamp"]
+                )
+                self._bag.put((recorded.channel_id, log_time, source_ns, data))
+
+    def _count_foreign(self, topic: str, owner: str, gid: bytes, count: int) -> None:
+        if count <= 0:
+            return
+        label = f"{owner or 'unknown'} {gid[:8].hex() or '?'}"
+        per_topic = self._foreign.setdefault(topic, {})
+        if label not in per_topic:
+            self.get_logger().warning(
+                f"{topic}: messages of a foreign publisher ({label}) are not recorded as the"
+                " flight's; counted"
+            )
+        per_topic[label] = per_topic.get(label, 0) + count
+
+    def _write_foreign(self, recorded: _RecordedTopic, data: bytes, info: Any) -> None:
+        """A latched loop topic's foreign message: into its own topic, never mixed in."""
+        if recorded.foreign_channel < 0:
+            recorded.foreign_channel = self._bag.add_topic(
+                TopicSpec(
+                    name=foreign_topic(recorded.name),
+                    type=recorded.type_name,
+                    message_definition=self._definitions.definition(recorded.type_name),
+                    type_description_hash=self._definitions.type_hash(recorded.type_name),
+                    offered_qos_profiles=(qos_record(recorded.qos),),
+                )
+            )
+        source_ns = info["source_timestamp"]
+        if self._batching and self._use_sim_time:
+            self._undated.append((recorded, source_ns, info["received_timestamp"], data, True))
+            return
+        received_ns = info["received_timestamp"]
+        log_time = self._sim_time_at(received_ns) if self._use_sim_time else received_ns
+        self._bag.put((recorded.foreign_channel, log_time, source_ns, data))
+
+    def _take_counting(self) -> None:
+        """Count the foreign publishers' messages on batched topics (writer thread): subscribe
+        while the graph lists one, take at most FOREIGN_TAKES_PER_ROUND per round, count each
+        foreign publisher by its sequence numbers (what it published, taken or not)."""
+        present = self._foreign_present
+        for name in present - self._counting.keys():
+            recorded = self._recorded[name]
+            self._counting[name] = self._subscriber_node.create_subscription(
+                _message_class(recorded.type_name),
+                name,
+                _never_called,
+                QoSProfile(
+                    history=HistoryPolicy.KEEP_LAST,
+                    depth=FOREIGN_COUNT_DEPTH,
+                    reliability=ReliabilityPolicy.BEST_EFFORT,
+                    durability=DurabilityPolicy.VOLATILE,
+                ),
+                raw=True,
+            )
+            self.get_logger().warning(f"{name}: a foreign publisher is in the graph; counting it")
+        for name, subscription in list(self._counting.items()):
+            owner_expected = self._recorded[name].owner
+            last = self._foreign_sequences.setdefault(name, {})
+            with subscription.handle:
+                take: _Take = subscription.handle.take_message
+                for _ in range(FOREIGN_TAKES_PER_ROUND):
+                    result = take(subscription.msg_type, True)
+                    if result is None:
+                        break
+                    self.foreign_taken += 1
+                    gid, sequence = message_source(result[1])
+                    if gid is None:
+                        continue
+                    owner = self._owner(name, gid) or ""
+                    if owner == owner_expected:
+                        continue
+                    label = f"{owner or 'unknown'} {gid[:8].hex()}"
+                    previous = last.get(label, 0)
+                    if sequence is not None and sequence > previous:
+                        last[label] = sequence
+                        self._count_foreign(name, owner, gid, sequence - previous)
+            if name not in present:
+                self._subscriber_node.destroy_subscription(subscription)
+                del self._counting[name]
+
+    def _on_write_error(self, error: BaseException) -> None:
+        """The writer thread stopped on an error (e.g. a full disk): say so now, stop."""
+        self.write_error = error
+        self.get_logger().error(
+            f"writing {self.bag_dir} failed: {type(error).__name__}: {error}; stopping the"
+            " recording (the bag keeps every chunk written before)"
+        )
+        self.stop_requested.set()
 
     def _publish_progress(self, stamp_ns: int) -> None:
         """Announce the stamp of the newest state taken (RECORDER_PROGRESS_TOPIC)."""
@@ -514,8 +979,21 @@ class RecorderNode(Node):
         simulator, so no message of the run is published before the recorder can receive it.
         """
         before = len(self._matched)
+        batch_owners: set[str] | None = None
         for name, recorded in list(self._recorded.items()):
-            if name in self._matched or recorded.subscription is None:
+            if name in self._matched:
+                continue
+            if recorded.batched:
+                # Matched once the batch subscription has a publisher of the topic's owner.
+                if self._batch_sub is None or not self._batch_sub.get_publisher_count():
+                    continue
+                if batch_owners is None:
+                    batch_owners = set(publisher_owners(self, topics.RECORD_BATCH_TOPIC).values())
+                if recorded.owner in batch_owners:
+                    self._matched.add(name)
+                    self.get_logger().info(f"matched {name} (in {recorded.owner}'s batches)")
+                continue
+            if recorded.subscription is None:
                 continue
             count = recorded.subscription.get_publisher_count()
             if count > 0:
@@ -525,7 +1003,18 @@ class RecorderNode(Node):
             self._publish_status()
 
     def _discover(self) -> None:
-        """Subscribe to matching topics that appeared since the last poll."""
+        """Subscribe to matching topics that appeared since the last poll; note the batched
+        topics on which the graph lists a publisher other than their owner's (the writer thread
+        then counts its messages)."""
+        if self._batching:
+            foreign = set()
+            for name, recorded in self._recorded.items():
+                if not recorded.batched or not recorded.owner:
+                    continue
+                owners = publisher_owners(self, name).values()
+                if any(owner not in (UNNAMED, recorded.owner) for owner in owners):
+                    foreign.add(name)
+            self._foreign_present = frozenset(foreign)
         for name, type_names in self.get_topic_names_and_types():
             if name in self._recorded or name in self._skipped or not self._wanted(name):
                 continue
@@ -558,10 +1047,16 @@ class RecorderNode(Node):
         for recorded in self._recorded.values():
             if recorded.channel_id < 0:
                 self._register(recorded)
+        if self._undated:
+            self._date_undated(final=True)
         unseen = {r.name: r.sequences.unseen for r in self._recorded.values()}
-        self._bag.writer.custom_data[UNSEEN_KEY] = ",".join(
+        if self._batch_sequences.unseen:
+            unseen[topics.RECORD_BATCH_TOPIC] = self._batch_sequences.unseen
+        custom = self._bag.writer.custom_data
+        custom[UNSEEN_KEY] = ",".join(
             f"{name}={count}" for name, count in sorted(unseen.items()) if count
         )
+        custom[FOREIGN_KEY] = json.dumps(self._foreign, sort_keys=True)
 
     @property
     def received_total(self) -> int:
@@ -589,6 +1084,13 @@ class RecorderNode(Node):
         except BagError as failure:
             error = failure
             written = self._bag.writer.counts
+            if self.write_error is None:
+                self.write_error = failure
+        for subscription in (*self._counting.values(), self._batch_sub):
+            if subscription is not None:
+                self._subscriber_node.destroy_subscription(subscription)
+        self._counting.clear()
+        self._batch_sub = None
         for recorded in self._recorded.values():
             if recorded.subscription is not None:
                 for handler in recorded.subscription.event_handlers:  # back to their node
@@ -613,14 +1115,26 @@ class RecorderNode(Node):
                 f"lost={recorded.received - count} missed={recorded.missed}"
                 f" unseen={recorded.sequences.unseen}"
             )
+        if self._batching:
+            logger.info(
+                f"{topics.RECORD_BATCH_TOPIC}: batches received={self._batches_received}"
+                f" unseen={self._batch_sequences.unseen}"
+            )
+        foreign = sum(sum(counts.values()) for counts in self._foreign.values())
+        if foreign:
+            logger.warning(
+                f"foreign messages (not recorded as the flight's): {foreign}"
+                f" {json.dumps(self._foreign, sort_keys=True)}; {self.foreign_taken} taken to"
+                " count them"
+            )
         lost = total_received - total_written
         line = (
             f"total: received={total_received} written={total_written} lost={lost} "
-            f"missed={total_missed} unseen={total_unseen} bag={self.bag_dir}; "
-            f"cpu {time.process_time() - self._cpu_start_s:.2f} s"
+            f"missed={total_missed} unseen={total_unseen} foreign={foreign} bag={self.bag_dir};"
+            f" cpu {time.process_time() - self._cpu_start_s:.2f} s"
         )
         if error is not None:
-            logger.error(f"{line}; writing failed: {error}")
+            logger.error(f"{line}; writing failed, the bag is partial: {error}")
         elif lost or total_missed or total_unseen:
             logger.warning(line)
         else:
@@ -654,7 +1168,7 @@ def main(args: Sequence[str] | None = None) -> int:
     executor = SingleThreadedExecutor()
     executor.add_node(node)
     try:
-        while not stop_requested and rclpy.ok():
+        while not stop_requested and not node.stop_requested.is_set() and rclpy.ok():
             executor.spin_once(timeout_sec=0.1)
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
@@ -665,6 +1179,13 @@ def main(args: Sequence[str] | None = None) -> int:
         rclpy.try_shutdown()
         for signum, handler in previous.items():
             signal.signal(signum, handler)
+    if node.write_error is not None:
+        print(
+            f"recorder: writing {node.bag_dir} failed ({node.write_error}); the bag is partial"
+            f" (readable up to its last chunk); exit code {EXIT_INCOMPLETE}",
+            file=sys.stderr,
+        )
+        return EXIT_INCOMPLETE
     return EXIT_OK if ok else EXIT_FAILED  # stopped by SIGINT/SIGTERM is its normal end
 
 

@@ -33,10 +33,13 @@ import rclpy
 from builtin_interfaces.msg import Time
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from rcl_interfaces.msg import SetParametersResult
+from rclpy.clock import Clock
+from rclpy.clock_type import ClockType
 from rclpy.duration import Duration
 from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from rclpy.parameter import Parameter
+from rclpy.serialization import serialize_message
 from rclpy.signals import SignalHandlerOptions
 from rclpy.subscription import MessageInfo
 
@@ -61,6 +64,7 @@ from fairsep_common.ros.parameters import (
 )
 from fairsep_common.ros.parameters import params_files as params_files_in
 from fairsep_common.ros.provenance import HeldMessages, guard_message, source_guard
+from fairsep_common.ros.record_batch import RecordBatchPublisher
 from fairsep_common.ros.stamps import parts_seconds, stamp_seconds, time_msg
 from fairsep_common.ros.topics import (
     CONTROLLER_STATUS_TOPIC,
@@ -278,6 +282,16 @@ class ControllerNode(Node):
         self.diagnostics_pub = self.create_publisher(
             DiagnosticArray, DIAGNOSTICS_TOPIC, stream_publisher_qos()
         )
+        # The recorder's copy of the per-step outputs, in batches (fairsep_common.ros.record_batch):
+        # entry 0 the command, 1 the status, logged at the sim time of the state last answered.
+        self.record_batch = RecordBatchPublisher(
+            self, (ELEVATOR_COMMAND_TOPIC, CONTROLLER_STATUS_TOPIC)
+        )
+        self.create_timer(
+            self.record_batch.period_s,
+            lambda: self.record_batch.maybe_flush(time.monotonic()),
+            clock=Clock(clock_type=ClockType.STEADY_TIME),
+        )
         # Source integrity (fairsep_common.integrity): who may send states and separation events,
         # in what order, and whether phase and configuration agree.
         self.state_guard = source_guard(self, STATE_TOPIC, simulator_node)
@@ -476,18 +490,19 @@ class ControllerNode(Node):
         )
 
         # The command echoes the state's header and step (COMMAND_CDR.leaf_names order).
-        self.command_pub.publish(
-            COMMAND_CDR.encode(
-                sec,
-                nanosec,
-                frame_id,
-                state.step,
-                decision.delta_e_rad,
-                decision.delta_e_unsaturated_rad,
-                decision.mode,
-                decision.hold,
-            )
+        command = COMMAND_CDR.encode(
+            sec,
+            nanosec,
+            frame_id,
+            state.step,
+            decision.delta_e_rad,
+            decision.delta_e_unsaturated_rad,
+            decision.mode,
+            decision.hold,
         )
+        sent_ns = time.time_ns()
+        self.command_pub.publish(command)
+        self.record_batch.add(0, sec * 1_000_000_000 + nanosec, sent_ns, command)
         self.last_stamp_parts = (sec, nanosec)
         self.states_answered += 1
         # Mode vs plant configuration (docs/mismatch.md): a status whenever their agreement changes.
@@ -511,6 +526,7 @@ class ControllerNode(Node):
         ):
             self._publish_diagnostics(decision.reason)
         self._last_reason = decision.reason
+        self.record_batch.maybe_flush(time.monotonic())
 
     def wait_for_delivery(self, timeout_s: float = 0.5) -> bool:
         """Let the readers (the recorder) acknowledge the last commands, statuses, diagnostics.
@@ -518,9 +534,16 @@ class ControllerNode(Node):
         Bounded and short: the simulator has usually exited already, and a vanished reader would
         hold the wait until its lease ends. True if everything was acknowledged.
         """
+        self.record_batch.flush()
         deadline = time.monotonic() + timeout_s
         acked = True
-        for publisher in (self.command_pub, self.status_pub, self.diagnostics_pub):
+        publishers = (
+            self.command_pub,
+            self.status_pub,
+            self.diagnostics_pub,
+            self.record_batch.publisher,
+        )
+        for publisher in publishers:
             remaining = max(deadline - time.monotonic(), 0.0)
             acked = (
                 publisher.wait_for_all_acked(Duration(nanoseconds=int(remaining * 1e9))) and acked
@@ -549,7 +572,15 @@ class ControllerNode(Node):
             self.state_guard.out_of_order + self.separation_guard.out_of_order
         )
         status.refused_phase = self.phases.refused
-        self.status_pub.publish(status)
+        if not self.record_batch.active:
+            self.status_pub.publish(status)
+            return
+        # Serialised once: the same bytes go on the topic and into the recorder's batch.
+        data = serialize_message(status)
+        sent_ns = time.time_ns()
+        self.status_pub.publish(data)
+        sec, nanosec = self.last_stamp_parts
+        self.record_batch.add(1, sec * 1_000_000_000 + nanosec, sent_ns, data)
 
     def _publish_diagnostics(self, reason: str) -> None:
         supervisor = self.supervisor

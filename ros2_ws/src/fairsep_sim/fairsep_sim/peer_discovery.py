@@ -16,13 +16,14 @@ from fairsep_common.ros.topics import (
     DIAGNOSTICS_TOPIC,
     ELEVATOR_COMMAND_TOPIC,
     GAIN_SET_TOPIC,
+    RECORD_BATCH_TOPIC,
     SEPARATION_TOPIC,
     SIMULATOR_STATUS_TOPIC,
     STATE_TOPIC,
 )
 from fairsep_sim.simulator_parameters import SimulatorParameters
 
-__all__ = ["LOOP_TOPICS", "missing_controller_message", "subscribes_to_loop"]
+__all__ = ["BATCHED_TOPICS", "LOOP_TOPICS", "missing_controller_message", "subscribes_to_loop"]
 
 #: Topics a recorder must subscribe to before the run starts (``wait_for_subscriber_node``).
 LOOP_TOPICS = frozenset(
@@ -38,9 +39,21 @@ LOOP_TOPICS = frozenset(
     }
 )
 
+#: Loop topics a recorder takes from the record batches (RECORD_BATCH_TOPIC) instead.
+BATCHED_TOPICS = frozenset(
+    {
+        STATE_TOPIC,
+        AERO_DISTURBANCE_TOPIC,
+        CLOCK_TOPIC,
+        ELEVATOR_COMMAND_TOPIC,
+        CONTROLLER_STATUS_TOPIC,
+    }
+)
+
 
 def subscribes_to_loop(node: Node, node_name: str) -> bool:
-    """True once ``node_name`` (``[namespace/]name``) subscribes to every topic of the loop.
+    """True once ``node_name`` (``[namespace/]name``) subscribes to every topic of the loop
+    (the per-step ones, or the record batches that carry them).
 
     Seen through ``node``'s view of the ROS graph; False while ``node_name`` is undiscovered.
     """
@@ -56,6 +69,8 @@ def subscribes_to_loop(node: Node, node_name: str) -> bool:
         }
     except NodeNameNonExistentError:  # the node has not been discovered yet
         return False
+    if RECORD_BATCH_TOPIC in topics:
+        return topics >= LOOP_TOPICS - BATCHED_TOPICS
     return topics >= LOOP_TOPICS
 
 

@@ -36,6 +36,7 @@ from diagnostic_msgs.msg import DiagnosticArray
 from rclpy.duration import Duration
 from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
+from rclpy.serialization import serialize_message
 from rclpy.subscription import MessageInfo, Subscription
 from rosgraph_msgs.msg import Clock
 
@@ -51,6 +52,7 @@ from fairsep_common.integrity import Verdict
 from fairsep_common.ros.executors import HotLoop, make_executor, request_realtime_priority
 from fairsep_common.ros.parameters import ParameterError, init_or_refuse
 from fairsep_common.ros.provenance import HeldMessages, guard_message, source_guard
+from fairsep_common.ros.record_batch import RecordBatchPublisher
 from fairsep_common.ros.stamps import stamp_parts, stamp_seconds, time_msg
 from fairsep_common.ros.topics import (
     AERO_DISTURBANCE_TOPIC,
@@ -161,6 +163,11 @@ class SimulatorNode(Node):
         self.status_pub = self.create_publisher(
             DiagnosticArray, SIMULATOR_STATUS_TOPIC, run_status_qos()
         )
+        # The recorder's copy of the per-step streams, in batches (fairsep_common.ros.record_batch):
+        # entry 0 /clock, 1 the state, 2 the disturbance, logged at their step's sim time.
+        self.record_batch = RecordBatchPublisher(
+            self, (CLOCK_TOPIC, STATE_TOPIC, AERO_DISTURBANCE_TOPIC)
+        )
         # Source integrity (fairsep_common.integrity): commands and acknowledgements only from
         # the controller, in sequence.
         self.command_guard = source_guard(self, ELEVATOR_COMMAND_TOPIC, controller_node)
@@ -212,21 +219,34 @@ class SimulatorNode(Node):
         self._last_disturbance_step = -1
         #: Realtime: the next step, flown as soon as its command arrived (published at its tick).
         self._prepared: StepOutput | None = None
+        #: A record batch is handed over at this many entries at the latest (two or three per
+        #: step: about a third of the flow control window), or every BATCH_PERIOD_S.
+        self._batch_entries = max(parameters.recorder_window_steps, 8)
 
     # --- peers and commands -------------------------------------------------------------------
+    def state_subscribers(self) -> int:
+        """Subscribers of the state: of its topic, and of the record batches that carry it."""
+        return (
+            self.state_pub.get_subscription_count()
+            + self.record_batch.publisher.get_subscription_count()
+        )
+
     def _peers_ready(self) -> bool:
         ready = (
-            self.state_pub.get_subscription_count() >= self.parameters.min_state_subscribers
+            self.state_subscribers() >= self.parameters.min_state_subscribers
             and self.count_publishers(ELEVATOR_COMMAND_TOPIC) >= 1
             and self.status_pub.get_subscription_count() >= self.parameters.min_status_subscribers
         )
         if ready and self.parameters.wait_for_subscriber_node:
             # The recorder (or another listener) must subscribe to every loop topic, and our own
             # publishers must have matched its subscriptions (writer side: what delivery needs).
+            streams_matched = self.record_batch.publisher.get_subscription_count() >= 1 or (
+                self.disturbance_pub.get_subscription_count() >= 1
+                and self.clock_pub.get_subscription_count() >= 1
+            )
             ready = (
                 subscribes_to_loop(self, self.parameters.wait_for_subscriber_node)
-                and self.disturbance_pub.get_subscription_count() >= 1
-                and self.clock_pub.get_subscription_count() >= 1
+                and streams_matched
                 and self.separation_pub.get_subscription_count() >= 2
             )
         if not ready:
@@ -310,6 +330,7 @@ class SimulatorNode(Node):
     def _on_timer(self) -> None:
         """The timeouts of the phase the run is in (the 10 ms timer, served by housekeeping)."""
         now = time.monotonic()
+        self.record_batch.maybe_flush(now)
         if self.phase is Phase.WAITING_FOR_PEERS:
             self._wait_for_peers(now)
         elif self.phase is Phase.AWAITING_EVENT_ACK:
@@ -337,7 +358,7 @@ class SimulatorNode(Node):
             self.get_logger().error(
                 missing_controller_message(
                     parameters,
-                    self.state_pub.get_subscription_count(),
+                    self.state_subscribers(),
                     self.status_pub.get_subscription_count(),
                 )
             )
@@ -514,6 +535,7 @@ class SimulatorNode(Node):
             if self.phase is not Phase.AWAITING_RECORDER:
                 self.phase = Phase.AWAITING_RECORDER
                 self.flow.start_wait(time.monotonic())
+                self.record_batch.flush()  # the recorder needs the states it has not got yet
             return  # run_once waits for the recorder's progress; _on_recorder_progress goes on
         if self.phase is Phase.AWAITING_RECORDER:
             self.flow.end_wait(time.monotonic())
@@ -574,12 +596,20 @@ class SimulatorNode(Node):
         # /clock and the state as raw CDR (fairsep_common.ros.cdr): rclpy's conversion of a
         # Python message cost more than the rest of the publication.
         sec, nanosec = stamp_parts(output.t_s)
-        self.clock_pub.publish(CLOCK_CDR.encode(sec, nanosec))
+        stamp_ns = sec * 1_000_000_000 + nanosec
+        batch = self.record_batch
+        clock = CLOCK_CDR.encode(sec, nanosec)
+        sent_ns = time.time_ns()
+        self.clock_pub.publish(clock)
+        batch.add(0, stamp_ns, sent_ns, clock)
         self.current = output
         self.phase = Phase.AWAITING_COMMAND
         self._published_at = time.monotonic()
         self.stats.state_published_at[output.step] = self._published_at
-        self.state_pub.publish(state_cdr(output, sec, nanosec, self.separation_phase))
+        state = state_cdr(output, sec, nanosec, self.separation_phase)
+        sent_ns = time.time_ns()
+        self.state_pub.publish(state)
+        batch.add(1, stamp_ns, sent_ns, state)
         # The disturbance is informational (nobody waits for it): published after the state
         # (off the critical path, it overlaps the controller's work), and only when it changes
         # or the keep-alive is due, and at the last step; `analyze` holds it between messages.
@@ -589,10 +619,21 @@ class SimulatorNode(Node):
             or output.step - self._last_disturbance_step >= self._keep_alive_steps
             or output.step >= self.sim.n_steps
         ):
-            self.disturbance_pub.publish(disturbance_msg(output, time_msg(output.t_s)))
+            disturbance = disturbance_msg(output, time_msg(output.t_s))
+            if batch.active:  # serialised once: the same bytes on the topic and in the batch
+                data = serialize_message(disturbance)
+                sent_ns = time.time_ns()
+                self.disturbance_pub.publish(data)
+                batch.add(2, stamp_ns, sent_ns, data)
+            else:
+                self.disturbance_pub.publish(disturbance)
             self._last_disturbance = values
             self._last_disturbance_step = output.step
             self.stats.disturbances_published += 1
+        if len(batch.buffer) >= self._batch_entries:
+            batch.flush(self._published_at)  # a batch well inside the flow control window
+        else:
+            batch.maybe_flush(self._published_at)
         self._report_progress(output)
 
     def wait_for_delivery(self, timeout_s: float = FINAL_DELIVERY_S) -> bool:
@@ -604,9 +645,11 @@ class SimulatorNode(Node):
         apart); the samples themselves are already delivered by then in the normal case, but a
         recorder lagging behind the loop under load is still receiving them (FINAL_DELIVERY_S).
         """
+        self.record_batch.flush()
         deadline = time.monotonic() + timeout_s
         acked = True
         publishers = (
+            self.record_batch.publisher,
             self.state_pub,
             self.disturbance_pub,
             self.clock_pub,
@@ -621,6 +664,7 @@ class SimulatorNode(Node):
 
     def _finish(self) -> None:
         self.phase = Phase.DONE
+        self.record_batch.flush()
         elapsed = max(time.monotonic() - self._wall_start, 1e-9)
         sim_time = self.current.t_s if self.current else 0.0
         self.get_logger().info(

@@ -56,7 +56,8 @@ DISCOVERY_TIMEOUT = descriptor(
     "wall time to wait for the controller before giving up [s]", constraints="> 0"
 )
 MIN_STATE_SUBSCRIBERS = descriptor(
-    "subscribers of the state topic needed before the run starts (2 with a recorder)",
+    "subscribers of the state needed before the run starts, on its topic or on the record"
+    " batches that carry it (2 with a recorder)",
     integer_range=(0, 1000),
 )
 MIN_STATUS_SUBSCRIBERS = descriptor(

@@ -32,6 +32,8 @@ from fairsep_common.yaml_files import read_yaml
 
 __all__ = [
     "METADATA_FILE",
+    "MISSING_KEY",
+    "PARTIAL_KEY",
     "ROSBAG2_VERSION",
     "ROS_DISTRO",
     "BagError",
@@ -51,6 +53,10 @@ __all__ = [
 ROSBAG2_VERSION = 9
 METADATA_FILE = "metadata.yaml"
 ROS_DISTRO = "kilted"
+#: ``custom_data`` keys of a bag that is known to be incomplete: ``fairsep.partial`` ``'true'``,
+#: and ``fairsep.missing`` saying what is missing (a recovered bag, or one whose writing failed).
+PARTIAL_KEY = "fairsep.partial"
+MISSING_KEY = "fairsep.missing"
 
 
 class BagError(FairsepError):

@@ -12,6 +12,7 @@ recording) or whose ``.mcap`` is truncated or corrupt is read through
 
 from __future__ import annotations
 
+import json
 import math
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
@@ -25,6 +26,7 @@ from numpy.typing import NDArray
 from rosbags.highlevel import AnyReader
 from rosbags.typesys import Stores, get_types_from_msg, get_typestore
 
+from fairsep_common.bag.batch import RECORD_NAMESPACE
 from fairsep_common.bag.columns import FieldSpecError, check_fields, extract_columns
 from fairsep_common.bag.metadata import METADATA_FILE, BagError, find_mcap_file, read_metadata
 from fairsep_common.bag.recovery import SalvageStream, recovered_partial_reason
@@ -102,6 +104,10 @@ STATUS_OPTIONAL_FIELDS = {
 }
 #: ``custom_data`` key under which the recorder stores what it never received (per topic).
 RECORDER_UNSEEN_KEY = "fairsep.recorder.unseen"
+#: ``custom_data`` key of the foreign messages the recorder counted and kept out of the flight's
+#: topics: JSON ``{topic: {"<node namespace/name or 'unknown'> <publisher GID hex prefix>":
+#: count}}``, ``{}`` when there were none; absent in bags of recorders without provenance.
+RECORDER_FOREIGN_KEY = "fairsep.recorder.foreign"
 #: ``custom_data`` key of the reliability the recorder subscribed the volatile streams with.
 RECORDER_RELIABILITY_KEY = "fairsep.recorder.stream_reliability"
 #: Fields of the few latched messages that the analysis uses (deserialised one by one).
@@ -258,10 +264,17 @@ class _RawBag:
     partial_reason: str = ""
 
 
+def _flight_topic(topic: str) -> bool:
+    """False for the recorder's own topics (a foreign publisher's messages kept apart)."""
+    return not topic.startswith(RECORD_NAMESPACE + "/")
+
+
 def _read_with_rosbags(path: Path) -> _RawBag:
     raws: dict[str, list[bytes]] = {kind: [] for kind in NEEDED_TYPES}
     with AnyReader([path]) as reader:
-        connections = [c for c in reader.connections if c.msgtype in raws]
+        connections = [
+            c for c in reader.connections if c.msgtype in raws and _flight_topic(c.topic)
+        ]
         counts: dict[str, int] = {}
         for connection in reader.connections:
             counts[connection.topic] = counts.get(connection.topic, 0) + connection.msgcount
@@ -294,7 +307,7 @@ def _read_stream(path: Path, why: str) -> _RawBag:
         if isinstance(record, Message):
             topic, kind = kinds[record.channel_id]
             counts[topic] += 1
-            if kind in raws:
+            if kind in raws and _flight_topic(topic):
                 raws[kind].append(record.data)
         elif isinstance(record, Schema):
             if record.name not in registered and record.encoding == "ros2msg":
@@ -403,6 +416,30 @@ def _recorder_unseen(path: Path) -> dict[str, int]:
         if topic and count.isdigit():
             unseen[topic] = int(count)
     return unseen
+
+
+def recorder_foreign(custom_data: Mapping[str, object]) -> dict[str, dict[str, int]] | None:
+    """The foreign messages a bag's recorder counted (RECORDER_FOREIGN_KEY), from its metadata
+    ``custom_data``: {topic: {publisher: count}}; None when the bag does not say (an older
+    recorder) or the entry is malformed."""
+    text = custom_data.get(RECORDER_FOREIGN_KEY)
+    if not isinstance(text, str):
+        return None
+    try:
+        loaded = json.loads(text)
+    except ValueError:
+        return None
+    if not isinstance(loaded, dict):
+        return None
+    foreign: dict[str, dict[str, int]] = {}
+    for topic, publishers in loaded.items():
+        if not isinstance(topic, str) or not isinstance(publishers, dict):
+            return None
+        counts = {str(who): n for who, n in publishers.items() if type(n) is int and n >= 0}
+        if len(counts) != len(publishers):
+            return None
+        foreign[topic] = counts
+    return foreign
 
 
 def _stamp_order(group: dict[str, NDArray[Any]]) -> NDArray[np.int64]:

@@ -20,6 +20,8 @@ from mcap.stream_reader import StreamReader
 
 from fairsep_common.bag.metadata import (
     METADATA_FILE,
+    MISSING_KEY,
+    PARTIAL_KEY,
     BagError,
     TopicSpec,
     find_mcap_file,
@@ -45,8 +47,6 @@ __all__ = [
 END_BEFORE_FOOTER = "end of file before the footer"
 #: ``custom_data`` keys a recovered bag's metadata.yaml carries (the reader marks it partial).
 RECOVERED_FROM_KEY = "fairsep.recovered_from"
-PARTIAL_KEY = "fairsep.partial"
-MISSING_KEY = "fairsep.missing"
 
 
 def _describe(error: BaseException) -> str:
@@ -327,8 +327,12 @@ def recovered_partial_reason(custom_data: Mapping[str, object]) -> str:
 
     ``""`` for a bag that was not recovered, or whose source was complete (footer and
     metadata.yaml present). A recovered bag written before these keys existed counts as partial.
+    A bag the recorder marked partial itself (its writing failed: ``fairsep.partial`` true
+    without ``fairsep.recovered_from``) is partial too.
     """
     if RECOVERED_FROM_KEY not in custom_data:
+        if str(custom_data.get(PARTIAL_KEY, "")).lower() == "true":
+            return f"partial: {custom_data.get(MISSING_KEY) or 'what is missing is unknown'}"
         return ""
     if str(custom_data.get(PARTIAL_KEY, "true")).lower() == "false":
         return ""

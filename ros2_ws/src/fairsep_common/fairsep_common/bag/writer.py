@@ -19,6 +19,7 @@ killed with SIGKILL leaves a file whose complete chunks
 from __future__ import annotations
 
 import collections
+import contextlib
 import os
 import threading
 import time
@@ -31,6 +32,8 @@ import yaml
 from mcap.writer import CompressionType, Writer
 
 from fairsep_common.bag.metadata import (
+    MISSING_KEY,
+    PARTIAL_KEY,
     ROS_DISTRO,
     BagError,
     BagSummary,
@@ -53,6 +56,10 @@ _COMPRESSION = {
     "lz4": CompressionType.LZ4,
     "none": CompressionType.NONE,
 }
+
+
+def _describe(error: BaseException) -> str:
+    return f"{type(error).__name__}: {error}" if str(error) else type(error).__name__
 
 
 def _library() -> str:
@@ -133,6 +140,9 @@ class BagWriter:
         #: Chunks holding messages handed to the OS so far.
         self.chunks_flushed = 0
         self.closed = False
+        #: Messages per channel, first and last log time, as of the last successful flush
+        #: (what the file holds for sure if a later write fails).
+        self._durable: tuple[dict[int, int], int, int] = ({}, self._start_ns, 0)
 
     def add_topic(self, spec: TopicSpec) -> int:
         """Register a topic (schema once per type); return its channel id for :meth:`write`.
@@ -199,6 +209,7 @@ class BagWriter:
             self.chunks_flushed += 1
         self._writer.flush()  # type: ignore[no-untyped-call]
         self._pending_bytes = 0
+        self._durable = (dict(self._counts), self._start_ns, self._end_ns)
 
     @property
     def counts(self) -> dict[str, int]:
@@ -215,6 +226,32 @@ class BagWriter:
             end_time_ns=self._end_ns,
             custom_data=self.custom_data,
         )
+
+    def abandon(self, reason: str) -> BagSummary:
+        """After a write error: close the file as it is and mark the bag partial.
+
+        The file keeps every chunk flushed before the error (the flight reader and
+        ``recover-bag`` read it up to the first incomplete record); ``metadata.yaml`` lists
+        what those chunks hold, with ``fairsep.partial`` true and ``reason`` as
+        ``fairsep.missing``, if it can still be written (else the bag has none, which marks it
+        unfinished). Never raises.
+        """
+        self.closed = True
+        with contextlib.suppress(OSError):  # what did not reach the file is lost either way
+            self._file.close()
+        counts, start_ns, end_ns = self._durable
+        self.custom_data.update({PARTIAL_KEY: "true", MISSING_KEY: reason})
+        summary = BagSummary(
+            bag_dir=self.bag_dir,
+            mcap_file=self.mcap_file,
+            topics=tuple(TopicSummary(self._specs[c], counts.get(c, 0)) for c in self._specs),
+            start_time_ns=start_ns if any(counts.values()) else 0,
+            end_time_ns=end_ns,
+            custom_data=self.custom_data,
+        )
+        with contextlib.suppress(OSError):  # a full disk: the bag stays without metadata.yaml
+            write_metadata(summary)
+        return summary
 
     def close(self) -> BagSummary:
         """Write the last chunk, the MCAP summary and footer, then ``metadata.yaml``."""
@@ -255,6 +292,10 @@ class BackgroundBagWriter:
         poll_period_s: how long the thread sleeps between cycles [s].
         poll: pulls pending messages into :attr:`put`; returns their number.
         autostart: start the thread at once (else call :meth:`start`).
+        flush_after_poll: flush the chunk after every cycle whose ``poll`` brought messages
+            (a writer killed then loses at most what one poll brought).
+        on_error: called from the thread with the error that stopped it (a write error, e.g.
+            a full disk), when it happens; :meth:`close` then marks the bag partial.
     """
 
     def __init__(
@@ -264,6 +305,9 @@ class BackgroundBagWriter:
         poll_period_s: float = 0.01,
         poll: Callable[[], int] | None = None,
         autostart: bool = True,
+        *,
+        flush_after_poll: bool = False,
+        on_error: Callable[[BaseException], None] | None = None,
     ) -> None:
         if flush_period_s <= 0.0:
             raise BagError(f"flush_period_s must be positive, got {flush_period_s}")
@@ -271,6 +315,8 @@ class BackgroundBagWriter:
         self.flush_period_s = flush_period_s
         self.poll_period_s = poll_period_s
         self._poll = poll or (lambda: 0)
+        self.flush_after_poll = flush_after_poll
+        self._on_error = on_error
         self._queue: collections.deque[tuple[int, int, int, bytes]] = collections.deque()
         #: Hot path for producers: ``put((channel_id, log_time_ns, publish_time_ns, data))``.
         self.put = self._queue.append
@@ -310,10 +356,12 @@ class BackgroundBagWriter:
         last_flush = time.monotonic()
         try:
             while not self._stop.is_set():
-                self._poll()
+                polled = self._poll()
                 backlog = self._drain() >= _DRAIN_BATCH
                 now = time.monotonic()
-                if now - last_flush >= self.flush_period_s:
+                if (polled and self.flush_after_poll and not backlog) or (
+                    now - last_flush >= self.flush_period_s
+                ):
                     with self._lock:
                         self.writer.flush()
                     last_flush = now
@@ -321,6 +369,8 @@ class BackgroundBagWriter:
                     self._stop.wait(self.poll_period_s)
         except BaseException as error:  # reported by close(); the recorder counts the loss
             self.error = error
+            if self._on_error is not None:
+                self._on_error(error)
 
     def close(
         self,
@@ -335,7 +385,8 @@ class BackgroundBagWriter:
         ``before_finish`` runs last before the file is finished (e.g. to add empty topics).
 
         Raises:
-            BagError: the writer thread failed (the bag is closed as far as possible).
+            BagError: writing failed (in the thread or while finishing): the bag is closed as
+                far as possible and marked partial (:meth:`BagWriter.abandon`).
         """
         self._stop.set()
         if self._thread.is_alive():
@@ -354,9 +405,16 @@ class BackgroundBagWriter:
                     time.sleep(self.poll_period_s)
             except Exception as error:
                 self.error = error
-        if before_finish is not None:
-            before_finish()
-        summary = self.writer.close()
-        if self.error is not None:
-            raise BagError(f"writing {self.writer.mcap_path} failed: {self.error}") from self.error
-        return summary
+        try:
+            if before_finish is not None:
+                before_finish()
+            if self.error is None:
+                return self.writer.close()
+        except Exception as error:
+            self.error = self.error or error
+        assert self.error is not None
+        reason = f"writing failed ({_describe(self.error)}); messages after the last chunk written"
+        self.writer.abandon(reason)
+        raise BagError(
+            f"writing {self.writer.mcap_path} failed: {_describe(self.error)}"
+        ) from self.error

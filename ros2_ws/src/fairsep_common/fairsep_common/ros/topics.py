@@ -15,6 +15,8 @@ from __future__ import annotations
 
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 
+from fairsep_common.bag import batch as _batch
+
 NAMESPACE = "/fairsep"
 STATE_TOPIC = f"{NAMESPACE}/state"
 AERO_DISTURBANCE_TOPIC = f"{NAMESPACE}/aero_disturbance"
@@ -38,6 +40,13 @@ RECORDER_PROGRESS_TOPIC = f"{RUN_STATUS_NAMESPACE}/recorder_progress"
 #: ``ros2 topic echo --once`` shows at once. The full history stays on SEPARATION_TOPIC, whose
 #: depth-6 latched history an echo with default QoS prints oldest first (ARMED).
 SEPARATION_PHASE_TOPIC = f"{RUN_STATUS_NAMESPACE}/separation_phase"
+#: Batches of per-step messages for the recorder (fairsep_msgs/RecordBatch, reliable): each node
+#: that owns per-step topics hands the recorder its samples there every few tens of ms
+#: (fairsep_common.ros.record_batch); the per-step topics themselves stay published. The names
+#: live with the batch format (ROS-free, read by the flight reader too).
+RECORD_NAMESPACE = _batch.RECORD_NAMESPACE
+RECORD_BATCH_TOPIC = _batch.RECORD_BATCH_TOPIC
+FOREIGN_NAMESPACE = _batch.FOREIGN_NAMESPACE
 
 #: Number of separation phases (ARMED .. LATERAL_PUSH_DONE); the latched history keeps them all.
 SEPARATION_PHASE_COUNT = 6
@@ -49,6 +58,8 @@ STREAM_DEPTH = 10
 #: that, e.g. the recorder between two of its 10 ms polls at several thousand steps/s, silently
 #: loses samples. 1000 samples = 1 s at the default control rate.
 PUBLISHER_DEPTH = 1000
+#: History depth of the record batch publishers: 1000 batches, about 20 s of samples.
+RECORD_BATCH_DEPTH = 1000
 
 
 def stream_qos(depth: int = STREAM_DEPTH) -> QoSProfile:
@@ -96,6 +107,22 @@ def recorder_progress_qos() -> QoSProfile:
 def is_run_status_topic(name: str) -> bool:
     """True for the run orchestration status topics (never recorded)."""
     return name.startswith(RUN_STATUS_NAMESPACE + "/")
+
+
+def record_batch_qos() -> QoSProfile:
+    """QoS of RECORD_BATCH_TOPIC: reliable, volatile, keep-last RECORD_BATCH_DEPTH (a stalled
+    recorder holds the loop back by flow control long before the history would wrap)."""
+    return QoSProfile(
+        history=HistoryPolicy.KEEP_LAST,
+        depth=RECORD_BATCH_DEPTH,
+        reliability=ReliabilityPolicy.RELIABLE,
+        durability=DurabilityPolicy.VOLATILE,
+    )
+
+
+def is_record_topic(name: str) -> bool:
+    """True for the recorder's own topics (batches in, foreign copies out: never recorded)."""
+    return name.startswith(RECORD_NAMESPACE + "/")
 
 
 def separation_qos() -> QoSProfile:
