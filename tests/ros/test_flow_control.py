@@ -2,8 +2,9 @@
 
 The recorder is stopped (SIGSTOP) for STALL_S in the middle of a composed lockstep run. With
 flow control (the default) the loop waits for its progress and the bag holds every state and
-command; without it (``recorder_window_steps:=0``) the loop flies on and the best-effort
-recorder misses what the middleware could not buffer: what flow control exists to prevent.
+command; without it (``recorder_window_steps:=0``) the loop flies on: a per-message recorder
+(best-effort subscriptions) misses what the middleware could not buffer, what flow control
+exists to prevent, while the batch path (reliable) rides out a stall this short on its own.
 """
 
 from __future__ import annotations
@@ -124,13 +125,14 @@ def test_a_stalled_recorder_holds_the_loop_back_and_misses_nothing(
     assert "flow control: at most 100 steps ahead" in (run / "logs" / "flight.log").read_text()
 
 
-def test_without_flow_control_the_same_stall_loses_samples(
+def test_without_flow_control_the_same_stall_loses_samples_per_message(
     tmp_path: Path, gains_file: Path
 ) -> None:
-    # scenario says the bag is incomplete (exit 4) and by how much.
+    """The per-message path (best-effort subscriptions) loses what the stall left undelivered;
+    scenario says the bag is incomplete (exit 4) and by how much."""
     run = fly_with_a_stalled_recorder(
         tmp_path, gains_file, "--simulator-param", "recorder_window_steps:=0",
-        exit_code=EXIT_INCOMPLETE,
+        "--recorder-param", "stream_source:=messages", exit_code=EXIT_INCOMPLETE,
     )  # fmt: skip
     loop = loop_of(run)
     assert loop["flow_control"] is False and loop["recorder_waits"] == 0
@@ -140,6 +142,22 @@ def test_without_flow_control_the_same_stall_loses_samples(
     assert states < STEPS + 1
     summary = yaml.safe_load((run / "summary.json").read_text())
     assert summary["states_not_recorded"] == STEPS + 1 - states
+
+
+def test_without_flow_control_the_batches_ride_out_the_same_stall(
+    tmp_path: Path, gains_file: Path
+) -> None:
+    """The batch path (reliable, ~50 deliveries/s) keeps the stall's samples in the publishers'
+    histories: nothing is lost even without flow control (which longer stalls still need)."""
+    run = fly_with_a_stalled_recorder(
+        tmp_path, gains_file, "--simulator-param", "recorder_window_steps:=0"
+    )
+    assert loop_of(run)["flow_control"] is False
+    log = read_flight(run / "bag")
+    assert log.state_step.tolist() == list(range(STEPS + 1))
+    assert log.command_step.tolist() == list(range(STEPS + 1))
+    totals = recorder_totals(run)
+    assert totals["lost"] == totals["missed"] == totals["unseen"] == 0, totals
 
 
 def test_a_recorder_that_leaves_mid_run_releases_the_loop_at_once(

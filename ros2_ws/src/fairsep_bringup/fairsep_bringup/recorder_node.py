@@ -367,7 +367,7 @@ class RecorderNode(Node):
         #: Publisher GID -> owning node as the graph named it (cached once named).
         self._owners: dict[bytes, str] = {}
         #: Messages of publishers the graph has not named yet: (topic, data, info, first seen).
-        self._held: list[tuple[str, bytes, Any, float]] = []
+        self._held: list[tuple[str, bytes, Any, float, int]] = []
         self._held_gids: set[bytes] = set()
         #: Per (batch publisher, topic): messages accounted so far (topic_first bookkeeping).
         self._batch_counts: dict[tuple[bytes, str], int] = {}
@@ -419,6 +419,7 @@ class RecorderNode(Node):
             autostart=False,
             flush_after_poll=self._batching,
             on_error=self._on_write_error,
+            after_cycle=self._announce_progress,
         )
         self._skipped: set[str] = set()
         self._finished = False
@@ -445,6 +446,8 @@ class RecorderNode(Node):
         self._progress = ClockMsg()
         #: Stamp of the newest state taken [ns] (None: none yet), announced after every round.
         self._progress_ns: int | None = None
+        #: ... and of the newest state taken, announced once written.
+        self._taken_ns: int | None = None
         self._batch_sub: Subscription[Any] | None = None
         for name, (type_name, qos_factory) in KNOWN_TOPICS.items():
             if not self._wanted(name):
@@ -511,7 +514,11 @@ class RecorderNode(Node):
             type_name=type_name,
             qos=qos,
             message_class=message_class,
-            owner=self._owner_of_topic.get(name, ""),
+            # Per message, provenance is judged on the latched loop topics; the per-step ones
+            # get it on the batch path (stream_source messages records what arrives, as before).
+            owner=self._owner_of_topic.get(name, "")
+            if qos.durability == DurabilityPolicy.TRANSIENT_LOCAL
+            else "",
         )
         if recorded.latched_loop:
             # A deeper reader than the publishers' history (depth is not matched): a flood of
@@ -583,9 +590,15 @@ class RecorderNode(Node):
                 while limit and (result := take(message_class, True)) is not None:
                     limit -= 1
                     data, info = result
-                    if owner and self._judge(recorded.name, data, info, now) is not True:
-                        continue  # foreign (counted) or held until its node is named
                     received_ns = info["received_timestamp"]
+                    if is_clock:
+                        log_time = _clock_ns(data)
+                    elif sim_time and not self._batching:
+                        log_time = self._sim_time_at(received_ns)
+                    else:
+                        log_time = received_ns
+                    if owner and self._judge(recorded.name, data, info, now, log_time) is not True:
+                        continue  # foreign (counted) or held until its node is named
                     self._note_received(recorded, info)
                     taken += 1
                     if self._batching and sim_time:
@@ -593,14 +606,9 @@ class RecorderNode(Node):
                             (recorded, info["source_timestamp"], received_ns, data, False)
                         )
                         continue
-                    if is_clock:
-                        self._sim_now_ns = _clock_ns(data)
-                        self._clock_marks.append((received_ns, self._sim_now_ns))
-                        log_time = self._sim_now_ns
-                    elif sim_time:
-                        log_time = self._sim_time_at(received_ns)
-                    else:
-                        log_time = received_ns
+                    if is_clock:  # sim time only from the owner's /clock (judged above)
+                        self._sim_now_ns = log_time
+                        self._clock_marks.append((received_ns, log_time))
                     put((recorded.channel_id, log_time, info["source_timestamp"], data))
                     if is_state:
                         newest_state = _clock_ns(data)
@@ -611,9 +619,7 @@ class RecorderNode(Node):
         if len(self._clock_marks) > 1:
             del self._clock_marks[:-1]  # the latest mark dates messages of the next round
         if newest_state is not None:
-            self._progress_ns = newest_state
-        if self._progress_ns is not None:
-            self._publish_progress(self._progress_ns)
+            self._taken_ns = newest_state
         if time.monotonic() - self._events_checked >= EVENT_CHECK_PERIOD_S:
             self.check_events()
         return taken
@@ -655,7 +661,7 @@ class RecorderNode(Node):
                 gid, sequence = message_source(info)
                 self._batch_sequences.observe(gid, sequence)
                 self._batches_received += 1
-                owner = self._judge(topics.RECORD_BATCH_TOPIC, data, info, now)
+                owner = self._judge(topics.RECORD_BATCH_TOPIC, data, info, now, 0)
                 if isinstance(owner, str):
                     written, state_ns = self._unpack(data, gid or b"", owner)
                     taken += written
@@ -751,17 +757,20 @@ class RecorderNode(Node):
             self._owners[gid] = owner
         return owner
 
-    def _judge(self, topic: str, data: bytes, info: Any, now: float) -> str | bool | None:
+    def _judge(
+        self, topic: str, data: bytes, info: Any, now: float, log_time: int
+    ) -> str | bool | None:
         """Whose message this is: True if the topic's owner's (per-message topics), the owner's
         name (batches), False if foreign (counted; latched topics: written to the foreign
-        channel), None if held until the graph names the publisher's node."""
+        channel), None if held until the graph names the publisher's node (``log_time``: the
+        one it gets on the per-message path, kept with it)."""
         gid, _sequence = message_source(info)
         if gid is not None and gid in self._held_gids:
             owner = None  # judged in order with its held messages (no graph query per message)
         else:
             owner = self._owner(topic, gid) if gid is not None else None
         if gid is not None and not owner and len(self._held) < MAX_HELD:
-            self._held.append((topic, data, info, now))
+            self._held.append((topic, data, info, now, log_time))
             self._held_gids.add(gid)
             return None
         return self._verdict(topic, data, info, gid, owner or "")
@@ -798,7 +807,7 @@ class RecorderNode(Node):
         held, self._held = self._held, []
         self._held_gids = set()
         graph: dict[str, dict[bytes, str]] = {}  # one graph query per topic and round
-        for position, (topic, data, info, since) in enumerate(held):
+        for position, (topic, data, info, since, log_time) in enumerate(held):
             gid, _sequence = message_source(info)
             owner = self._owners.get(gid) if gid is not None else None
             if gid is not None and owner is None:
@@ -809,7 +818,7 @@ class RecorderNode(Node):
                     self._owners[gid] = owner
             if not owner and now - since < DEFAULT_DISCOVERY_GRACE_S:
                 self._held = held[position:] + self._held
-                self._held_gids = {g for _, _, i, _ in self._held if (g := message_source(i)[0])}
+                self._held_gids = {g for h in self._held if (g := message_source(h[2])[0])}
                 return
             verdict = self._verdict(topic, data, info, gid, owner or "")
             if verdict is False:
@@ -823,11 +832,6 @@ class RecorderNode(Node):
             if self._batching and self._use_sim_time:
                 self._undated.append((recorded, source_ns, info["received_timestamp"], data, False))
             else:
-                log_time = (
-                    self._sim_time_at(info["received_timestamp"])
-                    if self._use_sim_time
-                    else info["received_timestamp"]
-                )
                 self._bag.put((recorded.channel_id, log_time, source_ns, data))
 
     def _count_foreign(self, topic: str, owner: str, gid: bytes, count: int) -> None:
@@ -915,6 +919,14 @@ class RecorderNode(Node):
             " recording (the bag keeps every chunk written before)"
         )
         self.stop_requested.set()
+
+    def _announce_progress(self) -> None:
+        """After a cycle: the newest state taken is written (batch path: flushed to the file),
+        announce it (writer thread)."""
+        if self._taken_ns is not None:
+            self._progress_ns = self._taken_ns
+        if self._progress_ns is not None:
+            self._publish_progress(self._progress_ns)
 
     def _publish_progress(self, stamp_ns: int) -> None:
         """Announce the stamp of the newest state taken (RECORDER_PROGRESS_TOPIC)."""

@@ -206,6 +206,7 @@ def recover_bag(bag_dir: Path | str, output_dir: Path | str | None = None) -> Re
 
     salvage = SalvageStream(read_from)
     channel_map: dict[int, int] = {}
+    last_log_ns: dict[str, int] = {}
     try:
         for record in salvage:
             if isinstance(record, Channel):
@@ -213,6 +214,8 @@ def recover_bag(bag_dir: Path | str, output_dir: Path | str | None = None) -> Re
             elif isinstance(record, Message):
                 new_id = channel_map[record.channel_id]
                 writer.write(new_id, record.log_time, record.data, record.publish_time)
+                topic = salvage.channels[record.channel_id].topic
+                last_log_ns[topic] = max(last_log_ns.get(topic, 0), record.log_time)
     except Exception as error:  # a record the new bag cannot take ends the salvage too
         salvage.stop(error)
     try:
@@ -222,7 +225,7 @@ def recover_bag(bag_dir: Path | str, output_dir: Path | str | None = None) -> Re
         raise
     # Partial = records were lost (no footer reached). A lost or garbage metadata.yaml alone
     # loses nothing the rewritten metadata does not restore; it is still noted.
-    missing = [text for text in (metadata_problem, _missing_records(salvage)) if text]
+    missing = [text for text in (metadata_problem, _missing_records(salvage, last_log_ns)) if text]
     writer.custom_data.update(
         {
             PARTIAL_KEY: "false" if salvage.complete else "true",
@@ -285,14 +288,19 @@ def _metadata_counts(bag_dir: Path) -> dict[str, int] | None:
     return counts
 
 
-def _missing_records(salvage: SalvageStream) -> str:
-    """What the salvage could not read (``""`` when it reached the footer)."""
+def _missing_records(salvage: SalvageStream, last_log_ns: Mapping[str, int]) -> str:
+    """What the salvage could not read (``""`` when it reached the footer), and where each
+    topic's recovered messages end (their latest log time)."""
     if salvage.complete:
         return ""
-    return (
+    text = (
         f"every record after the first {salvage.records_read} (the index, the footer and any"
         f" message written later): {salvage.end_reason}"
     )
+    if last_log_ns:
+        ends = ", ".join(f"{topic} {ns * 1e-9:.3f} s" for topic, ns in sorted(last_log_ns.items()))
+        text += f"; the last message recovered was logged at, per topic: {ends}"
+    return text
 
 
 def _has_footer(path: Path) -> bool:

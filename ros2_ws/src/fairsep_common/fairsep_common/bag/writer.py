@@ -296,6 +296,9 @@ class BackgroundBagWriter:
             (a writer killed then loses at most what one poll brought).
         on_error: called from the thread with the error that stopped it (a write error, e.g.
             a full disk), when it happens; :meth:`close` then marks the bag partial.
+        after_cycle: called by the thread at the end of every cycle, after what was polled is
+            written (and, with ``flush_after_poll``, flushed): e.g. to announce progress that a
+            kill cannot take back.
     """
 
     def __init__(
@@ -308,6 +311,7 @@ class BackgroundBagWriter:
         *,
         flush_after_poll: bool = False,
         on_error: Callable[[BaseException], None] | None = None,
+        after_cycle: Callable[[], None] | None = None,
     ) -> None:
         if flush_period_s <= 0.0:
             raise BagError(f"flush_period_s must be positive, got {flush_period_s}")
@@ -317,6 +321,7 @@ class BackgroundBagWriter:
         self._poll = poll or (lambda: 0)
         self.flush_after_poll = flush_after_poll
         self._on_error = on_error
+        self._after_cycle = after_cycle or (lambda: None)
         self._queue: collections.deque[tuple[int, int, int, bytes]] = collections.deque()
         #: Hot path for producers: ``put((channel_id, log_time_ns, publish_time_ns, data))``.
         self.put = self._queue.append
@@ -365,6 +370,8 @@ class BackgroundBagWriter:
                     with self._lock:
                         self.writer.flush()
                     last_flush = now
+                if not backlog:  # everything polled is written
+                    self._after_cycle()
                 if not backlog:  # sleep between rounds: few wake-ups, many messages each
                     self._stop.wait(self.poll_period_s)
         except BaseException as error:  # reported by close(); the recorder counts the loss

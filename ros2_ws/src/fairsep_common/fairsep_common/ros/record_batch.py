@@ -50,7 +50,9 @@ class RecordBatchPublisher:
 
     def add(self, topic: int, log_time_ns: int, publish_time_ns: int, data: bytes) -> None:
         """One sample of topic index ``topic``: its log time (sim time of its step) [ns], the
-        system clock read just before it was published [ns], its CDR bytes."""
+        system clock read just before it was published [ns], its CDR bytes (as published)."""
+        if len(data) & 3:  # as delivered: rmw_fastrtps pads a payload with zeros to 4 bytes
+            data += bytes(4 - (len(data) & 3))
         self.buffer.append(topic, log_time_ns, publish_time_ns, data, self.active)
 
     def maybe_flush(self, now: float) -> None:
