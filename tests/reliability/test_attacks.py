@@ -238,7 +238,11 @@ def test_recorder_counts_the_commands_it_never_received_from_a_restarted_publish
     bag_dir = tmp_path / "bag"
     recorder = ros.adopt(
         RecorderNode(
-            context=ros.context, parameter_overrides=[Parameter("output_dir", value=str(bag_dir))]
+            context=ros.context,
+            parameter_overrides=[
+                Parameter("output_dir", value=str(bag_dir)),
+                Parameter("stream_source", value="messages"),  # the per-message accounting
+            ],
         )
     )
     ros.wait_for_publisher_match(publisher, count=1)

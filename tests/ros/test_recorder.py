@@ -55,8 +55,13 @@ LATE_TOPIC = "/fairsep/test_late_topic"
 DEEP = 5000
 
 
+#: The per-message path, with no loop topic owners: the stand-in publishers here are recorded.
+PER_MESSAGE = ("stream_source:=messages", "simulator_node:=''", "controller_node:=''")
+
+
 def recorder_argv(bag: Path, *parameters: str) -> list[str]:
     argv = ["-m", "fairsep_bringup.recorder_node", "--ros-args", "-p", f"output_dir:={bag}"]
+    parameters = (*PER_MESSAGE, *parameters)
     for parameter in parameters:
         argv += ["-p", parameter]
     return argv

@@ -8,13 +8,16 @@ and must not offer the topic at all: a simulator that sees a publisher waits for
 
 from __future__ import annotations
 
+import time
 from pathlib import Path
 
 import pytest
 from rclpy.parameter import Parameter
+from rclpy.serialization import serialize_message
 from rosgraph_msgs.msg import Clock
 
 from fairsep_bringup.recorder_node import RecorderNode
+from fairsep_common.ros.record_batch import RecordBatchPublisher
 from fairsep_common.ros.topics import (
     RECORDER_PROGRESS_TOPIC,
     STATE_TOPIC,
@@ -35,18 +38,21 @@ def publishes_progress(recorder: RecorderNode) -> bool:
     return any(name == RECORDER_PROGRESS_TOPIC for name, _types in offered)
 
 
+@pytest.mark.parametrize("stream_source", ["batch", "messages"])
 def test_the_recorder_repeats_its_progress_while_no_new_state_comes(
-    ros: RosTestEnv, tmp_path: Path
+    ros: RosTestEnv, tmp_path: Path, stream_source: str
 ) -> None:
     recorder = ros.adopt(
         RecorderNode(
             context=ros.context,
-            parameter_overrides=[Parameter("output_dir", value=str(tmp_path / "bag"))],
+            parameter_overrides=[
+                Parameter("output_dir", value=str(tmp_path / "bag")),
+                Parameter("stream_source", value=stream_source),
+            ],
         )
     )
     try:
-        source = ros.node("_state_source")
-        state_pub = source.create_publisher(VehicleState, STATE_TOPIC, stream_qos())
+        source = ros.node("simulator")  # the owner of the state (batches: only its are taken)
         heard: list[tuple[int, int]] = []
         source.create_subscription(
             Clock,
@@ -54,10 +60,19 @@ def test_the_recorder_repeats_its_progress_while_no_new_state_comes(
             lambda message: heard.append((message.clock.sec, message.clock.nanosec)),
             recorder_progress_qos(),
         )
-        ros.wait_for_publisher_match(state_pub)  # the recorder discovered the topic
         state = VehicleState()
         state.header.stamp.sec, state.header.stamp.nanosec = STAMP
-        state_pub.publish(state)
+        if stream_source == "messages":
+            state_pub = source.create_publisher(VehicleState, STATE_TOPIC, stream_qos())
+            ros.wait_for_publisher_match(state_pub)  # the recorder discovered the topic
+            state_pub.publish(state)
+        else:
+            batches = RecordBatchPublisher(source, (STATE_TOPIC,))
+            ros.wait_for_publisher_match(batches.publisher)
+            batches.flush()  # sees the recorder: keeps samples from now on
+            stamp_ns = STAMP[0] * 1_000_000_000 + STAMP[1]
+            batches.add(0, stamp_ns, time.time_ns(), serialize_message(state))
+            batches.flush()
         ros.spin_until(lambda: bool(heard), what="the recorder's first progress")
         first = len(heard)
         ros.spin_for(0.5)  # no new state: ~50 poll rounds of 10 ms

@@ -1,0 +1,160 @@
+"""RecordBatch CDR (fairsep_common.bag.batch) against rclpy's own serialiser, both ways; the
+buffer's per-topic accounting; the writer's partial mark after a write error."""
+
+from __future__ import annotations
+
+import errno
+from pathlib import Path
+
+import pytest
+from rclpy.serialization import deserialize_message, serialize_message
+
+from fairsep_common.bag.batch import (
+    BatchBuffer,
+    BatchError,
+    decode_batch,
+    encode_batch,
+    foreign_topic,
+)
+from fairsep_common.bag.metadata import MISSING_KEY, PARTIAL_KEY, TopicSpec, read_metadata
+from fairsep_common.bag.reader import recorder_foreign
+from fairsep_common.bag.recovery import recovered_partial_reason
+from fairsep_common.bag.writer import BackgroundBagWriter, BagWriter
+from fairsep_msgs.msg import RecordBatch
+
+ENTRIES = {
+    "topics": ["/clock", "/fairsep/state"],
+    "topic_first": [3, 0],
+    "topic_index": [0, 1, 0],
+    "log_time_ns": [1_000_000, 1_000_000, -5],
+    "publish_time_ns": [17, 18, 2**62],
+    "messages": [b"\x00\x01\x00\x00abcd", b"\x00\x01\x00\x00xyz\x00zz", b""],
+}
+
+
+def rclpy_batch() -> RecordBatch:
+    message = RecordBatch()
+    message.sequence = 7
+    message.topics = ENTRIES["topics"]
+    message.topic_first = ENTRIES["topic_first"]
+    message.topic_index = ENTRIES["topic_index"]
+    message.log_time_ns = ENTRIES["log_time_ns"]
+    message.publish_time_ns = ENTRIES["publish_time_ns"]
+    message.size = [len(m) for m in ENTRIES["messages"]]
+    message.data = b"".join(ENTRIES["messages"])
+    return message
+
+
+def ours() -> bytes:
+    return encode_batch(
+        7,
+        ENTRIES["topics"],
+        topic_first=ENTRIES["topic_first"],
+        topic_index=ENTRIES["topic_index"],
+        log_time_ns=ENTRIES["log_time_ns"],
+        publish_time_ns=ENTRIES["publish_time_ns"],
+        messages=ENTRIES["messages"],
+    )
+
+
+def test_the_encoding_is_rclpys_but_for_unwritten_padding() -> None:
+    theirs = serialize_message(rclpy_batch())
+    mine = ours()
+    # rmw's serialiser leaves alignment padding unwritten (whatever the buffer held); ours
+    # writes zeros there: equal everywhere else.
+    assert len(mine) == len(theirs)
+    assert all(a == b or b == 0 for a, b in zip(theirs, mine, strict=True))
+    assert sum(a != b for a, b in zip(theirs, mine, strict=True)) <= 8
+
+
+def test_rclpy_reads_our_bytes_and_we_read_rclpys() -> None:
+    message = deserialize_message(ours(), RecordBatch)
+    assert list(message.topics) == ENTRIES["topics"]
+    assert list(message.log_time_ns) == ENTRIES["log_time_ns"]
+    assert bytes(message.data) == b"".join(ENTRIES["messages"])
+    decoded = decode_batch(serialize_message(rclpy_batch()))
+    assert decoded.sequence == 7 and decoded.topics == tuple(ENTRIES["topics"])
+    assert list(decoded.messages) == ENTRIES["messages"]
+    assert list(decoded.publish_time_ns) == ENTRIES["publish_time_ns"]
+
+
+@pytest.mark.parametrize("cut", [3, 10, 40])
+def test_truncated_or_inconsistent_batches_are_refused(cut: int) -> None:
+    with pytest.raises(BatchError):
+        decode_batch(ours()[:cut])
+    message = rclpy_batch()
+    message.size = [1, 2, 3]  # not what data holds
+    with pytest.raises(BatchError, match="add up"):
+        decode_batch(serialize_message(message))
+
+
+def test_the_buffer_counts_what_it_drops_so_the_reader_sees_the_gap() -> None:
+    buffer = BatchBuffer(("/a", "/b"))
+    assert buffer.take() is None
+    buffer.append(0, 1, 1, b"x", keep=False)  # no recorder listened
+    buffer.append(0, 2, 2, b"y", keep=False)
+    assert buffer.take() is None
+    buffer.append(0, 3, 3, b"z")
+    buffer.append(1, 3, 3, b"w")
+    first = decode_batch(buffer.take() or b"")
+    assert first.sequence == 1 and first.topic_first == (2, 0) and first.messages == (b"z", b"w")
+    buffer.append(1, 4, 4, b"v")
+    second = decode_batch(buffer.take() or b"")
+    assert second.sequence == 2 and second.topic_first == (3, 1) and second.topic_index == (1,)
+
+
+def test_foreign_topics_live_under_the_record_namespace() -> None:
+    assert foreign_topic("/fairsep/gain_set") == "/fairsep/record/foreign/gain_set"
+
+
+def test_the_foreign_record_reader() -> None:
+    key = "fairsep.recorder.foreign"
+    assert recorder_foreign({}) is None
+    assert recorder_foreign({key: "{}"}) == {}
+    assert recorder_foreign({key: '{"/fairsep/state": {"/x 0a": 3}}'}) == {
+        "/fairsep/state": {"/x 0a": 3}
+    }
+    assert recorder_foreign({key: '{"/fairsep/state": {"/x 0a": -1}}'}) is None
+    assert recorder_foreign({key: "not json"}) is None
+
+
+class FailingWriter(BagWriter):
+    """A bag writer whose file fills up after ``room`` messages (ENOSPC)."""
+
+    room = 50
+
+    def write(
+        self, channel_id: int, log_time_ns: int, data: bytes, publish_time_ns: int = 0
+    ) -> None:
+        if self.room <= 0:
+            raise OSError(errno.ENOSPC, "No space left on device")
+        self.room -= 1
+        super().write(channel_id, log_time_ns, data, publish_time_ns)
+
+
+def test_a_write_error_is_reported_at_once_and_leaves_a_readable_bag_marked_partial(
+    tmp_path: Path,
+) -> None:
+    writer = FailingWriter(tmp_path / "bag", chunk_size_bytes=200)
+    channel = writer.add_topic(
+        TopicSpec(name="/t", type="std_msgs/msg/String", message_definition="")
+    )
+    errors: list[BaseException] = []
+    background = BackgroundBagWriter(writer, poll_period_s=0.001, on_error=errors.append)
+    for index in range(100):
+        background.put((channel, index, index, b"\x00\x01\x00\x00" + bytes(20)))
+    for _ in range(1000):
+        if errors:
+            break
+        background._stop.wait(0.005)
+    assert errors and "No space left" in str(errors[0])  # reported by the thread, when it failed
+    with pytest.raises(Exception, match="No space left"):
+        background.close()
+    custom = read_metadata(tmp_path / "bag")["custom_data"]
+    assert custom[PARTIAL_KEY] == "true" and "writing failed" in custom[MISSING_KEY]
+    assert recovered_partial_reason(custom).startswith("partial: writing failed")
+    counts = {
+        e["topic_metadata"]["name"]: e["message_count"]
+        for e in read_metadata(tmp_path / "bag")["topics_with_message_count"]
+    }
+    assert 0 < counts["/t"] <= 50  # what the flushed chunks hold, not what was queued
