@@ -3,20 +3,26 @@
 Processes layout (simulator and controller as two processes, ``scenario --layout processes``):
 1. ceiling: bench/pingpong.py, two processes, reliable depth-1 std_msgs/Float64 round trips/s;
 2. the lockstep loop without the recorder (``--no-record``), in steps/s;
-3. the same with the recorder.
+3. the same with the recorder taking the per-step streams from the nodes' record batches (the
+   default, ``stream_source:=batch``);
+4. the same with the recorder subscribed to every per-step topic, one delivery per sample (the
+   per-message path, ``stream_source:=messages``).
 
 Composed layout (both nodes in one ``flight`` process, ``scenario --layout composed``):
-4. ceiling: bench/pingpong.py inproc, two nodes in one process, the same messages, take-based
+5. ceiling: bench/pingpong.py inproc, two nodes in one process, the same messages, take-based
    in one thread as the composed hot loop is;
-5. and 6. the lockstep loop without / with the recorder.
+6., 7. and 8. the lockstep loop without the recorder, with it (batches), with it (per message).
 
-Ends with two RESULT lines, one per layout, each the loop with the recorder over its own ceiling::
+Ends with RESULT lines: per layout the loop with the (default) recorder over its own ceiling,
+and the recording cost (1 - with/without, batches) against its target::
 
     RESULT loop ratio=<processes, recorded / two-process ceiling> target=0.85 layout=processes
     RESULT loop_composed ratio=<composed, recorded / in-process ceiling> target=0.85 layout=composed
+    RESULT recording_cost ratio=<processes> target=0.10 layout=processes
+    RESULT recording_cost_composed ratio=<composed> target=0.10 layout=composed
 
-and prints the recording cost (1 - with/without) of each. Steps/s of a run = simulated steps /
-wall time of the loop, as the simulator reports it (real-time factor x control rate).
+and prints both paths' recording cost. Steps/s of a run = simulated steps / wall time of the
+loop, as the simulator reports it (real-time factor x control rate).
 """
 
 from __future__ import annotations
@@ -38,6 +44,10 @@ HERE = Path(__file__).resolve().parent
 SCENARIO = (
     HERE.parent / "ros2_ws" / "install" / "fairsep_bringup" / "lib" / "fairsep_bringup" / "scenario"
 )
+
+
+#: Recorder parameters of the per-message path (one subscription and delivery per sample).
+PER_MESSAGE = ("--recorder-param", "stream_source:=messages")
 
 
 def inproc_ceiling(round_trips: int) -> float:
@@ -152,6 +162,9 @@ def main() -> None:
             "lockstep_recorded": lambda: loop_rate(
                 args.duration_s, True, args.scenario, runs, "processes", extra=extra
             ),
+            "lockstep_recorded_messages": lambda: loop_rate(
+                args.duration_s, True, args.scenario, runs, "processes", extra=extra + PER_MESSAGE
+            ),
             "ceiling_inproc": lambda: inproc_ceiling(args.round_trips),
             "composed": lambda: loop_rate(
                 args.duration_s, False, args.scenario, runs, "composed", extra=extra
@@ -159,9 +172,12 @@ def main() -> None:
             "composed_recorded": lambda: loop_rate(
                 args.duration_s, True, args.scenario, runs, "composed", extra=extra
             ),
+            "composed_recorded_messages": lambda: loop_rate(
+                args.duration_s, True, args.scenario, runs, "composed", extra=extra + PER_MESSAGE
+            ),
         }
         results = dict.fromkeys(measurements, 0.0)
-        for _ in range(args.repeats):  # interleaved, so drift hits all six alike
+        for _ in range(args.repeats):  # interleaved, so drift hits all eight alike
             for name, measure in measurements.items():
                 results[name] = max(results[name], measure())
     print(
@@ -178,15 +194,31 @@ def main() -> None:
     print("layout processes (simulator, controller: two processes)")
     print(f"  ceiling (two-process ping-pong)  {results['ceiling']:9.1f} round trips/s")
     print(f"  lockstep, no recorder            {results['lockstep']:9.1f} steps/s")
-    print(f"  lockstep, with recorder          {results['lockstep_recorded']:9.1f} steps/s")
+    print(
+        f"  lockstep, with recorder          {results['lockstep_recorded']:9.1f} steps/s (batches)"
+    )
+    print(
+        f"  lockstep, with recorder          {results['lockstep_recorded_messages']:9.1f} steps/s"
+        " (per message)"
+    )
     cost = 1.0 - results["lockstep_recorded"] / results["lockstep"]
-    print(f"  recording cost                   {100 * cost:9.1f} % (target <= 10 %)")
+    cost_messages = 1.0 - results["lockstep_recorded_messages"] / results["lockstep"]
+    print(f"  recording cost, batches          {100 * cost:9.1f} % (target <= 10 %)")
+    print(f"  recording cost, per message      {100 * cost_messages:9.1f} %")
     print("layout composed (simulator + controller in one flight process)")
     print(f"  ceiling (in-process ping-pong)   {results['ceiling_inproc']:9.1f} round trips/s")
     print(f"  lockstep, no recorder            {results['composed']:9.1f} steps/s")
-    print(f"  lockstep, with recorder          {results['composed_recorded']:9.1f} steps/s")
+    print(
+        f"  lockstep, with recorder          {results['composed_recorded']:9.1f} steps/s (batches)"
+    )
+    print(
+        f"  lockstep, with recorder          {results['composed_recorded_messages']:9.1f} steps/s"
+        " (per message)"
+    )
     cost_composed = 1.0 - results["composed_recorded"] / results["composed"]
-    print(f"  recording cost                   {100 * cost_composed:9.1f} % (target <= 10 %)")
+    cost_composed_messages = 1.0 - results["composed_recorded_messages"] / results["composed"]
+    print(f"  recording cost, batches          {100 * cost_composed:9.1f} % (target <= 10 %)")
+    print(f"  recording cost, per message      {100 * cost_composed_messages:9.1f} %")
     speedup = results["composed_recorded"] / results["lockstep_recorded"]
     print(f"composed / processes, recorded     {speedup:9.2f} x")
     print(json.dumps(results))
@@ -194,6 +226,8 @@ def main() -> None:
     print(f"RESULT loop ratio={ratio:.3f} target=0.85 layout=processes")
     ratio_composed = results["composed_recorded"] / results["ceiling_inproc"]
     print(f"RESULT loop_composed ratio={ratio_composed:.3f} target=0.85 layout=composed")
+    print(f"RESULT recording_cost ratio={cost:.3f} target=0.10 layout=processes")
+    print(f"RESULT recording_cost_composed ratio={cost_composed:.3f} target=0.10 layout=composed")
 
 
 if __name__ == "__main__":

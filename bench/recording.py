@@ -31,10 +31,12 @@ Printed: steps/s of the pair, the ratio to ``none`` measured in the same run (be
 ``--repeats``, interleaved), and the publisher time per sample per reader [us] =
 (1/rate - 1/rate_none) / samples per step.
 
-Part 2 (``--loop``, the real nodes): ``scenario`` lockstep runs (processes layout) without the
-recorder and with the recorder's streams reliable or best-effort (``--recorder-param
-stream_reliability:=...``), steps/s from the simulator's log, the recorder's totals
-(received/lost/missed/unseen) and its process's CPU time from its log.
+Part 2 (``--loop``, the real nodes): ``scenario`` lockstep runs (``--layout``, processes by
+default) without the recorder, with the recorder taking the per-step streams from the nodes'
+record batches (the default, ``stream_source:=batch``: one delivery per batch), and with it
+subscribed per topic, one delivery per sample (``stream_source:=messages``), best-effort or
+reliable; steps/s from the simulator's log, the recorder's totals
+(received/lost/missed/unseen) and its process's CPU time from its log, all in the same run.
 
 No timed assertions. Run: ``source tools/env.sh && .venv/bin/python bench/recording.py``.
 """
@@ -382,10 +384,14 @@ def write_path(messages: int) -> dict[str, float]:
     return result
 
 
-def loop_run(duration_s: float, params: list[str] | None, runs: Path) -> dict[str, Any]:
+def loop_run(
+    duration_s: float, params: list[str] | None, runs: Path, layout: str = "processes"
+) -> dict[str, Any]:
     """One ``scenario`` lockstep run: steps/s and the recorder's totals."""
     command = [
         str(SCENARIO),
+        "--layout",
+        layout,
         "--duration-s",
         str(duration_s),
         "--separation-time-s",
@@ -404,7 +410,7 @@ def loop_run(duration_s: float, params: list[str] | None, runs: Path) -> dict[st
     if result.returncode != 0:
         raise RuntimeError(f"scenario failed ({result.returncode}):\n{result.stderr[-2000:]}")
     run_dir = max(runs.glob("*/logs"), key=lambda p: p.stat().st_mtime)
-    text = (run_dir / "simulator.log").read_text()
+    text = (run_dir / ("flight.log" if layout == "composed" else "simulator.log")).read_text()
     match = re.search(r"done: (\d+) steps, sim [0-9.]+ s in ([0-9.]+) s wall", text)
     if not match:
         raise RuntimeError(f"simulator log has no 'done' line: {run_dir}")
@@ -433,19 +439,25 @@ def loop_run(duration_s: float, params: list[str] | None, runs: Path) -> dict[st
 #: name -> recorder parameters (None: no recorder)
 LOOP_VARIANTS: dict[str, list[str] | None] = {
     "no recorder": None,
+    "batches (default)": ["stream_source:=batch"],
     # /clock stays recorded: the simulator starts only once the recorder subscribes to it
-    "reliable keep-all": ["stream_reliability:=reliable"],
-    "best-effort keep-all (default)": ["stream_reliability:=best_effort"],
+    "per message, reliable keep-all": ["stream_source:=messages", "stream_reliability:=reliable"],
+    "per message, best-effort keep-all": [
+        "stream_source:=messages",
+        "stream_reliability:=best_effort",
+    ],
 }
 
 
-def loop(duration_s: float, repeats: int, names: list[str]) -> dict[str, dict[str, Any]]:
+def loop(
+    duration_s: float, repeats: int, names: list[str], layout: str = "processes"
+) -> dict[str, dict[str, Any]]:
     """Part 2: best of ``repeats`` per variant, interleaved; loss: the worst run's."""
     best: dict[str, dict[str, Any]] = {}
     with tempfile.TemporaryDirectory(prefix="fairsep-recording-") as tmp:
         for _ in range(repeats):
             for name in names:
-                result = loop_run(duration_s, LOOP_VARIANTS[name], Path(tmp))
+                result = loop_run(duration_s, LOOP_VARIANTS[name], Path(tmp), layout)
                 prior = best.get(name, {})
                 worst = {
                     k: max(prior.get(k, 0), result.get(k, 0)) for k in ("lost", "unseen", "missed")
@@ -464,6 +476,7 @@ def main() -> None:
     cli.add_argument("--no-micro", action="store_true", help="skip part 1")
     cli.add_argument("--loop-variants", default=";".join(LOOP_VARIANTS), help="; separated")
     cli.add_argument("--duration-s", type=float, default=10.0, help="sim time per loop run")
+    cli.add_argument("--layout", choices=("processes", "composed"), default="processes")
     cli.add_argument("--domain-id", type=int, default=10 + os.getpid() % 90)
     cli.add_argument("--reader", nargs=3, help=argparse.SUPPRESS)
     cli.add_argument("--pair", nargs=3, help=argparse.SUPPRESS)
@@ -513,11 +526,11 @@ def main() -> None:
         print(json.dumps(best))
     if args.loop:
         names = ["no recorder", *(n for n in args.loop_variants.split(";") if n != "no recorder")]
-        best = loop(args.duration_s, args.repeats, names)
+        best = loop(args.duration_s, args.repeats, names, args.layout)
         base = best["no recorder"]["rate"]
         print(
-            f"part 2: scenario lockstep (processes layout), {args.duration_s:g} s sim, best of "
-            f"{args.repeats}"
+            f"part 2: scenario lockstep ({args.layout} layout), {args.duration_s:g} s sim, best"
+            f" of {args.repeats}"
         )
         for name in names:
             r = best[name]

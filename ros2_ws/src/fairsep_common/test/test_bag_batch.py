@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import errno
 from pathlib import Path
+from typing import Any
 
 import pytest
 from rclpy.serialization import deserialize_message, serialize_message
@@ -22,7 +23,7 @@ from fairsep_common.bag.recovery import recovered_partial_reason
 from fairsep_common.bag.writer import BackgroundBagWriter, BagWriter
 from fairsep_msgs.msg import RecordBatch
 
-ENTRIES = {
+ENTRIES: dict[str, Any] = {
     "topics": ["/clock", "/fairsep/state"],
     "topic_first": [3, 0],
     "topic_index": [0, 1, 0],
@@ -63,7 +64,7 @@ def test_the_encoding_is_rclpys_but_for_unwritten_padding() -> None:
     # rmw's serialiser leaves alignment padding unwritten (whatever the buffer held); ours
     # writes zeros there: equal everywhere else.
     assert len(mine) == len(theirs)
-    assert all(a == b or b == 0 for a, b in zip(theirs, mine, strict=True))
+    assert all(b in (a, 0) for a, b in zip(theirs, mine, strict=True))
     assert sum(a != b for a, b in zip(theirs, mine, strict=True)) <= 8
 
 
