@@ -1,11 +1,22 @@
 """recorder: records every /fairsep/* topic, /clock and /diagnostics as raw CDR into a rosbag2 bag.
 
+Batch path (``stream_source:=batch``, the default): the per-step streams (state, disturbance,
+/clock, command, controller status) come in the simulator's and the controller's record batches
+(``/fairsep/record/batch``, :mod:`fairsep_common.ros.record_batch`): one delivery per batch, not
+per sample. Each batch is unpacked into the same channels, log times and bytes a per-message
+recording gets, and accepted only from the node that owns its topics (``simulator_node``,
+``controller_node``; docs/recording.md, "Provenance"). Foreign publishers on the per-step topics
+are counted (a counting subscription exists only while the graph lists one), on the latched loop
+topics written apart (``/fairsep/record/foreign/<name>``) and counted; the counts are stored in
+the bag's ``custom_data`` (``fairsep.recorder.foreign``).
+
 Subscriptions are raw (the CDR bytes, never deserialised). The known topics of
-:mod:`fairsep_common.ros.topics` are subscribed at start-up: latched topics with their
-publishers' profile (reliable, transient-local with their depth, so their history arrives);
-volatile streams KEEP_ALL with ``stream_reliability`` (default best-effort: half the
-publishers' per-sample cost of a reliable reader, bench/recording.py; what it misses shows as
-``unseen``; ``reliable``: a busy recorder makes the middleware wait instead). The ROS graph is
+:mod:`fairsep_common.ros.topics` not in the batches are subscribed at start-up: latched topics
+with their publishers' profile (reliable, transient-local, so their history arrives); volatile
+streams KEEP_ALL with ``stream_reliability`` (default best-effort: half the publishers'
+per-sample cost of a reliable reader, bench/recording.py; what it misses shows as ``unseen``;
+``reliable``: a busy recorder makes the middleware wait instead). With
+``stream_source:=messages`` the per-step streams are subscribed that way too. The ROS graph is
 polled every ``discovery_period_s`` for further topics matching ``topics_regex``, subscribed
 with a QoS adapted to their publishers.
 
@@ -13,29 +24,33 @@ Per-message path: the subscriptions sit on a node no executor spins; the writer 
 :class:`~fairsep_common.bag.writer.BackgroundBagWriter` wakes every ``poll_period_s``, takes every
 pending message straight from each subscription (bytes + MessageInfo, one C call each) and
 writes it. One wake-up serves many messages, instead of one executor round per message. The
-MCAP file is chunked and flushed every ``flush_period_s``; a recorder killed with SIGKILL leaves
-a file that ``recover-bag`` makes readable again.
+MCAP file is chunked and flushed every ``flush_period_s`` (batch path: after every round that
+took something); a recorder killed with SIGKILL leaves a file that ``recover-bag`` makes
+readable again. A write error (a full disk) is logged when it happens and stops the recording;
+the bag is closed as it is and marked partial, and the process exits 4.
 
-Flow control: after every round of takes, the writer thread publishes the stamp of the newest
-state taken so far on ``/fairsep/run/recorder_progress`` (rosgraph_msgs/Clock, not recorded),
+Flow control: after every round of takes, once it is written (batch path: flushed to the file,
+so a kill cannot take back what was announced), the writer thread publishes the stamp of the
+newest state taken so far on ``/fairsep/run/recorder_progress`` (rosgraph_msgs/Clock, not recorded),
 again in rounds that took none, so that a lost announcement is replaced one poll later. A
 lockstep simulator flies at most ``recorder_window_steps`` steps ahead of that, so a recorder
 that falls behind (a stall under load) slows the loop down instead of losing best-effort
 samples. A recorder that does not record the state announces nothing (no publisher).
 
-Time stamps (rosbag2 conventions): ``log_time`` is the receive time: the middleware's reception
-time stamp (system clock), or with ``use_sim_time`` the sim time of the latest /clock message
-the recorder received before the message (read from the recorded /clock itself, so it does not
-depend on when the writer thread woke up); ``publish_time`` is the publisher's source time stamp
-(system clock).
+Time stamps (docs/recording.md, "Format"): with ``use_sim_time``, ``log_time`` is sim time: a
+batch entry's is the sim time of its step, as its publisher gave it; a message arriving on its
+own topic gets the latest /clock the simulator published before it (batch path), or the latest
+/clock taken before it (per-message path). Without it, the reception stamp (system clock).
+``publish_time`` is the publisher's source time stamp (batch entries: its clock read just before
+publication).
 
 Loss accounting: per topic, ``received`` (taken from the middleware), ``written`` (to the bag),
 ``lost = received - written``, and ``missed``: samples the middleware reports as lost before
 receipt (``message_lost`` events, e.g. a publisher's KEEP_LAST history overwrote samples the
 recorder had not acknowledged yet), and ``unseen``: samples its publishers' sequence numbers say
 were published but never received (e.g. what a restarted controller sent before the recorder
-matched its new writer; :class:`~fairsep_common.integrity.SequenceTracker`). ``unseen`` per topic
-is stored in the bag's ``custom_data`` (``fairsep.recorder.unseen``).
+matched its new writer; :class:`~fairsep_common.integrity.SequenceTracker`; batch path: the
+batches' ``topic_first``). ``unseen`` per topic is stored in the bag's ``custom_data`` (``fairsep.recorder.unseen``).
 """
 
 from __future__ import annotations
