@@ -50,7 +50,8 @@ receipt (``message_lost`` events, e.g. a publisher's KEEP_LAST history overwrote
 recorder had not acknowledged yet), and ``unseen``: samples its publishers' sequence numbers say
 were published but never received (e.g. what a restarted controller sent before the recorder
 matched its new writer; :class:`~fairsep_common.integrity.SequenceTracker`; batch path: the
-batches' ``topic_first``). ``unseen`` per topic is stored in the bag's ``custom_data`` (``fairsep.recorder.unseen``).
+batches' ``topic_first``). ``unseen`` per topic is stored in the bag's ``custom_data``
+(``fairsep.recorder.unseen``).
 """
 
 from __future__ import annotations
