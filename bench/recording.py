@@ -35,7 +35,9 @@ Part 2 (``--loop``, the real nodes): ``scenario`` lockstep runs (``--layout``, p
 default) without the recorder, with the recorder taking the per-step streams from the nodes'
 record batches (the default, ``stream_source:=batch``: one delivery per batch), and with it
 subscribed per topic, one delivery per sample (``stream_source:=messages``), best-effort or
-reliable; steps/s from the simulator's log, the recorder's totals
+reliable; steps/s from the simulator's log, the loop process's CPU time per step (the simulator's
+process; composed: both nodes'; least over the repeats: what recording costs the publishers,
+less sensitive than steps/s to a host that takes the vCPU away), the recorder's totals
 (received/lost/missed/unseen) and its process's CPU time from its log, all in the same run.
 
 No timed assertions. Run: ``source tools/env.sh && .venv/bin/python bench/recording.py``.
@@ -415,6 +417,9 @@ def loop_run(
     if not match:
         raise RuntimeError(f"simulator log has no 'done' line: {run_dir}")
     out: dict[str, Any] = {"rate": int(match[1]) / float(match[2])}
+    cpu_match = re.search(r"process CPU ([0-9.]+) s", text)
+    if cpu_match:  # the simulator's (composed: both nodes') process, per step [us]
+        out["loop_cpu_us"] = 1e6 * float(cpu_match[1]) / int(match[1])
     if params is not None:
         log = (run_dir / "recorder.log").read_text()
         total = re.search(
@@ -462,7 +467,12 @@ def loop(
                 worst = {
                     k: max(prior.get(k, 0), result.get(k, 0)) for k in ("lost", "unseen", "missed")
                 }
-                best[name] = (result if result["rate"] > prior.get("rate", 0) else prior) | worst
+                least_cpu = min(prior.get("loop_cpu_us", 1e9), result.get("loop_cpu_us", 1e9))
+                best[name] = (
+                    (result if result["rate"] > prior.get("rate", 0) else prior)
+                    | worst
+                    | {"loop_cpu_us": least_cpu}
+                )
     return best
 
 
@@ -534,8 +544,10 @@ def main() -> None:
         )
         for name in names:
             r = best[name]
+            cpu, cpu_base = r.get("loop_cpu_us", 0.0), best["no recorder"].get("loop_cpu_us", 0.0)
             print(
-                f"{name:30s} {r['rate']:8.1f} steps/s  cost {100 * (1 - r['rate'] / base):5.1f} %"
+                f"{name:34s} {r['rate']:8.1f} steps/s  cost {100 * (1 - r['rate'] / base):5.1f} %"
+                f"  loop CPU {cpu:6.1f} us/step (+{cpu - cpu_base:5.1f})"
                 + (
                     f"  received {r.get('received')} lost {r.get('lost')} missed "
                     f"{r.get('missed')} unseen {r.get('unseen')} recorder cpu "

@@ -7,6 +7,7 @@
   step; the flood is counted, and what counting it costs the recorder is bounded
   (FOREIGN_TAKES_PER_ROUND takes per poll round of the flooded topic).
 - A record batch from a node that owns no loop topic is refused and its entries counted.
+- A forged /clock (1e6 s) moves no log time: the recorder's sim time is the simulator's.
 """
 
 from __future__ import annotations
@@ -18,19 +19,27 @@ import time
 from pathlib import Path
 
 import pytest
+from builtin_interfaces.msg import Time
+from mcap.reader import make_reader
 from rclpy.parameter import Parameter
+from rclpy.serialization import serialize_message
+from rosgraph_msgs.msg import Clock
 
 from fairsep_bringup.recorder_node import FOREIGN_TAKES_PER_ROUND, RecorderNode
 from fairsep_common.bag.metadata import read_metadata
 from fairsep_common.bag.reader import read_flight, recorder_foreign
 from fairsep_common.ros.record_batch import RecordBatchPublisher
 from fairsep_common.ros.topics import (
+    CLOCK_TOPIC,
     ELEVATOR_COMMAND_TOPIC,
     GAIN_SET_TOPIC,
+    SEPARATION_TOPIC,
     STATE_TOPIC,
+    clock_qos,
     latched_qos,
+    separation_qos,
 )
-from fairsep_msgs.msg import GainSet
+from fairsep_msgs.msg import GainSet, SeparationEvent
 from ros_harness import SCENARIO, RosTestEnv
 
 pytestmark = pytest.mark.ros
@@ -162,3 +171,44 @@ def test_batched_samples_sent_before_the_recorder_listened_are_counted_unseen(
     node.finish()
     custom = read_metadata(bag)["custom_data"]
     assert custom["fairsep.recorder.unseen"] == f"{ELEVATOR_COMMAND_TOPIC}=101"
+
+
+def test_a_forged_clock_moves_no_log_time_and_is_counted(ros: RosTestEnv, tmp_path: Path) -> None:
+    """Forged /clock jumps (1e6 s) once made a bag whose metadata said it lasted 1e6 s: the
+    recorder's sim time comes from the simulator's batches only."""
+    bag = tmp_path / "bag"
+    node = recorder(ros, bag)
+    forged = ros.node("intruder").create_publisher(Clock, CLOCK_TOPIC, clock_qos())
+    simulator = ros.node("simulator")
+    batches = RecordBatchPublisher(simulator, (CLOCK_TOPIC,))
+    separation = simulator.create_publisher(SeparationEvent, SEPARATION_TOPIC, separation_qos())
+    ros.wait_for_publisher_match(batches.publisher)
+    ros.wait_for_publisher_match(separation)
+    ros.spin_until(lambda: node._foreign_present == {CLOCK_TOPIC}, timeout_s=20.0, what="seen")
+    ros.wait_for_publisher_match(forged, count=1)
+    batches.flush()
+    for step in range(20):
+        forged.publish(Clock(clock=Time(sec=1_000_000 + step)))
+        clock = Clock(clock=Time(sec=0, nanosec=step * 1_000_000))
+        batches.add(0, step * 1_000_000, time.time_ns(), serialize_message(clock))
+        if step == 10:
+            separation.publish(SeparationEvent(phase=1))
+        ros.spin_for(0.005)
+    batches.flush()
+    ros.spin_until(
+        lambda: node._recorded[CLOCK_TOPIC].received == 20 and bool(node._foreign),
+        timeout_s=20.0,
+        what="the genuine clock recorded and the forged one counted",
+    )
+    node.finish()
+    info = read_metadata(bag)
+    assert info["duration"]["nanoseconds"] < 1_000_000_000  # 19 ms of sim time, not 1e6 s
+    foreign = recorder_foreign(info["custom_data"])
+    assert foreign is not None and sum(foreign[CLOCK_TOPIC].values()) == 20
+    (mcap_path,) = bag.glob("*.mcap")
+    with mcap_path.open("rb") as stream:
+        times = {
+            channel.topic: message.log_time
+            for _schema, channel, message in make_reader(stream).iter_messages()
+        }
+    assert 9_000_000 <= times[SEPARATION_TOPIC] <= 11_000_000  # dated by the genuine /clock
