@@ -17,6 +17,7 @@ from fairsep_msgs.msg import (
     ControllerStatus,
     ElevatorCommand,
     GainSet,
+    RecordBatch,
     SeparationEvent,
     VehicleState,
 )
@@ -28,6 +29,7 @@ ALL_MESSAGE_TYPES: tuple[type[Any], ...] = (
     ElevatorCommand,
     ControllerStatus,
     GainSet,
+    RecordBatch,
 )
 
 

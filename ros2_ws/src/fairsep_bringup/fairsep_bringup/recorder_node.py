@@ -1158,7 +1158,7 @@ class RecorderNode(Node):
         lost = total_received - total_written
         line = (
             f"total: received={total_received} written={total_written} lost={lost} "
-            f"missed={total_missed} unseen={total_unseen} foreign={foreign} bag={self.bag_dir};"
+            f"missed={total_missed} unseen={total_unseen} bag={self.bag_dir}; foreign {foreign};"
             f" cpu {time.process_time() - self._cpu_start_s:.2f} s"
         )
         if error is not None:
