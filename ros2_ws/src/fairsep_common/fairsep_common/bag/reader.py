@@ -26,6 +26,7 @@ from numpy.typing import NDArray
 from rosbags.highlevel import AnyReader
 from rosbags.typesys import Stores, get_types_from_msg, get_typestore
 
+from fairsep_common.bag.batch import RECORD_NAMESPACE
 from fairsep_common.bag.chunk_reader import ChunkReadError, read_messages
 from fairsep_common.bag.columns import FieldSpecError, check_fields, extract_columns
 from fairsep_common.bag.metadata import METADATA_FILE, BagError, find_mcap_file, read_metadata
@@ -318,7 +319,7 @@ def _read_one_pass(path: Path) -> _RawBag:
         mcap_path = find_mcap_file(path)
     except BagError as error:
         raise ChunkReadError(str(error)) from None
-    found = read_messages(mcap_path, NEEDED_TYPES)
+    found = read_messages(mcap_path, NEEDED_TYPES, keep_topic=_flight_topic)
     needed = {kind for kind in NEEDED_TYPES if kind in found.types_present}
     if not needed <= set(found.schemas):
         raise ChunkReadError("a needed type has no ros2msg schema")
@@ -333,10 +334,17 @@ def _read_one_pass(path: Path) -> _RawBag:
     )
 
 
+def _flight_topic(topic: str) -> bool:
+    """False for the recorder's own topics (a foreign publisher's messages kept apart)."""
+    return not topic.startswith(RECORD_NAMESPACE + "/")
+
+
 def _read_with_rosbags(path: Path) -> _RawBag:
     raws: dict[str, list[bytes]] = {kind: [] for kind in NEEDED_TYPES}
     with AnyReader([path]) as reader:
-        connections = [c for c in reader.connections if c.msgtype in raws]
+        connections = [
+            c for c in reader.connections if c.msgtype in raws and _flight_topic(c.topic)
+        ]
         counts: dict[str, int] = {}
         for connection in reader.connections:
             counts[connection.topic] = counts.get(connection.topic, 0) + connection.msgcount
@@ -369,7 +377,7 @@ def _read_stream(path: Path, why: str) -> _RawBag:
         if isinstance(record, Message):
             topic, kind = kinds[record.channel_id]
             counts[topic] += 1
-            if kind in raws:
+            if kind in raws and _flight_topic(topic):
                 raws[kind].append(record.data)
         elif isinstance(record, Schema):
             if record.name not in registered and record.encoding == "ros2msg":
