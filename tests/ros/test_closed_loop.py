@@ -435,7 +435,9 @@ def test_scenario_refuses_gains_made_for_another_plant(tmp_path: Path) -> None:
         check=False,
     )
     assert result.returncode == 2
-    assert "made for envelope:envelope-3000" in result.stderr and "--design paper-3.1" in result.stderr
+    assert (
+        "made for envelope:envelope-3000" in result.stderr and "--design paper-3.1" in result.stderr
+    )
     assert not any(tmp_path.iterdir())  # nothing was started
 
 
