@@ -147,6 +147,8 @@ def plan_run(args: argparse.Namespace) -> RunPlan | int:
             file=sys.stderr,
         )
         return EXIT_INVALID_INPUT
+    if args.design is None:
+        args.design = scenario.design or "default"
     try:
         trim_parameters = controller_trim_parameters(probe)
     except FairsepError as error:
@@ -340,7 +342,10 @@ def parser() -> argparse.ArgumentParser:
         "--gains", help="gains YAML written by 'synthesize' (default: synthesise --design)"
     )
     cli.add_argument(
-        "--design", default="default", help="design to synthesise when --gains is absent"
+        "--design",
+        default=None,
+        help="design to synthesise when --gains is absent (default: the scenario's own design,"
+        " e.g. paper-3.2-disk for the paper's linear cases, else 'default')",
     )
     cli.add_argument("--mode", choices=("lockstep", "realtime"), default="lockstep")
     cli.add_argument(

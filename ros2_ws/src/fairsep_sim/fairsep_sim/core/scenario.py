@@ -157,6 +157,8 @@ class Scenario:
         trim_schedule: the trim schedule the controller flies (a fairsep_common preset name or
             a file, fairsep_common.trim_schedule), or None for fixed operating points (the
             trim at ``flight_condition``; zero for the linear model).
+        design: the design flown when none is named (``scenario --design``), e.g. the
+            paper-theorem design made for a linear scenario's plant; None: the stack's default.
     """
 
     name: str
@@ -176,6 +178,7 @@ class Scenario:
     uncertainty: UncertaintySpec
     actuator: ElevatorActuator
     trim_schedule: str | None = None
+    design: str | None = None
 
     def sequence(self, separation_time_s: float | None = None) -> SeparationSequence:
         """The separation sequence placed at t0 (default: the scenario's separation time)."""
@@ -568,6 +571,7 @@ def load_scenario(spec: str = DEFAULT_SCENARIO) -> Scenario:
     trim_schedule = top.string("trim_schedule") if top.has("trim_schedule") else None
     if trim_schedule is not None and model == "linear":
         raise top.error("trim_schedule", "a trim schedule needs the nonlinear model")
+    design = top.string("design") if top.has("design") else None
     top.finish()
     return Scenario(
         name=name,
@@ -587,4 +591,5 @@ def load_scenario(spec: str = DEFAULT_SCENARIO) -> Scenario:
         uncertainty=uncertainty,
         actuator=actuator,
         trim_schedule=trim_schedule,
+        design=design,
     )

@@ -20,4 +20,5 @@ separation:
   switch_phase: bolt_fired         # the paper's plant switches at t0
 uncertainty:
   profile: none
+design: paper-3.1                  # flown when scenario --design is not given (made for this plant)
 actuator: default                  # data/actuators/default.yaml

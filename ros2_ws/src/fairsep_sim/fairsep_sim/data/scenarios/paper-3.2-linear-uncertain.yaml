@@ -22,4 +22,5 @@ separation:
 uncertainty:
   profile: constant                # the paper's F_1 = F_2 = I
   value: [[1.0]]
+design: paper-3.2-disk                  # flown when scenario --design is not given (made for this plant)
 actuator: default
