@@ -428,8 +428,10 @@ def test_a_longer_recorded_run_has_every_step(tmp_path: Path, gains_file: Path) 
 
 def test_scenario_refuses_gains_made_for_another_plant(tmp_path: Path) -> None:
     result = subprocess.run(
-        [str(SCENARIO), "--scenario", "paper-3.1-linear", "--design", "default", "--runs-dir",
-         str(tmp_path)],  # fmt: skip
+        [
+            *(str(SCENARIO), "--scenario", "paper-3.1-linear"),
+            *("--design", "default", "--runs-dir", str(tmp_path)),
+        ],
         capture_output=True,
         text=True,
         timeout=120,
