@@ -11,6 +11,11 @@ bool saturated                          # elevator command was clipped at the li
 bool mode_mismatch                      # active_mode differs from the configuration of the
                                         # state last answered (VehicleState.configuration): the
                                         # gains of one configuration fly the other (docs/mismatch.md)
+float64[] integrator_state              # xi [rad s] used for this step's command (before this
+                                        # step's update); empty for a design without integrator
+                                        # and in a status of a separation event (no command)
+                                        # (placed before a uint64: rclpy's CDR aligns an empty
+                                        # float64[] to 8, and so does every reader at the uint64)
 uint64 late_steps                       # states that arrived later than the stale limit
 uint64 missed_steps                     # lockstep counter gaps (states never seen)
 uint64 rejected_states                  # NaN, out-of-range or stale states held by the watchdog
@@ -23,6 +28,3 @@ uint64 refused_foreign                  # state/separation messages refused: not
 uint64 refused_out_of_order             # ... refused: publication sequence number not increasing
 uint64 refused_phase                    # ... refused: phase out of order, or disagreeing with the
                                         # state's configuration (fairsep_common.integrity)
-float64[] integrator_state              # xi [rad s] used for this step's command (before this
-                                        # step's update); empty for a design without integrator
-                                        # and in a status of a separation event (no command)
