@@ -8,10 +8,12 @@ from __future__ import annotations
 
 import json
 import math
+from importlib import resources
 from pathlib import Path
 
 import numpy as np
 import pytest
+import yaml
 from scipy.optimize import brentq
 
 from fairsep_common.gains_file import load_gains_yaml, write_gains_yaml
@@ -159,6 +161,48 @@ def test_vertex_recheck_fails_for_a_gain_certified_on_the_nominal_plant_only() -
     mode = envelope.modes[1]
     loops = mode.vertex_a + mode.vertex_b @ nominal.gains["without_fairing"]
     assert np.max(np.linalg.eigvals(loops).real) > 0.0
+
+
+def test_written_gains_pass_a_numpy_recheck_of_the_raw_envelope_file(
+    robust: EnvelopeDesign, tmp_path: Path
+) -> None:
+    """The decay, sector and mismatch figures recomputed from the written P and K and the
+    shipped file's (A, B) with numpy and PyYAML alone, none of fairsep's functions."""
+    path = tmp_path / "gains.yaml"
+    write_gains_yaml(robust.design, path)
+    gain_set = yaml.safe_load(path.read_text(encoding="utf-8"))["/**"]["ros__parameters"]
+    gain_set = gain_set["gain_set"]
+    n = int(gain_set["n_states"])
+    P = np.array(gain_set["P"], dtype=float).reshape(n, n)
+    K = {name: np.array(row, dtype=float).reshape(1, n) for name, row in gain_set["K"].items()}
+    text = (
+        resources.files("fairsep_control")
+        .joinpath("data", "envelopes", "envelope-3000.yaml")
+        .read_text(encoding="utf-8")
+    )
+    document = yaml.load(text, Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))
+    values, vectors = np.linalg.eigh(np.linalg.inv(P))
+    root = vectors @ np.diag(np.sqrt(values)) @ vectors.T  # W^(1/2)
+    inverse_root = vectors @ np.diag(1.0 / np.sqrt(values)) @ vectors.T
+    decay, theta = robust.request.decay, math.radians(robust.request.sector_half_angle_deg)
+    s, c = math.sin(theta), math.cos(theta)
+    names = document["mode_names"]
+    for index, name in enumerate(names):
+        vertices = document["configurations"][name]["vertices"]
+        A = np.zeros((len(vertices), n, n))
+        B = np.zeros((len(vertices), n, 1))
+        A[:, :2, :2] = [vertex["A"] for vertex in vertices]
+        B[:, :2, :] = [vertex["B"] for vertex in vertices]
+        A[:, 2, 1] = 1.0  # alpha_integral' = alpha - alpha0
+        scaled = inverse_root @ (A + B @ K[name]) @ root
+        symmetric = scaled + np.swapaxes(scaled, 1, 2)
+        skew = scaled - np.swapaxes(scaled, 1, 2)
+        decay_residual = np.linalg.eigvalsh(symmetric + 2 * decay * np.eye(n)).max()
+        sector = np.block([[s * symmetric, c * skew], [-c * skew, s * symmetric]])
+        assert decay_residual < 0.0 and np.linalg.eigvalsh(sector).max() < 0.0, name
+        mismatched = inverse_root @ (A + B @ K[names[1 - index]]) @ root
+        beta = np.linalg.eigvalsh(mismatched + np.swapaxes(mismatched, 1, 2)).max()
+        assert 1.0 / beta >= WINDOW_S * (1 - 1e-9), name  # tau_max of plant `name`, other gains
 
 
 def test_three_state_gain_set_round_trips_through_the_gains_file(
