@@ -1,13 +1,18 @@
-"""Fixtures of the control-core tests: seeded random stabilisable plants."""
+"""Fixtures of the control-core tests: seeded random stabilisable plants, shipped designs."""
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Callable
+from typing import TYPE_CHECKING
 
 import numpy as np
 import pytest
 
 from fairsep_common.plant import SwitchedPlant, plant_from_mapping
+
+if TYPE_CHECKING:
+    from fairsep_control.core.envelope_synthesis import EnvelopeDesign
 
 RandomPlant = Callable[..., SwitchedPlant]
 
@@ -36,3 +41,24 @@ def make_random_plant(
 def random_plant() -> RandomPlant:
     """Factory fixture: random_plant(seed, n_states, n_inputs, n_modes=2, uncertain=False)."""
     return make_random_plant
+
+
+@pytest.fixture(scope="session")
+def envelope_design() -> Callable[[str], EnvelopeDesign]:
+    """envelope_design(name): a shipped envelope-robust design, synthesised once per session
+    (each takes seconds: hundreds of vertex LMIs and the margins at every vertex)."""
+
+    # Lazy: cvxpy only for the tests that synthesise.
+    from fairsep_control.core.envelope_synthesis import synthesize_envelope  # noqa: PLC0415
+    from fairsep_control.core.requests import (  # noqa: PLC0415
+        EnvelopeDesignRequest,
+        load_named_request,
+    )
+
+    @functools.cache
+    def synthesise(name: str) -> EnvelopeDesign:
+        request = load_named_request(name)
+        assert isinstance(request, EnvelopeDesignRequest)
+        return synthesize_envelope(request)
+
+    return synthesise

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import json
 import math
+from collections.abc import Callable
 from importlib import resources
 from pathlib import Path
 
@@ -26,13 +27,11 @@ from fairsep_control.core.envelope_certificate import (
     decay_margins,
     sector_margins,
 )
-from fairsep_control.core.envelope_synthesis import EnvelopeDesign, synthesize_envelope
+from fairsep_control.core.envelope_synthesis import EnvelopeDesign
 from fairsep_control.core.errors import SynthesisError
 from fairsep_control.core.loop_margins import loop_margins, sampled_loop
 from fairsep_control.core.requests import (
-    EnvelopeDesignRequest,
     load_design_request,
-    load_named_request,
 )
 from fairsep_control.core.synthesis import default_design_request, synthesize_request
 from fairsep_control.synthesize_cli import main
@@ -41,10 +40,8 @@ WINDOW_S = 0.15
 
 
 @pytest.fixture(scope="module")
-def robust() -> EnvelopeDesign:
-    request = load_named_request("envelope-robust")
-    assert isinstance(request, EnvelopeDesignRequest)
-    return synthesize_envelope(request)
+def robust(envelope_design: Callable[[str], EnvelopeDesign]) -> EnvelopeDesign:
+    return envelope_design("envelope-robust")
 
 
 def test_shipped_envelope_holds_vertices_and_interior_points() -> None:

@@ -2,11 +2,12 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from importlib import resources
 
 import pytest
 
-from fairsep_control.core.envelope_synthesis import synthesize_envelope
+from fairsep_control.core.envelope_synthesis import EnvelopeDesign
 from fairsep_control.core.requests import EnvelopeDesignRequest, load_named_request
 from fairsep_control.core.synthesis import synthesize_request
 
@@ -22,10 +23,12 @@ def test_designs_are_shipped() -> None:
 
 
 @pytest.mark.parametrize("name", DESIGNS)
-def test_shipped_design_is_certified(name: str) -> None:
+def test_shipped_design_is_certified(
+    name: str, envelope_design: Callable[[str], EnvelopeDesign]
+) -> None:
     request = load_named_request(name)
     if isinstance(request, EnvelopeDesignRequest):
-        design = synthesize_envelope(request).design
+        design = envelope_design(name).design
     else:
         design = synthesize_request(request)
     assert design.status == "certified", design.message
