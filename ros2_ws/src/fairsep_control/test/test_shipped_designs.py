@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import dataclasses
+from collections.abc import Callable
 from importlib import resources
 from pathlib import Path
 
@@ -10,7 +11,7 @@ import pytest
 import yaml
 
 from fairsep_control.core.design_source import CACHE_ENV, synthesise_named_design
-from fairsep_control.core.envelope_synthesis import synthesize_envelope
+from fairsep_control.core.envelope_synthesis import EnvelopeDesign
 from fairsep_control.core.errors import SynthesisError
 from fairsep_control.core.requests import (
     SAME_AS_KEY,
@@ -62,10 +63,12 @@ def test_a_certified_synthesis_is_cached_and_a_damaged_cache_is_resynthesised(
 
 
 @pytest.mark.parametrize("name", DESIGNS)
-def test_shipped_design_is_certified(name: str) -> None:
+def test_shipped_design_is_certified(
+    name: str, envelope_design: Callable[[str], EnvelopeDesign]
+) -> None:
     request = load_named_request(name)
     if isinstance(request, EnvelopeDesignRequest):
-        design = synthesize_envelope(request).design
+        design = envelope_design(name).design
     else:
         design = synthesize_request(request)
     assert design.status == "certified", design.message
