@@ -5,28 +5,30 @@ rate of about 14 deg/s which the switching controller suppresses quickly. It giv
 the CFD increments. We keep the shapes of ``data/separation/<sequence>.yaml`` and their relative
 sizes (our assumption) and find one common scale factor s such that the closed-loop peak
 |omega_z| after t0 in the default scenario (nonlinear model, trim at Mach 5.6 / 21 km) equals the
-target, flying the project's certified default design (fairsep_control ``default`` design request
--> ``synthesis.synthesize_request``) under the controller node's own law: a
-``fairsep_common.supervisor.SwitchingSupervisor`` built as the node builds it (per-configuration
-trim, saturation at the node's default limit) switching gains at the node's default trigger
-phase (``fairsep_common.phases.DEFAULT_TRIGGER_PHASE``: BOLT_FIRED, t0) and flying the trim of the
-configuration the airframe is in, i.e. as ``make run`` flies it
-(``fairsep_sim.core.simulation.simulate_closed_loop``).
+target. The loads are a property of the vehicle, so they are calibrated once against one named
+paper-theorem design (``--design``, default ``paper-3.2-disk``, the closest to the paper's own
+controller; the flight stack's default design is not the anchor), about the fixed operating
+point per configuration (``--operating-point fixed``, the paper's; ``schedule`` flies the
+scenario's trim schedule), under the controller node's own law: a
+``fairsep_common.supervisor.SwitchingSupervisor`` built as the node builds it (saturation at the
+node's default limit) switching gains at the node's default trigger phase
+(``fairsep_common.phases.DEFAULT_TRIGGER_PHASE``: BOLT_FIRED, t0) and flying the operating point
+of the configuration the airframe is in (``fairsep_sim.core.simulation.simulate_closed_loop``).
 
 Usage (from the repository root)::
 
     source tools/env.sh && .venv/bin/python tools/calibrate_disturbance.py [--write]
 
 ``--write`` rewrites the ``peak:`` / ``peak_nm:`` values of the separation file in the source
-tree and stamps the calibration comment with this script's name and the date. ``--gains lqr``
-uses a plain LQR on paper-3.2 for development only (the result is then never written).
+tree and its calibration comment (this script, the anchor design, the scale, the peak).
+``--gains lqr`` uses a plain LQR on paper-3.2 for development only (the result is then never
+written).
 """
 
 from __future__ import annotations
 
 import argparse
 import dataclasses
-import datetime
 import math
 import re
 import sys
@@ -41,6 +43,8 @@ from fairsep_common.cli_args import positive
 from fairsep_common.design import Design
 from fairsep_common.phases import DEFAULT_TRIGGER_PHASE
 from fairsep_common.plant import load_plant
+from fairsep_common.trim_schedule import OperatingPoints
+from fairsep_control.core.requests import PAPER_DISK_DESIGN
 from fairsep_sim.core.scenario import Scenario, load_scenario
 from fairsep_sim.core.separation import DisturbanceProfile
 from fairsep_sim.core.simulation import RunResult, Simulation, simulate_closed_loop
@@ -52,8 +56,8 @@ REPO = Path(__file__).resolve().parents[1]
 SEPARATION_DIR = REPO / "ros2_ws/src/fairsep_sim/fairsep_sim/data/separation"
 
 
-def project_design(design_name: str) -> tuple[Design, str]:
-    """The named certified design of fairsep_control, and a description."""
+def anchor_design(design_name: str) -> tuple[Design, str]:
+    """The named certified paper-theorem design of fairsep_control, and a description."""
     from fairsep_control.core.synthesis import (  # noqa: PLC0415
         load_design_request,
         synthesize_request,
@@ -85,7 +89,14 @@ def lqr_gains() -> tuple[list[FloatArray], str]:
     return gains, "DEVELOPMENT LQR on paper-3.2 (not the project's design)"
 
 
-def fly(scenario: Scenario, law: Law, scale: float, window_s: float) -> tuple[float, RunResult]:
+def operating_points(scenario: Scenario, mode: str) -> OperatingPoints:
+    """The points the calibration flies: fixed per configuration, or the trim schedule."""
+    return Simulation(scenario, duration_s=0.001).controller_trim(fixed=mode == "fixed")
+
+
+def fly(
+    scenario: Scenario, law: Law, scale: float, window_s: float, points: OperatingPoints
+) -> tuple[float, RunResult]:
     """Closed-loop run up to t0 + window with all magnitudes scaled; peak |omega_z| after t0."""
     assert scenario.disturbance is not None
     scaled = dataclasses.replace(scenario, disturbance=scenario.disturbance.scaled(scale))
@@ -93,6 +104,7 @@ def fly(scenario: Scenario, law: Law, scale: float, window_s: float) -> tuple[fl
         scaled,
         law,
         switch_phase=CONTROLLER_TRIGGER,
+        operating_points=points,
         duration_s=scenario.separation_time_s + window_s,
     )
     after = result.t_s >= scenario.separation_time_s
@@ -100,19 +112,19 @@ def fly(scenario: Scenario, law: Law, scale: float, window_s: float) -> tuple[fl
 
 
 def find_scale(
-    scenario: Scenario, law: Law, target_rad_s: float, window_s: float
+    scenario: Scenario, law: Law, target_rad_s: float, window_s: float, points: OperatingPoints
 ) -> tuple[float, int]:
     """Secant iteration on s for peak(s) = target (peak is close to linear in s)."""
     s0, p0 = 0.0, 0.0
     s1 = 1.0
-    p1, _ = fly(scenario, law, s1, window_s)
+    p1, _ = fly(scenario, law, s1, window_s, points)
     evaluations = 1
     for _ in range(12):
         if abs(p1 - target_rad_s) <= 1e-4 * target_rad_s:
             break
         s2 = s1 + (target_rad_s - p1) * (s1 - s0) / (p1 - p0)
         s0, p0, s1 = s1, p1, s2
-        p1, _ = fly(scenario, law, s1, window_s)
+        p1, _ = fly(scenario, law, s1, window_s, points)
         evaluations += 1
         print(f"  scale {s1:.6g}: peak {math.degrees(p1):.4f} deg/s")
     return s1, evaluations
@@ -162,7 +174,17 @@ def main() -> int:
         "--window-s", type=positive(600.0), default=3.0, help="seconds flown after t0"
     )
     parser.add_argument("--gains", choices=("design", "lqr"), default="design")
-    parser.add_argument("--design", default="default", help="fairsep_control design request")
+    parser.add_argument(
+        "--design",
+        default=PAPER_DISK_DESIGN,
+        help="the anchor: a named paper-theorem design of fairsep_control",
+    )
+    parser.add_argument(
+        "--operating-point",
+        choices=("fixed", "schedule"),
+        default="fixed",
+        help="fly the fixed point per configuration (the paper's) or the trim schedule",
+    )
     parser.add_argument("--sequence", default="paper-2.1", help="separation file to write")
     parser.add_argument("--write", action="store_true")
     args = parser.parse_args()
@@ -173,14 +195,21 @@ def main() -> int:
         return 1
     law: Law
     if args.gains == "design":
-        law, gains_text = project_design(args.design)
+        law, gains_text = anchor_design(args.design)
         gains = [law.gain(j) for j in range(1, len(law.mode_names) + 1)]
     else:
         gains, gains_text = lqr_gains()
         law = gains
     target = math.radians(args.target_deg_s)
+    points = operating_points(scenario, args.operating_point)
     print(f"scenario {scenario.name} ({scenario.source}), t0 = {scenario.separation_time_s} s")
-    print(f"gains: {gains_text}")
+    print(f"anchor: {gains_text}")
+    point_text = (
+        "the fixed operating point per configuration"
+        if args.operating_point == "fixed"
+        else "the scenario's trim schedule"
+    )
+    print(f"operating points: {point_text}")
     for j, k in enumerate(gains, start=1):
         print(f"  K_{j} = {np.array2string(k, precision=5)}")
     base = scenario.disturbance
@@ -189,14 +218,16 @@ def main() -> int:
         f"dC_Y {base.c_y.peak:g}, dC_mz {base.c_mz.peak:g}, bolt {base.bolt_torque_peak_nm:g} N m"
     )
     started = time.perf_counter()
-    scale, evaluations = find_scale(scenario, law, target, args.window_s)
+    scale, evaluations = find_scale(scenario, law, target, args.window_s, points)
     calibrated = base.scaled(scale)
     print(f"scale factor on the file's magnitudes: {scale:.6g} ({evaluations} runs)")
 
     # Verify on the full run (the scenario's own duration) with the calibrated magnitudes.
     final = dataclasses.replace(scenario, disturbance=calibrated)
     t_run = time.perf_counter()
-    result = simulate_closed_loop(final, law, switch_phase=CONTROLLER_TRIGGER)
+    result = simulate_closed_loop(
+        final, law, switch_phase=CONTROLLER_TRIGGER, operating_points=points
+    )
     run_s = time.perf_counter() - t_run
     t0 = scenario.separation_time_s
     after = result.t_s >= t0
@@ -228,7 +259,7 @@ def main() -> int:
         f"delta_e in [{delta_after.min():.3f}, {delta_after.max():.3f}] deg; "
         f"|omega_z| < 0.5 deg/s from t0 + {settle_time_s(result, t0, math.radians(0.5)):.3f} s"
     )
-    quiet_peak, _ = fly(scenario, law, 0.0, args.window_s)
+    quiet_peak, _ = fly(scenario, law, 0.0, args.window_s, points)
     print(
         "configuration change alone (all magnitudes 0): pitch-rate peak "
         f"{math.degrees(quiet_peak):.3f} deg/s"
@@ -248,13 +279,14 @@ def main() -> int:
         if args.gains != "design":
             print("calibrate_disturbance: refusing to write a development (LQR) calibration")
             return 1
-        today = datetime.date.today().isoformat()
         note = (
-            f"calibrated by tools/calibrate_disturbance.py on {today}: one common\n"
-            f"  # scale ({scale:.6g} on the values before) so that {scenario.name} under the\n"
-            f"  # {gains_text}\n"
-            f"  # peaks at {math.degrees(peak):+.2f} deg/s pitch rate (target {args.target_deg_s:g}"
-            " deg/s, paper section 4)."
+            "calibrated by tools/calibrate_disturbance.py: one common scale\n"
+            f"  # ({scale:.6g} on the values before) so that {scenario.name}, flown by the\n"
+            f"  # anchor {gains_text}\n"
+            f"  # about {point_text} under the controller node's law (gains\n"
+            "  # switched at t0, the operating point of the airframe's configuration), peaks at\n"
+            f"  # {math.degrees(peak):+.2f} deg/s pitch rate (target {args.target_deg_s:g} deg/s,"
+            " paper section 4)."
         )
         path = SEPARATION_DIR / f"{args.sequence}.yaml"
         write_magnitudes(path, calibrated, note)
