@@ -339,12 +339,10 @@ def test_the_undispersed_batch_run_is_the_closed_loop_the_node_flies() -> None:
     expected = _metrics_of(result, scenario.separation_time_s, points)
     for name, value in expected.items():
         np.testing.assert_array_equal(batch.metrics[name], [value, value], err_msg=name)
-    # The scenario flies its trim schedule (docs/trim-schedule.md): peak 5.602 deg/s. The loads
-    # were calibrated (data/separation/paper-2.1.yaml) to 14.00 deg/s about the paper's fixed
-    # operating point by a law that moved the trim with the gains at t0, 0.12 s before the
-    # airframe's configuration changed; flown about the airframe's point (the law now), the
-    # same loads peak at 5.958 deg/s: the rest was that early trim switch's kick.
-    assert math.degrees(batch.metrics["peak_omega_z_rad_s"][0]) == pytest.approx(5.602, abs=5e-3)
+    # The scenario flies its trim schedule (docs/trim-schedule.md): peak 13.576 deg/s under these
+    # gains (paper-3.2-disk). The loads (data/separation/paper-2.1.yaml) are calibrated to
+    # 14.000 deg/s with the same gains about the fixed operating point per configuration.
+    assert math.degrees(batch.metrics["peak_omega_z_rad_s"][0]) == pytest.approx(13.576, abs=5e-3)
     simulation = Simulation(scenario, duration_s=duration_s)
     fixed = simulate_closed_loop(
         scenario,
@@ -354,7 +352,7 @@ def test_the_undispersed_batch_run_is_the_closed_loop_the_node_flies() -> None:
     )
     after = fixed.t_s >= scenario.separation_time_s
     peak_fixed = math.degrees(float(np.max(np.abs(fixed.omega_z_rad_s[after]))))
-    assert peak_fixed == pytest.approx(5.958, abs=5e-3)
+    assert peak_fixed == pytest.approx(14.000, abs=5e-3)
 
 
 def test_the_alpha_metrics_are_about_the_airframes_configuration(tmp_path: Path) -> None:

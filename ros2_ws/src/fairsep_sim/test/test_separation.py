@@ -91,27 +91,30 @@ def test_linear_scenario_switches_at_t0() -> None:
     assert math.isclose(result.t_s[switch], 20.0, abs_tol=1e-9)
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="the loads were calibrated to 14 deg/s under a law that moved the trim with the gains"
-    " at t0; the law now flies the airframe's configuration's point and the same loads peak at"
-    " about 5.6 deg/s: rerun tools/calibrate_disturbance.py --write if the 14 deg/s flight-test"
-    " peak is to be the vehicle's response (then remove this mark)",
-)
-def test_calibrated_magnitudes_give_about_14_deg_s_with_the_default_design() -> None:
+def test_calibrated_magnitudes_give_14_deg_s_with_the_paper_disk_design() -> None:
     # The magnitudes in data/separation/paper-2.1.yaml are calibrated by
-    # tools/calibrate_disturbance.py against the default design; this fails when they go stale.
+    # tools/calibrate_disturbance.py against the paper-theorem design paper-3.2-disk about the
+    # fixed operating point per configuration, under the controller node's law; this fails when
+    # they go stale (the loads before that calibration peak at 5.958 deg/s here).
+    requests = pytest.importorskip("fairsep_control.core.requests")
     synthesis = pytest.importorskip("fairsep_control.core.synthesis")
+    assert requests.PAPER_DISK_DESIGN == "paper-3.2-disk"
     design = synthesis.synthesize_request(synthesis.paper_disk_design_request())
     assert design.status == "certified"
     scenario = load_scenario("separation-nonlinear")
-    # The controller node's supervisor: trim, saturation, trigger phase DEFAULT_TRIGGER_PHASE.
-    result = simulate_closed_loop(scenario, design, DEFAULT_TRIGGER_PHASE, duration_s=21.0)
+    duration_s = scenario.separation_time_s + 1.0
+    fixed = Simulation(scenario, duration_s=duration_s).controller_trim(fixed=True)
+    # The controller node's supervisor: saturation, trigger phase DEFAULT_TRIGGER_PHASE.
+    result = simulate_closed_loop(
+        scenario, design, DEFAULT_TRIGGER_PHASE, duration_s=duration_s, operating_points=fixed
+    )
     after = result.t_s >= scenario.separation_time_s
     peak_deg_s = math.degrees(float(np.max(np.abs(result.omega_z_rad_s[after]))))
-    assert 12.6 <= peak_deg_s <= 15.4, "rerun tools/calibrate_disturbance.py --write"
+    assert peak_deg_s == pytest.approx(14.0, abs=0.02), "rerun tools/calibrate_disturbance.py"
     source = (
         Path(__file__).parents[4]
         / "ros2_ws/src/fairsep_sim/fairsep_sim/data/separation/paper-2.1.yaml"
     ).read_text()
-    assert "calibrated by tools/calibrate_disturbance.py on " in source
+    assert "calibrated by tools/calibrate_disturbance.py" in source
+    assert "anchor design 'paper-3.2-disk'" in source
+    assert "about the fixed operating point per configuration" in source

@@ -18,24 +18,24 @@ disturbance:
   # Knots at the CFD's stage boundaries: twelve 20 ms stages, 0 to 0.24 s after t0.
   knot_offsets_s: [0.0, 0.02, 0.04, 0.06, 0.08, 0.10, 0.12, 0.14, 0.16, 0.18, 0.20, 0.22, 0.24]
   # Each increment = peak * shape(t), linear between knots, zero outside; shape max |.| = 1.
-  # Peaks: calibrated by tools/calibrate_disturbance.py on 2026-12-14: one common
-  # scale (0.501092 on the values before) so that separation-nonlinear under the
-  # design 'default' (theorem 4-corrected, C(d=0.5, r=2.0), plant paper-3.2, id 8103f5780b45, certified)
-  # peaks at -14.00 deg/s pitch rate (target 14 deg/s, paper section 4), flown about the fixed
-  # operating point. The same gains have id 683f14038d71 in the current id scheme; flown about
-  # the trim schedule the same loads peak at 14.254 deg/s (not re-calibrated).
+  # Peaks: calibrated by tools/calibrate_disturbance.py: one common scale
+  # (1.93079 on the values before) so that separation-nonlinear, flown by the
+  # anchor design 'paper-3.2-disk' (theorem 4-corrected, C(d=0.5, r=2.0), plant paper-3.2, id 683f14038d71, certified)
+  # about the fixed operating point per configuration under the controller node's law (gains
+  # switched at t0, the operating point of the airframe's configuration), peaks at
+  # -14.00 deg/s pitch rate (target 14 deg/s, paper section 4).
   delta_c_l:
     shape: [0.0, 0.10, 0.85, 1.0, 0.35, 0.15, 0.08, 0.05, 0.03, 0.02, 0.01, 0.0, 0.0]
-    peak: 0.157388
+    peak: 0.303883
   delta_c_d:
     shape: [0.0, 0.15, 0.80, 1.0, 0.40, 0.20, 0.10, 0.06, 0.04, 0.02, 0.01, 0.0, 0.0]
-    peak: 0.0944333
+    peak: 0.182331
   delta_c_y:
     shape: [0.0, 0.05, 0.70, 1.0, 0.30, 0.10, 0.05, 0.03, 0.02, 0.01, 0.0, 0.0, 0.0]
-    peak: 0.0629552
+    peak: 0.121553
   delta_c_mz:
     shape: [0.0, 0.45, 0.30, -0.40, -1.0, -0.95, -0.80, -0.60, -0.40, -0.25, -0.12, -0.04, 0.0]
-    peak: 0.0629552
+    peak: 0.121553
   bolt_torque:                     # explosive-bolt pitching torque, half-sine pulse from t0
-    peak_nm: 15738.8
+    peak_nm: 30388.3
     pulse_duration_s: 0.005
