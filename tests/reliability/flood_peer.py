@@ -3,6 +3,8 @@
 ``flood_peer.py TOPIC SECONDS``: a node named ``intruder`` publishes VehicleState (on
 ``/fairsep/state``) or ElevatorCommand (any other topic) with the loop topics' QoS, for SECONDS
 after its first subscriber matched; prints ``READY`` when it starts and ``SENT <n>`` at the end.
+It joins only once the flight is under way, after the simulator's state of step 100 (a flood
+during a run: a simulator that finds another state publisher at start-up refuses to fly).
 """
 
 from __future__ import annotations
@@ -14,7 +16,7 @@ import rclpy
 from rclpy.node import Node
 from rclpy.serialization import serialize_message
 
-from fairsep_common.ros.topics import STATE_TOPIC, stream_publisher_qos
+from fairsep_common.ros.topics import STATE_TOPIC, loop_reader_qos, stream_publisher_qos
 from fairsep_msgs.msg import ElevatorCommand, VehicleState
 
 
@@ -23,6 +25,13 @@ def main() -> None:
     rclpy.init()
     node = Node("intruder")
     message_type = VehicleState if topic == STATE_TOPIC else ElevatorCommand
+    flying: list[int] = []
+    watch = node.create_subscription(
+        VehicleState, STATE_TOPIC, lambda state: flying.append(state.step), loop_reader_qos()
+    )
+    while not flying or max(flying) < 100:  # the genuine flight first
+        rclpy.spin_once(node, timeout_sec=0.05)
+    node.destroy_subscription(watch)
     publisher = node.create_publisher(message_type, topic, stream_publisher_qos())
     data = serialize_message(message_type(step=10**9))
     while publisher.get_subscription_count() == 0:
