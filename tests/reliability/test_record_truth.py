@@ -32,7 +32,8 @@ from rclpy.parameter import Parameter
 from rclpy.serialization import deserialize_message
 from rosgraph_msgs.msg import Clock
 
-from fairsep_common.bag.reader import read_flight
+from fairsep_common.bag.metadata import read_metadata
+from fairsep_common.bag.reader import read_flight, recorder_foreign
 from fairsep_common.exit_codes import EXIT_FAILED, EXIT_INVALID_INPUT, EXIT_OK
 from fairsep_common.ros.stamps import time_msg
 from fairsep_common.ros.topics import (
@@ -218,7 +219,9 @@ def test_forged_run_and_controller_status_do_not_change_the_summary(
     assert summary["rejected_states"] == 0
     foreign = summary["foreign_sources"]
     assert foreign[SIMULATOR_STATUS_TOPIC]["messages"] >= 1, foreign
-    assert foreign[CONTROLLER_STATUS_TOPIC]["messages"] >= 1, foreign
+    # The forged statuses never reach the bag's loop topic: the recorder counted them apart.
+    counted = recorder_foreign(read_metadata(run / "bag")["custom_data"]) or {}
+    assert sum(counted.get(CONTROLLER_STATUS_TOPIC, {}).values()) >= 1, counted
     assert f"FOREIGN: {SIMULATOR_STATUS_TOPIC}" in (run / "summary.txt").read_text()
 
 

@@ -22,25 +22,27 @@ from fairsep_bringup.node_processes import Child
 from fairsep_bringup.run_sources import RunSources
 from fairsep_common.ros.provenance import message_source, publisher_owners
 from fairsep_common.ros.topics import (
-    CONTROLLER_STATUS_TOPIC,
     RECORDER_STATUS_TOPIC,
     SIMULATOR_STATUS_TOPIC,
-    run_status_qos,
-    stream_qos,
+    latched_qos,
 )
-from fairsep_msgs.msg import ControllerStatus
 
-__all__ = ["RunMonitor", "follow_simulator", "progress_bar"]
+__all__ = ["MONITOR_QOS", "RunMonitor", "follow_simulator", "progress_bar"]
+
+#: The monitor's readers of the latched run status topics: the writers' QoS with a deeper
+#: history, so that a forged status arriving just after the genuine one cannot evict it from
+#: the history all of a topic's publishers share before it is taken (a writer keeps only its
+#: newest: a late joiner still gets one message per publisher).
+MONITOR_QOS = latched_qos(100)
 
 
 class RunMonitor:
     """Follows the run over ROS: the recorder's and the simulator's latched status topics.
 
     A node of its own (own Context, spun in a daemon thread) subscribes to
-    ``RECORDER_STATUS_TOPIC`` (which topics the recorder has matched),
-    ``SIMULATOR_STATUS_TOPIC`` (step, sim time, real-time factor, done) and
-    ``CONTROLLER_STATUS_TOPIC`` (the controller's counters, for the summary). A message is
-    taken only from a process :meth:`trust` was told about (:attr:`sources` counts the rest).
+    ``RECORDER_STATUS_TOPIC`` (which topics the recorder has matched) and
+    ``SIMULATOR_STATUS_TOPIC`` (step, sim time, real-time factor, done). A message is taken
+    only from a process :meth:`trust` was told about (:attr:`sources` counts the rest).
     """
 
     def __init__(self) -> None:
@@ -50,19 +52,18 @@ class RunMonitor:
         self._changed = threading.Condition()
         self.matched: set[str] = set()
         self.simulator: dict[str, str] = {}
-        #: The controller's newest status from the run's own controller (None: none yet).
-        self.controller_status: ControllerStatus | None = None
         self.sources = RunSources(lambda topic, gid: publisher_owners(self._node, topic).get(gid))
         self._last_message_s = time.monotonic()
         self._node.create_subscription(
-            DiagnosticArray, RECORDER_STATUS_TOPIC, self._on_recorder, run_status_qos()
+            DiagnosticArray, RECORDER_STATUS_TOPIC, self._on_recorder, MONITOR_QOS
         )
         self._node.create_subscription(
-            DiagnosticArray, SIMULATOR_STATUS_TOPIC, self._on_simulator, run_status_qos()
+            DiagnosticArray, SIMULATOR_STATUS_TOPIC, self._on_simulator, MONITOR_QOS
         )
-        self._node.create_subscription(
-            ControllerStatus, CONTROLLER_STATUS_TOPIC, self._on_controller, stream_qos()
-        )
+        # The controller's per-step status is not followed here: a reliable reader in this
+        # process would cost the loop a delivery per step and hold the composed flight's final
+        # delivery wait; the summary takes the controller's counters from the bag, where the
+        # recorder keeps only the run's own controller's statuses (docs/recording.md).
         self._executor = SingleThreadedExecutor(context=self._context)
         self._executor.add_node(self._node)
         self._thread = threading.Thread(target=self._spin, name="scenario-monitor", daemon=True)
@@ -89,11 +90,6 @@ class RunMonitor:
         with self._changed:
             self._last_message_s = time.monotonic()
             return self.sources.accept(topic, gid)
-
-    def _on_controller(self, message: ControllerStatus, info: Any) -> None:
-        if self._believed(CONTROLLER_STATUS_TOPIC, info):
-            with self._changed:
-                self.controller_status = message
 
     def _on_recorder(self, message: DiagnosticArray, info: Any) -> None:
         if not self._believed(RECORDER_STATUS_TOPIC, info):

@@ -29,8 +29,6 @@ class FlightOutcome:
         sim_code: the simulator's (or flight's) exit code; None if it was not waited for.
         real_time_factor: the simulator's final one (NaN without its ``done`` status).
         final_status: the simulator's last run status values.
-        controller_status: the run's own controller's newest ControllerStatus (None: none
-            heard); its counters replace the bag's, which holds any publisher's statuses.
         foreign_sources: messages the runner refused from processes outside the run, per
             topic (``RunSources.report``).
     """
@@ -40,7 +38,6 @@ class FlightOutcome:
     sim_code: int | None = None
     real_time_factor: float = math.nan
     final_status: dict[str, str] = field(default_factory=dict)
-    controller_status: Any = None
     foreign_sources: dict[str, dict[str, object]] = field(default_factory=dict)
 
 
@@ -105,10 +102,8 @@ def summarise_run(
         print(f"scenario: {error}", file=sys.stderr)
         return code or EXIT_FAILED
     interrupted = outcome.interrupted
-    status = outcome.controller_status
-    if status is not None:  # the run's own controller's counters, not the bag's last status
-        for key in ("late_steps", "missed_steps", "rejected_states"):
-            summary[key] = int(getattr(status, key))
+    # The controller's counters are its last status in the bag: the recorder keeps only the
+    # run's own controller's statuses there (foreign ones are counted apart).
     summary["foreign_sources"] = outcome.foreign_sources
     summary["scenario"] = scenario_name
     summary["real_time_factor"] = outcome.real_time_factor if not interrupted else math.nan

@@ -212,7 +212,6 @@ def fly(args: argparse.Namespace, plan: RunPlan) -> FlightOutcome:
     finally:
         stop_nodes(children, outcome, plan.log_dir)
         monitor.close()
-    outcome.controller_status = monitor.controller_status
     outcome.foreign_sources = monitor.sources.report()
     return outcome
 
