@@ -265,8 +265,9 @@ def test_a_flood_of_forged_states_costs_the_lockstep_loop_no_step(
         )
 
     try:
-        code, stdout, stderr = interrupt_when_flying(
-            scenario_argv(tmp_path, gains_file, 2.0), flood
+        code, stdout, stderr = interrupt_when_flying(  # 4 s: the flooder needs about a second
+            scenario_argv(tmp_path, gains_file, 4.0),
+            flood,  # to start, a 2 s run can be over
         )
     finally:
         for flooder in flooders:
