@@ -99,6 +99,20 @@ def recorder_totals(run: Path) -> dict[str, int]:
     )
 
 
+TOPIC_LINE = re.compile(
+    r"\]: (/[\w/]+): received=(\d+) written=(\d+) lost=(\d+) missed=(\d+) unseen=(\d+)"
+)
+
+
+def recorder_topic_counts(run: Path) -> dict[str, dict[str, int]]:
+    """The recorder's closing per-topic line of each topic: received, written, lost, ..."""
+    names = ("received", "written", "lost", "missed", "unseen")
+    return {
+        topic: dict(zip(names, map(int, values), strict=True))
+        for topic, *values in TOPIC_LINE.findall((run / "logs" / "recorder.log").read_text())
+    }
+
+
 def loop_of(run: Path) -> dict[str, Any]:
     summary = yaml.safe_load((run / "summary.json").read_text())
     assert summary["completed"] is True
@@ -156,8 +170,11 @@ def test_without_flow_control_the_batches_ride_out_the_same_stall(
     log = read_flight(run / "bag")
     assert log.state_step.tolist() == list(range(STEPS + 1))
     assert log.command_step.tolist() == list(range(STEPS + 1))
-    totals = recorder_totals(run)
-    assert totals["lost"] == totals["missed"] == totals["unseen"] == 0, totals
+    # The per-step streams come in batches: none of their samples is lost. (/diagnostics, a
+    # best-effort 1 Hz topic read per message, may lose one in the stall without flow control.)
+    for topic, counts in recorder_topic_counts(run).items():
+        if topic != "/diagnostics":
+            assert counts["lost"] == counts["missed"] == counts["unseen"] == 0, (topic, counts)
 
 
 def test_a_recorder_that_leaves_mid_run_releases_the_loop_at_once(

@@ -21,12 +21,13 @@ def run(argv: list[str]) -> subprocess.CompletedProcess[str]:
 
 
 @pytest.fixture(scope="module")
-def recorded_run(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    """A real 1 s flight of the linear uncertain scenario (default design), separation at 0.5 s."""
+def recorded_run(tmp_path_factory: pytest.TempPathFactory, gains_file: Path) -> Path:
+    """A real 1 s flight of the linear uncertain scenario (the session's paper-3.2-disk gains
+    file), separation at 0.5 s."""
     runs = tmp_path_factory.mktemp("runs")
     result = run(
         [str(SCENARIO), "--scenario", "paper-3.2-linear-uncertain", "--duration-s", "1.0",
-         "--separation-time-s", "0.5", "--runs-dir", str(runs)]
+         "--separation-time-s", "0.5", "--runs-dir", str(runs), "--gains", str(gains_file)]
     )  # fmt: skip
     assert result.returncode == 0, result.stdout[-3000:] + result.stderr[-3000:]
     (line,) = [line for line in result.stdout.splitlines() if line.startswith("run: ")]
@@ -42,8 +43,10 @@ def replay_diff(run_dir: Path, out: Path, *extra: str) -> dict[str, Any]:
     return diff
 
 
-def test_same_gains_give_identical_commands(recorded_run: Path, tmp_path: Path) -> None:
-    diff = replay_diff(recorded_run, tmp_path / "same", "--controller", "default")
+def test_same_gains_give_identical_commands(
+    recorded_run: Path, tmp_path: Path, gains_file: Path
+) -> None:
+    diff = replay_diff(recorded_run, tmp_path / "same", "--controller", str(gains_file))
     assert diff["states_replayed"] > 900  # of 1001 steps (the recorder may miss the last few)
     assert diff["steps_recorded"] == diff["states_replayed"]
     assert diff["steps_compared"] == diff["states_replayed"]
