@@ -2,8 +2,9 @@
 
 ``flood_peer.py TOPIC SECONDS``: a node named ``intruder`` publishes VehicleState (on
 ``/fairsep/state``) or ElevatorCommand (any other topic) with the loop topics' QoS, for SECONDS
-after its first subscriber matched; prints ``READY`` when it starts and ``SENT <n>`` at the end.
-It joins only once the flight is under way, after the simulator's state of step 100 (a flood
+after its first subscriber matched; prints ``WAITING`` once up, ``READY`` when it starts and
+``SENT <n>`` at the end.
+It joins only once the flight is under way, after the simulator's state of step 10 (a flood
 during a run: a simulator that finds another state publisher at start-up refuses to fly).
 """
 
@@ -29,7 +30,8 @@ def main() -> None:
     watch = node.create_subscription(
         VehicleState, STATE_TOPIC, lambda state: flying.append(state.step), loop_reader_qos()
     )
-    while not flying or max(flying) < 100:  # the genuine flight first
+    print("WAITING", flush=True)  # up: the test starts the flight now
+    while not flying or max(flying) < 10:  # the genuine flight first
         rclpy.spin_once(node, timeout_sec=0.05)
     node.destroy_subscription(watch)
     publisher = node.create_publisher(message_type, topic, stream_publisher_qos())

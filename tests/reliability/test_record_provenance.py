@@ -108,16 +108,17 @@ def test_a_batch_from_a_node_that_owns_nothing_is_refused(ros: RosTestEnv, tmp_p
 def test_a_flood_of_forged_states_never_reaches_the_bag_and_costs_a_bounded_share(
     tmp_path: Path, gains_file: Path
 ) -> None:
-    duration_s = 3.0
+    duration_s = 6.0
     flood = subprocess.Popen(
         [sys.executable, str(HERE / "flood_peer.py"), STATE_TOPIC, "4.0"],
         stdout=subprocess.PIPE,
         text=True,
     )
     try:
+        assert flood.stdout is not None and flood.stdout.readline().strip() == "WAITING"
         argv = [
             str(SCENARIO), "--scenario", LINEAR, "--duration-s", str(duration_s),
-            "--separation-time-s", "1.5", "--runs-dir", str(tmp_path), "--gains",
+            "--separation-time-s", "3", "--runs-dir", str(tmp_path), "--gains",
             str(gains_file), "--layout", "composed", "--progress-period-s", "1",
         ]  # fmt: skip
         run = subprocess.run(
