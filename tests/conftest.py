@@ -29,6 +29,16 @@ def ros() -> Iterator[RosTestEnv]:
         yield env
 
 
+def _written_gains(tmp_path_factory: pytest.TempPathFactory, design_name: str) -> Path:
+    """The named design, synthesised (or read from the design cache) and written as a gains
+    file in a session temporary directory."""
+    design = synthesise_named_design(design_name)
+    assert design.status == "certified", design.message
+    path = tmp_path_factory.mktemp("gains") / f"{design_name}.yaml"
+    write_gains_yaml(design, path)
+    return path
+
+
 @pytest.fixture(scope="session")
 def gains_file(tmp_path_factory: pytest.TempPathFactory) -> Path:
     """The paper-theorem design ``paper-3.2-disk`` (2 states, made for the paper-3.2 plant the
@@ -36,22 +46,14 @@ def gains_file(tmp_path_factory: pytest.TempPathFactory) -> Path:
 
     Read-only for the tests that use it (a test that edits gains copies the file first).
     """
-    design = synthesise_named_design("paper-3.2-disk")
-    assert design.status == "certified", design.message
-    path = tmp_path_factory.mktemp("gains") / "paper-3.2-disk.yaml"
-    write_gains_yaml(design, path)
-    return path
+    return _written_gains(tmp_path_factory, "paper-3.2-disk")
 
 
 @pytest.fixture(scope="session")
 def default_gains_file(tmp_path_factory: pytest.TempPathFactory) -> Path:
     """The flight stack's default design (envelope-robust, 3 states with the integrator) as a
     gains file, synthesised once per session (or read from the design cache)."""
-    design = synthesise_named_design("default")
-    assert design.status == "certified", design.message
-    path = tmp_path_factory.mktemp("gains") / "default.yaml"
-    write_gains_yaml(design, path)
-    return path
+    return _written_gains(tmp_path_factory, "default")
 
 
 @pytest.fixture(scope="session")
