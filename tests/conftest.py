@@ -50,13 +50,6 @@ def gains_file(tmp_path_factory: pytest.TempPathFactory) -> Path:
 
 
 @pytest.fixture(scope="session")
-def default_gains_file(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    """The flight stack's default design (envelope-robust, 3 states with the integrator) as a
-    gains file, synthesised once per session (or read from the design cache)."""
-    return _written_gains(tmp_path_factory, "default")
-
-
-@pytest.fixture(scope="session")
 def linear_run(tmp_path_factory: pytest.TempPathFactory) -> Path:
     """A real 2 s flight of the linear uncertain scenario, separation at 0.5 s, flown once per
     session for every test that only reads it (analysis, damaged-bag and recovery tests copy
