@@ -67,7 +67,7 @@ vpy="$venv/bin/python"
 deps_hash="$(hash_of requirements.in requirements.lock)"
 if [ "$(cat "$venv/.fairsep-deps" 2>/dev/null)" != "$deps_hash" ]; then
   say "installing pinned dependencies (requirements.in + requirements.lock)"
-  rm -f "$venv/.fairsep-deps" "$venv/.fairsep-fixups" "$venv/.fairsep-build"
+  rm -f "$venv/.fairsep-deps" "$venv/.fairsep-fixups" "$venv/.fairsep-build" ros2_ws/install/.fairsep-build
   log="$venv/pip-install.log"
   if ! "$vpy" -m pip install --disable-pip-version-check -r requirements.in -c requirements.lock >"$log" 2>&1; then
     # Tell an unreachable registry apart from a real install failure: can one small pinned
@@ -97,9 +97,12 @@ fi
 
 # --- 6. colcon build -----------------------------------------------------------------------
 src_hash="$( (echo "$deps_hash"; cd ros2_ws && find src -type f -not -name '*.pyc' -not -path '*/__pycache__/*' | LC_ALL=C sort | xargs sha256sum) | sha256sum | cut -d' ' -f1)"
-if [ "$(cat "$venv/.fairsep-build" 2>/dev/null)" != "$src_hash" ] || [ ! -f ros2_ws/install/setup.bash ]; then
+# The build's stamp lives in the install tree it describes (not in the venv, which worktrees
+# of one clone may share).
+build_stamp=ros2_ws/install/.fairsep-build
+if [ "$(cat "$build_stamp" 2>/dev/null)" != "$src_hash" ] || [ ! -f ros2_ws/install/setup.bash ]; then
   say "colcon build (ros2_ws)"
-  rm -f "$venv/.fairsep-build"
+  rm -f "$build_stamp"
   (
     # shellcheck disable=SC1091
     . "$venv/bin/activate"
@@ -118,6 +121,6 @@ if [ "$(cat "$venv/.fairsep-build" 2>/dev/null)" != "$src_hash" ] || [ ! -f ros2
         die "colcon does not see $name as $kind (package.xml rejected by catkin_pkg?): $(printf '%s\n' "$kinds" | grep "^$name" || true)"
     done
   )
-  echo "$src_hash" >"$venv/.fairsep-build"
+  echo "$src_hash" >"$build_stamp"
 fi
 say "ready (venv: .venv, workspace: ros2_ws/install)"
