@@ -31,6 +31,7 @@ from fairsep_common.ros.topics import (
 )
 from fairsep_msgs.msg import VehicleState
 from fairsep_sim.simulator_node import Phase
+from fairsep_sim.simulator_parameters import DEFAULT_RECORDER_WINDOW_STEPS
 from ros_harness import (
     SCENARIO,
     RosTestEnv,
@@ -136,7 +137,8 @@ def test_a_stalled_recorder_holds_the_loop_back_and_misses_nothing(
     assert log.command_step.tolist() == list(range(STEPS + 1))
     totals = recorder_totals(run)
     assert totals["lost"] == totals["missed"] == totals["unseen"] == 0, totals
-    assert "flow control: at most 100 steps ahead" in (run / "logs" / "flight.log").read_text()
+    window = f"flow control: at most {DEFAULT_RECORDER_WINDOW_STEPS} steps ahead"
+    assert window in (run / "logs" / "flight.log").read_text()
 
 
 def test_without_flow_control_the_same_stall_loses_samples_per_message(

@@ -12,6 +12,7 @@ from fairsep_common.gains_file import load_gains_yaml
 from fairsep_common.yaml_files import read_yaml
 from fairsep_control.core.requests import load_named_request
 from fairsep_sim.core.simulation import Simulation
+from fairsep_sim.simulator_parameters import PER_MESSAGE_RECORDER_WINDOW_STEPS
 
 __all__ = [
     "controller_parameters",
@@ -155,5 +156,7 @@ def simulator_parameters(
     }
     if args.mode == "realtime" and args.realtime_priority:
         parameters["realtime_priority"] = int(args.realtime_priority)
+    if dict(args.recorder_param).get("stream_source") == "messages":
+        parameters["recorder_window_steps"] = PER_MESSAGE_RECORDER_WINDOW_STEPS
     parameters.update(args.simulator_param)
     return parameters

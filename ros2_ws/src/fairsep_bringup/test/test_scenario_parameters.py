@@ -4,12 +4,18 @@ bad ones refused."""
 from __future__ import annotations
 
 import argparse
+from types import SimpleNamespace
 
 import pytest
 
 from fairsep_bringup.node_processes import ros_args
+from fairsep_bringup.run_parameters import simulator_parameters
 from fairsep_bringup.scenario_cli import node_parameter, parser
 from fairsep_common.bounded import MAX_YAML_SEQUENCE
+from fairsep_sim.simulator_parameters import (
+    DEFAULT_RECORDER_WINDOW_STEPS,
+    PER_MESSAGE_RECORDER_WINDOW_STEPS,
+)
 
 
 def test_node_parameters_are_parsed_as_yaml() -> None:
@@ -69,3 +75,27 @@ def test_recorder_parameters_reach_its_command_line() -> None:
         "extra_topics:=['/diagnostics','/clock']",
     ]
     assert ros_args({"x_trim": [0, 0.5]}) == ["--ros-args", "-p", "x_trim:=[0.0,0.5]"]
+
+
+@pytest.mark.parametrize(
+    ("extra", "window"),
+    [
+        ([], None),  # the simulator's own default (the batch path's window)
+        (["--recorder-param", "stream_source:=messages"], PER_MESSAGE_RECORDER_WINDOW_STEPS),
+        (
+            [
+                *("--recorder-param", "stream_source:=messages"),
+                *("--simulator-param", "recorder_window_steps:=7"),
+            ],
+            7,
+        ),
+    ],
+)
+def test_a_per_message_recorder_gets_the_shorter_flow_control_window(
+    extra: list[str], window: int | None
+) -> None:
+    args = parser().parse_args(["--duration-s", "2", "--separation-time-s", "1", *extra])
+    probe = SimpleNamespace(duration_s=2.0, separation_time_s=1.0)
+    parameters = simulator_parameters(args, probe, "recorder")  # type: ignore[arg-type]
+    assert parameters.get("recorder_window_steps") == window
+    assert PER_MESSAGE_RECORDER_WINDOW_STEPS < DEFAULT_RECORDER_WINDOW_STEPS

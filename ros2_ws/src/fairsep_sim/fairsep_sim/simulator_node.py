@@ -100,6 +100,9 @@ HOUSEKEEPING_LIMIT_S = 0.1
 #: behind the loop (under load) is still receiving the last samples when the loop ends; with
 #: 1 s a loaded recorded run once lost its last 230 of 601 states from the bag.
 FINAL_DELIVERY_S = 4.0
+#: Most entries of one record batch (the simulator's: state, /clock, disturbance; about 33
+#: steps): what a recorder killed between two of its polls can lose at most, per publisher.
+BATCH_MAX_ENTRIES = 100
 
 
 class Phase(Enum):
@@ -229,8 +232,9 @@ class SimulatorNode(Node):
         #: Realtime: the next step, flown as soon as its command arrived (published at its tick).
         self._prepared: StepOutput | None = None
         #: A record batch is handed over at this many entries at the latest (two or three per
-        #: step: about a third of the flow control window), or every BATCH_PERIOD_S.
-        self._batch_entries = max(parameters.recorder_window_steps, 8)
+        #: step: at most a third of the flow control window, and at most BATCH_MAX_ENTRIES so
+        #: that a killed recorder loses little), or every BATCH_PERIOD_S.
+        self._batch_entries = max(min(parameters.recorder_window_steps, BATCH_MAX_ENTRIES), 8)
 
     # --- peers and commands -------------------------------------------------------------------
     def state_subscribers(self) -> int:

@@ -20,16 +20,23 @@ from fairsep_sim.core.simulation import Simulation
 __all__ = [
     "DEFAULT_RECORDER_WINDOW_STEPS",
     "MODES",
+    "PER_MESSAGE_RECORDER_WINDOW_STEPS",
     "SimulatorParameters",
     "declare_simulator_parameters",
 ]
 
 MODES = ("lockstep", "realtime")
-#: Flow control (lockstep): steps the loop may run ahead of the recorder's progress. Bounded by
-#: the middleware's buffers, not by time: about 3 samples per step (state, command, /clock) stay
-#: well inside the 512 descriptors of a Fast DDS shared-memory port the recorder's reader
-#: drains, which a composed loop overran (601 states lost) when nothing held it back.
-DEFAULT_RECORDER_WINDOW_STEPS = 100
+#: Flow control (lockstep): steps the loop may run ahead of the recorder's progress, for a
+#: recorder fed by record batches (the default). Bounded by the middleware's buffers, not by
+#: time: 500 steps are about 15 batches in flight. A shorter window made a composed loop wait
+#: for the recorder dozens of times per 10 s run (the batch period, the recorder's poll and its
+#: announcement take longer than 100 steps of a 4 kHz loop).
+DEFAULT_RECORDER_WINDOW_STEPS = 500
+#: The window for a recorder subscribed to every per-step topic (``stream_source:=messages``):
+#: about 3 samples per step (state, command, /clock) stay well inside the 512 descriptors of a
+#: Fast DDS shared-memory port the recorder's reader drains, which a composed loop overran (601
+#: states lost) when nothing held it back.
+PER_MESSAGE_RECORDER_WINDOW_STEPS = 100
 
 SCENARIO = descriptor("scenario name (e.g. separation-nonlinear) or scenario YAML file")
 MODE = descriptor(
