@@ -223,6 +223,22 @@ def test_unknown_parameter_is_refused_naming_the_nearest(
             )
 
 
+def test_an_empty_list_on_the_command_line_is_an_empty_list(
+    ros: RosTestEnv, tmp_path: Path
+) -> None:
+    """``-p extra_topics:=[]``: the ROS parser cannot type an empty list (NOT_SET); the recorder
+    records no extra topic instead of failing with a traceback."""
+    recorder = ros.adopt(
+        RecorderNode(
+            context=ros.context,
+            cli_args=["--ros-args", "-p", "extra_topics:=[]"],
+            parameter_overrides=[Parameter("output_dir", value=str(tmp_path / "b"))],
+        )
+    )
+    assert recorder._extra_topics == frozenset()
+    recorder.finish()
+
+
 def test_controller_executable_refuses_a_typo_with_exit_2() -> None:
     result = subprocess.run(
         [str(CONTROLLER), "--ros-args", "-p", "u_limt_rad:=0.1"],

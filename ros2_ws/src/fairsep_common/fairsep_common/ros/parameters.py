@@ -85,11 +85,14 @@ def declare(node: Node, name: str, default: Any, description: ParameterDescripto
         ParameterError: the override has the wrong type or lies outside the declared range.
     """
     try:
-        return node.declare_parameter(name, default, description).value
+        value = node.declare_parameter(name, default, description).value
     except Exception as error:  # rclpy's InvalidParameter{Type,Value}Exception
         if type(error).__name__.startswith("InvalidParameter"):
             raise ParameterError(f"parameter {name!r}: {error}") from None
         raise
+    if value is None and isinstance(default, list | tuple):
+        return []  # an override of ``[]``: the ROS parser cannot type an empty list (NOT_SET)
+    return value
 
 
 def unknown_parameter_message(unknown: Iterable[str], known: Iterable[str]) -> str:
