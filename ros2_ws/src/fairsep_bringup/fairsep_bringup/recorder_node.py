@@ -24,18 +24,20 @@ Per-message path: the subscriptions sit on a node no executor spins; the writer 
 :class:`~fairsep_common.bag.writer.BackgroundBagWriter` wakes every ``poll_period_s``, takes every
 pending message straight from each subscription (bytes + MessageInfo, one C call each) and
 writes it. One wake-up serves many messages, instead of one executor round per message. The
-MCAP file is chunked and flushed every ``flush_period_s`` (batch path: after every round that
-took something); a recorder killed with SIGKILL leaves a file that ``recover-bag`` makes
-readable again. A write error (a full disk) is logged when it happens and stops the recording;
-the bag is closed as it is and marked partial, and the process exits 4.
+MCAP file is chunked and flushed every ``flush_period_s`` (batch path: at most
+``durable_period_s`` after what a round took, and at once when a round takes nothing); a
+recorder killed with SIGKILL leaves a file that ``recover-bag`` makes readable again. A write
+error (a full disk) is logged when it happens and stops the recording; the bag is closed as it
+is and marked partial, and the process exits 4.
 
 Flow control: after every round of takes, once it is written (batch path: flushed to the file,
-so a kill cannot take back what was announced), the writer thread publishes the stamp of the
-newest state taken so far on ``/fairsep/run/recorder_progress`` (rosgraph_msgs/Clock, not recorded),
-again in rounds that took none, so that a lost announcement is replaced one poll later. A
-lockstep simulator flies at most ``recorder_window_steps`` steps ahead of that, so a recorder
-that falls behind (a stall under load) slows the loop down instead of losing best-effort
-samples. A recorder that does not record the state announces nothing (no publisher).
+so a kill cannot take back what was announced; until then the last announcement again), the
+writer thread publishes the stamp of the newest state taken so far on
+``/fairsep/run/recorder_progress`` (rosgraph_msgs/Clock, not recorded), again in rounds that
+took none, so that a lost announcement is replaced one poll later. A lockstep simulator flies at
+most ``recorder_window_steps`` steps ahead of that, so a recorder that falls behind (a stall
+under load) slows the loop down instead of losing best-effort samples. A recorder that does not
+record the state announces nothing (no publisher).
 
 Time stamps (docs/recording.md, "Format"): with ``use_sim_time``, ``log_time`` is sim time: a
 batch entry's is the sim time of its step, as its publisher gave it; a message arriving on its
@@ -146,6 +148,11 @@ TOPICS_REGEX = descriptor("record every topic whose name matches this regular ex
 EXTRA_TOPICS = descriptor("further topics to record by exact name")
 CHUNK_SIZE = descriptor("MCAP chunk size [bytes]", integer_range=(1, 2**31 - 1))
 FLUSH_PERIOD = descriptor("wall time between flushes of the bag file [s]")
+DURABLE_PERIOD = descriptor(
+    "batch path: longest wall time what the recorder took stays unflushed while samples stream"
+    " in (a round that takes nothing flushes at once); a kill loses at most that much [s]",
+    floating_range=(0.001, 10.0),
+)
 DISCOVERY_PERIOD = descriptor("wall time between polls of the ROS graph for new topics [s]")
 COMPRESSION = descriptor("MCAP chunk compression", constraints="zstd, lz4 or none")
 POLL_PERIOD = descriptor("wall time between the writer thread's takes [s]")
@@ -315,6 +322,7 @@ class RecorderNode(Node):
         )
         chunk_size_bytes = int(declare(self, "chunk_size_bytes", 1024 * 1024, CHUNK_SIZE))
         flush_period_s = float(declare(self, "flush_period_s", 1.0, FLUSH_PERIOD))
+        durable_period_s = float(declare(self, "durable_period_s", 0.1, DURABLE_PERIOD))
         discovery_period_s = float(declare(self, "discovery_period_s", 0.5, DISCOVERY_PERIOD))
         compression = str(declare(self, "compression", "zstd", COMPRESSION))
         poll_period_s = float(declare(self, "poll_period_s", 0.01, POLL_PERIOD))
@@ -434,6 +442,7 @@ class RecorderNode(Node):
             poll=self._take_all,
             autostart=False,
             flush_after_poll=self._batching,
+            durable_period_s=durable_period_s,
             on_error=self._on_write_error,
             after_cycle=self._announce_progress,
         )
@@ -936,10 +945,10 @@ class RecorderNode(Node):
         )
         self.stop_requested.set()
 
-    def _announce_progress(self) -> None:
-        """After a cycle: the newest state taken is written (batch path: flushed to the file),
-        announce it (writer thread)."""
-        if self._taken_ns is not None:
+    def _announce_progress(self, durable: bool) -> None:
+        """After a cycle: announce the newest state taken once it is written (batch path:
+        flushed to the file; ``durable``), else again the last one announced (writer thread)."""
+        if durable and self._taken_ns is not None:
             self._progress_ns = self._taken_ns
         if self._progress_ns is not None:
             self._publish_progress(self._progress_ns)

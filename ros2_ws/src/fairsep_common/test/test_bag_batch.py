@@ -159,3 +159,50 @@ def test_a_write_error_is_reported_at_once_and_leaves_a_readable_bag_marked_part
         for e in read_metadata(tmp_path / "bag")["topics_with_message_count"]
     }
     assert 0 < counts["/t"] <= 50  # what the flushed chunks hold, not what was queued
+
+
+def test_a_streaming_poll_is_flushed_once_per_durable_period_and_at_once_when_it_pauses(
+    tmp_path: Path,
+) -> None:
+    """flush_after_poll: while every round brings messages, the chunk is closed at most every
+    ``durable_period_s`` (each chunk costs memory until the file is finished); a round that
+    brings nothing closes it at once; ``after_cycle`` says durable only for what is flushed."""
+    writer = BagWriter(tmp_path / "bag")
+    channel = writer.add_topic(
+        TopicSpec(name="/t", type="std_msgs/msg/String", message_definition="")
+    )
+    rounds = {"left": 60}
+    cycles: list[tuple[int, int, bool]] = []  # (round, chunks flushed, durable)
+
+    def poll() -> int:
+        if rounds["left"] <= 0:
+            return 0
+        rounds["left"] -= 1
+        background.put((channel, rounds["left"], 0, b"\x00\x01\x00\x00" + bytes(20)))
+        return 1
+
+    def after_cycle(durable: bool) -> None:
+        cycles.append((60 - rounds["left"], writer.chunks_flushed, durable))
+
+    background = BackgroundBagWriter(
+        writer,
+        poll_period_s=0.005,
+        poll=poll,
+        autostart=False,
+        flush_after_poll=True,
+        durable_period_s=0.1,
+        after_cycle=after_cycle,
+    )
+    background.start()
+    for _ in range(400):
+        if rounds["left"] <= 0 and cycles and cycles[-1][2]:
+            break
+        background._stop.wait(0.01)
+    background.close()
+    streaming = [c for c in cycles if c[0] < 60]
+    # 60 rounds of >= 5 ms: 0.3 s or more, at most one flush per 0.1 s while streaming.
+    assert streaming and streaming[-1][1] <= 0.3 / 0.1 + 1, streaming[-1]
+    assert any(not durable for _, _, durable in streaming)  # taken, not yet flushed
+    paused = [c for c in cycles if c[0] == 60]
+    assert paused and paused[-1][2]  # the first quiet round flushed what was left
+    assert writer.summary().topics[0].message_count == 60

@@ -292,12 +292,18 @@ class BackgroundBagWriter:
         poll_period_s: how long the thread sleeps between cycles [s].
         poll: pulls pending messages into :attr:`put`; returns their number.
         autostart: start the thread at once (else call :meth:`start`).
-        flush_after_poll: flush the chunk after every cycle whose ``poll`` brought messages
-            (a writer killed then loses at most what one poll brought).
+        flush_after_poll: flush the chunk in progress when a cycle's ``poll`` brings nothing new
+            (the source paused: e.g. a loop waiting for this writer's progress) or at least
+            ``durable_period_s`` after the last flush, so a writer killed loses at most that
+            much. Every flush ends a chunk, and each chunk leaves an index entry in memory until
+            the file is finished: one flush per poll grew a 10-minute soak's recorder by 27 MB.
+        durable_period_s: with ``flush_after_poll``, the longest time data polled stays
+            unflushed while it streams in [s].
         on_error: called from the thread with the error that stopped it (a write error, e.g.
             a full disk), when it happens; :meth:`close` then marks the bag partial.
         after_cycle: called by the thread at the end of every cycle, after what was polled is
-            written (and, with ``flush_after_poll``, flushed): e.g. to announce progress that a
+            written, with ``True`` if it is also flushed (always, without ``flush_after_poll``;
+            else from the cycle that flushed it on): e.g. to announce progress that a
             kill cannot take back.
     """
 
@@ -310,8 +316,9 @@ class BackgroundBagWriter:
         autostart: bool = True,
         *,
         flush_after_poll: bool = False,
+        durable_period_s: float = 0.1,
         on_error: Callable[[BaseException], None] | None = None,
-        after_cycle: Callable[[], None] | None = None,
+        after_cycle: Callable[[bool], None] | None = None,
     ) -> None:
         if flush_period_s <= 0.0:
             raise BagError(f"flush_period_s must be positive, got {flush_period_s}")
@@ -320,8 +327,9 @@ class BackgroundBagWriter:
         self.poll_period_s = poll_period_s
         self._poll = poll or (lambda: 0)
         self.flush_after_poll = flush_after_poll
+        self.durable_period_s = durable_period_s
         self._on_error = on_error
-        self._after_cycle = after_cycle or (lambda: None)
+        self._after_cycle = after_cycle or (lambda durable: None)
         self._queue: collections.deque[tuple[int, int, int, bytes]] = collections.deque()
         #: Hot path for producers: ``put((channel_id, log_time_ns, publish_time_ns, data))``.
         self.put = self._queue.append
@@ -359,19 +367,26 @@ class BackgroundBagWriter:
 
     def _run(self) -> None:
         last_flush = time.monotonic()
+        unflushed = False  # flush_after_poll: polled messages written since the last flush
         try:
             while not self._stop.is_set():
                 polled = self._poll()
                 backlog = self._drain() >= _DRAIN_BATCH
                 now = time.monotonic()
-                if (polled and self.flush_after_poll and not backlog) or (
-                    now - last_flush >= self.flush_period_s
-                ):
+                unflushed = unflushed or bool(polled)
+                durable_due = (
+                    self.flush_after_poll
+                    and unflushed
+                    and not backlog
+                    and (not polled or now - last_flush >= self.durable_period_s)
+                )
+                if durable_due or now - last_flush >= self.flush_period_s:
                     with self._lock:
                         self.writer.flush()
                     last_flush = now
+                    unflushed = unflushed and backlog
                 if not backlog:  # everything polled is written
-                    self._after_cycle()
+                    self._after_cycle(not (self.flush_after_poll and unflushed))
                 if not backlog:  # sleep between rounds: few wake-ups, many messages each
                     self._stop.wait(self.poll_period_s)
         except BaseException as error:  # reported by close(); the recorder counts the loss
