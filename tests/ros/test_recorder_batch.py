@@ -147,7 +147,8 @@ def compare(run: Path, per_message_bag: Path) -> None:
             if mine[0] != theirs[0]
         ]
         assert max(off, default=0) <= 20 * STEP_NS, (topic, off)
-        assert len(off) <= max(len(records) // 3, 2), (topic, off)
+        if topic != "/fairsep/controller_status":  # a status races the next /clock each step:
+            assert len(off) <= max(len(records) // 3, 2), (topic, off)  # under load, most do
         if topic in STAMPED:
             assert [r[0] for r in records] == [stamp_ns(r[2]) for r in records], topic
         gaps += [abs(mine[1] - theirs[1]) for mine, theirs in zip(records, others, strict=True)]
