@@ -2,9 +2,10 @@
 
 The per-step path of the simulator (the command) and of the controller (the state) does not go
 through an executor. :class:`HotLoop` waits in one wait set, created once, that holds only the
-subscriptions the step waits for; when it wakes it takes every pending message of those
-subscriptions (``take_message``: message + MessageInfo, one C call) and hands each to the
-subscription's own callback, with or without the MessageInfo exactly as rclpy's executor would.
+subscriptions the step waits for; when it wakes it takes the pending messages of those
+subscriptions, at most TAKES_PER_SUBSCRIPTION of each (``take_message``: message + MessageInfo,
+one C call), and hands each to the subscription's own callback, with or without the
+MessageInfo exactly as rclpy's executor would.
 Everything else of the node (parameter services, timers, the /clock subscription of its time
 source, QoS-event handlers, the subscriptions of the hot loop too) is served by the classic
 ``SingleThreadedExecutor`` in :meth:`HotLoop.housekeeping`, a non-blocking ``spin_once`` at a
@@ -37,6 +38,10 @@ from rclpy.subscription import Subscription
 HOUSEKEEPING_PERIOD_S = 0.02
 #: Most callbacks one housekeeping round runs (``spin_once`` runs one per call).
 HOUSEKEEPING_CALLBACKS = 8
+#: Most messages one :meth:`HotLoop.take_pending` takes from each subscription: a flood on one
+#: of them (forged separation events, served before the state) cannot starve the others, nor
+#: the housekeeping, however fast it comes.
+TAKES_PER_SUBSCRIPTION = 100
 
 
 def make_executor() -> Executor:
@@ -82,7 +87,8 @@ class HotLoop:
         return wait_set
 
     def wait(self, subscriptions: Sequence[Subscription[Any]], timeout_s: float) -> int:
-        """Wait up to ``timeout_s`` for a message on ``subscriptions``; dispatch all pending.
+        """Wait up to ``timeout_s`` for a message on ``subscriptions``; dispatch the pending
+        ones (:meth:`take_pending`).
 
         Subscriptions are served in the order given (e.g. separation before state). Returns
         the number of messages dispatched (0 on a timeout).
@@ -106,12 +112,13 @@ class HotLoop:
         return self.take_pending(subscriptions)
 
     def take_pending(self, subscriptions: Sequence[Subscription[Any]]) -> int:
-        """Take every pending message of ``subscriptions`` and run its callback; the count."""
+        """Take the pending messages of ``subscriptions`` (at most TAKES_PER_SUBSCRIPTION of
+        each, in the order given) and run their callbacks; the count."""
         dispatched = 0
         for subscription in subscriptions:
             with_info = subscription._callback_type is Subscription.CallbackType.WithMessageInfo
             callback: Any = subscription.callback
-            while True:
+            for _ in range(TAKES_PER_SUBSCRIPTION):
                 with subscription.handle:
                     # None when nothing is pending (the stub's return type omits it)
                     taken: tuple[Any, Any] | None = subscription.handle.take_message(
