@@ -276,10 +276,30 @@ class FlightLog:
         changed = np.nonzero(self.command_mode != self.command_mode[0])[0]
         return float(self.command_t_s[changed[0]]) if changed.size else math.nan
 
+    def phase_entry_s(self, phase: int) -> float:
+        """Stamp of the first of the simulator's states in ``phase`` or later
+        (``VehicleState.separation_phase``; nan if none, or a bag recorded before the field)."""
+        phases = self.state_separation_phase
+        if phases.size != self.state_t_s.size or not phases.size:
+            return math.nan
+        entered = np.nonzero(phases >= phase)[0]
+        return float(np.min(self.state_t_s[entered])) if entered.size else math.nan
+
     def event_time_s(self, phase: int) -> float:
-        """Stamp of the first separation event of ``phase`` (nan if none was recorded)."""
-        times = [t for p, t in self.separation_events if p == phase]
-        return min(times) if times else math.nan
+        """When ``phase`` began: the stamp of its separation event.
+
+        Of several stamps recorded for the phase (forged events in a bag recorded without
+        provenance) the one nearest where the simulator's states enter it; without a recorded
+        event (lost to a flood of forged ones before the recorder took it), that state's stamp
+        (:meth:`phase_entry_s`); nan if neither.
+        """
+        times = sorted({t for p, t in self.separation_events if p == phase})
+        entered = self.phase_entry_s(phase)
+        if not times:
+            return entered
+        if len(times) == 1 or not math.isfinite(entered):
+            return times[0]
+        return min(times, key=lambda t: abs(t - entered))
 
 
 @dataclass
@@ -738,6 +758,13 @@ def summarise(log: FlightLog) -> dict[str, Any]:
         # with best-effort recording (the default) this is where any recording loss shows.
         "recorder_unseen": dict(log.recorder_unseen),
         "recorder_stream_reliability": log.recorder_stream_reliability,
+        # Steps the simulator flew on a held (late or missing) command, from its states
+        # (VehicleState.flown_command_held; None: a bag recorded before the field).
+        "steps_flown_on_held_command": int(np.count_nonzero(log.state_flown_command_held))
+        if log.state_flown_command_held.size == t.size and t.size
+        else None,
+        # What the recorder kept off the loop topics: {topic: {publisher: count}}.
+        "recorder_foreign": {topic: dict(who) for topic, who in log.recorder_foreign.items()},
     }
     for label, mask in (("before_switch", before), ("after_switch", after)):
         summary[label] = {
@@ -758,6 +785,15 @@ def format_summary(summary: dict[str, Any]) -> str:
         f"late steps {summary['late_steps']}, missed steps {summary['missed_steps']},"
         f" rejected states {summary['rejected_states']}, hold commands {summary['holds']}",
     ]
+    held = summary.get("steps_flown_on_held_command")
+    if held:
+        lines.append(f"HELD: {held} step(s) flown on a held (late or missing) command")
+    foreign = summary.get("recorder_foreign") or {}
+    for topic, publishers in sorted(foreign.items()):
+        lines.append(
+            f"FOREIGN: {topic}: {sum(publishers.values())} message(s) kept off the record from "
+            + ", ".join(f"{who} x{count}" for who, count in sorted(publishers.items())[:8])
+        )
     unseen = summary.get("recorder_unseen") or {}
     if unseen:
         lines.append(
