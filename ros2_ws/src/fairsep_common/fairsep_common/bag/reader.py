@@ -288,18 +288,20 @@ class FlightLog:
     def event_time_s(self, phase: int) -> float:
         """When ``phase`` began: the stamp of its separation event.
 
-        Of several stamps recorded for the phase (forged events in a bag recorded without
-        provenance) the one nearest where the simulator's states enter it; without a recorded
-        event (lost to a flood of forged ones before the recorder took it), that state's stamp
-        (:meth:`phase_entry_s`); nan if neither.
+        The simulator's states say where the phase began (:meth:`phase_entry_s`): of the
+        stamps recorded for the phase (forged events in a bag recorded without provenance) the
+        one within a control period of that state; none such (the genuine event lost to a
+        flood of forged ones before the recorder took it), that state's stamp. A bag whose
+        states do not carry the phase: the first stamp recorded. nan if neither tells.
         """
         times = sorted({t for p, t in self.separation_events if p == phase})
         entered = self.phase_entry_s(phase)
-        if not times:
-            return entered
-        if len(times) == 1 or not math.isfinite(entered):
-            return times[0]
-        return min(times, key=lambda t: abs(t - entered))
+        if not math.isfinite(entered):
+            return times[0] if times else math.nan
+        steps = np.diff(np.sort(self.state_t_s))
+        period = float(np.median(steps[steps > 0])) if np.any(steps > 0) else 0.0
+        near = [t for t in times if abs(t - entered) <= period + 1e-9]
+        return min(near, key=lambda t: abs(t - entered)) if near else entered
 
 
 @dataclass
