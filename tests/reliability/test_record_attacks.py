@@ -23,13 +23,14 @@ from rosbags.typesys import Stores, get_types_from_msg, get_typestore
 
 from fairsep_analysis.analysis import analyze_flight
 from fairsep_common.bag.metadata import TopicSpec
-from fairsep_common.bag.reader import RECORDER_FOREIGN_KEY, read_flight
+from fairsep_common.bag.reader import RECORDER_FOREIGN_KEY, format_summary, read_flight, summarise
 from fairsep_common.bag.writer import BagWriter
 from fairsep_common.exit_codes import EXIT_INCOMPLETE, EXIT_OK
 from fairsep_common.ros.topics import (
     CLOCK_TOPIC,
     CONTROLLER_STATUS_TOPIC,
     GAIN_SET_TOPIC,
+    SEPARATION_TOPIC,
     STATE_TOPIC,
 )
 from ros_harness import INSTALL_DIR, fly_scenario
@@ -366,3 +367,36 @@ def test_what_the_recorder_kept_off_the_loop_topics_is_reported(
     assert metrics["record"]["recorder_foreign"] == foreign
     code, output = _analyze(bag, tmp_path / "report")
     assert code == (EXIT_INCOMPLETE if clean["record"]["disputed"] else EXIT_OK), output
+
+
+@pytest.mark.parametrize("forged_t0_s", [None, 0.2])
+def test_a_lost_or_forged_bolt_fired_event_does_not_move_t0(
+    flight: Path, clean: dict[str, Any], tmp_path: Path, forged_t0_s: float | None
+) -> None:
+    """The genuine events of phases 1-3 lost (a flood of forged events evicted them from the
+    recorder's reader: the summary said t0 nan), and a forged BOLT_FIRED stamped 0.2 s in
+    their place (a bag recorded without provenance: t0 0.2 s, for 0.5 s): the summary's and the
+    analysis's t0 stay where the simulator's states enter the phase."""
+    t0 = clean["separation"]["bolt_fired_time_s"]
+    assert t0 is not None and abs(t0 - 0.2) > 0.1
+
+    def inject(topic: str, log_time: int, data: bytes, typestore: Any) -> list[Record]:
+        if topic != SEPARATION_TOPIC:
+            return [(topic, log_time, data)]
+        event = typestore.deserialize_cdr(data, "fairsep_msgs/msg/SeparationEvent")
+        if event.phase not in (1, 2, 3):
+            return [(topic, log_time, data)]
+        if event.phase != 1 or forged_t0_s is None:
+            return []
+        header = typestore.types["std_msgs/msg/Header"](
+            stamp=_stamp(typestore, forged_t0_s), frame_id=event.header.frame_id
+        )
+        return [(topic, log_time, _edit(typestore, data, event.__msgtype__, header=header))]
+
+    log = read_flight(forge(flight, tmp_path / "bag", inject))
+    assert [p for p, _ in log.separation_events].count(1) == (forged_t0_s is not None)
+    summary = summarise(log)
+    assert summary["bolt_fired_time_s"] == pytest.approx(t0)
+    assert f"separation t0 (BOLT_FIRED) at {t0:.4f} s" in format_summary(summary)
+    metrics = analyze_flight(log).metrics
+    assert metrics["separation"]["bolt_fired_time_s"] == pytest.approx(t0)

@@ -110,7 +110,7 @@ def test_a_flood_of_forged_states_never_reaches_the_bag_and_costs_a_bounded_shar
 ) -> None:
     duration_s = 6.0
     flood = subprocess.Popen(
-        [sys.executable, str(HERE / "flood_peer.py"), STATE_TOPIC, "4.0"],
+        [sys.executable, str(HERE / "flood_peer.py"), "4.0", STATE_TOPIC],  # flat out
         stdout=subprocess.PIPE,
         text=True,
     )
@@ -142,7 +142,10 @@ def test_a_flood_of_forged_states_never_reaches_the_bag_and_costs_a_bounded_shar
     taken = int(re.findall(r"(\d+) taken to count them", recorder_log)[0])
     stamps = [float(t) for t in re.findall(r"^\[\w+\] \[([0-9.]+)\]", recorder_log, re.M)]
     rounds = (stamps[-1] - stamps[0]) / POLL_PERIOD_S + 10  # at most one per poll period
-    sent = int(sent_line.split("SENT")[1])
+    report = re.search(r"SENT (\d+) FAILED (\d+)", sent_line)
+    assert report is not None, sent_line
+    sent, failed = int(report[1]), int(report[2])
+    print(f"flood: {sent} forged states sent, {failed} publishes failed; {taken} taken")
     # The bound: the recorder takes at most FOREIGN_TAKES_PER_ROUND messages per round from
     # the flooded topic (the rest is dropped by the middleware and counted from sequence
     # numbers), whatever the flood's rate.

@@ -6,10 +6,12 @@ Over real DDS where the attack is on the wire; each test fails on code without t
   recorder progress does not move the simulator's flow control;
 - a forged simulator status and a forged ControllerStatus change neither the summary's
   real-time factor and loop counters nor its rejected states, and the summary names them;
-- a flood of forged states costs the lockstep loop no step;
-- a controller stopped for 2 s in realtime mode: the bag's states say which steps flew a held
-  command (VehicleState.flown_command_step / flown_command_held), though late commands for
-  those steps are in the bag too;
+- a flood of forged states paced at FLOOD_RATE_HZ costs the lockstep loop no step;
+- one realtime run under every attack at once (a forged GainSet, forged /clock jumps, floods of
+  forged states and of forged separation events, the controller stopped for 1 s): the bag's
+  states say which steps flew a held command (VehicleState.flown_command_step /
+  flown_command_held), though late commands for those steps are in the bag too; the summary and
+  ``analyze`` name every attack and report the genuine flight;
 - a summary that cannot be written (a file size limit: the write fails as on a full disk) is
   one line and exit 1, with no partial summary left; an uncreatable run directory is one line.
 """
@@ -17,13 +19,16 @@ Over real DDS where the attack is on the wire; each test fails on code without t
 from __future__ import annotations
 
 import json
+import math
 import os
+import re
 import shutil
 import signal
 import subprocess
 import sys
 import time
 from collections.abc import Callable, Iterator
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -34,13 +39,15 @@ from rosgraph_msgs.msg import Clock
 
 from fairsep_common.bag.metadata import read_metadata
 from fairsep_common.bag.reader import read_flight, recorder_foreign
-from fairsep_common.exit_codes import EXIT_FAILED, EXIT_INVALID_INPUT, EXIT_OK
+from fairsep_common.exit_codes import EXIT_FAILED, EXIT_INCOMPLETE, EXIT_INVALID_INPUT, EXIT_OK
 from fairsep_common.ros.stamps import time_msg
 from fairsep_common.ros.topics import (
     CLOCK_TOPIC,
     CONTROLLER_STATUS_TOPIC,
     ELEVATOR_COMMAND_TOPIC,
+    GAIN_SET_TOPIC,
     RECORDER_PROGRESS_TOPIC,
+    SEPARATION_TOPIC,
     SIMULATOR_STATUS_TOPIC,
     STATE_TOPIC,
     clock_qos,
@@ -54,6 +61,7 @@ from fairsep_msgs.msg import ControllerStatus, ElevatorCommand, VehicleState
 from fairsep_sim.simulator_messages import run_status_msg
 from fairsep_sim.simulator_node import SimulatorNode
 from ros_harness import (
+    INSTALL_DIR,
     SCENARIO,
     RosTestEnv,
     cdr_by_topic,
@@ -64,6 +72,7 @@ from ros_harness import (
 )
 
 LINEAR = "paper-3.2-linear-uncertain"
+ANALYZE = INSTALL_DIR / "fairsep_analysis" / "lib" / "fairsep_analysis" / "analyze"
 
 
 def scenario_argv(runs: Path, gains_file: Path, duration_s: float, *extra: str) -> list[str]:
@@ -227,75 +236,107 @@ def test_forged_run_and_controller_status_do_not_change_the_summary(
 
 # --- floods ---------------------------------------------------------------------------------
 
-#: A flood of forged states, as fast as one Python publisher goes; prints how many it sent.
-FLOODER = """
-import signal, sys, rclpy
-from rclpy.node import Node
-from fairsep_common.ros.topics import STATE_TOPIC, stream_publisher_qos
-from fairsep_msgs.msg import VehicleState
-rclpy.init()
-publisher = Node("flooder").create_publisher(VehicleState, STATE_TOPIC, stream_publisher_qos())
-state = VehicleState(step=10**9, alpha=0.5, configuration=1)
-sent = 0
-def report(*_):
-    print(f"sent {sent}", flush=True)
-    sys.exit(0)
-signal.signal(signal.SIGTERM, report)
-while True:
-    publisher.publish(state)
-    sent += 1
-"""
+HERE = Path(__file__).resolve().parent
+#: The flood rate the lockstep loop is guaranteed against (docs/ros.md, "Floods") [messages/s].
+FLOOD_RATE_HZ = 10_000
+
+
+def flood_report(output: str) -> dict[str, tuple[int, int, int]]:
+    """flood_peer's report: topic -> (sent, failed publishes, rate achieved [1/s])."""
+    return {
+        m[4]: (int(m[1]), int(m[2]), int(m[3]))
+        for m in re.finditer(r"^SENT (\d+) FAILED (\d+) RATE (\d+) (\S+)$", output, re.M)
+    }
+
+
+def start_flood(*specs: str) -> subprocess.Popen[str]:
+    """flood_peer flooding ``specs`` (TOPIC@RATE) once the flight is under way, until SIGTERM."""
+    flood = subprocess.Popen(
+        [sys.executable, str(HERE / "flood_peer.py"), "600", *specs],
+        stdout=subprocess.PIPE,
+        text=True,
+    )
+    assert flood.stdout is not None and flood.stdout.readline().strip() == "WAITING"
+    return flood
+
+
+def stop_flood(flood: subprocess.Popen[str]) -> dict[str, tuple[int, int, int]]:
+    """End the flood; its report (:func:`flood_report`)."""
+    flood.send_signal(signal.SIGTERM)
+    try:
+        return flood_report(flood.communicate(timeout=30)[0])
+    finally:
+        flood.kill()
+        flood.wait()
 
 
 def test_a_flood_of_forged_states_costs_the_lockstep_loop_no_step(
     gains_file: Path, tmp_path: Path
 ) -> None:
-    """~20 k forged states/s: the controller's 10-deep reader lost the simulator's state of
-    hundreds of steps (each then missed after the 0.5 s command timeout), and refusing one
-    cost a graph query while the flooder was unnamed.
+    """Forged states at FLOOD_RATE_HZ (paced) through a 4 s lockstep run: the controller's
+    10-deep reader lost the simulator's state of hundreds of steps (each then missed after the
+    0.5 s command timeout), and refusing one cost a graph query while the flooder was unnamed.
 
     Count-based (load-robust): every step is flown with its own command, none missed, and the
     controller refused the flood.
     """
-    flooders: list[subprocess.Popen[str]] = []
-
-    def flood(_process: subprocess.Popen[str]) -> None:  # once flying (the simulator refuses
-        flooders.append(  # to start beside another publisher of states)
-            subprocess.Popen([sys.executable, "-c", FLOODER], stdout=subprocess.PIPE, text=True)
-        )
-
+    flood = start_flood(f"{STATE_TOPIC}@{FLOOD_RATE_HZ}")
     try:
-        code, stdout, stderr = interrupt_when_flying(  # 4 s: the flooder needs about a second
+        run = subprocess.run(
             scenario_argv(tmp_path, gains_file, 4.0),
-            flood,  # to start, a 2 s run can be over
+            capture_output=True,
+            text=True,
+            timeout=300,
+            check=False,
         )
     finally:
-        for flooder in flooders:
-            flooder.send_signal(signal.SIGTERM)
-    flooded = flooders[0].communicate(timeout=30)[0].split() if flooders else []
-    assert code == EXIT_OK, stdout[-2000:] + stderr[-2000:]
-    run = the_run(tmp_path)
-    summary = summary_of(run)
+        report = stop_flood(flood)
+    assert run.returncode == EXIT_OK, run.stdout[-2000:] + run.stderr[-2000:]
+    summary = summary_of(the_run(tmp_path))
     loop = summary["loop"]
-    sent = int(flooded[-1]) if flooded else 0
-    print(f"flood: {sent} forged states; real-time factor {summary['real_time_factor']:.2f}")
+    sent, failed, rate = report[STATE_TOPIC]
+    print(
+        f"flood: {sent} forged states at {rate}/s ({failed} publishes failed); real-time"
+        f" factor {summary['real_time_factor']:.2f}"
+    )
     assert loop["missed_steps"] == 0, loop
     assert loop["fresh_share"] == 1.0, loop
-    status = read_flight(run / "bag").last_status
+    status = read_flight(the_run(tmp_path) / "bag").last_status
     assert status is not None and status.refused_foreign >= 1000, status
-    assert sent >= 10 * 2000  # it was a flood: ten forged states per step at least
+    assert rate >= FLOOD_RATE_HZ // 2 and sent >= 10 * 4000, report  # it was a flood
 
 
 # --- holds on the record and I/O errors -----------------------------------------------------
 
-STOP_S = 2.0
+STOP_S = 1.0
 RATE_HZ = 200.0
+#: The hostile run's attacks, all at once (flood_peer): states at FLOOD_RATE_HZ, forged
+#: BOLT_FIRED events (stamped 0.51 s, the genuine one is at 1 s), /clock jumps, one GainSet.
+HOSTILE_FLOODS = (
+    f"{STATE_TOPIC}@{FLOOD_RATE_HZ}",
+    f"{SEPARATION_TOPIC}@{FLOOD_RATE_HZ // 2}",
+    f"{CLOCK_TOPIC}@200",
+    f"{GAIN_SET_TOPIC}@once",
+)
+
+
+@dataclass
+class HostileRun:
+    """The hostile run's directory, scenario output and the flood's report."""
+
+    run: Path
+    stdout: str
+    report: dict[str, tuple[int, int, int]]
 
 
 @pytest.fixture(scope="module")
-def stopped_controller_run(gains_file: Path, tmp_path_factory: pytest.TempPathFactory) -> Path:
-    """A realtime run (200 Hz) whose controller is stopped (SIGSTOP) for STOP_S once flying."""
-    runs = tmp_path_factory.mktemp("stopped")
+def hostile_run(gains_file: Path, tmp_path_factory: pytest.TempPathFactory) -> HostileRun:
+    """One realtime run (200 Hz, separation at 1 s) under every attack at once: a forged
+    GainSet (latched, mid-run), forged /clock jumps, a paced flood of forged states and of
+    forged separation events (HOSTILE_FLOODS), and the controller stopped (SIGSTOP) for
+    STOP_S once flying. Realtime, so that the stopped controller makes the simulator fly held
+    commands (lockstep would wait for it) and the floods cost no flow-control pauses."""
+    runs = tmp_path_factory.mktemp("hostile")
 
     def stop(process: subprocess.Popen[str]) -> None:
         controller = child_of(process.pid, b"controller")
@@ -305,9 +346,14 @@ def stopped_controller_run(gains_file: Path, tmp_path_factory: pytest.TempPathFa
         os.kill(controller, signal.SIGCONT)
 
     argv = scenario_argv(runs, gains_file, 5.0, "--mode", "realtime", "--control-rate-hz", "200")
-    code, stdout, stderr = interrupt_when_flying(argv, stop)
+    flood = start_flood(*HOSTILE_FLOODS)
+    try:
+        code, stdout, stderr = interrupt_when_flying(argv, stop)
+    finally:
+        report = stop_flood(flood)
     assert code == EXIT_OK, stdout[-2000:] + stderr[-2000:]
-    return the_run(runs)
+    print(f"hostile flood: {report}")
+    return HostileRun(the_run(runs), stdout, report)
 
 
 def longest_run(flags: list[bool]) -> int:
@@ -318,10 +364,10 @@ def longest_run(flags: list[bool]) -> int:
     return best
 
 
-def test_the_states_say_which_steps_flew_a_held_command(stopped_controller_run: Path) -> None:
+def test_the_states_say_which_steps_flew_a_held_command(hostile_run: HostileRun) -> None:
     """With the controller stopped, the simulator flew hundreds of steps on the held command,
     and the bag held the controller's late commands for some of them as if each was flown."""
-    topics = cdr_by_topic(stopped_controller_run, (STATE_TOPIC, ELEVATOR_COMMAND_TOPIC))
+    topics = cdr_by_topic(hostile_run.run, (STATE_TOPIC, ELEVATOR_COMMAND_TOPIC))
     states = [deserialize_message(data, VehicleState) for data in topics[STATE_TOPIC]]
     held = [state.flown_command_held for state in states]
     print(f"held: {sum(held)} of {len(states)} states, longest stretch {longest_run(held)}")
@@ -339,6 +385,55 @@ def test_the_states_say_which_steps_flew_a_held_command(stopped_controller_run: 
     assert late, "no late command recorded for a held step"
 
 
+def test_a_hostile_run_is_summarised_and_analysed_as_the_genuine_flight(
+    hostile_run: HostileRun, tmp_path: Path
+) -> None:
+    """Every attack is named in the summary and the analysis; the figures are the genuine
+    flight's: its gain set, its separation time (a separation-event flood once made the
+    summary say t0 = 0.51 s for a real 1 s), its peak; ``analyze`` exits 4 (refused messages)."""
+    run = hostile_run.run
+    controller_log = (run / "logs" / "controller.log").read_text()
+    (genuine_id,) = re.findall(r"flying gain set (\w+)", controller_log)
+    summary = summary_of(run)
+    text = (run / "summary.txt").read_text()
+    kept_off = summary["recorder_foreign"]
+    for topic in (GAIN_SET_TOPIC, CLOCK_TOPIC, STATE_TOPIC, SEPARATION_TOPIC):
+        assert sum(kept_off.get(topic, {}).values()) >= 1, (topic, kept_off)
+        assert f"FOREIGN: {topic}: " in text, text
+        assert all(who.startswith("/intruder ") for who in kept_off[topic]), kept_off
+    held = summary["steps_flown_on_held_command"]
+    assert held >= 0.7 * STOP_S * RATE_HZ, held
+    assert f"HELD: {held} step(s)" in text, text
+    assert summary["gain_set_id"] == genuine_id
+    assert summary["bolt_fired_time_s"] == pytest.approx(1.0, abs=0.006), summary
+    assert "separation t0 (BOLT_FIRED) at 1.0" in text, text
+    assert "separation t0 (BOLT_FIRED) at 1.0" in hostile_run.stdout
+    analyze = subprocess.run(
+        [str(ANALYZE), str(run), "--out", str(tmp_path / "report"), "--no-figures"],
+        capture_output=True,
+        text=True,
+        timeout=300,
+        check=False,
+    )
+    output = analyze.stdout + analyze.stderr
+    assert analyze.returncode == EXIT_INCOMPLETE, output
+    assert "message(s) refused" in output and f"{held} step(s) flown on a held command" in output
+    metrics = json.loads((tmp_path / "report" / "metrics.json").read_text())
+    (finding,) = [f for f in metrics["record"]["findings"] if f["key"] == "recorder_foreign"]
+    for topic in (GAIN_SET_TOPIC, CLOCK_TOPIC, STATE_TOPIC, SEPARATION_TOPIC):
+        assert f"{topic} /intruder " in finding["text"], finding
+    assert metrics["lockstep"]["steps_flown_on_held_command"] == held
+    assert metrics["lockstep"]["refused_messages"] >= 1000
+    assert metrics["certificate"]["gain_set_id"] == genuine_id
+    assert metrics["record"]["gain_set_ids"] == [genuine_id]
+    assert metrics["separation"]["bolt_fired_time_s"] == pytest.approx(1.0, abs=0.006)
+    peak = metrics["separation"]["peak_abs_omega_z_after_switch_rad_s"]
+    assert peak == pytest.approx(summary["after_switch"]["peak_abs_omega_z_rad_s"])
+    assert peak > math.radians(1.0)  # the separation transient, not a flood at rest
+    log = read_flight(run / "bag")
+    assert log.state_step.tolist() == sorted(set(log.state_step.tolist()))  # the simulator's
+
+
 #: summarise_run under a file size limit of 200 bytes (a write fails as on a full disk).
 SUMMARISE_LIMITED = """
 import resource, signal, sys
@@ -353,10 +448,10 @@ sys.exit(summarise_run(Path(sys.argv[1]), "linear", "realtime", 1000, outcome))
 
 
 @pytest.fixture
-def run_copy(stopped_controller_run: Path, tmp_path: Path) -> Iterator[Path]:
+def run_copy(hostile_run: HostileRun, tmp_path: Path) -> Iterator[Path]:
     """The stopped-controller run's bag in a fresh run directory with no summary."""
     run = tmp_path / "run"
-    shutil.copytree(stopped_controller_run / "bag", run / "bag")
+    shutil.copytree(hostile_run.run / "bag", run / "bag")
     yield run
 
 
