@@ -310,11 +310,15 @@ def test_a_flood_of_forged_states_costs_the_lockstep_loop_no_step(
 
 STOP_S = 1.0
 RATE_HZ = 200.0
-#: The hostile run's attacks, all at once (flood_peer): states at FLOOD_RATE_HZ, forged
-#: BOLT_FIRED events (stamped 0.51 s, the genuine one is at 1 s), /clock jumps, one GainSet.
+#: The hostile run's attacks, all at once (flood_peer): forged states, forged BOLT_FIRED
+#: events (stamped 0.51 s, the genuine one is at 1 s), /clock jumps, one GainSet. Paced below
+#: FLOOD_RATE_HZ (the rate guarantee is the lockstep test's): here each attack must be named and
+#: kept out of the figures. Most held steps are the stopped controller's: after SIGCONT it
+#: answers its backlog of stale states with holds (400-950 held of 1001 states measured at
+#: FLOOD_RATE_HZ, 500-630 at these rates).
 HOSTILE_FLOODS = (
-    f"{STATE_TOPIC}@{FLOOD_RATE_HZ}",
-    f"{SEPARATION_TOPIC}@{FLOOD_RATE_HZ // 2}",
+    f"{STATE_TOPIC}@{FLOOD_RATE_HZ // 5}",
+    f"{SEPARATION_TOPIC}@{FLOOD_RATE_HZ // 10}",
     f"{CLOCK_TOPIC}@200",
     f"{GAIN_SET_TOPIC}@once",
 )
