@@ -5,13 +5,15 @@
   ``fairsep.recorder.foreign``; the flight reader sees the genuine set only.
 - A flood of forged states during a lockstep run: the bag's states are the simulator's, one per
   step; the flood is counted, and what counting it costs the recorder is bounded
-  (FOREIGN_TAKES_PER_ROUND takes per poll round of the flooded topic).
+  (FOREIGN_TAKES_PER_ROUND takes per poll round of the flooded topic); flat out, it costs the
+  loop at most MAX_MISSED_SHARE of its steps.
 - A record batch from a node that owns no loop topic is refused and its entries counted.
 - A forged /clock (1e6 s) moves no log time: the recorder's sim time is the simulator's.
 """
 
 from __future__ import annotations
 
+import json
 import re
 import subprocess
 import sys
@@ -47,6 +49,8 @@ pytestmark = pytest.mark.ros
 LINEAR = "paper-3.2-linear-uncertain"
 HERE = Path(__file__).resolve().parent
 POLL_PERIOD_S = 0.01  # the recorder's default poll_period_s
+#: The share of steps a flat-out flood of forged states may cost a lockstep run.
+MAX_MISSED_SHARE = 0.05
 
 
 def recorder(ros: RosTestEnv, bag: Path) -> RecorderNode:
@@ -153,6 +157,11 @@ def test_a_flood_of_forged_states_never_reaches_the_bag_and_costs_a_bounded_shar
     assert sum(foreign[STATE_TOPIC].values()) >= taken // 2  # counted, not only taken
     assert sent > 0
     assert run.returncode in (0, 1), run.stdout[-2000:] + run.stderr[-2000:]
+    # Flat out, the flood is faster than the guaranteed rate (docs/ros.md "Floods"): steps may
+    # be missed, a bounded share of them (measured 0.03-0.8 %; a 10-deep reader missed 12 %).
+    loop = json.loads((run_dir / "summary.json").read_text())["loop"]
+    print(f"missed {loop['missed_steps']} of {int(duration_s * 1000)} steps")
+    assert loop["missed_steps"] <= MAX_MISSED_SHARE * duration_s * 1000, loop
 
 
 def test_batched_samples_sent_before_the_recorder_listened_are_counted_unseen(
