@@ -28,6 +28,7 @@ from fairsep_common.design import (
 )
 from fairsep_common.errors import GainFileError
 from fairsep_common.gains_file import load_gains_yaml, write_gains_yaml
+from fairsep_control.core import envelope_synthesis
 from fairsep_control.core.design_source import DesignSourceError, recheck, resolve_design
 from fairsep_control.core.envelope import INTEGRAL_STATE, augment, load_envelope
 from fairsep_control.core.envelope_certificate import (
@@ -42,7 +43,9 @@ from fairsep_control.core.envelope_synthesis import EnvelopeDesign
 from fairsep_control.core.errors import SynthesisError
 from fairsep_control.core.loop_margins import loop_margins, sampled_loop
 from fairsep_control.core.requests import (
+    EnvelopeDesignRequest,
     load_design_request,
+    load_named_request,
 )
 from fairsep_control.core.synthesis import paper_disk_design_request, synthesize_request
 from fairsep_control.synthesize_cli import main
@@ -256,7 +259,19 @@ def test_loop_margins_see_a_static_divergence_at_zero_frequency() -> None:
     assert result.closed_loop_radius < 1.0
 
 
-def test_cli_json_reports_margins_and_region(capsys: pytest.CaptureFixture[str]) -> None:
+def test_cli_json_reports_margins_and_region(
+    capsys: pytest.CaptureFixture[str],
+    monkeypatch: pytest.MonkeyPatch,
+    envelope_design: Callable[[str], EnvelopeDesign],
+) -> None:
+    """The CLI's report of a synthesis; the synthesis itself is the session's one of the same
+    request (test_shipped_designs certifies it), not solved again."""
+
+    def session_synthesis(request: EnvelopeDesignRequest) -> EnvelopeDesign:
+        assert request == load_named_request(request.name)  # the shipped request, unchanged
+        return envelope_design(request.name)
+
+    monkeypatch.setattr(envelope_synthesis, "synthesize_envelope", session_synthesis)
     status = main(["--design", "envelope-robust-proportional", "--json"])
     output = json.loads(capsys.readouterr().out)
     assert status == 0

@@ -17,6 +17,9 @@ from fairsep_control.synthesize_cli import main
 
 REPO = Path(__file__).resolve().parents[4]
 SOURCE = REPO / "ros2_ws" / "src" / "fairsep_control"
+#: A named design that solves in about a second (the default's envelope synthesis takes many):
+#: for the tests of the CLI's plumbing, where which design is synthesised does not matter.
+QUICK = "paper-3.2-disk"
 INSTALLED = (
     REPO / "ros2_ws" / "install" / "fairsep_control" / "lib" / "fairsep_control" / "synthesize"
 )
@@ -237,7 +240,9 @@ def test_installed_console_script_runs(tmp_path: Path) -> None:
     out = tmp_path / "gains.yaml"
     setup = REPO / "ros2_ws" / "install" / "setup.bash"
     # As `ros2 run` would: inside the sourced workspace.
-    command = f'source "{setup}" && exec "{INSTALLED}" --design default --out "{out}" --json'
+    # (Any named design does: the quick paper one; the default is synthesised in
+    # test_default_design.)
+    command = f'source "{setup}" && exec "{INSTALLED}" --design {QUICK} --out "{out}" --json'
     result = subprocess.run(
         ["bash", "-c", command], capture_output=True, text=True, timeout=120, check=False
     )
@@ -248,10 +253,8 @@ def test_installed_console_script_runs(tmp_path: Path) -> None:
 
 def test_gains_file_is_keyed_for_any_node_or_the_one_named(tmp_path: Path) -> None:
     any_node, named = tmp_path / "any.yaml", tmp_path / "named.yaml"
-    assert run_cli("--design", "default", "--out", str(any_node)).returncode == 0
-    assert (
-        run_cli("--design", "default", "--out", str(named), "--node-name", "ctrl2").returncode == 0
-    )
+    assert run_cli("--design", QUICK, "--out", str(any_node)).returncode == 0
+    assert run_cli("--design", QUICK, "--out", str(named), "--node-name", "ctrl2").returncode == 0
     assert list(yaml.safe_load(any_node.read_text())) == ["/**"]
     assert list(yaml.safe_load(named.read_text())) == ["ctrl2"]
     assert load_gains_yaml(named).id == load_gains_yaml(any_node).id
