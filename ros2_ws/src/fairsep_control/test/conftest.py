@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import contextlib
 import functools
 from collections.abc import Callable
 from typing import TYPE_CHECKING
@@ -46,19 +47,41 @@ def random_plant() -> RandomPlant:
 @pytest.fixture(scope="session")
 def envelope_design() -> Callable[[str], EnvelopeDesign]:
     """envelope_design(name): a shipped envelope-robust design, synthesised once per session
-    (each takes seconds: hundreds of vertex LMIs and the margins at every vertex)."""
+    (each takes seconds: hundreds of vertex LMIs and the margins at every vertex).
+
+    The synthesis runs inside the design source's ``synthesise_named_design``, so a certified
+    design also lands in the design cache, where later tests that need only the design (the
+    fairsep_montecarlo envelope tests) read it instead of solving it again.
+    """
 
     # Lazy: cvxpy only for the tests that synthesise.
-    from fairsep_control.core.envelope_synthesis import synthesize_envelope  # noqa: PLC0415
+    from fairsep_control.core import envelope_synthesis  # noqa: PLC0415
+    from fairsep_control.core.design_source import (  # noqa: PLC0415
+        DesignSourceError,
+        synthesise_named_design,
+    )
     from fairsep_control.core.requests import (  # noqa: PLC0415
         EnvelopeDesignRequest,
         load_named_request,
     )
 
+    synthesize_envelope = envelope_synthesis.synthesize_envelope
+
     @functools.cache
     def synthesise(name: str) -> EnvelopeDesign:
         request = load_named_request(name)
         assert isinstance(request, EnvelopeDesignRequest)
-        return synthesize_envelope(request)
+        made: list[EnvelopeDesign] = []
+
+        def kept(asked: EnvelopeDesignRequest) -> EnvelopeDesign:
+            made.append(synthesize_envelope(asked))
+            return made[-1]
+
+        with pytest.MonkeyPatch.context() as patch:
+            patch.setattr(envelope_synthesis, "synthesize_envelope", kept)
+            with contextlib.suppress(DesignSourceError):  # uncertified: the tests say so
+                synthesise_named_design(name)
+        # A cache hit gives only the design: the tests need the whole synthesis.
+        return made[-1] if made else synthesize_envelope(request)
 
     return synthesise

@@ -15,8 +15,8 @@ import numpy as np
 import pytest
 import yaml
 
+from fairsep_control.core.design_source import synthesise_named_design
 from fairsep_control.core.envelope import augment, load_envelope
-from fairsep_control.core.envelope_synthesis import synthesize_envelope
 from fairsep_control.core.requests import EnvelopeDesignRequest, load_named_request
 from fairsep_control.core.synthesis import paper_disk_design_request, synthesize_request
 from fairsep_montecarlo.campaign import load_campaign
@@ -102,9 +102,10 @@ def _fairingless_loop(K: np.ndarray, shift_m: float, mach: float, altitude_m: fl
 
 @pytest.mark.parametrize("name", ["envelope-robust", "envelope-robust-proportional"])
 def test_fairingless_vehicle_stays_stable_to_six_cm_aft_cg(name: str) -> None:
-    request = load_named_request(name)
-    assert isinstance(request, EnvelopeDesignRequest)
-    design = synthesize_envelope(request).design
+    assert isinstance(load_named_request(name), EnvelopeDesignRequest)
+    # Through the design cache: the synthesis of these sources, solved once (the fairsep_control
+    # tests' synthesis of the same request fills it when they ran first).
+    design = synthesise_named_design(name)
     assert design.status == "certified"
     K = design.gains["without_fairing"]
     for mach, altitude in CORNERS:
