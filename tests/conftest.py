@@ -17,7 +17,13 @@ isolate_environment(os.environ)
 
 from fairsep_common.gains_file import write_gains_yaml  # noqa: E402
 from fairsep_control.core.design_source import synthesise_named_design  # noqa: E402
-from ros_harness import RosTestEnv, fly_scenario, ros_test_env  # noqa: E402
+from ros_harness import (  # noqa: E402
+    LINEAR_LOCKSTEP,
+    NONLINEAR_LOCKSTEP,
+    RosTestEnv,
+    fly_scenario,
+    ros_test_env,
+)
 
 LINEAR_UNCERTAIN = "paper-3.2-linear-uncertain"
 
@@ -63,3 +69,23 @@ def linear_run(tmp_path_factory: pytest.TempPathFactory) -> Path:
         tmp_path_factory.mktemp("linear"), LINEAR_UNCERTAIN, 2.0, 0.5,
         "--recorder-param", "chunk_size_bytes:=65536",
     )  # fmt: skip
+
+
+@pytest.fixture(scope="session")
+def nonlinear_lockstep_run(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """``NONLINEAR_LOCKSTEP`` flown once per session in the processes layout, read-only: the
+    determinism test compares a second processes run with it, the composed test a composed run
+    (each flew its own copy of this flight before)."""
+    return fly_scenario(
+        tmp_path_factory.mktemp("nonlinear-lockstep"), *NONLINEAR_LOCKSTEP, "--layout", "processes"
+    )
+
+
+@pytest.fixture(scope="session")
+def linear_lockstep_run(tmp_path_factory: pytest.TempPathFactory, gains_file: Path) -> Path:
+    """``LINEAR_LOCKSTEP`` flown once per session with the session's gains file (processes
+    layout), read-only: the closed-loop determinism test compares a second run with it, the
+    replay tests fly it again from its bag."""
+    return fly_scenario(
+        tmp_path_factory.mktemp("linear-lockstep"), *LINEAR_LOCKSTEP, "--gains", str(gains_file)
+    )

@@ -37,6 +37,14 @@ INSTALL_DIR = REPO_ROOT / "ros2_ws" / "install"
 SCENARIO = INSTALL_DIR / "fairsep_bringup" / "lib" / "fairsep_bringup" / "scenario"
 NodeT = TypeVar("NodeT", bound=Node)
 
+#: Lockstep flights that tests compare a second flight with, (scenario, duration [s],
+#: separation time [s]); tests/conftest.py flies the first of each once per session.
+#: The nonlinear default scenario with its own design, bolt at 0.2 s: the handshake, the switch
+#: and the loads are in the run.
+NONLINEAR_LOCKSTEP = ("separation-nonlinear", 0.6, 0.2)
+#: The paper-3.2 linear uncertain scenario, separation half-way (flown with the session's gains).
+LINEAR_LOCKSTEP = ("paper-3.2-linear-uncertain", 0.5, 0.25)
+
 
 def fly_scenario(
     runs: Path, scenario: str, duration_s: float, separation_s: float, *extra: str

@@ -21,6 +21,7 @@ from fairsep_common.exit_codes import EXIT_INCOMPLETE, EXIT_INVALID_INPUT
 from fairsep_common.ros.topics import ELEVATOR_COMMAND_TOPIC, STATE_TOPIC
 from ros_harness import (
     INSTALL_DIR,
+    NONLINEAR_LOCKSTEP,
     SCENARIO,
     cdr_by_topic,
     fly_scenario,
@@ -33,18 +34,17 @@ pytestmark = pytest.mark.ros
 FLIGHT = INSTALL_DIR / "fairsep_bringup" / "lib" / "fairsep_bringup" / "flight"
 ANALYZE = INSTALL_DIR / "fairsep_analysis" / "lib" / "fairsep_analysis" / "analyze"
 LINEAR = "paper-3.2-linear-uncertain"
-NONLINEAR = "separation-nonlinear"
 LOG = re.compile(r"^\[(DEBUG|INFO|WARN|ERROR|FATAL)\] ")
 
 
 def test_composed_lockstep_flies_the_processes_flight_bit_for_bit(
-    tmp_path: Path, gains_file: Path
+    tmp_path: Path, nonlinear_lockstep_run: Path
 ) -> None:
-    """Same scenario, same gains: raw CDR of every state and command equal across layouts."""
+    """Same scenario, same design (the scenario's own): raw CDR of every state and command
+    equal across layouts; the processes flight is the session's ``nonlinear_lockstep_run``."""
     topics = (STATE_TOPIC, ELEVATOR_COMMAND_TOPIC)
-    gains = ("--gains", str(gains_file))
-    processes = fly_scenario(tmp_path / "p", NONLINEAR, 0.6, 0.2, *gains, "--layout", "processes")
-    composed = fly_scenario(tmp_path / "c", NONLINEAR, 0.6, 0.2, *gains, "--layout", "composed")
+    processes = nonlinear_lockstep_run
+    composed = fly_scenario(tmp_path / "c", *NONLINEAR_LOCKSTEP, "--layout", "composed")
     expected, flown = cdr_by_topic(processes, topics), cdr_by_topic(composed, topics)
     for topic in topics:
         assert [step_of(cdr) for cdr in flown[topic]] == list(range(601)), topic

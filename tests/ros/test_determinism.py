@@ -1,9 +1,10 @@
 """Lockstep is deterministic: two recorded runs give bit-identical states and commands.
 
 Two real runs of the installed ``scenario`` (simulator, controller, recorder as processes over
-Fast DDS) across the separation; the serialized CDR bytes of every /fairsep/state and
-/fairsep/elevator_cmd message of the two bags must be equal, in order. Nothing is excluded: the
-header stamps of both topics are sim time (the simulator's step times), not wall time.
+Fast DDS) across the separation, the first the session's ``nonlinear_lockstep_run``; the
+serialized CDR bytes of every /fairsep/state and /fairsep/elevator_cmd message of the two bags
+must be equal, in order. Nothing is excluded: the header stamps of both topics are sim time (the
+simulator's step times), not wall time.
 """
 
 from __future__ import annotations
@@ -14,19 +15,18 @@ import numpy as np
 
 from fairsep_common.bag.reader import read_flight
 from fairsep_common.ros.topics import ELEVATOR_COMMAND_TOPIC, STATE_TOPIC
-from ros_harness import cdr_by_topic, fly_scenario, step_of
-
-SCENARIO = "separation-nonlinear"
-DURATION_S = 0.6
-SEPARATION_S = 0.2  # bolt at 0.2 s: the handshake, the switch and the loads are in the run
+from ros_harness import NONLINEAR_LOCKSTEP, cdr_by_topic, fly_scenario, step_of
 
 
-def test_two_lockstep_runs_give_bit_identical_states_and_commands(tmp_path: Path) -> None:
+def test_two_lockstep_runs_give_bit_identical_states_and_commands(
+    tmp_path: Path, nonlinear_lockstep_run: Path
+) -> None:
     topics = (STATE_TOPIC, ELEVATOR_COMMAND_TOPIC)
-    first_run = fly_scenario(tmp_path / "a", SCENARIO, DURATION_S, SEPARATION_S)
+    first_run = nonlinear_lockstep_run
     first = cdr_by_topic(first_run, topics)
-    second = cdr_by_topic(fly_scenario(tmp_path / "b", SCENARIO, DURATION_S, SEPARATION_S), topics)
-    n_steps = round(DURATION_S * 1000.0)
+    second_run = fly_scenario(tmp_path / "b", *NONLINEAR_LOCKSTEP, "--layout", "processes")
+    second = cdr_by_topic(second_run, topics)
+    n_steps = round(NONLINEAR_LOCKSTEP[1] * 1000.0)
     for topic in topics:
         assert [step_of(cdr) for cdr in first[topic]] == list(range(n_steps + 1)), topic
         assert len(second[topic]) == len(first[topic]), topic
