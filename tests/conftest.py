@@ -19,8 +19,8 @@ from fairsep_common.gains_file import write_gains_yaml  # noqa: E402
 from fairsep_control.core.design_source import synthesise_named_design  # noqa: E402
 from ros_harness import (  # noqa: E402
     LINEAR_LOCKSTEP,
-    NONLINEAR_LOCKSTEP,
     RosTestEnv,
+    fly_nonlinear_lockstep,
     fly_scenario,
     ros_test_env,
 )
@@ -74,11 +74,9 @@ def linear_run(tmp_path_factory: pytest.TempPathFactory) -> Path:
 @pytest.fixture(scope="session")
 def nonlinear_lockstep_run(tmp_path_factory: pytest.TempPathFactory) -> Path:
     """``NONLINEAR_LOCKSTEP`` flown once per session in the processes layout, read-only: the
-    determinism test compares a second processes run with it, the composed test a composed run
-    (each flew its own copy of this flight before)."""
-    return fly_scenario(
-        tmp_path_factory.mktemp("nonlinear-lockstep"), *NONLINEAR_LOCKSTEP, "--layout", "processes"
-    )
+    determinism test compares a second processes run with it, the composed test a composed run,
+    the replay test flies it again from its bag (each flew its own copy of this flight before)."""
+    return fly_nonlinear_lockstep(tmp_path_factory.mktemp("nonlinear-lockstep"), "processes")
 
 
 @pytest.fixture(scope="session")

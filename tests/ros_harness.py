@@ -37,10 +37,14 @@ INSTALL_DIR = REPO_ROOT / "ros2_ws" / "install"
 SCENARIO = INSTALL_DIR / "fairsep_bringup" / "lib" / "fairsep_bringup" / "scenario"
 NodeT = TypeVar("NodeT", bound=Node)
 
+#: The envelope-robust design with integral action as a gains file (fairsep_montecarlo's test
+#: data): the three-state law about the trim schedule, no synthesis at start-up.
+ROBUST_GAINS = REPO_ROOT / "ros2_ws/src/fairsep_montecarlo/test/data/gains_envelope_robust.yaml"
 #: Lockstep flights that tests compare a second flight with, (scenario, duration [s],
 #: separation time [s]); tests/conftest.py flies the first of each once per session.
-#: The nonlinear default scenario with its own design, bolt at 0.2 s: the handshake, the switch
-#: and the loads are in the run.
+#: The nonlinear default scenario (flown with ROBUST_GAINS, see fly_nonlinear_lockstep), bolt at
+#: 0.2 s: the handshake, the gain switch, the configuration change (t0 + 0.12 s) and the loads
+#: are in the run.
 NONLINEAR_LOCKSTEP = ("separation-nonlinear", 0.6, 0.2)
 #: The paper-3.2 linear uncertain scenario, separation half-way (flown with the session's gains).
 LINEAR_LOCKSTEP = ("paper-3.2-linear-uncertain", 0.5, 0.25)
@@ -73,6 +77,11 @@ def fly_scenario(
         line.split(": ", 1)[1] for line in result.stdout.splitlines() if line.startswith("run: ")
     ]
     return Path(run_dir)
+
+
+def fly_nonlinear_lockstep(runs: Path, layout: str) -> Path:
+    """``NONLINEAR_LOCKSTEP`` flown with ``ROBUST_GAINS`` in ``layout`` (processes, composed)."""
+    return fly_scenario(runs, *NONLINEAR_LOCKSTEP, "--gains", str(ROBUST_GAINS), "--layout", layout)
 
 
 #: Exec ``argv[1:]`` with SIGINT at its default disposition (kept across exec, unlike a handler).

@@ -44,6 +44,7 @@ from fairsep_msgs.msg import (
 from fairsep_sim.simulator_node import Phase, SimulatorNode
 from ros_harness import (
     INSTALL_DIR,
+    LINEAR_LOCKSTEP,
     SCENARIO,
     RosTestEnv,
     fly_scenario,
@@ -121,10 +122,11 @@ def run_scenario(runs: Path, *extra: str, duration_s: float = 0.5) -> Path:
 
 
 def test_cross_process_runs_are_recorded_deterministic_and_certified(
-    tmp_path: Path, gains_file: Path
+    tmp_path: Path, gains_file: Path, linear_lockstep_run: Path
 ) -> None:
-    first = run_scenario(tmp_path / "a", "--gains", str(gains_file))
-    second = run_scenario(tmp_path / "b", "--gains", str(gains_file))
+    """Two runs of ``LINEAR_LOCKSTEP``, the first the session's ``linear_lockstep_run``."""
+    first = linear_lockstep_run
+    second = fly_scenario(tmp_path / "b", *LINEAR_LOCKSTEP, "--gains", str(gains_file))
     logs = [read_flight(run / "bag") for run in (first, second)]
     for log in logs:
         assert log.state_step.tolist() == list(range(501))

@@ -21,9 +21,9 @@ from fairsep_common.exit_codes import EXIT_INCOMPLETE, EXIT_INVALID_INPUT
 from fairsep_common.ros.topics import ELEVATOR_COMMAND_TOPIC, STATE_TOPIC
 from ros_harness import (
     INSTALL_DIR,
-    NONLINEAR_LOCKSTEP,
     SCENARIO,
     cdr_by_topic,
+    fly_nonlinear_lockstep,
     fly_scenario,
     interrupt_when_flying,
     step_of,
@@ -40,11 +40,11 @@ LOG = re.compile(r"^\[(DEBUG|INFO|WARN|ERROR|FATAL)\] ")
 def test_composed_lockstep_flies_the_processes_flight_bit_for_bit(
     tmp_path: Path, nonlinear_lockstep_run: Path
 ) -> None:
-    """Same scenario, same design (the scenario's own): raw CDR of every state and command
-    equal across layouts; the processes flight is the session's ``nonlinear_lockstep_run``."""
+    """Same scenario, same gains: raw CDR of every state and command equal across layouts; the
+    processes flight is the session's ``nonlinear_lockstep_run``."""
     topics = (STATE_TOPIC, ELEVATOR_COMMAND_TOPIC)
     processes = nonlinear_lockstep_run
-    composed = fly_scenario(tmp_path / "c", *NONLINEAR_LOCKSTEP, "--layout", "composed")
+    composed = fly_nonlinear_lockstep(tmp_path / "c", "composed")
     expected, flown = cdr_by_topic(processes, topics), cdr_by_topic(composed, topics)
     for topic in topics:
         assert [step_of(cdr) for cdr in flown[topic]] == list(range(601)), topic

@@ -9,9 +9,8 @@ from typing import Any
 
 import pytest
 
-from ros_harness import INSTALL_DIR
+from ros_harness import INSTALL_DIR, ROBUST_GAINS
 
-SCENARIO = INSTALL_DIR / "fairsep_bringup" / "lib" / "fairsep_bringup" / "scenario"
 REPLAY = INSTALL_DIR / "fairsep_bringup" / "lib" / "fairsep_bringup" / "replay"
 SYNTHESIZE = INSTALL_DIR / "fairsep_control" / "lib" / "fairsep_control" / "synthesize"
 
@@ -20,18 +19,11 @@ def run(argv: list[str]) -> subprocess.CompletedProcess[str]:
     return subprocess.run(argv, capture_output=True, text=True, timeout=300, check=False)
 
 
-@pytest.fixture(scope="module")
-def recorded_run(tmp_path_factory: pytest.TempPathFactory, gains_file: Path) -> Path:
-    """A real 1 s flight of the linear uncertain scenario (the session's paper-3.2-disk gains
-    file), separation at 0.5 s."""
-    runs = tmp_path_factory.mktemp("runs")
-    result = run(
-        [str(SCENARIO), "--scenario", "paper-3.2-linear-uncertain", "--duration-s", "1.0",
-         "--separation-time-s", "0.5", "--runs-dir", str(runs), "--gains", str(gains_file)]
-    )  # fmt: skip
-    assert result.returncode == 0, result.stdout[-3000:] + result.stderr[-3000:]
-    (line,) = [line for line in result.stdout.splitlines() if line.startswith("run: ")]
-    return Path(line.split(": ", 1)[1])
+@pytest.fixture
+def recorded_run(linear_lockstep_run: Path) -> Path:
+    """A real 0.5 s flight of the linear uncertain scenario with the session's paper-3.2-disk
+    gains file, separation at 0.25 s: the session's ``linear_lockstep_run`` (read-only)."""
+    return linear_lockstep_run
 
 
 def replay_diff(run_dir: Path, out: Path, *extra: str) -> dict[str, Any]:
@@ -47,7 +39,7 @@ def test_same_gains_give_identical_commands(
     recorded_run: Path, tmp_path: Path, gains_file: Path
 ) -> None:
     diff = replay_diff(recorded_run, tmp_path / "same", "--controller", str(gains_file))
-    assert diff["states_replayed"] > 900  # of 1001 steps (the recorder may miss the last few)
+    assert diff["states_replayed"] > 450  # of 501 steps (the recorder may miss the last few)
     assert diff["steps_recorded"] == diff["states_replayed"]
     assert diff["steps_compared"] == diff["states_replayed"]
     assert diff["steps_without_new_command"] == 0
@@ -73,7 +65,7 @@ def test_other_gains_give_a_reported_difference(recorded_run: Path, tmp_path: Pa
     assert diff["exceeding_steps"] > 0
     assert diff["first_exceeding_step"] is not None
     assert diff["first_exceeding_diff_rad"] > diff["tolerance_rad"]
-    assert 0 <= diff["max_abs_diff_step"] <= 1000
+    assert 0 <= diff["max_abs_diff_step"] <= 500
     assert diff["mode_mismatches"] == 0
     assert not diff["identical"]
 
@@ -84,26 +76,16 @@ def test_replay_names_a_missing_bag(tmp_path: Path) -> None:
     assert "no such bag directory" in result.stderr and "Traceback" not in result.stderr
 
 
-#: The envelope-robust design with integral action (fairsep_montecarlo's test data).
-ROBUST_GAINS = (
-    Path(__file__).resolve().parents[2]
-    / "ros2_ws/src/fairsep_montecarlo/test/data/gains_envelope_robust.yaml"
-)
-
-
-def test_the_integrator_is_flown_again_from_the_bag(tmp_path: Path) -> None:
+def test_the_integrator_is_flown_again_from_the_bag(
+    tmp_path: Path, nonlinear_lockstep_run: Path
+) -> None:
     """A nonlinear flight of the three-state design (trim schedule, integrator, bumpless resets
-    at the gain switch and at the configuration change) replayed: the same commands."""
-    result = run(
-        [str(SCENARIO), "--scenario", "separation-nonlinear", "--gains", str(ROBUST_GAINS),
-         "--duration-s", "1.0", "--separation-time-s", "0.5", "--runs-dir", str(tmp_path / "runs")]
-    )  # fmt: skip
-    assert result.returncode == 0, result.stdout[-3000:] + result.stderr[-3000:]
-    (line,) = [line for line in result.stdout.splitlines() if line.startswith("run: ")]
+    at the gain switch and at the configuration change), the session's
+    ``nonlinear_lockstep_run``, replayed: the same commands."""
     diff = replay_diff(
-        Path(line.split(": ", 1)[1]), tmp_path / "replay", "--controller", str(ROBUST_GAINS)
+        nonlinear_lockstep_run, tmp_path / "replay", "--controller", str(ROBUST_GAINS)
     )
-    assert diff["states_replayed"] > 900
+    assert diff["states_replayed"] > 540  # of 601 steps
     assert diff["steps_compared"] == diff["states_replayed"]
     assert diff["max_abs_diff_rad"] == 0.0 and diff["mode_mismatches"] == 0
     assert diff["new_gain_set_id"] == diff["recorded_gain_set_id"]
