@@ -5,7 +5,8 @@ sim time (default 600 s = 10 min, 600,000 steps) and samples each process's resi
 (``/proc/<pid>/status`` VmRSS) every ``--sample-period-s`` of wall time. The growth is measured
 from the first sample after the warm-up (``--warmup-fraction`` of the run's sim time, when the
 imports, the numba kernels and the DDS history buffers are in place) to the last sample before
-the run ends, summed over the three processes.
+the run ends, summed over the three processes (a process whose RSS fell counts 0: a shrink
+elsewhere does not hide a leak).
 
 ``lost`` counts everything that did not reach the bag: the recorder's ``lost`` (received, not
 written), ``missed`` (reported lost by the middleware) and ``unseen`` (sequence gaps: published,
@@ -144,7 +145,8 @@ def soak(sim_s: float, scenario: str, sample_period_s: float, warmup_fraction: f
         f"  recorder: lost={lost} missed={missed} unseen={unseen}; states/commands short of"
         f" the steps flown: {short}"
     )
-    growth_mb = sum(growth_kib.values()) / 1024
+    # A process that shrinks does not offset another that grows: only growth counts.
+    growth_mb = sum(max(kib, 0) for kib in growth_kib.values()) / 1024
     print(f"RESULT soak lost={total_lost} rss_growth_mb={growth_mb:.2f}")
     return 0
 

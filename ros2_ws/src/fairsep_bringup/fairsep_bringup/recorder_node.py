@@ -322,7 +322,7 @@ class RecorderNode(Node):
         )
         chunk_size_bytes = int(declare(self, "chunk_size_bytes", 1024 * 1024, CHUNK_SIZE))
         flush_period_s = float(declare(self, "flush_period_s", 1.0, FLUSH_PERIOD))
-        durable_period_s = float(declare(self, "durable_period_s", 0.1, DURABLE_PERIOD))
+        durable_period_s = float(declare(self, "durable_period_s", 0.25, DURABLE_PERIOD))
         discovery_period_s = float(declare(self, "discovery_period_s", 0.5, DISCOVERY_PERIOD))
         compression = str(declare(self, "compression", "zstd", COMPRESSION))
         poll_period_s = float(declare(self, "poll_period_s", 0.01, POLL_PERIOD))

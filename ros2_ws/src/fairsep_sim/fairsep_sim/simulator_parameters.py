@@ -28,12 +28,12 @@ __all__ = [
 MODES = ("lockstep", "realtime")
 #: Flow control (lockstep): steps the loop may run ahead of the recorder's progress, for a
 #: recorder fed by record batches (the default). Bounded by the middleware's buffers, not by
-#: time: 1000 steps are about 30 batches in flight (the publishers keep 1000). The recorder
-#: announces only what it has flushed, up to its ``durable_period_s`` (0.1 s) after taking it;
-#: with the batch period and its poll that is about 130 ms, 600 steps of a 4.5 kHz composed
-#: loop: a shorter window makes the loop wait for the recorder (100 steps: dozens of waits per
-#: 10 s run).
-DEFAULT_RECORDER_WINDOW_STEPS = 1000
+#: time: 2000 steps of a 4.5 kHz composed loop are about 25 batches per publisher in flight
+#: (the publishers keep 1000). The recorder announces only what it has flushed, up to its
+#: ``durable_period_s`` (0.25 s) after taking it; with the batch period and its poll that is
+#: about 0.3 s, 1300 steps of that loop: a shorter window makes the loop wait for the recorder
+#: (100 steps: dozens of waits per 10 s run).
+DEFAULT_RECORDER_WINDOW_STEPS = 2000
 #: The window for a recorder subscribed to every per-step topic (``stream_source:=messages``):
 #: about 3 samples per step (state, command, /clock) stay well inside the 512 descriptors of a
 #: Fast DDS shared-memory port the recorder's reader drains, which a composed loop overran (601

@@ -316,7 +316,7 @@ class BackgroundBagWriter:
         autostart: bool = True,
         *,
         flush_after_poll: bool = False,
-        durable_period_s: float = 0.1,
+        durable_period_s: float = 0.25,
         on_error: Callable[[BaseException], None] | None = None,
         after_cycle: Callable[[bool], None] | None = None,
     ) -> None:
