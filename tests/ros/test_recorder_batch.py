@@ -12,6 +12,8 @@ the publication whose DDS source time stamp the per-message recording keeps).
 from __future__ import annotations
 
 import contextlib
+import json
+import math
 import os
 import signal
 import statistics
@@ -31,6 +33,7 @@ pytestmark = pytest.mark.ros
 
 LINEAR = "paper-3.2-linear-uncertain"
 STEP_NS = 1_000_000  # at the default 1 kHz
+POLL_PERIOD_S = 0.01  # the recorder's default poll_period_s
 #: Topics whose log time is their header stamp (the sim time of their step).
 STAMPED = ("/clock", "/fairsep/state", "/fairsep/elevator_cmd", "/fairsep/aero_disturbance")
 
@@ -130,6 +133,10 @@ def compare(run: Path, per_message_bag: Path) -> None:
     assert custom["fairsep.recorder.unseen"] == ""
     assert set(batched) == set(per_message)
     steps = 1501
+    # Steps the loop flies during two 10 ms poll rounds of the per-message recorder (which no
+    # flow control holds back): how far a message taken late in a round can be misdated.
+    rtf = json.loads((run / "summary.json").read_text())["real_time_factor"]
+    misdated_steps = max(20, math.ceil(2 * POLL_PERIOD_S * rtf / (STEP_NS * 1e-9)))
     for topic in ("/fairsep/state", "/clock", "/fairsep/elevator_cmd"):
         assert len(batched[topic]) == steps, topic
     gaps: list[int] = []
@@ -146,7 +153,7 @@ def compare(run: Path, per_message_bag: Path) -> None:
             for mine, theirs in zip(records, others, strict=True)
             if mine[0] != theirs[0]
         ]
-        assert max(off, default=0) <= 20 * STEP_NS, (topic, off)
+        assert max(off, default=0) <= misdated_steps * STEP_NS, (topic, misdated_steps, off)
         if topic != "/fairsep/controller_status":  # a status races the next /clock each step:
             assert len(off) <= max(len(records) // 3, 2), (topic, off)  # under load, most do
         if topic in STAMPED:
