@@ -32,7 +32,7 @@ from typing import Any
 import numpy as np
 
 from fairsep_common.design import Design
-from fairsep_control.core.synthesis import load_design_request, synthesize_request
+from fairsep_control.core.design_source import synthesise_named_design
 from fairsep_montecarlo.batch_case import BatchCase, BatchResult
 from fairsep_montecarlo.batch_flight import fly_batch
 
@@ -123,7 +123,7 @@ def main() -> int:
     parser.add_argument("--design", default="default")
     args = parser.parse_args()
 
-    design: Design = synthesize_request(load_design_request(args.design))
+    design: Design = synthesise_named_design(args.design)
     if design.status != "certified":
         raise SystemExit(f"montecarlo: design {args.design!r} is {design.status}")
     load = os.getloadavg()

@@ -22,7 +22,7 @@ import time
 
 import numpy as np
 
-from fairsep_control.core.synthesis import load_design_request, synthesize_request
+from fairsep_control.core.design_source import synthesise_named_design
 from fairsep_sim.core.scenario import Scenario, load_scenario
 from fairsep_sim.core.simulation import RunResult, Simulation, simulate_closed_loop
 
@@ -62,7 +62,7 @@ def main() -> int:
     args = parser.parse_args()
 
     scenario = load_scenario(args.scenario)
-    design = synthesize_request(load_design_request(args.design))
+    design = synthesise_named_design(args.design)
     if design.status != "certified":
         raise SystemExit(f"physics_error: design {args.design!r} is {design.status}")
     t0 = scenario.separation_time_s

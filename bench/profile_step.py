@@ -47,7 +47,7 @@ from fairsep_common.integrity import PhaseGuard, SourceGuard
 from fairsep_common.ros.provenance import HeldMessages
 from fairsep_common.ros.topics import SEPARATION_TOPIC, STATE_TOPIC
 from fairsep_control.controller_node import ControllerNode
-from fairsep_control.core.synthesis import load_design_request, synthesize_request
+from fairsep_control.core.design_source import synthesise_named_design
 from fairsep_sim.core.scenario import load_scenario
 from fairsep_sim.core.simulation import Simulation, StepOutput, closed_loop_supervisor
 from fairsep_sim.simulator_messages import disturbance_msg, state_cdr
@@ -104,7 +104,7 @@ def in_process(scenario_name: str, repeats: int) -> None:
     phases = [int(sim.sequence.phase_at(o.t_s)) for o in outputs]
     state_us = median_us(lambda k: state_cdr(outputs[k], *parts[k], phases[k]), repeats)
     disturbance_us = median_us(lambda k: disturbance_msg(outputs[k], stamps[k]), repeats)
-    design = synthesize_request(load_design_request("default"))
+    design = synthesise_named_design("default")
     supervisor = closed_loop_supervisor(sim, design)
     for event in (e for o in outputs for e in o.events):
         supervisor.on_separation_phase(event.phase)
