@@ -116,6 +116,7 @@ def in_process(scenario_name: str, repeats: int) -> None:
             outputs[k].t_s,
             mach=outputs[k].state.mach,
             dynamic_pressure_pa=outputs[k].state.dynamic_pressure_pa,
+            configuration=int(outputs[k].state.configuration),  # as _on_state passes it
         ),
         repeats,
     )
@@ -124,7 +125,16 @@ def in_process(scenario_name: str, repeats: int) -> None:
     # One publisher, no sequence numbers (the same state is answered repeatedly): the guards'
     # identity and phase checks run, the sequence check does not.
     info = {"publisher_gid": {"data": b"\x01" * 16}, "publication_sequence_number": None}
-    on_state_us = median_us(lambda k: ControllerNode._on_state(node, messages[k], info), repeats)  # type: ignore[arg-type]
+
+    def on_state(k: int) -> None:
+        if k == 0:  # each pass flies the window's phases again: a fresh guard (no regression)
+            node.phases = PhaseGuard()
+        ControllerNode._on_state(node, messages[k], info)  # type: ignore[arg-type]
+
+    on_state_us = median_us(on_state, repeats)
+    answered = node.states_answered
+    if answered != repeats * WINDOW_STEPS:  # a refused state would time a shorter path
+        raise SystemExit(f"profile_step: {answered} of {repeats * WINDOW_STEPS} states answered")
     status_us = median_us(
         lambda k: ControllerNode._publish_status(node, stamps[k], False, 1.0),  # type: ignore[arg-type]
         repeats,
@@ -159,6 +169,10 @@ def stand_in_controller(supervisor: Any, design_id: str) -> SimpleNamespace:
         command_pub=_NullPublisher(),
         status_pub=_NullPublisher(),
         diagnostics_pub=_NullPublisher(),
+        # the recorder's batch: appending is measured in the processes
+        record_batch=SimpleNamespace(
+            active=False, add=lambda *_a: None, maybe_flush=lambda *_a: None
+        ),
         status_period_steps=10,
         diagnostic_period_steps=1000,
         states_answered=0,
