@@ -31,7 +31,6 @@ from fairsep_common.ros.topics import (
 )
 from fairsep_msgs.msg import VehicleState
 from fairsep_sim.simulator_node import Phase
-from fairsep_sim.simulator_parameters import DEFAULT_RECORDER_WINDOW_STEPS
 from ros_harness import (
     SCENARIO,
     RosTestEnv,
@@ -49,6 +48,8 @@ STEPS = 10_000  # at the default 1 kHz
 #: stops its listener thread too: a 1.5 s stall once lost the ~100 steps in flight even with
 #: flow control (counted, "lost before receipt").
 STALL_S = 0.6
+#: Flow-control window of the stall test [steps]: about 0.1 s of the loop, far less than the stall.
+STALL_WINDOW_STEPS = 100
 TOTAL = re.compile(r"total: received=(\d+) written=(\d+) lost=(\d+) missed=(\d+) unseen=(\d+)")
 
 
@@ -124,7 +125,11 @@ def loop_of(run: Path) -> dict[str, Any]:
 def test_a_stalled_recorder_holds_the_loop_back_and_misses_nothing(
     tmp_path: Path, gains_file: Path
 ) -> None:
-    run = fly_with_a_stalled_recorder(tmp_path, gains_file)
+    # A window the stall outlasts: the default (2000 steps) holds more than a 0.6 s stall of a
+    # 1-2 k steps/s loop, which then never has to wait (and loses nothing either).
+    run = fly_with_a_stalled_recorder(
+        tmp_path, gains_file, "--simulator-param", f"recorder_window_steps:={STALL_WINDOW_STEPS}"
+    )
     loop = loop_of(run)
     assert loop["flow_control"] is True
     # Waits: at the start (no progress heard yet), for the stall, and (usually) after the last
@@ -137,7 +142,7 @@ def test_a_stalled_recorder_holds_the_loop_back_and_misses_nothing(
     assert log.command_step.tolist() == list(range(STEPS + 1))
     totals = recorder_totals(run)
     assert totals["lost"] == totals["missed"] == totals["unseen"] == 0, totals
-    window = f"flow control: at most {DEFAULT_RECORDER_WINDOW_STEPS} steps ahead"
+    window = f"flow control: at most {STALL_WINDOW_STEPS} steps ahead"
     assert window in (run / "logs" / "flight.log").read_text()
 
 
