@@ -56,21 +56,13 @@ CHOICES = (
 
 def certified_design(name: str) -> Design:
     """A named design of either formulation, synthesised and certified."""
-    from fairsep_control.core.envelope_synthesis import synthesize_envelope  # noqa: PLC0415
-    from fairsep_control.core.requests import (  # noqa: PLC0415
-        EnvelopeDesignRequest,
-        load_named_request,
-    )
-    from fairsep_control.core.synthesis import synthesize_request  # noqa: PLC0415
+    from fairsep_common.errors import FairsepError  # noqa: PLC0415
+    from fairsep_control.core.design_source import synthesise_named_design  # noqa: PLC0415
 
-    request = load_named_request(name)
-    if isinstance(request, EnvelopeDesignRequest):
-        design = synthesize_envelope(request).design
-    else:
-        design = synthesize_request(request)
-    if design.status != "certified":
-        raise SystemExit(f"kick_study: design {name!r} is {design.status}: {design.message}")
-    return design
+    try:
+        return synthesise_named_design(name)
+    except FairsepError as error:  # not certified, or a malformed request
+        raise SystemExit(f"kick_study: design {name!r}: {error}") from None
 
 
 def fly(
