@@ -109,8 +109,15 @@ def record_both_ways(
     # Every subscription exists before the run's nodes start (the last one made).
     recorder.wait_for_line("subscribed /diagnostics", timeout_s=60)
     try:
+        # The simulator counts the controller's state reader and the batch recorder's: a third
+        # one is this recorder's, matched (on a loaded machine that took over 1 s once, and
+        # the steps flown before it were missing from the reference); the start delay that
+        # follows lets its other readers match.
         result = subprocess.run(
-            scenario_argv(tmp_path / "runs", gains_file, 1.5, "--layout", layout),
+            scenario_argv(
+                tmp_path / "runs", gains_file, 1.5, "--layout", layout,
+                "--simulator-param", "min_state_subscribers:=3",
+            ),  # fmt: skip
             capture_output=True,
             text=True,
             timeout=300,
