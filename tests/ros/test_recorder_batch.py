@@ -113,11 +113,12 @@ def record_both_ways(
         # one is this recorder's, matched (on a loaded machine that took over 1 s once, and
         # the steps flown before it were missing from the reference); the start delay that
         # follows lets its other readers match.
+        argv = scenario_argv(
+            tmp_path / "runs", gains_file, 1.5, "--layout", layout,
+            "--simulator-param", "min_state_subscribers:=3",
+        )  # fmt: skip
         result = subprocess.run(
-            scenario_argv(
-                tmp_path / "runs", gains_file, 1.5, "--layout", layout,
-                "--simulator-param", "min_state_subscribers:=3",
-            ),  # fmt: skip
+            argv,
             capture_output=True,
             text=True,
             timeout=300,
