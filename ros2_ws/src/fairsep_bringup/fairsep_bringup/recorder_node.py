@@ -25,7 +25,8 @@ Per-message path: the subscriptions sit on a node no executor spins; the writer 
 pending message straight from each subscription (bytes + MessageInfo, one C call each) and
 writes it. One wake-up serves many messages, instead of one executor round per message. The
 MCAP file is chunked and flushed every ``flush_period_s`` (batch path: at most
-``durable_period_s`` after what a round took, and at once when a round takes nothing); a
+``durable_period_s`` after what a round took, and at once when the batches pause for longer
+than 2.5 batch periods: the loop waits, or the run ended); a
 recorder killed with SIGKILL leaves a file that ``recover-bag`` makes readable again. A write
 error (a full disk) is logged when it happens and stops the recording; the bag is closed as it
 is and marked partial, and the process exits 4.
@@ -105,6 +106,7 @@ from fairsep_common.ros.parameters import (
     refuse_unknown_parameters,
 )
 from fairsep_common.ros.provenance import message_source, publisher_owners
+from fairsep_common.ros.record_batch import BATCH_PERIOD_S
 from fairsep_msgs.msg import RecordBatch
 
 __all__ = ["KNOWN_TOPICS", "RecorderNode", "main", "qos_record", "subscriber_node_name"]
@@ -150,7 +152,7 @@ CHUNK_SIZE = descriptor("MCAP chunk size [bytes]", integer_range=(1, 2**31 - 1))
 FLUSH_PERIOD = descriptor("wall time between flushes of the bag file [s]")
 DURABLE_PERIOD = descriptor(
     "batch path: longest wall time what the recorder took stays unflushed while samples stream"
-    " in (a round that takes nothing flushes at once); a kill loses at most that much [s]",
+    " in (a pause of the batches flushes at once); a kill loses at most that much [s]",
     floating_range=(0.001, 10.0),
 )
 DISCOVERY_PERIOD = descriptor("wall time between polls of the ROS graph for new topics [s]")
@@ -443,6 +445,9 @@ class RecorderNode(Node):
             autostart=False,
             flush_after_poll=self._batching,
             durable_period_s=durable_period_s,
+            # A running loop hands over a batch every BATCH_PERIOD_S: a longer silence is a
+            # pause (the loop waits for this recorder's progress, or the run ended).
+            quiet_period_s=2.5 * BATCH_PERIOD_S,
             on_error=self._on_write_error,
             after_cycle=self._announce_progress,
         )

@@ -206,3 +206,50 @@ def test_a_streaming_poll_is_flushed_once_per_durable_period_and_at_once_when_it
     paused = [c for c in cycles if c[0] == 60]
     assert paused and paused[-1][2]  # the first quiet round flushed what was left
     assert writer.summary().topics[0].message_count == 60
+
+
+@pytest.mark.parametrize(("quiet_period_s", "paused_cycles_flushed"), [(0.0, True), (0.05, False)])
+def test_a_source_that_delivers_every_other_cycle_is_paused_only_without_a_quiet_period(
+    tmp_path: Path, quiet_period_s: float, paused_cycles_flushed: bool
+) -> None:
+    """A source that delivers every other cycle (a batch every 20 ms under a 10 ms poll) is not
+    a pause once ``quiet_period_s`` outlasts its gaps: the chunk is then closed only every
+    ``durable_period_s``; without it, each empty cycle closes one. After the source stops,
+    ``quiet_period_s`` later what was left is flushed."""
+    writer = BagWriter(tmp_path / "bag")
+    channel = writer.add_topic(
+        TopicSpec(name="/t", type="std_msgs/msg/String", message_definition="")
+    )
+    cycle = {"n": 0}
+    delivered = 40
+
+    def poll() -> int:
+        cycle["n"] += 1
+        if cycle["n"] % 2 or cycle["n"] > 2 * delivered:
+            return 0
+        background.put((channel, cycle["n"], 0, b"\x00\x01\x00\x00" + bytes(20)))
+        return 1
+
+    durable: list[bool] = []
+    background = BackgroundBagWriter(
+        writer,
+        poll_period_s=0.005,
+        poll=poll,
+        autostart=False,
+        flush_after_poll=True,
+        durable_period_s=10.0,
+        quiet_period_s=quiet_period_s,
+        after_cycle=durable.append,
+    )
+    background.start()
+    for _ in range(400):
+        if cycle["n"] > 2 * delivered and durable and durable[-1]:
+            break
+        background._stop.wait(0.01)
+    streaming_chunks = writer.chunks_flushed
+    background.close()
+    assert writer.summary().topics[0].message_count == delivered
+    if paused_cycles_flushed:
+        assert streaming_chunks >= delivered // 2, streaming_chunks
+    else:
+        assert streaming_chunks == 1, streaming_chunks  # only after the source stopped

@@ -292,13 +292,18 @@ class BackgroundBagWriter:
         poll_period_s: how long the thread sleeps between cycles [s].
         poll: pulls pending messages into :attr:`put`; returns their number.
         autostart: start the thread at once (else call :meth:`start`).
-        flush_after_poll: flush the chunk in progress when a cycle's ``poll`` brings nothing new
-            (the source paused: e.g. a loop waiting for this writer's progress) or at least
-            ``durable_period_s`` after the last flush, so a writer killed loses at most that
-            much. Every flush ends a chunk, and each chunk leaves an index entry in memory until
-            the file is finished: one flush per poll grew a 10-minute soak's recorder by 27 MB.
+        flush_after_poll: flush the chunk in progress once ``poll`` has brought nothing for
+            ``quiet_period_s`` (the source paused: e.g. a loop waiting for this writer's
+            progress) or at least ``durable_period_s`` after the last flush, so a writer killed
+            loses at most that much. Every flush ends a chunk, and each chunk leaves an index
+            entry (about 1.3 kB with 11 channels) in memory until the file is finished: one
+            flush per poll grew a 10-minute soak's recorder by 27 MB.
         durable_period_s: with ``flush_after_poll``, the longest time data polled stays
             unflushed while it streams in [s].
+        quiet_period_s: with ``flush_after_poll``, how long ``poll`` must bring nothing before
+            the source counts as paused [s]: longer than the gap between two deliveries of a
+            running source (a source that delivers every 20 ms would otherwise look paused
+            every other 10 ms cycle, and each pause would end a chunk).
         on_error: called from the thread with the error that stopped it (a write error, e.g.
             a full disk), when it happens; :meth:`close` then marks the bag partial.
         after_cycle: called by the thread at the end of every cycle, after what was polled is
@@ -317,6 +322,7 @@ class BackgroundBagWriter:
         *,
         flush_after_poll: bool = False,
         durable_period_s: float = 0.25,
+        quiet_period_s: float = 0.0,
         on_error: Callable[[BaseException], None] | None = None,
         after_cycle: Callable[[bool], None] | None = None,
     ) -> None:
@@ -328,6 +334,7 @@ class BackgroundBagWriter:
         self._poll = poll or (lambda: 0)
         self.flush_after_poll = flush_after_poll
         self.durable_period_s = durable_period_s
+        self.quiet_period_s = quiet_period_s
         self._on_error = on_error
         self._after_cycle = after_cycle or (lambda durable: None)
         self._queue: collections.deque[tuple[int, int, int, bytes]] = collections.deque()
@@ -366,19 +373,22 @@ class BackgroundBagWriter:
         return written
 
     def _run(self) -> None:
-        last_flush = time.monotonic()
+        last_flush = last_polled = time.monotonic()
         unflushed = False  # flush_after_poll: polled messages written since the last flush
         try:
             while not self._stop.is_set():
                 polled = self._poll()
                 backlog = self._drain() >= _DRAIN_BATCH
                 now = time.monotonic()
+                if polled:
+                    last_polled = now
                 unflushed = unflushed or bool(polled)
+                paused = not polled and now - last_polled >= self.quiet_period_s
                 durable_due = (
                     self.flush_after_poll
                     and unflushed
                     and not backlog
-                    and (not polled or now - last_flush >= self.durable_period_s)
+                    and (paused or now - last_flush >= self.durable_period_s)
                 )
                 if durable_due or now - last_flush >= self.flush_period_s:
                     with self._lock:
