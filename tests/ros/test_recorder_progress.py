@@ -1,9 +1,10 @@
 """The recorder's flow-control announcements, over real DDS (docs/ros.md, "Flow control").
 
 A lockstep simulator that waits for the recorder sends no new states while it waits, so the
-recorder must repeat its progress: a single lost announcement would otherwise hold the loop
-until ``recorder_timeout_s``. A recorder that does not record the state has nothing to announce
-and must not offer the topic at all: a simulator that sees a publisher waits for it.
+recorder must repeat its progress (every 0.1 s, not every poll round): a single lost
+announcement would otherwise hold the loop until ``recorder_timeout_s``. A recorder that does
+not record the state has nothing to announce and must not offer the topic at all: a simulator
+that sees a publisher waits for it.
 """
 
 from __future__ import annotations
@@ -16,7 +17,7 @@ from rclpy.parameter import Parameter
 from rclpy.serialization import serialize_message
 from rosgraph_msgs.msg import Clock
 
-from fairsep_bringup.recorder_node import RecorderNode
+from fairsep_bringup.recorder_node import PROGRESS_REPEAT_S, RecorderNode
 from fairsep_common.ros.record_batch import RecordBatchPublisher
 from fairsep_common.ros.topics import (
     RECORDER_PROGRESS_TOPIC,
@@ -75,9 +76,13 @@ def test_the_recorder_repeats_its_progress_while_no_new_state_comes(
             batches.flush()
         ros.spin_until(lambda: bool(heard), what="the recorder's first progress")
         first = len(heard)
-        ros.spin_for(0.5)  # no new state: ~50 poll rounds of 10 ms
+        quiet_s = 0.6  # no new state: ~60 poll rounds of 10 ms
+        ros.spin_for(quiet_s)
         repeated = heard[first:]
-        assert len(repeated) >= 10, heard
+        # Repeated every PROGRESS_REPEAT_S, not after every round (each one is a delivery to
+        # the simulator's process).
+        expected = quiet_s / PROGRESS_REPEAT_S
+        assert expected - 2 <= len(repeated) <= expected + 2, heard
         assert set(heard) == {STAMP}
     finally:
         recorder.finish()

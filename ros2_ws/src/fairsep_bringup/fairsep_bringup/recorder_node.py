@@ -31,11 +31,12 @@ recorder killed with SIGKILL leaves a file that ``recover-bag`` makes readable a
 error (a full disk) is logged when it happens and stops the recording; the bag is closed as it
 is and marked partial, and the process exits 4.
 
-Flow control: after every round of takes, once it is written (batch path: flushed to the file,
-so a kill cannot take back what was announced; until then the last announcement again), the
-writer thread publishes the stamp of the newest state taken so far on
-``/fairsep/run/recorder_progress`` (rosgraph_msgs/Clock, not recorded), again in rounds that
-took none, so that a lost announcement is replaced one poll later. A lockstep simulator flies at
+Flow control: after a round of takes, once what it took is written (batch path: flushed to the
+file, so a kill cannot take back what was announced), the writer thread publishes the stamp of
+the newest state taken so far on ``/fairsep/run/recorder_progress`` (rosgraph_msgs/Clock, not
+recorded) if it is new, and the last one again every 0.1 s, so that a lost announcement is
+replaced (each announcement costs the simulator's process a delivery, so not one per 10 ms
+round). A lockstep simulator flies at
 most ``recorder_window_steps`` steps ahead of that, so a recorder that falls behind (a stall
 under load) slows the loop down instead of losing best-effort samples. A recorder that does not
 record the state announces nothing (no publisher).
@@ -195,6 +196,9 @@ BATCHED_TOPICS = frozenset(
 #: Messages taken per round from each subscription that counts a foreign publisher's messages
 #: on a batched topic; the rest is dropped by the middleware (keep-last FOREIGN_COUNT_DEPTH) and
 #: still counted, from the publisher's sequence numbers. Bounds what a flood costs the recorder.
+#: Wall time after which an unchanged progress is announced again [s] (best effort: a lost
+#: announcement costs a waiting loop at most this long).
+PROGRESS_REPEAT_S = 0.1
 FOREIGN_TAKES_PER_ROUND = 200
 FOREIGN_COUNT_DEPTH = 100
 #: Messages of not-yet-named publishers held for judgement (beyond: judged unknown at once).
@@ -476,6 +480,8 @@ class RecorderNode(Node):
         self._progress = ClockMsg()
         #: Stamp of the newest state taken [ns] (None: none yet), announced after every round.
         self._progress_ns: int | None = None
+        #: Wall time (monotonic) of the last progress announcement.
+        self._announced_at = 0.0
         #: ... and of the newest state taken, announced once written.
         self._taken_ns: int | None = None
         self._batch_sub: Subscription[Any] | None = None
@@ -952,10 +958,15 @@ class RecorderNode(Node):
 
     def _announce_progress(self, durable: bool) -> None:
         """After a cycle: announce the newest state taken once it is written (batch path:
-        flushed to the file; ``durable``), else again the last one announced (writer thread)."""
-        if durable and self._taken_ns is not None:
+        flushed to the file; ``durable``); repeat the last one announced every
+        PROGRESS_REPEAT_S, so a lost announcement is superseded (writer thread). Each one
+        costs a delivery in the simulator's process: not one per 10 ms round."""
+        if durable and self._taken_ns is not None and self._taken_ns != self._progress_ns:
             self._progress_ns = self._taken_ns
+        elif time.monotonic() - self._announced_at < PROGRESS_REPEAT_S:
+            return
         if self._progress_ns is not None:
+            self._announced_at = time.monotonic()
             self._publish_progress(self._progress_ns)
 
     def _publish_progress(self, stamp_ns: int) -> None:

@@ -108,8 +108,8 @@ def run_status_qos() -> QoSProfile:
 
 def recorder_progress_qos() -> QoSProfile:
     """QoS of the recorder's progress: best-effort, volatile, keep-last 1 (only the newest
-    counts; the recorder repeats it after every round of takes, so a lost one is superseded by
-    the next, one poll period later, also while the loop waits and sends no new states)."""
+    counts; the recorder announces each new one and repeats the last every 0.1 s, so a lost
+    one is superseded, also while the loop waits and sends no new states)."""
     return QoSProfile(
         history=HistoryPolicy.KEEP_LAST,
         depth=1,
