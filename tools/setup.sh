@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # fairsep setup: venv with CPython 3.11, pinned ROS 2 Kilted wheels and Python deps, CMake
-# path fix-ups, colcon build of ros2_ws. Idempotent: every stage is skipped when its inputs are
-# unchanged (stamps in .venv/.fairsep-*), and a half-finished stage is redone on the next run.
+# path fix-ups, colcon build of ros2_ws, its numba kernels compiled. Idempotent: every stage is
+# skipped when its inputs are unchanged (stamps in .venv/.fairsep-* and ros2_ws/install), and a
+# half-finished stage is redone on the next run.
 set -euo pipefail
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -122,5 +123,22 @@ if [ "$(cat "$build_stamp" 2>/dev/null)" != "$src_hash" ] || [ ! -f ros2_ws/inst
     done
   )
   echo "$src_hash" >"$build_stamp"
+fi
+
+# --- 7. numba kernels ----------------------------------------------------------------------
+# The compiled plant and the batch kernel are cached on disk by numba; compiled here once per
+# build instead of by the first flight after it (tools/warm_kernels.py).
+kernel_stamp=ros2_ws/install/.fairsep-kernels
+if [ "$(cat "$kernel_stamp" 2>/dev/null)" != "$src_hash" ]; then
+  say "compiling the numba kernels (once per build, about a minute)"
+  rm -f "$kernel_stamp"
+  (
+    set +u  # colcon's setup scripts read unset variables
+    # shellcheck disable=SC1091
+    . ros2_ws/install/setup.bash
+    set -u
+    "$venv/bin/python" tools/warm_kernels.py
+  ) || die "compiling the numba kernels failed (tools/warm_kernels.py)"
+  echo "$src_hash" >"$kernel_stamp"
 fi
 say "ready (venv: .venv, workspace: ros2_ws/install)"
