@@ -155,7 +155,7 @@ def progress_bar(fraction: float, width: int = 30) -> str:
 def follow_simulator(
     child: Child, monitor: RunMonitor, interactive: bool
 ) -> tuple[float, dict[str, str]]:
-    """Draw progress from the simulator's status until it exits.
+    """Draw progress from the simulator's status until it reports done, or exits.
 
     Returns its final real-time factor (NaN when it ended without reporting ``done``) and its
     last status values (with ``done``: the loop figures, see :func:`loop_figures`).
@@ -172,7 +172,9 @@ def follow_simulator(
                 f"  real-time factor {float(status['real_time_factor']):.2f}"
             )
             print("\r" + text if interactive else text, end="" if interactive else "\n", flush=True)
-        if exited and (status.get("done") == "true" or newer == status):
+        # Done is the last status: the caller waits for the exit (waiting here for a newer
+        # status after the exit cost every run 2 s).
+        if status.get("done") == "true" or (exited and newer == status):
             break
     if interactive:
         print()

@@ -100,6 +100,8 @@ HOUSEKEEPING_LIMIT_S = 0.1
 #: behind the loop (under load) is still receiving the last samples when the loop ends; with
 #: 1 s a loaded recorded run once lost its last 230 of 601 states from the bag.
 FINAL_DELIVERY_S = 4.0
+#: The same once the recorder has announced the last state: a grace for other readers [s].
+FINAL_GRACE_S = 0.1
 #: Most entries of one record batch (the simulator's: state, /clock, disturbance; about 33
 #: steps): what a recorder killed between two of its polls can lose at most, per publisher.
 BATCH_MAX_ENTRIES = 100
@@ -231,6 +233,9 @@ class SimulatorNode(Node):
         self._last_disturbance_step = -1
         #: Realtime: the next step, flown as soon as its command arrived (published at its tick).
         self._prepared: StepOutput | None = None
+        #: Batches published when the recorder announced the last state (None: it did not):
+        #: the recorder holds every one of them, so the final wait need not wait for its acks.
+        self._batches_confirmed: int | None = None
         #: A record batch is handed over at this many entries at the latest (two or three per
         #: step: at most a third of the flow control window, and at most BATCH_MAX_ENTRIES so
         #: that a killed recorder loses little), or every BATCH_PERIOD_S.
@@ -555,6 +560,9 @@ class SimulatorNode(Node):
         if self.phase is Phase.AWAITING_RECORDER:
             self.flow.end_wait(time.monotonic())
         if self.sim.done:
+            current = self.current
+            if self.flow.active and current is not None and not self.flow.ahead(current.t_s, True):
+                self._batches_confirmed = self.record_batch.published  # it has the last state
             self._finish()
             return
         self._publish(self._fly())
@@ -678,8 +686,14 @@ class SimulatorNode(Node):
         Bounded because Fast DDS readers acknowledge on the writer's next heartbeat (seconds
         apart); the samples themselves are already delivered by then in the normal case, but a
         recorder lagging behind the loop under load is still receiving them (FINAL_DELIVERY_S).
+        When the recorder announced the last state and no batch followed, the record is
+        complete and the wait is at most FINAL_GRACE_S, for readers outside the run: the
+        acknowledgements come at the writers' next heartbeat, and waiting for them cost every
+        recorded run 1.2-1.8 s.
         """
         self.record_batch.flush()
+        if self._batches_confirmed == self.record_batch.published:
+            timeout_s = min(timeout_s, FINAL_GRACE_S)
         deadline = time.monotonic() + timeout_s
         acked = True
         publishers = (
