@@ -81,10 +81,13 @@ def test_composed_run_is_recorded_and_analysed(tmp_path: Path, gains_file: Path)
     assert log.state_step.tolist() == list(range(4001))
     assert log.command_step.tolist() == list(range(4001))
     # The flight waits (bounded) for every reader's acknowledgement before it exits; the bag
-    # above is what that wait is for. Its log line is not asserted: the record batches are
-    # reliable, and a recorder SIGKILLed by an earlier test in this domain stays a reader
-    # until its lease ends, so the wait can time out with everything delivered.
-    assert "acknowledged by every reader" in (run / "logs" / "flight.log").read_text()
+    # above is what that wait is for. Its outcome is not asserted, only that it was logged: a
+    # recorder SIGKILLed by an earlier test in this domain stays a reader until its lease
+    # ends, so the wait can time out with everything delivered.
+    flight_log = (run / "logs" / "flight.log").read_text()
+    assert re.search(
+        r"(acknowledged or recorded|not acknowledged by every reader) after", flight_log
+    )
     recorder_log = (run / "logs" / "recorder.log").read_text()
     assert "lost=0 missed=0 unseen=0 bag=" in recorder_log
     summary = yaml.safe_load((run / "summary.json").read_text())

@@ -128,7 +128,8 @@ def deliver(simulator: SimulatorNode, controller: ControllerNode) -> bool:
     hundreds of samples behind. In the processes layout the controller's process lives on until
     ``scenario`` stops it; here both nodes' writers leave with this process, so it waits up to
     the simulator's ``FINAL_DELIVERY_S`` for all of them (a vanished reader holds the wait until
-    then). Logs the outcome; True if everything was acknowledged.
+    then; the simulator's wait is a short grace once the recorder announced the last state).
+    Logs the outcome; True if everything was acknowledged (the simulator's: or recorded).
     """
     started = time.monotonic()
     acked = simulator.wait_for_delivery(FINAL_DELIVERY_S)
@@ -137,7 +138,7 @@ def deliver(simulator: SimulatorNode, controller: ControllerNode) -> bool:
     waited = time.monotonic() - started
     logger = simulator.get_logger()
     if acked:
-        logger.info(f"every sample acknowledged by every reader after {waited:.2f} s")
+        logger.info(f"every sample acknowledged or recorded after {waited:.2f} s")
     else:
         logger.warning(f"samples not acknowledged by every reader after {waited:.2f} s")
     return acked

@@ -690,9 +690,13 @@ class SimulatorNode(Node):
         complete and the wait is at most FINAL_GRACE_S, for readers outside the run: the
         acknowledgements come at the writers' next heartbeat, and waiting for them cost every
         recorded run 1.2-1.8 s.
+
+        Returns:
+            True if every reader acknowledged, or the recorder has the last state.
         """
         self.record_batch.flush()
-        if self._batches_confirmed == self.record_batch.published:
+        recorded = self._batches_confirmed == self.record_batch.published
+        if recorded:
             timeout_s = min(timeout_s, FINAL_GRACE_S)
         deadline = time.monotonic() + timeout_s
         acked = True
@@ -708,7 +712,7 @@ class SimulatorNode(Node):
         for publisher in publishers:
             remaining_ns = int(max(deadline - time.monotonic(), 0.0) * 1e9)
             acked = publisher.wait_for_all_acked(Duration(nanoseconds=remaining_ns)) and acked
-        return acked
+        return acked or recorded
 
     def _finish(self) -> None:
         self.phase = Phase.DONE
