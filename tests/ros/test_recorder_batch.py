@@ -34,6 +34,9 @@ pytestmark = pytest.mark.ros
 LINEAR = "paper-3.2-linear-uncertain"
 STEP_NS = 1_000_000  # at the default 1 kHz
 POLL_PERIOD_S = 0.01  # the recorder's default poll_period_s
+#: The run's first steps, in which the per-message recorder's misdating is bounded by this many
+#: steps instead (it registers each topic on its first message).
+START_STEPS = 100
 #: Topics whose log time is their header stamp (the sim time of their step).
 STAMPED = ("/clock", "/fairsep/state", "/fairsep/elevator_cmd", "/fairsep/aero_disturbance")
 
@@ -156,12 +159,22 @@ def compare(run: Path, per_message_bag: Path) -> None:
         # then; a state, rarely, beats its own /clock), and a message taken in a poll round
         # after that round's /clock take gets the round's last one (a few steps early). The
         # batch entry carries its step's sim time, race-free: the same but for those.
+        # In the first START_STEPS the per-message recorder also registers each topic on its
+        # first message (a longer round), while the loop flies its first window at once.
+        start_ns = records[0][0] + START_STEPS * STEP_NS
         off = [
             abs(theirs[0] - mine[0])
             for mine, theirs in zip(records, others, strict=True)
-            if mine[0] != theirs[0]
+            if mine[0] != theirs[0] and mine[0] >= start_ns
         ]
         assert max(off, default=0) <= misdated_steps * STEP_NS, (topic, misdated_steps, off)
+        early = [
+            abs(theirs[0] - mine[0])
+            for mine, theirs in zip(records, others, strict=True)
+            if mine[0] < start_ns
+        ]
+        assert max(early, default=0) <= START_STEPS * STEP_NS, (topic, early)
+        off += [o for o in early if o]
         if topic != "/fairsep/controller_status":  # a status races the next /clock each step:
             assert len(off) <= max(len(records) // 3, 2), (topic, off)  # under load, most do
         if topic in STAMPED:

@@ -61,6 +61,7 @@ batches' ``topic_first``). ``unseen`` per topic is stored in the bag's ``custom_
 from __future__ import annotations
 
 import bisect
+import contextlib
 import importlib
 import json
 import re
@@ -585,6 +586,7 @@ class RecorderNode(Node):
         else:
             self._polled = (*self._polled, recorded)
         self._recorded[name] = recorded
+        self._load_definition(type_name)
         self.get_logger().info(
             f"subscribed {name} [{type_name}] {qos.reliability.name.lower()} "
             f"{qos.durability.name.lower()} {qos.history.name.lower()}"
@@ -680,6 +682,15 @@ class RecorderNode(Node):
             owner=self._owner_of_topic.get(name, ""),
             batched=True,
         )
+        self._load_definition(type_name)
+
+    def _load_definition(self, type_name: str) -> None:
+        """Load a type's definition and hash now (cached): the first message of each topic
+        then costs the writer thread no parsing (which, in the per-message path, held the
+        first rounds long enough to date the first statuses a quarter second late)."""
+        with contextlib.suppress(MessageDefinitionError):  # _register warns on first message
+            self._definitions.definition(type_name)
+            self._definitions.type_hash(type_name)
 
     def _take_batches(self, now: float) -> tuple[int, int | None]:
         """Take every record batch; unpack the owners' ones into their topics' channels.
@@ -713,6 +724,8 @@ class RecorderNode(Node):
         except BatchError as error:
             self.get_logger().warning(f"{topics.RECORD_BATCH_TOPIC}: unreadable batch ({error})")
             return 0, None
+        if batch.awaited:  # its owner waits for the progress past it: written at once
+            self._bag.flush_soon()
         table: list[_RecordedTopic | None] = []
         counts = [0] * len(batch.topics)
         for index in batch.topic_index:

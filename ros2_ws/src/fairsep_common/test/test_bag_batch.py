@@ -253,3 +253,60 @@ def test_a_source_that_delivers_every_other_cycle_is_paused_only_without_a_quiet
         assert streaming_chunks >= delivered // 2, streaming_chunks
     else:
         assert streaming_chunks == 1, streaming_chunks  # only after the source stopped
+
+
+def test_an_awaited_batch_says_so_both_ways() -> None:
+    """``awaited`` (the publisher waits for the recorder's progress past this batch) is read
+    back by rclpy and by us, and a byte that is not a bool is refused."""
+    message = rclpy_batch()
+    message.awaited = True
+    assert decode_batch(serialize_message(message)).awaited
+    assert not decode_batch(serialize_message(rclpy_batch())).awaited
+    buffer = BatchBuffer(("/a",))
+    buffer.append(0, 1, 1, b"z")
+    data = buffer.take(awaited=True) or b""
+    assert deserialize_message(data, RecordBatch).awaited
+    with pytest.raises(BatchError, match="not a bool"):
+        decode_batch(data[:-1] + b"\x02")
+
+
+def test_flush_soon_flushes_at_the_end_of_the_cycle_not_a_durable_period_later(
+    tmp_path: Path,
+) -> None:
+    """A source that waits for the writer (flow control) has its batch flushed in the cycle
+    that polled it, though ``durable_period_s`` (10 s here) has not passed."""
+    writer = BagWriter(tmp_path / "bag")
+    channel = writer.add_topic(
+        TopicSpec(name="/t", type="std_msgs/msg/String", message_definition="")
+    )
+    cycles = {"n": 0}
+
+    def poll() -> int:
+        cycles["n"] += 1
+        background.put((channel, cycles["n"], 0, b"\x00\x01\x00\x00" + bytes(20)))
+        if cycles["n"] == 5:
+            background.flush_soon()
+        return 1  # a source that never pauses
+
+    durable: list[bool] = []
+    background = BackgroundBagWriter(
+        writer,
+        poll_period_s=0.005,
+        poll=poll,
+        autostart=False,
+        flush_after_poll=True,
+        durable_period_s=10.0,
+        quiet_period_s=10.0,
+        after_cycle=durable.append,
+    )
+    background.start()
+    for _ in range(200):
+        if len(durable) >= 8:
+            break
+        background._stop.wait(0.01)
+    background._stop.set()
+    background._thread.join()
+    writer.close()
+    assert durable[:4] == [False] * 4  # streaming, well inside the durable period
+    assert durable[4], durable[:8]  # the fifth cycle's poll asked: flushed in that cycle
+    assert not any(durable[5:8]), durable[:8]  # and then nothing until the durable period

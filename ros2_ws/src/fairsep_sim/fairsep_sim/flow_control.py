@@ -10,8 +10,6 @@ progress in and asks whether to wait.
 
 from __future__ import annotations
 
-import math
-
 __all__ = ["RecorderFlowControl"]
 
 
@@ -31,8 +29,11 @@ class RecorderFlowControl:
         self.window_s = (window_steps - 0.5) / control_rate_hz
         #: ... and after the last step: the recorder must have taken the last state itself.
         self.final_window_s = 0.5 / control_rate_hz
-        #: Sim time of the newest state the recorder announced it has taken [s].
-        self.progress_s = -math.inf
+        #: Sim time of the newest state the recorder announced it has taken [s]; before its
+        #: first announcement one step before the first state (t = 0), so the loop flies its
+        #: first window at once instead of waiting for the recorder to announce step 0 (that
+        #: wait cost every recorded lockstep run 50-100 ms).
+        self.progress_s = -1.0 / control_rate_hz
         #: Active once a recorder's progress publisher is seen at the start (lockstep only).
         self.active = False
         #: Steps held back for the recorder, their wall time [s], and the timeouts.

@@ -555,7 +555,8 @@ class SimulatorNode(Node):
             if self.phase is not Phase.AWAITING_RECORDER:
                 self.phase = Phase.AWAITING_RECORDER
                 self.flow.start_wait(time.monotonic())
-                self.record_batch.flush()  # the recorder needs the states it has not got yet
+                # The recorder needs the states it has not got yet, written at once.
+                self.record_batch.flush(awaited=True)
             return  # run_once waits for the recorder's progress; _on_recorder_progress goes on
         if self.phase is Phase.AWAITING_RECORDER:
             self.flow.end_wait(time.monotonic())

@@ -93,6 +93,9 @@ class _Writer:
         self._put(_U32.pack(len(data)), 4)
         self._put(data, 1)
 
+    def octet(self, value: int) -> None:
+        self._put(bytes((value,)), 1)
+
     def strings(self, values: Sequence[str]) -> None:
         self._put(_U32.pack(len(values)), 4)
         for value in values:
@@ -109,6 +112,7 @@ def encode_batch(
     log_time_ns: Sequence[int],
     publish_time_ns: Sequence[int],
     messages: Sequence[bytes],
+    awaited: bool = False,
 ) -> bytes:
     """The CDR bytes of a RecordBatch (fields as in ``RecordBatch.msg``; ``size``/``data`` from
     ``messages``)."""
@@ -121,6 +125,7 @@ def encode_batch(
     writer.sequence("q", publish_time_ns)
     writer.sequence("I", [len(m) for m in messages])
     writer.octets(b"".join(messages))
+    writer.octet(1 if awaited else 0)
     return _ENCAPSULATION + b"".join(writer.parts)
 
 
@@ -135,6 +140,7 @@ class DecodedBatch:
     log_time_ns: tuple[int, ...]
     publish_time_ns: tuple[int, ...]
     messages: tuple[bytes, ...]
+    awaited: bool = False
 
     def __len__(self) -> int:
         return len(self.messages)
@@ -177,6 +183,9 @@ class _Reader:
     def octets(self) -> memoryview:
         return self._take(self.u32())
 
+    def octet(self) -> int:
+        return int(self._take(1)[0])
+
     def strings(self) -> tuple[str, ...]:
         values = []
         for _ in range(self.u32()):
@@ -204,6 +213,7 @@ def decode_batch(data: bytes) -> DecodedBatch:
         publish_time_ns = reader.sequence("q")
         sizes = reader.sequence("I")
         payload = reader.octets()
+        awaited = reader.octet()
     except (struct.error, UnicodeDecodeError) as error:
         raise BatchError(f"RecordBatch unreadable: {error}") from None
     count = len(topic_index)
@@ -218,8 +228,17 @@ def decode_batch(data: bytes) -> DecodedBatch:
     for size in sizes:
         messages.append(bytes(payload[offset : offset + size]))
         offset += size
+    if awaited > 1:
+        raise BatchError(f"RecordBatch awaited is {awaited}, not a bool")
     return DecodedBatch(
-        sequence, topics, topic_first, topic_index, log_time_ns, publish_time_ns, tuple(messages)
+        sequence,
+        topics,
+        topic_first,
+        topic_index,
+        log_time_ns,
+        publish_time_ns,
+        tuple(messages),
+        bool(awaited),
     )
 
 
@@ -262,8 +281,9 @@ class BatchBuffer:
             self._publish.append(publish_time_ns)
             self._data.append(data)
 
-    def take(self) -> bytes | None:
-        """The batch so far as RecordBatch CDR (None when empty); the buffer starts anew."""
+    def take(self, awaited: bool = False) -> bytes | None:
+        """The batch so far as RecordBatch CDR (None when empty); the buffer starts anew.
+        ``awaited``: the publisher will wait for the recorder's progress past it."""
         if not self._data:
             self._first = list(self.counts)
             return None
@@ -278,6 +298,7 @@ class BatchBuffer:
             log_time_ns=self._log,
             publish_time_ns=self._publish,
             messages=self._data,
+            awaited=awaited,
         )
         self._first = list(self.counts)
         self._index, self._log, self._publish, self._data = [], [], [], []

@@ -337,6 +337,8 @@ class BackgroundBagWriter:
         self.quiet_period_s = quiet_period_s
         self._on_error = on_error
         self._after_cycle = after_cycle or (lambda durable: None)
+        #: Set by :meth:`flush_soon` (any thread), taken by the writer thread.
+        self._flush_requested = False
         self._queue: collections.deque[tuple[int, int, int, bytes]] = collections.deque()
         #: Hot path for producers: ``put((channel_id, log_time_ns, publish_time_ns, data))``.
         self.put = self._queue.append
@@ -355,6 +357,11 @@ class BackgroundBagWriter:
         """Register a topic (thread-safe); see :meth:`BagWriter.add_topic`."""
         with self._lock:
             return self.writer.add_topic(spec)
+
+    def flush_soon(self) -> None:
+        """With ``flush_after_poll``: flush what this cycle's ``poll`` brought at the end of
+        the cycle (a source waits for it), not ``durable_period_s`` later."""
+        self._flush_requested = True
 
     @property
     def queued(self) -> int:
@@ -384,12 +391,15 @@ class BackgroundBagWriter:
                     last_polled = now
                 unflushed = unflushed or bool(polled)
                 paused = not polled and now - last_polled >= self.quiet_period_s
+                requested = self._flush_requested
                 durable_due = (
                     self.flush_after_poll
                     and unflushed
                     and not backlog
-                    and (paused or now - last_flush >= self.durable_period_s)
+                    and (paused or requested or now - last_flush >= self.durable_period_s)
                 )
+                if durable_due:
+                    self._flush_requested = False
                 if durable_due or now - last_flush >= self.flush_period_s:
                     with self._lock:
                         self.writer.flush()

@@ -61,9 +61,11 @@ class RecordBatchPublisher:
         if now >= self._due:
             self.flush(now)
 
-    def flush(self, now: float | None = None) -> None:
-        """Publish what is buffered (if anything) and look again whether a recorder listens."""
-        data = self.buffer.take()
+    def flush(self, now: float | None = None, awaited: bool = False) -> None:
+        """Publish what is buffered (if anything) and look again whether a recorder listens.
+        ``awaited``: the caller now waits for the recorder's progress past this batch (the
+        recorder writes it to the file at once instead of at its next durable period)."""
+        data = self.buffer.take(awaited)
         if data is not None:
             self.publisher.publish(data)
             self.published += 1
