@@ -10,6 +10,8 @@ progress in and asks whether to wait.
 
 from __future__ import annotations
 
+import math
+
 __all__ = ["RecorderFlowControl"]
 
 
@@ -29,11 +31,13 @@ class RecorderFlowControl:
         self.window_s = (window_steps - 0.5) / control_rate_hz
         #: ... and after the last step: the recorder must have taken the last state itself.
         self.final_window_s = 0.5 / control_rate_hz
-        #: Sim time of the newest state the recorder announced it has taken [s]; before its
-        #: first announcement one step before the first state (t = 0), so the loop flies its
-        #: first window at once instead of waiting for the recorder to announce step 0 (that
-        #: wait cost every recorded lockstep run 50-100 ms).
-        self.progress_s = -1.0 / control_rate_hz
+        #: Sim time of the newest state the recorder announced it has taken [s]; none before
+        #: its first announcement, so the loop waits at step 0 until the recorder has the first
+        #: state: the batch path proven end to end before anything else is flown (a run started
+        #: by hand, without a start delay, otherwise flew its first batch before the recorder's
+        #: reader had matched it, and lost it). The step-0 batch is ``awaited``: the wait is
+        #: about one poll round.
+        self.progress_s = -math.inf
         #: Active once a recorder's progress publisher is seen at the start (lockstep only).
         self.active = False
         #: Steps held back for the recorder, their wall time [s], and the timeouts.
