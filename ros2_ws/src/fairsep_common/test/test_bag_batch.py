@@ -161,16 +161,21 @@ def test_a_write_error_is_reported_at_once_and_leaves_a_readable_bag_marked_part
     assert 0 < counts["/t"] <= 50  # what the flushed chunks hold, not what was queued
 
 
+def one_topic_bag(tmp_path: Path) -> tuple[BagWriter, int]:
+    """A bag in ``tmp_path`` with one topic, /t, and that topic's channel id."""
+    writer = BagWriter(tmp_path / "bag")
+    return writer, writer.add_topic(
+        TopicSpec(name="/t", type="std_msgs/msg/String", message_definition="")
+    )
+
+
 def test_a_streaming_poll_is_flushed_once_per_durable_period_and_at_once_when_it_pauses(
     tmp_path: Path,
 ) -> None:
     """flush_after_poll: while every round brings messages, the chunk is closed at most every
     ``durable_period_s`` (each chunk costs memory until the file is finished); a round that
     brings nothing closes it at once; ``after_cycle`` says durable only for what is flushed."""
-    writer = BagWriter(tmp_path / "bag")
-    channel = writer.add_topic(
-        TopicSpec(name="/t", type="std_msgs/msg/String", message_definition="")
-    )
+    writer, channel = one_topic_bag(tmp_path)
     rounds = {"left": 60}
     cycles: list[tuple[int, int, bool]] = []  # (round, chunks flushed, durable)
 
@@ -216,10 +221,7 @@ def test_a_source_that_delivers_every_other_cycle_is_paused_only_without_a_quiet
     a pause once ``quiet_period_s`` outlasts its gaps: the chunk is then closed only every
     ``durable_period_s``; without it, each empty cycle closes one. After the source stops,
     ``quiet_period_s`` later what was left is flushed."""
-    writer = BagWriter(tmp_path / "bag")
-    channel = writer.add_topic(
-        TopicSpec(name="/t", type="std_msgs/msg/String", message_definition="")
-    )
+    writer, channel = one_topic_bag(tmp_path)
     cycle = {"n": 0}
     delivered = 40
 
@@ -275,10 +277,7 @@ def test_flush_soon_flushes_at_the_end_of_the_cycle_not_a_durable_period_later(
 ) -> None:
     """A source that waits for the writer (flow control) has its batch flushed in the cycle
     that polled it, though ``durable_period_s`` (10 s here) has not passed."""
-    writer = BagWriter(tmp_path / "bag")
-    channel = writer.add_topic(
-        TopicSpec(name="/t", type="std_msgs/msg/String", message_definition="")
-    )
+    writer, channel = one_topic_bag(tmp_path)
     cycles = {"n": 0}
 
     def poll() -> int:
