@@ -303,7 +303,10 @@ def test_a_flood_of_forged_states_costs_the_lockstep_loop_no_step(
     assert loop["fresh_share"] == 1.0, loop
     status = read_flight(the_run(tmp_path) / "bag").last_status
     assert status is not None and status.refused_foreign >= 1000, status
-    assert rate >= FLOOD_RATE_HZ // 2 and sent >= 10 * 4000, report  # it was a flood
+    # It was a flood, through the whole flight (which, at the run's real-time factor, lasted
+    # 4 s / rtf of wall time; the flooder ran from before the scenario started to after it).
+    flight_wall_s = 4.0 / summary["real_time_factor"]
+    assert rate >= FLOOD_RATE_HZ // 2 and sent >= rate * flight_wall_s, (report, flight_wall_s)
 
 
 # --- holds on the record and I/O errors -----------------------------------------------------
