@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # fairsep setup: venv with CPython 3.11, pinned ROS 2 Kilted wheels and Python deps, CMake
-# path fix-ups, colcon build of ros2_ws, its numba kernels compiled. Idempotent: every stage is
-# skipped when its inputs are unchanged (stamps in .venv/.fairsep-* and ros2_ws/install), and a
-# half-finished stage is redone on the next run.
+# path fix-ups, colcon build of ros2_ws, its byte-code and numba kernels compiled. Idempotent:
+# every stage is skipped when its inputs are unchanged (stamps in .venv/.fairsep-* and
+# ros2_ws/install), and a half-finished stage is redone on the next run.
 set -euo pipefail
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -125,7 +125,19 @@ if [ "$(cat "$build_stamp" 2>/dev/null)" != "$src_hash" ] || [ ! -f ros2_ws/inst
   echo "$src_hash" >"$build_stamp"
 fi
 
-# --- 7. numba kernels ----------------------------------------------------------------------
+# --- 7. byte-code of the workspace ---------------------------------------------------------
+# colcon's setuptools install writes no .pyc when PYTHONDONTWRITEBYTECODE is set (this sandbox
+# sets it), and then every process (node, analyze, test) compiles each fairsep module again at
+# import: about 60 ms per process. compileall writes them explicitly; unchanged files are skipped.
+bytecode_stamp=ros2_ws/install/.fairsep-bytecode
+if [ "$(cat "$bytecode_stamp" 2>/dev/null)" != "$src_hash" ]; then
+  rm -f "$bytecode_stamp"
+  "$venv/bin/python" -m compileall -q -j 0 ros2_ws/install >/dev/null ||
+    die "byte-compiling ros2_ws/install failed (python -m compileall)"
+  echo "$src_hash" >"$bytecode_stamp"
+fi
+
+# --- 8. numba kernels ----------------------------------------------------------------------
 # The compiled plant and the batch kernel are cached on disk by numba; compiled here once per
 # build instead of by the first flight after it (tools/warm_kernels.py).
 kernel_stamp=ros2_ws/install/.fairsep-kernels
