@@ -24,7 +24,6 @@ from rosbags.interfaces import (
     QosReliability,
     QosTime,
 )
-from rosbags.rosbag2.metadata import dump_qos_v9, parse_qos
 
 from fairsep_common.bounded import regular_file
 from fairsep_common.errors import FairsepError
@@ -104,6 +103,10 @@ def dump_qos(profiles: Sequence[Qos]) -> str:
     """The YAML text of a QoS list, as rosbag2 stores it in MCAP channel metadata."""
     if not profiles:
         return ""
+    # rosbags.rosbag2 imported at use: it loads its whole Reader/Writer (~50 ms), which a bag
+    # read by fairsep's own one-pass reader never needs
+    from rosbags.rosbag2.metadata import dump_qos_v9  # noqa: PLC0415
+
     return yaml.safe_dump(dump_qos_v9(list(profiles)), sort_keys=False).strip()
 
 
@@ -113,6 +116,8 @@ def load_qos(text: str) -> tuple[Qos, ...]:
     Raises:
         BagError: the text is not a YAML list of QoS mappings.
     """
+    from rosbags.rosbag2.metadata import parse_qos  # noqa: PLC0415 (see dump_qos)
+
     try:
         return tuple(parse_qos(text))
     except Exception as error:  # rosbags' ReaderError, or a mapping lacking a policy
@@ -172,6 +177,8 @@ class BagSummary:
 
 def metadata_dict(summary: BagSummary) -> dict[str, Any]:
     """The ``rosbag2_bagfile_information`` mapping (rosbag2 format version 9) of a bag."""
+    from rosbags.rosbag2.metadata import dump_qos_v9  # noqa: PLC0415 (see dump_qos)
+
     duration = max(0, summary.end_time_ns - summary.start_time_ns) if summary.topics else 0
     start = summary.start_time_ns if summary.message_count else 0
     count = summary.message_count

@@ -20,10 +20,8 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-import yaml
 from mcap.records import Channel, Message, Schema
 from numpy.typing import NDArray
-from rosbags.highlevel import AnyReader
 from rosbags.typesys import Stores, get_types_from_msg, get_typestore
 
 from fairsep_common.bag.batch import RECORD_NAMESPACE
@@ -316,6 +314,8 @@ class _RawBag:
     partial_reason: str = ""
     #: Publish times [ns] per type, in the order of ``raws`` (only from the one-pass reader).
     publish_ns: dict[str, IntArray] = field(default_factory=dict)
+    #: The metadata's ``custom_data`` ({} without readable metadata: a partial bag).
+    custom_data: dict[str, Any] = field(default_factory=dict)
 
 
 def _typestore(schemas: Mapping[str, str], where: Path) -> Any:
@@ -362,6 +362,9 @@ def _flight_topic(topic: str) -> bool:
 
 
 def _read_with_rosbags(path: Path) -> _RawBag:
+    # imported here: only a bag the one-pass reader cannot take comes this way (~70 ms import)
+    from rosbags.highlevel import AnyReader  # noqa: PLC0415
+
     raws: dict[str, list[bytes]] = {kind: [] for kind in NEEDED_TYPES}
     with AnyReader([path]) as reader:
         connections = [
@@ -440,7 +443,9 @@ def _read_raw(path: Path) -> _RawBag:
         custom_data = read_metadata(path).get("custom_data") or {}
     except BagError as error:
         return _read_stream(path, f"unreadable {METADATA_FILE} ({error})")
-    recovered = recovered_partial_reason(custom_data if isinstance(custom_data, dict) else {})
+    if not isinstance(custom_data, dict):
+        custom_data = {}
+    recovered = recovered_partial_reason(custom_data)
     try:
         raw = _read_one_pass(path)
     except FlightLogError:
@@ -450,6 +455,7 @@ def _read_raw(path: Path) -> _RawBag:
     else:
         if recovered:
             raw.partial_reason = recovered
+        raw.custom_data = custom_data
         return raw
     try:
         raw = _read_with_rosbags(path)
@@ -461,6 +467,7 @@ def _read_raw(path: Path) -> _RawBag:
         return _read_stream(path, "; ".join(text for text in (recovered, why) if text))
     if recovered:  # a bag rewritten by recover-bag: complete file, incomplete recording
         raw.partial_reason = recovered
+    raw.custom_data = custom_data
     return raw
 
 
@@ -507,18 +514,15 @@ def _present(fielddefs: Mapping[str, Any], kind: str, fields: Mapping[str, str])
     return present
 
 
-def _custom_data(path: Path, key: str) -> str | None:
-    """One ``custom_data`` entry of the bag's metadata (None: no metadata or no such key)."""
-    try:
-        info = yaml.safe_load((path / METADATA_FILE).read_text(encoding="utf-8"))
-        return str(info["rosbag2_bagfile_information"]["custom_data"][key])
-    except Exception:  # no metadata (partial bag), no custom_data, an older recorder
-        return None
+def _custom_data(custom_data: Mapping[str, object], key: str) -> str | None:
+    """One ``custom_data`` entry of the bag's metadata (None: no such key, e.g. a partial bag)."""
+    value = custom_data.get(key)
+    return None if value is None else str(value)
 
 
-def _recorder_unseen(path: Path) -> dict[str, int]:
+def _recorder_unseen(custom_data: Mapping[str, object]) -> dict[str, int]:
     """Per topic, what the recorder never received (``custom_data``; {} if not recorded)."""
-    text = _custom_data(path, RECORDER_UNSEEN_KEY) or ""
+    text = _custom_data(custom_data, RECORDER_UNSEEN_KEY) or ""
     unseen = {}
     for item in filter(None, text.split(",")):
         topic, _, count = item.rpartition("=")
@@ -702,8 +706,8 @@ def read_flight(bag_dir: Path | str, keep_raw: bool = False) -> FlightLog:
         status_separation_phase=status["separation_phase"],
         status_states_answered=status.get("states_answered", zeros),
         status_refused=np.asarray(refused, dtype=np.int64),
-        recorder_unseen=_recorder_unseen(path),
-        recorder_stream_reliability=_custom_data(path, RECORDER_RELIABILITY_KEY),
+        recorder_unseen=_recorder_unseen(bag.custom_data),
+        recorder_stream_reliability=_custom_data(bag.custom_data, RECORDER_RELIABILITY_KEY),
         partial_reason=bag.partial_reason,
         slow_path_messages=slow_total,
         raw_messages=bag.raws if keep_raw else {},
@@ -719,10 +723,7 @@ def read_flight(bag_dir: Path | str, keep_raw: bool = False) -> FlightLog:
         command_publish_ns=bag.publish_ns.get(COMMAND_TYPE, _empty_int()),
         clock_t_s=clock["clock.sec"].astype(np.float64)
         + 1e-9 * clock["clock.nanosec"].astype(np.float64),
-        recorder_foreign=recorder_foreign(
-            {RECORDER_FOREIGN_KEY: _custom_data(path, RECORDER_FOREIGN_KEY)}
-        )
-        or {},
+        recorder_foreign=recorder_foreign(bag.custom_data) or {},
     )
 
 
