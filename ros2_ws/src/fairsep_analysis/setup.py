@@ -22,7 +22,7 @@ setup(
     license="Apache-2.0",
     entry_points={
         "console_scripts": [
-            "analyze = fairsep_analysis.analyze_cli:main",
+            "analyze = fairsep_analysis.analyze_entry:main",
         ]
     },
 )

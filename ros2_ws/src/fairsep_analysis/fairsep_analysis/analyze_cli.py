@@ -23,6 +23,7 @@ import time
 from pathlib import Path
 
 from fairsep_analysis.analysis import Analysis, AnalysisOptions, analyze_flight
+from fairsep_analysis.analyze_args import parser
 from fairsep_analysis.figure_workers import FigureWorkers
 from fairsep_analysis.report import render_markdown, write_metrics
 from fairsep_common.bag.latency import latency_summary, state_command_latency
@@ -127,14 +128,20 @@ def analyse_paths(
     out_dir: Path | None = None,
     figures: bool = True,
     options: AnalysisOptions | None = None,
+    *,
+    workers: FigureWorkers | None = None,
 ) -> tuple[list[Analysis], Path]:
     """Analyse a run (and optionally a second one) and write the report; return both.
+
+    ``workers``: the figure worker already started (fairsep_analysis.analyze_entry); else one
+    is started here when ``figures``. It is closed either way.
 
     Raises:
         FairsepError: a bag cannot be read or analysed (the message names it).
     """
     # The figure workers import matplotlib while the bag is read (fairsep_analysis.figure_workers)
-    workers = FigureWorkers() if figures else None
+    if workers is None and figures:
+        workers = FigureWorkers()
     try:
         return _analyse_paths(run, compare, out_dir, workers, options)
     finally:
@@ -176,31 +183,24 @@ def _analyse_paths(
     return analyses, target
 
 
-def parser() -> argparse.ArgumentParser:
-    """Command-line interface."""
-    cli = argparse.ArgumentParser(prog="analyze", description=__doc__.split("\n")[0])
-    cli.add_argument("run", type=Path, help="run directory (with bag/) or bag directory")
-    cli.add_argument("--compare", type=Path, help="a second run, put side by side in the report")
-    cli.add_argument("--out", type=Path, help="report directory (default: RUN/report)")
-    cli.add_argument("--no-figures", action="store_true", help="metrics and report.md only")
-    cli.add_argument(
-        "--uncertainty-as-disturbance",
-        action="store_true",
-        help="treat every F(t) != 0 as a disturbance in the decay check (default: F with"
-        " ||F|| <= 1 is covered when the gain set certifies robust decay)",
-    )
-    cli.add_argument("--quiet", action="store_true", help="print only errors")
-    return cli
-
-
 def main(argv: list[str] | None = None) -> None:
-    """Entry point of the ``analyze`` executable."""
-    args = parser().parse_args(argv)
+    """``analyze`` in this process (the executable is fairsep_analysis.analyze_entry)."""
+    run(parser().parse_args(argv))
+
+
+def run(args: argparse.Namespace, workers: FigureWorkers | None = None) -> None:
+    """Analyse as the parsed command line says; exits with the status of the module docstring.
+
+    Args:
+        args: from :func:`fairsep_analysis.analyze_args.parser`.
+        workers: the figure worker when already started (else started here unless
+            ``--no-figures``).
+    """
     options = AnalysisOptions(uncertainty_as_disturbance=args.uncertainty_as_disturbance)
     started = time.perf_counter()
     try:
         analyses, target = analyse_paths(
-            args.run, args.compare, args.out, not args.no_figures, options
+            args.run, args.compare, args.out, not args.no_figures, options, workers=workers
         )
     except FairsepError as error:
         print(f"analyze: {error}", file=sys.stderr)
@@ -265,7 +265,7 @@ def main(argv: list[str] | None = None) -> None:
     sys.exit(EXIT_INCOMPLETE if incomplete else EXIT_OK)
 
 
-__all__ = ["analyse_paths", "main", "resolve_run"]
+__all__ = ["analyse_paths", "main", "resolve_run", "run"]
 
 if __name__ == "__main__":
     main()
