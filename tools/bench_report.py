@@ -81,9 +81,9 @@ BENCHES: tuple[Bench, ...] = (
     ),
     Bench(
         "analysis",
-        ("--duration-s", "20", "--repeat", "2"),
-        "`analyze` with its figures against rosbags merely reading the same bag "
-        "(target: ratio <= 1.5)",
+        ("--duration-s", "40", "--repeat", "3"),
+        "`analyze` with its figures against rosbags merely reading the same 40 s bag (the "
+        "bench's default, the bag of its target; target: ratio <= 1.5)",
     ),
     Bench(
         "loop",
