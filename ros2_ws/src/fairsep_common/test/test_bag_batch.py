@@ -4,10 +4,12 @@ buffer's per-topic accounting; the writer's partial mark after a write error."""
 from __future__ import annotations
 
 import errno
+import io
 from pathlib import Path
 from typing import Any
 
 import pytest
+from mcap.reader import make_reader
 from rclpy.serialization import deserialize_message, serialize_message
 
 from fairsep_common.bag.batch import (
@@ -20,7 +22,7 @@ from fairsep_common.bag.batch import (
 from fairsep_common.bag.metadata import MISSING_KEY, PARTIAL_KEY, TopicSpec, read_metadata
 from fairsep_common.bag.reader import recorder_foreign
 from fairsep_common.bag.recovery import recovered_partial_reason
-from fairsep_common.bag.writer import BackgroundBagWriter, BagWriter
+from fairsep_common.bag.writer import BackgroundBagWriter, BagWriter, MessageBlock
 from fairsep_msgs.msg import RecordBatch
 
 ENTRIES: dict[str, Any] = {
@@ -309,3 +311,84 @@ def test_flush_soon_flushes_at_the_end_of_the_cycle_not_a_durable_period_later(
     assert durable[:4] == [False] * 4  # streaming, well inside the durable period
     assert durable[4], durable[:8]  # the fifth cycle's poll asked: flushed in that cycle
     assert not any(durable[5:8]), durable[:8]  # and then nothing until the durable period
+
+
+def _blocks_bag(path: Path, chunk_size_bytes: int, how: str) -> bytes:
+    """A bag of three topics written in blocks of 1-40 messages (``how``: ``write`` one by one,
+    ``write_many``, ``fallback``: write_many without mcap's internals, or ``background``: a
+    BackgroundBagWriter fed blocks and single messages); returns the .mcap bytes."""
+    writer = BagWriter(path / "bag", chunk_size_bytes=chunk_size_bytes)  # same name: same metadata
+    if how == "fallback":
+        writer._bulk = None
+    channels = [
+        writer.add_topic(
+            TopicSpec(name=f"/t{i}", type="std_msgs/msg/String", message_definition="")
+        )
+        for i in range(3)
+    ]
+    background = BackgroundBagWriter(writer, poll_period_s=0.001) if how == "background" else None
+    step = 0
+    for block_index in range(60):
+        size = 1 + (block_index * 7) % 40
+        block = MessageBlock(
+            [channels[(step + k) % 3] for k in range(size)],
+            [10_000 * (step + k) + (k % 2) for k in range(size)],  # not monotonic inside
+            [7 * (step + k) for k in range(size)],
+            [bytes([k % 256]) * (1 + (step + k) % 90) for k in range(size)],
+        )
+        step += size
+        if background is not None:
+            if block_index % 5:
+                background.put(block)
+            else:  # some as single messages, between the blocks, in order
+                for channel, log_ns, publish_ns, data in zip(*block, strict=True):
+                    background.put((channel, log_ns, publish_ns, data))
+        elif how == "write":
+            for channel, log_ns, publish_ns, data in zip(*block, strict=True):
+                writer.write(channel, log_ns, data, publish_ns)
+        else:
+            writer.write_many(block)
+        if background is None and block_index % 9 == 0:
+            writer.flush()
+    if background is not None:
+        background.close()
+    else:
+        writer.close()
+    return writer.mcap_path.read_bytes()
+
+
+@pytest.mark.parametrize("chunk_size_bytes", [1 << 20, 700])
+def test_write_many_writes_the_file_writing_one_by_one_writes(
+    tmp_path: Path, chunk_size_bytes: int
+) -> None:
+    """Byte for byte, with chunks that fill up inside a block (700 B): the fast path appends to
+    mcap's chunk exactly as mcap's own add_message would, and falls back to it."""
+    one_by_one = _blocks_bag(tmp_path / "write", chunk_size_bytes, "write")
+    assert _blocks_bag(tmp_path / "many", chunk_size_bytes, "write_many") == one_by_one
+    assert _blocks_bag(tmp_path / "fallback", chunk_size_bytes, "fallback") == one_by_one
+    reader = make_reader(io.BytesIO(one_by_one))
+    messages = [
+        (c.topic, m.log_time, m.sequence) for _, c, m in reader.iter_messages(log_time_order=False)
+    ]
+    assert len(messages) == sum(1 + (i * 7) % 40 for i in range(60))
+    summary = reader.get_summary()
+    assert summary is not None and summary.statistics is not None
+    assert summary.statistics.message_count == len(messages)
+    per_topic: dict[str, list[int]] = {}
+    for topic, _, sequence in messages:
+        per_topic.setdefault(topic, []).append(sequence)
+    assert all(seq == list(range(len(seq))) for seq in per_topic.values())
+
+
+def test_a_background_writer_keeps_blocks_and_single_messages_in_order(tmp_path: Path) -> None:
+    background = _blocks_bag(tmp_path / "background", 1 << 20, "background")
+    reader = make_reader(io.BytesIO(background))
+    got = [
+        (m.channel_id, m.log_time, m.data) for _, _, m in reader.iter_messages(log_time_order=False)
+    ]
+    expected_reader = make_reader(io.BytesIO(_blocks_bag(tmp_path / "write", 1 << 20, "write")))
+    expected = [
+        (m.channel_id, m.log_time, m.data)
+        for _, _, m in expected_reader.iter_messages(log_time_order=False)
+    ]
+    assert got == expected

@@ -21,14 +21,20 @@ from __future__ import annotations
 import collections
 import contextlib
 import os
+import struct
+import sys
 import threading
 import time
-from collections.abc import Callable, Mapping
+from array import array
+from collections.abc import Callable, Mapping, Sequence
 from importlib.metadata import PackageNotFoundError, version
+from itertools import chain
 from pathlib import Path
-from typing import IO
+from typing import IO, Any, NamedTuple
 
 import yaml
+from mcap.opcode import Opcode
+from mcap.records import MessageIndex
 from mcap.writer import CompressionType, Writer
 
 from fairsep_common.bag.metadata import (
@@ -44,13 +50,60 @@ from fairsep_common.bag.metadata import (
     write_metadata,
 )
 
-__all__ = ["DEFAULT_CHUNK_SIZE_BYTES", "BackgroundBagWriter", "BagWriter"]
+__all__ = ["DEFAULT_CHUNK_SIZE_BYTES", "BackgroundBagWriter", "BagWriter", "MessageBlock"]
 
 DEFAULT_CHUNK_SIZE_BYTES = 1024 * 1024
 #: Bytes of an MCAP Message record besides its data (opcode, length, channel, seq, two times).
 _MESSAGE_RECORD_OVERHEAD = 1 + 8 + 2 + 4 + 8 + 8
 #: Messages written per lock hold by the background writer.
 _DRAIN_BATCH = 1000
+#: An MCAP Message record's fixed part: opcode, record length, channel id, sequence, log time,
+#: publish time (the layout mcap's ``Message.write`` produces).
+_MESSAGE_HEADER = struct.Struct("<BQHIQQ")
+_MESSAGE_OPCODE = int(Opcode.MESSAGE)
+
+
+class _PackedMessageIndex(MessageIndex):
+    """mcap's MessageIndex written with one pack of all its entries (mcap writes two integers
+    at a time: ~2 ms per chunk of a second's messages); the same bytes."""
+
+    def write(self, stream: Any) -> None:
+        """The MessageIndex record of this chunk and channel (mcap's layout)."""
+        if sys.byteorder != "little":  # pragma: no cover - every supported host is little endian
+            super().write(stream)
+            return
+        stream.start_record(Opcode.MESSAGE_INDEX)
+        stream.write2(self.channel_id)
+        stream.write4(len(self.records) * 16)
+        stream.write(array("Q", chain.from_iterable(self.records)).tobytes())
+        stream.finish_record()
+
+
+class MessageBlock(NamedTuple):
+    """Messages written together (:meth:`BagWriter.write_many`), e.g. one record batch."""
+
+    channel_ids: Sequence[int]
+    log_times_ns: Sequence[int]
+    publish_times_ns: Sequence[int]
+    datas: Sequence[bytes]
+
+
+def _bulk_state(writer: Writer) -> tuple[Any, Any] | None:
+    """mcap's chunk builder and statistics of ``writer``, which :meth:`BagWriter.write_many`
+    appends to directly; None if this mcap version keeps them otherwise (then one by one)."""
+    chunk = getattr(writer, "_Writer__chunk_builder", None)
+    statistics = getattr(writer, "_Writer__statistics", None)
+    chunk_fields = ("record_writer", "message_indices", "num_messages", "message_start_time")
+    statistics_fields = ("channel_message_counts", "message_count", "message_start_time")
+    if chunk is None or statistics is None:
+        return None
+    if not all(hasattr(chunk, name) for name in chunk_fields):
+        return None
+    if not all(hasattr(statistics, name) for name in statistics_fields):
+        return None
+    return chunk, statistics
+
+
 _COMPRESSION = {
     "zstd": CompressionType.ZSTD,
     "lz4": CompressionType.LZ4,
@@ -130,6 +183,7 @@ class BagWriter:
         self._writer = Writer(self._file, chunk_size=2**62, compression=_COMPRESSION[compression])
         self._writer.start(profile="ros2", library=_library())
         self._writer.flush()  # type: ignore[no-untyped-call]
+        self._bulk = _bulk_state(self._writer)
         self._schemas: dict[str, int] = {}
         self._topics: dict[str, tuple[int, TopicSpec]] = {}
         self._specs: dict[int, TopicSpec] = {}
@@ -202,6 +256,94 @@ class BagWriter:
         self._pending_bytes += len(data) + _MESSAGE_RECORD_OVERHEAD
         if self._pending_bytes >= self.chunk_size_bytes:
             self.flush()
+
+    def write_many(self, block: MessageBlock) -> None:
+        """Append a block of messages, in order: the same file, byte for byte, as :meth:`write`
+        called for each (the tests compare them), for about a fifth of the cost.
+
+        The Message records are packed here and appended to mcap's chunk in progress in one
+        write, with its message index, times and statistics updated as mcap's
+        ``Writer.add_message`` does; a chunk that fills up is flushed where :meth:`write` would
+        flush it. Without those mcap internals (another mcap version), one by one.
+        """
+        channel_ids, log_times, publish_times, datas = block
+        if self._bulk is None:
+            for channel_id, log_ns, publish_ns, data in zip(
+                channel_ids, log_times, publish_times, datas, strict=True
+            ):
+                self.write(channel_id, log_ns, data, publish_ns)
+            return
+        count = len(datas)
+        if not len(channel_ids) == len(log_times) == len(publish_times) == count:
+            raise BagError("write_many: the block's fields differ in length")
+        start = 0
+        while start < count:
+            start = self._append_records(block, start)
+            if self._pending_bytes >= self.chunk_size_bytes:
+                self.flush()
+
+    def _append_records(self, block: MessageBlock, start: int) -> int:
+        """Records of ``block`` from ``start`` into the chunk in progress, up to the one that
+        fills it; returns the index after the last one appended."""
+        assert self._bulk is not None
+        chunk, statistics = self._bulk
+        channel_ids, log_times, publish_times, datas = block
+        counts = self._counts
+        indices = chunk.message_indices
+        per_channel = statistics.channel_message_counts
+        pack = _MESSAGE_HEADER.pack
+        position = chunk.record_writer.count
+        pending = self._pending_bytes
+        limit = self.chunk_size_bytes
+        parts: list[bytes] = []
+        low = 2**64
+        high = 0
+        end = start
+        for end in range(start, len(datas)):
+            channel_id = channel_ids[end]
+            log_ns = log_times[end]
+            data = datas[end]
+            sequence = counts[channel_id]
+            counts[channel_id] = sequence + 1
+            parts.append(
+                pack(
+                    _MESSAGE_OPCODE,
+                    22 + len(data),
+                    channel_id,
+                    sequence & 0xFFFFFFFF,
+                    log_ns,
+                    publish_times[end],
+                )
+            )
+            parts.append(data)
+            index = indices.get(channel_id)
+            if index is None:
+                index = indices[channel_id] = _PackedMessageIndex(channel_id=channel_id, records=[])
+            index.records.append((log_ns, position))
+            position += _MESSAGE_RECORD_OVERHEAD + len(data)
+            per_channel[channel_id] += 1
+            low = min(low, log_ns)
+            high = max(high, log_ns)
+            pending += len(data) + _MESSAGE_RECORD_OVERHEAD
+            if pending >= limit:
+                break
+        end += 1
+        chunk.record_writer.write(b"".join(parts))
+        appended = end - start
+        chunk.message_start_time = (
+            low if chunk.num_messages == 0 else min(chunk.message_start_time, low)
+        )
+        chunk.message_end_time = max(chunk.message_end_time, high)
+        chunk.num_messages += appended
+        statistics.message_start_time = (
+            low if statistics.message_count == 0 else min(statistics.message_start_time, low)
+        )
+        statistics.message_end_time = max(statistics.message_end_time, high)
+        statistics.message_count += appended
+        self._start_ns = min(self._start_ns, low)
+        self._end_ns = max(self._end_ns, high)
+        self._pending_bytes = pending
+        return end
 
     def flush(self) -> None:
         """Finish the chunk in progress (if it holds messages) and hand the file to the OS."""
@@ -280,11 +422,12 @@ class BackgroundBagWriter:
     """A :class:`BagWriter` driven by its own thread, so producers only append to a queue.
 
     The producer's path per message is one ``deque.append`` of ``(channel_id, log_time_ns,
-    publish_time_ns, data)`` (:attr:`put`). Alternatively (or as well) ``poll`` is called by the
-    thread every cycle to pull messages from their source and :attr:`put` them; it returns how
-    many it pulled. Each cycle the thread writes what is queued, then sleeps ``poll_period_s``
-    (unless a backlog is left), and flushes the chunk in progress every ``flush_period_s``, so
-    at most that much is lost on SIGKILL.
+    publish_time_ns, data)`` (:attr:`put`), or of a :class:`MessageBlock` per many.
+    Alternatively (or as well) ``poll`` is called by the thread every cycle to pull messages
+    from their source and :attr:`put` them; it returns how many it pulled. Each cycle the
+    thread writes what is queued, then sleeps ``poll_period_s`` (unless a backlog is left), and
+    flushes the chunk in progress every ``flush_period_s``, so at most that much is lost on
+    SIGKILL.
 
     Args:
         writer: the bag to write.
@@ -339,8 +482,12 @@ class BackgroundBagWriter:
         self._after_cycle = after_cycle or (lambda durable: None)
         #: Set by :meth:`flush_soon` (any thread), taken by the writer thread.
         self._flush_requested = False
-        self._queue: collections.deque[tuple[int, int, int, bytes]] = collections.deque()
-        #: Hot path for producers: ``put((channel_id, log_time_ns, publish_time_ns, data))``.
+        self._queue: collections.deque[tuple[int, int, int, bytes] | MessageBlock] = (
+            collections.deque()
+        )
+        #: Hot path for producers: ``put((channel_id, log_time_ns, publish_time_ns, data))``,
+        #: or ``put(MessageBlock(...))`` for many messages at once (written by
+        #: :meth:`BagWriter.write_many`), in the order put.
         self.put = self._queue.append
         self._lock = threading.Lock()
         self._stop = threading.Event()
@@ -366,17 +513,24 @@ class BackgroundBagWriter:
     @property
     def queued(self) -> int:
         """Messages waiting to be written."""
-        return len(self._queue)
+        queue = list(self._queue)
+        return sum(len(item.datas) if isinstance(item, MessageBlock) else 1 for item in queue)
 
     def _drain(self) -> int:
         written = 0
         queue = self._queue
         write = self.writer.write
+        write_many = self.writer.write_many
         with self._lock:
             while queue and written < _DRAIN_BATCH:
-                channel_id, log_ns, publish_ns, data = queue.popleft()
-                write(channel_id, log_ns, data, publish_ns)
-                written += 1
+                item = queue.popleft()
+                if isinstance(item, MessageBlock):
+                    write_many(item)
+                    written += len(item.datas)
+                else:
+                    channel_id, log_ns, publish_ns, data = item
+                    write(channel_id, log_ns, data, publish_ns)
+                    written += 1
         return written
 
     def _run(self) -> None:
