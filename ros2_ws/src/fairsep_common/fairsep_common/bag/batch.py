@@ -19,6 +19,7 @@ import sys
 from array import array
 from collections.abc import Sequence
 from dataclasses import dataclass, field
+from itertools import accumulate
 
 from fairsep_common.errors import FairsepError
 
@@ -219,15 +220,13 @@ def decode_batch(data: bytes) -> DecodedBatch:
     count = len(topic_index)
     if not len(log_time_ns) == len(publish_time_ns) == len(sizes) == count:
         raise BatchError("RecordBatch per-entry fields differ in length")
-    if len(topic_first) != len(topics) or any(i >= len(topics) for i in topic_index):
+    if len(topic_first) != len(topics) or (topic_index and max(topic_index) >= len(topics)):
         raise BatchError("RecordBatch names a topic it does not list")
-    if sum(sizes) != len(payload):
+    ends = tuple(accumulate(sizes))
+    if (ends[-1] if ends else 0) != len(payload):
         raise BatchError("RecordBatch sizes do not add up to its data")
-    messages = []
-    offset = 0
-    for size in sizes:
-        messages.append(bytes(payload[offset : offset + size]))
-        offset += size
+    blob = bytes(payload)
+    messages = [blob[start:end] for start, end in zip((0, *ends), ends, strict=False)]
     if awaited > 1:
         raise BatchError(f"RecordBatch awaited is {awaited}, not a bool")
     return DecodedBatch(
