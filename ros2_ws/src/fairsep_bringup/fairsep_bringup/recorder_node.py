@@ -85,6 +85,7 @@ from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.signals import SignalHandlerOptions
 from rclpy.subscription import Subscription
+from rclpy.timer import Timer
 from rosgraph_msgs.msg import Clock as ClockMsg
 from std_msgs.msg import Header
 
@@ -96,7 +97,7 @@ from fairsep_common.bag.definitions import (
 )
 from fairsep_common.bag.metadata import BagError, Qos, TopicSpec, qos_profile
 from fairsep_common.bag.reader import RECORDER_FOREIGN_KEY
-from fairsep_common.bag.writer import BackgroundBagWriter, BagWriter
+from fairsep_common.bag.writer import BackgroundBagWriter, BagWriter, MessageBlock
 from fairsep_common.exit_codes import EXIT_FAILED, EXIT_INCOMPLETE, EXIT_INVALID_INPUT, EXIT_OK
 from fairsep_common.integrity import DEFAULT_DISCOVERY_GRACE_S, UNNAMED, SequenceTracker
 from fairsep_common.ros import topics
@@ -384,6 +385,8 @@ class RecorderNode(Node):
             },
         )
         self._recorded: dict[str, _RecordedTopic] = {}
+        #: Logs ``matched <topic>`` until every recorded topic has matched (_report_matches).
+        self._matching_timer: Timer | None = None
         #: What the writer thread polls; replaced (never mutated) when a topic is added.
         self._polled: tuple[_RecordedTopic, ...] = ()
         self._clock_marks: list[tuple[int, int]] = []  # (receive time, sim time) [ns]
@@ -587,6 +590,8 @@ class RecorderNode(Node):
             self._polled = (*self._polled, recorded)
         self._recorded[name] = recorded
         self._load_definition(type_name)
+        if self._matching_timer is not None and self._matching_timer.is_canceled():
+            self._matching_timer.reset()  # a topic to match again (see _report_matches)
         self.get_logger().info(
             f"subscribed {name} [{type_name}] {qos.reliability.name.lower()} "
             f"{qos.durability.name.lower()} {qos.history.name.lower()}"
@@ -743,28 +748,49 @@ class RecorderNode(Node):
             if first > seen:
                 recorded.sequences.unseen += first - seen
             self._batch_counts[key] = max(seen, first + counts[position])
-        put = self._bag.put
-        sim_time = self._use_sim_time
-        marks = self._batch_marks
-        newest_state: int | None = None
-        written = 0
-        for index, log_ns, publish_ns, message in zip(
-            batch.topic_index, batch.log_time_ns, batch.publish_time_ns, batch.messages, strict=True
-        ):
-            recorded = table[index]
-            if recorded is None:
+        # The entries as one block (BagWriter.write_many): per entry only a channel lookup.
+        channel_of = [-1] * len(table)
+        clock_index = state_index = -1
+        for position, recorded in enumerate(table):
+            if recorded is None or not counts[position]:
                 continue
             if recorded.channel_id < 0:
                 self._register(recorded)
-            recorded.received += 1
-            name = recorded.name
-            if name == topics.CLOCK_TOPIC:
-                marks.append((publish_ns, log_ns))
-            elif name == topics.STATE_TOPIC:
-                newest_state = log_ns
-            put((recorded.channel_id, log_ns if sim_time else publish_ns, publish_ns, message))
-            written += 1
-        return written, newest_state
+            recorded.received += counts[position]
+            channel_of[position] = recorded.channel_id
+            if recorded.name == topics.CLOCK_TOPIC:
+                clock_index = position
+            elif recorded.name == topics.STATE_TOPIC:
+                state_index = position
+        entries = batch.topic_index
+        logs = batch.log_time_ns
+        publish = batch.publish_time_ns
+        messages = batch.messages
+        if any(recorded is None and counts[p] for p, recorded in enumerate(table)):
+            kept = [k for k, index in enumerate(entries) if channel_of[index] >= 0]
+            entries = tuple(entries[k] for k in kept)
+            logs = tuple(logs[k] for k in kept)
+            publish = tuple(publish[k] for k in kept)
+            messages = tuple(messages[k] for k in kept)
+        if not entries:
+            return 0, None
+        if clock_index >= 0:
+            self._batch_marks.extend(
+                (publish_ns, log_ns)
+                for index, publish_ns, log_ns in zip(entries, publish, logs, strict=True)
+                if index == clock_index
+            )
+        newest_state: int | None = None
+        if state_index >= 0:
+            for k in range(len(entries) - 1, -1, -1):
+                if entries[k] == state_index:
+                    newest_state = logs[k]
+                    break
+        channels = [channel_of[index] for index in entries]
+        self._bag.put(
+            MessageBlock(channels, logs if self._use_sim_time else publish, publish, messages)
+        )
+        return len(entries), newest_state
 
     def _date_undated(self, final: bool) -> None:
         """Write the per-message topics' messages whose log time the batches now give: the sim
@@ -1067,6 +1093,10 @@ class RecorderNode(Node):
                 self.get_logger().info(f"matched {name} ({count} publisher(s))")
         if len(self._matched) != before:
             self._publish_status()
+        if self._matching_timer is not None and len(self._matched) == len(self._recorded):
+            # Everything matched: no wake-up every 50 ms for the rest of the run (each is an
+            # executor round in this process); a topic subscribed later re-arms it.
+            self._matching_timer.cancel()
 
     def _discover(self) -> None:
         """Subscribe to matching topics that appeared since the last poll; note the batched
