@@ -1,6 +1,7 @@
 """Where the recorder's cost comes from: the lockstep pattern with one more reader, per candidate.
 
-Part 0: the recorder's own write path, CPU per message of ``BagWriter.write`` per compression.
+Part 0: the recorder's own write path, CPU per message of ``BagWriter.write`` per compression
+and of ``BagWriter.write_many`` (the batch path's).
 
 Part 1 (publisher side, no fairsep nodes): a lockstep pair of rclpy nodes in one process (as in a
 composed layout; Fast DDS delivers between them synchronously inside ``publish``), per step
@@ -64,7 +65,7 @@ from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
 from std_msgs.msg import Float64
 
 from fairsep_common.bag.metadata import TopicSpec
-from fairsep_common.bag.writer import BagWriter
+from fairsep_common.bag.writer import BagWriter, MessageBlock
 
 HERE = Path(__file__).resolve().parent
 SCENARIO = (
@@ -362,13 +363,14 @@ def micro(
 
 
 def write_path(messages: int) -> dict[str, float]:
-    """Part 0: CPU [us] per message of the recorder's write path (``BagWriter.write``, 1 MiB
-    chunks, 140-byte messages: about a VehicleState), per compression."""
+    """Part 0: CPU [us] per message of the recorder's write path (1 MiB chunks, 140-byte
+    messages: about a VehicleState): ``BagWriter.write`` one by one, per compression, and
+    ``BagWriter.write_many`` in blocks of 100 (a record batch's entries; zstd)."""
     result = {}
     data = os.urandom(40) + bytes(100)
-    for compression in ("zstd", "lz4", "none"):
+    for compression in ("zstd", "lz4", "none", "zstd, write_many"):
         with tempfile.TemporaryDirectory(prefix="fairsep-recording-") as tmp:
-            writer = BagWriter(Path(tmp) / "bag", compression=compression)
+            writer = BagWriter(Path(tmp) / "bag", compression=compression.split(",")[0])
             channel = writer.add_topic(
                 TopicSpec(
                     name="/x",
@@ -378,9 +380,18 @@ def write_path(messages: int) -> dict[str, float]:
                     offered_qos_profiles=(),
                 )
             )
+            many = compression.endswith("write_many")
+            blocks = [
+                MessageBlock([channel] * 100, range(k, k + 100), range(k, k + 100), [data] * 100)
+                for k in range(0, messages, 100)
+            ]
             start = time.process_time()
-            for k in range(messages):
-                writer.write(channel, k * 1000, data, k)
+            if many:
+                for block in blocks:
+                    writer.write_many(block)
+            else:
+                for k in range(messages):
+                    writer.write(channel, k * 1000, data, k)
             writer.close()
             result[compression] = 1e6 * (time.process_time() - start) / messages
     return result
@@ -509,7 +520,7 @@ def main() -> None:
     if not args.no_micro:
         costs = write_path(30_000)
         print(
-            "part 0: BagWriter.write CPU per message: "
+            "part 0: BagWriter CPU per message (write per compression; write_many, blocks of 100): "
             + ", ".join(f"{name} {us:.1f} us" for name, us in costs.items())
         )
         names = ["none", *(n for n in args.candidates.split(",") if n != "none")]
