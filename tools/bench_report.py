@@ -87,9 +87,11 @@ BENCHES: tuple[Bench, ...] = (
     ),
     Bench(
         "loop",
-        ("--duration-s", "4", "--repeats", "2"),
+        ("--duration-s", "10", "--repeats", "2"),
         "lockstep steps/s of both layouts with and without the recorder, against a ping-pong "
-        "ceiling measured in the same run (target: ratio >= 0.85, recording cost <= 10 %)",
+        "ceiling measured in the same run, 10 s runs (the bench's default: the two flow-control "
+        "waits of a recorded run are a smaller share of it; target: ratio >= 0.85, recording "
+        "cost <= 10 %)",
     ),
     Bench(
         "realtime",

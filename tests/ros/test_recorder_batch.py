@@ -115,10 +115,12 @@ def record_both_ways(
         # The simulator counts the controller's state reader and the batch recorder's: a third
         # one is this recorder's, matched (on a loaded machine that took over 1 s once, and
         # the steps flown before it were missing from the reference); the start delay that
-        # follows lets its other readers match.
+        # follows lets its other readers match: 2 s, not scenario's 0.5 s (its /clock reader
+        # matched after the first tick once, so the reference lacked the /clock of step 0).
         argv = scenario_argv(
             tmp_path / "runs", gains_file, 1.5, "--layout", layout,
             "--simulator-param", "min_state_subscribers:=3",
+            "--simulator-param", "start_delay_s:=2.0",
         )  # fmt: skip
         result = subprocess.run(
             argv,
