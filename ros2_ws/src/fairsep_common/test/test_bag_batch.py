@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import errno
 import io
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -171,6 +172,28 @@ def one_topic_bag(tmp_path: Path) -> tuple[BagWriter, int]:
     )
 
 
+def polled_writer(
+    writer: BagWriter,
+    poll: Callable[[], int],
+    after_cycle: Callable[[bool], None],
+    *,
+    durable_period_s: float = 10.0,
+    quiet_period_s: float = 0.0,
+) -> BackgroundBagWriter:
+    """A flush-after-poll BackgroundBagWriter polling ``poll`` every 5 ms (the recorder's
+    batch-path configuration, with the test's periods), not started: ``poll`` may name it."""
+    return BackgroundBagWriter(
+        writer,
+        poll_period_s=0.005,
+        poll=poll,
+        autostart=False,
+        flush_after_poll=True,
+        durable_period_s=durable_period_s,
+        quiet_period_s=quiet_period_s,
+        after_cycle=after_cycle,
+    )
+
+
 def test_a_streaming_poll_is_flushed_once_per_durable_period_and_at_once_when_it_pauses(
     tmp_path: Path,
 ) -> None:
@@ -191,15 +214,7 @@ def test_a_streaming_poll_is_flushed_once_per_durable_period_and_at_once_when_it
     def after_cycle(durable: bool) -> None:
         cycles.append((60 - rounds["left"], writer.chunks_flushed, durable))
 
-    background = BackgroundBagWriter(
-        writer,
-        poll_period_s=0.005,
-        poll=poll,
-        autostart=False,
-        flush_after_poll=True,
-        durable_period_s=0.1,
-        after_cycle=after_cycle,
-    )
+    background = polled_writer(writer, poll, after_cycle, durable_period_s=0.1)
     background.start()
     for _ in range(400):
         if rounds["left"] <= 0 and cycles and cycles[-1][2]:
@@ -235,16 +250,7 @@ def test_a_source_that_delivers_every_other_cycle_is_paused_only_without_a_quiet
         return 1
 
     durable: list[bool] = []
-    background = BackgroundBagWriter(
-        writer,
-        poll_period_s=0.005,
-        poll=poll,
-        autostart=False,
-        flush_after_poll=True,
-        durable_period_s=10.0,
-        quiet_period_s=quiet_period_s,
-        after_cycle=durable.append,
-    )
+    background = polled_writer(writer, poll, durable.append, quiet_period_s=quiet_period_s)
     background.start()
     for _ in range(400):
         if cycle["n"] > 2 * delivered and durable and durable[-1]:
@@ -290,16 +296,7 @@ def test_flush_soon_flushes_at_the_end_of_the_cycle_not_a_durable_period_later(
         return 1  # a source that never pauses
 
     durable: list[bool] = []
-    background = BackgroundBagWriter(
-        writer,
-        poll_period_s=0.005,
-        poll=poll,
-        autostart=False,
-        flush_after_poll=True,
-        durable_period_s=10.0,
-        quiet_period_s=10.0,
-        after_cycle=durable.append,
-    )
+    background = polled_writer(writer, poll, durable.append, quiet_period_s=10.0)
     background.start()
     for _ in range(200):
         if len(durable) >= 8:
