@@ -383,7 +383,7 @@ def write_path(messages: int) -> dict[str, float]:
             many = compression.endswith("write_many")
             blocks = [
                 MessageBlock([channel] * 100, range(k, k + 100), range(k, k + 100), [data] * 100)
-                for k in range(0, messages, 100)
+                for k in range(0, messages if many else 0, 100)
             ]
             start = time.process_time()
             if many:

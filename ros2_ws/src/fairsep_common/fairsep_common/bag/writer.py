@@ -267,15 +267,15 @@ class BagWriter:
         flush it. Without those mcap internals (another mcap version), one by one.
         """
         channel_ids, log_times, publish_times, datas = block
+        count = len(datas)
+        if not len(channel_ids) == len(log_times) == len(publish_times) == count:
+            raise BagError("write_many: the block's fields differ in length")
         if self._bulk is None:
             for channel_id, log_ns, publish_ns, data in zip(
                 channel_ids, log_times, publish_times, datas, strict=True
             ):
                 self.write(channel_id, log_ns, data, publish_ns)
             return
-        count = len(datas)
-        if not len(channel_ids) == len(log_times) == len(publish_times) == count:
-            raise BagError("write_many: the block's fields differ in length")
         start = 0
         while start < count:
             start = self._append_records(block, start)
