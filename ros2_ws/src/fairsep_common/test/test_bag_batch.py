@@ -20,7 +20,13 @@ from fairsep_common.bag.batch import (
     encode_batch,
     foreign_topic,
 )
-from fairsep_common.bag.metadata import MISSING_KEY, PARTIAL_KEY, TopicSpec, read_metadata
+from fairsep_common.bag.metadata import (
+    MISSING_KEY,
+    PARTIAL_KEY,
+    BagError,
+    TopicSpec,
+    read_metadata,
+)
 from fairsep_common.bag.reader import recorder_foreign
 from fairsep_common.bag.recovery import recovered_partial_reason
 from fairsep_common.bag.writer import BackgroundBagWriter, BagWriter, MessageBlock
@@ -312,8 +318,9 @@ def test_flush_soon_flushes_at_the_end_of_the_cycle_not_a_durable_period_later(
 
 def _blocks_bag(path: Path, chunk_size_bytes: int, how: str) -> bytes:
     """A bag of three topics written in blocks of 1-40 messages (``how``: ``write`` one by one,
-    ``write_many``, ``fallback``: write_many without mcap's internals, or ``background``: a
-    BackgroundBagWriter fed blocks and single messages); returns the .mcap bytes."""
+    ``write_many``, ``fallback``: write_many without mcap's internals, ``mixed``: some blocks'
+    first message by ``write``, or ``background``: a BackgroundBagWriter fed blocks and single
+    messages); returns the .mcap bytes."""
     writer = BagWriter(path / "bag", chunk_size_bytes=chunk_size_bytes)  # same name: same metadata
     if how == "fallback":
         writer._bulk = None
@@ -343,6 +350,9 @@ def _blocks_bag(path: Path, chunk_size_bytes: int, how: str) -> bytes:
         elif how == "write":
             for channel, log_ns, publish_ns, data in zip(*block, strict=True):
                 writer.write(channel, log_ns, data, publish_ns)
+        elif how == "mixed" and block_index % 3 == 0:  # mcap's own index first in the chunk
+            writer.write(block[0][0], block[1][0], block[3][0], block[2][0])
+            writer.write_many(MessageBlock(*(field[1:] for field in block)))
         else:
             writer.write_many(block)
         if background is None and block_index % 9 == 0:
@@ -363,6 +373,7 @@ def test_write_many_writes_the_file_writing_one_by_one_writes(
     one_by_one = _blocks_bag(tmp_path / "write", chunk_size_bytes, "write")
     assert _blocks_bag(tmp_path / "many", chunk_size_bytes, "write_many") == one_by_one
     assert _blocks_bag(tmp_path / "fallback", chunk_size_bytes, "fallback") == one_by_one
+    assert _blocks_bag(tmp_path / "mixed", chunk_size_bytes, "mixed") == one_by_one
     reader = make_reader(io.BytesIO(one_by_one))
     messages = [
         (c.topic, m.log_time, m.sequence) for _, c, m in reader.iter_messages(log_time_order=False)
@@ -389,3 +400,14 @@ def test_a_background_writer_keeps_blocks_and_single_messages_in_order(tmp_path:
         for _, _, m in expected_reader.iter_messages(log_time_order=False)
     ]
     assert got == expected
+
+
+def test_write_many_refuses_a_block_whose_fields_differ_in_length(tmp_path: Path) -> None:
+    writer = BagWriter(tmp_path / "bag")
+    channel = writer.add_topic(
+        TopicSpec(name="/t", type="std_msgs/msg/String", message_definition="")
+    )
+    with pytest.raises(BagError, match="differ in length"):
+        writer.write_many(MessageBlock([channel, channel], [1, 2], [3], [b"a", b"b"]))
+    assert writer.summary().topics[0].message_count == 0
+    writer.close()
