@@ -351,9 +351,9 @@ def _blocks_bag(path: Path, chunk_size_bytes: int, how: str) -> bytes:
             for channel, log_ns, publish_ns, data in zip(*block, strict=True):
                 writer.write(channel, log_ns, data, publish_ns)
         elif how == "mixed" and block_index % 3 == 0:  # mcap's own index first in the chunk
-            channels, logs, publishes, datas = block
-            writer.write(channels[0], logs[0], datas[0], publishes[0])
-            writer.write_many(MessageBlock(channels[1:], logs[1:], publishes[1:], datas[1:]))
+            ids, logs, publishes, datas = block
+            writer.write(ids[0], logs[0], datas[0], publishes[0])
+            writer.write_many(MessageBlock(ids[1:], logs[1:], publishes[1:], datas[1:]))
         else:
             writer.write_many(block)
         if background is None and block_index % 9 == 0:
