@@ -31,6 +31,7 @@ import argparse
 import json
 import os
 import re
+import statistics
 import subprocess
 import sys
 import tempfile
@@ -130,6 +131,14 @@ def loop_rate(
     return int(match[1]) / float(match[2])
 
 
+def paired_cost(runs_of: dict[str, list[float]], recorded: str, baseline: str) -> float:
+    """1 - recorded / baseline steps/s of each repeat, the median over the repeats: less at the
+    mercy of one lucky baseline run than the best-of ratio (the RESULT), which a host whose
+    runs spread by tens of percent decides (docs/recording.md)."""
+    pairs = zip(runs_of[recorded], runs_of[baseline], strict=True)
+    return statistics.median(1.0 - rate / base for rate, base in pairs)
+
+
 def main() -> None:
     """Measure and print the ratios."""
     cli = argparse.ArgumentParser(description=__doc__.split("\n")[0])
@@ -176,10 +185,11 @@ def main() -> None:
                 args.duration_s, True, args.scenario, runs, "composed", extra=extra + PER_MESSAGE
             ),
         }
-        results = dict.fromkeys(measurements, 0.0)
+        runs_of: dict[str, list[float]] = {name: [] for name in measurements}
         for _ in range(args.repeats):  # interleaved, so drift hits all eight alike
             for name, measure in measurements.items():
-                results[name] = max(results[name], measure())
+                runs_of[name].append(measure())
+        results = {name: max(rates) for name, rates in runs_of.items()}
     print(
         f"machine: {time.strftime('%Y-%m-%d %H:%M')} UTC ({sys.platform}, {os.cpu_count()} CPUs,"
         f" load average {load_before:.2f} before, {os.getloadavg()[0]:.2f} after),"
@@ -205,6 +215,10 @@ def main() -> None:
     cost_messages = 1.0 - results["lockstep_recorded_messages"] / results["lockstep"]
     print(f"  recording cost, batches          {100 * cost:9.1f} % (target <= 10 %)")
     print(f"  recording cost, per message      {100 * cost_messages:9.1f} %")
+    print(
+        "  recording cost, batches, median over the repeats of each repeat's own pair"
+        f" {100 * paired_cost(runs_of, 'lockstep_recorded', 'lockstep'):.1f} %"
+    )
     print("layout composed (simulator + controller in one flight process)")
     print(f"  ceiling (in-process ping-pong)   {results['ceiling_inproc']:9.1f} round trips/s")
     print(f"  lockstep, no recorder            {results['composed']:9.1f} steps/s")
@@ -219,6 +233,10 @@ def main() -> None:
     cost_composed_messages = 1.0 - results["composed_recorded_messages"] / results["composed"]
     print(f"  recording cost, batches          {100 * cost_composed:9.1f} % (target <= 10 %)")
     print(f"  recording cost, per message      {100 * cost_composed_messages:9.1f} %")
+    print(
+        "  recording cost, batches, median over the repeats of each repeat's own pair"
+        f" {100 * paired_cost(runs_of, 'composed_recorded', 'composed'):.1f} %"
+    )
     speedup = results["composed_recorded"] / results["lockstep_recorded"]
     print(f"composed / processes, recorded     {speedup:9.2f} x")
     print(json.dumps(results))
