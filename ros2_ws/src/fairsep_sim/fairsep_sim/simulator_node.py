@@ -102,9 +102,13 @@ HOUSEKEEPING_LIMIT_S = 0.1
 FINAL_DELIVERY_S = 4.0
 #: The same once the recorder has announced the last state: a grace for other readers [s].
 FINAL_GRACE_S = 0.1
-#: Most entries of one record batch (the simulator's: state, /clock, disturbance; about 33
-#: steps): what a recorder killed between two of its polls can lose at most, per publisher.
-BATCH_MAX_ENTRIES = 100
+#: Most entries of one record batch (the simulator's: state and /clock per step, a disturbance
+#: now and then; about 200 steps): what a recorder killed between two of its polls can lose at
+#: most, per publisher. Below BATCH_PERIOD_S of steps on a fast host, the cap sets the batch
+#: rate, and each batch costs the loop a delivery: at 100 entries a composed loop at 14,000
+#: steps/s handed over about 280 batches/s and lost 29 % to recording, at 400 about 10-14 %
+#: (docs/recording.md, "Batches per second").
+BATCH_MAX_ENTRIES = 400
 
 
 class Phase(Enum):
@@ -237,8 +241,8 @@ class SimulatorNode(Node):
         #: the recorder holds every one of them, so the final wait need not wait for its acks.
         self._batches_confirmed: int | None = None
         #: A record batch is handed over at this many entries at the latest (two or three per
-        #: step: at most a third of the flow control window, and at most BATCH_MAX_ENTRIES so
-        #: that a killed recorder loses little), or every BATCH_PERIOD_S.
+        #: step: at most half the flow control window in steps, and at most BATCH_MAX_ENTRIES
+        #: so that a killed recorder loses little), or every BATCH_PERIOD_S.
         self._batch_entries = max(min(parameters.recorder_window_steps, BATCH_MAX_ENTRIES), 8)
 
     # --- peers and commands -------------------------------------------------------------------
