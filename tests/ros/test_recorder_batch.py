@@ -27,6 +27,7 @@ from mcap.reader import make_reader
 from fairsep_common.bag.metadata import read_metadata
 from fairsep_common.bag.reader import read_flight, recorder_foreign
 from fairsep_common.bag.recovery import MISSING_KEY, PARTIAL_KEY, recover_bag
+from fairsep_sim.simulator_node import BATCH_MAX_ENTRIES
 from ros_harness import SCENARIO, descendants, kill_session, peer_process, start_interruptible
 
 pytestmark = pytest.mark.ros
@@ -195,11 +196,17 @@ def test_a_recorder_killed_mid_run_loses_at_most_the_batches_in_hand(
     batch the recorder had announced is in the file: it flushes before it announces), its
     commands end within a batch or two of its states, and it says it is partial and where each
     topic's messages end."""
-    process = start_interruptible(scenario_argv(tmp_path, gains_file, 6.0, "--layout", "composed"))
+    # Killed past 10 s of sim time, in a 30 s run: the lockstep loop flies at most the flow
+    # control window (2,000 steps) ahead of the progress the recorder announced, and it announces
+    # only what is flushed to the file, so thousands of states are in the file whatever the
+    # host's speed (past 1 s of a 6 s run, a loop at 14,000 steps/s was killed before the
+    # recorder's first durable period, with only step 0 in the file).
+    argv = scenario_argv(tmp_path, gains_file, 30.0, "--layout", "composed")
+    process = start_interruptible(argv)
     try:
         assert process.stdout is not None
         for line in process.stdout:
-            if "sim t =" in line and float(line.split("sim t =")[1].split()[0]) > 1.0:
+            if "sim t =" in line and float(line.split("sim t =")[1].split()[0]) > 10.0:
                 break
         recorder = recorder_of(process.pid)
         os.kill(recorder, signal.SIGKILL)
@@ -221,4 +228,6 @@ def test_a_recorder_killed_mid_run_loses_at_most_the_batches_in_hand(
     assert steps == list(range(len(steps))) and len(steps) > 500  # a prefix, none missing
     commands = log.command_step.tolist()
     assert commands == list(range(len(commands)))
-    assert abs(len(commands) - len(steps)) < 200  # within a batch or two of each other
+    # Within a batch or two of each other: a simulator batch holds BATCH_MAX_ENTRIES / 2 steps
+    # at most (a state and a /clock each), a controller batch BATCH_PERIOD_S of steps.
+    assert abs(len(commands) - len(steps)) < BATCH_MAX_ENTRIES
