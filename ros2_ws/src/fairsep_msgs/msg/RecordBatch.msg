@@ -13,5 +13,6 @@ int64[] log_time_ns             # per entry: log time, the sim time of the step 
 int64[] publish_time_ns         # per entry: the publisher's system clock at publication [ns]
 uint32[] size                   # per entry: length of its CDR bytes in data [bytes]
 uint8[] data                    # the entries' CDR bytes (encapsulation header included), in order
-bool awaited                    # the publisher waits for the recorder's progress past this batch
-                                # (flow control, the end of a run): write it to the file at once
+bool awaited                    # the publisher waits, or soon will, for the recorder's progress
+                                # past this batch (flow control, the end of a run): write it to the
+                                # file at once

@@ -46,6 +46,8 @@ class RecorderFlowControl:
         self.timeouts = 0
         #: Wall time the current wait began [s].
         self.waiting_since = 0.0
+        #: Sim time of the state last handed over with a request to write at once [s].
+        self.flush_requested_s = -math.inf
 
     def allowed_lead_s(self, done: bool) -> float:
         """How far [s sim] the step last published may be ahead of the recorder's progress."""
@@ -58,6 +60,20 @@ class RecorderFlowControl:
     def ahead(self, t_s: float, done: bool) -> bool:
         """True if the state of sim time ``t_s`` is a window or more ahead of the progress."""
         return t_s - self.progress_s >= self.allowed_lead_s(done)
+
+    def flush_wanted(self, t_s: float) -> bool:
+        """True if the state of sim time ``t_s`` is half a window or more ahead of both the
+        recorder's progress and the last such request (which it then becomes).
+
+        The batch handed over then asks the recorder to write at once (``awaited``): the
+        recorder announces only what it has flushed, up to its ``durable_period_s`` (0.25 s)
+        after taking it, and a loop faster than the window per durable period (2,000 steps in
+        0.25 s: 8,000 steps/s) would otherwise wait for every flush. A slower loop never asks.
+        """
+        if t_s - max(self.progress_s, self.flush_requested_s) < 0.5 * self.window_s:
+            return False
+        self.flush_requested_s = t_s
+        return True
 
     def start_wait(self, now: float) -> None:
         """A wait for the recorder begins at wall time ``now``."""

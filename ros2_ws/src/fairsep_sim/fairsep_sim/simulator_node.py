@@ -677,10 +677,12 @@ class SimulatorNode(Node):
             self._last_disturbance = values
             self._last_disturbance_step = output.step
             self.stats.disturbances_published += 1
-        if len(batch.buffer) >= self._batch_entries:
-            batch.flush(self._published_at)  # a batch well inside the flow control window
-        else:
-            batch.maybe_flush(self._published_at)
+        # A batch well inside the flow control window, or its period is over. Half a window
+        # ahead of the recorder's progress, the batch asks it to write at once, so that its
+        # progress arrives before the loop reaches the window (RecorderFlowControl.flush_wanted).
+        if len(batch.buffer) >= self._batch_entries or self._published_at >= batch.due_s:
+            urgent = self.flow.active and self.flow.flush_wanted(output.t_s)
+            batch.flush(self._published_at, awaited=urgent)
         self._report_progress(output)
 
     def wait_for_delivery(self, timeout_s: float = FINAL_DELIVERY_S) -> bool:

@@ -44,7 +44,8 @@ class RecordBatchPublisher:
         self.period_s = period_s
         #: A recorder subscribes (refreshed at every flush); samples are kept only then.
         self.active = self.publisher.get_subscription_count() > 0
-        self._due = time.monotonic() + period_s
+        #: When the next batch is due (``time.monotonic()``) [s].
+        self.due_s = time.monotonic() + period_s
         #: Batches published so far.
         self.published = 0
 
@@ -58,16 +59,16 @@ class RecordBatchPublisher:
     def maybe_flush(self, now: float) -> None:
         """Publish the batch once ``period_s`` has passed since the last one (``now``:
         ``time.monotonic()``)."""
-        if now >= self._due:
+        if now >= self.due_s:
             self.flush(now)
 
     def flush(self, now: float | None = None, awaited: bool = False) -> None:
         """Publish what is buffered (if anything) and look again whether a recorder listens.
-        ``awaited``: the caller now waits for the recorder's progress past this batch (the
-        recorder writes it to the file at once instead of at its next durable period)."""
+        ``awaited``: the caller waits, or soon will, for the recorder's progress past this batch
+        (the recorder writes it to the file at once instead of at its next durable period)."""
         data = self.buffer.take(awaited)
         if data is not None:
             self.publisher.publish(data)
             self.published += 1
         self.active = self.publisher.get_subscription_count() > 0
-        self._due = (time.monotonic() if now is None else now) + self.period_s
+        self.due_s = (time.monotonic() if now is None else now) + self.period_s
