@@ -32,7 +32,9 @@ MODES = ("lockstep", "realtime")
 #: (the publishers keep 1000). The recorder announces only what it has flushed, up to its
 #: ``durable_period_s`` (0.25 s) after taking it; with the batch period and its poll that is
 #: about 0.3 s, 1300 steps of that loop: a shorter window makes the loop wait for the recorder
-#: (100 steps: dozens of waits per 10 s run).
+#: (100 steps: dozens of waits per 10 s run). A faster loop asks the recorder to write at once
+#: half a window ahead (RecorderFlowControl.flush_wanted). A longer window does not help: at 8000
+#: a 0.6 s recorder stall lost best-effort /diagnostics samples (docs/recording.md).
 DEFAULT_RECORDER_WINDOW_STEPS = 2000
 #: The window for a recorder subscribed to every per-step topic (``stream_source:=messages``):
 #: about 3 samples per step (state, command, /clock) stay well inside the 512 descriptors of a
