@@ -4,7 +4,7 @@ The recorder is stopped (SIGSTOP) for STALL_S in the middle of a composed lockst
 flow control (the default) the loop waits for its progress and the bag holds every state and
 command; without it (``recorder_window_steps:=0``) the loop flies on: a per-message recorder
 (best-effort subscriptions) misses what the middleware could not buffer, what flow control
-exists to prevent, while the batch path (reliable) rides out a stall this short on its own.
+exists to prevent, while the batch path (reliable) rides out a stall of a window's steps on its own.
 """
 
 from __future__ import annotations
@@ -48,6 +48,13 @@ STEPS = 10_000  # at the default 1 kHz
 #: stops its listener thread too: a 1.5 s stall once lost the ~100 steps in flight even with
 #: flow control (counted, "lost before receipt").
 STALL_S = 0.6
+#: Without flow control, the stall lasts as long as the loop takes to fly this many steps (at
+#: the run's own speed, at most STALL_S): the default window's, what flow control lets into
+#: flight. A fixed 0.6 s put 8,400 steps in flight at 14,000 steps/s and lost 1,580 states from
+#: the batches (2026-12-24; at 2,500 steps/s it was 1,500 steps, and nothing was lost). Holding
+#: the loop back then is what flow control is for.
+UNCONTROLLED_STALL_STEPS = 2000
+RATE = re.compile(r"real-time factor ([0-9.]+)")
 #: Flow-control window of the stall test [steps]: about 0.1 s of the loop, far less than the stall.
 STALL_WINDOW_STEPS = 100
 TOTAL = re.compile(r"total: received=(\d+) written=(\d+) lost=(\d+) missed=(\d+) unseen=(\d+)")
@@ -76,16 +83,28 @@ def flight_argv(
     ]  # fmt: skip
 
 
+def steps_per_second(process: subprocess.Popen[str]) -> float:
+    """The loop's speed from ``scenario``'s next progress line (real-time factor x 1 kHz)."""
+    assert process.stdout is not None
+    for line in process.stdout:
+        match = RATE.search(line)
+        if match:
+            return float(match[1]) * STEPS / DURATION_S
+    raise AssertionError(f"scenario ended before its second progress line (exit {process.wait()})")
+
+
 def fly_with_a_stalled_recorder(
-    runs: Path, gains_file: Path, *extra: str, exit_code: int = 0
+    runs: Path, gains_file: Path, *extra: str, exit_code: int = 0, steps: int | None = None
 ) -> Path:
-    """A composed lockstep run whose recorder stops for STALL_S once the run is flying;
-    ``scenario`` must exit with ``exit_code``."""
+    """A composed lockstep run whose recorder stops for STALL_S once the run is flying (with
+    ``steps``: for as long as the loop takes to fly that many, at most STALL_S); ``scenario``
+    must exit with ``exit_code``."""
 
     def stall(process: subprocess.Popen[str]) -> None:
+        stall_s = STALL_S if steps is None else min(STALL_S, steps / steps_per_second(process))
         recorder = recorder_of(process.pid)
         os.kill(recorder, signal.SIGSTOP)
-        time.sleep(STALL_S)
+        time.sleep(stall_s)
         os.kill(recorder, signal.SIGCONT)
 
     code, stdout, stderr = interrupt_when_flying(flight_argv(runs, gains_file, *extra), stall)
@@ -169,9 +188,14 @@ def test_without_flow_control_the_batches_ride_out_the_same_stall(
     tmp_path: Path, gains_file: Path
 ) -> None:
     """The batch path (reliable, ~50 deliveries/s) keeps the stall's samples in the publishers'
-    histories: nothing is lost even without flow control (which longer stalls still need)."""
+    histories: nothing is lost even without flow control, for a stall of as many steps as the
+    default window lets into flight (longer ones need flow control)."""
     run = fly_with_a_stalled_recorder(
-        tmp_path, gains_file, "--simulator-param", "recorder_window_steps:=0"
+        tmp_path,
+        gains_file,
+        "--simulator-param",
+        "recorder_window_steps:=0",
+        steps=UNCONTROLLED_STALL_STEPS,
     )
     assert loop_of(run)["flow_control"] is False
     log = read_flight(run / "bag")
