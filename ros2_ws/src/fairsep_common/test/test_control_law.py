@@ -135,10 +135,15 @@ def test_the_law_is_u0_plus_k_times_the_deviation_saturated() -> None:
     u, u_unsat = _two_state(-1.0, 0.0, 0.0, 0.0, 0.0, gain, 0.349, 0, math.nan)
     assert (u, u_unsat) == (-0.349, -2.0)
     assert _two_state(1.0, 0.0, 0.0, 0.0, 0.0, gain, math.inf, 0, math.nan) == (2.0, 2.0)
-    # The sum runs in state order, as the node has always flown it (numpy's dot of a row).
+    # The sum runs in state order, each product rounded, then added. numpy's dot of a row agrees
+    # to rounding only: on an AVX-512 host it fuses a multiply-add and differed in the last bit.
     rng = np.random.default_rng(3)
+    eps = np.finfo(float).eps
     for row, x in zip(rng.normal(size=(500, 2)), rng.normal(size=(500, 2)), strict=True):
-        assert control_law.feedback(row, x) == float(row @ x)
+        first, second = float(row[0]) * float(x[0]), float(row[1]) * float(x[1])
+        value = control_law.feedback(row, x)
+        assert value == first + second
+        assert abs(value - float(row @ x)) <= 2 * eps * (abs(first) + abs(second))
 
 
 def test_a_rejected_state_holds_the_last_good_command_or_u0() -> None:
