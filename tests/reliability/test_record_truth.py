@@ -214,7 +214,10 @@ def test_forged_run_and_controller_status_do_not_change_the_summary(
         controller_status.publish(forged_status)
 
     intruder.create_timer(0.05, forge)
-    process = start_interruptible(scenario_argv(tmp_path, gains_file, 2.0))
+    # 10 s of sim time, so that the recorder lives long enough to discover the intruder and
+    # count it: a 2 s run lasted 0.3 s on a fast host, and one recorder (3.4 s from start to
+    # close) never listed the intruder's publisher.
+    process = start_interruptible(scenario_argv(tmp_path, gains_file, 10.0))
     try:
         ros.spin_until(lambda: process.poll() is not None, 240.0, "the end of the run")
         stdout, stderr = process.communicate(timeout=10)
@@ -223,7 +226,13 @@ def test_forged_run_and_controller_status_do_not_change_the_summary(
     assert process.returncode == EXIT_OK, stdout[-2000:] + stderr[-2000:]
     run = the_run(tmp_path)
     summary = summary_of(run)
-    assert summary["real_time_factor"] < 5.0, summary["real_time_factor"]
+    # The simulator's own figure, as it logged it (a fast host flies this run at more than 5).
+    logged = re.search(
+        r"done: .*\(real-time factor ([0-9.]+)\)", (run / "logs" / "simulator.log").read_text()
+    )
+    assert logged is not None
+    assert abs(summary["real_time_factor"] - float(logged[1])) <= 0.005, summary
+    assert summary["real_time_factor"] != 9.99
     assert summary["loop"]["missed_steps"] != 7
     assert summary["rejected_states"] == 0
     foreign = summary["foreign_sources"]
