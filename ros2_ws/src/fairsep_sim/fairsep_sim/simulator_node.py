@@ -680,7 +680,7 @@ class SimulatorNode(Node):
         # A batch well inside the flow control window, or its period is over. Half a window
         # ahead of the recorder's progress, the batch asks it to write at once, so that its
         # progress arrives before the loop reaches the window (RecorderFlowControl.flush_wanted).
-        if len(batch.buffer) >= self._batch_entries or self._published_at >= batch.due_s:
+        if len(batch.buffer) >= self._batch_entries or batch.due(self._published_at):
             urgent = self.flow.active and self.flow.flush_wanted(output.t_s)
             batch.flush(self._published_at, awaited=urgent)
         self._report_progress(output)

@@ -44,8 +44,7 @@ class RecordBatchPublisher:
         self.period_s = period_s
         #: A recorder subscribes (refreshed at every flush); samples are kept only then.
         self.active = self.publisher.get_subscription_count() > 0
-        #: When the next batch is due (``time.monotonic()``) [s].
-        self.due_s = time.monotonic() + period_s
+        self._due = time.monotonic() + period_s
         #: Batches published so far.
         self.published = 0
 
@@ -56,10 +55,13 @@ class RecordBatchPublisher:
             data += bytes(4 - (len(data) & 3))
         self.buffer.append(topic, log_time_ns, publish_time_ns, data, self.active)
 
+    def due(self, now: float) -> bool:
+        """True once ``period_s`` has passed since the last batch (``now``: monotonic [s])."""
+        return now >= self._due
+
     def maybe_flush(self, now: float) -> None:
-        """Publish the batch once ``period_s`` has passed since the last one (``now``:
-        ``time.monotonic()``)."""
-        if now >= self.due_s:
+        """Publish the batch once it is :meth:`due`."""
+        if self.due(now):
             self.flush(now)
 
     def flush(self, now: float | None = None, awaited: bool = False) -> None:
@@ -71,4 +73,4 @@ class RecordBatchPublisher:
             self.publisher.publish(data)
             self.published += 1
         self.active = self.publisher.get_subscription_count() > 0
-        self.due_s = (time.monotonic() if now is None else now) + self.period_s
+        self._due = (time.monotonic() if now is None else now) + self.period_s
