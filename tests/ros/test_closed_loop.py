@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import os
 import signal
 import subprocess
 import sys
@@ -144,6 +145,14 @@ def test_cross_process_runs_are_recorded_deterministic_and_certified(
         assert mode == (2 if log.state_t_s[k] >= t0 - 1e-9 else 1)
         expected = expected_command(gain_set, mode, log.omega_z_rad_s[k], log.alpha_rad[k])
         assert log.command_delta_e_rad[k] == pytest.approx(expected, rel=1e-12, abs=1e-15)
+    # scenario's --cpu-affinity auto: simulator and controller on a CPU each (given two)
+    cpus = sorted(os.sched_getaffinity(0))
+    for name, index in (("simulator", 0), ("controller", 1)):
+        text = (first / "logs" / f"{name}.log").read_text()
+        if len(cpus) >= 2:
+            assert f"thread(s) pinned to CPU {cpus[index]}\n" in text, text
+        else:
+            assert "CPU affinity:" not in text, text
     summary = yaml.safe_load((first / "summary.json").read_text())
     assert summary["states"] == 501
     assert summary["missed_steps"] == 0
@@ -308,6 +317,20 @@ def test_simulator_names_a_bad_scenario() -> None:
     )
     assert result.returncode == 2
     assert "no-such-scenario" in result.stderr
+
+
+@pytest.mark.parametrize("executable", [SIMULATOR, CONTROLLER], ids=["simulator", "controller"])
+def test_a_cpu_the_machine_lacks_is_refused_by_name(executable: Path) -> None:
+    absent = max(os.sched_getaffinity(0)) + 1
+    result = subprocess.run(
+        [str(executable), "--ros-args", "-p", f"cpu_affinity:=[{absent}]"],
+        capture_output=True,
+        text=True,
+        timeout=60,
+        check=False,
+    )
+    assert result.returncode == 2, result.stderr
+    assert f"'cpu_affinity': CPU {absent} not available to this process" in result.stderr
 
 
 def test_scenario_cli_refuses_missing_gains_file(tmp_path: Path) -> None:

@@ -7,6 +7,7 @@ recording, analysis, realtime, Ctrl-C and refusals of bad input must work as the
 
 from __future__ import annotations
 
+import os
 import re
 import signal
 import subprocess
@@ -108,10 +109,15 @@ def test_composed_run_is_recorded_and_analysed(tmp_path: Path, gains_file: Path)
 
 
 def test_composed_realtime_short_run(tmp_path: Path, gains_file: Path) -> None:
+    """Also: the composed process runs on the CPUs its nodes name (both: their union)."""
+    cpus = sorted(os.sched_getaffinity(0))
     run = fly_scenario(
         tmp_path, LINEAR, 0.5, 0.25, "--gains", str(gains_file), "--layout", "composed",
-        "--mode", "realtime",
+        "--mode", "realtime", "--controller-param", f"cpu_affinity:=[{cpus[-1]}]",
+        "--simulator-param", f"cpu_affinity:=[{cpus[0]}]",
     )  # fmt: skip
+    union = ", ".join(map(str, sorted({cpus[0], cpus[-1]})))
+    assert f"thread(s) pinned to CPU {union}\n" in (run / "logs" / "flight.log").read_text()
     log = read_flight(run / "bag")
     assert log.state_step.tolist() == list(range(501))
     assert log.command_step.size > 0

@@ -37,7 +37,12 @@ from rclpy.executors import ExternalShutdownException
 
 from fairsep_common.errors import FairsepError
 from fairsep_common.exit_codes import EXIT_INTERRUPTED, EXIT_INVALID_INPUT, EXIT_OK
-from fairsep_common.ros.executors import HotLoop, make_executor, request_realtime_priority
+from fairsep_common.ros.executors import (
+    HotLoop,
+    make_executor,
+    pin_threads,
+    request_realtime_priority,
+)
 from fairsep_common.ros.parameters import ParameterError, init_or_refuse
 from fairsep_common.ros.parameters import params_files as params_files_in
 from fairsep_control.controller_node import ControllerNode
@@ -105,6 +110,10 @@ def fly(simulator: SimulatorNode, controller: ControllerNode) -> int:
         loop = HotLoop(simulator, executor, LOCKSTEP_HOUSEKEEPING_PERIOD_S)
     else:
         loop = HotLoop(simulator, executor)
+    # One process: the CPUs either node names (both: their union) hold all of its threads.
+    cpus = tuple(sorted(set(simulator.parameters.cpu_affinity) | set(controller.cpu_affinity)))
+    if cpus:
+        simulator.get_logger().info(pin_threads(cpus))
     priority = max(
         simulator.realtime_priority if simulator.mode == "realtime" else 0,
         controller.realtime_priority,

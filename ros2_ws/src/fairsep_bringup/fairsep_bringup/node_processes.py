@@ -54,7 +54,13 @@ def ros_args(node_params: dict[str, object]) -> list[str]:
             text = "true" if value else "false"
         elif isinstance(value, list | tuple) and value and all(isinstance(v, str) for v in value):
             text = "[" + ",".join("'" + v.replace("'", "''") + "'" for v in value) + "]"
-        elif isinstance(value, list | tuple):
+        elif (
+            isinstance(value, list | tuple)
+            and value
+            and all(isinstance(v, int) and not isinstance(v, bool) for v in value)
+        ):  # an integer array (cpu_affinity:=[0])
+            text = "[" + ",".join(str(v) for v in value) + "]"
+        elif isinstance(value, list | tuple):  # a double array, even where a value is whole
             text = "[" + ",".join(repr(float(v)) for v in value) + "]"
         elif isinstance(value, float | int):
             text = repr(value)

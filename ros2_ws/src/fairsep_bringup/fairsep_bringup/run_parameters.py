@@ -4,6 +4,8 @@ of the composed layout, and the check that the design belongs to the scenario's 
 from __future__ import annotations
 
 import argparse
+import os
+from collections.abc import Iterable
 from pathlib import Path
 
 from fairsep_bringup.node_processes import ScenarioRunError
@@ -15,13 +17,41 @@ from fairsep_sim.core.simulation import Simulation
 from fairsep_sim.simulator_parameters import PER_MESSAGE_RECORDER_WINDOW_STEPS
 
 __all__ = [
+    "CPU_AFFINITY_CHOICES",
     "controller_parameters",
     "controller_trim_parameters",
     "design_plant_mismatch",
     "flight_params",
+    "loop_cpu_affinity",
     "simulator_parameters",
     "write_flight_params",
 ]
+
+
+#: ``scenario --cpu-affinity``: auto pins the processes layout's loop nodes, none pins nothing.
+CPU_AFFINITY_CHOICES = ("auto", "none")
+
+
+def loop_cpu_affinity(choice: str, layout: str, allowed: Iterable[int]) -> dict[str, list[int]]:
+    """The ``cpu_affinity`` parameter of each loop node, by node name (absent: not pinned).
+
+    ``auto`` in the processes layout, with at least two CPUs in ``allowed`` (the CPUs scenario may
+    run on): the simulator on the first, the controller on the second, so that each process
+    keeps its CPU (and its caches) through the lockstep ping-pong; the recorder is not pinned.
+    ``none``, the composed layout (one process) or a single CPU: nothing pinned. Measured in
+    docs/ros.md, "CPU affinity".
+    """
+    cpus = sorted(allowed)
+    if choice != "auto" or layout != "processes" or len(cpus) < 2:
+        return {}
+    return {"simulator": [cpus[0]], "controller": [cpus[1]]}
+
+
+def _cpu_affinity(args: argparse.Namespace, node: str) -> dict[str, object]:
+    """``{"cpu_affinity": [...]}`` for ``node`` under ``args.cpu_affinity``, or ``{}``."""
+    allowed = os.sched_getaffinity(0) if hasattr(os, "sched_getaffinity") else set()
+    cpus = loop_cpu_affinity(args.cpu_affinity, args.layout, allowed).get(node)
+    return {"cpu_affinity": cpus} if cpus else {}
 
 
 def flight_params(
@@ -130,6 +160,7 @@ def controller_parameters(
     }
     if args.mode == "realtime" and args.realtime_priority:
         parameters["realtime_priority"] = int(args.realtime_priority)
+    parameters.update(_cpu_affinity(args, "controller"))
     parameters.update(args.controller_param)
     return parameters
 
@@ -156,6 +187,7 @@ def simulator_parameters(
     }
     if args.mode == "realtime" and args.realtime_priority:
         parameters["realtime_priority"] = int(args.realtime_priority)
+    parameters.update(_cpu_affinity(args, "simulator"))
     if dict(args.recorder_param).get("stream_source") == "messages":
         parameters["recorder_window_steps"] = PER_MESSAGE_RECORDER_WINDOW_STEPS
     parameters.update(args.simulator_param)

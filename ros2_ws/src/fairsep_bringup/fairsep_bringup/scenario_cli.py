@@ -40,6 +40,7 @@ from fairsep_bringup.node_processes import (
 from fairsep_bringup.recorder_node import subscriber_node_name
 from fairsep_bringup.run_monitor import RunMonitor, follow_simulator
 from fairsep_bringup.run_parameters import (
+    CPU_AFFINITY_CHOICES,
     controller_parameters,
     controller_trim_parameters,
     design_plant_mismatch,
@@ -362,6 +363,14 @@ def parser() -> argparse.ArgumentParser:
         metavar="0..99",
         help="--mode realtime: run simulator and controller under SCHED_FIFO at this priority"
         " (docs/ros.md, 'Realtime'); 0 = normal scheduling",
+    )
+    cli.add_argument(
+        "--cpu-affinity",
+        choices=CPU_AFFINITY_CHOICES,
+        default="auto",
+        help="auto: in the processes layout, pin the simulator to the first CPU this process may"
+        " use and the controller to the second (docs/ros.md, 'CPU affinity'); none: no pinning"
+        " (--simulator-param / --controller-param cpu_affinity:=[N] pin by hand)",
     )
     cli.add_argument("--control-rate-hz", type=positive(MAX_CONTROL_RATE_HZ), default=1000.0)
     cli.add_argument("--substeps", type=integer(1, 10_000), default=4)

@@ -9,7 +9,11 @@ from types import SimpleNamespace
 import pytest
 
 from fairsep_bringup.node_processes import ros_args
-from fairsep_bringup.run_parameters import simulator_parameters
+from fairsep_bringup.run_parameters import (
+    controller_parameters,
+    loop_cpu_affinity,
+    simulator_parameters,
+)
 from fairsep_bringup.scenario_cli import node_parameter, parser
 from fairsep_common.bounded import MAX_YAML_SEQUENCE
 from fairsep_sim.simulator_parameters import (
@@ -75,6 +79,8 @@ def test_recorder_parameters_reach_its_command_line() -> None:
         "extra_topics:=['/diagnostics','/clock']",
     ]
     assert ros_args({"x_trim": [0, 0.5]}) == ["--ros-args", "-p", "x_trim:=[0.0,0.5]"]
+    # a list of integers stays integers (an INTEGER_ARRAY parameter refuses doubles)
+    assert ros_args({"cpu_affinity": [0, 1]}) == ["--ros-args", "-p", "cpu_affinity:=[0,1]"]
 
 
 @pytest.mark.parametrize(
@@ -99,3 +105,37 @@ def test_a_per_message_recorder_gets_the_shorter_flow_control_window(
     parameters = simulator_parameters(args, probe, "recorder")  # type: ignore[arg-type]
     assert parameters.get("recorder_window_steps") == window
     assert PER_MESSAGE_RECORDER_WINDOW_STEPS < DEFAULT_RECORDER_WINDOW_STEPS
+
+
+def test_auto_pins_the_processes_layouts_simulator_and_controller_to_a_cpu_each() -> None:
+    assert loop_cpu_affinity("auto", "processes", {3, 1, 2}) == {
+        "simulator": [1],
+        "controller": [2],
+    }
+    assert loop_cpu_affinity("none", "processes", {0, 1}) == {}
+    assert loop_cpu_affinity("auto", "composed", {0, 1}) == {}
+    assert loop_cpu_affinity("auto", "processes", {5}) == {}  # one CPU: nothing to separate
+
+
+@pytest.mark.parametrize(
+    ("extra", "simulator_cpus", "controller_cpus"),
+    [
+        ([], [0], [1]),
+        (["--cpu-affinity", "none"], None, None),
+        (["--layout", "composed"], None, None),
+        (["--simulator-param", "cpu_affinity:=[1]"], [1], [1]),  # by hand: the user's wins
+    ],
+)
+def test_the_cpu_affinity_reaches_the_loop_nodes_parameters(
+    extra: list[str],
+    simulator_cpus: list[int] | None,
+    controller_cpus: list[int] | None,
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    monkeypatch.setattr("os.sched_getaffinity", lambda _pid: {0, 1})
+    args = parser().parse_args(["--duration-s", "2", "--separation-time-s", "1", *extra])
+    probe = SimpleNamespace(duration_s=2.0, separation_time_s=1.0)
+    simulator = simulator_parameters(args, probe, "recorder")  # type: ignore[arg-type]
+    controller = controller_parameters(args, {})
+    assert simulator.get("cpu_affinity") == simulator_cpus
+    assert controller.get("cpu_affinity") == controller_cpus

@@ -55,7 +55,14 @@ from fairsep_common.gains_file import PARAMETER_PREFIX, design_to_parameters
 from fairsep_common.integrity import PhaseGuard
 from fairsep_common.phases import DEFAULT_TRIGGER_PHASE
 from fairsep_common.ros.cdr import codec
-from fairsep_common.ros.executors import HotLoop, make_executor, request_realtime_priority
+from fairsep_common.ros.executors import (
+    CPU_AFFINITY_DESCRIPTION,
+    HotLoop,
+    check_cpu_affinity,
+    make_executor,
+    pin_threads,
+    request_realtime_priority,
+)
 from fairsep_common.ros.parameters import (
     ParameterError,
     declare,
@@ -179,6 +186,7 @@ REALTIME_PRIORITY = descriptor(
     " loaded machine; 0 = normal scheduling (never for lockstep, whose loop never sleeps)",
     integer_range=(0, 99),
 )
+CPU_AFFINITY = descriptor(CPU_AFFINITY_DESCRIPTION)
 GAIN_SET = descriptor(
     "the certified gain set (a gains file from 'synthesize', passed with --params-file);"
     " re-certified at start-up"
@@ -250,6 +258,10 @@ class ControllerNode(Node):
         self.status_period_steps = int(declare(self, "status_period_steps", 10, STATUS_PERIOD))
         simulator_node = str(declare(self, "simulator_node", "simulator", SIMULATOR_NODE))
         self.realtime_priority = int(declare(self, "realtime_priority", 0, REALTIME_PRIORITY))
+        #: CPUs every thread of the process runs on (empty: not pinned), checked here.
+        self.cpu_affinity = check_cpu_affinity(
+            declare(self, "cpu_affinity", Parameter.Type.INTEGER_ARRAY, CPU_AFFINITY) or ()
+        )
         overrides = declare_overrides(self, PARAMETER_PREFIX, GAIN_SET)
         refuse_unknown_parameters(self, allowed_prefixes=(PARAMETER_PREFIX,))
 
@@ -688,6 +700,8 @@ def main(args: list[str] | None = None) -> None:
         # Per step: one wake-up, on the state (separation events in the same wait set); the
         # rest of the node (parameter services, /clock, events) at the housekeeping rate.
         loop = HotLoop(node, executor)
+        if node.cpu_affinity:
+            node.get_logger().info(pin_threads(node.cpu_affinity))
         if node.realtime_priority:
             node.get_logger().info(request_realtime_priority(node.realtime_priority))
         while not stop_requested and rclpy.ok():

@@ -49,7 +49,12 @@ from fairsep_common.exit_codes import (
     EXIT_REFUSED,
 )
 from fairsep_common.integrity import Verdict
-from fairsep_common.ros.executors import HotLoop, make_executor, request_realtime_priority
+from fairsep_common.ros.executors import (
+    HotLoop,
+    make_executor,
+    pin_threads,
+    request_realtime_priority,
+)
 from fairsep_common.ros.parameters import ParameterError, init_or_refuse
 from fairsep_common.ros.provenance import HeldMessages, guard_message, source_guard
 from fairsep_common.ros.record_batch import RecordBatchPublisher
@@ -778,6 +783,8 @@ def main(args: list[str] | None = None) -> None:
         executor = make_executor()
         executor.add_node(node)
         loop = HotLoop(node, executor)
+        if node.parameters.cpu_affinity:
+            node.get_logger().info(pin_threads(node.parameters.cpu_affinity))
         if node.mode == "realtime" and node.realtime_priority:
             node.get_logger().info(request_realtime_priority(node.realtime_priority))
         while rclpy.ok() and node.phase is not Phase.DONE:

@@ -34,6 +34,8 @@ from rclpy.impl.implementation_singleton import rclpy_implementation as _rclpy
 from rclpy.node import Node
 from rclpy.subscription import Subscription
 
+from fairsep_common.ros.parameters import ParameterError
+
 #: Wall time between two housekeeping spins (services, timers, /clock, events) [s].
 HOUSEKEEPING_PERIOD_S = 0.02
 #: Most callbacks one housekeeping round runs (``spin_once`` runs one per call).
@@ -200,3 +202,57 @@ def request_realtime_priority(priority: int) -> str:
         f"SCHED_FIFO: loop thread priority {loop_priority}, {len(threads) - 1} middleware"
         f" thread(s) {priority}"
     )
+
+
+#: The ``cpu_affinity`` parameter of the loop's nodes (simulator, controller).
+CPU_AFFINITY_DESCRIPTION = (
+    "CPUs every thread of the node runs on, e.g. [0]; empty = not pinned. scenario pins the"
+    " simulator and the controller of the processes layout to a CPU each (--cpu-affinity)"
+)
+
+
+def check_cpu_affinity(cpus: Sequence[int], name: str = "cpu_affinity") -> tuple[int, ...]:
+    """The CPUs of parameter ``name``, checked: each one available to this process; () = none.
+
+    Raises:
+        ParameterError: a CPU this process may not run on (the message names it and the CPUs
+            allowed), or pinning is not available on this platform.
+    """
+    wanted = tuple(sorted({int(cpu) for cpu in cpus}))
+    if not wanted:
+        return ()
+    if not hasattr(os, "sched_getaffinity"):
+        raise ParameterError(f"parameter {name!r}: CPU affinity is not available on this platform")
+    allowed = os.sched_getaffinity(0)
+    missing = [cpu for cpu in wanted if cpu not in allowed]
+    if missing:
+        raise ParameterError(
+            f"parameter {name!r}: CPU {', '.join(map(str, missing))} not available to this"
+            f" process (allowed: {', '.join(map(str, sorted(allowed)))})"
+        )
+    return wanted
+
+
+def pin_threads(cpus: Sequence[int]) -> str:
+    """Pin every thread of this process to ``cpus`` (threads started later inherit it); () = no
+    change. Returns what was done, for the log.
+
+    For the lockstep loop of the processes layout, simulator and controller each on a CPU of
+    their own: unpinned, the scheduler moves the loop's threads (and the middleware's) between
+    the CPUs as other processes wake, a recorder among them (docs/ros.md, "CPU affinity").
+    ``cpus`` must have passed :func:`check_cpu_affinity`.
+    """
+    if not cpus:
+        return "CPU affinity: not pinned"
+    try:
+        threads = [int(name) for name in os.listdir("/proc/self/task")]
+    except OSError:
+        threads = [0]
+    pinned = 0
+    for thread in threads:
+        try:
+            os.sched_setaffinity(thread, set(cpus))
+        except ProcessLookupError:  # the thread ended meanwhile
+            continue
+        pinned += 1
+    return f"CPU affinity: {pinned} thread(s) pinned to CPU {', '.join(map(str, cpus))}"
