@@ -56,9 +56,8 @@ from fairsep_common.integrity import PhaseGuard
 from fairsep_common.phases import DEFAULT_TRIGGER_PHASE
 from fairsep_common.ros.cdr import codec
 from fairsep_common.ros.executors import (
-    CPU_AFFINITY_DESCRIPTION,
     HotLoop,
-    check_cpu_affinity,
+    declare_cpu_affinity,
     make_executor,
     pin_threads,
     request_realtime_priority,
@@ -186,7 +185,6 @@ REALTIME_PRIORITY = descriptor(
     " loaded machine; 0 = normal scheduling (never for lockstep, whose loop never sleeps)",
     integer_range=(0, 99),
 )
-CPU_AFFINITY = descriptor(CPU_AFFINITY_DESCRIPTION)
 GAIN_SET = descriptor(
     "the certified gain set (a gains file from 'synthesize', passed with --params-file);"
     " re-certified at start-up"
@@ -259,9 +257,7 @@ class ControllerNode(Node):
         simulator_node = str(declare(self, "simulator_node", "simulator", SIMULATOR_NODE))
         self.realtime_priority = int(declare(self, "realtime_priority", 0, REALTIME_PRIORITY))
         #: CPUs every thread of the process runs on (empty: not pinned), checked here.
-        self.cpu_affinity = check_cpu_affinity(
-            declare(self, "cpu_affinity", Parameter.Type.INTEGER_ARRAY, CPU_AFFINITY) or ()
-        )
+        self.cpu_affinity = declare_cpu_affinity(self)
         overrides = declare_overrides(self, PARAMETER_PREFIX, GAIN_SET)
         refuse_unknown_parameters(self, allowed_prefixes=(PARAMETER_PREFIX,))
 

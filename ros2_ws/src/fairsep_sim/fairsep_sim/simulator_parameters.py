@@ -11,10 +11,9 @@ import math
 from dataclasses import dataclass
 
 from rclpy.node import Node
-from rclpy.parameter import Parameter
 
 from fairsep_common.cli_args import MAX_WAIT_S
-from fairsep_common.ros.executors import CPU_AFFINITY_DESCRIPTION, check_cpu_affinity
+from fairsep_common.ros.executors import declare_cpu_affinity
 from fairsep_common.ros.parameters import declare, descriptor, refuse_unknown_parameters
 from fairsep_sim.core.scenario import load_scenario
 from fairsep_sim.core.simulation import Simulation
@@ -108,7 +107,6 @@ REALTIME_PRIORITY = descriptor(
     " 1 ms deadline holds on a loaded machine; 0 = normal scheduling. Ignored in lockstep",
     integer_range=(0, 99),
 )
-CPU_AFFINITY = descriptor(CPU_AFFINITY_DESCRIPTION)
 RECORDER_WINDOW = descriptor(
     "lockstep with a recorder that announces its progress (/fairsep/run/recorder_progress):"
     " fly at most this many steps ahead of the newest state it has taken, so that a recorder"
@@ -248,9 +246,7 @@ def declare_simulator_parameters(node: Node) -> SimulatorParameters:
         controller_node=str(declare(node, "controller_node", "controller", CONTROLLER_NODE)),
         recorder_node=str(declare(node, "recorder_node", "recorder", RECORDER_NODE)),
         realtime_priority=int(declare(node, "realtime_priority", 0, REALTIME_PRIORITY)),
-        cpu_affinity=check_cpu_affinity(
-            declare(node, "cpu_affinity", Parameter.Type.INTEGER_ARRAY, CPU_AFFINITY) or ()
-        ),
+        cpu_affinity=declare_cpu_affinity(node),
         disturbance_keep_alive_s=float(
             declare(node, "disturbance_keep_alive_s", 0.1, DISTURBANCE_KEEP_ALIVE)
         ),

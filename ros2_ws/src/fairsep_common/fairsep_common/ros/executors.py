@@ -32,9 +32,10 @@ from typing import Any
 from rclpy.executors import Executor, ShutdownException, SingleThreadedExecutor, TimeoutException
 from rclpy.impl.implementation_singleton import rclpy_implementation as _rclpy
 from rclpy.node import Node
+from rclpy.parameter import Parameter
 from rclpy.subscription import Subscription
 
-from fairsep_common.ros.parameters import ParameterError
+from fairsep_common.ros.parameters import ParameterError, declare, descriptor
 
 #: Wall time between two housekeeping spins (services, timers, /clock, events) [s].
 HOUSEKEEPING_PERIOD_S = 0.02
@@ -169,6 +170,14 @@ class HotLoop:
         return max(self._next_housekeeping - time.monotonic(), 0.0)
 
 
+def _thread_ids() -> list[int]:
+    """The kernel ids of this process's threads ([0], the calling thread, without /proc)."""
+    try:
+        return [int(name) for name in os.listdir("/proc/self/task")]
+    except OSError:
+        return [0]
+
+
 def request_realtime_priority(priority: int) -> str:
     """Put every thread of this process under SCHED_FIFO at ``priority`` (1..99); 0 = no change.
 
@@ -184,10 +193,7 @@ def request_realtime_priority(priority: int) -> str:
         return "normal scheduling"
     if not hasattr(os, "sched_setscheduler"):
         return "SCHED_FIFO not available on this platform; normal scheduling"
-    try:
-        threads = [int(name) for name in os.listdir("/proc/self/task")]
-    except OSError:
-        threads = [0]
+    threads = _thread_ids()
     main = threading.get_native_id()
     loop_priority = max(priority - 1, 1)
     try:
@@ -205,10 +211,21 @@ def request_realtime_priority(priority: int) -> str:
 
 
 #: The ``cpu_affinity`` parameter of the loop's nodes (simulator, controller).
-CPU_AFFINITY_DESCRIPTION = (
+CPU_AFFINITY = descriptor(
     "CPUs every thread of the node runs on, e.g. [0]; empty = not pinned. scenario pins the"
     " simulator and the controller of the processes layout to a CPU each (--cpu-affinity)"
 )
+
+
+def declare_cpu_affinity(node: Node) -> tuple[int, ...]:
+    """Declare ``cpu_affinity`` on ``node``; its CPUs, checked (:func:`check_cpu_affinity`).
+
+    Raises:
+        ParameterError: not an integer list, or a CPU this process may not run on.
+    """
+    return check_cpu_affinity(
+        declare(node, "cpu_affinity", Parameter.Type.INTEGER_ARRAY, CPU_AFFINITY) or ()
+    )
 
 
 def check_cpu_affinity(cpus: Sequence[int], name: str = "cpu_affinity") -> tuple[int, ...]:
@@ -244,10 +261,7 @@ def pin_threads(cpus: Sequence[int]) -> str:
     """
     if not cpus:
         return "CPU affinity: not pinned"
-    try:
-        threads = [int(name) for name in os.listdir("/proc/self/task")]
-    except OSError:
-        threads = [0]
+    threads = _thread_ids()
     pinned = 0
     for thread in threads:
         try:
